@@ -1,0 +1,99 @@
+// Compiling and linking GLSL programs: variants by #define lines, chunks by `#include <name>`, and
+// errors that name the shader and show its source with line numbers (as ogl's addLineNumbers does).
+
+export class ShaderError extends Error {
+  /**
+   * @param {string} message
+   * @param {string} details the info log and the numbered source
+   */
+  constructor(message, details) {
+    super(`${message}\n${details}`);
+    this.name = 'ShaderError';
+    this.summary = message;
+    this.details = details;
+  }
+}
+
+/**
+ * The final source of a shader: `#define NAME` lines right after `#version`, then every
+ * `#include <name>` line replaced by the chunk of that name.
+ * @param {string} source GLSL whose first line is `#version 300 es`
+ * @param {string[]} defines macro names to define
+ * @param {Record<string, string>} chunks
+ * @returns {string}
+ */
+export function buildSource(source, defines = [], chunks = {}) {
+  const lines = source.split('\n');
+  if (!lines[0].startsWith('#version')) throw new Error('a shader must start with its #version line');
+  const body = lines.slice(1).join('\n').replace(/^[ \t]*#include <([\w-]+)>[ \t]*$/gm, (line, name) => {
+    if (!Object.hasOwn(chunks, name)) throw new Error(`#include <${name}>: no such shader chunk`);
+    return chunks[name].trimEnd();
+  });
+  return [lines[0], ...defines.map((d) => `#define ${d}`), body].join('\n');
+}
+
+/** The source with each line numbered, as compiler logs count them (from 1). */
+export function addLineNumbers(source) {
+  const lines = source.split('\n');
+  const width = String(lines.length).length;
+  return lines.map((line, i) => `${String(i + 1).padStart(width)}: ${line}`).join('\n');
+}
+
+function compile(gl, name, type, source) {
+  const shader = gl.createShader(type);
+  gl.shaderSource(shader, source);
+  gl.compileShader(shader);
+  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS) && !gl.isContextLost()) {
+    const log = gl.getShaderInfoLog(shader) || '(the compiler gave no log)';
+    gl.deleteShader(shader);
+    throw new ShaderError(`The shader ${name} failed to compile.`, `${log.trim()}\n\n${addLineNumbers(source)}`);
+  }
+  return shader;
+}
+
+/**
+ * Compiles and links a program, or throws a ShaderError with the log and numbered source.
+ * @param {WebGL2RenderingContext} gl
+ * @param {{name: string, vertex: string, vertexName: string, fragment: string, fragmentName: string}} sources
+ *   final GLSL sources; the names are shown in errors
+ * @param {Record<string, number>} attributeLocations bound before linking, so every variant shares one VAO layout
+ * @returns {{program: WebGLProgram, uniforms: Map<string, {location: WebGLUniformLocation, type: number, size: number}>}}
+ */
+export function createProgram(gl, { name, vertex, fragment, vertexName, fragmentName }, attributeLocations) {
+  const vs = compile(gl, vertexName, gl.VERTEX_SHADER, vertex);
+  let fs;
+  try {
+    fs = compile(gl, fragmentName, gl.FRAGMENT_SHADER, fragment);
+  } catch (error) {
+    gl.deleteShader(vs);
+    throw error;
+  }
+  const program = gl.createProgram();
+  gl.attachShader(program, vs);
+  gl.attachShader(program, fs);
+  for (const [attribute, location] of Object.entries(attributeLocations)) {
+    gl.bindAttribLocation(program, location, attribute);
+  }
+  gl.linkProgram(program);
+  gl.deleteShader(vs);
+  gl.deleteShader(fs);
+  if (!gl.getProgramParameter(program, gl.LINK_STATUS) && !gl.isContextLost()) {
+    const log = gl.getProgramInfoLog(program) || '(the linker gave no log)';
+    gl.deleteProgram(program);
+    throw new ShaderError(`The program ${name} failed to link.`,
+      `${log.trim()}\n\n${vertexName}:\n${addLineNumbers(vertex)}\n\n${fragmentName}:\n${addLineNumbers(fragment)}`);
+  }
+  return { program, uniforms: introspectUniforms(gl, program) };
+}
+
+/** Every active uniform, once, by its name without a trailing `[0]`. */
+function introspectUniforms(gl, program) {
+  const uniforms = new Map();
+  const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS);
+  for (let i = 0; i < count; i++) {
+    const info = gl.getActiveUniform(program, i);
+    const name = info.name.replace(/\[0\]$/, '');
+    uniforms.set(name, { location: gl.getUniformLocation(program, info.name), type: info.type, size: info.size });
+  }
+  return uniforms;
+}

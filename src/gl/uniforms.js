@@ -1,0 +1,63 @@
+// Uniform uploads for one linked program: locations come from its one-time introspection, and the
+// last value sent to each uniform is kept, so a value that did not change costs no GL call.
+
+export class Uniforms {
+  /**
+   * @param {WebGL2RenderingContext} gl
+   * @param {Map<string, {location: WebGLUniformLocation, type: number, size: number}>} info from createProgram
+   */
+  constructor(gl, info) {
+    this.gl = gl;
+    this.entries = new Map();
+    for (const [name, { location, type, size }] of info) {
+      const upload = uploader(gl, type);
+      if (!upload) throw new Error(`uniform ${name}: type 0x${type.toString(16)} is not supported`);
+      this.entries.set(name, { location, upload, last: null });
+    }
+  }
+
+  /**
+   * Sends a value if it differs from the last one sent. Unknown names are ignored: a uniform the
+   * compiler removed (unused in this variant) has no location.
+   * @param {string} name
+   * @param {number|ArrayLike<number>} value
+   */
+  set(name, value) {
+    const entry = this.entries.get(name);
+    if (!entry) return;
+    if (typeof value === 'number') {
+      if (entry.last === value) return;
+      entry.last = value;
+    } else {
+      if (entry.last && sameValues(entry.last, value)) return;
+      if (!entry.last || entry.last.length !== value.length) entry.last = new Float32Array(value.length);
+      entry.last.set(value);
+    }
+    entry.upload(entry.location, value);
+  }
+
+  /** Forgets the cached values (after the program was used with another setter, or a context restore). */
+  invalidate() {
+    for (const entry of this.entries.values()) entry.last = null;
+  }
+}
+
+function sameValues(a, b) {
+  if (a.length !== b.length) return false;
+  // Compare as float32, the precision the GPU receives.
+  for (let i = 0; i < a.length; i++) if (a[i] !== Math.fround(b[i])) return false;
+  return true;
+}
+
+function uploader(gl, type) {
+  switch (type) {
+    case gl.FLOAT: return (l, v) => gl.uniform1f(l, v);
+    case gl.INT:
+    case gl.BOOL: return (l, v) => gl.uniform1i(l, v);
+    case gl.FLOAT_VEC3: return (l, v) => gl.uniform3fv(l, v);
+    case gl.FLOAT_VEC4: return (l, v) => gl.uniform4fv(l, v);
+    case gl.FLOAT_MAT3: return (l, v) => gl.uniformMatrix3fv(l, false, v);
+    case gl.FLOAT_MAT4: return (l, v) => gl.uniformMatrix4fv(l, false, v);
+    default: return null;
+  }
+}

@@ -1,0 +1,89 @@
+// From a validated state and a viewport to what the renderer draws: the matrices (built with the
+// lecture's matrix stack) and the enabled lights in eye coordinates. Pure and DOM-free, so node tests
+// and the reference renderer use exactly what the GPU gets.
+import { mat4, vec4 } from 'gl-matrix';
+import { MatrixStack } from '../math/matrix-stack.js';
+import { normalMatrix, orientation } from '../math/normal-matrix.js';
+
+export const CAMERA = Object.freeze({
+  fovy: Math.PI / 4,
+  near: 0.1,
+  far: 100,
+  eye: [0, 0, 4],
+  target: [0, 0, 0],
+  up: [0, 1, 0],
+});
+
+const X = [1, 0, 0];
+const Y = [0, 1, 0];
+const Z = [0, 0, 1];
+const DEG = Math.PI / 180;
+
+/**
+ * The view matrix V (world → eye).
+ * @param {mat4} out
+ * @returns {mat4} out
+ */
+export function viewMatrix(out) {
+  return mat4.lookAt(out, CAMERA.eye, CAMERA.target, CAMERA.up);
+}
+
+/**
+ * Builds MV = V · T · Rx · Ry · Rz · S on a matrix stack, as the lecture's render() does.
+ * @param {MatrixStack} ms
+ * @param {mat4} view
+ * @param {object} transform state.transform
+ * @returns {mat4} ms.current() (live: copy it to keep it)
+ */
+export function modelView(ms, view, transform) {
+  ms.load(view);
+  ms.translate(transform.translate);
+  ms.rotate(transform.rotate[0] * DEG, X);
+  ms.rotate(transform.rotate[1] * DEG, Y);
+  ms.rotate(transform.rotate[2] * DEG, Z);
+  ms.scale(transform.scale);
+  return ms.current();
+}
+
+/**
+ * Everything a frame needs, as plain numbers. Matrices are float32 (what is uploaded); lights are
+ * the enabled ones only, in eye coordinates: `positionEye` has w = 1 for a point light and w = 0 for
+ * a directional one (the direction toward the light).
+ * @param {object} state a valid state
+ * @param {[number, number]} viewport drawing-buffer size in pixels
+ */
+export function buildScene(state, viewport) {
+  const [width, height] = viewport;
+  const projection = mat4.perspective(new Float64Array(16), CAMERA.fovy, width / height, CAMERA.near, CAMERA.far);
+  const view = viewMatrix(new Float64Array(16));
+  const ms = new MatrixStack();
+  const mv = modelView(ms, view, state.transform);
+  const normal = normalMatrix(new Float64Array(9), mv);
+
+  const lights = state.lights.filter((l) => l.enabled).map((l) => {
+    const w = l.type === 'point' ? 1 : 0;
+    const eye = vec4.transformMat4(new Float64Array(4), [...l.position, w], view);
+    return {
+      type: l.type,
+      positionEye: Array.from(Float32Array.from(eye)),
+      ambient: l.ambient.slice(),
+      diffuse: l.diffuse.slice(),
+      specular: l.specular.slice(),
+    };
+  });
+
+  return {
+    viewport: [width, height],
+    projection: Array.from(Float32Array.from(projection)),
+    modelView: Array.from(Float32Array.from(mv)),
+    normalMatrix: Array.from(Float32Array.from(normal)),
+    // +1: counter-clockwise triangles face the viewer; -1: M mirrors space, so clockwise ones do.
+    frontFace: orientation(mv),
+    lights,
+    globalAmbient: state.globalAmbient.slice(),
+    material: structuredClone(state.material),
+    terms: { ...state.terms },
+    shading: state.shading,
+    mesh: { kind: state.mesh.kind, segments: state.mesh.segments },
+  };
+}

@@ -1,0 +1,159 @@
+// The one plain state object behind the page: its schema, its defaults and the validator that every
+// input (URL, sliders, window.demo.set) goes through. Keys follow the lecture's symbols:
+// globalAmbient = g_a, lights[i].ambient = l_a,i, material.diffuse = m_d, material.shininess = s.
+import { MESH_KINDS } from './meshes.js';
+
+export const MAX_LIGHTS = 8;
+
+const number = (min, max, value, integer = false) => ({ type: 'number', min, max, default: value, integer });
+const vector = (min, max, value) => ({ type: 'vector', min, max, default: value });
+const color = (value) => vector(0, 1, value);
+const oneOf = (values, value) => ({ type: 'enum', values, default: value });
+const flag = (value) => ({ type: 'boolean', default: value });
+const record = (fields) => ({ type: 'object', fields });
+const list = (item, maxLength, value) => ({ type: 'array', item, maxLength, default: value });
+
+/** One light: `position` is a world-space point, or for a directional light the direction *toward* it. */
+export const LIGHT_SCHEMA = record({
+  enabled: flag(true),
+  type: oneOf(['directional', 'point'], 'directional'),
+  position: vector(-20, 20, [1, 1, 1]),
+  ambient: color([0.2, 0.2, 0.2]),
+  diffuse: color([0.8, 0.8, 0.8]),
+  specular: color([1, 1, 1]),
+});
+
+export const SCHEMA = record({
+  mesh: record({
+    kind: oneOf(MESH_KINDS, 'sphere'),
+    segments: number(3, 512, 64, true),
+  }),
+  transform: record({
+    translate: vector(-5, 5, [0, 0, 0]),
+    rotate: vector(-360, 360, [0, 0, 0]), // degrees, applied as MV = V · T · Rx · Ry · Rz · S
+    scale: vector(-4, 4, [1, 1, 1]),
+  }),
+  globalAmbient: color([0.05, 0.05, 0.05]),
+  material: record({
+    ambient: color([0.2, 0.35, 0.7]),
+    diffuse: color([0.2, 0.35, 0.7]),
+    specular: color([0.8, 0.8, 0.8]),
+    shininess: number(1, 2048, 64),
+  }),
+  lights: list(LIGHT_SCHEMA, MAX_LIGHTS, [defaults(LIGHT_SCHEMA)]),
+  terms: record({ ambient: flag(true), diffuse: flag(true), specular: flag(true) }),
+  shading: oneOf(['fragment', 'vertex'], 'fragment'),
+});
+
+/** The schema's defaults as a fresh state object. */
+export function defaults(schema = SCHEMA) {
+  if (schema.type === 'object') {
+    return Object.fromEntries(Object.entries(schema.fields).map(([k, s]) => [k, defaults(s)]));
+  }
+  return structuredClone(schema.default);
+}
+
+export const DEFAULT_STATE = Object.freeze(defaults());
+
+/** The most messages one validation reports; the rest are counted. */
+const MAX_MESSAGES = 20;
+
+/**
+ * Merges `patch` over `base` and validates the result. Never throws: every field that is missing
+ * keeps its base value; every invalid one keeps its base value too (numbers out of range are
+ * clamped instead) and adds a message that names the field.
+ * @param {unknown} patch untrusted input (parsed URL JSON, a window.demo.set argument)
+ * @param {object} [base] a valid state, DEFAULT_STATE if omitted
+ * @returns {{state: object, messages: string[]}}
+ */
+export function validate(patch, base = DEFAULT_STATE) {
+  const messages = [];
+  let dropped = 0;
+  const report = (text) => (messages.length < MAX_MESSAGES ? messages.push(text) : dropped++);
+  const state = check(SCHEMA, patch, base, 'state', report);
+  if (dropped) messages.push(`… and ${dropped} more problems`);
+  return { state, messages };
+}
+
+function check(schema, value, base, path, report) {
+  switch (schema.type) {
+    case 'number': return checkNumber(schema, value, base, path, report);
+    case 'vector': {
+      if (!Array.isArray(value) || value.length !== base.length) {
+        report(`${path}: expected ${base.length} numbers, got ${describe(value)}; kept ${describe(base)}`);
+        return base.slice();
+      }
+      return value.map((v, i) => checkNumber(schema, v, base[i], `${path}[${i}]`, report));
+    }
+    case 'enum':
+      if (schema.values.includes(value)) return value;
+      report(`${path}: expected one of ${schema.values.join(', ')}, got ${describe(value)}; kept ${base}`);
+      return base;
+    case 'boolean':
+      if (typeof value === 'boolean') return value;
+      report(`${path}: expected true or false, got ${describe(value)}; kept ${base}`);
+      return base;
+    case 'object': {
+      if (!isPlainObject(value)) {
+        report(`${path}: expected an object, got ${describe(value)}; kept the current values`);
+        return structuredClone(base);
+      }
+      for (const key of Object.keys(value)) {
+        if (!Object.hasOwn(schema.fields, key)) report(`${path}: unknown field '${clip(key)}' ignored`);
+      }
+      const out = {};
+      for (const [key, field] of Object.entries(schema.fields)) {
+        out[key] = Object.hasOwn(value, key)
+          ? check(field, value[key], base[key], `${path}.${key}`, report)
+          : structuredClone(base[key]);
+      }
+      return out;
+    }
+    case 'array': {
+      if (!Array.isArray(value)) {
+        report(`${path}: expected a list, got ${describe(value)}; kept the current list`);
+        return structuredClone(base);
+      }
+      if (value.length > schema.maxLength) {
+        report(`${path}: at most ${schema.maxLength} entries, got ${value.length}; kept the first ${schema.maxLength}`);
+      }
+      // Entry i is merged over the current entry i, or over the item's defaults for a new entry.
+      return value.slice(0, schema.maxLength).map((v, i) =>
+        check(schema.item, v, base[i] ?? defaults(schema.item), `${path}[${i}]`, report));
+    }
+    default:
+      throw new Error(`unknown schema type ${schema.type}`);
+  }
+}
+
+function checkNumber(schema, value, base, path, report) {
+  if (typeof value !== 'number' || !Number.isFinite(value)) {
+    report(`${path}: expected a number from ${schema.min} to ${schema.max}, got ${describe(value)}; kept ${base}`);
+    return base;
+  }
+  let v = schema.integer ? Math.round(value) : value;
+  if (v < schema.min || v > schema.max) {
+    v = Math.min(schema.max, Math.max(schema.min, v));
+    report(`${path}: ${value} is outside ${schema.min} to ${schema.max}; clamped to ${v}`);
+  } else if (v !== value) {
+    report(`${path}: expected a whole number, got ${value}; rounded to ${v}`);
+  }
+  return v;
+}
+
+function isPlainObject(value) {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
+}
+
+/** A short, inert description of an untrusted value for a message (shown as text, never as HTML). */
+function describe(value) {
+  if (typeof value === 'number' || typeof value === 'boolean' || value == null) return String(value);
+  if (typeof value === 'string') return `"${clip(value)}"`;
+  if (Array.isArray(value)) return value.length <= 4 && value.every((v) => typeof v === 'number')
+    ? `[${value.join(', ')}]` : `a list of ${value.length}`;
+  return typeof value === 'object' ? 'an object' : `a ${typeof value}`;
+}
+
+function clip(text, max = 40) {
+  return text.length > max ? `${text.slice(0, max)}…` : text;
+}

@@ -1,0 +1,41 @@
+// Small DOM helpers. Text always goes in as text nodes: nothing here parses HTML.
+
+/**
+ * @param {string} tag
+ * @param {Record<string, unknown>} [attributes] properties set on the element (`class` sets className)
+ * @param {...(Node|string|null|undefined|false)} children strings become text nodes
+ * @returns {HTMLElement}
+ */
+export function h(tag, attributes = {}, ...children) {
+  const el = document.createElement(tag);
+  for (const [key, value] of Object.entries(attributes)) {
+    if (value == null || value === false) continue;
+    if (key === 'class') el.className = value;
+    else if (key === 'for') el.htmlFor = value;
+    else if (key.startsWith('on')) el.addEventListener(key.slice(2), value);
+    else if (key.startsWith('aria-') || key.startsWith('data-') || key === 'role') el.setAttribute(key, value);
+    else el[key] = value;
+  }
+  for (const child of children) {
+    if (child == null || child === false) continue;
+    el.append(typeof child === 'string' ? document.createTextNode(child) : child);
+  }
+  return el;
+}
+
+/**
+ * A lecture symbol such as `l_{d,1}` or `m_s` as text with a <sub> subscript.
+ * @param {string} text
+ * @returns {DocumentFragment}
+ */
+export function symbol(text) {
+  const fragment = document.createDocumentFragment();
+  const match = /^([^_]+)_(?:\{([^}]*)\}|(.))(.*)$/.exec(text);
+  if (!match) {
+    fragment.append(text);
+    return fragment;
+  }
+  const [, base, braced, single, rest] = match;
+  fragment.append(h('var', {}, base), h('sub', {}, braced ?? single), rest);
+  return fragment;
+}

@@ -1,0 +1,183 @@
+// Shared set-up for the browser tests: finds a Chromium, starts the page on a Vite dev server at a
+// free loopback port, and compares canvas screenshots with the committed reference images.
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { createServer as createNetServer } from 'node:net';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import puppeteer from 'puppeteer';
+import { createServer } from 'vite';
+import pixelmatch from 'pixelmatch';
+import { PNG } from 'pngjs';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+export const REFERENCE_DIR = path.join(ROOT, 'tests/reference');
+export const OUTPUT_DIR = path.join(ROOT, 'test-output');
+export const UPDATE = process.env.UPDATE_REFERENCES === '1';
+
+/** pixelmatch's per-pixel colour threshold, and the share of pixels allowed to differ. */
+export const THRESHOLD = 0.01;
+export const PIXEL_BUDGET = 0.001;
+
+// Deterministic software WebGL (SwiftShader) in headless Chromium.
+const LAUNCH_ARGS = [
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--force-color-profile=srgb',
+  '--hide-scrollbars',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--no-first-run',
+  '--no-sandbox', // the test machines run as root, where Chromium's sandbox cannot start
+];
+
+const SYSTEM_BROWSERS = [
+  '/usr/bin/chromium',
+  '/usr/bin/chromium-browser',
+  '/usr/bin/google-chrome',
+  '/usr/bin/google-chrome-stable',
+  '/Applications/Google Chrome.app/Contents/MacOS/Google Chrome',
+  '/Applications/Chromium.app/Contents/MacOS/Chromium',
+];
+
+/**
+ * PUPPETEER_EXECUTABLE_PATH if set, else a browser that puppeteer installed, else a system
+ * Chromium or Chrome. Throws one message that says how to get one.
+ * @returns {string}
+ */
+export function findBrowser() {
+  const fromEnv = process.env.PUPPETEER_EXECUTABLE_PATH;
+  if (fromEnv) {
+    if (!existsSync(fromEnv)) throw new Error(`PUPPETEER_EXECUTABLE_PATH is ${fromEnv}, which does not exist`);
+    return fromEnv;
+  }
+  let installed = null;
+  try {
+    installed = puppeteer.executablePath();
+  } catch {
+    // no browser in puppeteer's cache
+  }
+  const found = [installed, ...SYSTEM_BROWSERS].find((p) => p && existsSync(p));
+  if (found) return found;
+  throw new Error('No Chromium or Chrome found for the browser tests. On Debian or Ubuntu: ' +
+    '`sudo apt-get install -y chromium`; elsewhere `npx puppeteer browsers install chrome`; ' +
+    'or set PUPPETEER_EXECUTABLE_PATH to a Chrome or Chromium binary.');
+}
+
+async function freePort() {
+  return new Promise((resolve, reject) => {
+    const server = createNetServer();
+    server.once('error', reject);
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address();
+      server.close(() => resolve(port));
+    });
+  });
+}
+
+/**
+ * Starts a Vite dev server and a headless Chromium.
+ * @returns {Promise<{url: string, browser: import('puppeteer').Browser, close: () => Promise<void>}>}
+ */
+export async function startSession() {
+  const port = await freePort();
+  const server = await createServer({
+    root: ROOT,
+    configFile: path.join(ROOT, 'vite.config.js'),
+    logLevel: 'error',
+    server: { host: '127.0.0.1', port, strictPort: true, hmr: false },
+  });
+  await server.listen();
+  const browser = await puppeteer.launch({ executablePath: findBrowser(), headless: true, args: LAUNCH_ARGS });
+  return {
+    url: `http://127.0.0.1:${port}/`,
+    browser,
+    async close() {
+      await browser.close();
+      await server.close();
+    },
+  };
+}
+
+/**
+ * Opens the page and waits for its first frame. Collects console errors and page errors.
+ * @param {import('puppeteer').Browser} browser
+ * @param {string} url
+ * @param {{wait?: boolean, before?: (page) => Promise<void>}} [options]
+ */
+export async function openPage(browser, url, { wait = true, before } = {}) {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+  const errors = [];
+  page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
+  page.on('pageerror', (error) => errors.push(String(error)));
+  if (before) await before(page);
+  await page.goto(url, { waitUntil: 'load' });
+  if (wait) await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.ready));
+  return { page, errors };
+}
+
+/** The canvas as a decoded PNG, through the browser's own screenshot path. */
+export async function screenshotCanvas(page) {
+  const canvas = await page.$('#view');
+  const buffer = await canvas.screenshot({ type: 'png' });
+  return PNG.sync.read(Buffer.from(buffer));
+}
+
+/** The canvas' drawing buffer through gl.readPixels, flipped to top-down rows like a PNG. */
+export async function readCanvasPixels(page) {
+  const { width, height, data } = await page.evaluate(() => {
+    const canvas = document.getElementById('view');
+    const gl = canvas.getContext('webgl2');
+    const w = gl.drawingBufferWidth;
+    const h = gl.drawingBufferHeight;
+    const pixels = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    return { width: w, height: h, data: Array.from(pixels) };
+  });
+  const png = new PNG({ width, height });
+  const rowBytes = width * 4;
+  for (let y = 0; y < height; y++) {
+    const src = (height - 1 - y) * rowBytes;
+    for (let i = 0; i < rowBytes; i++) png.data[y * rowBytes + i] = data[src + i];
+  }
+  return png;
+}
+
+function writePng(file, png) {
+  mkdirSync(path.dirname(file), { recursive: true });
+  writeFileSync(file, PNG.sync.write(png));
+  return file;
+}
+
+/**
+ * Compares an image with tests/reference/<name>.png (or writes it, under `npm run test:update`).
+ * On a mismatch writes actual, expected and diff PNGs to test-output/ and names them in the result.
+ * @returns {{ok: boolean, differing: number, budget: number, report: string}}
+ */
+export function compareWithReference(name, actual) {
+  const referenceFile = path.join(REFERENCE_DIR, `${name}.png`);
+  if (UPDATE) {
+    writePng(referenceFile, actual);
+    return { ok: true, differing: 0, budget: 0, report: `wrote ${referenceFile}` };
+  }
+  if (!existsSync(referenceFile)) {
+    const file = writePng(path.join(OUTPUT_DIR, `${name}.actual.png`), actual);
+    return { ok: false, differing: -1, budget: 0, report: `no reference image ${referenceFile}; the actual image is at ${file} (npm run test:update writes references)` };
+  }
+  const expected = PNG.sync.read(readFileSync(referenceFile));
+  const { width, height } = expected;
+  const budget = Math.floor(PIXEL_BUDGET * width * height);
+  if (actual.width !== width || actual.height !== height) {
+    const file = writePng(path.join(OUTPUT_DIR, `${name}.actual.png`), actual);
+    return { ok: false, differing: -1, budget, report: `size ${actual.width}×${actual.height} differs from the reference's ${width}×${height}; actual: ${file}` };
+  }
+  const diff = new PNG({ width, height });
+  const differing = pixelmatch(actual.data, expected.data, diff.data, width, height, { threshold: THRESHOLD });
+  if (differing <= budget) return { ok: true, differing, budget, report: `${differing} pixels differ (budget ${budget})` };
+  const files = [
+    writePng(path.join(OUTPUT_DIR, `${name}.actual.png`), actual),
+    writePng(path.join(OUTPUT_DIR, `${name}.expected.png`), expected),
+    writePng(path.join(OUTPUT_DIR, `${name}.diff.png`), diff),
+  ];
+  return { ok: false, differing, budget, report: `${differing} pixels differ, over the budget of ${budget}:\n  ${files.join('\n  ')}` };
+}
