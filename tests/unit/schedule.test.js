@@ -1,0 +1,42 @@
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { FrameScheduler } from '../../src/render/schedule.js';
+
+function fakeFrames() {
+  const queue = [];
+  return { queue, request: (cb) => queue.push(cb), flush: () => queue.splice(0).forEach((cb) => cb(0)) };
+}
+
+test('a burst of requests draws one frame, and every request resolves after it', async () => {
+  const frames = fakeFrames();
+  let drawn = 0;
+  const scheduler = new FrameScheduler(() => drawn++, frames.request);
+  const promises = [scheduler.request(), scheduler.request(), scheduler.request()];
+  assert.equal(frames.queue.length, 1);
+  assert.equal(drawn, 0, 'nothing is drawn before the animation frame');
+  frames.flush();
+  await Promise.all(promises);
+  assert.equal(drawn, 1);
+});
+
+test('an idle scheduler draws nothing; a later request draws a new frame', async () => {
+  const frames = fakeFrames();
+  let drawn = 0;
+  const scheduler = new FrameScheduler(() => drawn++, frames.request);
+  assert.equal(frames.queue.length, 0);
+  const first = scheduler.request();
+  frames.flush();
+  await first;
+  const second = scheduler.request();
+  frames.flush();
+  await second;
+  assert.equal(drawn, 2);
+});
+
+test('a frame that throws rejects its promise', async () => {
+  const frames = fakeFrames();
+  const scheduler = new FrameScheduler(() => { throw new Error('boom'); }, frames.request);
+  const p = scheduler.request();
+  frames.flush();
+  await assert.rejects(p, /boom/);
+});

@@ -1,0 +1,87 @@
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { DEFAULT_STATE, MAX_LIGHTS, validate } from '../../src/scene/state.js';
+
+test('the defaults are valid and validate an empty patch to themselves', () => {
+  const { state, messages } = validate({});
+  assert.deepEqual(messages, []);
+  assert.deepEqual(state, DEFAULT_STATE);
+  assert.deepEqual(validate(structuredClone(DEFAULT_STATE)).messages, []);
+});
+
+test('a patch changes only what it names and returns a fresh object', () => {
+  const { state } = validate({ material: { shininess: 8 } });
+  assert.equal(state.material.shininess, 8);
+  assert.deepEqual(state.material.diffuse, DEFAULT_STATE.material.diffuse);
+  state.material.diffuse[0] = 0.5;
+  assert.notEqual(DEFAULT_STATE.material.diffuse[0], 0.5);
+});
+
+test('a value of the wrong type keeps the current value and names the field', () => {
+  const { state, messages } = validate({ material: { shininess: 'shiny' }, shading: 42, terms: { specular: 'yes' } });
+  assert.equal(state.material.shininess, DEFAULT_STATE.material.shininess);
+  assert.equal(state.shading, 'fragment');
+  assert.equal(state.terms.specular, true);
+  assert.equal(messages.length, 3);
+  assert.match(messages[0], /state\.material\.shininess/);
+  assert.match(messages.join('\n'), /state\.shading: expected one of fragment, vertex/);
+  assert.match(messages.join('\n'), /state\.terms\.specular/);
+});
+
+test('NaN and Infinity are rejected; out-of-range numbers are clamped', () => {
+  const { state, messages } = validate({
+    transform: { scale: [NaN, Infinity, 99] },
+    material: { shininess: 0 },
+    mesh: { segments: 2 },
+  });
+  assert.deepEqual(state.transform.scale, [1, 1, 4]);
+  assert.equal(state.material.shininess, 1);
+  assert.equal(state.mesh.segments, 3);
+  assert.match(messages.join('\n'), /scale\[0\]: expected a number.*got NaN/);
+  assert.match(messages.join('\n'), /scale\[1\].*got Infinity/);
+  assert.match(messages.join('\n'), /scale\[2\]: 99 is outside -4 to 4; clamped to 4/);
+});
+
+test('a segment count is a whole number', () => {
+  const { state, messages } = validate({ mesh: { segments: 31.6 } });
+  assert.equal(state.mesh.segments, 32);
+  assert.match(messages[0], /rounded to 32/);
+});
+
+test('unknown fields are ignored with a message, and cannot reach the state', () => {
+  const patch = JSON.parse('{"__proto__": {"polluted": 1}, "mesh": {"colour": "red"}, "extra": 1}');
+  const { state, messages } = validate(patch);
+  assert.equal(state.polluted, undefined);
+  assert.equal({}.polluted, undefined);
+  assert.equal('extra' in state, false);
+  assert.match(messages.join('\n'), /unknown field '__proto__'/);
+  assert.match(messages.join('\n'), /state\.mesh: unknown field 'colour'/);
+});
+
+test('lights: new entries start from the defaults; more than 8 are cut', () => {
+  const { state } = validate({ lights: [{}, { type: 'point' }] });
+  assert.equal(state.lights.length, 2);
+  assert.equal(state.lights[1].type, 'point');
+  assert.deepEqual(state.lights[1].diffuse, DEFAULT_STATE.lights[0].diffuse);
+  const many = validate({ lights: Array.from({ length: 12 }, () => ({})) });
+  assert.equal(many.state.lights.length, MAX_LIGHTS);
+  assert.match(many.messages[0], /at most 8 entries, got 12/);
+});
+
+test('vectors of the wrong length, and garbage of every shape, never throw', () => {
+  const { state, messages } = validate({ globalAmbient: [1, 2], transform: { translate: 'left' } });
+  assert.deepEqual(state.globalAmbient, DEFAULT_STATE.globalAmbient);
+  assert.equal(messages.length, 2);
+  for (const junk of [null, undefined, 7, 'x', [], [1, 2], true, { lights: 'many' }, { lights: [null, 5] }, { material: [] }]) {
+    const result = validate(junk);
+    assert.ok(result.state.lights.length >= 0);
+    assert.deepEqual(validate(result.state).messages, [], 'whatever comes out is valid');
+  }
+});
+
+test('the number of messages is bounded', () => {
+  const patch = Object.fromEntries(Array.from({ length: 500 }, (_, i) => [`k${i}`, i]));
+  const { messages } = validate(patch);
+  assert.ok(messages.length <= 21);
+  assert.match(messages.at(-1), /and 480 more problems/);
+});
