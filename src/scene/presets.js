@@ -29,8 +29,8 @@ export const PRESETS = {
     patch: { mesh: { kind: 'cube' }, transform: { rotate: [25, 35, 0], scale: [-1, 1, 1] } },
   },
   flattened: {
-    caption: 'Scale z = 0 flattens the sphere to a disc: M has no inverse, yet N (the cofactor form) still gives the disc its normal.',
-    patch: { transform: { rotate: [-50, 0, 0], scale: [1, 1, 0] } },
+    caption: 'Scale z = 0 flattens the sphere to a disc: M has no inverse, yet N (the cofactor form) still gives the disc its one normal, lit here by a point light above it.',
+    patch: { transform: { rotate: [-50, 0, 0], scale: [1, 1, 0] }, lights: [{ type: 'point', position: [0, 3, 0] }] },
   },
   'two-lights': {
     caption: 'Two point lights, warm from the left and cool from the right: each adds its own diffuse and specular term.',

@@ -63,7 +63,7 @@ export function findBrowser() {
     'or set PUPPETEER_EXECUTABLE_PATH to a Chrome or Chromium binary.');
 }
 
-async function freePort() {
+export async function freePort() {
   return new Promise((resolve, reject) => {
     const server = createNetServer();
     server.once('error', reject);
@@ -72,6 +72,11 @@ async function freePort() {
       server.close(() => resolve(port));
     });
   });
+}
+
+/** A headless Chromium with deterministic software WebGL. */
+export function launchBrowser() {
+  return puppeteer.launch({ executablePath: findBrowser(), headless: true, args: LAUNCH_ARGS });
 }
 
 /**
@@ -87,7 +92,7 @@ export async function startSession() {
     server: { host: '127.0.0.1', port, strictPort: true, hmr: false },
   });
   await server.listen();
-  const browser = await puppeteer.launch({ executablePath: findBrowser(), headless: true, args: LAUNCH_ARGS });
+  const browser = await launchBrowser();
   return {
     url: `http://127.0.0.1:${port}/`,
     browser,
@@ -152,32 +157,36 @@ function writePng(file, png) {
 /**
  * Compares an image with tests/reference/<name>.png (or writes it, under `npm run test:update`).
  * On a mismatch writes actual, expected and diff PNGs to test-output/ and names them in the result.
+ * @param {string} name reference name
+ * @param {PNG} actual
+ * @param {{as?: string, update?: boolean}} [options] `as` names the output files (default: name);
+ *   `update: false` compares even under test:update (for images that are not the reference's source)
  * @returns {{ok: boolean, differing: number, budget: number, report: string}}
  */
-export function compareWithReference(name, actual) {
+export function compareWithReference(name, actual, { as = name, update = UPDATE } = {}) {
   const referenceFile = path.join(REFERENCE_DIR, `${name}.png`);
-  if (UPDATE) {
+  if (update) {
     writePng(referenceFile, actual);
     return { ok: true, differing: 0, budget: 0, report: `wrote ${referenceFile}` };
   }
   if (!existsSync(referenceFile)) {
-    const file = writePng(path.join(OUTPUT_DIR, `${name}.actual.png`), actual);
+    const file = writePng(path.join(OUTPUT_DIR, `${as}.actual.png`), actual);
     return { ok: false, differing: -1, budget: 0, report: `no reference image ${referenceFile}; the actual image is at ${file} (npm run test:update writes references)` };
   }
   const expected = PNG.sync.read(readFileSync(referenceFile));
   const { width, height } = expected;
   const budget = Math.floor(PIXEL_BUDGET * width * height);
   if (actual.width !== width || actual.height !== height) {
-    const file = writePng(path.join(OUTPUT_DIR, `${name}.actual.png`), actual);
+    const file = writePng(path.join(OUTPUT_DIR, `${as}.actual.png`), actual);
     return { ok: false, differing: -1, budget, report: `size ${actual.width}×${actual.height} differs from the reference's ${width}×${height}; actual: ${file}` };
   }
   const diff = new PNG({ width, height });
   const differing = pixelmatch(actual.data, expected.data, diff.data, width, height, { threshold: THRESHOLD });
   if (differing <= budget) return { ok: true, differing, budget, report: `${differing} pixels differ (budget ${budget})` };
   const files = [
-    writePng(path.join(OUTPUT_DIR, `${name}.actual.png`), actual),
-    writePng(path.join(OUTPUT_DIR, `${name}.expected.png`), expected),
-    writePng(path.join(OUTPUT_DIR, `${name}.diff.png`), diff),
+    writePng(path.join(OUTPUT_DIR, `${as}.actual.png`), actual),
+    writePng(path.join(OUTPUT_DIR, `${as}.expected.png`), expected),
+    writePng(path.join(OUTPUT_DIR, `${as}.diff.png`), diff),
   ];
   return { ok: false, differing, budget, report: `${differing} pixels differ, over the budget of ${budget}:\n  ${files.join('\n  ')}` };
 }
