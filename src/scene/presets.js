@@ -10,8 +10,8 @@ export const PRESETS = {
     patch: {},
   },
   'non-uniform-scale': {
-    caption: 'Scale (1.6, 0.6, 1) turned 30° about z: N = (M⁻¹)ᵀ keeps the normals perpendicular to the stretched surface.',
-    patch: { transform: { rotate: [0, 0, 30], scale: [1.6, 0.6, 1] } },
+    caption: 'Scale (1.5, 0.6, 1) turned 30° about z: N = (M⁻¹)ᵀ keeps the normals perpendicular to the stretched surface.',
+    patch: { transform: { rotate: [0, 0, 30], scale: [1.5, 0.6, 1] } },
   },
   'high-shininess': {
     caption: 'Shininess s = 1024: the highlight (ĥ·n̂)^s shrinks to a small bright point.',
@@ -32,9 +32,15 @@ export const PRESETS = {
     caption: 'Scale z = 0 flattens the sphere to a disc: M has no inverse, yet N (the cofactor form) still gives the disc its one normal, lit here by a point light above it.',
     patch: { transform: { rotate: [-50, 0, 0], scale: [1, 1, 0] }, lights: [{ type: 'point', position: [0, 3, 0] }] },
   },
+  'per-vertex': {
+    caption: 'Per-vertex (Gouraud) shading on a 24-segment sphere: the equation runs only at the vertices and the colours are interpolated, so the highlight takes the shape of the triangles.',
+    patch: { shading: 'vertex', mesh: { segments: 24 } },
+  },
   'two-lights': {
-    caption: 'Two point lights, warm from the left and cool from the right: each adds its own diffuse and specular term.',
+    caption: 'Two point lights on a torus, warm from the left and cool from the right: each adds its own diffuse and specular term.',
     patch: {
+      mesh: { kind: 'torus' },
+      transform: { rotate: [-35, 0, 0] },
       globalAmbient: white(0.02),
       material: { ambient: white(0.3), diffuse: white(0.75), specular: white(0.9), shininess: 48 },
       lights: [
