@@ -14,6 +14,9 @@ export const CAMERA = Object.freeze({
   up: [0, 1, 0],
 });
 
+/** Numbers as uploaded (float32-rounded), as a plain array; -0 becomes 0 so JSON round-trips exactly. */
+const asUploaded = (values) => Array.from(Float32Array.from(values), (v) => v + 0);
+
 const X = [1, 0, 0];
 const Y = [0, 1, 0];
 const Z = [0, 0, 1];
@@ -65,7 +68,7 @@ export function buildScene(state, viewport) {
     const eye = vec4.transformMat4(new Float64Array(4), [...l.position, w], view);
     return {
       type: l.type,
-      positionEye: Array.from(Float32Array.from(eye)),
+      positionEye: asUploaded(eye),
       ambient: l.ambient.slice(),
       diffuse: l.diffuse.slice(),
       specular: l.specular.slice(),
@@ -74,9 +77,9 @@ export function buildScene(state, viewport) {
 
   return {
     viewport: [width, height],
-    projection: Array.from(Float32Array.from(projection)),
-    modelView: Array.from(Float32Array.from(mv)),
-    normalMatrix: Array.from(Float32Array.from(normal)),
+    projection: asUploaded(projection),
+    modelView: asUploaded(mv),
+    normalMatrix: asUploaded(normal),
     // +1: counter-clockwise triangles face the viewer; -1: M mirrors space, so clockwise ones do.
     frontFace: orientation(mv),
     lights,
