@@ -6,9 +6,6 @@ import { ATTRIBUTES, MeshBuffers } from '../gl/mesh-buffers.js';
 import { createMesh } from '../scene/meshes.js';
 import { MAX_LIGHTS } from '../scene/state.js';
 
-/** Background grey, in [0, 1]. */
-export const CLEAR_COLOR = [0.1, 0.1, 0.1, 1];
-
 export class Renderer {
   /**
    * @param {WebGL2RenderingContext} gl
@@ -67,7 +64,7 @@ export class Renderer {
     const mesh = this.useMesh(scene.mesh);
 
     gl.viewport(0, 0, scene.viewport[0], scene.viewport[1]);
-    gl.clearColor(...CLEAR_COLOR);
+    gl.clearColor(...scene.background);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     gl.frontFace(scene.frontFace > 0 ? gl.CCW : gl.CW);
     gl.useProgram(program);

@@ -5,6 +5,9 @@ import { mat4, vec4 } from 'gl-matrix';
 import { MatrixStack } from '../math/matrix-stack.js';
 import { normalMatrix, orientation } from '../math/normal-matrix.js';
 
+/** The clear colour behind the object, RGBA in [0, 1]. */
+export const BACKGROUND = Object.freeze([0.1, 0.1, 0.1, 1]);
+
 export const CAMERA = Object.freeze({
   fovy: Math.PI / 4,
   near: 0.1,
@@ -77,6 +80,7 @@ export function buildScene(state, viewport) {
 
   return {
     viewport: [width, height],
+    background: BACKGROUND.slice(),
     projection: asUploaded(projection),
     modelView: asUploaded(mv),
     normalMatrix: asUploaded(normal),

@@ -11,7 +11,7 @@ after(async () => { await session?.close(); });
 const at = (hash = '') => `${session.url}?size=512${hash}`;
 const stateHash = (patch) => `#${new URLSearchParams({ state: JSON.stringify(patch) })}`;
 const pixel = (png, x, y) => Array.from(png.data.subarray((y * png.width + x) * 4, (y * png.width + x) * 4 + 4));
-const BACKGROUND = [26, 26, 26, 255]; // CLEAR_COLOR 0.1 in 8 bits
+const BACKGROUND = [26, 26, 26, 255]; // scene.js BACKGROUND, 0.1, in 8 bits
 
 /** Waits for n animation frames inside the page. */
 const animationFrames = (page, n) => page.evaluate((n) => new Promise((resolve) => {

@@ -29,3 +29,10 @@ test('line numbers count from 1, as compiler logs do', () => {
   assert.equal(addLineNumbers('a\nb'), '1: a\n2: b');
   assert.match(addLineNumbers(Array(12).fill('x').join('\n')), /^ 1: x\n[\s\S]*\n12: x$/);
 });
+
+test('the lighting is computed in highp in the fragment shader', () => {
+  // SwiftShader computes mediump in float32 anyway (while reporting 10 bits), so the pictures cannot
+  // catch a mediump lighting shader there; a GPU with real half floats would draw wrong highlights.
+  assert.match(shader('phong.frag'), /^precision highp float;$/m);
+  assert.doesNotMatch(shader('phong.frag') + shader('lighting.glsl'), /mediump|lowp/);
+});
