@@ -63,7 +63,8 @@ export function buildScene(state, viewport) {
   const projection = mat4.perspective(new Float64Array(16), CAMERA.fovy, width / height, CAMERA.near, CAMERA.far);
   const view = viewMatrix(new Float64Array(16));
   const ms = new MatrixStack();
-  const mv = modelView(ms, view, state.transform);
+  // The GPU draws with the float32 MV, so N is derived from exactly those numbers.
+  const mv = Float32Array.from(modelView(ms, view, state.transform));
   const normal = normalMatrix(new Float64Array(9), mv);
 
   const lights = state.lights.filter((l) => l.enabled).map((l) => {
