@@ -44,13 +44,34 @@ const gl = canvas.getContext('webgl2', {
   alpha: false,
   premultipliedAlpha: false,
 });
-const renderer = gl ? new Renderer(gl, { vertex: vertexSource, fragment: fragmentSource, chunks: { lighting: lightingChunk } }) : null;
+const shaders = { vertex: vertexSource, fragment: fragmentSource, chunks: { lighting: lightingChunk } };
+let renderer = gl ? new Renderer(gl, shaders) : null;
 const scheduler = new FrameScheduler(drawFrame);
+/** Standing warnings about this browser, shown above the messages of the latest change. */
+const notices = [];
 
 if (!gl) {
   broken = true;
   showFatal(fatalBox, 'This page needs WebGL2, and this browser did not provide it.',
     'Use a current Chrome, Edge, Firefox or Safari, and check that hardware acceleration (or WebGL) is not turned off in its settings.');
+} else {
+  // WebGL2 requires highp in fragment shaders, but a driver that lies would draw wrong highlights silently.
+  const highp = gl.getShaderPrecisionFormat(gl.FRAGMENT_SHADER, gl.HIGH_FLOAT);
+  if (!highp || highp.precision < 23) {
+    notices.push(`This GPU reports ${highp ? highp.precision : 'no'} bits of highp float precision in fragment shaders (23 are needed): highlights may be drawn wrong.`);
+  }
+  // Context loss (a driver reset, too many contexts): keep the state, rebuild every GL resource on restore.
+  canvas.addEventListener('webglcontextlost', (event) => {
+    event.preventDefault(); // without this the browser never restores the context
+    notices.push('The WebGL context was lost; the picture comes back when the browser restores it.');
+    refresh([]);
+  });
+  canvas.addEventListener('webglcontextrestored', () => {
+    notices.splice(notices.findIndex((n) => n.startsWith('The WebGL context was lost')), 1);
+    renderer = new Renderer(gl, shaders, renderer.stats);
+    refresh([]);
+    scheduler.request();
+  });
 }
 
 function parseSize(text) {
@@ -77,7 +98,7 @@ function resize() {
 }
 
 function drawFrame() {
-  if (broken) return;
+  if (broken || gl.isContextLost()) return;
   try {
     lastScene = buildScene(state, [canvas.width, canvas.height]);
     renderer.draw(lastScene);
@@ -101,7 +122,7 @@ function apply(next, presetName, messages = []) {
 function refresh(messages) {
   controls.sync(state, preset);
   caption.textContent = preset ? PRESETS[preset].caption : 'A custom scene: copy the link to share it exactly.';
-  showMessages(messageBox, messages);
+  showMessages(messageBox, [...notices, ...messages]);
 }
 
 window.addEventListener('hashchange', () => {

@@ -10,13 +10,14 @@ export class Renderer {
   /**
    * @param {WebGL2RenderingContext} gl
    * @param {{vertex: string, fragment: string, chunks: Record<string, string>}} shaders GLSL sources
+   * @param {{frames: number, compiles: number, meshBuilds: number}} [stats] counters to continue (after a context restore)
    */
-  constructor(gl, shaders) {
+  constructor(gl, shaders, stats = { frames: 0, compiles: 0, meshBuilds: 0 }) {
     this.gl = gl;
     this.shaders = shaders;
     this.programs = new Map(); // variant key -> {program, uniforms}
     this.mesh = null;
-    this.stats = { frames: 0, compiles: 0, meshBuilds: 0 };
+    this.stats = stats;
     // Packed light arrays, allocated once.
     this.lightPos = new Float32Array(MAX_LIGHTS * 4);
     this.lightAmbient = new Float32Array(MAX_LIGHTS * 3);

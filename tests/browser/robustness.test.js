@@ -1,0 +1,101 @@
+// The page under a hostile browser: a lost and restored WebGL context, window and canvas resizes, and a
+// GPU that reports no highp float in fragment shaders.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { openPage, screenshotCanvas, startSession } from './harness.js';
+
+let session;
+before(async () => { session = await startSession(); });
+after(async () => { await session?.close(); });
+
+const frames = (page) => page.evaluate(() => window.demo.stats().frames);
+const animationFrames = (page, n) => page.evaluate((n) => new Promise((resolve) => {
+  let left = n;
+  const step = () => (--left > 0 ? requestAnimationFrame(step) : resolve());
+  requestAnimationFrame(step);
+}), n);
+
+test('after WebGL context loss and restore the page rebuilds its resources and draws the same picture', async () => {
+  const { page, errors } = await openPage(session.browser, `${session.url}?size=512#preset=two-lights`);
+  try {
+    const before = await screenshotCanvas(page);
+    const compiles = (await page.evaluate(() => window.demo.stats())).compiles;
+    await page.evaluate(() => {
+      window.lose = document.getElementById('view').getContext('webgl2').getExtension('WEBGL_lose_context');
+      window.lose.loseContext();
+    });
+    await page.waitForFunction(() => document.getElementById('view').getContext('webgl2').isContextLost());
+    assert.match((await page.evaluate(() => window.demo.messages())).join('\n'), /context was lost/);
+    // A change while the context is lost is kept, and drawn once the context is back.
+    await page.evaluate(() => window.demo.set({ material: { shininess: 48 } }));
+    const n = await frames(page);
+    await page.evaluate(() => window.lose.restoreContext());
+    await page.waitForFunction((n) => window.demo.stats().frames > n, {}, n);
+    const after = await screenshotCanvas(page);
+    assert.ok(after.data.equals(before.data), 'the same pixels as before the loss');
+    assert.ok((await page.evaluate(() => window.demo.stats())).compiles > compiles, 'the programs were compiled again');
+    assert.deepEqual(await page.evaluate(() => window.demo.messages()), []);
+    assert.equal(await page.evaluate(() => document.getElementById('view').getContext('webgl2').getError()), 0);
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+async function settle(page) {
+  await animationFrames(page, 3);
+  return frames(page);
+}
+
+async function checkAspect(page) {
+  const { scene, width, height } = await page.evaluate(() => {
+    const canvas = document.getElementById('view');
+    return { scene: window.demo.scene(), width: canvas.clientWidth, height: canvas.clientHeight };
+  });
+  assert.deepEqual(scene.viewport, [width, height], 'the drawing buffer follows the canvas size');
+  // A perspective matrix has P[5] / P[0] = width / height.
+  const aspect = scene.projection[5] / scene.projection[0];
+  assert.ok(Math.abs(aspect - width / height) < 1e-6, `aspect ${aspect} for ${width}×${height}`);
+}
+
+test('resizing the window or the canvas keeps the aspect ratio right and redraws once', async () => {
+  const { page } = await openPage(session.browser, `${session.url}#preset=lecture`);
+  try {
+    const idle = await settle(page);
+    await checkAspect(page);
+
+    await page.setViewport({ width: 900, height: 700, deviceScaleFactor: 1 });
+    await page.waitForFunction((n) => window.demo.stats().frames > n, {}, idle);
+    assert.equal(await settle(page), idle + 1, 'one frame for a window resize');
+    await checkAspect(page);
+
+    await page.evaluate(() => { document.getElementById('view').style.aspectRatio = '2 / 1'; });
+    await page.waitForFunction((n) => window.demo.stats().frames > n, {}, idle + 1);
+    assert.equal(await settle(page), idle + 2, 'one frame for a canvas resize');
+    await checkAspect(page);
+    const { viewport } = await page.evaluate(() => window.demo.scene());
+    assert.ok(Math.abs(viewport[0] / viewport[1] - 2) < 0.01, `${viewport}: twice as wide as high`);
+  } finally {
+    await page.close();
+  }
+});
+
+test('a GPU without highp fragment floats gets a message on the page instead of silently wrong highlights', async () => {
+  const { page } = await openPage(session.browser, `${session.url}?size=256`, {
+    before: (p) => p.evaluateOnNewDocument(() => {
+      const original = WebGL2RenderingContext.prototype.getShaderPrecisionFormat;
+      WebGL2RenderingContext.prototype.getShaderPrecisionFormat = function (shader, type) {
+        const format = original.call(this, shader, type);
+        if (shader !== this.FRAGMENT_SHADER || type !== this.HIGH_FLOAT) return format;
+        return { rangeMin: 15, rangeMax: 15, precision: 10 };
+      };
+    }),
+  });
+  try {
+    assert.match((await page.evaluate(() => window.demo.messages())).join('\n'), /10 bits of highp float precision/);
+    await page.evaluate(() => window.demo.set({ material: { shininess: 10 } }));
+    assert.match((await page.evaluate(() => window.demo.messages())).join('\n'), /highp/, 'the warning stays');
+  } finally {
+    await page.close();
+  }
+});
