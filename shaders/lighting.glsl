@@ -19,7 +19,14 @@ uniform vec3 u_materialSpecular;         // m_s
 uniform float u_shininess;               // s, from 1 to 2048
 uniform vec3 u_terms;                    // 1.0 or 0.0: ambient, diffuse, specular on or off
 
-vec3 lighting(vec3 positionEye, vec3 normalEye) {
+struct Terms {
+  vec3 ambient;  // I_a
+  vec3 diffuse;  // I_d
+  vec3 specular; // I_s
+};
+
+// Each term at one surface point, before the clamp (lightingTerms() in src/lighting/equation.js).
+Terms lightingTerms(vec3 positionEye, vec3 normalEye) {
   // A zero normal (a surface squashed edge-on) has no direction: light it as facing away.
   float nn = dot(normalEye, normalEye);
   vec3 n = nn > 0.0 ? normalEye * inversesqrt(nn) : vec3(0.0);
@@ -50,5 +57,11 @@ vec3 lighting(vec3 positionEye, vec3 normalEye) {
       specular += pow(hn, u_shininess) * u_lightSpecular[i] * u_materialSpecular;
     }
   }
-  return clamp(u_terms.x * ambient + u_terms.y * diffuse + u_terms.z * specular, 0.0, 1.0);
+  return Terms(ambient, diffuse, specular);
+}
+
+// I = clamp(I_a + I_d + I_s, 0, 1), with the terms that are switched off left out.
+vec3 lighting(vec3 positionEye, vec3 normalEye) {
+  Terms t = lightingTerms(positionEye, normalEye);
+  return clamp(u_terms.x * t.ambient + u_terms.y * t.diffuse + u_terms.z * t.specular, 0.0, 1.0);
 }

@@ -170,6 +170,17 @@ function toWindow(v, width, height, snap) {
   };
 }
 
+/**
+ * The fill rule for a pixel centre exactly on an edge (dx, dy: the edge's direction with the triangle
+ * counter-clockwise, window y up). It is the top-left rule of a y-down framebuffer (Vulkan's and
+ * Direct3D's, and SwiftShader's, which the tests measured: a horizontal silhouette lying exactly on a
+ * row of pixel centres went the other way with the y-up variant): left edges (going down) own their
+ * centres, and of horizontal edges the ones at the bottom in window coordinates (going right).
+ */
+function owns(dx, dy) {
+  return dy < 0 || (dy === 0 && dx > 0);
+}
+
 /** Draws one triangle at pixel centres; window y points up, image rows go down. */
 function rasterize(target, frontFace, c0, c1, c2, attr) {
   const { width, height, snap, depthTest, fragment } = target;
@@ -184,6 +195,11 @@ function rasterize(target, frontFace, c0, c1, c2, attr) {
   const minY = Math.max(0, Math.floor(Math.min(v0.y, v1.y, v2.y)));
   const maxY = Math.min(height - 1, Math.ceil(Math.max(v0.y, v1.y, v2.y)));
   const n = v0.attributes.length;
+  // A pixel centre exactly on an edge belongs to one triangle only: the fill rule's owner edges.
+  const s = Math.sign(area);
+  const own0 = owns(s * (v2.x - v1.x), s * (v2.y - v1.y));
+  const own1 = owns(s * (v0.x - v2.x), s * (v0.y - v2.y));
+  const own2 = owns(s * (v1.x - v0.x), s * (v1.y - v0.y));
   for (let py = minY; py <= maxY; py++) {
     const cy = py + 0.5;
     for (let px = minX; px <= maxX; px++) {
@@ -193,6 +209,7 @@ function rasterize(target, frontFace, c0, c1, c2, attr) {
       const w1 = ((v0.x - v2.x) * (cy - v2.y) - (v0.y - v2.y) * (cx - v2.x)) / area;
       const w2 = ((v1.x - v0.x) * (cy - v0.y) - (v1.y - v0.y) * (cx - v0.x)) / area;
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+      if ((w0 === 0 && !own0) || (w1 === 0 && !own1) || (w2 === 0 && !own2)) continue;
       const z = w0 * v0.z + w1 * v1.z + w2 * v2.z;
       const pixel = (height - 1 - py) * width + px;
       if (!depthTest(pixel, z)) continue;

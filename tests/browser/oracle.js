@@ -1,0 +1,93 @@
+// Holds what the GPU drew to the float64 reference renderer (src/reference/): the shared procedure of
+// the accuracy, guard and fuzz tests. On a failure it writes the GPU image, the reference and an error
+// heatmap to test-output/ and names them.
+import assert from 'node:assert/strict';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
+import { PNG } from 'pngjs';
+import { renderReference, to8bit } from '../../src/reference/rasterizer.js';
+import { compareImages, coverageOf, edgeBand, errorHeatmap } from '../../src/reference/metrics.js';
+import { OUTPUT_DIR, openPage, screenshotCanvas } from './harness.js';
+
+/** Interior tolerance, in 8-bit levels per channel: one rounding step of the 8-bit output. */
+export const INTERIOR_MAX = 1;
+/**
+ * Band pixels off by more than a level, as a share of the band. The band is about 3 px wide along
+ * every silhouette, crease and occlusion, so this bounds them by the edges' length: at most 0.15 per
+ * pixel of edge. A band pixel differs when the two rasterizers disagree about which side of an edge
+ * its centre lies on (the reference snaps vertices to the GPU's sub-pixel grid, but the GPU evaluates
+ * edges in fixed point, the reference in float64), which happens only for centres within rounding
+ * distance of an edge. Measured over 300 seeds: at most 3.1% of a band, median 0.
+ */
+export const BAND_SHARE = 0.05;
+
+/**
+ * Opens the page at size×size for comparisons.
+ * @returns {Promise<{page, errors: string[], size: number, subpixelBits: number}>}
+ */
+export async function openTarget(browser, url, size) {
+  const { page, errors } = await openPage(browser, `${url}?size=${size}`);
+  // The GPU snaps vertex positions to 2^-SUBPIXEL_BITS of a pixel (4 in SwiftShader); so does the reference.
+  const subpixelBits = await page.evaluate(() => {
+    const gl = document.getElementById('view').getContext('webgl2');
+    return gl.getParameter(gl.SUBPIXEL_BITS);
+  });
+  return { page, errors, size, subpixelBits };
+}
+
+export function writeImage(file, width, height, rgba) {
+  const png = new PNG({ width, height });
+  png.data.set(rgba);
+  mkdirSync(path.dirname(file), { recursive: true });
+  writeFileSync(file, PNG.sync.write(png));
+  return file;
+}
+
+/**
+ * Compares what the target's canvas shows now with the reference for the scene it drew.
+ * @returns {Promise<{ok: boolean, interior, band, glError: number, files?: string[]}>}
+ */
+export async function compareCanvas(target, name) {
+  const { page, size, subpixelBits } = target;
+  const { scene, glError } = await page.evaluate(() => ({
+    scene: window.demo.scene(),
+    glError: document.getElementById('view').getContext('webgl2').getError(),
+  }));
+  const gpu = await screenshotCanvas(page);
+  const reference = renderReference(scene, { subpixelBits });
+  const band = edgeBand(size, size, coverageOf(gpu.data, scene.background.map(to8bit)), reference);
+  const result = {
+    interior: compareImages(gpu.data, reference.rgba, band.map((b) => 1 - b)),
+    band: compareImages(gpu.data, reference.rgba, band),
+    glError,
+    finite: scene.modelView.concat(scene.normalMatrix, scene.projection).every(Number.isFinite),
+  };
+  result.ok = result.interior.max <= INTERIOR_MAX && result.band.over1 <= BAND_SHARE * result.band.pixels &&
+    glError === 0 && result.finite;
+  if (!result.ok) {
+    const base = path.join(OUTPUT_DIR, `${name}`);
+    result.files = [
+      writeImage(`${base}.gpu.png`, size, size, gpu.data),
+      writeImage(`${base}.reference.png`, size, size, reference.rgba),
+      writeImage(`${base}.heatmap.png`, size, size, errorHeatmap(gpu.data, reference.rgba, band)),
+    ];
+  }
+  return result;
+}
+
+/** Sets a whole state through window.demo.set and compares the frame it drew. */
+export async function measureState(target, name, state) {
+  await target.page.bringToFront(); // a page in the background gets no animation frames
+  await target.page.evaluate((s) => window.demo.set(s), state);
+  assert.deepEqual(await target.page.evaluate(() => window.demo.get()), state, 'the page took the state as given');
+  return compareCanvas(target, name);
+}
+
+/** One line for a failure message. */
+export function describeResult(result) {
+  const { interior, band } = result;
+  return `interior max ${interior.max} (per channel ${interior.maxPerChannel}) at pixel ${interior.worstPixel}, ` +
+    `${interior.over1} interior pixels over 1 level; band: ${band.over1} of ${band.pixels} pixels over 1 level; ` +
+    `gl.getError() ${result.glError}${result.finite ? '' : '; non-finite matrices'}` +
+    (result.files ? `\n  ${result.files.join('\n  ')}` : '');
+}
