@@ -28,9 +28,11 @@ export const DEPTH_TIE = 2 ** -20;
  * @param {import('../scene/meshes.js').Mesh} [options.mesh] defaults to the scene's mesh
  * @param {number} [options.subpixelBits] snap window positions to 2^-bits of a pixel, as a GPU does
  *   (gl.SUBPIXEL_BITS); unsnapped if omitted
+ * @param {number[]} [options.sampleOffset] [dx, dy] moves every sample point off the pixel centre, in
+ *   pixels (window y up): for finding pixels whose value depends on sub-pixel rounding
  * @returns {ReferenceImage}
  */
-export function renderReference(scene, { mesh = createMesh(scene.mesh.kind, scene.mesh.segments), subpixelBits } = {}) {
+export function renderReference(scene, { mesh = createMesh(scene.mesh.kind, scene.mesh.segments), subpixelBits, sampleOffset = [0, 0] } = {}) {
   const [width, height] = scene.viewport;
   const rgba = new Uint8ClampedArray(width * height * 4);
   const bg = scene.background.map(to8bit);
@@ -73,7 +75,7 @@ export function renderReference(scene, { mesh = createMesh(scene.mesh.kind, scen
     triangle[pixel] = current;
   };
 
-  const target = { width, height, snap, depthTest, fragment };
+  const target = { width, height, snap, depthTest, fragment, sampleOffset };
   const { indices } = mesh;
   for (let t = 0; t < indices.length; t += 3) {
     current = t / 3;
@@ -183,7 +185,7 @@ function owns(dx, dy) {
 
 /** Draws one triangle at pixel centres; window y points up, image rows go down. */
 function rasterize(target, frontFace, c0, c1, c2, attr) {
-  const { width, height, snap, depthTest, fragment } = target;
+  const { width, height, snap, depthTest, fragment, sampleOffset: [ox, oy] } = target;
   const v0 = toWindow(c0, width, height, snap);
   const v1 = toWindow(c1, width, height, snap);
   const v2 = toWindow(c2, width, height, snap);
@@ -201,9 +203,9 @@ function rasterize(target, frontFace, c0, c1, c2, attr) {
   const own1 = owns(s * (v0.x - v2.x), s * (v0.y - v2.y));
   const own2 = owns(s * (v1.x - v0.x), s * (v1.y - v0.y));
   for (let py = minY; py <= maxY; py++) {
-    const cy = py + 0.5;
+    const cy = py + 0.5 + oy;
     for (let px = minX; px <= maxX; px++) {
-      const cx = px + 0.5;
+      const cx = px + 0.5 + ox;
       // Edge functions: each is twice the area of the sub-triangle opposite a vertex.
       const w0 = ((v2.x - v1.x) * (cy - v1.y) - (v2.y - v1.y) * (cx - v1.x)) / area;
       const w1 = ((v0.x - v2.x) * (cy - v2.y) - (v0.y - v2.y) * (cx - v2.x)) / area;

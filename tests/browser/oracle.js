@@ -56,12 +56,25 @@ export async function compareCanvas(target, name) {
   const gpu = await screenshotCanvas(page);
   const reference = renderReference(scene, { subpixelBits });
   const band = edgeBand(size, size, coverageOf(gpu.data, scene.background.map(to8bit)), reference);
+  let interior = band.map((b) => 1 - b);
   const result = {
-    interior: compareImages(gpu.data, reference.rgba, band.map((b) => 1 - b)),
+    interior: compareImages(gpu.data, reference.rgba, interior),
     band: compareImages(gpu.data, reference.rgba, band),
     glError,
     finite: scene.modelView.concat(scene.normalMatrix, scene.projection).every(Number.isFinite),
+    unstable: 0,
   };
+  if (result.interior.over1 > 0 || result.band.over1 > BAND_SHARE * result.band.pixels) {
+    // Forgive only pixels the reference itself cannot pin down at the GPU's precision: those whose
+    // value moves by more than a level when the sample point moves by one sub-pixel step. (The GPU
+    // transforms vertices in float32, the reference in float64; a vertex near a rounding boundary of
+    // the sub-pixel grid snaps one whole step either way.)
+    const unstable = unstablePixels(scene, reference, subpixelBits);
+    result.unstable = unstable.reduce((n, u) => n + u, 0);
+    interior = interior.map((v, i) => v && !unstable[i]);
+    result.interior = compareImages(gpu.data, reference.rgba, interior);
+    result.band = compareImages(gpu.data, reference.rgba, band.map((v, i) => v && !unstable[i]));
+  }
   result.ok = result.interior.max <= INTERIOR_MAX && result.band.over1 <= BAND_SHARE * result.band.pixels &&
     glError === 0 && result.finite;
   if (!result.ok) {
@@ -73,6 +86,19 @@ export async function compareCanvas(target, name) {
     ];
   }
   return result;
+}
+
+/** Pixels whose reference colour changes by more than a level under a shift of ±2^-bits px in x or y. */
+function unstablePixels(scene, reference, subpixelBits) {
+  const h = 2 ** -subpixelBits;
+  const unstable = new Uint8Array(reference.rgba.length / 4);
+  for (const offset of [[h, 0], [-h, 0], [0, h], [0, -h]]) {
+    const moved = renderReference(scene, { subpixelBits, sampleOffset: offset }).rgba;
+    for (let i = 0; i < unstable.length; i++) {
+      for (let c = 0; c < 3; c++) if (Math.abs(moved[4 * i + c] - reference.rgba[4 * i + c]) > 1) unstable[i] = 1;
+    }
+  }
+  return unstable;
 }
 
 /** Sets a whole state through window.demo.set and compares the frame it drew. */
@@ -88,6 +114,7 @@ export function describeResult(result) {
   const { interior, band } = result;
   return `interior max ${interior.max} (per channel ${interior.maxPerChannel}) at pixel ${interior.worstPixel}, ` +
     `${interior.over1} interior pixels over 1 level; band: ${band.over1} of ${band.pixels} pixels over 1 level; ` +
+    `${result.unstable} pixels unstable at sub-pixel precision left out; ` +
     `gl.getError() ${result.glError}${result.finite ? '' : '; non-finite matrices'}` +
     (result.files ? `\n  ${result.files.join('\n  ')}` : '');
 }

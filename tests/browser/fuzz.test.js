@@ -1,0 +1,69 @@
+// Seeded fuzzing: random scenes with extreme, degenerate and invalid values, set through the URL and
+// through window.demo.set. Every one must draw a finite picture that matches the float64 reference, and
+// every invalid value must be named in a message on the page, with a valid state left behind.
+// FUZZ_STATES raises the count for a longer soak; FUZZ_SEED picks the first seed.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { validate } from '../../src/scene/state.js';
+import { encodeSpecial, fuzzPatch } from '../support/fuzz-state.js';
+import { startSession } from './harness.js';
+import { compareCanvas, describeResult, openTarget } from './oracle.js';
+
+const COUNT = Number(process.env.FUZZ_STATES ?? 200);
+const FIRST_SEED = Number(process.env.FUZZ_SEED ?? 1000);
+
+let session;
+let target;
+before(async () => {
+  session = await startSession();
+  target = await openTarget(session.browser, session.url, 256);
+});
+after(async () => { await session?.close(); });
+
+/** The page's state is valid, and every invalid value was named. */
+function checkOutcome(state, messages, invalid, where) {
+  const problems = [];
+  const stillInvalid = validate(state).messages;
+  if (stillInvalid.length) problems.push(`${where}: the page kept an invalid state: ${stillInvalid[0]}`);
+  const text = messages.join('\n');
+  // Only the first 20 messages are listed; the rest are counted.
+  if (!/more problems$/.test(text)) {
+    for (const fragment of invalid) if (!text.includes(fragment)) problems.push(`${where}: no message names ${fragment}`);
+  }
+  return problems;
+}
+
+test(`${COUNT} fuzzed scenes through the URL and window.demo.set draw finite, correct pictures and name every bad value`, async () => {
+  const { page } = target;
+  const failures = [];
+  for (let seed = FIRST_SEED; seed < FIRST_SEED + COUNT; seed++) {
+    const { patch, invalid } = fuzzPatch(seed);
+    const replay = `FUZZ_SEED=${seed} FUZZ_STATES=1`;
+
+    // Through the URL: JSON has no NaN or Infinity, so they arrive as null (still invalid).
+    const frames = await page.evaluate(() => window.demo.stats().frames);
+    const hash = `#${new URLSearchParams({ state: JSON.stringify(patch) })}`;
+    await page.evaluate((h) => { location.hash = h; }, hash);
+    await page.waitForFunction((n) => window.demo.stats().frames > n, {}, frames);
+    const viaUrl = await page.evaluate(() => ({ state: window.demo.get(), messages: window.demo.messages() }));
+    const problems = checkOutcome(viaUrl.state, viaUrl.messages, invalid, 'URL');
+    let result = await compareCanvas(target, `fuzz-${seed}-url`);
+    if (!result.ok) problems.push(`URL: ${describeResult(result)}`);
+
+    // Through window.demo.set, with real NaN, ±Infinity and -0.
+    const viaSet = await page.evaluate(async (json) => {
+      const special = { __NaN__: NaN, __Infinity__: Infinity, '__-Infinity__': -Infinity, '__-0__': -0 };
+      const patch = JSON.parse(json, (key, v) => (typeof v === 'string' && v in special ? special[v] : v));
+      const { messages } = await window.demo.set(patch);
+      return { state: window.demo.get(), messages, shown: window.demo.messages() };
+    }, encodeSpecial(patch));
+    problems.push(...checkOutcome(viaSet.state, viaSet.messages, invalid, 'set'));
+    if (viaSet.shown.join('\n') !== viaSet.messages.join('\n')) problems.push('set: the page does not show the messages set() returned');
+    result = await compareCanvas(target, `fuzz-${seed}-set`);
+    if (!result.ok) problems.push(`set: ${describeResult(result)}`);
+
+    if (problems.length) failures.push(`seed ${seed} (replay: ${replay}):\n    ${problems.join('\n    ')}`);
+  }
+  assert.deepEqual(failures, []);
+  assert.deepEqual(target.errors, [], 'console errors');
+});
