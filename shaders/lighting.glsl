@@ -1,23 +1,45 @@
-// The lecture's lighting equation (Blinn-Phong), in eye coordinates, for up to MAX_LIGHTS lights:
+// The lecture's lighting equation (Blinn-Phong), in eye coordinates, for up to 8 lights:
 //   I   = I_a + I_d + I_s
 //   I_a = g_a + Σ l_a,i · m_a
 //   I_d = Σ max(l̂_i · n̂, 0) · l_d,i · m_d
 //   I_s = Σ [l̂_i · n̂ > 0] · max(ĥ_i · n̂, 0)^s · l_s,i · m_s,   ĥ_i = normalize(l̂_i + v̂),  v̂ = normalize(-p_eye)
 // The CPU copy of this equation (float64) must stay term for term the same.
 
-#define MAX_LIGHTS 8
+// Variants (see src/render/variant.js): the renderer prepends these #defines, so disabled lights and
+// terms that cannot contribute cost nothing.
+//   NUM_LIGHTS        enabled lights, 0 to 8, packed first
+//   LIGHT_POINT_MASK  bit i set: light i is a point light; clear: a directional light
+//   USE_AMBIENT, USE_DIFFUSE, USE_SPECULAR   the terms that are on and can be non-zero
+#ifndef NUM_LIGHTS
+#define NUM_LIGHTS 0
+#endif
+#ifndef LIGHT_POINT_MASK
+#define LIGHT_POINT_MASK 0
+#endif
 
+#ifdef USE_AMBIENT
 uniform vec3 u_globalAmbient;            // g_a
-uniform int u_lightCount;                // enabled lights, packed first
-uniform vec4 u_lightPosEye[MAX_LIGHTS];  // w = 1: point light position; w = 0: direction toward the light
-uniform vec3 u_lightAmbient[MAX_LIGHTS]; // l_a,i
-uniform vec3 u_lightDiffuse[MAX_LIGHTS]; // l_d,i
-uniform vec3 u_lightSpecular[MAX_LIGHTS];// l_s,i
 uniform vec3 u_materialAmbient;          // m_a
+#endif
+#ifdef USE_DIFFUSE
 uniform vec3 u_materialDiffuse;          // m_d
+#endif
+#ifdef USE_SPECULAR
 uniform vec3 u_materialSpecular;         // m_s
 uniform float u_shininess;               // s, from 1 to 2048
-uniform vec3 u_terms;                    // 1.0 or 0.0: ambient, diffuse, specular on or off
+#endif
+#if NUM_LIGHTS > 0
+uniform vec3 u_lightPosEye[NUM_LIGHTS];  // a point light's position, or the direction toward a directional one
+#ifdef USE_AMBIENT
+uniform vec3 u_lightAmbient[NUM_LIGHTS]; // l_a,i
+#endif
+#ifdef USE_DIFFUSE
+uniform vec3 u_lightDiffuse[NUM_LIGHTS]; // l_d,i
+#endif
+#ifdef USE_SPECULAR
+uniform vec3 u_lightSpecular[NUM_LIGHTS];// l_s,i
+#endif
+#endif
 
 struct Terms {
   vec3 ambient;  // I_a
@@ -26,42 +48,53 @@ struct Terms {
 };
 
 // Each term at one surface point, before the clamp (lightingTerms() in src/lighting/equation.js).
+// A term that is not compiled in is 0.
 Terms lightingTerms(vec3 positionEye, vec3 normalEye) {
+  Terms t = Terms(vec3(0.0), vec3(0.0), vec3(0.0));
+#ifdef USE_AMBIENT
+  t.ambient = u_globalAmbient;
+#endif
+#if NUM_LIGHTS > 0 && (defined(USE_AMBIENT) || defined(USE_DIFFUSE) || defined(USE_SPECULAR))
   // A zero normal (a surface squashed edge-on) has no direction: light it as facing away.
   float nn = dot(normalEye, normalEye);
   vec3 n = nn > 0.0 ? normalEye * inversesqrt(nn) : vec3(0.0);
+#ifdef USE_SPECULAR
   float pp = dot(positionEye, positionEye);
   vec3 v = pp > 0.0 ? -positionEye * inversesqrt(pp) : vec3(0.0, 0.0, 1.0);
-
-  vec3 ambient = u_globalAmbient;
-  vec3 diffuse = vec3(0.0);
-  vec3 specular = vec3(0.0);
-  for (int i = 0; i < MAX_LIGHTS; ++i) {
-    if (i >= u_lightCount) break;
-    ambient += u_lightAmbient[i] * u_materialAmbient;
-
-    vec4 light = u_lightPosEye[i];
-    vec3 toLight = light.w == 0.0 ? light.xyz : light.xyz - positionEye;
+#endif
+  for (int i = 0; i < NUM_LIGHTS; ++i) {
+#ifdef USE_AMBIENT
+    t.ambient += u_lightAmbient[i] * u_materialAmbient;
+#endif
+#if defined(USE_DIFFUSE) || defined(USE_SPECULAR)
+    // A constant after the loop is unrolled: each light's type is compiled in.
+    bool point = ((LIGHT_POINT_MASK >> i) & 1) != 0;
+    vec3 toLight = point ? u_lightPosEye[i] - positionEye : u_lightPosEye[i];
     float ll = dot(toLight, toLight);
     if (ll == 0.0) continue; // no direction: a point light at the surface, or a zero direction
     vec3 l = toLight * inversesqrt(ll);
 
     float ln = dot(l, n);
     if (ln <= 0.0) continue; // the [l̂·n̂ > 0] gate: a surface facing away gets no diffuse and no specular
-    diffuse += ln * u_lightDiffuse[i] * u_materialDiffuse;
-
+#ifdef USE_DIFFUSE
+    t.diffuse += ln * u_lightDiffuse[i] * u_materialDiffuse;
+#endif
+#ifdef USE_SPECULAR
     vec3 halfway = l + v;
     float hh = dot(halfway, halfway);
     if (hh > 0.0) { // l̂ = -v̂ leaves ĥ undefined
       float hn = max(dot(halfway * inversesqrt(hh), n), 0.0);
-      specular += pow(hn, u_shininess) * u_lightSpecular[i] * u_materialSpecular;
+      t.specular += pow(hn, u_shininess) * u_lightSpecular[i] * u_materialSpecular;
     }
+#endif
+#endif
   }
-  return Terms(ambient, diffuse, specular);
+#endif
+  return t;
 }
 
-// I = clamp(I_a + I_d + I_s, 0, 1), with the terms that are switched off left out.
+// I = clamp(I_a + I_d + I_s, 0, 1).
 vec3 lighting(vec3 positionEye, vec3 normalEye) {
   Terms t = lightingTerms(positionEye, normalEye);
-  return clamp(u_terms.x * t.ambient + u_terms.y * t.diffuse + u_terms.z * t.specular, 0.0, 1.0);
+  return clamp(t.ambient + t.diffuse + t.specular, 0.0, 1.0);
 }

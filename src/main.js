@@ -6,7 +6,7 @@ import lightingChunk from '../shaders/lighting.glsl?raw';
 import { validate } from './scene/state.js';
 import { PRESETS, presetState } from './scene/presets.js';
 import { decodeHash, encodeHash } from './scene/url.js';
-import { buildScene } from './scene/scene.js';
+import { SceneBuilder } from './scene/scene.js';
 import { Renderer } from './render/renderer.js';
 import { FrameScheduler } from './render/schedule.js';
 import { ShaderError } from './gl/program.js';
@@ -26,6 +26,7 @@ if (query.has('size') && !fixedSize) startMessages.push(`URL: size: expected a w
 
 let { state, messages: hashMessages, preset } = decodeHash(location.hash);
 let lastScene = null;
+const sceneBuilder = new SceneBuilder();
 let broken = false; // a fatal error is on screen: draw nothing more
 
 const controls = createControls(document.getElementById('controls'), {
@@ -100,7 +101,7 @@ function resize() {
 function drawFrame() {
   if (broken || gl.isContextLost()) return;
   try {
-    lastScene = buildScene(state, [canvas.width, canvas.height]);
+    lastScene = sceneBuilder.build(state, [canvas.width, canvas.height]);
     renderer.draw(lastScene);
   } catch (error) {
     broken = true;
@@ -151,6 +152,6 @@ window.demo = {
     return apply(result.state, null, result.messages).then(() => ({ messages: result.messages }));
   },
   scene: () => structuredClone(lastScene),
-  stats: () => ({ ...renderer?.stats }),
+  stats: () => ({ ...renderer?.stats, ...sceneBuilder.stats }),
   messages: () => Array.from(messageBox.children, (li) => li.textContent),
 };

@@ -59,3 +59,41 @@ export function normalMatrix(out, mv) {
   for (let i = 0; i < 9; i++) out[i] *= k;
   return out;
 }
+
+/** Relative tolerance for a similarity: float32 rotations are orthonormal to about 1e-7. */
+const SIMILARITY_TOLERANCE = 1e-6;
+
+/**
+ * Whether the upper-left 3×3 of mv is a similarity, s·Q with Q orthogonal and s ≠ 0 (rotations,
+ * uniform scales and mirrors): its columns are orthogonal and of one length.
+ * @param {ArrayLike<number>} mv 16 numbers, column-major
+ * @returns {boolean}
+ */
+export function isSimilarity(mv) {
+  const aa = mv[0] * mv[0] + mv[1] * mv[1] + mv[2] * mv[2];
+  const bb = mv[4] * mv[4] + mv[5] * mv[5] + mv[6] * mv[6];
+  const cc = mv[8] * mv[8] + mv[9] * mv[9] + mv[10] * mv[10];
+  const ab = mv[0] * mv[4] + mv[1] * mv[5] + mv[2] * mv[6];
+  const ac = mv[0] * mv[8] + mv[1] * mv[9] + mv[2] * mv[10];
+  const bc = mv[4] * mv[8] + mv[5] * mv[9] + mv[6] * mv[10];
+  const t = SIMILARITY_TOLERANCE * aa;
+  return aa > 0 && Number.isFinite(aa) && Math.abs(bb - aa) <= t && Math.abs(cc - aa) <= t &&
+    Math.abs(ab) <= t && Math.abs(ac) <= t && Math.abs(bc) <= t;
+}
+
+/**
+ * The fast path for a similarity M = s·Q: (M⁻¹)ᵀ = Q/s, a positive multiple of M itself whatever the
+ * sign of s or det Q, so N is M scaled to a largest entry of 1. Only valid where isSimilarity(mv).
+ * @param {Float32Array|Float64Array|number[]} out 9 numbers, column-major mat3
+ * @param {ArrayLike<number>} mv
+ * @returns out
+ */
+export function similarityNormalMatrix(out, mv) {
+  out[0] = mv[0]; out[1] = mv[1]; out[2] = mv[2];
+  out[3] = mv[4]; out[4] = mv[5]; out[5] = mv[6];
+  out[6] = mv[8]; out[7] = mv[9]; out[8] = mv[10];
+  let max = 0;
+  for (let i = 0; i < 9; i++) max = Math.max(max, Math.abs(out[i]));
+  for (let i = 0; i < 9; i++) out[i] /= max;
+  return out;
+}

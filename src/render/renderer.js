@@ -5,6 +5,7 @@ import { Uniforms } from '../gl/uniforms.js';
 import { ATTRIBUTES, MeshBuffers } from '../gl/mesh-buffers.js';
 import { createMesh } from '../scene/meshes.js';
 import { MAX_LIGHTS } from '../scene/state.js';
+import { variantOf } from './variant.js';
 
 export class Renderer {
   /**
@@ -18,25 +19,24 @@ export class Renderer {
     this.programs = new Map(); // variant key -> {program, uniforms}
     this.mesh = null;
     this.stats = stats;
+    this.current = null; // the program in use
     // Packed light arrays, allocated once.
-    this.lightPos = new Float32Array(MAX_LIGHTS * 4);
-    this.lightAmbient = new Float32Array(MAX_LIGHTS * 3);
-    this.lightDiffuse = new Float32Array(MAX_LIGHTS * 3);
-    this.lightSpecular = new Float32Array(MAX_LIGHTS * 3);
-    this.terms = new Float32Array(3);
+    this.lightPos = lightArrays();
+    this.lightAmbient = lightArrays();
+    this.lightDiffuse = lightArrays();
+    this.lightSpecular = lightArrays();
     gl.disable(gl.DITHER);
     gl.enable(gl.DEPTH_TEST);
     gl.enable(gl.CULL_FACE); // every mesh is closed: back faces are never visible
   }
 
-  /** The program for a shading mode, compiled on first use and cached. */
-  variant(shading) {
-    let entry = this.programs.get(shading);
+  /** The program for a variant (see variant.js), compiled on first use and cached. */
+  variant({ key, defines }) {
+    let entry = this.programs.get(key);
     if (!entry) {
-      const defines = shading === 'vertex' ? ['PER_VERTEX'] : [];
       const { chunks } = this.shaders;
       const { program, uniforms } = createProgram(this.gl, {
-        name: `phong (${shading === 'vertex' ? 'per-vertex' : 'per-fragment'})`,
+        name: `phong (${key})`,
         vertexName: 'shaders/phong.vert',
         fragmentName: 'shaders/phong.frag',
         vertex: buildSource(this.shaders.vertex, defines, chunks),
@@ -44,7 +44,7 @@ export class Renderer {
       }, ATTRIBUTES);
       this.stats.compiles++;
       entry = { program, uniforms: new Uniforms(this.gl, uniforms) };
-      this.programs.set(shading, entry);
+      this.programs.set(key, entry);
     }
     return entry;
   }
@@ -61,48 +61,54 @@ export class Renderer {
   /** @param {ReturnType<import('../scene/scene.js').buildScene>} scene */
   draw(scene) {
     const { gl } = this;
-    const { program, uniforms } = this.variant(scene.shading);
+    const { program, uniforms } = this.variant(variantOf(scene));
     const mesh = this.useMesh(scene.mesh);
 
     gl.viewport(0, 0, scene.viewport[0], scene.viewport[1]);
     gl.clearColor(...scene.background);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     gl.frontFace(scene.frontFace > 0 ? gl.CCW : gl.CW);
-    gl.useProgram(program);
+    if (this.current !== program) {
+      gl.useProgram(program);
+      this.current = program;
+    }
 
+    // Uniforms the variant compiled out are unknown to `uniforms` and cost nothing.
     uniforms.set('u_projection', scene.projection);
     uniforms.set('u_modelView', scene.modelView);
     uniforms.set('u_normalMatrix', scene.normalMatrix);
-    this.packLights(scene.lights);
-    uniforms.set('u_lightCount', scene.lights.length);
-    uniforms.set('u_lightPosEye', this.lightPos);
-    uniforms.set('u_lightAmbient', this.lightAmbient);
-    uniforms.set('u_lightDiffuse', this.lightDiffuse);
-    uniforms.set('u_lightSpecular', this.lightSpecular);
+    const n = this.packLights(scene.lights);
+    uniforms.set('u_lightPosEye', this.lightPos[n]);
+    uniforms.set('u_lightAmbient', this.lightAmbient[n]);
+    uniforms.set('u_lightDiffuse', this.lightDiffuse[n]);
+    uniforms.set('u_lightSpecular', this.lightSpecular[n]);
     uniforms.set('u_globalAmbient', scene.globalAmbient);
     uniforms.set('u_materialAmbient', scene.material.ambient);
     uniforms.set('u_materialDiffuse', scene.material.diffuse);
     uniforms.set('u_materialSpecular', scene.material.specular);
     uniforms.set('u_shininess', scene.material.shininess);
-    this.terms[0] = scene.terms.ambient ? 1 : 0;
-    this.terms[1] = scene.terms.diffuse ? 1 : 0;
-    this.terms[2] = scene.terms.specular ? 1 : 0;
-    uniforms.set('u_terms', this.terms);
 
     mesh.draw();
     this.stats.frames++;
   }
 
+  /** Packs the enabled lights into the shared arrays; returns their count (the views to upload). */
   packLights(lights) {
-    this.lightPos.fill(0);
-    this.lightAmbient.fill(0);
-    this.lightDiffuse.fill(0);
-    this.lightSpecular.fill(0);
     lights.forEach((light, i) => {
-      this.lightPos.set(light.positionEye, i * 4);
-      this.lightAmbient.set(light.ambient, i * 3);
-      this.lightDiffuse.set(light.diffuse, i * 3);
-      this.lightSpecular.set(light.specular, i * 3);
+      const p = light.positionEye; // xyz; the type is compiled into the variant
+      this.lightPos[8][i * 3] = p[0];
+      this.lightPos[8][i * 3 + 1] = p[1];
+      this.lightPos[8][i * 3 + 2] = p[2];
+      this.lightAmbient[8].set(light.ambient, i * 3);
+      this.lightDiffuse[8].set(light.diffuse, i * 3);
+      this.lightSpecular[8].set(light.specular, i * 3);
     });
+    return lights.length;
   }
+}
+
+/** One array for up to MAX_LIGHTS vec3s, and a view of its first n for each n (allocated once). */
+function lightArrays() {
+  const data = new Float32Array(MAX_LIGHTS * 3);
+  return Array.from({ length: MAX_LIGHTS + 1 }, (_, n) => data.subarray(0, n * 3));
 }

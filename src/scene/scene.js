@@ -3,7 +3,7 @@
 // and the reference renderer use exactly what the GPU gets.
 import { mat4, vec4 } from 'gl-matrix';
 import { MatrixStack } from '../math/matrix-stack.js';
-import { normalMatrix, orientation } from '../math/normal-matrix.js';
+import { isSimilarity, normalMatrix, orientation, similarityNormalMatrix } from '../math/normal-matrix.js';
 
 /** The clear colour behind the object, RGBA in [0, 1]. */
 export const BACKGROUND = Object.freeze([0.1, 0.1, 0.1, 1]);
@@ -52,46 +52,88 @@ export function modelView(ms, view, transform) {
 }
 
 /**
- * Everything a frame needs, as plain numbers. Matrices are float32 (what is uploaded); lights are
- * the enabled ones only, in eye coordinates: `positionEye` has w = 1 for a point light and w = 0 for
- * a directional one (the direction toward the light).
- * @param {object} state a valid state
- * @param {[number, number]} viewport drawing-buffer size in pixels
+ * Builds scenes frame after frame, recomputing the projection only when the viewport changed and MV and N
+ * only when the transform changed. `stats` counts that work, so tests can prove it is skipped.
  */
-export function buildScene(state, viewport) {
-  const [width, height] = viewport;
-  const projection = mat4.perspective(new Float64Array(16), CAMERA.fovy, width / height, CAMERA.near, CAMERA.far);
-  const view = viewMatrix(new Float64Array(16));
-  const ms = new MatrixStack();
-  // The GPU draws with the float32 MV, so N is derived from exactly those numbers.
-  const mv = Float32Array.from(modelView(ms, view, state.transform));
-  const normal = normalMatrix(new Float64Array(9), mv);
+export class SceneBuilder {
+  constructor() {
+    this.view = viewMatrix(new Float64Array(16));
+    this.stack = new MatrixStack();
+    this.viewport = null;
+    this.transform = null;
+    this.projection = null;
+    this.matrices = null; // {modelView, normalMatrix, frontFace}
+    this.stats = { projections: 0, modelViews: 0, similarities: 0 };
+  }
 
-  const lights = state.lights.filter((l) => l.enabled).map((l) => {
-    const w = l.type === 'point' ? 1 : 0;
-    const eye = vec4.transformMat4(new Float64Array(4), [...l.position, w], view);
+  /**
+   * Everything a frame needs, as plain numbers. Matrices are float32 (what is uploaded); lights are the
+   * enabled ones only, in eye coordinates: `positionEye` has w = 1 for a point light and w = 0 for a
+   * directional one (the direction toward the light).
+   * @param {object} state a valid state
+   * @param {[number, number]} viewport drawing-buffer size in pixels
+   */
+  build(state, viewport) {
+    const [width, height] = viewport;
+    if (!this.viewport || this.viewport[0] !== width || this.viewport[1] !== height) {
+      this.viewport = [width, height];
+      this.projection = asUploaded(mat4.perspective(new Float64Array(16), CAMERA.fovy, width / height, CAMERA.near, CAMERA.far));
+      this.stats.projections++;
+    }
+    if (!this.transform || !sameTransform(this.transform, state.transform)) {
+      this.transform = structuredClone(state.transform);
+      this.matrices = this.transformMatrices(state.transform);
+    }
+    const lights = state.lights.filter((l) => l.enabled).map((l) => {
+      const w = l.type === 'point' ? 1 : 0;
+      const eye = vec4.transformMat4(new Float64Array(4), [...l.position, w], this.view);
+      return {
+        type: l.type,
+        positionEye: asUploaded(eye),
+        ambient: l.ambient.slice(),
+        diffuse: l.diffuse.slice(),
+        specular: l.specular.slice(),
+      };
+    });
     return {
-      type: l.type,
-      positionEye: asUploaded(eye),
-      ambient: l.ambient.slice(),
-      diffuse: l.diffuse.slice(),
-      specular: l.specular.slice(),
+      viewport: [width, height],
+      background: BACKGROUND.slice(),
+      projection: this.projection,
+      ...this.matrices,
+      lights,
+      globalAmbient: state.globalAmbient.slice(),
+      material: structuredClone(state.material),
+      terms: { ...state.terms },
+      shading: state.shading,
+      mesh: { kind: state.mesh.kind, segments: state.mesh.segments },
     };
-  });
+  }
 
-  return {
-    viewport: [width, height],
-    background: BACKGROUND.slice(),
-    projection: asUploaded(projection),
-    modelView: asUploaded(mv),
-    normalMatrix: asUploaded(normal),
-    // +1: counter-clockwise triangles face the viewer; -1: M mirrors space, so clockwise ones do.
-    frontFace: orientation(mv),
-    lights,
-    globalAmbient: state.globalAmbient.slice(),
-    material: structuredClone(state.material),
-    terms: { ...state.terms },
-    shading: state.shading,
-    mesh: { kind: state.mesh.kind, segments: state.mesh.segments },
-  };
+  transformMatrices(transform) {
+    this.stats.modelViews++;
+    // The GPU draws with the float32 MV, so N is derived from exactly those numbers.
+    const mv = Float32Array.from(modelView(this.stack, this.view, transform));
+    // A similarity (rotation, translation, uniform scale, mirror) has N = M up to a positive factor.
+    const similar = isSimilarity(mv);
+    if (similar) this.stats.similarities++;
+    const normal = similar ? similarityNormalMatrix(new Float64Array(9), mv) : normalMatrix(new Float64Array(9), mv);
+    return {
+      modelView: asUploaded(mv),
+      normalMatrix: asUploaded(normal),
+      // +1: counter-clockwise triangles face the viewer; -1: M mirrors space, so clockwise ones do.
+      frontFace: orientation(mv),
+    };
+  }
+}
+
+function sameTransform(a, b) {
+  for (const key of ['translate', 'rotate', 'scale']) {
+    for (let i = 0; i < 3; i++) if (!Object.is(a[key][i], b[key][i])) return false;
+  }
+  return true;
+}
+
+/** A one-off scene (tests, the reference renderer): see SceneBuilder.build. */
+export function buildScene(state, viewport) {
+  return new SceneBuilder().build(state, viewport);
 }

@@ -53,9 +53,15 @@ function gpuTerms(page, cases) {
     const vertex = '#version 300 es\nvoid main() {\n  vec2 corners[3] = vec2[3](vec2(-1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));\n  gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0);\n}\n';
     const fragment = '#version 300 es\nprecision highp float;\n#include <lighting>\nuniform vec3 u_p;\nuniform vec3 u_n;\nout vec4 color;\n' +
       'void main() {\n  Terms t = lightingTerms(u_p, u_n);\n  int i = int(gl_FragCoord.x);\n  color = vec4(i == 0 ? t.ambient : i == 1 ? t.diffuse : t.specular, 1.0);\n}\n';
-    const { program, uniforms } = createProgram(gl, {
+    // One variant per case: every term compiled in, the case's lights and types.
+    const compile = (scene) => createProgram(gl, {
       name: 'lighting probe', vertexName: 'probe.vert', fragmentName: 'probe.frag',
-      vertex: buildSource(vertex), fragment: buildSource(fragment, [], { lighting }),
+      vertex: buildSource(vertex),
+      fragment: buildSource(fragment, [
+        `NUM_LIGHTS ${scene.lights.length}`,
+        `LIGHT_POINT_MASK ${scene.lights.reduce((m, l, i) => m | (l.positionEye[3] === 1 ? 1 << i : 0), 0)}`,
+        'USE_AMBIENT', 'USE_DIFFUSE', 'USE_SPECULAR',
+      ], { lighting }),
     }, {});
     const texture = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, texture);
@@ -64,21 +70,17 @@ function gpuTerms(page, cases) {
     gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
     gl.viewport(0, 0, 3, 1);
-    gl.useProgram(program);
-    const at = (name) => uniforms.get(name)?.location ?? null;
     return cases.map(({ p, n, scene }) => {
-      const pack = (key, size) => {
-        const out = new Float32Array(8 * size);
-        scene.lights.forEach((l, i) => out.set(l[key], i * size));
-        return out;
-      };
+      const { program, uniforms } = compile(scene);
+      gl.useProgram(program);
+      const at = (name) => uniforms.get(name)?.location ?? null;
+      const pack = (key) => new Float32Array(scene.lights.flatMap((l) => l[key].slice(0, 3)));
       gl.uniform3fv(at('u_p'), p);
       gl.uniform3fv(at('u_n'), n);
-      gl.uniform1i(at('u_lightCount'), scene.lights.length);
-      gl.uniform4fv(at('u_lightPosEye'), pack('positionEye', 4));
-      gl.uniform3fv(at('u_lightAmbient'), pack('ambient', 3));
-      gl.uniform3fv(at('u_lightDiffuse'), pack('diffuse', 3));
-      gl.uniform3fv(at('u_lightSpecular'), pack('specular', 3));
+      gl.uniform3fv(at('u_lightPosEye'), pack('positionEye'));
+      gl.uniform3fv(at('u_lightAmbient'), pack('ambient'));
+      gl.uniform3fv(at('u_lightDiffuse'), pack('diffuse'));
+      gl.uniform3fv(at('u_lightSpecular'), pack('specular'));
       gl.uniform3fv(at('u_globalAmbient'), scene.globalAmbient);
       gl.uniform3fv(at('u_materialAmbient'), scene.material.ambient);
       gl.uniform3fv(at('u_materialDiffuse'), scene.material.diffuse);
