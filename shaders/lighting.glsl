@@ -47,48 +47,79 @@ struct Terms {
   vec3 specular; // I_s
 };
 
+#if NUM_LIGHTS > 0 && (defined(USE_DIFFUSE) || defined(USE_SPECULAR))
+// Light i's diffuse and specular terms. Called once per light with a constant i (see below), so every
+// array index and the light's type are compile-time constants after inlining.
+void addLight(const int i, vec3 positionEye, vec3 n, vec3 v, inout Terms t) {
+  bool point = ((LIGHT_POINT_MASK >> i) & 1) != 0;
+  vec3 toLight = point ? u_lightPosEye[i] - positionEye : u_lightPosEye[i];
+  float ll = dot(toLight, toLight);
+  // Selects, not branches (branches diverge across a SIMD software rasterizer). No direction (a
+  // point light at the surface, a zero direction) gives l = 0, so l̂·n̂ = 0 and the gate closes.
+  vec3 l = toLight * (ll > 0.0 ? inversesqrt(ll) : 0.0);
+  float ln = dot(l, n);
+#ifdef USE_DIFFUSE
+  t.diffuse += max(ln, 0.0) * u_lightDiffuse[i]; // times m_d once, after the sum
+#endif
+#ifdef USE_SPECULAR
+  vec3 halfway = l + v;
+  float hh = dot(halfway, halfway);
+  // l̂ = -v̂ leaves ĥ undefined (hh = 0): no highlight. pow only ever sees a base in [0, 1].
+  float hn = hh > 0.0 ? max(dot(halfway, n) * inversesqrt(hh), 0.0) : 0.0;
+  float gate = ln > 0.0 ? 1.0 : 0.0; // the [l̂·n̂ > 0] gate
+  t.specular += gate * pow(hn, u_shininess) * u_lightSpecular[i]; // times m_s once, after the sum
+#endif
+}
+#endif
+
 // Each term at one surface point, before the clamp (lightingTerms() in src/lighting/equation.js).
 // A term that is not compiled in is 0.
 Terms lightingTerms(vec3 positionEye, vec3 normalEye) {
   Terms t = Terms(vec3(0.0), vec3(0.0), vec3(0.0));
 #ifdef USE_AMBIENT
   t.ambient = u_globalAmbient;
+#if NUM_LIGHTS > 0
+  vec3 lightAmbient = vec3(0.0);
+  for (int i = 0; i < NUM_LIGHTS; ++i) lightAmbient += u_lightAmbient[i];
+  t.ambient += lightAmbient * u_materialAmbient; // Σ l_a,i·m_a = (Σ l_a,i)·m_a, componentwise
 #endif
-#if NUM_LIGHTS > 0 && (defined(USE_AMBIENT) || defined(USE_DIFFUSE) || defined(USE_SPECULAR))
+#endif
+#if NUM_LIGHTS > 0 && (defined(USE_DIFFUSE) || defined(USE_SPECULAR))
   // A zero normal (a surface squashed edge-on) has no direction: light it as facing away.
   float nn = dot(normalEye, normalEye);
   vec3 n = nn > 0.0 ? normalEye * inversesqrt(nn) : vec3(0.0);
-#ifdef USE_SPECULAR
   float pp = dot(positionEye, positionEye);
   vec3 v = pp > 0.0 ? -positionEye * inversesqrt(pp) : vec3(0.0, 0.0, 1.0);
+  // Unrolled by hand: a loop would index the uniform arrays at run time.
+  addLight(0, positionEye, n, v, t);
+#if NUM_LIGHTS > 1
+  addLight(1, positionEye, n, v, t);
 #endif
-  for (int i = 0; i < NUM_LIGHTS; ++i) {
-#ifdef USE_AMBIENT
-    t.ambient += u_lightAmbient[i] * u_materialAmbient;
+#if NUM_LIGHTS > 2
+  addLight(2, positionEye, n, v, t);
 #endif
-#if defined(USE_DIFFUSE) || defined(USE_SPECULAR)
-    // A constant after the loop is unrolled: each light's type is compiled in.
-    bool point = ((LIGHT_POINT_MASK >> i) & 1) != 0;
-    vec3 toLight = point ? u_lightPosEye[i] - positionEye : u_lightPosEye[i];
-    float ll = dot(toLight, toLight);
-    if (ll == 0.0) continue; // no direction: a point light at the surface, or a zero direction
-    vec3 l = toLight * inversesqrt(ll);
-
-    float ln = dot(l, n);
-    if (ln <= 0.0) continue; // the [l̂·n̂ > 0] gate: a surface facing away gets no diffuse and no specular
+#if NUM_LIGHTS > 3
+  addLight(3, positionEye, n, v, t);
+#endif
+#if NUM_LIGHTS > 4
+  addLight(4, positionEye, n, v, t);
+#endif
+#if NUM_LIGHTS > 5
+  addLight(5, positionEye, n, v, t);
+#endif
+#if NUM_LIGHTS > 6
+  addLight(6, positionEye, n, v, t);
+#endif
+#if NUM_LIGHTS > 7
+  addLight(7, positionEye, n, v, t);
+#endif
+  // The products are componentwise, so Σ (…)·l_i·m = (Σ (…)·l_i)·m: one multiply instead of one per light.
 #ifdef USE_DIFFUSE
-    t.diffuse += ln * u_lightDiffuse[i] * u_materialDiffuse;
+  t.diffuse *= u_materialDiffuse;
 #endif
 #ifdef USE_SPECULAR
-    vec3 halfway = l + v;
-    float hh = dot(halfway, halfway);
-    if (hh > 0.0) { // l̂ = -v̂ leaves ĥ undefined
-      float hn = max(dot(halfway * inversesqrt(hh), n), 0.0);
-      t.specular += pow(hn, u_shininess) * u_lightSpecular[i] * u_materialSpecular;
-    }
+  t.specular *= u_materialSpecular;
 #endif
-#endif
-  }
 #endif
   return t;
 }

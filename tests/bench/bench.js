@@ -14,9 +14,11 @@ import { validate } from '../../src/scene/state.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const OUT = path.join(ROOT, 'bench-output');
-const SEGMENTS = [8, 16, 32, 64, 128, 256];
-const SHADINGS = ['vertex', 'fragment'];
-const LIGHTS = [1, 4, 8];
+const list = (name, values) => (process.env[name] ? process.env[name].split(',').map((v) => (Number.isNaN(Number(v)) ? v : Number(v))) : values);
+// BENCH_SEGMENTS=64 BENCH_LIGHTS=1,8 BENCH_SHADINGS=fragment run a part of the grid.
+const SEGMENTS = list('BENCH_SEGMENTS', [8, 16, 32, 64, 128, 256]);
+const SHADINGS = list('BENCH_SHADINGS', ['vertex', 'fragment']);
+const LIGHTS = list('BENCH_LIGHTS', [1, 4, 8]);
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 30);
 
 /** n directional lights around the viewer, dimmed so that their sum stays below 1. */
