@@ -29,7 +29,7 @@ uniform vec3 u_materialSpecular;         // m_s
 uniform float u_shininess;               // s, from 1 to 2048
 #endif
 #if NUM_LIGHTS > 0
-uniform vec3 u_lightPosEye[NUM_LIGHTS];  // a point light's position, or the direction toward a directional one
+uniform vec3 u_lightPosEye[NUM_LIGHTS];  // a point light's position, or the unit direction toward a directional one
 #ifdef USE_AMBIENT
 uniform vec3 u_lightAmbient[NUM_LIGHTS]; // l_a,i
 #endif
@@ -41,6 +41,13 @@ uniform vec3 u_lightSpecular[NUM_LIGHTS];// l_s,i
 #endif
 #endif
 
+// normalize(x), or 0 for a zero vector: normalize(0) is NaN, and whether NaN survives the max() and
+// the comparisons after it differs between GPUs (SwiftShader's max(NaN, 0.0) is 0.0; others give NaN).
+vec3 safeNormalize(vec3 x) {
+  float xx = dot(x, x);
+  return x * (xx > 0.0 ? inversesqrt(xx) : 0.0);
+}
+
 struct Terms {
   vec3 ambient;  // I_a
   vec3 diffuse;  // I_d
@@ -51,21 +58,21 @@ struct Terms {
 // Light i's diffuse and specular terms. Called once per light with a constant i (see below), so every
 // array index and the light's type are compile-time constants after inlining.
 void addLight(const int i, vec3 positionEye, vec3 n, vec3 v, inout Terms t) {
-  bool point = ((LIGHT_POINT_MASK >> i) & 1) != 0;
-  vec3 toLight = point ? u_lightPosEye[i] - positionEye : u_lightPosEye[i];
-  float ll = dot(toLight, toLight);
   // Selects, not branches (branches diverge across a SIMD software rasterizer). No direction (a
   // point light at the surface, a zero direction) gives l = 0, so l̂·n̂ = 0 and the gate closes.
-  vec3 l = toLight * (ll > 0.0 ? inversesqrt(ll) : 0.0);
+  vec3 l;
+  if (((LIGHT_POINT_MASK >> i) & 1) != 0) { // a constant: only one side is compiled
+    l = safeNormalize(u_lightPosEye[i] - positionEye);
+  } else {
+    l = u_lightPosEye[i]; // a directional light's direction comes normalized (or zero) from the CPU
+  }
   float ln = dot(l, n);
 #ifdef USE_DIFFUSE
   t.diffuse += max(ln, 0.0) * u_lightDiffuse[i]; // times m_d once, after the sum
 #endif
 #ifdef USE_SPECULAR
-  vec3 halfway = l + v;
-  float hh = dot(halfway, halfway);
-  // l̂ = -v̂ leaves ĥ undefined (hh = 0): no highlight. pow only ever sees a base in [0, 1].
-  float hn = hh > 0.0 ? max(dot(halfway, n) * inversesqrt(hh), 0.0) : 0.0;
+  // l̂ = -v̂ leaves ĥ undefined: ĥ = 0, no highlight. pow only ever sees a base in [0, 1].
+  float hn = max(dot(safeNormalize(l + v), n), 0.0);
   float gate = ln > 0.0 ? 1.0 : 0.0; // the [l̂·n̂ > 0] gate
   t.specular += gate * pow(hn, u_shininess) * u_lightSpecular[i]; // times m_s once, after the sum
 #endif
@@ -86,8 +93,7 @@ Terms lightingTerms(vec3 positionEye, vec3 normalEye) {
 #endif
 #if NUM_LIGHTS > 0 && (defined(USE_DIFFUSE) || defined(USE_SPECULAR))
   // A zero normal (a surface squashed edge-on) has no direction: light it as facing away.
-  float nn = dot(normalEye, normalEye);
-  vec3 n = nn > 0.0 ? normalEye * inversesqrt(nn) : vec3(0.0);
+  vec3 n = safeNormalize(normalEye);
   float pp = dot(positionEye, positionEye);
   vec3 v = pp > 0.0 ? -positionEye * inversesqrt(pp) : vec3(0.0, 0.0, 1.0);
   // Unrolled by hand: a loop would index the uniform arrays at run time.

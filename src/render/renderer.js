@@ -95,10 +95,13 @@ export class Renderer {
   /** Packs the enabled lights into the shared arrays; returns their count (the views to upload). */
   packLights(lights) {
     lights.forEach((light, i) => {
-      const p = light.positionEye; // xyz; the type is compiled into the variant
-      this.lightPos[8][i * 3] = p[0];
-      this.lightPos[8][i * 3 + 1] = p[1];
-      this.lightPos[8][i * 3 + 2] = p[2];
+      // xyz; the type is compiled into the variant. A direction is normalized here once instead of in
+      // every fragment (a zero direction stays zero: the shader's gate then closes).
+      const p = light.positionEye;
+      const k = p[3] === 0 ? 1 / (Math.hypot(p[0], p[1], p[2]) || 1) : 1;
+      this.lightPos[8][i * 3] = p[0] * k;
+      this.lightPos[8][i * 3 + 1] = p[1] * k;
+      this.lightPos[8][i * 3 + 2] = p[2] * k;
       this.lightAmbient[8].set(light.ambient, i * 3);
       this.lightDiffuse[8].set(light.diffuse, i * 3);
       this.lightSpecular[8].set(light.specular, i * 3);

@@ -77,7 +77,11 @@ function gpuTerms(page, cases) {
       const pack = (key) => new Float32Array(scene.lights.flatMap((l) => l[key].slice(0, 3)));
       gl.uniform3fv(at('u_p'), p);
       gl.uniform3fv(at('u_n'), n);
-      gl.uniform3fv(at('u_lightPosEye'), pack('positionEye'));
+      // As the renderer uploads them: directions normalized (zero stays zero).
+      gl.uniform3fv(at('u_lightPosEye'), new Float32Array(scene.lights.flatMap(({ positionEye: [x, y, z, w] }) => {
+        const k = w === 0 ? 1 / (Math.hypot(x, y, z) || 1) : 1;
+        return [x * k, y * k, z * k];
+      })));
       gl.uniform3fv(at('u_lightAmbient'), pack('ambient'));
       gl.uniform3fv(at('u_lightDiffuse'), pack('diffuse'));
       gl.uniform3fv(at('u_lightSpecular'), pack('specular'));
@@ -93,6 +97,36 @@ function gpuTerms(page, cases) {
     });
   }, cases);
 }
+
+test('safeNormalize() in GLSL gives 0 for a zero vector, not NaN, and a unit vector otherwise', async () => {
+  const results = await target.page.evaluate(async () => {
+    const { buildSource, createProgram } = await import('/src/gl/program.js');
+    const lighting = (await import('/shaders/lighting.glsl?raw')).default;
+    const gl = document.createElement('canvas').getContext('webgl2');
+    gl.getExtension('EXT_color_buffer_float');
+    const { program, uniforms } = createProgram(gl, {
+      name: 'safeNormalize probe', vertexName: 'probe.vert', fragmentName: 'probe.frag',
+      vertex: buildSource('#version 300 es\nvoid main() { vec2 c[3] = vec2[3](vec2(-1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0)); gl_Position = vec4(c[gl_VertexID], 0.0, 1.0); }\n'),
+      fragment: buildSource('#version 300 es\nprecision highp float;\n#include <lighting>\nuniform vec3 u_x;\nout vec4 color;\nvoid main() { color = vec4(safeNormalize(u_x), 1.0); }\n', [], { lighting }),
+    }, {});
+    const texture = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, 1, 1);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, gl.createFramebuffer());
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+    gl.viewport(0, 0, 1, 1);
+    gl.useProgram(program);
+    return [[0, 0, 0], [3, 4, 0], [0, -2, 0]].map((x) => {
+      gl.uniform3fv(uniforms.get('u_x').location, x);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      const out = new Float32Array(4);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, out);
+      return Array.from(out.subarray(0, 3));
+    });
+  });
+  const expected = [[0, 0, 0], [0.6, 0.8, 0], [0, -1, 0]];
+  results.forEach((got, i) => got.forEach((v, c) => assert.ok(Math.abs(v - expected[i][c]) < 1e-6, `${got} for ${expected[i]}`)));
+});
 
 test('the GLSL lighting terms are finite and equal the float64 equation where every guard is hit', async () => {
   const results = await gpuTerms(target.page, CASES.map(({ p, n, scene }) => ({ p, n, scene })));
