@@ -120,18 +120,23 @@ window.bench = {
     }
     return { ours: median(times.ours), three: median(times.three), floor: median(times.floor) };
   },
-  /** Median ms of JS per frame for a one-slider change (validate, scene, uniforms, draw call), no GPU sync. */
-  jsTime(patch, frames = 400) {
+  /**
+   * Median ms of JS per frame for a one-slider change (validate, scene, uniforms, draw call), no GPU
+   * sync: timed over batches of 50 frames, since performance.now() is coarsened to 0.1 ms here.
+   */
+  jsTime(patch, batches = 20, batch = 50) {
     const { state } = validate(patch);
     setUp(state);
     const samples = [];
     let s = state;
-    for (let k = 0; k < frames; k++) {
+    for (let b = 0; b < batches; b++) {
       const t0 = performance.now();
-      s = validate({ material: { shininess: 32 + (k % 2) } }, s).state;
-      renderer.draw(builder.build(s, [SIZE, SIZE]));
-      samples.push(performance.now() - t0);
-      if (k % 50 === 49) sync(oursGl); // keep the command queue short; outside the timed part
+      for (let k = 0; k < batch; k++) {
+        s = validate({ material: { shininess: 32 + (k % 2) } }, s).state;
+        renderer.draw(builder.build(s, [SIZE, SIZE]));
+      }
+      samples.push((performance.now() - t0) / batch);
+      sync(oursGl); // drain the queue between batches, outside the timed part
     }
     return median(samples);
   },
