@@ -102,7 +102,7 @@ export class SceneBuilder {
       ...this.matrices,
       lights,
       globalAmbient: state.globalAmbient.slice(),
-      material: structuredClone(state.material),
+      material: { ...state.material, ambient: state.material.ambient.slice(), diffuse: state.material.diffuse.slice(), specular: state.material.specular.slice() },
       terms: { ...state.terms },
       shading: state.shading,
       mesh: { kind: state.mesh.kind, segments: state.mesh.segments },

@@ -96,7 +96,7 @@ function check(schema, value, base, path, report) {
     case 'object': {
       if (!isPlainObject(value)) {
         report(`${path}: expected an object, got ${describe(value)}; kept the current values`);
-        return structuredClone(base);
+        return copy(schema, base);
       }
       for (const key of Object.keys(value)) {
         if (!Object.hasOwn(schema.fields, key)) report(`${path}: unknown field '${clip(key)}' ignored`);
@@ -105,14 +105,14 @@ function check(schema, value, base, path, report) {
       for (const [key, field] of Object.entries(schema.fields)) {
         out[key] = Object.hasOwn(value, key)
           ? check(field, value[key], base[key], `${path}.${key}`, report)
-          : structuredClone(base[key]);
+          : copy(field, base[key]);
       }
       return out;
     }
     case 'array': {
       if (!Array.isArray(value)) {
         report(`${path}: expected a list, got ${describe(value)}; kept the current list`);
-        return structuredClone(base);
+        return copy(schema, base);
       }
       if (value.length > schema.maxLength) {
         report(`${path}: at most ${schema.maxLength} entries, got ${value.length}; kept the first ${schema.maxLength}`);
@@ -123,6 +123,20 @@ function check(schema, value, base, path, report) {
     }
     default:
       throw new Error(`unknown schema type ${schema.type}`);
+  }
+}
+
+/** A deep copy of a valid value, led by its schema (structuredClone is several times slower here). */
+function copy(schema, value) {
+  switch (schema.type) {
+    case 'vector': return value.slice();
+    case 'object': {
+      const out = {};
+      for (const key in schema.fields) out[key] = copy(schema.fields[key], value[key]);
+      return out;
+    }
+    case 'array': return value.map((v) => copy(schema.item, v));
+    default: return value; // numbers, enums and booleans are immutable
   }
 }
 
