@@ -35,11 +35,6 @@ export class Uniforms {
     }
     entry.upload(entry.location, value);
   }
-
-  /** Forgets the cached values (after the program was used with another setter, or a context restore). */
-  invalidate() {
-    for (const entry of this.entries.values()) entry.last = null;
-  }
 }
 
 function sameValues(a, b) {
