@@ -95,19 +95,31 @@ export class Renderer {
   /** Packs the enabled lights into the shared arrays; returns their count (the views to upload). */
   packLights(lights) {
     lights.forEach((light, i) => {
-      // xyz; the type is compiled into the variant. A direction is normalized here once instead of in
-      // every fragment (a zero direction stays zero: the shader's gate then closes).
-      const p = light.positionEye;
-      const k = p[3] === 0 ? 1 / (Math.hypot(p[0], p[1], p[2]) || 1) : 1;
-      this.lightPos[8][i * 3] = p[0] * k;
-      this.lightPos[8][i * 3 + 1] = p[1] * k;
-      this.lightPos[8][i * 3 + 2] = p[2] * k;
+      writeLightPosition(this.lightPos[8], i * 3, light.positionEye);
       this.lightAmbient[8].set(light.ambient, i * 3);
       this.lightDiffuse[8].set(light.diffuse, i * 3);
       this.lightSpecular[8].set(light.specular, i * 3);
     });
     return lights.length;
   }
+}
+
+/**
+ * A light's u_lightPosEye entry: xyz of positionEye (the type is compiled into the variant). A direction
+ * is normalized here once instead of in every fragment; a zero direction stays zero, and the shader's
+ * gate then closes.
+ * @param {Float32Array|number[]} out
+ * @param {number} offset where the three numbers go
+ * @param {number[]} positionEye [x, y, z, w], w = 0 for a direction
+ * @returns out
+ */
+export function writeLightPosition(out, offset, positionEye) {
+  const [x, y, z, w] = positionEye;
+  const k = w === 0 ? 1 / (Math.hypot(x, y, z) || 1) : 1;
+  out[offset] = x * k;
+  out[offset + 1] = y * k;
+  out[offset + 2] = z * k;
+  return out;
 }
 
 /** One array for up to MAX_LIGHTS vec3s, and a view of its first n for each n (allocated once). */

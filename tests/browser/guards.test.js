@@ -14,6 +14,7 @@ let target;
 before(async () => {
   session = await startSession();
   target = await openTarget(session.browser, session.url, 256);
+  await installProbe(target.page);
 });
 after(async () => { await session?.close(); });
 
@@ -42,90 +43,90 @@ const CASES = [
     lights: Array.from({ length: 8 }, (_, i) => light([Math.cos(i), Math.sin(i), 1 + (i % 3), i % 2])) },
 ].map((c) => ({ ...c, scene: { ...base, material: { ...base.material, shininess: c.shininess ?? 32 }, lights: c.lights } }));
 
+/**
+ * Installs window.probe in the page: it compiles a fragment shader that includes shaders/lighting.glsl,
+ * draws it into a width×1 RGBA32F framebuffer (so a NaN stays visible) once per set of uniforms, and
+ * returns the RGB of every pixel and gl.getError() for each draw.
+ */
+function installProbe(page) {
+  return page.evaluate(async () => {
+    const { buildSource, createProgram } = await import('/src/gl/program.js');
+    const lighting = (await import('/shaders/lighting.glsl?raw')).default;
+    const vertex = '#version 300 es\nvoid main() {\n  vec2 corners[3] = vec2[3](vec2(-1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));\n  gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0);\n}\n';
+    window.probe = ({ fragment, defines = [], width, draws }) => {
+      const gl = document.createElement('canvas').getContext('webgl2');
+      if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('no EXT_color_buffer_float');
+      const { program, uniforms } = createProgram(gl, {
+        name: 'probe', vertexName: 'probe.vert', fragmentName: 'probe.frag',
+        vertex: buildSource(vertex),
+        fragment: buildSource(`#version 300 es\nprecision highp float;\n#include <lighting>\n${fragment}`, defines, { lighting }),
+      }, {});
+      gl.bindTexture(gl.TEXTURE_2D, gl.createTexture());
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, 1);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, gl.createFramebuffer());
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, gl.getParameter(gl.TEXTURE_BINDING_2D), 0);
+      gl.viewport(0, 0, width, 1);
+      gl.useProgram(program);
+      return draws.map((values) => {
+        for (const [name, value] of Object.entries(values)) {
+          const u = uniforms.get(name);
+          if (!u) continue; // compiled out
+          if (u.type === gl.FLOAT) gl.uniform1f(u.location, value);
+          else gl.uniform3fv(u.location, value);
+        }
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+        const pixels = new Float32Array(4 * width);
+        gl.readPixels(0, 0, width, 1, gl.RGBA, gl.FLOAT, pixels);
+        return { rgb: Array.from({ length: width }, (_, i) => Array.from(pixels.subarray(4 * i, 4 * i + 3))), error: gl.getError() };
+      });
+    };
+  });
+}
+
 /** Runs lightingTerms() of shaders/lighting.glsl on the GPU for each case; returns [ambient, diffuse, specular]. */
 function gpuTerms(page, cases) {
   return page.evaluate(async (cases) => {
-    const { buildSource, createProgram } = await import('/src/gl/program.js');
-    const lighting = (await import('/shaders/lighting.glsl?raw')).default;
-    const canvas = document.createElement('canvas');
-    const gl = canvas.getContext('webgl2');
-    if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('no EXT_color_buffer_float');
-    const vertex = '#version 300 es\nvoid main() {\n  vec2 corners[3] = vec2[3](vec2(-1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));\n  gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0);\n}\n';
-    const fragment = '#version 300 es\nprecision highp float;\n#include <lighting>\nuniform vec3 u_p;\nuniform vec3 u_n;\nout vec4 color;\n' +
+    const { writeLightPosition } = await import('/src/render/renderer.js');
+    const fragment = 'uniform vec3 u_p;\nuniform vec3 u_n;\nout vec4 color;\n' +
       'void main() {\n  Terms t = lightingTerms(u_p, u_n);\n  int i = int(gl_FragCoord.x);\n  color = vec4(i == 0 ? t.ambient : i == 1 ? t.diffuse : t.specular, 1.0);\n}\n';
-    // One variant per case: every term compiled in, the case's lights and types.
-    const compile = (scene) => createProgram(gl, {
-      name: 'lighting probe', vertexName: 'probe.vert', fragmentName: 'probe.frag',
-      vertex: buildSource(vertex),
-      fragment: buildSource(fragment, [
-        `NUM_LIGHTS ${scene.lights.length}`,
-        `LIGHT_POINT_MASK ${scene.lights.reduce((m, l, i) => m | (l.positionEye[3] === 1 ? 1 << i : 0), 0)}`,
-        'USE_AMBIENT', 'USE_DIFFUSE', 'USE_SPECULAR',
-      ], { lighting }),
-    }, {});
-    const texture = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, 3, 1);
-    const framebuffer = gl.createFramebuffer();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
-    gl.viewport(0, 0, 3, 1);
     return cases.map(({ p, n, scene }) => {
-      const { program, uniforms } = compile(scene);
-      gl.useProgram(program);
-      const at = (name) => uniforms.get(name)?.location ?? null;
       const pack = (key) => new Float32Array(scene.lights.flatMap((l) => l[key].slice(0, 3)));
-      gl.uniform3fv(at('u_p'), p);
-      gl.uniform3fv(at('u_n'), n);
-      // As the renderer uploads them: directions normalized (zero stays zero).
-      gl.uniform3fv(at('u_lightPosEye'), new Float32Array(scene.lights.flatMap(({ positionEye: [x, y, z, w] }) => {
-        const k = w === 0 ? 1 / (Math.hypot(x, y, z) || 1) : 1;
-        return [x * k, y * k, z * k];
-      })));
-      gl.uniform3fv(at('u_lightAmbient'), pack('ambient'));
-      gl.uniform3fv(at('u_lightDiffuse'), pack('diffuse'));
-      gl.uniform3fv(at('u_lightSpecular'), pack('specular'));
-      gl.uniform3fv(at('u_globalAmbient'), scene.globalAmbient);
-      gl.uniform3fv(at('u_materialAmbient'), scene.material.ambient);
-      gl.uniform3fv(at('u_materialDiffuse'), scene.material.diffuse);
-      gl.uniform3fv(at('u_materialSpecular'), scene.material.specular);
-      gl.uniform1f(at('u_shininess'), scene.material.shininess);
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
-      const pixels = new Float32Array(12);
-      gl.readPixels(0, 0, 3, 1, gl.RGBA, gl.FLOAT, pixels);
-      return { terms: [0, 1, 2].map((i) => Array.from(pixels.subarray(4 * i, 4 * i + 3))), error: gl.getError() };
+      const positions = new Float32Array(3 * scene.lights.length);
+      scene.lights.forEach((l, i) => writeLightPosition(positions, 3 * i, l.positionEye)); // as the renderer uploads them
+      // One variant per case: every term compiled in, the case's lights and types.
+      const [{ rgb, error }] = window.probe({
+        fragment,
+        width: 3,
+        defines: [
+          `NUM_LIGHTS ${scene.lights.length}`,
+          `LIGHT_POINT_MASK ${scene.lights.reduce((m, l, i) => m | (l.positionEye[3] === 1 ? 1 << i : 0), 0)}`,
+          'USE_AMBIENT', 'USE_DIFFUSE', 'USE_SPECULAR',
+        ],
+        draws: [{
+          u_p: p, u_n: n, u_lightPosEye: positions,
+          u_lightAmbient: pack('ambient'), u_lightDiffuse: pack('diffuse'), u_lightSpecular: pack('specular'),
+          u_globalAmbient: scene.globalAmbient, u_materialAmbient: scene.material.ambient,
+          u_materialDiffuse: scene.material.diffuse, u_materialSpecular: scene.material.specular,
+          u_shininess: scene.material.shininess,
+        }],
+      });
+      return { terms: rgb, error };
     });
   }, cases);
 }
 
 test('safeNormalize() in GLSL gives 0 for a zero vector, not NaN, and a unit vector otherwise', async () => {
-  const results = await target.page.evaluate(async () => {
-    const { buildSource, createProgram } = await import('/src/gl/program.js');
-    const lighting = (await import('/shaders/lighting.glsl?raw')).default;
-    const gl = document.createElement('canvas').getContext('webgl2');
-    gl.getExtension('EXT_color_buffer_float');
-    const { program, uniforms } = createProgram(gl, {
-      name: 'safeNormalize probe', vertexName: 'probe.vert', fragmentName: 'probe.frag',
-      vertex: buildSource('#version 300 es\nvoid main() { vec2 c[3] = vec2[3](vec2(-1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0)); gl_Position = vec4(c[gl_VertexID], 0.0, 1.0); }\n'),
-      fragment: buildSource('#version 300 es\nprecision highp float;\n#include <lighting>\nuniform vec3 u_x;\nout vec4 color;\nvoid main() { color = vec4(safeNormalize(u_x), 1.0); }\n', [], { lighting }),
-    }, {});
-    const texture = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, 1, 1);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, gl.createFramebuffer());
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
-    gl.viewport(0, 0, 1, 1);
-    gl.useProgram(program);
-    return [[0, 0, 0], [3, 4, 0], [0, -2, 0]].map((x) => {
-      gl.uniform3fv(uniforms.get('u_x').location, x);
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
-      const out = new Float32Array(4);
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, out);
-      return Array.from(out.subarray(0, 3));
-    });
-  });
+  const inputs = [[0, 0, 0], [3, 4, 0], [0, -2, 0]];
+  const results = await target.page.evaluate((inputs) => window.probe({
+    fragment: 'uniform vec3 u_x;\nout vec4 color;\nvoid main() { color = vec4(safeNormalize(u_x), 1.0); }\n',
+    width: 1,
+    draws: inputs.map((x) => ({ u_x: x })),
+  }), inputs);
   const expected = [[0, 0, 0], [0.6, 0.8, 0], [0, -1, 0]];
-  results.forEach((got, i) => got.forEach((v, c) => assert.ok(Math.abs(v - expected[i][c]) < 1e-6, `${got} for ${expected[i]}`)));
+  results.forEach(({ rgb: [got], error }, i) => {
+    assert.equal(error, 0);
+    got.forEach((v, c) => assert.ok(Math.abs(v - expected[i][c]) < 1e-6, `${got} for ${expected[i]}`));
+  });
 });
 
 test('the GLSL lighting terms are finite and equal the float64 equation where every guard is hit', async () => {
