@@ -62,13 +62,14 @@ if (!gl) {
     notices.push(`This GPU reports ${highp ? highp.precision : 'no'} bits of highp float precision in fragment shaders (23 are needed): highlights may be drawn wrong.`);
   }
   // Context loss (a driver reset, too many contexts): keep the state, rebuild every GL resource on restore.
+  const lost = 'The WebGL context was lost; the picture comes back when the browser restores it.';
   canvas.addEventListener('webglcontextlost', (event) => {
     event.preventDefault(); // without this the browser never restores the context
-    notices.push('The WebGL context was lost; the picture comes back when the browser restores it.');
+    if (!notices.includes(lost)) notices.push(lost);
     refresh([]);
   });
   canvas.addEventListener('webglcontextrestored', () => {
-    notices.splice(notices.findIndex((n) => n.startsWith('The WebGL context was lost')), 1);
+    if (notices.includes(lost)) notices.splice(notices.indexOf(lost), 1);
     renderer = new Renderer(gl, shaders, renderer.stats);
     refresh([]);
     scheduler.request();
