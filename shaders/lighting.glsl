@@ -4,7 +4,11 @@
 //   I_d = Σ max(l̂_i · n̂, 0) · l_d,i · m_d
 //   I_s = Σ [l̂_i · n̂ > 0] · max(ĥ_i · n̂, 0)^s · l_s,i · m_s,   ĥ_i = normalize(l̂_i + v̂),  v̂ = normalize(-p_eye)
 // The CPU copy of this equation (float64) must stay term for term the same.
-
+//
+// What is the same at every pixel comes from the CPU (writeLightingUniforms() in src/render/renderer.js):
+// I_a whole, and the products l_d,i·m_d and l_s,i·m_s (componentwise). A fragment then reads 4 + 9·n
+// uniform numbers instead of 13 + 12·n; in SwiftShader each read costs about as much as the arithmetic.
+//
 // Variants (see src/render/variant.js): the renderer prepends these #defines, so disabled lights and
 // terms that cannot contribute cost nothing.
 //   NUM_LIGHTS        enabled lights, 0 to 8, packed first
@@ -18,26 +22,18 @@
 #endif
 
 #ifdef USE_AMBIENT
-uniform vec3 u_globalAmbient;            // g_a
-uniform vec3 u_materialAmbient;          // m_a
-#endif
-#ifdef USE_DIFFUSE
-uniform vec3 u_materialDiffuse;          // m_d
+uniform vec3 u_ambient;                      // I_a = g_a + Σ l_a,i · m_a
 #endif
 #ifdef USE_SPECULAR
-uniform vec3 u_materialSpecular;         // m_s
-uniform float u_shininess;               // s, from 1 to 2048
+uniform float u_shininess;                   // s, from 1 to 2048
 #endif
 #if NUM_LIGHTS > 0
-uniform vec3 u_lightPosEye[NUM_LIGHTS];  // a point light's position, or the unit direction toward a directional one
-#ifdef USE_AMBIENT
-uniform vec3 u_lightAmbient[NUM_LIGHTS]; // l_a,i
-#endif
+uniform vec3 u_lightPosEye[NUM_LIGHTS];      // a point light's position, or the unit direction toward a directional one
 #ifdef USE_DIFFUSE
-uniform vec3 u_lightDiffuse[NUM_LIGHTS]; // l_d,i
+uniform vec3 u_diffuseProduct[NUM_LIGHTS];   // l_d,i · m_d
 #endif
 #ifdef USE_SPECULAR
-uniform vec3 u_lightSpecular[NUM_LIGHTS];// l_s,i
+uniform vec3 u_specularProduct[NUM_LIGHTS];  // l_s,i · m_s
 #endif
 #endif
 
@@ -68,13 +64,13 @@ void addLight(const int i, vec3 positionEye, vec3 n, vec3 v, inout Terms t) {
   }
   float ln = dot(l, n);
 #ifdef USE_DIFFUSE
-  t.diffuse += max(ln, 0.0) * u_lightDiffuse[i]; // times m_d once, after the sum
+  t.diffuse += max(ln, 0.0) * u_diffuseProduct[i];
 #endif
 #ifdef USE_SPECULAR
   // l̂ = -v̂ leaves ĥ undefined: ĥ = 0, no highlight. pow only ever sees a base in [0, 1].
   float hn = max(dot(safeNormalize(l + v), n), 0.0);
   float gate = ln > 0.0 ? 1.0 : 0.0; // the [l̂·n̂ > 0] gate
-  t.specular += gate * pow(hn, u_shininess) * u_lightSpecular[i]; // times m_s once, after the sum
+  t.specular += gate * pow(hn, u_shininess) * u_specularProduct[i];
 #endif
 }
 #endif
@@ -84,12 +80,7 @@ void addLight(const int i, vec3 positionEye, vec3 n, vec3 v, inout Terms t) {
 Terms lightingTerms(vec3 positionEye, vec3 normalEye) {
   Terms t = Terms(vec3(0.0), vec3(0.0), vec3(0.0));
 #ifdef USE_AMBIENT
-  t.ambient = u_globalAmbient;
-#if NUM_LIGHTS > 0
-  vec3 lightAmbient = vec3(0.0);
-  for (int i = 0; i < NUM_LIGHTS; ++i) lightAmbient += u_lightAmbient[i];
-  t.ambient += lightAmbient * u_materialAmbient; // Σ l_a,i·m_a = (Σ l_a,i)·m_a, componentwise
-#endif
+  t.ambient = u_ambient;
 #endif
 #if NUM_LIGHTS > 0 && (defined(USE_DIFFUSE) || defined(USE_SPECULAR))
   // A zero normal (a surface squashed edge-on) has no direction: light it as facing away.
@@ -118,13 +109,6 @@ Terms lightingTerms(vec3 positionEye, vec3 normalEye) {
 #endif
 #if NUM_LIGHTS > 7
   addLight(7, positionEye, n, v, t);
-#endif
-  // The products are componentwise, so Σ (…)·l_i·m = (Σ (…)·l_i)·m: one multiply instead of one per light.
-#ifdef USE_DIFFUSE
-  t.diffuse *= u_materialDiffuse;
-#endif
-#ifdef USE_SPECULAR
-  t.specular *= u_materialSpecular;
 #endif
 #endif
   return t;

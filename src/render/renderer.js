@@ -20,11 +20,7 @@ export class Renderer {
     this.mesh = null;
     this.stats = stats;
     this.current = null; // the program in use
-    // Packed light arrays, allocated once.
-    this.lightPos = lightArrays();
-    this.lightAmbient = lightArrays();
-    this.lightDiffuse = lightArrays();
-    this.lightSpecular = lightArrays();
+    this.lighting = lightingArrays(); // allocated once
     gl.disable(gl.DITHER);
     gl.enable(gl.DEPTH_TEST);
     gl.enable(gl.CULL_FACE); // every mesh is closed: back faces are never visible
@@ -77,30 +73,10 @@ export class Renderer {
     uniforms.set('u_projection', scene.projection);
     uniforms.set('u_modelView', scene.modelView);
     uniforms.set('u_normalMatrix', scene.normalMatrix);
-    const n = this.packLights(scene.lights);
-    uniforms.set('u_lightPosEye', this.lightPos[n]);
-    uniforms.set('u_lightAmbient', this.lightAmbient[n]);
-    uniforms.set('u_lightDiffuse', this.lightDiffuse[n]);
-    uniforms.set('u_lightSpecular', this.lightSpecular[n]);
-    uniforms.set('u_globalAmbient', scene.globalAmbient);
-    uniforms.set('u_materialAmbient', scene.material.ambient);
-    uniforms.set('u_materialDiffuse', scene.material.diffuse);
-    uniforms.set('u_materialSpecular', scene.material.specular);
-    uniforms.set('u_shininess', scene.material.shininess);
+    for (const [name, value] of writeLightingUniforms(scene, this.lighting)) uniforms.set(name, value);
 
     mesh.draw();
     this.stats.frames++;
-  }
-
-  /** Packs the enabled lights into the shared arrays; returns their count (the views to upload). */
-  packLights(lights) {
-    lights.forEach((light, i) => {
-      writeLightPosition(this.lightPos[8], i * 3, light.positionEye);
-      this.lightAmbient[8].set(light.ambient, i * 3);
-      this.lightDiffuse[8].set(light.diffuse, i * 3);
-      this.lightSpecular[8].set(light.specular, i * 3);
-    });
-    return lights.length;
   }
 }
 
@@ -120,6 +96,47 @@ export function writeLightPosition(out, offset, positionEye) {
   out[offset + 1] = y * k;
   out[offset + 2] = z * k;
   return out;
+}
+
+/**
+ * The lighting uniforms of a scene, as lighting.glsl takes them: what is the same at every pixel is
+ * computed here once, in float64, instead of in every fragment.
+ *   u_ambient            I_a = g_a + Σ l_a,i · m_a (componentwise)
+ *   u_lightPosEye[i]     see writeLightPosition()
+ *   u_diffuseProduct[i]  l_d,i · m_d
+ *   u_specularProduct[i] l_s,i · m_s
+ *   u_shininess          s
+ * @param {{lights: object[], globalAmbient: number[], material: object}} scene scene.lights are the enabled lights
+ * @param {ReturnType<typeof lightingArrays>} [arrays] where to write (from lightingArrays(); reused each frame)
+ * @returns {Array<[string, number|Float32Array]>} name and value of each uniform; arrays are views of `arrays`
+ */
+export function writeLightingUniforms({ lights, globalAmbient, material }, arrays = lightingArrays()) {
+  const { ambient, positions, diffuse, specular } = arrays;
+  for (let c = 0; c < 3; c++) {
+    let lightAmbient = 0;
+    for (const light of lights) lightAmbient += light.ambient[c];
+    ambient[c] = globalAmbient[c] + lightAmbient * material.ambient[c];
+  }
+  lights.forEach((light, i) => {
+    writeLightPosition(positions[MAX_LIGHTS], 3 * i, light.positionEye);
+    for (let c = 0; c < 3; c++) {
+      diffuse[MAX_LIGHTS][3 * i + c] = light.diffuse[c] * material.diffuse[c];
+      specular[MAX_LIGHTS][3 * i + c] = light.specular[c] * material.specular[c];
+    }
+  });
+  const n = lights.length;
+  return [
+    ['u_ambient', ambient],
+    ['u_lightPosEye', positions[n]],
+    ['u_diffuseProduct', diffuse[n]],
+    ['u_specularProduct', specular[n]],
+    ['u_shininess', material.shininess],
+  ];
+}
+
+/** The float32 arrays writeLightingUniforms() fills: each light array with a view of its first n vec3s for each n. */
+export function lightingArrays() {
+  return { ambient: new Float32Array(3), positions: lightArrays(), diffuse: lightArrays(), specular: lightArrays() };
 }
 
 /** One array for up to MAX_LIGHTS vec3s, and a view of its first n for each n (allocated once). */

@@ -86,13 +86,10 @@ function installProbe(page) {
 /** Runs lightingTerms() of shaders/lighting.glsl on the GPU for each case; returns [ambient, diffuse, specular]. */
 function gpuTerms(page, cases) {
   return page.evaluate(async (cases) => {
-    const { writeLightPosition } = await import('/src/render/renderer.js');
+    const { writeLightingUniforms } = await import('/src/render/renderer.js');
     const fragment = 'uniform vec3 u_p;\nuniform vec3 u_n;\nout vec4 color;\n' +
       'void main() {\n  Terms t = lightingTerms(u_p, u_n);\n  int i = int(gl_FragCoord.x);\n  color = vec4(i == 0 ? t.ambient : i == 1 ? t.diffuse : t.specular, 1.0);\n}\n';
     return cases.map(({ p, n, scene }) => {
-      const pack = (key) => new Float32Array(scene.lights.flatMap((l) => l[key].slice(0, 3)));
-      const positions = new Float32Array(3 * scene.lights.length);
-      scene.lights.forEach((l, i) => writeLightPosition(positions, 3 * i, l.positionEye)); // as the renderer uploads them
       // One variant per case: every term compiled in, the case's lights and types.
       const [{ rgb, error }] = window.probe({
         fragment,
@@ -102,13 +99,7 @@ function gpuTerms(page, cases) {
           `LIGHT_POINT_MASK ${scene.lights.reduce((m, l, i) => m | (l.positionEye[3] === 1 ? 1 << i : 0), 0)}`,
           'USE_AMBIENT', 'USE_DIFFUSE', 'USE_SPECULAR',
         ],
-        draws: [{
-          u_p: p, u_n: n, u_lightPosEye: positions,
-          u_lightAmbient: pack('ambient'), u_lightDiffuse: pack('diffuse'), u_lightSpecular: pack('specular'),
-          u_globalAmbient: scene.globalAmbient, u_materialAmbient: scene.material.ambient,
-          u_materialDiffuse: scene.material.diffuse, u_materialSpecular: scene.material.specular,
-          u_shininess: scene.material.shininess,
-        }],
+        draws: [{ u_p: p, u_n: n, ...Object.fromEntries(writeLightingUniforms(scene)) }], // as the renderer uploads them
       });
       return { terms: rgb, error };
     });
