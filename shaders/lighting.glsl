@@ -3,6 +3,7 @@
 //   I_a = g_a + Σ l_a,i · m_a
 //   I_d = Σ max(l̂_i · n̂, 0) · l_d,i · m_d
 //   I_s = Σ [l̂_i · n̂ > 0] · max(ĥ_i · n̂, 0)^s · l_s,i · m_s,   ĥ_i = normalize(l̂_i + v̂),  v̂ = normalize(-p_eye)
+//         (or, with PHONG_SPECULAR, max(r̂_i · v̂, 0)^s with r̂_i = 2(n̂·l̂_i)n̂ − l̂_i)
 // The CPU copy of this equation (float64) must stay term for term the same.
 //
 // What is the same at every pixel comes from the CPU (writeLightingUniforms() in src/render/renderer.js):
@@ -14,6 +15,7 @@
 //   NUM_LIGHTS        enabled lights, 0 to 8, packed first
 //   LIGHT_POINT_MASK  bit i set: light i is a point light; clear: a directional light
 //   USE_AMBIENT, USE_DIFFUSE, USE_SPECULAR   the terms that are on and can be non-zero
+//   PHONG_SPECULAR    the specular term with r̂·v̂ (Phong) instead of ĥ·n̂ (Blinn, the lecture's)
 #ifndef NUM_LIGHTS
 #define NUM_LIGHTS 0
 #endif
@@ -67,10 +69,15 @@ void addLight(const int i, vec3 positionEye, vec3 n, vec3 v, inout Terms t) {
   t.diffuse += max(ln, 0.0) * u_diffuseProduct[i];
 #endif
 #ifdef USE_SPECULAR
-  // l̂ = -v̂ leaves ĥ undefined: ĥ = 0, no highlight. pow only ever sees a base in [0, 1].
-  float hn = max(dot(safeNormalize(l + v), n), 0.0);
-  float gate = ln > 0.0 ? 1.0 : 0.0; // the [l̂·n̂ > 0] gate
-  t.specular += gate * pow(hn, u_shininess) * u_specularProduct[i];
+#ifdef PHONG_SPECULAR
+  // Phong: r̂ = 2(n̂·l̂)n̂ − l̂, the reflection of l̂ about n̂, against v̂.
+  float base = max(dot(2.0 * ln * n - l, v), 0.0);
+#else
+  // Blinn: ĥ against n̂. l̂ = -v̂ leaves ĥ undefined: ĥ = 0, no highlight.
+  float base = max(dot(safeNormalize(l + v), n), 0.0);
+#endif
+  float gate = ln > 0.0 ? 1.0 : 0.0; // the [l̂·n̂ > 0] gate; pow only ever sees a base in [0, 1]
+  t.specular += gate * pow(base, u_shininess) * u_specularProduct[i];
 #endif
 }
 #endif

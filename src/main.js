@@ -1,13 +1,11 @@
 // The browser shell: wires the URL, the controls, the state, the renderer and window.demo together.
 // Everything it calls is testable without it; it holds no logic of its own beyond the wiring.
-import vertexSource from '../shaders/phong.vert?raw';
-import fragmentSource from '../shaders/phong.frag?raw';
-import lightingChunk from '../shaders/lighting.glsl?raw';
 import { validate } from './scene/state.js';
 import { PRESETS, presetState } from './scene/presets.js';
 import { decodeHash, encodeHash } from './scene/url.js';
 import { SceneBuilder } from './scene/scene.js';
 import { Renderer } from './render/renderer.js';
+import { PHONG_SHADERS } from './render/shaders.js';
 import { FrameScheduler } from './render/schedule.js';
 import { ShaderError } from './gl/program.js';
 import { createControls } from './ui/controls.js';
@@ -45,7 +43,7 @@ const gl = canvas.getContext('webgl2', {
   alpha: false,
   premultipliedAlpha: false,
 });
-const shaders = { vertex: vertexSource, fragment: fragmentSource, chunks: { lighting: lightingChunk } };
+const shaders = PHONG_SHADERS;
 let renderer = gl ? new Renderer(gl, shaders) : null;
 const scheduler = new FrameScheduler(drawFrame);
 /** Standing warnings about this browser, shown above the messages of the latest change. */

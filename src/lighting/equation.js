@@ -11,6 +11,58 @@
  */
 
 /**
+ * One light's vectors and factors at a surface point: l̂, l̂·n̂, the specular model's vector (ĥ for
+ * Blinn, r̂ for Phong) and max(ĥ·n̂, 0)^s or max(r̂·v̂, 0)^s. Factors are 0 where the light adds nothing.
+ * @param {{positionEye: number[]}} light
+ * @param {number[]} p p_eye
+ * @param {number[]} n n̂ (unit, or zero)
+ * @param {number[]} v v̂ (unit)
+ * @param {number} shininess s
+ * @param {'blinn'|'phong'} model
+ * @returns {{l: number[], ln: number, diffuse: number, specularVector: number[], specular: number}}
+ */
+export function lightFactors(light, p, n, v, shininess, model = 'blinn') {
+  const [lx0, ly0, lz0, w] = light.positionEye;
+  const t = w === 0 ? [lx0, ly0, lz0] : [lx0 - p[0], ly0 - p[1], lz0 - p[2]];
+  const lLen = Math.hypot(t[0], t[1], t[2]);
+  const none = { l: [0, 0, 0], ln: 0, diffuse: 0, specularVector: [0, 0, 0], specular: 0 };
+  if (lLen === 0) return none; // no direction: a point light at the surface, or a zero direction
+  const l = [t[0] / lLen, t[1] / lLen, t[2] / lLen];
+  const ln = dot(l, n);
+  let specularVector;
+  let base;
+  if (model === 'phong') {
+    // r̂ = 2(n̂·l̂)n̂ − l̂, the reflection of l̂ about n̂ (already unit length).
+    specularVector = [2 * ln * n[0] - l[0], 2 * ln * n[1] - l[1], 2 * ln * n[2] - l[2]];
+    base = dot(specularVector, v);
+  } else {
+    const h = [l[0] + v[0], l[1] + v[1], l[2] + v[2]];
+    const hLen = Math.hypot(h[0], h[1], h[2]);
+    // l̂ = -v̂ leaves ĥ undefined: ĥ = 0, no highlight.
+    specularVector = hLen > 0 ? [h[0] / hLen, h[1] / hLen, h[2] / hLen] : [0, 0, 0];
+    base = dot(specularVector, n);
+  }
+  if (ln <= 0) return { l, ln, diffuse: 0, specularVector, specular: 0 }; // the [l̂·n̂ > 0] gate
+  return { l, ln, diffuse: ln, specularVector, specular: Math.max(base, 0) ** shininess };
+}
+
+const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+
+/**
+ * n̂ and v̂ at a surface point, with the shader's guards: a zero normal stays zero (it faces no
+ * light), and a point at the eye looks along +z.
+ * @param {ArrayLike<number>} positionEye
+ * @param {ArrayLike<number>} normalEye any length
+ */
+export function surfaceVectors(positionEye, normalEye) {
+  const nLen = Math.hypot(normalEye[0], normalEye[1], normalEye[2]);
+  const n = nLen > 0 ? [normalEye[0] / nLen, normalEye[1] / nLen, normalEye[2] / nLen] : [0, 0, 0];
+  const pLen = Math.hypot(positionEye[0], positionEye[1], positionEye[2]);
+  const v = pLen > 0 ? [-positionEye[0] / pLen, -positionEye[1] / pLen, -positionEye[2] / pLen] : [0, 0, 1];
+  return { p: [positionEye[0], positionEye[1], positionEye[2]], n, v };
+}
+
+/**
  * Each term of the equation at one surface point, before the clamp.
  * @param {{ambient: number[], diffuse: number[], specular: number[]}} out three RGB arrays, overwritten
  * @param {ArrayLike<number>} positionEye p_eye
@@ -19,46 +71,45 @@
  * @returns out
  */
 export function lightingTerms(out, positionEye, normalEye, scene) {
-  const [px, py, pz] = positionEye;
-  const nLen = Math.hypot(normalEye[0], normalEye[1], normalEye[2]);
-  const nx = nLen > 0 ? normalEye[0] / nLen : 0;
-  const ny = nLen > 0 ? normalEye[1] / nLen : 0;
-  const nz = nLen > 0 ? normalEye[2] / nLen : 0;
-  const pLen = Math.hypot(px, py, pz);
-  const vx = pLen > 0 ? -px / pLen : 0;
-  const vy = pLen > 0 ? -py / pLen : 0;
-  const vz = pLen > 0 ? -pz / pLen : 1;
-
+  const { p, n, v } = surfaceVectors(positionEye, normalEye);
   const { material } = scene;
   const a = out.ambient;
   const d = out.diffuse;
   const s = out.specular;
   for (let c = 0; c < 3; c++) { a[c] = scene.globalAmbient[c]; d[c] = 0; s[c] = 0; }
-
   for (const light of scene.lights) {
     for (let c = 0; c < 3; c++) a[c] += light.ambient[c] * material.ambient[c];
-    const [lx0, ly0, lz0, w] = light.positionEye;
-    const tx = w === 0 ? lx0 : lx0 - px;
-    const ty = w === 0 ? ly0 : ly0 - py;
-    const tz = w === 0 ? lz0 : lz0 - pz;
-    const lLen = Math.hypot(tx, ty, tz);
-    if (lLen === 0) continue; // no direction: a point light at the surface, or a zero direction
-    const lx = tx / lLen;
-    const ly = ty / lLen;
-    const lz = tz / lLen;
-    const ln = lx * nx + ly * ny + lz * nz;
-    if (ln <= 0) continue; // the [l̂·n̂ > 0] gate
-    for (let c = 0; c < 3; c++) d[c] += ln * light.diffuse[c] * material.diffuse[c];
-    const hx = lx + vx;
-    const hy = ly + vy;
-    const hz = lz + vz;
-    const hLen = Math.hypot(hx, hy, hz);
-    if (hLen === 0) continue; // l̂ = -v̂ leaves ĥ undefined
-    const hn = Math.max((hx * nx + hy * ny + hz * nz) / hLen, 0);
-    const k = hn ** material.shininess;
-    for (let c = 0; c < 3; c++) s[c] += k * light.specular[c] * material.specular[c];
+    const k = lightFactors(light, p, n, v, material.shininess, scene.specularModel);
+    for (let c = 0; c < 3; c++) {
+      d[c] += k.diffuse * light.diffuse[c] * material.diffuse[c];
+      s[c] += k.specular * light.specular[c] * material.specular[c];
+    }
   }
   return out;
+}
+
+/**
+ * Everything behind one pixel's colour, for the pixel inspector: the vectors, each light's terms, the
+ * sums and the clamped result (the same numbers shade() computes).
+ * @param {ArrayLike<number>} positionEye
+ * @param {ArrayLike<number>} normalEye
+ * @param {LightingInputs} scene
+ */
+export function explainShading(positionEye, normalEye, scene) {
+  const { p, n, v } = surfaceVectors(positionEye, normalEye);
+  const { material } = scene;
+  const times = (k, a, b) => [0, 1, 2].map((c) => k * a[c] * b[c]);
+  const lights = scene.lights.map((light) => {
+    const k = lightFactors(light, p, n, v, material.shininess, scene.specularModel);
+    return {
+      ...k,
+      ambient: times(1, light.ambient, material.ambient),
+      diffuseTerm: times(k.diffuse, light.diffuse, material.diffuse),
+      specularTerm: times(k.specular, light.specular, material.specular),
+    };
+  });
+  const terms = lightingTerms(newTerms(), positionEye, normalEye, scene);
+  return { p, n, v, lights, terms, color: shade([0, 0, 0], positionEye, normalEye, scene) };
 }
 
 /**

@@ -17,7 +17,7 @@ export class Renderer {
     this.gl = gl;
     this.shaders = shaders;
     this.programs = new Map(); // variant key -> {program, uniforms}
-    this.mesh = null;
+    this.meshes = new Map(); // "kind:segments" -> MeshBuffers, for the meshes of the latest frame
     this.stats = stats;
     this.current = null; // the program in use
     this.lighting = lightingArrays(); // allocated once
@@ -45,25 +45,36 @@ export class Renderer {
     return entry;
   }
 
-  /** Rebuilds the mesh buffers only when the mesh kind or segment count changed. */
+  /** The buffers of a mesh, built only when the mesh kind or segment count is new. */
   useMesh({ kind, segments }) {
-    if (this.mesh && this.mesh.kind === kind && this.mesh.segments === segments) return this.mesh;
-    this.mesh?.dispose();
-    this.mesh = new MeshBuffers(this.gl, createMesh(kind, segments));
-    this.stats.meshBuilds++;
-    return this.mesh;
+    const key = `${kind}:${segments}`;
+    let mesh = this.meshes.get(key);
+    if (!mesh) {
+      mesh = new MeshBuffers(this.gl, createMesh(kind, segments));
+      this.meshes.set(key, mesh);
+      this.stats.meshBuilds++;
+    }
+    return mesh;
+  }
+
+  /** Frees the buffers of meshes the scene no longer draws. */
+  releaseMeshes(objects) {
+    for (const [key, mesh] of this.meshes) {
+      if (!objects.some(({ mesh: m }) => `${m.kind}:${m.segments}` === key)) {
+        mesh.dispose();
+        this.meshes.delete(key);
+      }
+    }
   }
 
   /** @param {ReturnType<import('../scene/scene.js').buildScene>} scene */
   draw(scene) {
     const { gl } = this;
     const { program, uniforms } = this.variant(variantOf(scene));
-    const mesh = this.useMesh(scene.mesh);
 
     gl.viewport(0, 0, scene.viewport[0], scene.viewport[1]);
     gl.clearColor(...scene.background);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    gl.frontFace(scene.frontFace > 0 ? gl.CCW : gl.CW);
     if (this.current !== program) {
       gl.useProgram(program);
       this.current = program;
@@ -71,11 +82,15 @@ export class Renderer {
 
     // Uniforms the variant compiled out are unknown to `uniforms` and cost nothing.
     uniforms.set('u_projection', scene.projection);
-    uniforms.set('u_modelView', scene.modelView);
-    uniforms.set('u_normalMatrix', scene.normalMatrix);
     for (const [name, value] of writeLightingUniforms(scene, this.lighting)) uniforms.set(name, value);
-
-    mesh.draw();
+    for (const object of scene.objects) {
+      gl.frontFace(object.frontFace > 0 ? gl.CCW : gl.CW);
+      uniforms.set('u_modelView', object.modelView);
+      uniforms.set('u_normalMatrix', object.normalMatrix);
+      uniforms.set('u_correctNormalMatrix', object.correctNormalMatrix);
+      this.useMesh(object.mesh).draw();
+    }
+    this.releaseMeshes(scene.objects);
     this.stats.frames++;
   }
 }

@@ -1,7 +1,8 @@
-// From a validated state and a viewport to what the renderer draws: the matrices (built with the
-// lecture's matrix stack) and the enabled lights in eye coordinates. Pure and DOM-free, so node tests
-// and the reference renderer use exactly what the GPU gets.
-import { mat4, vec4 } from 'gl-matrix';
+// From a validated state and a viewport to what the renderer draws: the objects and their matrices
+// (built with the lecture's matrix stack, every operation recorded for the page's listing) and the
+// enabled lights in eye coordinates. Pure and DOM-free, so node tests and the reference renderer use
+// exactly what the GPU gets.
+import { mat3, mat4, vec4 } from 'gl-matrix';
 import { MatrixStack } from '../math/matrix-stack.js';
 import { isSimilarity, normalMatrix, orientation, similarityNormalMatrix } from '../math/normal-matrix.js';
 
@@ -12,7 +13,7 @@ export const CAMERA = Object.freeze({
   fovy: Math.PI / 4,
   near: 0.1,
   far: 100,
-  eye: [0, 0, 4],
+  distance: 4, // from the target; state.camera turns the eye around it
   target: [0, 0, 0],
   up: [0, 1, 0],
 });
@@ -24,52 +25,106 @@ const X = [1, 0, 0];
 const Y = [0, 1, 0];
 const Z = [0, 0, 1];
 const DEG = Math.PI / 180;
+const IDENTITY3 = Object.freeze([1, 0, 0, 0, 1, 0, 0, 0, 1]);
+
+/**
+ * The eye position in world space: CAMERA.distance from the target, turned by yaw about +y and then
+ * pitch up. Yaw 0, pitch 0 is (0, 0, 4).
+ * @param {{yaw: number, pitch: number}} camera degrees
+ */
+export function cameraEye({ yaw, pitch }) {
+  const d = CAMERA.distance;
+  return [
+    d * Math.sin(yaw * DEG) * Math.cos(pitch * DEG),
+    d * Math.sin(pitch * DEG),
+    d * Math.cos(yaw * DEG) * Math.cos(pitch * DEG),
+  ];
+}
 
 /**
  * The view matrix V (world → eye).
  * @param {mat4} out
+ * @param {{yaw: number, pitch: number}} [camera] state.camera
  * @returns {mat4} out
  */
-export function viewMatrix(out) {
-  return mat4.lookAt(out, CAMERA.eye, CAMERA.target, CAMERA.up);
+export function viewMatrix(out, camera = { yaw: 0, pitch: 0 }) {
+  return mat4.lookAt(out, cameraEye(camera), CAMERA.target, CAMERA.up);
 }
 
+const f = (v) => String(Math.round(v * 1000) / 1000);
+const triple = (v) => v.map(f).join(', ');
+
 /**
- * Builds MV = V · T · Rx · Ry · Rz · S on a matrix stack, as the lecture's render() does.
+ * Places the scene's objects on a matrix stack, as the lecture's render() does: load V, then the
+ * scene's transform T · Rx · Ry · Rz · S · R₂, then for the arm scene a base and an arm drawn between
+ * push() and pop(). Every operation is recorded with the matrix it leaves on top of the stack.
  * @param {MatrixStack} ms
- * @param {mat4} view
- * @param {object} transform state.transform
- * @returns {mat4} ms.current() (live: copy it to keep it)
+ * @param {mat4} view V
+ * @param {object} state a valid state
+ * @returns {{objects: {name: string, mesh: {kind: string, segments: number}, modelView: Float32Array}[],
+ *   operations: {text: string, depth: number, matrix: number[]}[]}}
  */
-export function modelView(ms, view, transform) {
-  ms.load(view);
-  ms.translate(transform.translate);
-  ms.rotate(transform.rotate[0] * DEG, X);
-  ms.rotate(transform.rotate[1] * DEG, Y);
-  ms.rotate(transform.rotate[2] * DEG, Z);
-  ms.scale(transform.scale);
-  return ms.current();
+export function placeObjects(ms, view, state) {
+  const operations = [];
+  const objects = [];
+  const note = (text) => operations.push({ text, depth: ms.depth, matrix: asUploaded(ms.current()) });
+  const rotate = (degrees, axis, name) => {
+    if (degrees !== 0) { ms.rotate(degrees * DEG, axis); note(`rotate(${f(degrees)}°, ${name})`); }
+  };
+  const draw = (name, mesh) => {
+    // The GPU draws with the float32 MV, so N is derived from exactly those numbers.
+    objects.push({ name, mesh: { kind: mesh.kind, segments: mesh.segments }, modelView: Float32Array.from(ms.current()) });
+    note(`draw ${name} (${mesh.kind})`);
+  };
+  const { translate, rotate: r, scale, preRotate: r2 } = state.transform;
+
+  ms.load(view); note('load V');
+  if (translate.some((v) => v !== 0)) { ms.translate(translate); note(`translate(${triple(translate)})`); }
+  rotate(r[0], X, 'x'); rotate(r[1], Y, 'y'); rotate(r[2], Z, 'z');
+  if (scale.some((v) => v !== 1)) { ms.scale(scale); note(`scale(${triple(scale)})`); }
+  rotate(r2[0], X, 'x'); rotate(r2[1], Y, 'y'); rotate(r2[2], Z, 'z');
+
+  if (state.scene === 'single') {
+    draw('object', state.mesh);
+    return { objects, operations };
+  }
+  // The arm: a flat base, and on top of it a joint that turns an arm (the scene's mesh, stretched).
+  rotate(state.arm.base, Y, 'y');
+  ms.push(); note('push');
+  ms.translate([0, -0.95, 0]); note('translate(0, -0.95, 0)');
+  ms.scale([0.9, 0.2, 0.9]); note('scale(0.9, 0.2, 0.9)');
+  draw('base', { kind: 'cube', segments: 1 });
+  ms.pop(); note('pop');
+  ms.translate([0, -0.75, 0]); note('translate(0, -0.75, 0)');
+  rotate(state.arm.elbow, Z, 'z');
+  ms.translate([0, 0.8, 0]); note('translate(0, 0.8, 0)');
+  ms.push(); note('push');
+  ms.scale([0.25, 0.8, 0.25]); note('scale(0.25, 0.8, 0.25)');
+  draw('arm', state.mesh);
+  ms.pop(); note('pop');
+  return { objects, operations };
 }
 
 /**
- * Builds scenes frame after frame, recomputing the projection only when the viewport changed and MV and N
- * only when the transform changed. `stats` counts that work, so tests can prove it is skipped.
+ * Builds scenes frame after frame, recomputing the projection only when the viewport changed and the
+ * objects' MV and N only when the placement (transform, scene, arm, camera, normal-matrix mode)
+ * changed. `stats` counts that work, so tests can prove it is skipped.
  */
 export class SceneBuilder {
   constructor() {
-    this.view = viewMatrix(new Float64Array(16));
     this.stack = new MatrixStack();
     this.viewport = null;
-    this.transform = null;
+    this.placementKey = null;
     this.projection = null;
-    this.matrices = null; // {modelView, normalMatrix, frontFace}
+    this.placement = null; // {view, objects, operations}
     this.stats = { projections: 0, modelViews: 0, similarities: 0 };
   }
 
   /**
    * Everything a frame needs, as plain numbers. Matrices are float32 (what is uploaded); lights are the
    * enabled ones only, in eye coordinates: `positionEye` has w = 1 for a point light and w = 0 for a
-   * directional one (the direction toward the light).
+   * directional one (the direction toward the light). `objects` are drawn in order; the top-level
+   * mesh, modelView, normalMatrix and frontFace are the first object's.
    * @param {object} state a valid state
    * @param {[number, number]} viewport drawing-buffer size in pixels
    */
@@ -80,13 +135,15 @@ export class SceneBuilder {
       this.projection = asUploaded(mat4.perspective(new Float64Array(16), CAMERA.fovy, width / height, CAMERA.near, CAMERA.far));
       this.stats.projections++;
     }
-    if (!this.transform || !sameTransform(this.transform, state.transform)) {
-      this.transform = structuredClone(state.transform);
-      this.matrices = this.transformMatrices(state.transform);
+    const key = JSON.stringify([state.transform, state.scene, state.arm, state.camera, state.view.normalMatrix, state.mesh]);
+    if (key !== this.placementKey) {
+      this.placementKey = key;
+      this.placement = this.place(state);
     }
+    const { view, objects, operations } = this.placement;
     const lights = state.lights.filter((l) => l.enabled).map((l) => {
       const w = l.type === 'point' ? 1 : 0;
-      const eye = vec4.transformMat4(new Float64Array(4), [...l.position, w], this.view);
+      const eye = vec4.transformMat4(new Float64Array(4), [...l.position, w], view);
       return {
         type: l.type,
         positionEye: asUploaded(eye),
@@ -95,42 +152,57 @@ export class SceneBuilder {
         specular: l.specular.slice(),
       };
     });
+    const first = objects[0];
     return {
       viewport: [width, height],
       background: BACKGROUND.slice(),
       projection: this.projection,
-      ...this.matrices,
+      viewMatrix: asUploaded(view),
+      objects,
+      operations,
+      mesh: first.mesh,
+      modelView: first.modelView,
+      normalMatrix: first.normalMatrix,
+      frontFace: first.frontFace,
       lights,
       globalAmbient: state.globalAmbient.slice(),
       material: { ...state.material, ambient: state.material.ambient.slice(), diffuse: state.material.diffuse.slice(), specular: state.material.specular.slice() },
       terms: { ...state.terms },
+      specularModel: state.specularModel,
       shading: state.shading,
-      mesh: { kind: state.mesh.kind, segments: state.mesh.segments },
+      output: state.view.output,
+      view: { ...state.view },
     };
   }
 
-  transformMatrices(transform) {
+  /** The view matrix and every object with its MV, N (correct, naive, and the one used) and front face. */
+  place(state) {
     this.stats.modelViews++;
-    // The GPU draws with the float32 MV, so N is derived from exactly those numbers.
-    const mv = Float32Array.from(modelView(this.stack, this.view, transform));
-    // A similarity (rotation, translation, uniform scale, mirror) has N = M up to a positive factor.
-    const similar = isSimilarity(mv);
-    if (similar) this.stats.similarities++;
-    const normal = similar ? similarityNormalMatrix(new Float64Array(9), mv) : normalMatrix(new Float64Array(9), mv);
+    const view = viewMatrix(new Float64Array(16), state.camera);
+    const { objects, operations } = placeObjects(this.stack, view, state);
     return {
-      modelView: asUploaded(mv),
-      normalMatrix: asUploaded(normal),
-      // +1: counter-clockwise triangles face the viewer; -1: M mirrors space, so clockwise ones do.
-      frontFace: orientation(mv),
+      view,
+      operations,
+      objects: objects.map(({ name, mesh, modelView: mv }) => {
+        // A similarity (rotation, translation, uniform scale, mirror) has N = M up to a positive factor.
+        const similar = isSimilarity(mv);
+        if (similar) this.stats.similarities++;
+        const correct = asUploaded(similar ? similarityNormalMatrix(new Float64Array(9), mv) : normalMatrix(new Float64Array(9), mv));
+        const naive = asUploaded(mat3.fromMat4(new Float64Array(9), mv));
+        const used = { correct, naive, object: IDENTITY3.slice() }[state.view.normalMatrix];
+        return {
+          name,
+          mesh,
+          modelView: asUploaded(mv),
+          normalMatrix: used,
+          correctNormalMatrix: correct,
+          naiveNormalMatrix: naive,
+          // +1: counter-clockwise triangles face the viewer; -1: M mirrors space, so clockwise ones do.
+          frontFace: orientation(mv),
+        };
+      }),
     };
   }
-}
-
-function sameTransform(a, b) {
-  for (const key of ['translate', 'rotate', 'scale']) {
-    for (let i = 0; i < 3; i++) if (!Object.is(a[key][i], b[key][i])) return false;
-  }
-  return true;
 }
 
 /** A one-off scene (tests, the reference renderer): see SceneBuilder.build. */

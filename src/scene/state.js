@@ -28,10 +28,24 @@ export const SCHEMA = record({
     kind: oneOf(MESH_KINDS, 'sphere'),
     segments: number(3, 512, 64, true),
   }),
+  // The object (or, in the arm scene, the whole arm): MV = V · T · R · S · R₂, R = Rx·Ry·Rz in degrees.
+  // preRotate R₂ turns the object before it is scaled, so M can be any R₁·S·R₂.
   transform: record({
     translate: vector(-5, 5, [0, 0, 0]),
-    rotate: vector(-360, 360, [0, 0, 0]), // degrees, applied as MV = V · T · Rx · Ry · Rz · S
+    rotate: vector(-360, 360, [0, 0, 0]),
     scale: vector(-4, 4, [1, 1, 1]),
+    preRotate: vector(-360, 360, [0, 0, 0]),
+  }),
+  // 'single': one object. 'arm': a base and an arm placed with push/pop on the matrix stack.
+  scene: oneOf(['single', 'arm'], 'single'),
+  arm: record({
+    base: number(-180, 180, 30),  // the base's turn about its vertical axis, degrees
+    elbow: number(-150, 150, 40), // the arm's angle at the joint, degrees
+  }),
+  // The camera orbits the origin at a fixed distance: V = lookAt(eye(yaw, pitch), origin, +y).
+  camera: record({
+    yaw: number(-180, 180, 0),
+    pitch: number(-85, 85, 0),
   }),
   globalAmbient: color([0.05, 0.05, 0.05]),
   material: record({
@@ -42,7 +56,19 @@ export const SCHEMA = record({
   }),
   lights: list(LIGHT_SCHEMA, MAX_LIGHTS, [defaults(LIGHT_SCHEMA)]),
   terms: record({ ambient: flag(true), diffuse: flag(true), specular: flag(true) }),
+  // 'blinn': max(ĥ·n̂, 0)^s, the lecture's half-angle form. 'phong': max(r̂·v̂, 0)^s, r̂ the reflected l̂.
+  specularModel: oneOf(['blinn', 'phong'], 'blinn'),
   shading: oneOf(['fragment', 'vertex'], 'fragment'),
+  // Teaching views.
+  view: record({
+    // The matrix the normals are transformed with: 'correct' N = (M⁻¹)ᵀ, 'naive' M itself,
+    // 'object' none (object-space normals used as if they were eye-space ones).
+    normalMatrix: oneOf(['correct', 'naive', 'object'], 'correct'),
+    // 'shaded': the lighting; 'normal-error': the angle between the normal used and the correct one.
+    output: oneOf(['shaded', 'normal-error'], 'shaded'),
+    normals: flag(false), // per-vertex normals as lines, the correct and the naive ones
+    axes: flag(false),    // object, world and eye axes
+  }),
 });
 
 /** The schema's defaults as a fresh state object. */

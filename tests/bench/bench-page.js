@@ -2,10 +2,8 @@
 // three.js' MeshPhongMaterial, each on its own 512×512 canvas, timed frame by frame in one browser,
 // interleaved. Every frame ends with a 1-pixel readPixels, so the GPU's work is inside the time.
 import * as THREE from 'three';
-import vertexSource from '../../shaders/phong.vert?raw';
-import fragmentSource from '../../shaders/phong.frag?raw';
-import lightingChunk from '../../shaders/lighting.glsl?raw';
 import { Renderer } from '../../src/render/renderer.js';
+import { PHONG_SHADERS } from '../../src/render/shaders.js';
 import { SceneBuilder } from '../../src/scene/scene.js';
 import { validate } from '../../src/scene/state.js';
 import { createMesh } from '../../src/scene/meshes.js';
@@ -51,7 +49,7 @@ threeCamera.position.set(0, 0, 4);
 threeCamera.lookAt(0, 0, 0);
 
 function setUp(state) {
-  renderer = new Renderer(oursGl, { vertex: vertexSource, fragment: fragmentSource, chunks: { lighting: lightingChunk } });
+  renderer = new Renderer(oursGl, PHONG_SHADERS);
   builder = new SceneBuilder();
   const mesh = createMesh(state.mesh.kind, state.mesh.segments);
   floorMesh?.dispose();

@@ -16,7 +16,7 @@ test('an unknown chunk or a missing #version is an error, not a silent gap', () 
 });
 
 test('the real shaders build in both shading modes with the lighting chunk inside', () => {
-  const chunks = { lighting: shader('lighting.glsl') };
+  const chunks = { lighting: shader('lighting.glsl'), 'normal-error': shader('normal-error.glsl') };
   for (const defines of [[], ['PER_VERTEX']]) {
     const vert = buildSource(shader('phong.vert'), defines, chunks);
     const frag = buildSource(shader('phong.frag'), defines, chunks);
@@ -34,5 +34,5 @@ test('the lighting is computed in highp in the fragment shader', () => {
   // SwiftShader computes mediump in float32 anyway (while reporting 10 bits), so the pictures cannot
   // catch a mediump lighting shader there; a GPU with real half floats would draw wrong highlights.
   assert.match(shader('phong.frag'), /^precision highp float;$/m);
-  assert.doesNotMatch(shader('phong.frag') + shader('lighting.glsl'), /mediump|lowp/);
+  assert.doesNotMatch(shader('phong.frag') + shader('lighting.glsl') + shader('normal-error.glsl'), /mediump|lowp/);
 });
