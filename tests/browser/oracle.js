@@ -7,7 +7,7 @@ import path from 'node:path';
 import { PNG } from 'pngjs';
 import { renderReference, to8bit } from '../../src/reference/rasterizer.js';
 import { compareImages, coverageOf, edgeBand, errorHeatmap } from '../../src/reference/metrics.js';
-import { OUTPUT_DIR, openPage, screenshotCanvas } from './harness.js';
+import { OUTPUT_DIR, openPage, readCanvasPixels } from './harness.js';
 
 /** Interior tolerance, in 8-bit levels per channel: one rounding step of the 8-bit output. */
 export const INTERIOR_MAX = 1;
@@ -53,7 +53,9 @@ export async function compareCanvas(target, name) {
     scene: window.demo.scene(),
     glError: document.getElementById('view').getContext('webgl2').getError(),
   }));
-  const gpu = await screenshotCanvas(page);
+  // The drawing buffer itself (byte for byte the screenshot, see page.test.js), without the DOM on top
+  // of the canvas, such as the pixel inspector's marker.
+  const gpu = await readCanvasPixels(page);
   const reference = renderReference(scene, { subpixelBits });
   const band = edgeBand(size, size, coverageOf(gpu.data, scene.background.map(to8bit)), reference);
   let interior = band.map((b) => 1 - b);

@@ -1,5 +1,6 @@
 // Seeded random scenes for the accuracy tests: every mesh and shading mode, 1 to 8 lights of both
-// types, shininess from 1 to 2048, non-uniform, zero and negative scales. Valid by construction.
+// types, shininess from 1 to 2048, non-uniform, zero and negative scales, both specular models, every
+// normal-matrix mode, the error view, the arm scene and camera orbits. Valid by construction.
 import { MESH_KINDS } from '../../src/scene/meshes.js';
 import { MAX_LIGHTS, validate } from '../../src/scene/state.js';
 import { random } from './random.js';
@@ -42,6 +43,16 @@ export function randomState(seed) {
     terms: { ambient: r() < 0.85, diffuse: r() < 0.85, specular: r() < 0.85 },
     shading: pick(['fragment', 'vertex']),
   };
+  // The teaching modes, drawn after everything above so the earlier fields of a seed never change.
+  const angles = (p, max) => [0, 1, 2].map(() => (r() < p ? round(range(-max, max), 1) : 0));
+  Object.assign(patch, {
+    specularModel: pick(['blinn', 'phong']),
+    view: { normalMatrix: pick(['correct', 'correct', 'naive', 'object']), output: r() < 0.15 ? 'normal-error' : 'shaded' },
+    scene: r() < 0.2 ? 'arm' : 'single',
+    arm: { base: round(range(-180, 180), 1), elbow: round(range(-150, 150), 1) },
+    camera: r() < 0.3 ? { yaw: round(range(-180, 180), 1), pitch: round(range(-85, 85), 1) } : { yaw: 0, pitch: 0 },
+  });
+  patch.transform.preRotate = angles(0.3, 180);
   const { state, messages } = validate(patch);
   if (messages.length) throw new Error(`randomState(${seed}) made an invalid state: ${messages.join('; ')}`);
   return state;
