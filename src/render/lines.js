@@ -1,0 +1,274 @@
+// Line overlays drawn after the shaded object, with its depth buffer: per-vertex normals transformed
+// by the normal matrix N = (M⁻¹)ᵀ and by the naive M, in two colours, and x/y/z axes (the object's,
+// the world's, and a fixed eye-space gizmo in the lower-left corner). Shaders: shaders/lines.vert/.frag.
+//
+// Each kind of draw ("slot": correct, naive, object, world, eye) has its own linked copy of the
+// program, so each keeps its own uniform values: a frame where nothing changed makes no uniform calls
+// (with one object; several objects' normals share their slots). The axes use the AXES variant, with
+// a per-vertex colour in their 6-vertex buffer and u_color as a tint.
+import { mat3, mat4 } from 'gl-matrix';
+import { buildSource, createProgram } from '../gl/program.js';
+import { Uniforms } from '../gl/uniforms.js';
+import { ATTRIBUTES } from '../gl/mesh-buffers.js';
+import { createMesh } from '../scene/meshes.js';
+
+/** Attribute locations of shaders/lines.vert: position and normal as for the meshes, then the line's own. */
+export const LINE_ATTRIBUTES = { ...ATTRIBUTES, a_end: 2, a_color: 3 };
+
+/** Line colours, RGB in [0, 1], chosen to read on the 0.1 grey background and on the shaded object. */
+export const LINE_COLORS = Object.freeze({
+  correct: [0.2, 1, 0.75], // n transformed by N = (M⁻¹)ᵀ: green-cyan
+  naive: [1, 0.45, 0.1],   // n transformed by M: orange
+  axes: [[1, 0.3, 0.3], [0.3, 0.9, 0.3], [0.5, 0.7, 1]], // x red, y green, z blue
+});
+
+/** Factors on the axis colours of each axes set: the world's are dimmer, so they read apart from the object's. */
+export const AXIS_TINTS = Object.freeze({ object: [1, 1, 1], world: [0.55, 0.55, 0.55], eye: [1, 1, 1] });
+
+/** Normal length in eye space: 0.15 × the meshes' size (the sphere has radius 1). */
+export const DEFAULT_NORMAL_LENGTH = 0.15;
+/** Axis length in the axes' own space (object or world units). */
+export const DEFAULT_AXIS_LENGTH = 1.5;
+
+const { a_position, a_normal, a_end, a_color } = LINE_ATTRIBUTES;
+/** Interleaved float layouts, [location, components]: normal lines, and axes with their colour. */
+const NORMAL_LAYOUT = [[a_position, 3], [a_normal, 3], [a_end, 1]];
+const AXIS_LAYOUT = [...NORMAL_LAYOUT, [a_color, 3]];
+const SLOT_DEFINES = { correct: [], naive: [], object: ['AXES'], world: ['AXES'], eye: ['AXES'] };
+
+export class LineRenderer {
+  /**
+   * @param {WebGL2RenderingContext} gl
+   * @param {{vertex: string, fragment: string}} sources GLSL of shaders/lines.vert and shaders/lines.frag
+   * @param {{compiles: number, lineBuilds: number}} [stats] counters to continue (after a context restore)
+   */
+  constructor(gl, sources, stats = { compiles: 0, lineBuilds: 0 }) {
+    this.gl = gl;
+    this.sources = sources;
+    this.stats = stats;
+    this.slots = new Map(); // slot name -> {program, uniforms}
+    this.normals = new Map(); // "kind:segments" -> {vao, buffer, count}, for the meshes of the latest drawNormals()
+    this.axes = null;
+    this.naiveMatrix = new Float32Array(9);
+    this.gizmo = new Float32Array(16);
+    this.saved = null;
+  }
+
+  /** The program of a slot, linked on first use. */
+  slot(name) {
+    let entry = this.slots.get(name);
+    if (!entry) {
+      const defines = SLOT_DEFINES[name];
+      const { program, uniforms } = createProgram(this.gl, {
+        name: `lines (${name})`,
+        vertexName: 'shaders/lines.vert',
+        fragmentName: 'shaders/lines.frag',
+        vertex: buildSource(this.sources.vertex, defines),
+        fragment: buildSource(this.sources.fragment, defines),
+      }, LINE_ATTRIBUTES);
+      this.stats.compiles++;
+      entry = { program, uniforms: new Uniforms(this.gl, uniforms) };
+      this.slots.set(name, entry);
+    }
+    return entry;
+  }
+
+  /** The normal lines of a mesh, built only when its kind or segment count is new. */
+  useNormalLines({ kind, segments }) {
+    const key = `${kind}:${segments}`;
+    let lines = this.normals.get(key);
+    if (!lines) {
+      lines = vertexArray(this.gl, normalLineVertices(createMesh(kind, segments)), NORMAL_LAYOUT);
+      this.normals.set(key, lines);
+      this.stats.lineBuilds++;
+    }
+    return lines;
+  }
+
+  /**
+   * Draws the normals of objects as segments from p_eye to p_eye + length·normalize(X·n), with
+   * X = N (LINE_COLORS.correct) and X = M (LINE_COLORS.naive). Every naive set is drawn first, so
+   * where the two agree (M a similarity) the correct colour is the one on top. Line buffers of meshes
+   * not in `objects` are freed, so pass every object of the frame in one call.
+   * @param {ReturnType<import('../scene/scene.js').buildScene>} scene projection and viewport
+   * @param {LineObject|LineObject[]} objects the scene's objects, or one (a scene itself is one)
+   * @param {{length?: number, naive?: boolean, correct?: boolean}} [options] length in eye space
+   *
+   * @typedef {object} LineObject
+   * @property {{kind: string, segments: number}} mesh
+   * @property {ArrayLike<number>} modelView MV, 4×4
+   * @property {ArrayLike<number>} normalMatrix N, 3×3; correctNormalMatrix is used instead if present
+   *   (scene objects carry both: normalMatrix is the one the teaching mode lights with)
+   * @property {ArrayLike<number>} [correctNormalMatrix]
+   * @property {ArrayLike<number>} [naiveNormalMatrix] M; the upper-left 3×3 of modelView if missing
+   */
+  drawNormals(scene, objects, { length = DEFAULT_NORMAL_LENGTH, naive = true, correct = true } = {}) {
+    const list = Array.isArray(objects) ? objects : [objects];
+    if (naive || correct) {
+      this.begin(scene);
+      const draw = (slot, object, normalMatrix) => this.draw(slot, this.useNormalLines(object.mesh), {
+        u_projection: scene.projection, u_modelView: object.modelView, u_normalMatrix: normalMatrix,
+        u_length: length, u_color: LINE_COLORS[slot],
+      });
+      if (naive) {
+        for (const o of list) draw('naive', o, o.naiveNormalMatrix ?? mat3.fromMat4(this.naiveMatrix, o.modelView));
+      }
+      if (correct) for (const o of list) draw('correct', o, o.correctNormalMatrix ?? o.normalMatrix);
+      this.end();
+    }
+    this.releaseNormalLines(list);
+  }
+
+  /** Frees the normal lines of meshes that none of `objects` has. */
+  releaseNormalLines(objects) {
+    for (const [key, lines] of this.normals) {
+      if (!objects.some(({ mesh }) => `${mesh.kind}:${mesh.segments}` === key)) {
+        this.disposeLines(lines);
+        this.normals.delete(key);
+      }
+    }
+  }
+
+  /**
+   * Draws x/y/z axes (LINE_COLORS.axes) from the origin of each given space, `length` units of that
+   * space long: the object's axes under its MV, the world's under the view matrix V. `eye` adds a
+   * small screen-aligned gizmo in the lower-left corner (x right, y up, z toward the viewer), drawn
+   * over everything.
+   * @param {ReturnType<import('../scene/scene.js').buildScene>} scene projection and viewport
+   * @param {{object?: ArrayLike<number>|null, world?: ArrayLike<number>|null, eye?: boolean, length?: number}} [options]
+   *   object, world: 4×4 model-view matrices, or null for none
+   */
+  drawAxes(scene, { object = null, world = null, eye = false, length = DEFAULT_AXIS_LENGTH } = {}) {
+    if (!object && !world && !eye) return;
+    const { gl } = this;
+    this.axes ??= vertexArray(gl, axisVertices(), AXIS_LAYOUT);
+    this.begin(scene);
+    const draw = (slot, modelView, axisLength) => this.draw(slot, this.axes, {
+      u_projection: scene.projection, u_modelView: modelView, u_length: axisLength, u_color: AXIS_TINTS[slot],
+    });
+    if (world) draw('world', world, length);
+    if (object) draw('object', object, length);
+    if (eye) {
+      const gizmoLength = eyeGizmo(this.gizmo, scene.projection, scene.viewport);
+      gl.disable(gl.DEPTH_TEST);
+      draw('eye', this.gizmo, gizmoLength);
+      if (this.saved.depthTest) gl.enable(gl.DEPTH_TEST);
+    }
+    this.end();
+  }
+
+  draw(slot, lines, values) {
+    const { gl } = this;
+    const { program, uniforms } = this.slot(slot);
+    gl.useProgram(program);
+    for (const name in values) uniforms.set(name, values[name]);
+    gl.bindVertexArray(lines.vao);
+    gl.drawArrays(gl.LINES, 0, lines.count);
+  }
+
+  /** Saves the state the main renderer relies on and sets the lines' own. */
+  begin(scene) {
+    const { gl } = this;
+    this.saved = {
+      program: gl.getParameter(gl.CURRENT_PROGRAM), // Renderer skips useProgram when it thinks its program is current
+      depthFunc: gl.getParameter(gl.DEPTH_FUNC),
+      depthTest: gl.isEnabled(gl.DEPTH_TEST),
+    };
+    gl.viewport(0, 0, scene.viewport[0], scene.viewport[1]);
+    // LEQUAL: a set drawn exactly over another (M a similarity) wins, and a normal's base on the surface shows.
+    gl.depthFunc(gl.LEQUAL);
+  }
+
+  end() {
+    const { gl } = this;
+    gl.bindVertexArray(null);
+    gl.useProgram(this.saved.program);
+    gl.depthFunc(this.saved.depthFunc);
+  }
+
+  disposeLines(lines) {
+    if (!lines) return;
+    this.gl.deleteVertexArray(lines.vao);
+    this.gl.deleteBuffer(lines.buffer);
+  }
+
+  /** Deletes every program, vertex array and buffer. */
+  dispose() {
+    for (const { program } of this.slots.values()) this.gl.deleteProgram(program);
+    this.slots.clear();
+    for (const lines of this.normals.values()) this.disposeLines(lines);
+    this.normals.clear();
+    this.disposeLines(this.axes);
+    this.axes = null;
+  }
+}
+
+/**
+ * The vertex data of a mesh's normal lines: each vertex twice, as [position xyz, normal xyz, end],
+ * end 0 then 1, for one gl.LINES draw.
+ * @param {{positions: Float32Array, normals: Float32Array}} mesh
+ * @returns {Float32Array} 14 numbers per mesh vertex
+ */
+export function normalLineVertices({ positions, normals }) {
+  const count = positions.length / 3;
+  const data = new Float32Array(count * 14);
+  for (let i = 0; i < count; i++) {
+    for (let end = 0; end < 2; end++) {
+      const k = (2 * i + end) * 7;
+      data.set(positions.subarray(3 * i, 3 * i + 3), k);
+      data.set(normals.subarray(3 * i, 3 * i + 3), k + 3);
+      data[k + 6] = end;
+    }
+  }
+  return data;
+}
+
+/** Three axes from the origin, as [origin xyz, direction xyz, end, colour rgb] per vertex. */
+function axisVertices() {
+  const data = [];
+  LINE_COLORS.axes.forEach((color, axis) => {
+    const direction = [0, 0, 0];
+    direction[axis] = 1;
+    for (const end of [0, 1]) data.push(0, 0, 0, ...direction, end, ...color);
+  });
+  return new Float32Array(data);
+}
+
+/**
+ * The eye-space gizmo: a translation to a point a fixed number of pixels from the lower-left corner,
+ * 1 unit in front of the eye, so its axes are screen-aligned. Assumes a symmetric perspective
+ * projection (mat4.perspective), where x_ndc = P[0]·x / depth and y_ndc = P[5]·y / depth.
+ * @param {mat4} out the gizmo's model-view matrix
+ * @param {ArrayLike<number>} projection
+ * @param {[number, number]} viewport in pixels
+ * @returns {number} the axis length in eye units that gives 8% of the smaller side (16 to 40 pixels)
+ */
+export function eyeGizmo(out, projection, [width, height]) {
+  const lengthPixels = Math.min(40, Math.max(16, 0.08 * Math.min(width, height)));
+  const marginPixels = 1.75 * lengthPixels;
+  const depth = 1;
+  mat4.fromTranslation(out, [
+    (-1 + (2 * marginPixels) / width) * depth / projection[0],
+    (-1 + (2 * marginPixels) / height) * depth / projection[5],
+    -depth,
+  ]);
+  return ((2 * lengthPixels) / height) * depth / projection[5];
+}
+
+/** A vertex array over one interleaved float buffer; layout lists [location, components] in order. */
+function vertexArray(gl, data, layout) {
+  const floats = layout.reduce((sum, [, size]) => sum + size, 0);
+  const vao = gl.createVertexArray();
+  gl.bindVertexArray(vao);
+  const buffer = gl.createBuffer();
+  gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+  gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
+  let offset = 0;
+  for (const [location, size] of layout) {
+    gl.enableVertexAttribArray(location);
+    gl.vertexAttribPointer(location, size, gl.FLOAT, false, floats * 4, offset * 4);
+    offset += size;
+  }
+  gl.bindVertexArray(null);
+  return { vao, buffer, count: data.length / floats };
+}
