@@ -5,16 +5,25 @@ import { PRESETS, presetState } from './scene/presets.js';
 import { decodeHash, encodeHash } from './scene/url.js';
 import { SceneBuilder } from './scene/scene.js';
 import { Renderer } from './render/renderer.js';
-import { PHONG_SHADERS } from './render/shaders.js';
+import { LINE_SHADERS, PHONG_SHADERS } from './render/shaders.js';
+import { LineRenderer } from './render/lines.js';
 import { FrameScheduler } from './render/schedule.js';
 import { ShaderError } from './gl/program.js';
 import { createControls } from './ui/controls.js';
 import { showFatal, showMessages } from './ui/messages.js';
+import { createEquation } from './ui/equation.js';
+import { createInspector } from './ui/inspector.js';
+import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.js';
 
 const canvas = document.getElementById('view');
 const fatalBox = document.getElementById('fatal');
 const messageBox = document.getElementById('messages');
 const caption = document.getElementById('caption');
+const legend = document.getElementById('legend');
+const equation = createEquation(document.getElementById('equation'));
+const matrices = createMatrixPanel(document.getElementById('matrices'));
+const stack = createStackPanel(document.getElementById('stack'));
+createLegend(legend);
 
 // ?size=N fixes the drawing buffer at N×N pixels whatever the device pixel ratio (tests, screenshots).
 const query = new URLSearchParams(location.search);
@@ -24,6 +33,7 @@ if (query.has('size') && !fixedSize) startMessages.push(`URL: size: expected a w
 
 let { state, messages: hashMessages, preset } = decodeHash(location.hash);
 let lastScene = null;
+let shownScene = null; // state.scene when the panels were last refreshed
 const sceneBuilder = new SceneBuilder();
 let broken = false; // a fatal error is on screen: draw nothing more
 
@@ -45,6 +55,30 @@ const gl = canvas.getContext('webgl2', {
 });
 const shaders = PHONG_SHADERS;
 let renderer = gl ? new Renderer(gl, shaders) : null;
+let lines = gl ? new LineRenderer(gl, LINE_SHADERS) : null;
+const inspector = createInspector(document.getElementById('inspector'), {
+  readPixel(x, y) {
+    const out = new Uint8Array(4);
+    gl.readPixels(x, canvas.height - 1 - y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out); // preserveDrawingBuffer keeps the frame
+    return Array.from(out);
+  },
+  subpixelBits: () => gl.getParameter(gl.SUBPIXEL_BITS),
+  marker: document.getElementById('marker'),
+});
+canvas.addEventListener('click', (event) => {
+  if (!lastScene) return;
+  const rect = canvas.getBoundingClientRect();
+  const x = Math.floor(((event.clientX - rect.left) / rect.width) * canvas.width);
+  const y = Math.floor(((event.clientY - rect.top) / rect.height) * canvas.height);
+  inspector.select(Math.min(Math.max(x, 0), canvas.width - 1), Math.min(Math.max(y, 0), canvas.height - 1));
+});
+canvas.addEventListener('keydown', (event) => {
+  const step = event.shiftKey ? 10 : 1;
+  const moves = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step], Enter: [0, 0], ' ': [0, 0] };
+  if (!moves[event.key]) return;
+  event.preventDefault();
+  inspector.move(...moves[event.key]);
+});
 const scheduler = new FrameScheduler(drawFrame);
 /** Standing warnings about this browser, shown above the messages of the latest change. */
 const notices = [];
@@ -69,6 +103,7 @@ if (!gl) {
   canvas.addEventListener('webglcontextrestored', () => {
     if (notices.includes(lost)) notices.splice(notices.indexOf(lost), 1);
     renderer = new Renderer(gl, shaders, renderer.stats);
+    lines = new LineRenderer(gl, LINE_SHADERS, lines.stats);
     refresh([]);
     scheduler.request();
   });
@@ -102,11 +137,23 @@ function drawFrame() {
   try {
     lastScene = sceneBuilder.build(state, [canvas.width, canvas.height]);
     renderer.draw(lastScene);
+    drawOverlays(lastScene);
+    matrices.update(lastScene);
+    stack.update(lastScene);
+    inspector.update(lastScene);
   } catch (error) {
     broken = true;
     if (error instanceof ShaderError) showFatal(fatalBox, error.summary, error.details);
     else showFatal(fatalBox, `Drawing failed: ${error.message}`);
     throw error;
+  }
+}
+
+/** The teaching overlays on top of the shaded picture: normal vectors and coordinate axes. */
+function drawOverlays(scene) {
+  if (scene.view.normals) lines.drawNormals(scene, scene.objects);
+  if (scene.view.axes) {
+    scene.objects.forEach((object, i) => lines.drawAxes(scene, { object: object.modelView, world: i === 0 ? scene.viewMatrix : null, eye: i === 0 }));
   }
 }
 
@@ -121,6 +168,11 @@ function apply(next, presetName, messages = []) {
 
 function refresh(messages) {
   controls.sync(state, preset);
+  equation.update(state);
+  // The arm scene is about the stack: open its listing when the scene appears.
+  if (state.scene === 'arm' && shownScene !== 'arm') document.getElementById('stack-panel').open = true;
+  shownScene = state.scene;
+  legend.hidden = state.view.output !== 'normal-error';
   caption.textContent = preset ? PRESETS[preset].caption : 'A custom scene: copy the link to share it exactly.';
   showMessages(messageBox, [...notices, ...messages]);
 }
@@ -153,4 +205,6 @@ window.demo = {
   scene: () => structuredClone(lastScene),
   stats: () => ({ ...renderer?.stats, ...sceneBuilder.stats }),
   messages: () => Array.from(messageBox.children, (li) => li.textContent),
+  /** What the pixel inspector shows: the pixel, the GPU's and the reference's colours, the equation's numbers. */
+  inspected: () => inspector.result(),
 };

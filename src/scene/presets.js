@@ -51,6 +51,63 @@ export const PRESETS = {
   },
 };
 
+// The lecture's points, one preset each (README.md lists them with their links).
+const STRETCH = { rotate: [0, 0, 30], scale: [1.5, 0.6, 1] };
+Object.assign(PRESETS, {
+  'diffuse-only': {
+    caption: 'Only I_d = Σ max(l̂·n̂, 0)·l_d·m_d: the diffuse term alone, brightest where the surface faces the light and black where it turns away.',
+    patch: { terms: { ambient: false, specular: false } },
+  },
+  'specular-only': {
+    caption: 'Only I_s = Σ [l̂·n̂ > 0]·max(ĥ·n̂, 0)^s·l_s·m_s: the highlight alone, where the half-angle vector ĥ lines up with the normal.',
+    patch: { terms: { ambient: false, diffuse: false } },
+  },
+  'phong-specular': {
+    caption: 'The Phong specular model, max(r̂·v̂, 0)^s with r̂ the reflection of l̂: for the same s its highlight is smaller than Blinn\'s (ĥ·n̂)^s.',
+    patch: { specularModel: 'phong' },
+  },
+  'normals-are-directions': {
+    caption: 'A normal is a direction, not a point: transformed by M (orange) the normals lean with the stretch; transformed by N = (M⁻¹)ᵀ (cyan) they stay perpendicular to the surface.',
+    patch: { transform: STRETCH, mesh: { segments: 16 }, view: { normals: true } },
+  },
+  'translation-only': {
+    caption: 'Translation does not affect normals: the model transform here only moves the sphere, so even the naive M gives the correct normals, 0° of error everywhere.',
+    patch: { transform: { translate: [0.6, 0.3, -0.5] }, view: { normalMatrix: 'naive', output: 'normal-error' } },
+  },
+  'rotation-only': {
+    caption: 'Rotation turns normals with the surface: for a rotation R, (R⁻¹)ᵀ = R, so the naive M is right, 0° of error everywhere.',
+    patch: { mesh: { kind: 'torus' }, transform: { rotate: [-40, 30, 0] }, view: { normalMatrix: 'naive', output: 'normal-error' } },
+  },
+  'uniform-scale': {
+    caption: 'A uniform scale only changes the length of M·n, which normalize() removes: the naive M still gives 0° of error.',
+    patch: { transform: { scale: [0.6, 0.6, 0.6] }, view: { normalMatrix: 'naive', output: 'normal-error' } },
+  },
+  'naive-normals': {
+    caption: 'The same stretched sphere lit with the naive M instead of N: the normals tilt toward the stretch, so the shading and the highlight land in the wrong places.',
+    patch: { transform: STRETCH, view: { normalMatrix: 'naive' } },
+  },
+  'normal-error': {
+    caption: 'The angle between M·n and the correct N·n under the scale (1.5, 0.6, 1): none where the surface faces an axis of the scale, the most in between.',
+    patch: { transform: STRETCH, view: { normalMatrix: 'naive', output: 'normal-error' } },
+  },
+  'object-space-normals': {
+    caption: 'Normals left in object space: the torus turns but its lighting does not, because untransformed normals ignore every rotation.',
+    patch: { mesh: { kind: 'torus' }, transform: { rotate: [-60, 0, 40] }, view: { normalMatrix: 'object' } },
+  },
+  'rotate-scale-rotate': {
+    caption: 'M = R1·S·R2 on a cube: turned 40° about z, scaled (1, 0.45, 0.7), then turned again. The matrices panel decomposes M and shows N = R1·S⁻¹·R2, the same rotations with the scale inverted.',
+    patch: { mesh: { kind: 'cube' }, transform: { preRotate: [0, 0, 40], scale: [1, 0.45, 0.7], rotate: [20, -30, -20] }, view: { normals: true } },
+  },
+  'eye-coordinates': {
+    caption: 'Lighting happens in eye coordinates: the camera has orbited 50°, the light stays put in the world (the dimmer axes are the world\'s, the brighter ones the torus\'s), and p_eye, n̂, l̂ and v̂ in the pixel inspector are eye-space vectors (the eye axes, lower left).',
+    patch: { camera: { yaw: 50, pitch: 20 }, mesh: { kind: 'torus' }, transform: { rotate: [-30, 0, 20] }, view: { axes: true } },
+  },
+  'matrix-stack': {
+    caption: 'A base and an arm placed with push and pop: the base\'s scale stays inside its push/pop pair, and the arm inherits only the turn and the joint. The stack listing shows each operation with its MV.',
+    patch: { scene: 'arm', mesh: { segments: 32 }, view: { axes: true } },
+  },
+});
+
 export const DEFAULT_PRESET = 'lecture';
 
 /**

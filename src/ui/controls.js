@@ -82,6 +82,30 @@ export function createControls(root, app) {
     h('option', { value: 'vertex' }, 'per-vertex (Gouraud shading)')), ['shading']);
   const term = (key, sym, words) => h('label', { class: 'toggle' },
     control(h('input', { type: 'checkbox', id: `term-${key}` }), ['terms', key]), symbol(sym), ` ${words}`);
+  const select = (id, path, options) =>
+    control(h('select', { id }, ...options.map(([value, text]) => h('option', { value }, text))), path);
+  const checkbox = (id, path, label) => h('label', { class: 'toggle' }, control(h('input', { type: 'checkbox', id }), path), ` ${label}`);
+
+  // The arm scene's own angles, shown only for that scene.
+  const armControls = h('div', { id: 'arm-controls' },
+    slider('arm-base', 'arm: base°', ['arm', 'base'], { min: -180, max: 180, step: 1 }),
+    slider('arm-elbow', 'arm: joint°', ['arm', 'elbow'], { min: -150, max: 150, step: 1 }));
+  syncs.push((state) => { armControls.hidden = state.scene !== 'arm'; });
+
+  // One term alone, or all three: a shortcut for the three term switches.
+  const TERM_VIEWS = { all: [true, true, true], ambient: [true, false, false], diffuse: [false, true, false], specular: [false, false, true] };
+  const termView = h('select', { id: 'term-view' },
+    ...Object.keys(TERM_VIEWS).map((k) => h('option', { value: k }, k === 'all' ? 'all terms' : `${k} alone`)),
+    h('option', { value: '', disabled: true }, 'other mix'));
+  termView.addEventListener('change', () => app.update((draft) => {
+    const [ambient, diffuse, specular] = TERM_VIEWS[termView.value];
+    draft.terms = { ambient, diffuse, specular };
+  }));
+  syncs.push((state) => {
+    const { ambient, diffuse, specular } = state.terms;
+    const match = Object.entries(TERM_VIEWS).find(([, t]) => t[0] === ambient && t[1] === diffuse && t[2] === specular);
+    termView.value = match ? match[0] : '';
+  });
 
   // Material: shininess on a log2 slider, 1 to 2048.
   const shininess = slider('shininess', h('span', {}, symbol('s'), ' shininess'), ['material', 'shininess'], {
@@ -133,14 +157,31 @@ export function createControls(root, app) {
     section('Scene',
       h('div', { class: 'row' }, h('label', { for: 'preset' }, 'preset '), presetSelect, copyButton, copied)),
     section('Object',
+      h('div', { class: 'row' }, h('label', { for: 'scene-kind' }, 'scene '),
+        select('scene-kind', ['scene'], [['single', 'one object'], ['arm', 'base and arm (push/pop)']])),
       h('div', { class: 'row' }, h('label', { for: 'mesh-kind' }, 'mesh '), meshSelect),
       slider('segments', 'segments', ['mesh', 'segments'], { min: 3, max: 256, step: 1 }),
       h('div', { class: 'row' }, h('label', { for: 'shading' }, 'shading '), shading),
-      h('div', { class: 'row terms' }, term('ambient', 'I_a', 'ambient'), term('diffuse', 'I_d', 'diffuse'), term('specular', 'I_s', 'specular'))),
-    section('Transform (MV = V·T·Rx·Ry·Rz·S)',
+      h('div', { class: 'row terms' }, term('ambient', 'I_a', 'ambient'), term('diffuse', 'I_d', 'diffuse'), term('specular', 'I_s', 'specular')),
+      h('div', { class: 'row' }, h('label', { for: 'term-view' }, 'show '), termView),
+      h('div', { class: 'row' }, h('label', { for: 'specular-model' }, 'specular '),
+        select('specular-model', ['specularModel'], [['blinn', 'Blinn: (ĥ·n̂)^s, half-angle'], ['phong', 'Phong: (r̂·v̂)^s, reflection']]))),
+    section('Normals and axes',
+      h('div', { class: 'row' }, h('label', { for: 'normal-matrix' }, 'normals transformed by '),
+        select('normal-matrix', ['view', 'normalMatrix'], [['correct', 'N = (M⁻¹)ᵀ (correct)'], ['naive', 'M (naive)'], ['object', 'nothing (object space)']])),
+      h('div', { class: 'row' }, h('label', { for: 'output' }, 'picture '),
+        select('output', ['view', 'output'], [['shaded', 'lit'], ['normal-error', 'normal error (degrees)']])),
+      h('div', { class: 'row' }, checkbox('show-normals', ['view', 'normals'], 'normal vectors (correct and naive)'),
+        checkbox('show-axes', ['view', 'axes'], 'object, world and eye axes'))),
+    section('Transform (MV = V·T·Rx·Ry·Rz·S·R₂)',
       vectorControl('translate', 'translate T', ['transform', 'translate'], XYZ),
       vectorControl('rotate', 'rotate R (degrees)', ['transform', 'rotate'], XYZ, { step: 1, digits: 0 }),
-      vectorControl('scale', 'scale S (through 0 to negative: flattened, mirrored)', ['transform', 'scale'], XYZ)),
+      vectorControl('scale', 'scale S (through 0 to negative: flattened, mirrored)', ['transform', 'scale'], XYZ),
+      vectorControl('pre-rotate', 'rotate R₂ before scaling (degrees)', ['transform', 'preRotate'], XYZ, { step: 1, digits: 0 }),
+      armControls),
+    section('Camera (V)',
+      slider('camera-yaw', 'yaw°', ['camera', 'yaw'], { min: -180, max: 180, step: 1 }),
+      slider('camera-pitch', 'pitch°', ['camera', 'pitch'], { min: -85, max: 85, step: 1 })),
     section('Material',
       colorControl('material-ambient', 'm_a', 'ambient', ['material', 'ambient']),
       colorControl('material-diffuse', 'm_d', 'diffuse', ['material', 'diffuse']),

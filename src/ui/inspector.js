@@ -1,0 +1,102 @@
+// The pixel inspector: click (or move with the arrow keys) to a pixel of the canvas and see what the
+// lecture's equation computes there, in float64, next to the colour the GPU wrote. The surface point
+// comes from the reference rasterizer (the same snapping, fill rule and depth test as the GPU), the
+// numbers from the shared equation (src/lighting/equation.js).
+import { h } from './dom.js';
+import { inspectPixel, to8bit } from '../reference/rasterizer.js';
+import { explainShading } from '../lighting/equation.js';
+import { angleDegrees } from '../lighting/normal-error.js';
+
+const fmt = (x) => (Math.abs(x) < 5e-5 ? 0 : x).toFixed(4);
+const vec = (v) => `(${Array.from(v, fmt).join(', ')})`;
+const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
+
+/**
+ * @param {HTMLElement} root the panel
+ * @param {object} page
+ * @param {(x: number, y: number) => number[]} page.readPixel RGBA the GPU wrote at (x, y), y from the top
+ * @param {() => number} page.subpixelBits gl.SUBPIXEL_BITS
+ * @param {HTMLElement} page.marker an element placed over the inspected pixel
+ * @returns {{select(x: number, y: number): void, move(dx: number, dy: number): void, update(scene: object): void, result: () => object|null}}
+ */
+export function createInspector(root, { readPixel, subpixelBits, marker }) {
+  let pixel = null; // [x, y]
+  let scene = null;
+  let result = null;
+  const hint = h('p', { class: 'hint' }, 'Click a pixel of the picture (or focus it and use the arrow keys) to see the equation there.');
+  const body = h('div', { class: 'inspector-body', 'aria-live': 'polite' });
+  root.replaceChildren(hint, body);
+
+  function show() {
+    if (!pixel || !scene) { body.replaceChildren(); marker.hidden = true; result = null; return; }
+    const [width, height] = scene.viewport;
+    pixel = [Math.min(Math.max(pixel[0], 0), width - 1), Math.min(Math.max(pixel[1], 0), height - 1)];
+    const [x, y] = pixel;
+    marker.hidden = false;
+    marker.style.left = `${((x + 0.5) / width) * 100}%`;
+    marker.style.top = `${((y + 0.5) / height) * 100}%`;
+    const gpu = readPixel(x, y);
+    const hit = inspectPixel(scene, x, y, { subpixelBits: subpixelBits() });
+    if (!hit) {
+      result = { pixel: [x, y], gpu, reference: scene.background.map(to8bit), hit: null };
+      body.replaceChildren(h('p', {}, `Pixel (${x}, ${y}): the background. The GPU wrote ${rgb8(gpu)}.`));
+      return;
+    }
+    const lines = [];
+    const difference = Math.max(...[0, 1, 2].map((c) => Math.abs(gpu[c] - hit.rgba8[c])));
+    lines.push(h('p', { class: 'inspector-colour' },
+      `Pixel (${x}, ${y}), ${hit.name}: the GPU wrote ${rgb8(gpu)}; the float64 reference gives ${rgb8(hit.rgba8)} `,
+      h('span', { class: difference <= 1 ? 'ok' : 'warning' }, `(${difference <= 1 ? 'within' : 'off by more than'} 1 level)`), '.'));
+    result = { pixel: [x, y], gpu, reference: hit.rgba8, hit };
+    if (scene.output === 'normal-error') {
+      const angle = angleDegrees(hit.normalEye, hit.correctNormalEye);
+      result.angle = angle;
+      lines.push(table([
+        ['normal used (not normalized)', vec(hit.normalEye)],
+        ['correct N·n', vec(hit.correctNormalEye)],
+        ['angle between them', `${angle.toFixed(2)}°`],
+      ]));
+      body.replaceChildren(...lines);
+      return;
+    }
+    const e = explainShading(hit.positionEye, hit.normalEye, scene);
+    result.explained = e;
+    const blinn = scene.specularModel !== 'phong';
+    lines.push(table([
+      ['p_eye', vec(e.p)],
+      ['n̂', `${vec(e.n)} (normals by ${{ correct: 'N', naive: 'M', object: 'nothing' }[scene.view.normalMatrix]})`],
+      ['v̂ = normalize(−p_eye)', vec(e.v)],
+    ]));
+    lines.push(h('table', { class: 'lights-table' },
+      h('thead', {}, h('tr', {}, ...['light', 'l̂_i', 'l̂·n̂', blinn ? 'ĥ_i' : 'r̂_i', blinn ? '(ĥ·n̂)^s' : '(r̂·v̂)^s', 'l_a·m_a', 'diffuse', 'specular'].map((t) => h('th', {}, t)))),
+      h('tbody', {}, ...e.lights.map((l, i) => h('tr', {},
+        h('td', {}, String(i + 1)), h('td', {}, vec(l.l)), h('td', {}, fmt(l.ln)), h('td', {}, vec(l.specularVector)),
+        h('td', {}, fmt(l.specular)), h('td', {}, vec(l.ambient)), h('td', {}, vec(l.diffuseTerm)), h('td', {}, vec(l.specularTerm)))))));
+    const on = (key) => (scene.terms[key] ? '' : ' (off)');
+    lines.push(table([
+      [`I_a = g_a + Σ l_a·m_a${on('ambient')}`, vec(e.terms.ambient)],
+      [`I_d${on('diffuse')}`, vec(e.terms.diffuse)],
+      [`I_s${on('specular')}`, vec(e.terms.specular)],
+      ['I = clamp(sum of the terms that are on)', `${vec(e.color)} → ${rgb8(e.color.map(to8bit))}`],
+    ]));
+    if (scene.shading === 'vertex') {
+      lines.push(h('p', { class: 'note' }, `Per-vertex shading: the GPU interpolated the colour from the vertices, ${rgb8(hit.rgba8)} by the reference; the equation at this pixel itself gives ${rgb8(e.color.map(to8bit))}.`));
+    }
+    body.replaceChildren(...lines);
+  }
+
+  return {
+    select(x, y) { pixel = [x, y]; show(); },
+    move(dx, dy) {
+      if (!scene) return;
+      pixel = pixel ? [pixel[0] + dx, pixel[1] + dy] : [scene.viewport[0] >> 1, scene.viewport[1] >> 1];
+      show();
+    },
+    update(next) { scene = next; if (pixel) show(); },
+    result: () => structuredClone(result),
+  };
+}
+
+function table(rows) {
+  return h('table', { class: 'values' }, h('tbody', {}, ...rows.map(([k, v]) => h('tr', {}, h('th', { scope: 'row' }, k), h('td', {}, v)))));
+}

@@ -1,0 +1,119 @@
+// The read-only panels beside the canvas: the matrices of one object (MV, M, M⁻¹, N, det M, κ and
+// M = R1·S·R2 with N = R1·S⁻¹·R2), the matrix-stack operations that drew the frame, and the legend of
+// the normal-error view. Each is rebuilt from the scene the renderer drew, as text only.
+import { h, symbol } from './dom.js';
+import { describeTransform } from '../math/decompose.js';
+import { NORMAL_ERROR_MAX_DEGREES, NORMAL_ERROR_RAMP, normalErrorColor } from '../lighting/normal-error.js';
+
+/** A number for a matrix cell: 3 decimals, or scientific notation when that would hide it. */
+export function formatNumber(x) {
+  if (!Number.isFinite(x)) return String(x);
+  const a = Math.abs(x);
+  if (a !== 0 && (a < 1e-3 || a >= 1e5)) return x.toExponential(2);
+  return (x + 0).toFixed(3); // + 0 turns -0 into 0
+}
+
+/**
+ * A column-major matrix as a table, row by row.
+ * @param {ArrayLike<number>} m n×n numbers
+ * @param {number} n 3 or 4
+ * @param {string} label for screen readers
+ */
+export function matrixTable(m, n, label) {
+  return h('table', { class: 'matrix', 'aria-label': label },
+    h('tbody', {}, ...Array.from({ length: n }, (_, r) =>
+      h('tr', {}, ...Array.from({ length: n }, (_, c) => h('td', {}, formatNumber(m[c * n + r])))))));
+}
+
+const figure = (title, content) => h('figure', { class: 'matrix-figure' }, h('figcaption', {}, ...title), content);
+
+/** @param {HTMLElement} root */
+export function createMatrixPanel(root) {
+  let chosen = 0;
+  let last = null;
+  const picker = h('select', { id: 'matrices-object', 'aria-label': 'object whose matrices are shown' });
+  picker.addEventListener('change', () => { chosen = Number(picker.value); if (last) update(last); });
+  const body = h('div', { class: 'matrices-body' });
+  root.replaceChildren(h('div', { class: 'row' }, h('label', { for: 'matrices-object' }, 'object '), picker), body);
+
+  function update(scene) {
+    last = scene;
+    const { objects } = scene;
+    if (picker.options.length !== objects.length || objects.some((o, i) => picker.options[i].value !== String(i) || picker.options[i].text !== o.name)) {
+      picker.replaceChildren(...objects.map((o, i) => h('option', { value: String(i) }, o.name)));
+    }
+    chosen = Math.min(chosen, objects.length - 1);
+    picker.value = String(chosen);
+    picker.parentElement.hidden = objects.length < 2;
+    const object = objects[chosen];
+    const d = describeTransform(object.modelView);
+    if (!d) {
+      body.replaceChildren(h('p', { class: 'warning' }, 'MV is not finite: there is nothing to decompose.'));
+      return;
+    }
+    const { R1, S, R2 } = d.svd;
+    const diag = (s) => [s[0], 0, 0, 0, s[1], 0, 0, 0, s[2]];
+    body.replaceChildren(
+      h('div', { class: 'matrix-row' },
+        figure(['MV (4×4)'], matrixTable(object.modelView, 4, 'model-view matrix')),
+        figure([symbol('M'), ' = upper-left 3×3'], matrixTable(d.M, 3, 'M'))),
+      h('p', { class: 'figures' },
+        'det M = ', h('span', { id: 'det-m' }, formatNumber(d.det)),
+        ', condition number κ = σ_max/σ_min = ', h('span', { id: 'condition' }, Number.isFinite(d.condition) ? formatNumber(d.condition) : '∞')),
+      d.singular
+        ? h('p', { class: 'warning', role: 'note' }, 'M is singular (det M = 0): M⁻¹ does not exist. The page uses the cofactor form sign(det M)·cof(M), which is (M⁻¹)ᵀ up to scale where M is invertible and keeps a flattened surface\'s one normal; an object squashed to a line gets the identity.')
+        : h('div', { class: 'matrix-row' },
+          figure(['M⁻¹'], matrixTable(d.inverse, 3, 'inverse of M')),
+          figure(['N = (M⁻¹)ᵀ'], matrixTable(d.normalMatrix, 3, 'normal matrix'))),
+      h('p', { class: 'figures' }, 'M = R1 · S · R2 (rotations R1, R2; scale S):'),
+      h('div', { class: 'matrix-row' },
+        figure(['R1'], matrixTable(R1, 3, 'R1')),
+        figure(['S'], matrixTable(diag(S), 3, 'S')),
+        figure(['R2'], matrixTable(R2, 3, 'R2'))),
+      d.singular ? null : h('p', { class: 'figures' }, 'N = R1 · S⁻¹ · R2 with S⁻¹ = diag(',
+        S.map((s) => formatNumber(1 / s)).join(', '), '): the same rotations, the scale inverted.'),
+      ...notes(d, scene.view.normalMatrix));
+  }
+  return { update };
+}
+
+function notes(d, mode) {
+  const out = [];
+  if (d.similarity && !d.singular) out.push(h('p', { class: 'note', id: 'similarity-note' }, 'A similarity (rotation, translation, uniform scale): N equals M up to a scale factor, so after normalizing, the naive M gives the same normals. The page takes this fast path.'));
+  if (d.mirrored) out.push(h('p', { class: 'warning', role: 'note' }, 'M mirrors space (det M < 0): the page keeps the sign of det M in N so normals point outward, and swaps the front-face winding.'));
+  if (mode === 'naive') out.push(h('p', { class: 'warning', role: 'note' }, 'The lighting now uses M instead of N: wrong wherever the scale is not uniform.'));
+  if (mode === 'object') out.push(h('p', { class: 'warning', role: 'note' }, 'The lighting now uses the object-space normals untransformed: they ignore every rotation and scale.'));
+  return out;
+}
+
+/** The matrix-stack operations of the frame, each with the matrix it left on top of the stack. */
+export function createStackPanel(root) {
+  let key = '';
+  return {
+    update(scene) {
+      const next = JSON.stringify(scene.operations);
+      if (next === key) return;
+      key = next;
+      root.replaceChildren(
+        h('p', { class: 'hint' }, 'Each operation, indented by the stack depth, with the matrix it leaves on top of the stack (the MV a draw uses):'),
+        h('ol', { class: 'stack' }, ...scene.operations.map((op) =>
+          h('li', { style: `--depth: ${op.depth}`, class: op.text.startsWith('draw') ? 'draw' : '' },
+            h('code', {}, op.text), op.depth ? h('span', { class: 'hint' }, ` depth ${op.depth}`) : null,
+            matrixTable(op.matrix, 4, `matrix after ${op.text}`)))));
+    },
+  };
+}
+
+/** The colour ramp of the normal-error view, 0° to 90°. */
+export function createLegend(root) {
+  const stops = NORMAL_ERROR_RAMP.map((_, i) => {
+    const degrees = (i / (NORMAL_ERROR_RAMP.length - 1)) * NORMAL_ERROR_MAX_DEGREES;
+    const [r, g, b] = normalErrorColor([0, 0, 0], degrees).map((c) => Math.round(c * 255));
+    return `rgb(${r} ${g} ${b}) ${(100 * i) / (NORMAL_ERROR_RAMP.length - 1)}%`;
+  });
+  root.replaceChildren(
+    h('p', {}, 'Each pixel shows the angle between the normal the lighting used and the correct one, N·n:'),
+    h('div', { class: 'ramp', style: `background: linear-gradient(to right, ${stops.join(', ')})`, role: 'img', 'aria-label': `colour ramp from 0° to ${NORMAL_ERROR_MAX_DEGREES}°` }),
+    h('div', { class: 'ramp-labels' }, ...[0, 22.5, 45, 67.5, 90].map((d) => h('span', {}, `${d}°`))),
+  );
+}

@@ -1,0 +1,258 @@
+// The lecture's points on screen, driven as a person would (select a mode, click a pixel, press keys):
+// the pixel inspector against the float64 reference, the normal-matrix modes, the term views and the
+// specular models against the reference renderer, the error view, the matrices panel, the stack
+// listing, the copy-link button, keyboard labels and the narrow-screen layout.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { openPage, readCanvasPixels, startSession } from './harness.js';
+import { compareCanvas, describeResult, openTarget } from './oracle.js';
+import { renderReference, to8bit } from '../../src/reference/rasterizer.js';
+import { lightingTerms, newTerms } from '../../src/lighting/equation.js';
+import { NORMAL_ERROR_RAMP } from '../../src/lighting/normal-error.js';
+
+const SIZE = 256;
+let session;
+let target; // one page, reused: {page, errors, size, subpixelBits}
+before(async () => {
+  session = await startSession();
+  target = await openTarget(session.browser, session.url, SIZE);
+});
+after(async () => { await session?.close(); });
+
+const page = () => target.page;
+const pixelOf = (png, x, y) => Array.from(png.data.subarray((y * png.width + x) * 4, (y * png.width + x) * 4 + 4));
+const loadPreset = async (name) => {
+  await page().bringToFront();
+  await page().select('#preset', name);
+  await page().evaluate(() => window.demo.ready); // the frame is drawn on the next animation frame
+  await page().waitForFunction((n) => document.getElementById('preset').value === n, {}, name);
+  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+};
+const choose = async (selector, value) => {
+  await page().select(selector, value);
+  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+};
+/** Clicks the canvas at drawing-buffer pixel (x, y), y from the top, as a mouse would. */
+async function clickPixel(x, y) {
+  const box = await (await page().$('#view')).boundingBox();
+  await page().mouse.click(box.x + ((x + 0.5) / SIZE) * box.width, box.y + ((y + 0.5) / SIZE) * box.height);
+  return page().evaluate(() => window.demo.inspected());
+}
+const differingPixels = (a, b) => {
+  let n = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    if (Math.max(Math.abs(a.data[i] - b.data[i]), Math.abs(a.data[i + 1] - b.data[i + 1]), Math.abs(a.data[i + 2] - b.data[i + 2])) > 2) n++;
+  }
+  return n;
+};
+
+test('the pixel inspector: a click shows the float64 equation at that pixel and the GPU colour within 1 level', async () => {
+  await loadPreset('two-lights');
+  const scene = await page().evaluate(() => window.demo.scene());
+  const reference = renderReference(scene, { subpixelBits: target.subpixelBits });
+  const shot = await readCanvasPixels(page());
+  // Four pixels on the torus, spread over it, and one of the background.
+  const covered = [];
+  for (let i = 0; i < SIZE * SIZE; i++) if (reference.coverage[i]) covered.push([i % SIZE, Math.floor(i / SIZE)]);
+  const pixels = [0.1, 0.35, 0.6, 0.85].map((f) => covered[Math.floor(f * covered.length)]).concat([[3, 3]]);
+  let checked = 0;
+  for (const [x, y] of pixels) {
+    const result = await clickPixel(x, y);
+    assert.deepEqual(result.pixel, [x, y]);
+    assert.deepEqual(result.gpu, pixelOf(shot, x, y), 'the GPU colour is what the canvas shows');
+    const k = (y * SIZE + x) * 4;
+    assert.deepEqual(result.reference.slice(0, 3), Array.from(reference.rgba.subarray(k, k + 3)), 'the reference colour is the reference renderer\'s');
+    if (!reference.coverage[y * SIZE + x]) { assert.equal(result.hit, null); continue; }
+    checked++;
+    for (let c = 0; c < 3; c++) assert.ok(Math.abs(result.gpu[c] - result.reference[c]) <= 1, `pixel ${x},${y}: GPU ${result.gpu} vs reference ${result.reference}`);
+    // The terms it lists are the equation's at the surface point it found, and they sum to the colour.
+    const terms = lightingTerms(newTerms(), result.hit.positionEye, result.hit.normalEye, scene);
+    assert.deepEqual(result.explained.terms, terms);
+    const sum = [0, 1, 2].map((c) => to8bit(terms.ambient[c] + terms.diffuse[c] + terms.specular[c]));
+    assert.deepEqual(sum, result.reference.slice(0, 3));
+    // The vectors, recomputed here from the scene: p_eye projects into the clicked pixel, v̂ points
+    // back to the eye, l̂_i toward each point light.
+    const p = result.hit.positionEye;
+    const P = scene.projection;
+    const clip = [0, 1, 3].map((r) => P[r] * p[0] + P[4 + r] * p[1] + P[8 + r] * p[2] + P[12 + r]);
+    const window = [((clip[0] / clip[2]) * 0.5 + 0.5) * SIZE, (0.5 - (clip[1] / clip[2]) * 0.5) * SIZE];
+    assert.ok(Math.abs(window[0] - (x + 0.5)) < 0.51 && Math.abs(window[1] - (y + 0.5)) < 0.51, `p_eye lands at ${window}, not in pixel ${x},${y}`);
+    const unit = (v) => v.map((c) => c / Math.hypot(...v));
+    const close = (a, b, what) => a.forEach((c, i) => assert.ok(Math.abs(c - b[i]) < 1e-12, `${what}: ${a} vs ${b}`));
+    close(result.explained.v, unit(p.map((c) => -c)), 'v̂');
+    close(result.explained.n, unit(result.hit.normalEye), 'n̂');
+    assert.equal(result.explained.lights.length, 2);
+    result.explained.lights.forEach((l, i) => {
+      const q = scene.lights[i].positionEye;
+      close(l.l, unit([q[0] - p[0], q[1] - p[1], q[2] - p[2]]), `l̂_${i + 1}`);
+      close(l.specularVector, unit(l.l.map((c, k) => c + result.explained.v[k])), `ĥ_${i + 1}`);
+    });
+    // And the panel says so.
+    const text = await page().$eval('#inspector', (el) => el.textContent);
+    assert.match(text, new RegExp(`Pixel \\(${x}, ${y}\\)`));
+    assert.match(text, new RegExp(`GPU wrote \\(${result.gpu.slice(0, 3).join(', ')}\\)`));
+    assert.match(text, /within 1 level/);
+  }
+  assert.equal(checked, 4);
+});
+
+test('the inspector moves with the arrow keys and follows the scene as it changes', async () => {
+  await loadPreset('lecture');
+  await clickPixel(100, 100);
+  await page().focus('#view');
+  await page().keyboard.press('ArrowRight');
+  await page().keyboard.press('ArrowDown');
+  assert.deepEqual((await page().evaluate(() => window.demo.inspected())).pixel, [101, 101]);
+  await page().keyboard.down('Shift');
+  await page().keyboard.press('ArrowLeft');
+  await page().keyboard.up('Shift');
+  const before = await page().evaluate(() => window.demo.inspected());
+  assert.deepEqual(before.pixel, [91, 101]);
+  await choose('#term-view', 'diffuse');
+  const after = await page().evaluate(() => window.demo.inspected());
+  assert.deepEqual(after.pixel, [91, 101]);
+  assert.notDeepEqual(after.gpu, before.gpu, 'the colour changed with the terms');
+  assert.ok(Math.max(...[0, 1, 2].map((c) => Math.abs(after.gpu[c] - after.reference[c]))) <= 1);
+});
+
+test('naive normals (M) change the picture under a non-uniform scale and not under a uniform one', async () => {
+  await loadPreset('non-uniform-scale');
+  const correct = await readCanvasPixels(page());
+  await choose('#normal-matrix', 'naive');
+  assert.equal((await page().evaluate(() => window.demo.get())).view.normalMatrix, 'naive');
+  const naive = await readCanvasPixels(page());
+  assert.ok(differingPixels(correct, naive) > 1000, `only ${differingPixels(correct, naive)} pixels differ`);
+  const result = await compareCanvas(target, 'lecture-naive-non-uniform');
+  assert.ok(result.ok, describeResult(result));
+
+  await loadPreset('uniform-scale');
+  await choose('#output', 'shaded');
+  await choose('#normal-matrix', 'correct');
+  const uniformCorrect = await readCanvasPixels(page());
+  await choose('#normal-matrix', 'naive');
+  const uniformNaive = await readCanvasPixels(page());
+  assert.equal(differingPixels(uniformCorrect, uniformNaive), 0, 'a uniform scale: M gives the same normals after normalize()');
+});
+
+for (const [view, terms] of [['ambient', [true, false, false]], ['diffuse', [false, true, false]], ['specular', [false, false, true]], ['all', [true, true, true]]]) {
+  test(`term view "${view}" matches the reference renderer with the other terms off`, async () => {
+    await loadPreset('two-lights');
+    await choose('#term-view', view);
+    const state = await page().evaluate(() => window.demo.get());
+    assert.deepEqual([state.terms.ambient, state.terms.diffuse, state.terms.specular], terms);
+    const result = await compareCanvas(target, `lecture-terms-${view}`);
+    assert.ok(result.ok, describeResult(result));
+  });
+}
+
+test('the Phong specular model (r̂·v̂) draws a different highlight, matching the reference', async () => {
+  await loadPreset('lecture');
+  const blinn = await readCanvasPixels(page());
+  await choose('#specular-model', 'phong');
+  const phong = await readCanvasPixels(page());
+  assert.ok(differingPixels(blinn, phong) > 200);
+  const result = await compareCanvas(target, 'lecture-phong');
+  assert.ok(result.ok, describeResult(result));
+});
+
+test('the normal-error view: 0° everywhere with the correct N, large angles with M, as the reference says', async () => {
+  await loadPreset('normal-error');
+  const result = await compareCanvas(target, 'lecture-normal-error');
+  assert.ok(result.ok, describeResult(result));
+  assert.equal(await page().$eval('#legend', (el) => el.hidden), false, 'the legend is shown');
+  const shot = await readCanvasPixels(page());
+  const inside = pixelOf(shot, 128, 128);
+  const angles = [];
+  for (const [x, y] of [[180, 98], [160, 160], [100, 100], [76, 158]]) angles.push((await clickPixel(x, y)).angle);
+  assert.ok(Math.max(...angles) > 20, `the naive normals are off by ${angles}° there`);
+  await choose('#normal-matrix', 'correct');
+  const zero = NORMAL_ERROR_RAMP[0].map(to8bit);
+  const correct = await readCanvasPixels(page());
+  const reference = renderReference(await page().evaluate(() => window.demo.scene()), { subpixelBits: target.subpixelBits });
+  for (let i = 0; i < SIZE * SIZE; i++) {
+    if (reference.coverage[i]) assert.deepEqual(Array.from(correct.data.subarray(4 * i, 4 * i + 3)), zero, `pixel ${i}`);
+  }
+  assert.notDeepEqual(inside.slice(0, 3), [0, 0, 0]);
+});
+
+test('the matrices panel shows det M, κ and the decomposition; similarity, mirror and singular notes', async () => {
+  await loadPreset('non-uniform-scale'); // S = (1.5, 0.6, 1) turned 30° about z
+  const panel = () => page().$eval('#matrices', (el) => el.textContent);
+  assert.equal(await page().$eval('#det-m', (el) => el.textContent), '0.900');
+  assert.equal(await page().$eval('#condition', (el) => el.textContent), '2.500');
+  assert.match(await panel(), /S⁻¹ = diag\(0\.667, 1\.000, 1\.667\)/);
+  assert.doesNotMatch(await panel(), /similarity/i);
+  await loadPreset('rotation-only');
+  assert.match(await panel(), /A similarity/);
+  await loadPreset('mirrored');
+  assert.match(await panel(), /mirrors space/);
+  await loadPreset('flattened');
+  assert.match(await panel(), /M is singular/);
+  assert.equal(await page().$eval('#condition', (el) => el.textContent), '∞');
+});
+
+test('the matrix-stack scene lists push, pop and both draws, each with the MV it drew with', async () => {
+  await loadPreset('matrix-stack');
+  const scene = await page().evaluate(() => window.demo.scene());
+  assert.deepEqual(scene.objects.map((o) => o.name), ['base', 'arm']);
+  const items = await page().$$eval('#stack li', (lis) => lis.map((li) => ({
+    text: li.querySelector('code').textContent,
+    cells: Array.from(li.querySelectorAll('td'), (td) => Number(td.textContent)),
+  })));
+  const texts = items.map((i) => i.text);
+  assert.equal(texts.filter((t) => t === 'push').length, 2);
+  assert.equal(texts.filter((t) => t === 'pop').length, 2);
+  for (const object of scene.objects) {
+    const item = items.find((i) => i.text.startsWith(`draw ${object.name}`));
+    // The table is row by row; the matrix is column-major.
+    const rows = [0, 1, 2, 3].flatMap((r) => [0, 1, 2, 3].map((c) => object.modelView[c * 4 + r]));
+    item.cells.forEach((v, i) => assert.ok(Math.abs(v - rows[i]) < 1e-3, `${object.name}: ${item.cells} vs ${rows}`));
+  }
+  await page().click('#show-axes'); // the axes are not part of the reference picture
+  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  assert.equal((await page().evaluate(() => window.demo.get())).view.axes, false);
+  const result = await compareCanvas(target, 'lecture-matrix-stack');
+  assert.ok(result.ok, describeResult(result));
+});
+
+test('"Copy link" copies the address, and that link restores the scene exactly', async () => {
+  const context = session.browser.defaultBrowserContext();
+  await context.overridePermissions(session.url.replace(/\/$/, ''), ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+  await loadPreset('eye-coordinates');
+  await page().evaluate(() => window.demo.set({ camera: { yaw: 33 } }));
+  await page().click('xpath/.//button[text()="Copy link"]');
+  await page().waitForFunction(() => /copied/.test(document.querySelector('.hint[role="status"]').textContent));
+  const link = await page().evaluate(() => navigator.clipboard.readText());
+  assert.equal(link, await page().evaluate(() => location.href));
+  const state = await page().evaluate(() => window.demo.get());
+  const { page: other } = await openPage(session.browser, link);
+  try {
+    assert.deepEqual(await other.evaluate(() => window.demo.get()), state);
+  } finally {
+    await other.close();
+  }
+});
+
+test('every control has a label, and the page fits 1280×720 and a 375-pixel phone screen', async () => {
+  const unlabelled = await page().$$eval('input, select, button, canvas', (els) => els
+    .filter((el) => !(el.labels?.length || el.getAttribute('aria-label') || el.textContent.trim()))
+    .map((el) => el.id || el.outerHTML.slice(0, 60)));
+  assert.deepEqual(unlabelled, []);
+  for (const [width, height] of [[1280, 720], [375, 667]]) {
+    const { page: p } = await openPage(session.browser, `${session.url}#preset=lecture`);
+    try {
+      await p.setViewport({ width, height, deviceScaleFactor: 1 });
+      await p.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const layout = await p.evaluate(() => {
+        const canvas = document.getElementById('view').getBoundingClientRect();
+        return { scrollWidth: document.documentElement.scrollWidth, canvas: [canvas.left, canvas.top, canvas.width, canvas.height] };
+      });
+      assert.ok(layout.scrollWidth <= width, `${width}px: the page is ${layout.scrollWidth}px wide`);
+      const [left, top, w, h] = layout.canvas;
+      assert.ok(left >= 0 && left + w <= width && top + h <= height, `${width}×${height}: the canvas ${layout.canvas} is not all in view`);
+      assert.ok(w >= Math.min(300, width - 40), `${width}px: the canvas is only ${w}px wide`);
+    } finally {
+      await p.close();
+    }
+  }
+});
