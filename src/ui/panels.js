@@ -20,9 +20,12 @@ export function formatNumber(x) {
  * @param {string} label for screen readers
  */
 export function matrixTable(m, n, label) {
+  // float32 rounding leaves entries like 2e-8 where the exact matrix has 0: show those as 0.
+  const largest = Math.max(...Array.from(m, Math.abs));
+  const cell = (x) => formatNumber(Math.abs(x) <= 1e-6 * largest ? 0 : x);
   return h('table', { class: 'matrix', 'aria-label': label },
     h('tbody', {}, ...Array.from({ length: n }, (_, r) =>
-      h('tr', {}, ...Array.from({ length: n }, (_, c) => h('td', {}, formatNumber(m[c * n + r])))))));
+      h('tr', {}, ...Array.from({ length: n }, (_, c) => h('td', {}, cell(m[c * n + r])))))));
 }
 
 const figure = (title, content) => h('figure', { class: 'matrix-figure' }, h('figcaption', {}, ...title), content);
@@ -71,7 +74,8 @@ export function createMatrixPanel(root) {
         figure(['S'], matrixTable(diag(S), 3, 'S')),
         figure(['R2'], matrixTable(R2, 3, 'R2'))),
       d.singular ? null : h('p', { class: 'figures' }, 'N = R1 · S⁻¹ · R2 with S⁻¹ = diag(',
-        S.map((s) => formatNumber(1 / s)).join(', '), '): the same rotations, the scale inverted.'),
+        S.map((s) => formatNumber(1 / s)).join(', '), '): the same rotations, the scale inverted, and the same N as (M⁻¹)ᵀ above:'),
+      d.singular ? null : figure(['R1 · S⁻¹ · R2'], matrixTable(d.normalFromSvd, 3, 'R1 times S inverse times R2')),
       ...notes(d, scene.view.normalMatrix));
   }
   return { update };
