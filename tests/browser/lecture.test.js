@@ -256,3 +256,29 @@ test('every control has a label, and the page fits 1280×720 and a 375-pixel pho
     }
   }
 });
+
+test('the normals and axes toggles draw the overlays on the page, and switching them off removes them', async () => {
+  const { LINE_COLORS } = await import('../../src/render/lines.js');
+  const count = (png, rgb) => {
+    const want = rgb.map(to8bit);
+    let n = 0;
+    for (let i = 0; i < png.data.length; i += 4) if (Math.abs(png.data[i] - want[0]) <= 2 && Math.abs(png.data[i + 1] - want[1]) <= 2 && Math.abs(png.data[i + 2] - want[2]) <= 2) n++;
+    return n;
+  };
+  await loadPreset('non-uniform-scale');
+  const plain = await readCanvasPixels(page());
+  await page().click('#show-normals');
+  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const withNormals = await readCanvasPixels(page());
+  assert.equal(count(plain, LINE_COLORS.correct) + count(plain, LINE_COLORS.naive), 0);
+  assert.ok(count(withNormals, LINE_COLORS.correct) > 100 && count(withNormals, LINE_COLORS.naive) > 100, 'both sets of normals show');
+  await page().click('#show-normals');
+  await page().click('#show-axes');
+  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const withAxes = await readCanvasPixels(page());
+  assert.equal(count(withAxes, LINE_COLORS.correct), 0, 'the normals are gone');
+  assert.ok(count(withAxes, LINE_COLORS.axes[0]) > 20, 'a red x axis shows');
+  await page().click('#show-axes');
+  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  assert.equal(differingPixels(plain, await readCanvasPixels(page())), 0, 'all overlays off: the plain picture again');
+});
