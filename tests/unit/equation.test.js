@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { lightingTerms, newTerms, shade } from '../../src/lighting/equation.js';
+import { explainShading, lightingTerms, newTerms, shade } from '../../src/lighting/equation.js';
 
 const scene = (lights, shininess = 32) => ({
   globalAmbient: [0.05, 0.05, 0.05],
@@ -53,4 +53,29 @@ test('pow is applied to a clamped base: ĥ·n̂ < 0 with l̂·n̂ > 0 gives 0, a
   const t = terms([2, 0, 1], [0, 0, 1], scene([[1, 0, 0.1, 0]], 12.5));
   near(t.specular, [0, 0, 0]);
   assert.ok(t.diffuse[0] > 0);
+});
+
+test('the Phong model uses r̂·v̂, the lecture\'s Blinn model ĥ·n̂: a light 45° off the view axis, by hand', () => {
+  const lit = (model) => ({ ...scene([[Math.SQRT1_2, 0, Math.SQRT1_2, 0]], 8), specularModel: model });
+  // v̂ = n̂ = +z. Blinn: ĥ is 22.5° from n̂. Phong: r̂ = 2(n̂·l̂)n̂ − l̂ is 45° from v̂ on the other side.
+  const blinn = terms([0, 0, -2], [0, 0, 1], lit('blinn')).specular[0];
+  const phong = terms([0, 0, -2], [0, 0, 1], lit('phong')).specular[0];
+  assert.ok(Math.abs(blinn - 0.6 * Math.cos(Math.PI / 8) ** 8) < 1e-12, `${blinn}`);
+  assert.ok(Math.abs(phong - 0.6 * Math.SQRT1_2 ** 8) < 1e-12, `${phong}`);
+  assert.ok(Math.abs(terms([0, 0, -2], [0, 0, 1], lit(undefined)).specular[0] - blinn) < 1e-15, 'Blinn is the default');
+});
+
+test('explainShading() lists the vectors and each light\'s terms, and they add up to lightingTerms()', () => {
+  const s = scene([[0, 0, 1, 0], [3, 0, 1, 1], [0, 0, -1, 0]], 16); // the third light is behind the surface
+  const e = explainShading([0.2, 0.1, -2], [0.1, 0.2, 2], s);
+  near(e.n, [0.1, 0.2, 2].map((c) => c / Math.hypot(0.1, 0.2, 2)));
+  near(e.v, [-0.2, -0.1, 2].map((c) => c / Math.hypot(0.2, 0.1, 2)));
+  const toLight = [3 - 0.2, -0.1, 1 + 2];
+  near(e.lights[1].l, toLight.map((c) => c / Math.hypot(...toLight)));
+  near(e.lights[0].l, [0, 0, 1]);
+  const sum = (key) => [0, 1, 2].map((c) => e.lights.reduce((a, l) => a + l[key][c], 0));
+  near(sum('diffuseTerm'), e.terms.diffuse);
+  near(sum('specularTerm'), e.terms.specular);
+  near(sum('ambient').map((v, c) => v + s.globalAmbient[c]), e.terms.ambient);
+  near(e.terms.diffuse, terms([0.2, 0.1, -2], [0.1, 0.2, 2], s).diffuse);
 });
