@@ -70,3 +70,10 @@ test('the scene builder recomputes MV and N only when the transform changes, the
   assert.deepEqual(builder.stats, { projections: 2, modelViews: 3, similarities: 2 }, 'a non-uniform scale takes the robust path');
   assert.deepEqual(stretched, buildScene(validate({ transform: { scale: [1, 2, 1] } }).state, [32, 64]));
 });
+
+test('the Phong model compiles PHONG_SPECULAR only with a specular term; the error view needs no lighting at all', () => {
+  assert.ok(defines({ specularModel: 'phong' }).includes('PHONG_SPECULAR'));
+  assert.ok(!defines({ specularModel: 'phong', terms: { specular: false } }).includes('PHONG_SPECULAR'));
+  assert.ok(!defines({}).includes('PHONG_SPECULAR'));
+  assert.deepEqual(defines({ view: { output: 'normal-error' }, shading: 'vertex', lights: [{}, {}] }), ['NORMAL_ERROR']);
+});
