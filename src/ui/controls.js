@@ -5,7 +5,14 @@ import { h, symbol } from './dom.js';
 import { MAX_LIGHTS, LIGHT_SCHEMA, SCHEMA, defaults } from '../scene/state.js';
 import { MESH_KINDS } from '../scene/meshes.js';
 import { PRESETS } from '../scene/presets.js';
+import { LINE_COLORS } from '../render/lines.js';
 
+/** A small colour sample for a legend. @param {number[]} rgb in [0, 1] */
+const swatch = (rgb) => {
+  const el = h('span', { class: 'swatch', 'aria-hidden': 'true' });
+  el.style.background = `rgb(${rgb.map((c) => Math.round(c * 255)).join(' ')})`;
+  return el;
+};
 const read = (state, path) => path.reduce((o, k) => o[k], state);
 const write = (state, path, value) => { read(state, path.slice(0, -1))[path.at(-1)] = value; };
 const fixed = (digits) => (v) => v.toFixed(digits);
@@ -171,8 +178,11 @@ export function createControls(root, app) {
         select('normal-matrix', ['view', 'normalMatrix'], [['correct', 'N = (M⁻¹)ᵀ (correct)'], ['naive', 'M (naive)'], ['object', 'nothing (object space)']])),
       h('div', { class: 'row' }, h('label', { for: 'output' }, 'picture '),
         select('output', ['view', 'output'], [['shaded', 'lit'], ['normal-error', 'normal error (degrees)']])),
-      h('div', { class: 'row' }, checkbox('show-normals', ['view', 'normals'], 'normal vectors (correct and naive)'),
-        checkbox('show-axes', ['view', 'axes'], 'object, world and eye axes'))),
+      h('div', { class: 'row' }, checkbox('show-normals', ['view', 'normals'], 'normal vectors:'),
+        h('span', { class: 'hint' }, swatch(LINE_COLORS.correct), ' N·n (correct), ', swatch(LINE_COLORS.naive), ' M·n (naive)')),
+      h('div', { class: 'row' }, checkbox('show-axes', ['view', 'axes'], 'axes:'),
+        h('span', { class: 'hint' }, 'x ', swatch(LINE_COLORS.axes[0]), ' y ', swatch(LINE_COLORS.axes[1]), ' z ', swatch(LINE_COLORS.axes[2]),
+          '; the object\'s bright, the world\'s dim, the eye\'s lower left'))),
     section('Transform (MV = V·T·Rx·Ry·Rz·S·R₂)',
       vectorControl('translate', 'translate T', ['transform', 'translate'], XYZ),
       vectorControl('rotate', 'rotate R (degrees)', ['transform', 'rotate'], XYZ, { step: 1, digits: 0 }),
