@@ -53,8 +53,7 @@ const gl = canvas.getContext('webgl2', {
   alpha: false,
   premultipliedAlpha: false,
 });
-const shaders = PHONG_SHADERS;
-let renderer = gl ? new Renderer(gl, shaders) : null;
+let renderer = gl ? new Renderer(gl, PHONG_SHADERS) : null;
 let lines = gl ? new LineRenderer(gl, LINE_SHADERS) : null;
 const inspector = createInspector(document.getElementById('inspector'), {
   readPixel(x, y) {
@@ -102,7 +101,7 @@ if (!gl) {
   });
   canvas.addEventListener('webglcontextrestored', () => {
     if (notices.includes(lost)) notices.splice(notices.indexOf(lost), 1);
-    renderer = new Renderer(gl, shaders, renderer.stats);
+    renderer = new Renderer(gl, PHONG_SHADERS, renderer.stats);
     lines = new LineRenderer(gl, LINE_SHADERS, lines.stats);
     refresh([]);
     scheduler.request();
