@@ -239,10 +239,13 @@ test('every control has a label, and the page fits 1280×720 and a 375-pixel pho
     .map((el) => el.id || el.outerHTML.slice(0, 60)));
   assert.deepEqual(unlabelled, []);
   for (const [width, height] of [[1280, 720], [375, 667]]) {
-    const { page: p } = await openPage(session.browser, `${session.url}#preset=lecture`);
+    const { page: p } = await openPage(session.browser, `${session.url}#preset=two-lights`);
     try {
       await p.setViewport({ width, height, deviceScaleFactor: 1 });
       await p.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const view = await (await p.$('#view')).boundingBox();
+      await p.mouse.click(view.x + view.width * 0.35, view.y + view.height * 0.4); // the inspector's tables too
+      assert.ok((await p.evaluate(() => window.demo.inspected())).hit, 'the click landed on the torus');
       const layout = await p.evaluate(() => {
         const canvas = document.getElementById('view').getBoundingClientRect();
         return { scrollWidth: document.documentElement.scrollWidth, canvas: [canvas.left, canvas.top, canvas.width, canvas.height] };
