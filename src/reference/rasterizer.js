@@ -12,6 +12,7 @@
 //   nearer         the LESS depth test
 //   fragmentShader the colour of a fragment from its varyings: lighting, Gouraud, or normal error
 import { createMesh } from '../scene/meshes.js';
+import { meshKey } from '../render/mesh-cache.js';
 import { newTerms, shade } from '../lighting/equation.js';
 import { angleDegrees, normalErrorColor } from '../lighting/normal-error.js';
 
@@ -246,7 +247,7 @@ const meshCache = new Map();
 const MESH_CACHE_SIZE = 4;
 
 function meshOf({ kind, segments }) {
-  const key = `${kind}:${segments}`;
+  const key = meshKey({ kind, segments });
   let mesh = meshCache.get(key);
   if (mesh) {
     meshCache.delete(key); // re-inserted below as the most recently used

@@ -11,6 +11,7 @@ import { buildSource, createProgram } from '../gl/program.js';
 import { Uniforms } from '../gl/uniforms.js';
 import { ATTRIBUTES } from '../gl/mesh-buffers.js';
 import { createMesh } from '../scene/meshes.js';
+import { MeshCache } from './mesh-cache.js';
 
 /** Attribute locations of shaders/lines.vert: position and normal as for the meshes, then the line's own. */
 export const LINE_ATTRIBUTES = { ...ATTRIBUTES, a_end: 2, a_color: 3 };
@@ -47,7 +48,11 @@ export class LineRenderer {
     this.sources = sources;
     this.stats = stats;
     this.slots = new Map(); // slot name -> {program, uniforms}
-    this.normals = new Map(); // "kind:segments" -> {vao, buffer, count}, for the meshes of the latest drawNormals()
+    // The normal lines of the meshes of the latest drawNormals(): {vao, buffer, count} each.
+    this.normals = new MeshCache(({ kind, segments }) => {
+      this.stats.lineBuilds++;
+      return vertexArray(gl, normalLineVertices(createMesh(kind, segments)), NORMAL_LAYOUT);
+    }, (lines) => this.disposeLines(lines));
     this.axes = null;
     this.naiveMatrix = new Float32Array(9);
     this.gizmo = new Float32Array(16);
@@ -73,18 +78,6 @@ export class LineRenderer {
     return entry;
   }
 
-  /** The normal lines of a mesh, built only when its kind or segment count is new. */
-  useNormalLines({ kind, segments }) {
-    const key = `${kind}:${segments}`;
-    let lines = this.normals.get(key);
-    if (!lines) {
-      lines = vertexArray(this.gl, normalLineVertices(createMesh(kind, segments)), NORMAL_LAYOUT);
-      this.normals.set(key, lines);
-      this.stats.lineBuilds++;
-    }
-    return lines;
-  }
-
   /**
    * Draws the normals of objects as segments from p_eye to p_eye + length·normalize(X·n), with
    * X = N (LINE_COLORS.correct) and X = M (LINE_COLORS.naive). Every naive set is drawn first, so
@@ -106,7 +99,7 @@ export class LineRenderer {
     const list = Array.isArray(objects) ? objects : [objects];
     if (naive || correct) {
       this.begin(scene);
-      const draw = (slot, object, normalMatrix) => this.draw(slot, this.useNormalLines(object.mesh), {
+      const draw = (slot, object, normalMatrix) => this.draw(slot, this.normals.get(object.mesh), {
         u_projection: scene.projection, u_modelView: object.modelView, u_normalMatrix: normalMatrix,
         u_length: length, u_color: LINE_COLORS[slot],
       });
@@ -116,17 +109,7 @@ export class LineRenderer {
       if (correct) for (const o of list) draw('correct', o, o.correctNormalMatrix ?? o.normalMatrix);
       this.end();
     }
-    this.releaseNormalLines(list);
-  }
-
-  /** Frees the normal lines of meshes that none of `objects` has. */
-  releaseNormalLines(objects) {
-    for (const [key, lines] of this.normals) {
-      if (!objects.some(({ mesh }) => `${mesh.kind}:${mesh.segments}` === key)) {
-        this.disposeLines(lines);
-        this.normals.delete(key);
-      }
-    }
+    this.normals.keepOnly(list);
   }
 
   /**
@@ -196,7 +179,6 @@ export class LineRenderer {
   dispose() {
     for (const { program } of this.slots.values()) this.gl.deleteProgram(program);
     this.slots.clear();
-    for (const lines of this.normals.values()) this.disposeLines(lines);
     this.normals.clear();
     this.disposeLines(this.axes);
     this.axes = null;

@@ -6,6 +6,7 @@ import { ATTRIBUTES, MeshBuffers } from '../gl/mesh-buffers.js';
 import { createMesh } from '../scene/meshes.js';
 import { MAX_LIGHTS } from '../scene/state.js';
 import { variantOf } from './variant.js';
+import { MeshCache } from './mesh-cache.js';
 
 export class Renderer {
   /**
@@ -17,7 +18,11 @@ export class Renderer {
     this.gl = gl;
     this.shaders = shaders;
     this.programs = new Map(); // variant key -> {program, uniforms}
-    this.meshes = new Map(); // "kind:segments" -> MeshBuffers, for the meshes of the latest frame
+    // The vertex buffers of the meshes of the latest frame.
+    this.meshes = new MeshCache(({ kind, segments }) => {
+      this.stats.meshBuilds++;
+      return new MeshBuffers(gl, createMesh(kind, segments));
+    }, (buffers) => buffers.dispose());
     this.stats = stats;
     this.current = null; // the program in use
     this.lighting = lightingArrays(); // allocated once
@@ -45,28 +50,6 @@ export class Renderer {
     return entry;
   }
 
-  /** The buffers of a mesh, built only when the mesh kind or segment count is new. */
-  useMesh({ kind, segments }) {
-    const key = `${kind}:${segments}`;
-    let mesh = this.meshes.get(key);
-    if (!mesh) {
-      mesh = new MeshBuffers(this.gl, createMesh(kind, segments));
-      this.meshes.set(key, mesh);
-      this.stats.meshBuilds++;
-    }
-    return mesh;
-  }
-
-  /** Frees the buffers of meshes the scene no longer draws. */
-  releaseMeshes(objects) {
-    for (const [key, mesh] of this.meshes) {
-      if (!objects.some(({ mesh: m }) => `${m.kind}:${m.segments}` === key)) {
-        mesh.dispose();
-        this.meshes.delete(key);
-      }
-    }
-  }
-
   /** @param {ReturnType<import('../scene/scene.js').buildScene>} scene */
   draw(scene) {
     const { gl } = this;
@@ -88,9 +71,9 @@ export class Renderer {
       uniforms.set('u_modelView', object.modelView);
       uniforms.set('u_normalMatrix', object.normalMatrix);
       uniforms.set('u_correctNormalMatrix', object.correctNormalMatrix);
-      this.useMesh(object.mesh).draw();
+      this.meshes.get(object.mesh).draw();
     }
-    this.releaseMeshes(scene.objects);
+    this.meshes.keepOnly(scene.objects);
     this.stats.frames++;
   }
 }
