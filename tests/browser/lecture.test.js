@@ -242,7 +242,12 @@ test('every control has a label, and the page fits 1280×720 and a 375-pixel pho
     const { page: p } = await openPage(session.browser, `${session.url}#preset=two-lights`);
     try {
       await p.setViewport({ width, height, deviceScaleFactor: 1 });
-      await p.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      // The resize redraws on a later frame: wait until the drawn scene has the canvas' new size.
+      await p.waitForFunction(() => {
+        const { viewport } = window.demo.scene();
+        const canvas = document.getElementById('view');
+        return viewport[0] === canvas.width && viewport[1] === canvas.height;
+      });
       const view = await (await p.$('#view')).boundingBox();
       await p.mouse.click(view.x + view.width * 0.35, view.y + view.height * 0.4); // the inspector's tables too
       assert.ok((await p.evaluate(() => window.demo.inspected())).hit, 'the click landed on the torus');
