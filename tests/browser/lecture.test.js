@@ -242,11 +242,14 @@ test('every control has a label, and the page fits 1280×720 and a 375-pixel pho
     const { page: p } = await openPage(session.browser, `${session.url}#preset=two-lights`);
     try {
       await p.setViewport({ width, height, deviceScaleFactor: 1 });
-      // The resize redraws on a later frame: wait until the drawn scene has the canvas' new size.
+      // The resize reaches the page in steps: layout, then the ResizeObserver sets the drawing buffer's
+      // size, then a frame draws at it. Until the observer has run, the old buffer and the old scene still
+      // agree, so wait for all three: the buffer matches the laid-out box, and the scene was drawn at it.
       await p.waitForFunction(() => {
-        const { viewport } = window.demo.scene();
         const canvas = document.getElementById('view');
-        return viewport[0] === canvas.width && viewport[1] === canvas.height;
+        const laidOut = Math.max(1, Math.round(canvas.clientWidth * devicePixelRatio));
+        const { viewport } = window.demo.scene();
+        return canvas.width === laidOut && viewport[0] === canvas.width && viewport[1] === canvas.height;
       });
       const view = await (await p.$('#view')).boundingBox();
       await p.mouse.click(view.x + view.width * 0.35, view.y + view.height * 0.4); // the inspector's tables too
@@ -266,7 +269,7 @@ test('every control has a label, and the page fits 1280×720 and a 375-pixel pho
 });
 
 test('the normals and axes toggles draw the overlays on the page, and switching them off removes them', async () => {
-  const { LINE_COLORS } = await import('../../src/render/lines.js');
+  const { LINE_COLORS } = await import('../../src/core/colors.js');
   const count = (png, rgb) => {
     const want = rgb.map(to8bit);
     let n = 0;
