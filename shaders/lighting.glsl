@@ -1,4 +1,4 @@
-// The lecture's lighting equation (Blinn-Phong), in eye coordinates, for up to 8 lights:
+// The lecture's lighting equation (Blinn-Phong), in eye coordinates, for up to MAX_LIGHTS lights:
 //   I   = I_a + I_d + I_s
 //   I_a = g_a + Σ l_a,i · m_a
 //   I_d = Σ max(l̂_i · n̂, 0) · l_d,i · m_d
@@ -12,7 +12,7 @@
 //
 // Variants (see src/render/variant.js): the renderer prepends these #defines, so disabled lights and
 // terms that cannot contribute cost nothing.
-//   NUM_LIGHTS        enabled lights, 0 to 8, packed first
+//   NUM_LIGHTS        enabled lights, 0 to MAX_LIGHTS (src/scene/state.js), packed first
 //   LIGHT_POINT_MASK  bit i set: light i is a point light; clear: a directional light
 //   USE_AMBIENT, USE_DIFFUSE, USE_SPECULAR   the terms that are on and can be non-zero
 //   PHONG_SPECULAR    the specular term with r̂·v̂ (Phong) instead of ĥ·n̂ (Blinn, the lecture's)
@@ -53,8 +53,8 @@ struct Terms {
 };
 
 #if NUM_LIGHTS > 0 && (defined(USE_DIFFUSE) || defined(USE_SPECULAR))
-// Light i's diffuse and specular terms. Called once per light with a constant i (see below), so every
-// array index and the light's type are compile-time constants after inlining.
+// Light i's diffuse and specular terms. Called once per light with a constant i (the unrolled loop
+// below), so every array index and the light's type are compile-time constants after inlining.
 void addLight(const int i, vec3 positionEye, vec3 n, vec3 v, inout Terms t) {
   // Selects, not branches (branches diverge across a SIMD software rasterizer). No direction (a
   // point light at the surface, a zero direction) gives l = 0, so l̂·n̂ = 0 and the gate closes.
@@ -94,29 +94,13 @@ Terms lightingTerms(vec3 positionEye, vec3 normalEye) {
   vec3 n = safeNormalize(normalEye);
   float pp = dot(positionEye, positionEye);
   vec3 v = pp > 0.0 ? -positionEye * inversesqrt(pp) : vec3(0.0, 0.0, 1.0);
-  // Unrolled by hand: a loop would index the uniform arrays at run time.
-  addLight(0, positionEye, n, v, t);
-#if NUM_LIGHTS > 1
-  addLight(1, positionEye, n, v, t);
-#endif
-#if NUM_LIGHTS > 2
-  addLight(2, positionEye, n, v, t);
-#endif
-#if NUM_LIGHTS > 3
-  addLight(3, positionEye, n, v, t);
-#endif
-#if NUM_LIGHTS > 4
-  addLight(4, positionEye, n, v, t);
-#endif
-#if NUM_LIGHTS > 5
-  addLight(5, positionEye, n, v, t);
-#endif
-#if NUM_LIGHTS > 6
-  addLight(6, positionEye, n, v, t);
-#endif
-#if NUM_LIGHTS > 7
-  addLight(7, positionEye, n, v, t);
-#endif
+  // Expanded before compiling into one call per light with a constant index (src/gl/unroll.js): a
+  // real loop would index the uniform arrays at run time.
+  #pragma unroll_loop_start
+  for (int i = 0; i < NUM_LIGHTS; i++) {
+    addLight(i, positionEye, n, v, t);
+  }
+  #pragma unroll_loop_end
 #endif
   return t;
 }

@@ -1,5 +1,6 @@
 // Compiling and linking GLSL programs: variants by #define lines, chunks by `#include <name>`, and
 // errors that name the shader and show its source with line numbers (as ogl's addLineNumbers does).
+import { unrollLoops } from './unroll.js';
 
 export class ShaderError extends Error {
   /**
@@ -16,7 +17,8 @@ export class ShaderError extends Error {
 
 /**
  * The final source of a shader: `#define NAME` lines right after `#version`, then every
- * `#include <name>` line replaced by the chunk of that name.
+ * `#include <name>` line replaced by the chunk of that name, then every `#pragma unroll_loop_start`
+ * loop expanded (see unroll.js).
  * @param {string} source GLSL whose first line is `#version 300 es`
  * @param {string[]} defines macro names to define
  * @param {Record<string, string>} chunks
@@ -29,7 +31,7 @@ export function buildSource(source, defines = [], chunks = {}) {
     if (!Object.hasOwn(chunks, name)) throw new Error(`#include <${name}>: no such shader chunk`);
     return chunks[name].trimEnd();
   });
-  return [lines[0], ...defines.map((d) => `#define ${d}`), body].join('\n');
+  return unrollLoops([lines[0], ...defines.map((d) => `#define ${d}`), body].join('\n'), defines);
 }
 
 /** The source with each line numbered, as compiler logs count them (from 1). */

@@ -1,6 +1,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { unrollLoops } from '../../src/gl/unroll.js';
+import { buildSource } from '../../src/gl/program.js';
+import { MAX_LIGHTS } from '../../src/scene/state.js';
+
+const shader = (name) => readFileSync(new URL(`../../shaders/${name}`, import.meta.url), 'utf8');
 
 /** A function whose body is one unrolled loop to `bound`. */
 const loop = (bound, body = '    f(i);') =>
@@ -74,4 +79,19 @@ test('anything it cannot read is an error that names the line, never a loop left
   for (const [source, message] of errors) assert.throws(() => unrollLoops(source), message, source);
   assert.throws(() => unrollLoops(loop('N'), ['N']), /line 3: the loop bound N is "", not a non-negative integer/);
   assert.throws(() => unrollLoops(loop('N'), ['N -1']), /the loop bound N is "-1"/);
+});
+
+test('the lighting chunk, built as the renderer builds it, calls addLight once per light with constant indices', () => {
+  const chunks = { lighting: shader('lighting.glsl'), 'normal-error': shader('normal-error.glsl') };
+  for (let n = 0; n <= MAX_LIGHTS; n++) {
+    for (const terms of [['USE_DIFFUSE'], ['USE_AMBIENT', 'USE_DIFFUSE', 'USE_SPECULAR', 'PHONG_SPECULAR']]) {
+      const frag = buildSource(shader('phong.frag'), [`NUM_LIGHTS ${n}`, 'LIGHT_POINT_MASK 0', ...terms], chunks);
+      const indices = [...frag.matchAll(/^[ \t]*addLight\((\w+),/gm)].map((m) => m[1]);
+      assert.deepEqual(indices, Array.from({ length: n }, (_, k) => String(k)), `NUM_LIGHTS ${n}`);
+      assert.equal(frag.match(/^ *addLight\(\d, positionEye, n, v, t\);$/gm)?.length ?? 0, n);
+      assert.doesNotMatch(frag, /#pragma unroll|for \(/);
+    }
+  }
+  // The count lives in JS alone: the chunk has no light count and no call per light written out.
+  assert.doesNotMatch(shader('lighting.glsl'), /\b8\b|addLight\(\d/);
 });
