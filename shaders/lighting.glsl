@@ -12,7 +12,7 @@
 //
 // Variants (see src/render/variant.js): the renderer prepends these #defines, so disabled lights and
 // terms that cannot contribute cost nothing.
-//   NUM_LIGHTS        enabled lights, 0 to MAX_LIGHTS (src/scene/state.js), packed first
+//   NUM_LIGHTS        enabled lights, 0 to MAX_LIGHTS (src/core/limits.js), packed first
 //   LIGHT_POINT_MASK  bit i set: light i is a point light; clear: a directional light
 //   USE_AMBIENT, USE_DIFFUSE, USE_SPECULAR   the terms that are on and can be non-zero
 //   PHONG_SPECULAR    the specular term with r̂·v̂ (Phong) instead of ĥ·n̂ (Blinn, the lecture's)

@@ -1,5 +1,7 @@
 // Compiling and linking GLSL programs: variants by #define lines, chunks by `#include <name>`, and
-// errors that name the shader and show its source with line numbers (as ogl's addLineNumbers does).
+// errors that name the shader and show its source with line numbers (as ogl's addLineNumbers does),
+// and the cache of compiled variants.
+import { Uniforms } from './uniforms.js';
 import { unrollLoops } from './unroll.js';
 
 export class ShaderError extends Error {
@@ -98,4 +100,67 @@ function introspectUniforms(gl, program) {
     uniforms.set(name, { location: gl.getUniformLocation(program, info.name), type: info.type, size: info.size });
   }
   return uniforms;
+}
+
+/**
+ * The one compile-and-cache helper: the programs made from one pair of shader sources, one per
+ * variant (a set of #define lines), each compiled on first use and kept with its uniform cache.
+ */
+export class ProgramCache {
+  /**
+   * @param {WebGL2RenderingContext} gl
+   * @param {object} shaders
+   * @param {string} shaders.name shown in errors, e.g. 'phong'
+   * @param {string} shaders.vertex GLSL whose first line is #version
+   * @param {string} shaders.fragment
+   * @param {string} shaders.vertexName e.g. 'shaders/phong.vert', shown in errors
+   * @param {string} shaders.fragmentName
+   * @param {Record<string, string>} [shaders.chunks] for #include <name>
+   * @param {Record<string, number>} attributeLocations
+   * @param {() => void} [onCompile] called once per program compiled (for the stats)
+   */
+  constructor(gl, shaders, attributeLocations, onCompile = () => {}) {
+    this.gl = gl;
+    this.shaders = shaders;
+    this.attributeLocations = attributeLocations;
+    this.onCompile = onCompile;
+    /** @type {Map<string, {program: WebGLProgram, uniforms: Uniforms}>} */
+    this.entries = new Map();
+  }
+
+  /**
+   * The program of a variant, compiled on first use.
+   * @param {string} key names the variant (equal keys must mean equal defines)
+   * @param {string[]} defines
+   * @returns {{program: WebGLProgram, uniforms: Uniforms}}
+   */
+  get(key, defines) {
+    let entry = this.entries.get(key);
+    if (!entry) {
+      const { name, vertex, fragment, vertexName, fragmentName, chunks = {} } = this.shaders;
+      const { program, uniforms } = createProgram(this.gl, {
+        name: `${name} (${key})`,
+        vertexName,
+        fragmentName,
+        vertex: buildSource(vertex, defines, chunks),
+        fragment: buildSource(fragment, defines, chunks),
+      }, this.attributeLocations);
+      this.onCompile();
+      entry = { program, uniforms: new Uniforms(this.gl, uniforms) };
+      this.entries.set(key, entry);
+    }
+    return entry;
+  }
+
+  /**
+   * Deletes every program.
+   * @param {import('./gl-state.js').GLState} state
+   */
+  dispose(state) {
+    for (const { program } of this.entries.values()) {
+      state.forget(program);
+      this.gl.deleteProgram(program);
+    }
+    this.entries.clear();
+  }
 }

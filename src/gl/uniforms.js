@@ -9,7 +9,7 @@ export class Uniforms {
   constructor(gl, info) {
     this.gl = gl;
     this.entries = new Map();
-    for (const [name, { location, type, size }] of info) {
+    for (const [name, { location, type }] of info) {
       const upload = uploader(gl, type);
       if (!upload) throw new Error(`uniform ${name}: type 0x${type.toString(16)} is not supported`);
       this.entries.set(name, { location, upload, last: null });

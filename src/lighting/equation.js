@@ -2,12 +2,33 @@
 // computes, term for term (eye space, l̂, v̂, ĥ, the [l̂·n̂ > 0] gate, the same guards, clamp to [0, 1]).
 // The reference renderer uses it, and so can anything that explains a pixel.
 
+import { vec3 } from 'gl-matrix';
+
 /**
- * @typedef {object} LightingInputs the lighting part of a scene (see scene/scene.js)
- * @property {{positionEye: number[], ambient: number[], diffuse: number[], specular: number[]}[]} lights enabled, in eye space
+ * An enabled light in eye coordinates, as the shaders get it.
+ * @typedef {object} EyeLight
+ * @property {'directional'|'point'} type
+ * @property {number[]} positionEye [x, y, z, w]: w = 1 for a point light's position, w = 0 for the
+ *   direction toward a directional light (float32-rounded, as uploaded)
+ * @property {number[]} ambient l_a,i, RGB
+ * @property {number[]} diffuse l_d,i
+ * @property {number[]} specular l_s,i
+ *
+ * @typedef {object} MaterialInputs
+ * @property {number[]} ambient m_a
+ * @property {number[]} diffuse m_d
+ * @property {number[]} specular m_s
+ * @property {number} shininess s
+ *
+ * The lighting part of a scene (scene/scene.js builds the whole Scene).
+ * @typedef {object} LightingInputs
+ * @property {EyeLight[]} lights the enabled lights, in eye space
  * @property {number[]} globalAmbient g_a
- * @property {{ambient: number[], diffuse: number[], specular: number[], shininess: number}} material
+ * @property {MaterialInputs} material
  * @property {{ambient: boolean, diffuse: boolean, specular: boolean}} terms
+ * @property {'blinn'|'phong'} [specularModel] 'blinn' if omitted
+ *
+ * @typedef {{ambient: number[], diffuse: number[], specular: number[]}} TermArrays RGB of I_a, I_d and I_s
  */
 
 /**
@@ -46,7 +67,7 @@ export function lightFactors(light, p, n, v, shininess, model = 'blinn') {
   return { l, ln, diffuse: ln, specularVector, specular: Math.max(base, 0) ** shininess };
 }
 
-const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const { dot } = vec3;
 
 /**
  * n̂ and v̂ at a surface point, with the shader's guards: a zero normal stays zero (it faces no
@@ -63,6 +84,22 @@ export function surfaceVectors(positionEye, normalEye) {
 }
 
 /**
+ * I_a = g_a + Σ l_a,i · m_a (componentwise): the same at every surface point, so the renderer
+ * uploads it whole (writeLightingUniforms) and lightingTerms() starts from it.
+ * @param {number[]|Float32Array} out RGB
+ * @param {Pick<LightingInputs, 'lights'|'globalAmbient'|'material'>} scene
+ * @returns out
+ */
+export function ambientTerm(out, { lights, globalAmbient, material }) {
+  for (let c = 0; c < 3; c++) {
+    let sum = globalAmbient[c];
+    for (const light of lights) sum += light.ambient[c] * material.ambient[c];
+    out[c] = sum;
+  }
+  return out;
+}
+
+/**
  * Each term of the equation at one surface point, before the clamp.
  * @param {{ambient: number[], diffuse: number[], specular: number[]}} out three RGB arrays, overwritten
  * @param {ArrayLike<number>} positionEye p_eye
@@ -73,12 +110,11 @@ export function surfaceVectors(positionEye, normalEye) {
 export function lightingTerms(out, positionEye, normalEye, scene) {
   const { p, n, v } = surfaceVectors(positionEye, normalEye);
   const { material } = scene;
-  const a = out.ambient;
   const d = out.diffuse;
   const s = out.specular;
-  for (let c = 0; c < 3; c++) { a[c] = scene.globalAmbient[c]; d[c] = 0; s[c] = 0; }
+  ambientTerm(out.ambient, scene);
+  for (let c = 0; c < 3; c++) { d[c] = 0; s[c] = 0; }
   for (const light of scene.lights) {
-    for (let c = 0; c < 3; c++) a[c] += light.ambient[c] * material.ambient[c];
     const k = lightFactors(light, p, n, v, material.shininess, scene.specularModel);
     for (let c = 0; c < 3; c++) {
       d[c] += k.diffuse * light.diffuse[c] * material.diffuse[c];

@@ -4,7 +4,9 @@
 // M = R1·S·R2 with R1, R2 rotations and S diagonal, (M⁻¹)ᵀ = (R2ᵀ·S⁻¹·R1ᵀ)ᵀ = R1·S⁻¹·R2: the normal
 // matrix rotates like M but divides by the scale where M multiplies. A uniform scale s gives S⁻¹ = I/s,
 // a multiple of M again, which is why similarities need no special normal matrix.
-import { mat3 } from 'gl-matrix';
+import { mat3, vec3 } from 'gl-matrix';
+
+/** @typedef {import('gl-matrix').mat3} Mat3 */
 import { isSimilarity, orientation } from './normal-matrix.js';
 
 /** Jacobi stops rotating a pair of columns once their cosine is below this. */
@@ -17,8 +19,12 @@ const NO_DIRECTION = 1e-150;
 const SINGULAR_TOLERANCE = 1e-12;
 
 const PAIRS = [[0, 1], [0, 2], [1, 2]];
-const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const { dot } = vec3;
+/**
+ * a × b as a new array (gl-matrix's vec3.cross writes into an out argument).
+ * @returns {number[]}
+ */
+const cross = (a, b) => /** @type {number[]} */ (vec3.cross([0, 0, 0], a, b));
 /** Math.hypot scales internally, so lengths of 1e-200 or 1e200 neither underflow nor overflow. */
 const norm = (a) => Math.hypot(a[0], a[1], a[2]);
 
@@ -57,7 +63,7 @@ function jacobiSweep(b, v) {
  * By one-sided Jacobi on M/max|M|: rotations V make the columns of B = M·V orthogonal, so S holds their
  * lengths, R1 their directions (completed by cross products where a column is zero) and R2 = Vᵀ.
  * @param {ArrayLike<number>} m 9 numbers, column-major mat3
- * @returns {{R1: Float64Array, S: number[], R2: Float64Array} | null} null if m is not finite, or if a
+ * @returns {{R1: Mat3, S: number[], R2: Mat3} | null} null if m is not finite, or if a
  *   singular value overflows (max|M| above about 1e308/3)
  */
 export function svd3(m) {
@@ -100,7 +106,7 @@ export function svd3(m) {
   const S = [k * s1, k * s2, k * (dot(u3, b3) < 0 ? -n3 : n3)];
   if (!S.every(Number.isFinite)) return null;
 
-  R1.set([...u1, ...u2, ...u3]);
+  /** @type {Float64Array} */ (R1).set([...u1, ...u2, ...u3]);
   mat3.transpose(R2, new Float64Array([...v1, ...v2, ...v3]));
   return { R1, S, R2 };
 }
@@ -113,16 +119,17 @@ export function svd3(m) {
  * no (M⁻¹)ᵀ worth showing, although normalMatrix() of normal-matrix.js is still defined at rank 2;
  * its own rank-≤-1 cut (largest cofactor ≤ 1e-14·max|M|², so σ2 ≤ 3e-14·σ1) lies inside this one:
  * whatever it replaces by the identity is singular here too.
- * @param {ArrayLike<number>} mv 16 numbers, column-major mat4
- * @returns {{M: Float64Array, det: number, inverse: Float64Array|null, normalMatrix: Float64Array|null,
- *   condition: number, svd: {R1: Float64Array, S: number[], R2: Float64Array}, normalFromSvd:
- *   Float64Array|null, similarity: boolean, mirrored: boolean, singular: boolean} | null}
+ * @param {import('gl-matrix').ReadonlyMat4} mv 16 numbers, column-major mat4
+ * @returns {{M: Float64Array, det: number, inverse: Mat3|null, normalMatrix: Mat3|null,
+ *   condition: number, svd: {R1: Mat3, S: number[], R2: Mat3}, normalFromSvd:
+ *   Mat3|null, similarity: boolean, mirrored: boolean, singular: boolean} | null}
  *   inverse = M⁻¹, normalMatrix = (M⁻¹)ᵀ and normalFromSvd = R1·S⁻¹·R2 (equal to (M⁻¹)ᵀ) are null
  *   when M is singular; condition = σ_max/σ_min, Infinity when singular; mirrored = det M < 0 by the
  *   very formula of orientation(), which sets the front-face winding. null if M is not finite.
  */
 export function describeTransform(mv) {
-  const M = mat3.fromMat4(new Float64Array(9), mv);
+  const M = new Float64Array(9);
+  mat3.fromMat4(M, mv);
   const svd = svd3(M);
   if (!svd) return null;
   const det = mat3.determinant(M);

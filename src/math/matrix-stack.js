@@ -3,16 +3,20 @@
 // in place, so a stored reference would be changed by the very next translate().
 import { mat4 } from 'gl-matrix';
 
+/** @typedef {import('gl-matrix').mat4} Mat4 */
+
 export class MatrixStack {
   constructor() {
-    /** @type {Float64Array[]} saved matrices; the current matrix is not among them */
+    /** @type {Mat4[]} saved matrices; the current matrix is not among them */
     this.saved = [];
+    /** @type {Mat4} */
     this.top = mat4.identity(new Float64Array(16));
+    /** @type {Mat4[]} */
     // Scratch matrices for push(): reused so a frame's push/pop pairs allocate nothing once warm.
     this.pool = [];
   }
 
-  /** @returns {Float64Array} the current matrix (live: copy it if you keep it) */
+  /** @returns {Mat4} the current matrix (live: copy it if you keep it) */
   current() {
     return this.top;
   }
@@ -38,7 +42,7 @@ export class MatrixStack {
     return this;
   }
 
-  /** Replaces the current matrix with m (copied). @param {ArrayLike<number>} m 16 numbers, column-major */
+  /** Replaces the current matrix with m (copied). @param {import('gl-matrix').ReadonlyMat4} m 16 numbers, column-major */
   load(m) {
     mat4.copy(this.top, m);
     return this;
@@ -50,19 +54,19 @@ export class MatrixStack {
     return this;
   }
 
-  /** current = current · m */
+  /** current = current · m @param {import('gl-matrix').ReadonlyMat4} m */
   mult(m) {
     mat4.multiply(this.top, this.top, m);
     return this;
   }
 
-  /** current = current · T(v) @param {ArrayLike<number>} v [x, y, z] */
+  /** current = current · T(v) @param {import('gl-matrix').ReadonlyVec3} v [x, y, z] */
   translate(v) {
     mat4.translate(this.top, this.top, v);
     return this;
   }
 
-  /** current = current · R(angle, axis) @param {number} angle radians @param {ArrayLike<number>} axis */
+  /** current = current · R(angle, axis) @param {number} angle radians @param {import('gl-matrix').ReadonlyVec3} axis */
   rotate(angle, axis) {
     // gl-matrix's mat4.rotate returns null (and leaves out untouched) for a zero axis; say so instead.
     if (Math.hypot(axis[0], axis[1], axis[2]) === 0) {
@@ -72,7 +76,7 @@ export class MatrixStack {
     return this;
   }
 
-  /** current = current · S(v) @param {ArrayLike<number>} v [sx, sy, sz] */
+  /** current = current · S(v) @param {import('gl-matrix').ReadonlyVec3} v [sx, sy, sz] */
   scale(v) {
     mat4.scale(this.top, this.top, v);
     return this;

@@ -1,18 +1,19 @@
 // Analytic ground truth for the sphere: ray-cast the exact transformed unit sphere through every
 // pixel centre and shade it with its exact normal, (M⁻¹)ᵀ·p_object in float64. Compared with the
 // tessellated mesh it measures the error that the triangles and the shading mode add.
-import { mat3, mat4 } from 'gl-matrix';
+import { mat3, mat4, vec3 } from 'gl-matrix';
 import { newTerms, shade } from '../lighting/equation.js';
 import { to8bit } from './rasterizer.js';
 
 /**
- * @param {ReturnType<import('../scene/scene.js').buildScene>} scene a sphere scene with an invertible M
+ * @param {import('../scene/scene.js').Scene} scene a scene whose first object is a sphere with an invertible M
  * @returns {import('./rasterizer.js').ReferenceImage} coverage is 1 where the sphere is hit; the
  *   sphere is one smooth surface, so `triangle` is 0 there (-1 elsewhere) and there are no corners
  */
 export function renderAnalyticSphere(scene) {
   const [width, height] = scene.viewport;
-  const mv = Float64Array.from(scene.modelView);
+  const mv = Float64Array.from(scene.objects[0].modelView);
+  const P = scene.projection;
   const inverse = mat4.invert(new Float64Array(16), mv);
   const normalMatrix = inverse && mat3.transpose(new Float64Array(9), mat3.fromMat4(new Float64Array(9), inverse));
   if (!inverse || !normalMatrix) throw new Error('renderAnalyticSphere(): the model-view matrix is singular');
@@ -48,7 +49,8 @@ export function renderAnalyticSphere(scene) {
       const t = Math.min(q / a, c / q);
       if (!(t >= 1)) continue; // behind the near plane: the GPU clips it, and the inside is culled
       const pEye = [t * d[0], t * d[1], t * d[2]];
-      if (-pEye[2] > 100) continue; // beyond the far plane
+      // Beyond the far plane: clip z > clip w (the projection's third and fourth rows).
+      if (P[2] * pEye[0] + P[6] * pEye[1] + P[10] * pEye[2] + P[14] > P[3] * pEye[0] + P[7] * pEye[1] + P[11] * pEye[2] + P[15]) continue;
       const pObject = [o[0] + t * dObject[0], o[1] + t * dObject[1], o[2] + t * dObject[2]];
       const nEye = [
         normalMatrix[0] * pObject[0] + normalMatrix[3] * pObject[1] + normalMatrix[6] * pObject[2],
@@ -66,6 +68,8 @@ export function renderAnalyticSphere(scene) {
   return { width, height, rgba, coverage, triangle, corners: new Uint32Array(3), tie: new Uint8Array(width * height) };
 }
 
+const { dot } = vec3;
+
 function unproject(inverseProjection, x, y) {
   const m = inverseProjection;
   const z = -1; // the near plane in NDC
@@ -75,8 +79,4 @@ function unproject(inverseProjection, x, y) {
     (m[1] * x + m[5] * y + m[9] * z + m[13]) / w,
     (m[2] * x + m[6] * y + m[10] * z + m[14]) / w,
   ];
-}
-
-function dot(a, b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }

@@ -8,7 +8,7 @@ import { continuous } from './rasterizer.js';
  * Where an image differs from its background colour: the coverage of a GPU image, whose own
  * coverage cannot be read back. (A surface pixel that is exactly the background colour counts as
  * background; that only widens the band around it.)
- * @param {Uint8Array|Uint8ClampedArray|Buffer} rgba
+ * @param {Uint8Array|Uint8ClampedArray} rgba (a node Buffer is a Uint8Array)
  * @param {number[]} background 8-bit RGB
  * @returns {Uint8Array} 1 where covered
  */

@@ -11,10 +11,14 @@
 //   covers / depthAt / interpolate   the fragment rules at one sample point
 //   nearer         the LESS depth test
 //   fragmentShader the colour of a fragment from its varyings: lighting, Gouraud, or normal error
-import { createMesh } from '../scene/meshes.js';
-import { meshKey } from '../render/mesh-cache.js';
+import { createMesh, meshKey } from '../scene/meshes.js';
 import { newTerms, shade } from '../lighting/equation.js';
 import { angleDegrees, normalErrorColor } from '../lighting/normal-error.js';
+
+/**
+ * @typedef {import('../scene/scene.js').Scene} Scene
+ * @typedef {import('../scene/meshes.js').Mesh} Mesh
+ */
 
 /**
  * @typedef {object} ReferenceImage
@@ -50,7 +54,7 @@ import { angleDegrees, normalErrorColor } from '../lighting/normal-error.js';
 export const DEPTH_TIE = 2 ** -20;
 
 /**
- * @param {ReturnType<import('../scene/scene.js').buildScene>} scene
+ * @param {Scene} scene
  * @param {object} [options]
  * @param {import('../scene/meshes.js').Mesh} [options.mesh] replaces the mesh of scene.objects[0] (the
  *   other objects keep theirs); by default every object's mesh is built from its {kind, segments}
@@ -112,7 +116,7 @@ export function renderReference(scene, { mesh, subpixelBits, sampleOffset = [0, 
 /**
  * The fragment that renderReference keeps at one pixel, found by rasterizing only the triangles whose
  * pixel box (the range renderReference loops over) holds the pixel.
- * @param {ReturnType<import('../scene/scene.js').buildScene>} scene
+ * @param {Scene} scene
  * @param {number} x column, from the left
  * @param {number} y row, from the top (as in a screenshot or a click on the canvas)
  * @param {object} [options] the same as renderReference's
@@ -132,6 +136,7 @@ export function inspectPixel(scene, x, y, { subpixelBits, mesh, sampleOffset = [
   const w = new Float64Array(3);
   const attr = new Float64Array(VARYINGS);
   let nearest = 1; // the cleared depth
+  /** @type {{draw: any, id: number, varyings: Float64Array}|null} */
   let winner = null;
   for (const draw of drawCalls(scene, mesh)) {
     forEachTriangle(draw, vertexStage(scene, draw, frame), frame, (tri, id) => {
@@ -201,21 +206,14 @@ export function weldedVertices(mesh) {
 // ---- The scene's draw calls ----------------------------------------------------------------------
 
 /**
- * The objects to draw, in order: scene.objects, or for a scene without them its one top-level object
- * (whose normal matrix is then also the correct one). Each gets its built mesh (options.mesh replaces
- * the first one's) and the global id of its first triangle.
+ * The objects to draw, in order: scene.objects, each with its built mesh (options.mesh replaces the
+ * first one's) and the global id of its first triangle.
+ * @param {Scene} scene
+ * @param {Mesh} [meshOverride]
  */
 function drawCalls(scene, meshOverride) {
-  const objects = scene.objects ?? [{
-    name: 'object',
-    mesh: scene.mesh,
-    modelView: scene.modelView,
-    normalMatrix: scene.normalMatrix,
-    correctNormalMatrix: scene.normalMatrix,
-    frontFace: scene.frontFace,
-  }];
   let firstTriangle = 0;
-  return objects.map((object, index) => {
+  return scene.objects.map((object, index) => {
     const mesh = index === 0 && meshOverride ? meshOverride : meshOf(object.mesh);
     const draw = { ...object, index, mesh, firstTriangle };
     firstTriangle += mesh.indices.length / 3;
@@ -270,7 +268,7 @@ const VARYINGS = 12;
 
 /** What the fragments of a scene show: 'normal-error', or the lighting 'vertex' or 'fragment' shaded. */
 function outputOf(scene) {
-  if (scene.output === 'normal-error') return 'normal-error';
+  if (scene.view.output === 'normal-error') return 'normal-error';
   return scene.shading === 'vertex' ? 'vertex' : 'fragment';
 }
 
@@ -284,6 +282,11 @@ class Vertices {
 }
 
 /** The viewport size, the sub-pixel snapping and the sample point's offset from the pixel centre. */
+/**
+ * @param {Scene} scene
+ * @param {number|undefined} subpixelBits
+ * @param {number[]} sampleOffset
+ */
 function frameOf(scene, subpixelBits, [ox, oy]) {
   const [width, height] = scene.viewport;
   const snap = subpixelBits === undefined ? (x) => x : ((k) => (x) => Math.round(x * k) / k)(2 ** subpixelBits);

@@ -5,26 +5,19 @@
 // Each kind of draw ("slot": correct, naive, object, world, eye) has its own linked copy of the
 // program, so each keeps its own uniform values: a frame where nothing changed makes no uniform calls
 // (with one object; several objects' normals share their slots). The axes use the AXES variant, with
-// a per-vertex colour in their 6-vertex buffer and u_color as a tint.
+// a per-vertex colour in their 6-vertex buffer and u_color as a tint. GL state goes through the
+// GLState shared with the main renderer, so nothing is saved, read back or restored here.
 import { mat3, mat4 } from 'gl-matrix';
-import { buildSource, createProgram } from '../gl/program.js';
-import { Uniforms } from '../gl/uniforms.js';
+import { ProgramCache } from '../gl/program.js';
+import { GLState } from '../gl/gl-state.js';
 import { ATTRIBUTES } from '../gl/mesh-buffers.js';
+import { createVertexArray, deleteVertexArray, drawVertexArray } from '../gl/vertex-array.js';
 import { createMesh } from '../scene/meshes.js';
 import { MeshCache } from './mesh-cache.js';
+import { AXIS_TINTS, LINE_COLORS } from '../core/colors.js';
 
 /** Attribute locations of shaders/lines.vert: position and normal as for the meshes, then the line's own. */
 export const LINE_ATTRIBUTES = { ...ATTRIBUTES, a_end: 2, a_color: 3 };
-
-/** Line colours, RGB in [0, 1], chosen to read on the 0.1 grey background and on the shaded object. */
-export const LINE_COLORS = Object.freeze({
-  correct: [0.2, 1, 0.75], // n transformed by N = (M⁻¹)ᵀ: green-cyan
-  naive: [1, 0.45, 0.1],   // n transformed by M: orange
-  axes: [[1, 0.3, 0.3], [0.3, 0.9, 0.3], [0.5, 0.7, 1]], // x red, y green, z blue
-});
-
-/** Factors on the axis colours of each axes set: the world's are dimmer, so they read apart from the object's. */
-export const AXIS_TINTS = Object.freeze({ object: [1, 1, 1], world: [0.55, 0.55, 0.55], eye: [1, 1, 1] });
 
 /** Normal length in eye space: 0.15 × the meshes' size (the sphere has radius 1). */
 export const DEFAULT_NORMAL_LENGTH = 0.15;
@@ -32,8 +25,9 @@ export const DEFAULT_NORMAL_LENGTH = 0.15;
 export const DEFAULT_AXIS_LENGTH = 1.5;
 
 const { a_position, a_normal, a_end, a_color } = LINE_ATTRIBUTES;
-/** Interleaved float layouts, [location, components]: normal lines, and axes with their colour. */
+/** @type {[number, number][]} Interleaved float layouts, [location, components]: normal lines, and axes with their colour. */
 const NORMAL_LAYOUT = [[a_position, 3], [a_normal, 3], [a_end, 1]];
+/** @type {[number, number][]} */
 const AXIS_LAYOUT = [...NORMAL_LAYOUT, [a_color, 3]];
 const SLOT_DEFINES = { correct: [], naive: [], object: ['AXES'], world: ['AXES'], eye: ['AXES'] };
 
@@ -41,49 +35,34 @@ export class LineRenderer {
   /**
    * @param {WebGL2RenderingContext} gl
    * @param {{vertex: string, fragment: string}} sources GLSL of shaders/lines.vert and shaders/lines.frag
-   * @param {{compiles: number, lineBuilds: number}} [stats] counters to continue (after a context restore)
+   * @param {object} [options]
+   * @param {GLState} [options.state] the context's state owner, shared with the main renderer
+   * @param {{compiles: number, lineBuilds: number}} [options.stats] counters to continue (after a context restore)
    */
-  constructor(gl, sources, stats = { compiles: 0, lineBuilds: 0 }) {
+  constructor(gl, sources, { state = new GLState(gl), stats = { compiles: 0, lineBuilds: 0 } } = {}) {
     this.gl = gl;
-    this.sources = sources;
+    this.state = state;
     this.stats = stats;
-    this.slots = new Map(); // slot name -> {program, uniforms}
-    // The normal lines of the meshes of the latest drawNormals(): {vao, buffer, count} each.
+    this.programs = new ProgramCache(gl, {
+      name: 'lines', vertexName: 'shaders/lines.vert', fragmentName: 'shaders/lines.frag', ...sources,
+    }, LINE_ATTRIBUTES, () => this.stats.compiles++);
+    // The normal lines of the meshes drawn since the last endFrame().
     this.normals = new MeshCache(({ kind, segments }) => {
       this.stats.lineBuilds++;
-      return vertexArray(gl, normalLineVertices(createMesh(kind, segments)), NORMAL_LAYOUT);
-    }, (lines) => this.disposeLines(lines));
+      return createVertexArray(gl, state, [{ data: normalLineVertices(createMesh(kind, segments)), layout: NORMAL_LAYOUT }]);
+    }, (lines) => deleteVertexArray(gl, state, lines));
+    /** @type {import('../gl/vertex-array.js').VertexArray|null} */
     this.axes = null;
     this.naiveMatrix = new Float32Array(9);
     this.gizmo = new Float32Array(16);
-    this.saved = null;
-  }
-
-  /** The program of a slot, linked on first use. */
-  slot(name) {
-    let entry = this.slots.get(name);
-    if (!entry) {
-      const defines = SLOT_DEFINES[name];
-      const { program, uniforms } = createProgram(this.gl, {
-        name: `lines (${name})`,
-        vertexName: 'shaders/lines.vert',
-        fragmentName: 'shaders/lines.frag',
-        vertex: buildSource(this.sources.vertex, defines),
-        fragment: buildSource(this.sources.fragment, defines),
-      }, LINE_ATTRIBUTES);
-      this.stats.compiles++;
-      entry = { program, uniforms: new Uniforms(this.gl, uniforms) };
-      this.slots.set(name, entry);
-    }
-    return entry;
   }
 
   /**
    * Draws the normals of objects as segments from p_eye to p_eye + length·normalize(X·n), with
    * X = N (LINE_COLORS.correct) and X = M (LINE_COLORS.naive). Every naive set is drawn first, so
    * where the two agree (M a similarity) the correct colour is the one on top. Line buffers of meshes
-   * not in `objects` are freed, so pass every object of the frame in one call.
-   * @param {ReturnType<import('../scene/scene.js').buildScene>} scene projection and viewport
+   * not drawn in a frame are freed by endFrame().
+   * @param {import('../scene/scene.js').Scene} scene projection and viewport
    * @param {LineObject|LineObject[]} objects the scene's objects, or one (a scene itself is one)
    * @param {{length?: number, naive?: boolean, correct?: boolean}} [options] length in eye space
    *
@@ -104,12 +83,10 @@ export class LineRenderer {
         u_length: length, u_color: LINE_COLORS[slot],
       });
       if (naive) {
-        for (const o of list) draw('naive', o, o.naiveNormalMatrix ?? mat3.fromMat4(this.naiveMatrix, o.modelView));
+        for (const o of list) draw('naive', o, o.naiveNormalMatrix ?? mat3.fromMat4(this.naiveMatrix, /** @type {import('gl-matrix').ReadonlyMat4} */ (o.modelView)));
       }
       if (correct) for (const o of list) draw('correct', o, o.correctNormalMatrix ?? o.normalMatrix);
-      this.end();
     }
-    this.normals.keepOnly(list);
   }
 
   /**
@@ -117,14 +94,14 @@ export class LineRenderer {
    * space long: the object's axes under its MV, the world's under the view matrix V. `eye` adds a
    * small screen-aligned gizmo in the lower-left corner (x right, y up, z toward the viewer), drawn
    * over everything.
-   * @param {ReturnType<import('../scene/scene.js').buildScene>} scene projection and viewport
+   * @param {import('../scene/scene.js').Scene} scene projection and viewport
    * @param {{object?: ArrayLike<number>|null, world?: ArrayLike<number>|null, eye?: boolean, length?: number}} [options]
    *   object, world: 4×4 model-view matrices, or null for none
    */
   drawAxes(scene, { object = null, world = null, eye = false, length = DEFAULT_AXIS_LENGTH } = {}) {
     if (!object && !world && !eye) return;
-    const { gl } = this;
-    this.axes ??= vertexArray(gl, axisVertices(), AXIS_LAYOUT);
+    const { gl, state } = this;
+    this.axes ??= createVertexArray(gl, state, [{ data: axisVertices(), layout: AXIS_LAYOUT }]);
     this.begin(scene);
     const draw = (slot, modelView, axisLength) => this.draw(slot, this.axes, {
       u_projection: scene.projection, u_modelView: modelView, u_length: axisLength, u_color: AXIS_TINTS[slot],
@@ -133,54 +110,46 @@ export class LineRenderer {
     if (object) draw('object', object, length);
     if (eye) {
       const gizmoLength = eyeGizmo(this.gizmo, scene.projection, scene.viewport);
-      gl.disable(gl.DEPTH_TEST);
+      state.set(gl.DEPTH_TEST, false);
       draw('eye', this.gizmo, gizmoLength);
-      if (this.saved.depthTest) gl.enable(gl.DEPTH_TEST);
     }
-    this.end();
   }
 
+  /**
+   * @param {keyof SLOT_DEFINES} slot
+   * @param {import('../gl/vertex-array.js').VertexArray} lines
+   * @param {Record<string, number|ArrayLike<number>>} values uniforms
+   */
   draw(slot, lines, values) {
-    const { gl } = this;
-    const { program, uniforms } = this.slot(slot);
-    gl.useProgram(program);
+    const { gl, state } = this;
+    const { program, uniforms } = this.programs.get(slot, SLOT_DEFINES[slot]);
+    state.useProgram(program);
     for (const name in values) uniforms.set(name, values[name]);
-    gl.bindVertexArray(lines.vao);
-    gl.drawArrays(gl.LINES, 0, lines.count);
+    drawVertexArray(gl, state, lines, gl.LINES);
   }
 
-  /** Saves the state the main renderer relies on and sets the lines' own. */
+  /**
+   * The lines' own state: the scene's depth buffer, tested with LEQUAL, so a set drawn exactly over
+   * another (M a similarity) wins and a normal's base on the surface shows.
+   * @param {import('../scene/scene.js').Scene} scene
+   */
   begin(scene) {
-    const { gl } = this;
-    this.saved = {
-      program: gl.getParameter(gl.CURRENT_PROGRAM), // Renderer skips useProgram when it thinks its program is current
-      depthFunc: gl.getParameter(gl.DEPTH_FUNC),
-      depthTest: gl.isEnabled(gl.DEPTH_TEST),
-    };
-    gl.viewport(0, 0, scene.viewport[0], scene.viewport[1]);
-    // LEQUAL: a set drawn exactly over another (M a similarity) wins, and a normal's base on the surface shows.
-    gl.depthFunc(gl.LEQUAL);
+    const { gl, state } = this;
+    state.viewport(scene.viewport[0], scene.viewport[1]);
+    state.set(gl.DEPTH_TEST, true);
+    state.depthFunc(gl.LEQUAL);
   }
 
-  end() {
-    const { gl } = this;
-    gl.bindVertexArray(null);
-    gl.useProgram(this.saved.program);
-    gl.depthFunc(this.saved.depthFunc);
-  }
-
-  disposeLines(lines) {
-    if (!lines) return;
-    this.gl.deleteVertexArray(lines.vao);
-    this.gl.deleteBuffer(lines.buffer);
+  /** Ends a frame: frees the normal lines of meshes whose normals it did not draw. */
+  endFrame() {
+    this.normals.sweep();
   }
 
   /** Deletes every program, vertex array and buffer. */
   dispose() {
-    for (const { program } of this.slots.values()) this.gl.deleteProgram(program);
-    this.slots.clear();
+    this.programs.dispose(this.state);
     this.normals.clear();
-    this.disposeLines(this.axes);
+    if (this.axes) deleteVertexArray(this.gl, this.state, this.axes);
     this.axes = null;
   }
 }
@@ -235,22 +204,4 @@ export function eyeGizmo(out, projection, [width, height]) {
     -depth,
   ]);
   return ((2 * lengthPixels) / height) * depth / projection[5];
-}
-
-/** A vertex array over one interleaved float buffer; layout lists [location, components] in order. */
-function vertexArray(gl, data, layout) {
-  const floats = layout.reduce((sum, [, size]) => sum + size, 0);
-  const vao = gl.createVertexArray();
-  gl.bindVertexArray(vao);
-  const buffer = gl.createBuffer();
-  gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-  gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
-  let offset = 0;
-  for (const [location, size] of layout) {
-    gl.enableVertexAttribArray(location);
-    gl.vertexAttribPointer(location, size, gl.FLOAT, false, floats * 4, offset * 4);
-    offset += size;
-  }
-  gl.bindVertexArray(null);
-  return { vao, buffer, count: data.length / floats };
 }

@@ -1,22 +1,28 @@
-// GPU resources made from a mesh ({kind, segments}): built on its first use and freed once no object of
-// a frame uses that mesh any more. The renderer keeps its vertex buffers here, the line overlays their
-// normal lines.
+// GPU resources made from a mesh ({kind, segments}), with one policy for every pass: a resource is
+// built on its first use and freed by the first sweep() after a frame that did not use it. The
+// renderer keeps its vertex buffers here, the line overlays their normal lines.
+import { meshKey } from '../scene/meshes.js';
 
-/** @param {{kind: string, segments: number}} mesh */
-export const meshKey = ({ kind, segments }) => `${kind}:${segments}`;
-
+/** @template T */
 export class MeshCache {
   /**
-   * @param {(mesh: {kind: string, segments: number}) => object} build makes the resource for a mesh
-   * @param {(resource: object) => void} dispose frees one
+   * @param {(mesh: import('../scene/meshes.js').MeshRef) => T} build makes the resource for a mesh
+   * @param {(resource: T) => void} dispose frees one
    */
   constructor(build, dispose) {
     this.build = build;
     this.dispose = dispose;
-    this.entries = new Map(); // meshKey -> resource
+    /** @type {Map<string, T>} meshKey -> resource */
+    this.entries = new Map();
+    /** @type {Set<string>} the keys used since the last sweep */
+    this.used = new Set();
   }
 
-  /** The resource of a mesh, built only when the mesh kind or segment count is new. */
+  /**
+   * The resource of a mesh, built only when the mesh kind or segment count is new.
+   * @param {import('../scene/meshes.js').MeshRef} mesh
+   * @returns {T}
+   */
   get(mesh) {
     const key = meshKey(mesh);
     let resource = this.entries.get(key);
@@ -24,23 +30,25 @@ export class MeshCache {
       resource = this.build(mesh);
       this.entries.set(key, resource);
     }
+    this.used.add(key);
     return resource;
   }
 
-  /** Frees the resources of meshes that none of `objects` draws. */
-  keepOnly(objects) {
-    const kept = new Set(objects.map((object) => meshKey(object.mesh)));
+  /** Ends a frame: frees the resources that no get() asked for since the last sweep. */
+  sweep() {
     for (const [key, resource] of this.entries) {
-      if (!kept.has(key)) {
+      if (!this.used.has(key)) {
         this.dispose(resource);
         this.entries.delete(key);
       }
     }
+    this.used.clear();
   }
 
   /** Frees every resource. */
   clear() {
     for (const resource of this.entries.values()) this.dispose(resource);
     this.entries.clear();
+    this.used.clear();
   }
 }

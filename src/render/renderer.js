@@ -1,80 +1,77 @@
-// Draws one frame from a scene (see scene/scene.js) with the Phong program variant it needs.
-// GL state lives here and only here; the renderer never reads the page state directly.
-import { buildSource, createProgram } from '../gl/program.js';
-import { Uniforms } from '../gl/uniforms.js';
-import { ATTRIBUTES, MeshBuffers } from '../gl/mesh-buffers.js';
+// Draws one frame from a scene (see scene/scene.js) with the Phong program variant it needs. GL state
+// is set through the GLState it shares with the line overlays; the renderer never reads the page state.
+import { ProgramCache } from '../gl/program.js';
+import { GLState } from '../gl/gl-state.js';
+import { ATTRIBUTES, meshVertexArray } from '../gl/mesh-buffers.js';
+import { deleteVertexArray, drawVertexArray } from '../gl/vertex-array.js';
 import { createMesh } from '../scene/meshes.js';
-import { MAX_LIGHTS } from '../scene/state.js';
+import { MAX_LIGHTS } from '../core/limits.js';
+import { ambientTerm } from '../lighting/equation.js';
 import { variantOf } from './variant.js';
 import { MeshCache } from './mesh-cache.js';
+
+/**
+ * @typedef {object} RendererStats
+ * @property {number} frames drawn
+ * @property {number} compiles Phong variants compiled
+ * @property {number} meshBuilds mesh vertex arrays built
+ */
 
 export class Renderer {
   /**
    * @param {WebGL2RenderingContext} gl
    * @param {{vertex: string, fragment: string, chunks: Record<string, string>}} shaders GLSL sources
-   * @param {{frames: number, compiles: number, meshBuilds: number}} [stats] counters to continue (after a context restore)
+   * @param {object} [options]
+   * @param {GLState} [options.state] the context's state owner, shared with the other passes
+   * @param {RendererStats} [options.stats] counters to continue (after a context restore)
    */
-  constructor(gl, shaders, stats = { frames: 0, compiles: 0, meshBuilds: 0 }) {
+  constructor(gl, shaders, { state = new GLState(gl), stats = { frames: 0, compiles: 0, meshBuilds: 0 } } = {}) {
     this.gl = gl;
-    this.shaders = shaders;
-    this.programs = new Map(); // variant key -> {program, uniforms}
-    // The vertex buffers of the meshes of the latest frame.
+    this.state = state;
+    this.stats = stats;
+    this.programs = new ProgramCache(gl, {
+      name: 'phong', vertexName: 'shaders/phong.vert', fragmentName: 'shaders/phong.frag', ...shaders,
+    }, ATTRIBUTES, () => this.stats.compiles++);
     this.meshes = new MeshCache(({ kind, segments }) => {
       this.stats.meshBuilds++;
-      return new MeshBuffers(gl, createMesh(kind, segments));
-    }, (buffers) => buffers.dispose());
-    this.stats = stats;
-    this.current = null; // the program in use
+      return meshVertexArray(gl, state, createMesh(kind, segments));
+    }, (vertexArray) => deleteVertexArray(gl, state, vertexArray));
     this.lighting = lightingArrays(); // allocated once
-    gl.disable(gl.DITHER);
-    gl.enable(gl.DEPTH_TEST);
-    gl.enable(gl.CULL_FACE); // every mesh is closed: back faces are never visible
   }
 
-  /** The program for a variant (see variant.js), compiled on first use and cached. */
-  variant({ key, defines }) {
-    let entry = this.programs.get(key);
-    if (!entry) {
-      const { chunks } = this.shaders;
-      const { program, uniforms } = createProgram(this.gl, {
-        name: `phong (${key})`,
-        vertexName: 'shaders/phong.vert',
-        fragmentName: 'shaders/phong.frag',
-        vertex: buildSource(this.shaders.vertex, defines, chunks),
-        fragment: buildSource(this.shaders.fragment, defines, chunks),
-      }, ATTRIBUTES);
-      this.stats.compiles++;
-      entry = { program, uniforms: new Uniforms(this.gl, uniforms) };
-      this.programs.set(key, entry);
-    }
-    return entry;
-  }
-
-  /** @param {ReturnType<import('../scene/scene.js').buildScene>} scene */
+  /** @param {import('../scene/scene.js').Scene} scene */
   draw(scene) {
-    const { gl } = this;
-    const { program, uniforms } = this.variant(variantOf(scene));
+    const { gl, state } = this;
+    const { key, defines } = variantOf(scene);
+    const { program, uniforms } = this.programs.get(key, defines);
 
-    gl.viewport(0, 0, scene.viewport[0], scene.viewport[1]);
-    gl.clearColor(...scene.background);
+    state.set(gl.DITHER, false);
+    state.set(gl.DEPTH_TEST, true);
+    state.depthFunc(gl.LESS);
+    state.set(gl.CULL_FACE, true); // every mesh is closed: back faces are never visible
+    state.viewport(scene.viewport[0], scene.viewport[1]);
+    gl.clearColor(scene.background[0], scene.background[1], scene.background[2], scene.background[3]);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    if (this.current !== program) {
-      gl.useProgram(program);
-      this.current = program;
-    }
+    state.useProgram(program);
 
     // Uniforms the variant compiled out are unknown to `uniforms` and cost nothing.
     uniforms.set('u_projection', scene.projection);
     for (const [name, value] of writeLightingUniforms(scene, this.lighting)) uniforms.set(name, value);
     for (const object of scene.objects) {
-      gl.frontFace(object.frontFace > 0 ? gl.CCW : gl.CW);
+      state.frontFace(object.frontFace > 0 ? gl.CCW : gl.CW);
       uniforms.set('u_modelView', object.modelView);
       uniforms.set('u_normalMatrix', object.normalMatrix);
       uniforms.set('u_correctNormalMatrix', object.correctNormalMatrix);
-      this.meshes.get(object.mesh).draw();
+      drawVertexArray(gl, state, this.meshes.get(object.mesh), gl.TRIANGLES);
     }
-    this.meshes.keepOnly(scene.objects);
+    this.meshes.sweep();
     this.stats.frames++;
+  }
+
+  /** Deletes every program and vertex array. */
+  dispose() {
+    this.programs.dispose(this.state);
+    this.meshes.clear();
   }
 }
 
@@ -110,11 +107,7 @@ export function writeLightPosition(out, offset, positionEye) {
  */
 export function writeLightingUniforms({ lights, globalAmbient, material }, arrays = lightingArrays()) {
   const { ambient, positions, diffuse, specular } = arrays;
-  for (let c = 0; c < 3; c++) {
-    let lightAmbient = 0;
-    for (const light of lights) lightAmbient += light.ambient[c];
-    ambient[c] = globalAmbient[c] + lightAmbient * material.ambient[c];
-  }
+  ambientTerm(ambient, { lights, globalAmbient, material });
   lights.forEach((light, i) => {
     writeLightPosition(positions[MAX_LIGHTS], 3 * i, light.positionEye);
     for (let c = 0; c < 3; c++) {

@@ -4,19 +4,22 @@
 export class FrameScheduler {
   /**
    * @param {() => void} drawFrame draws the current state
-   * @param {(callback: FrameRequestCallback) => number} [requestFrame]
+   * @param {(callback: () => void) => unknown} [requestFrame] requestAnimationFrame by default
    */
   constructor(drawFrame, requestFrame = (cb) => requestAnimationFrame(cb)) {
     this.drawFrame = drawFrame;
     this.requestFrame = requestFrame;
-    this.pending = null; // {promise, resolve, reject} of the scheduled frame
+    /** @type {{promise: Promise<void>, resolve: () => void, reject: (error: unknown) => void}|null} the scheduled frame */
+    this.pending = null;
   }
 
   /** @returns {Promise<void>} resolves after the next frame is drawn, rejects if drawing threw */
   request() {
     if (!this.pending) {
-      let resolve, reject;
-      const promise = new Promise((res, rej) => { resolve = res; reject = rej; });
+      let resolve = () => {};
+      let reject = (/** @type {unknown} */ _error) => {};
+      /** @type {Promise<void>} */
+      const promise = new Promise((res, rej) => { resolve = () => res(); reject = rej; });
       this.pending = { promise, resolve, reject };
       this.requestFrame(() => this.run());
     }

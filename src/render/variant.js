@@ -4,12 +4,12 @@
 const anyPositive = (rgb) => rgb[0] > 0 || rgb[1] > 0 || rgb[2] > 0;
 
 /**
- * @param {ReturnType<import('../scene/scene.js').buildScene>} scene
+ * @param {import('../scene/scene.js').Scene} scene
  * @returns {{key: string, defines: string[]}} defines in a fixed order; key names the variant
  */
 export function variantOf(scene) {
   // The error view draws no lighting at all: only the two normals.
-  if (scene.output === 'normal-error') return { key: 'NORMAL_ERROR', defines: ['NORMAL_ERROR'] };
+  if (scene.view.output === 'normal-error') return { key: 'NORMAL_ERROR', defines: ['NORMAL_ERROR'] };
   const { lights, material, terms, globalAmbient } = scene;
   const someLight = (key) => lights.some((l) => anyPositive(l[key]));
   const ambient = terms.ambient && (anyPositive(globalAmbient) || (anyPositive(material.ambient) && someLight('ambient')));

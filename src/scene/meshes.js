@@ -12,6 +12,20 @@
 
 export const MESH_KINDS = ['sphere', 'cube', 'torus'];
 
+/**
+ * Which mesh a scene object draws: the kind and the segment count it is built with.
+ * @typedef {object} MeshRef
+ * @property {string} kind one of MESH_KINDS
+ * @property {number} segments
+ */
+
+/**
+ * A mesh's identity, for caches of what is built from it (GPU buffers, reference-renderer data).
+ * @param {MeshRef} mesh
+ * @returns {string}
+ */
+export const meshKey = ({ kind, segments }) => `${kind}:${segments}`;
+
 /** Sizes chosen so every mesh fits the default view (eye at z = 4, fovy 45°) at any rotation. */
 export const SPHERE_RADIUS = 1;
 export const CUBE_HALF_SIZE = 0.7;

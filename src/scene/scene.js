@@ -6,6 +6,45 @@ import { mat3, mat4, vec4 } from 'gl-matrix';
 import { MatrixStack } from '../math/matrix-stack.js';
 import { isSimilarity, normalMatrix, orientation, similarityNormalMatrix } from '../math/normal-matrix.js';
 
+/**
+ * @typedef {import('./state.js').State} State
+ * @typedef {import('./meshes.js').MeshRef} MeshRef
+ * @typedef {import('../lighting/equation.js').EyeLight} EyeLight
+ *
+ * One object as the GPU draws it. Matrices are column-major and float32-rounded (what is uploaded).
+ * @typedef {object} SceneObject
+ * @property {string} name 'object', or 'base' and 'arm' in the arm scene
+ * @property {MeshRef} mesh
+ * @property {number[]} modelView MV, 4×4
+ * @property {number[]} normalMatrix the 3×3 the lighting uses: N, M or the identity (view.normalMatrix)
+ * @property {number[]} correctNormalMatrix N = (M⁻¹)ᵀ up to a positive factor (see normal-matrix.js)
+ * @property {number[]} naiveNormalMatrix M, the upper-left 3×3 of MV
+ * @property {number} frontFace +1: counter-clockwise triangles face the viewer; -1: M mirrors, clockwise ones do
+ *
+ * One operation on the matrix stack, with the matrix it leaves on top.
+ * @typedef {object} StackOperation
+ * @property {string} text e.g. 'translate(0, -0.95, 0)'
+ * @property {number} depth the stack depth after it
+ * @property {number[]} matrix 4×4, float32-rounded
+ *
+ * Everything one frame draws, as plain numbers: what the renderer uploads and the reference renderer
+ * checks. Built by SceneBuilder.build() from a valid state and a viewport.
+ * @typedef {object} Scene
+ * @property {[number, number]} viewport drawing-buffer size in pixels
+ * @property {number[]} background the clear colour, RGBA in [0, 1]
+ * @property {number[]} projection P, 4×4, float32-rounded
+ * @property {number[]} viewMatrix V, 4×4, float32-rounded
+ * @property {SceneObject[]} objects drawn in order, into one depth buffer
+ * @property {StackOperation[]} operations the matrix-stack listing
+ * @property {EyeLight[]} lights the enabled lights, packed first, in eye coordinates
+ * @property {number[]} globalAmbient g_a
+ * @property {import('./state.js').Material} material
+ * @property {import('./state.js').Terms} terms
+ * @property {'blinn'|'phong'} specularModel
+ * @property {'fragment'|'vertex'} shading
+ * @property {import('./state.js').View} view the teaching views: normal-matrix mode, output, overlays
+ */
+
 /** The clear colour behind the object, RGBA in [0, 1]. */
 export const BACKGROUND = Object.freeze([0.1, 0.1, 0.1, 1]);
 
@@ -20,6 +59,9 @@ export const CAMERA = Object.freeze({
 
 /** Numbers as uploaded (float32-rounded), as a plain array; -0 becomes 0 so JSON round-trips exactly. */
 const asUploaded = (values) => Array.from(Float32Array.from(values), (v) => v + 0);
+
+/** @type {(v: import('./state.js').Vec3) => import('./state.js').Vec3} */
+const copy3 = (v) => [v[0], v[1], v[2]];
 
 const X = [1, 0, 0];
 const Y = [0, 1, 0];
@@ -59,29 +101,34 @@ const triple = (v) => v.map(f).join(', ');
  * scene's transform T · Rx · Ry · Rz · S · R₂, then for the arm scene a base and an arm drawn between
  * push() and pop(). Every operation is recorded with the matrix it leaves on top of the stack.
  * @param {MatrixStack} ms
- * @param {mat4} view V
- * @param {object} state a valid state
- * @returns {{objects: {name: string, mesh: {kind: string, segments: number}, modelView: Float32Array}[],
- *   operations: {text: string, depth: number, matrix: number[]}[]}}
+ * @param {import('gl-matrix').mat4} view V
+ * @param {State} state a valid state
+ * @returns {{objects: {name: string, mesh: MeshRef, modelView: Float32Array}[], operations: StackOperation[]}}
  */
 export function placeObjects(ms, view, state) {
+  /** @type {StackOperation[]} */
   const operations = [];
   const objects = [];
   const note = (text) => operations.push({ text, depth: ms.depth, matrix: asUploaded(ms.current()) });
+  // Each operation and its label from the same numbers.
   const rotate = (degrees, axis, name) => {
     if (degrees !== 0) { ms.rotate(degrees * DEG, axis); note(`rotate(${f(degrees)}°, ${name})`); }
   };
+  const translate = (v) => { ms.translate(v); note(`translate(${triple(v)})`); };
+  const scale = (v) => { ms.scale(v); note(`scale(${triple(v)})`); };
+  const push = () => { ms.push(); note('push'); };
+  const pop = () => { ms.pop(); note('pop'); };
   const draw = (name, mesh) => {
     // The GPU draws with the float32 MV, so N is derived from exactly those numbers.
     objects.push({ name, mesh: { kind: mesh.kind, segments: mesh.segments }, modelView: Float32Array.from(ms.current()) });
     note(`draw ${name} (${mesh.kind})`);
   };
-  const { translate, rotate: r, scale, preRotate: r2 } = state.transform;
+  const { translate: t, rotate: r, scale: s, preRotate: r2 } = state.transform;
 
   ms.load(view); note('load V');
-  if (translate.some((v) => v !== 0)) { ms.translate(translate); note(`translate(${triple(translate)})`); }
+  if (t.some((v) => v !== 0)) translate(t);
   rotate(r[0], X, 'x'); rotate(r[1], Y, 'y'); rotate(r[2], Z, 'z');
-  if (scale.some((v) => v !== 1)) { ms.scale(scale); note(`scale(${triple(scale)})`); }
+  if (s.some((v) => v !== 1)) scale(s);
   rotate(r2[0], X, 'x'); rotate(r2[1], Y, 'y'); rotate(r2[2], Z, 'z');
 
   if (state.scene === 'single') {
@@ -90,18 +137,18 @@ export function placeObjects(ms, view, state) {
   }
   // The arm: a flat base, and on top of it a joint that turns an arm (the scene's mesh, stretched).
   rotate(state.arm.base, Y, 'y');
-  ms.push(); note('push');
-  ms.translate([0, -0.95, 0]); note('translate(0, -0.95, 0)');
-  ms.scale([0.9, 0.2, 0.9]); note('scale(0.9, 0.2, 0.9)');
+  push();
+  translate([0, -0.95, 0]);
+  scale([0.9, 0.2, 0.9]);
   draw('base', { kind: 'cube', segments: 1 });
-  ms.pop(); note('pop');
-  ms.translate([0, -0.75, 0]); note('translate(0, -0.75, 0)');
+  pop();
+  translate([0, -0.75, 0]);
   rotate(state.arm.elbow, Z, 'z');
-  ms.translate([0, 0.8, 0]); note('translate(0, 0.8, 0)');
-  ms.push(); note('push');
-  ms.scale([0.25, 0.8, 0.25]); note('scale(0.25, 0.8, 0.25)');
+  translate([0, 0.8, 0]);
+  push();
+  scale([0.25, 0.8, 0.25]);
   draw('arm', state.mesh);
-  ms.pop(); note('pop');
+  pop();
   return { objects, operations };
 }
 
@@ -123,10 +170,10 @@ export class SceneBuilder {
   /**
    * Everything a frame needs, as plain numbers. Matrices are float32 (what is uploaded); lights are the
    * enabled ones only, in eye coordinates: `positionEye` has w = 1 for a point light and w = 0 for a
-   * directional one (the direction toward the light). `objects` are drawn in order; the top-level
-   * mesh, modelView, normalMatrix and frontFace are the first object's.
-   * @param {object} state a valid state
+   * directional one (the direction toward the light). `objects` are drawn in order.
+   * @param {State} state a valid state
    * @param {[number, number]} viewport drawing-buffer size in pixels
+   * @returns {Scene}
    */
   build(state, viewport) {
     const [width, height] = viewport;
@@ -152,7 +199,6 @@ export class SceneBuilder {
         specular: l.specular.slice(),
       };
     });
-    const first = objects[0];
     return {
       viewport: [width, height],
       background: BACKGROUND.slice(),
@@ -160,22 +206,26 @@ export class SceneBuilder {
       viewMatrix: asUploaded(view),
       objects,
       operations,
-      mesh: first.mesh,
-      modelView: first.modelView,
-      normalMatrix: first.normalMatrix,
-      frontFace: first.frontFace,
       lights,
       globalAmbient: state.globalAmbient.slice(),
-      material: { ...state.material, ambient: state.material.ambient.slice(), diffuse: state.material.diffuse.slice(), specular: state.material.specular.slice() },
+      material: {
+        ...state.material,
+        ambient: copy3(state.material.ambient),
+        diffuse: copy3(state.material.diffuse),
+        specular: copy3(state.material.specular),
+      },
       terms: { ...state.terms },
       specularModel: state.specularModel,
       shading: state.shading,
-      output: state.view.output,
       view: { ...state.view },
     };
   }
 
-  /** The view matrix and every object with its MV, N (correct, naive, and the one used) and front face. */
+  /**
+   * The view matrix and every object with its MV, N (correct, naive, and the one used) and front face.
+   * @param {State} state
+   * @returns {{view: import('gl-matrix').mat4, operations: StackOperation[], objects: SceneObject[]}}
+   */
   place(state) {
     this.stats.modelViews++;
     const view = viewMatrix(new Float64Array(16), state.camera);
@@ -205,7 +255,12 @@ export class SceneBuilder {
   }
 }
 
-/** A one-off scene (tests, the reference renderer): see SceneBuilder.build. */
+/**
+ * A one-off scene (tests, the reference renderer): see SceneBuilder.build.
+ * @param {State} state a valid state
+ * @param {[number, number]} viewport
+ * @returns {Scene}
+ */
 export function buildScene(state, viewport) {
   return new SceneBuilder().build(state, viewport);
 }

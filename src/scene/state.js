@@ -2,8 +2,54 @@
 // input (URL, sliders, window.demo.set) goes through. Keys follow the lecture's symbols:
 // globalAmbient = g_a, lights[i].ambient = l_a,i, material.diffuse = m_d, material.shininess = s.
 import { MESH_KINDS } from './meshes.js';
+import { MAX_LIGHTS } from '../core/limits.js';
 
-export const MAX_LIGHTS = 8;
+export { MAX_LIGHTS };
+
+/**
+ * @typedef {[number, number, number]} Vec3 three numbers: a point, a direction, degrees or an RGB colour in [0, 1]
+ *
+ * One light: `position` is a world-space point, or for a directional light the direction *toward* it.
+ * @typedef {object} Light
+ * @property {boolean} enabled
+ * @property {'directional'|'point'} type
+ * @property {Vec3} position
+ * @property {Vec3} ambient l_a,i
+ * @property {Vec3} diffuse l_d,i
+ * @property {Vec3} specular l_s,i
+ *
+ * @typedef {object} Material
+ * @property {Vec3} ambient m_a
+ * @property {Vec3} diffuse m_d
+ * @property {Vec3} specular m_s
+ * @property {number} shininess s, 1 to 2048
+ *
+ * @typedef {object} Terms which terms of I = I_a + I_d + I_s are on
+ * @property {boolean} ambient
+ * @property {boolean} diffuse
+ * @property {boolean} specular
+ *
+ * @typedef {object} View the teaching views
+ * @property {'correct'|'naive'|'object'} normalMatrix N = (M⁻¹)ᵀ, M itself, or no transform
+ * @property {'shaded'|'normal-error'} output
+ * @property {boolean} normals the per-vertex normals as lines
+ * @property {boolean} axes object, world and eye axes
+ *
+ * The whole page state, as SCHEMA describes it (README.md shows it with its ranges).
+ * @typedef {object} State
+ * @property {{kind: string, segments: number}} mesh
+ * @property {{translate: Vec3, rotate: Vec3, scale: Vec3, preRotate: Vec3}} transform MV = V·T·Rx·Ry·Rz·S·R₂
+ * @property {'single'|'arm'} scene
+ * @property {{base: number, elbow: number}} arm degrees
+ * @property {{yaw: number, pitch: number}} camera degrees
+ * @property {Vec3} globalAmbient g_a
+ * @property {Material} material
+ * @property {Light[]} lights at most MAX_LIGHTS
+ * @property {Terms} terms
+ * @property {'blinn'|'phong'} specularModel
+ * @property {'fragment'|'vertex'} shading
+ * @property {View} view
+ */
 
 const number = (min, max, value, integer = false) => ({ type: 'number', min, max, default: value, integer });
 const vector = (min, max, value) => ({ type: 'vector', min, max, default: value });
@@ -79,7 +125,8 @@ export function defaults(schema = SCHEMA) {
   return structuredClone(schema.default);
 }
 
-export const DEFAULT_STATE = Object.freeze(defaults());
+/** @type {Readonly<State>} */
+export const DEFAULT_STATE = Object.freeze(/** @type {State} */ (defaults()));
 
 /** The most messages one validation reports; the rest are counted. */
 const MAX_MESSAGES = 20;
@@ -89,8 +136,8 @@ const MAX_MESSAGES = 20;
  * keeps its base value; every invalid one keeps its base value too (numbers out of range are
  * clamped instead) and adds a message that names the field.
  * @param {unknown} patch untrusted input (parsed URL JSON, a window.demo.set argument)
- * @param {object} [base] a valid state, DEFAULT_STATE if omitted
- * @returns {{state: object, messages: string[]}}
+ * @param {State} [base] a valid state, DEFAULT_STATE if omitted
+ * @returns {{state: State, messages: string[]}}
  */
 export function validate(patch, base = DEFAULT_STATE) {
   const messages = [];

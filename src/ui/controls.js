@@ -5,7 +5,7 @@ import { h, symbol } from './dom.js';
 import { MAX_LIGHTS, LIGHT_SCHEMA, SCHEMA, defaults } from '../scene/state.js';
 import { MESH_KINDS } from '../scene/meshes.js';
 import { PRESETS } from '../scene/presets.js';
-import { LINE_COLORS } from '../render/lines.js';
+import { LINE_COLORS } from '../core/colors.js';
 
 /** A small colour sample for a legend. @param {number[]} rgb in [0, 1] */
 const swatch = (rgb) => {

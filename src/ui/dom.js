@@ -1,20 +1,22 @@
 // Small DOM helpers. Text always goes in as text nodes: nothing here parses HTML.
 
 /**
- * @param {string} tag
- * @param {Record<string, unknown>} [attributes] properties set on the element (`class` sets className)
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {Record<string, any>} [attributes] properties set on the element (`class` sets className,
+ *   `for` htmlFor, `onX` adds a listener for X; aria-*, data-* and role are attributes)
  * @param {...(Node|string|null|undefined|false)} children strings become text nodes
- * @returns {HTMLElement}
+ * @returns {HTMLElementTagNameMap[K]}
  */
 export function h(tag, attributes = {}, ...children) {
   const el = document.createElement(tag);
   for (const [key, value] of Object.entries(attributes)) {
     if (value == null || value === false) continue;
     if (key === 'class') el.className = value;
-    else if (key === 'for') el.htmlFor = value;
+    else if (key === 'for') /** @type {HTMLLabelElement} */ (/** @type {unknown} */ (el)).htmlFor = value;
     else if (key.startsWith('on')) el.addEventListener(key.slice(2), value);
     else if (key.startsWith('aria-') || key.startsWith('data-') || key === 'role') el.setAttribute(key, value);
-    else el[key] = value;
+    else /** @type {Record<string, any>} */ (/** @type {unknown} */ (el))[key] = value;
   }
   for (const child of children) {
     if (child == null || child === false) continue;

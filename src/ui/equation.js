@@ -12,9 +12,14 @@ const TERMS = ['ambient', 'diffuse', 'specular'];
 const normalize = (x) => `{\\operatorname{normalize}(${x})}`; // braces: no line break inside
 const pEye = '\\mathbf{p}_{\\text{eye}}';
 
-/** One formula: KaTeX source and the plain text shown if KaTeX throws. */
+/**
+ * One piece of the equation: a formula (KaTeX source and the plain text shown if KaTeX throws), or
+ * words between formulas, which wrap like text (`*x*` is a symbol).
+ * @typedef {{tex?: string, text?: string, words?: string, term?: string}} Piece
+ */
+/** @type {(tex: string, text: string) => Piece} */
 const f = (tex, text) => ({ tex, text });
-/** Words between formulas, which wrap like text; `*x*` is a symbol. */
+/** @type {(text: string) => Piece} */
 const words = (text) => ({ words: text });
 
 // The top line, in pieces so that each term has its own wrapper.
@@ -58,7 +63,10 @@ const LINES = [
   ] },
 ];
 
-/** A span holding one typeset formula (or its plain text if KaTeX throws), or words. */
+/**
+ * A span holding one typeset formula (or its plain text if KaTeX throws), or words.
+ * @param {Piece} piece
+ */
 function typeset({ tex, text, words }) {
   if (words) {
     const parts = words.split(/\*([^*]+)\*/); // odd indices are the *symbols*
@@ -104,10 +112,12 @@ export function createEquation(container) {
   });
   container.replaceChildren(h('div', { class: 'eq' }, total, ...lines));
 
+  /** @type {{ambient?: boolean, diffuse?: boolean, specular?: boolean, model?: string}} */
   let shown = {};
   const equation = {
     /** Marks each term on or off and shows the chosen specular model's line; touches only what changed. */
     update({ terms, specularModel }) {
+      /** @type {{ambient?: boolean, diffuse?: boolean, specular?: boolean, model?: string}} */
       const next = Object.fromEntries(TERMS.map((t) => [t, Boolean(terms?.[t])]));
       next.model = specularModel === 'phong' ? 'phong' : 'blinn';
       for (const term of TERMS) {

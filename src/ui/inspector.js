@@ -12,16 +12,29 @@ const vec = (v) => `(${Array.from(v, fmt).join(', ')})`;
 const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
 
 /**
+ * What the inspector shows about the selected pixel (window.demo.inspected()).
+ * @typedef {object} Inspection
+ * @property {number[]} pixel [x, y], y from the top
+ * @property {number[]} gpu RGBA the GPU wrote
+ * @property {number[]} reference RGBA of the float64 reference
+ * @property {import('../reference/rasterizer.js').PixelInspection|null} hit null on the background
+ * @property {ReturnType<typeof explainShading>} [explained] the equation's numbers (lit views)
+ * @property {number} [angle] degrees between the used and the correct normal (the error view)
+ */
+
+/**
  * @param {HTMLElement} root the panel
  * @param {object} page
  * @param {(x: number, y: number) => number[]} page.readPixel RGBA the GPU wrote at (x, y), y from the top
  * @param {() => number} page.subpixelBits gl.SUBPIXEL_BITS
  * @param {HTMLElement} page.marker an element placed over the inspected pixel
- * @returns {{select(x: number, y: number): void, move(dx: number, dy: number): void, update(scene: object): void, result: () => object|null}}
+ * @returns {{select(x: number, y: number): void, move(dx: number, dy: number): void,
+ *   update(scene: import('../scene/scene.js').Scene): void, result: () => Inspection|null}}
  */
 export function createInspector(root, { readPixel, subpixelBits, marker }) {
   let pixel = null; // [x, y]
   let scene = null;
+  /** @type {Inspection|null} */
   let result = null;
   const hint = h('p', { class: 'hint' }, 'Click a pixel of the picture (or focus it and use the arrow keys) to see the equation there.');
   const body = h('div', { class: 'inspector-body', 'aria-live': 'polite' });
@@ -48,7 +61,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
       `Pixel (${x}, ${y}), ${hit.name}: the GPU wrote ${rgb8(gpu)}; the float64 reference gives ${rgb8(hit.rgba8)} `,
       h('span', { class: difference <= 1 ? 'ok' : 'warning' }, `(${difference <= 1 ? 'within' : 'off by more than'} 1 level)`), '.'));
     result = { pixel: [x, y], gpu, reference: hit.rgba8, hit };
-    if (scene.output === 'normal-error') {
+    if (scene.view.output === 'normal-error') {
       const angle = angleDegrees(hit.normalEye, hit.correctNormalEye);
       result.angle = angle;
       lines.push(table([
@@ -92,7 +105,14 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
       pixel = pixel ? [pixel[0] + dx, pixel[1] + dy] : [scene.viewport[0] >> 1, scene.viewport[1] >> 1];
       show();
     },
-    update(next) { scene = next; if (pixel) show(); },
+    update(next) {
+      // A resized canvas keeps the inspected spot: the pixel scales with the drawing buffer.
+      if (pixel && scene && (next.viewport[0] !== scene.viewport[0] || next.viewport[1] !== scene.viewport[1])) {
+        pixel = pixel.map((p, i) => Math.floor(((p + 0.5) / scene.viewport[i]) * next.viewport[i]));
+      }
+      scene = next;
+      if (pixel) show();
+    },
     result: () => structuredClone(result),
   };
 }

@@ -8,7 +8,9 @@ import { SceneBuilder } from '../../src/scene/scene.js';
 import { validate } from '../../src/scene/state.js';
 import { createMesh } from '../../src/scene/meshes.js';
 import { buildSource, createProgram } from '../../src/gl/program.js';
-import { ATTRIBUTES, MeshBuffers } from '../../src/gl/mesh-buffers.js';
+import { ATTRIBUTES, meshVertexArray } from '../../src/gl/mesh-buffers.js';
+import { GLState } from '../../src/gl/gl-state.js';
+import { deleteVertexArray, drawVertexArray } from '../../src/gl/vertex-array.js';
 
 const SIZE = 512;
 const pixel = new Uint8Array(4);
@@ -35,6 +37,7 @@ const floorProgram = createProgram(floorGl, {
   vertex: buildSource('#version 300 es\nin vec4 a_position;\nuniform mat4 u_projection;\nuniform mat4 u_modelView;\nvoid main() { gl_Position = u_projection * u_modelView * a_position; }\n'),
   fragment: buildSource('#version 300 es\nprecision highp float;\nout vec4 color;\nvoid main() { color = vec4(0.2, 0.35, 0.7, 1.0); }\n'),
 }, ATTRIBUTES);
+const floorState = new GLState(floorGl);
 let floorMesh = null;
 
 // three.js.
@@ -52,12 +55,12 @@ function setUp(state) {
   renderer = new Renderer(oursGl, PHONG_SHADERS);
   builder = new SceneBuilder();
   const mesh = createMesh(state.mesh.kind, state.mesh.segments);
-  floorMesh?.dispose();
-  floorMesh = new MeshBuffers(floorGl, mesh);
+  if (floorMesh) deleteVertexArray(floorGl, floorState, floorMesh);
+  floorMesh = meshVertexArray(floorGl, floorState, mesh);
   const scene = builder.build(state, [SIZE, SIZE]);
   floorGl.useProgram(floorProgram.program);
   floorGl.uniformMatrix4fv(floorProgram.uniforms.get('u_projection').location, false, scene.projection);
-  floorGl.uniformMatrix4fv(floorProgram.uniforms.get('u_modelView').location, false, scene.modelView);
+  floorGl.uniformMatrix4fv(floorProgram.uniforms.get('u_modelView').location, false, scene.objects[0].modelView);
   floorGl.enable(floorGl.DEPTH_TEST);
   floorGl.enable(floorGl.CULL_FACE);
 
@@ -90,7 +93,7 @@ function floorFrame() {
   const gl = floorGl;
   gl.viewport(0, 0, SIZE, SIZE);
   gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-  floorMesh.draw();
+  drawVertexArray(gl, floorState, floorMesh, gl.TRIANGLES);
   sync(gl);
 }
 function threeFrame() {

@@ -123,7 +123,7 @@ test('a burst of slider input events draws at most one frame per animation frame
       slider.value = String(2 + i * 0.1);
       slider.dispatchEvent(new Event('input'));
     }
-    await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+    await new Promise((resolve) => { requestAnimationFrame(() => requestAnimationFrame(resolve)); });
     return window.demo.stats().frames - before;
   });
   assert.equal(drawn, 1);

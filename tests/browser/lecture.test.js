@@ -26,11 +26,11 @@ const loadPreset = async (name) => {
   await page().select('#preset', name);
   await page().evaluate(() => window.demo.ready); // the frame is drawn on the next animation frame
   await page().waitForFunction((n) => document.getElementById('preset').value === n, {}, name);
-  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
 };
 const choose = async (selector, value) => {
   await page().select(selector, value);
-  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
 };
 /** Clicks the canvas at drawing-buffer pixel (x, y), y from the top, as a mouse would. */
 async function clickPixel(x, y) {
@@ -209,7 +209,7 @@ test('the matrix-stack scene lists push, pop and both draws, each with the MV it
     item.cells.forEach((v, i) => assert.ok(Math.abs(v - rows[i]) < 1e-3, `${object.name}: ${item.cells} vs ${rows}`));
   }
   await page().click('#show-axes'); // the axes are not part of the reference picture
-  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
   assert.equal((await page().evaluate(() => window.demo.get())).view.axes, false);
   const result = await compareCanvas(target, 'lecture-matrix-stack');
   assert.ok(result.ok, describeResult(result));
@@ -279,17 +279,17 @@ test('the normals and axes toggles draw the overlays on the page, and switching 
   await loadPreset('non-uniform-scale');
   const plain = await readCanvasPixels(page());
   await page().click('#show-normals');
-  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
   const withNormals = await readCanvasPixels(page());
   assert.equal(count(plain, LINE_COLORS.correct) + count(plain, LINE_COLORS.naive), 0);
   assert.ok(count(withNormals, LINE_COLORS.correct) > 100 && count(withNormals, LINE_COLORS.naive) > 100, 'both sets of normals show');
   await page().click('#show-normals');
   await page().click('#show-axes');
-  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
   const withAxes = await readCanvasPixels(page());
   assert.equal(count(withAxes, LINE_COLORS.correct), 0, 'the normals are gone');
   assert.ok(count(withAxes, LINE_COLORS.axes[0]) > 20, 'a red x axis shows');
   await page().click('#show-axes');
-  await page().evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
   assert.equal(differingPixels(plain, await readCanvasPixels(page())), 0, 'all overlays off: the plain picture again');
 });

@@ -10,7 +10,7 @@ import { mat3, vec3, vec4 } from 'gl-matrix';
 import { createMesh } from '../../src/scene/meshes.js';
 import { buildScene } from '../../src/scene/scene.js';
 import { validate } from '../../src/scene/state.js';
-import { AXIS_TINTS, LINE_COLORS } from '../../src/render/lines.js';
+import { AXIS_TINTS, LINE_COLORS } from '../../src/core/colors.js';
 import { openPage, startSession } from './harness.js';
 
 const SIZE = 256;
@@ -34,6 +34,7 @@ function installLines(page, size) {
     const { Renderer } = await import('/src/render/renderer.js');
     const { PHONG_SHADERS } = await import('/src/render/shaders.js');
     const { LineRenderer } = await import('/src/render/lines.js');
+    const { GLState } = await import('/src/gl/gl-state.js');
     const { buildScene } = await import('/src/scene/scene.js');
     const { validate } = await import('/src/scene/state.js');
     const canvas = document.createElement('canvas');
@@ -46,8 +47,10 @@ function installLines(page, size) {
       if (typeof value !== 'function' || name === 'constructor') continue;
       gl[name] = (...args) => { calls[name] = (calls[name] ?? 0) + 1; return value.apply(gl, args); };
     }
-    const renderer = new Renderer(gl, PHONG_SHADERS);
-    const lines = new LineRenderer(gl, { vertex: await raw('/shaders/lines.vert'), fragment: await raw('/shaders/lines.frag') });
+    // Both passes share one owner of the GL state, as on the page.
+    const state = new GLState(gl);
+    const renderer = new Renderer(gl, PHONG_SHADERS, { state });
+    const lines = new LineRenderer(gl, { vertex: await raw('/shaders/lines.vert'), fragment: await raw('/shaders/lines.frag') }, { state });
 
     /**
      * steps: [{normals: options} | {axes: {object: bool, world: bool, eye: bool, length}}], drawn in order
@@ -70,17 +73,21 @@ function installLines(page, size) {
           if (step.normals) lines.drawNormals(scene, scene.objects, step.normals);
           if (step.axes) {
             const { object, world, ...rest } = step.axes;
-            lines.drawAxes(scene, { ...rest, object: object ? scene.modelView : null, world: world ? scene.viewMatrix : null });
+            lines.drawAxes(scene, { ...rest, object: object ? scene.objects[0].modelView : null, world: world ? scene.viewMatrix : null });
           }
         }
+        lines.endFrame();
         const delta = {};
         for (const [name, n] of Object.entries(calls)) if (n !== (before[name] ?? 0)) delta[name] = n - (before[name] ?? 0);
         const statsDelta = Object.fromEntries(Object.entries(lines.stats).map(([k, n]) => [k, n - stats[k]]));
+        // Nothing is handed back any more: the shared state owner must know the GL state exactly, so
+        // the renderer's next frame sets what the lines changed (read back here, never in the page).
+        const known = (value, expected) => expected === undefined || value === expected;
         const restored = {
-          program: !renderer.current || gl.getParameter(gl.CURRENT_PROGRAM) === renderer.current,
-          depthFunc: gl.getParameter(gl.DEPTH_FUNC) === gl.LESS,
-          depthTest: gl.isEnabled(gl.DEPTH_TEST),
-          cullFace: gl.isEnabled(gl.CULL_FACE),
+          program: known(gl.getParameter(gl.CURRENT_PROGRAM), state.program),
+          depthFunc: known(gl.getParameter(gl.DEPTH_FUNC), state.depthFunction),
+          depthTest: known(gl.isEnabled(gl.DEPTH_TEST), state.capabilities.get(gl.DEPTH_TEST)),
+          cullFace: known(gl.isEnabled(gl.CULL_FACE), state.capabilities.get(gl.CULL_FACE)),
         };
         const pixels = new Uint8Array(size * size * 4);
         gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
@@ -165,7 +172,7 @@ test('each normal lands where p_eye + t·L·normalize(X·n) projects, X = N for 
   const scene = buildScene(validate(state).state, [SIZE, SIZE]);
   const { positions, normals } = createMesh('sphere', 8);
   const length = 0.4;
-  const sets = { correct: scene.normalMatrix, naive: mat3.fromMat4(mat3.create(), scene.modelView) };
+  const sets = { correct: scene.objects[0].normalMatrix, naive: mat3.fromMat4(mat3.create(), scene.objects[0].modelView) };
   for (const [set, matrix] of Object.entries(sets)) {
     const { image } = await frame({ state, shaded: false, steps: [{ normals: { length, correct: set === 'correct', naive: set === 'naive' } }] });
     const drawn = keys(pixelsOf(image, LINE_COLORS[set]));
@@ -175,7 +182,7 @@ test('each normal lands where p_eye + t·L·normalize(X·n) projects, X = N for 
     };
     let checked = 0;
     for (let i = 0; i < positions.length; i += 3) {
-      const base = vec3.transformMat4(vec3.create(), positions.subarray(i, i + 3), scene.modelView);
+      const base = vec3.transformMat4(vec3.create(), positions.subarray(i, i + 3), scene.objects[0].modelView);
       const direction = vec3.normalize(vec3.create(), vec3.transformMat3(vec3.create(), normals.subarray(i, i + 3), matrix));
       const at = (t) => pixelAt(vec3.scaleAndAdd(vec3.create(), base, direction, t * length));
       const [x0, y0] = at(0);
@@ -226,7 +233,7 @@ test('the eye gizmo sits in the lower-left corner, x right and y up, over an obj
   assert.ok(mean(green, 1) < mean(red, 1) - 5, 'y points up');
 });
 
-test('an unchanged frame makes no uniform calls, compiles nothing and builds no lines; the GL state is handed back', async () => {
+test('an unchanged frame makes no uniform calls, compiles nothing and builds no lines; the shared GL state owner is never wrong', async () => {
   const steps = [BOTH, { axes: { object: true, world: true, eye: true } }];
   const first = await frame({ state: NON_UNIFORM, steps });
   const second = await frame({ state: NON_UNIFORM, steps });

@@ -63,7 +63,7 @@ export async function compareCanvas(target, name) {
     interior: compareImages(gpu.data, reference.rgba, interior),
     band: compareImages(gpu.data, reference.rgba, band),
     glError,
-    finite: scene.modelView.concat(scene.normalMatrix, scene.projection).every(Number.isFinite),
+    finite: scene.objects[0].modelView.concat(scene.objects[0].normalMatrix, scene.projection).every(Number.isFinite),
     unstable: 0,
   };
   if (result.interior.over1 > 0 || result.band.over1 > BAND_SHARE * result.band.pixels) {

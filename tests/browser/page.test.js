@@ -56,11 +56,11 @@ test('window.demo: get() is a copy, set() draws and resolves after the frame, sc
   const { scene } = result;
   assert.deepEqual(scene.viewport, [512, 512]);
   assert.equal(scene.projection.length, 16);
-  assert.equal(scene.modelView.length, 16);
-  assert.equal(scene.normalMatrix.length, 9);
+  assert.equal(scene.objects[0].modelView.length, 16);
+  assert.equal(scene.objects[0].normalMatrix.length, 9);
   assert.deepEqual(scene.lights[0].positionEye, [1, 2, -1, 1], 'world (1, 2, 3) is eye (1, 2, -1) with the eye at z = 4');
   assert.equal(scene.lights[0].type, 'point');
-  assert.deepEqual(scene.mesh, { kind: 'sphere', segments: 64 });
+  assert.deepEqual(scene.objects[0].mesh, { kind: 'sphere', segments: 64 });
   assert.equal(scene.shading, 'fragment');
   assert.deepEqual(scene.terms, { ambient: true, diffuse: true, specular: true });
   assert.ok(Array.isArray(scene.globalAmbient) && scene.material.shininess === 10);
@@ -120,7 +120,7 @@ test('window.demo.set() with NaN, Infinity and wrong types keeps a finite scene 
     return { messages: result.messages, scene: window.demo.scene() };
   });
   assert.equal(messages.length, 5);
-  for (const m of scene.modelView.concat(scene.normalMatrix)) assert.ok(Number.isFinite(m));
+  for (const m of scene.objects[0].modelView.concat(scene.objects[0].normalMatrix)) assert.ok(Number.isFinite(m));
   assert.deepEqual(await page.evaluate(() => window.demo.messages()), messages, 'shown on the page too');
 }));
 

@@ -1,22 +1,15 @@
 // Hand-built multi-object scenes for the reference-renderer tests: objects taken from one-object scenes.
 
-/** A scene's top-level object as an entry of scene.objects (N used = the correct N unless given). */
-export const objectOf = (scene, name, normalMatrix = scene.normalMatrix) => ({
+/** A one-object scene's object under another name (N used = the correct N unless given). */
+export const objectOf = (scene, name, normalMatrix = scene.objects[0].normalMatrix) => ({
+  ...scene.objects[0],
   name,
-  mesh: scene.mesh,
-  modelView: scene.modelView,
   normalMatrix,
-  correctNormalMatrix: scene.normalMatrix,
-  frontFace: scene.frontFace,
+  correctNormalMatrix: scene.objects[0].normalMatrix,
 });
 
-/** The scene's lights and camera with the given objects; the top level is the first object. */
-export const withObjects = (scene, objects, extra = {}) => ({
-  ...scene,
-  objects,
-  mesh: objects[0].mesh,
-  modelView: objects[0].modelView,
-  normalMatrix: objects[0].normalMatrix,
-  frontFace: objects[0].frontFace,
-  ...extra,
-});
+/** The scene's lights and camera with the given objects, and any other fields replaced by `extra`. */
+export const withObjects = (scene, objects, extra = {}) => ({ ...scene, objects, ...extra });
+
+/** The same scene in the normal-error view. */
+export const inErrorView = (scene) => ({ ...scene, view: { ...scene.view, output: 'normal-error' } });

@@ -6,7 +6,7 @@ import { validate } from '../../src/scene/state.js';
 import { createMesh } from '../../src/scene/meshes.js';
 import { inspectPixel, renderReference } from '../../src/reference/rasterizer.js';
 import { randomState } from '../support/random-state.js';
-import { objectOf, withObjects } from '../support/objects.js';
+import { inErrorView, objectOf, withObjects } from '../support/objects.js';
 
 const SIZE = 48;
 const sceneOf = (patch, size = SIZE) => buildScene(validate(patch).state, [size, size]);
@@ -26,7 +26,7 @@ function assertInspectorAgrees(scene, options = {}) {
   const [width, height] = scene.viewport;
   const firstTriangles = [];
   let count = 0;
-  for (const object of scene.objects ?? [{ mesh: scene.mesh }]) {
+  for (const object of scene.objects) {
     firstTriangles.push(count);
     count += createMesh(object.mesh.kind, object.mesh.segments).indices.length / 3;
   }
@@ -74,8 +74,8 @@ function scenes() {
     s.transform.scale = [1.7, 0.5, 1];
     s.shading = 'vertex';
   });
-  const naive = naiveNormalMatrix(stretched.modelView);
-  out.push({ name: 'error view, naive N', scene: withObjects(stretched, [objectOf(stretched, 'object', naive)], { output: 'normal-error' }) });
+  const naive = naiveNormalMatrix(stretched.objects[0].modelView);
+  out.push({ name: 'error view, naive N', scene: inErrorView(withObjects(stretched, [objectOf(stretched, 'object', naive)])) });
   const sphere = sceneOf({ mesh: { segments: 16 }, lights: [{ position: [1, 2, 3] }] });
   const cube = sceneOf({ mesh: { kind: 'cube' }, transform: { translate: [0.55, 0.35, 0.5], rotate: [25, 35, 0], scale: [-1, 1, 1] } });
   out.push({ name: 'sphere and a mirrored cube through it', scene: withObjects(sphere, [objectOf(sphere, 'sphere'), objectOf(cube, 'cube')]) });
@@ -100,7 +100,7 @@ test('inspectPixel agrees with renderReference at every pixel, and is null exact
   const list = scenes();
   assert.ok(list.some(({ frontFace }) => frontFace === -1));
   for (const { name, scene, frontFace, ties } of list) {
-    if (frontFace !== undefined) assert.equal(scene.frontFace, frontFace, `${name}: the case it is meant to be`);
+    if (frontFace !== undefined) assert.equal(scene.objects[0].frontFace, frontFace, `${name}: the case it is meant to be`);
     for (const subpixelBits of [4, undefined]) {
       const { covered, image } = assertInspectorAgrees(scene, { subpixelBits });
       assert.ok(covered > 30 && covered < SIZE * SIZE, `${name}: ${covered} pixels covered`);
@@ -144,8 +144,8 @@ test('y counts rows from the top: a sphere moved up is hit in the top rows, and 
 test('inspectPixel reports the object and its normals: the used and the correct normal differ under N = M', () => {
   const sphere = sceneOf({ mesh: { segments: 24 }, transform: { translate: [-0.6, 0, 0], scale: [1.8, 0.5, 0.5] } });
   const cube = sceneOf({ mesh: { kind: 'cube' }, transform: { translate: [0.8, 0, 0], scale: [0.5, 0.5, 0.5] } });
-  const naive = naiveNormalMatrix(sphere.modelView);
-  const scene = withObjects(sphere, [objectOf(sphere, 'ellipsoid', naive), objectOf(cube, 'cube')], { output: 'normal-error' });
+  const naive = naiveNormalMatrix(sphere.objects[0].modelView);
+  const scene = inErrorView(withObjects(sphere, [objectOf(sphere, 'ellipsoid', naive), objectOf(cube, 'cube')]));
   const ellipsoid = inspectPixel(scene, 8, SIZE / 2 - 3);
   assert.equal(ellipsoid.object, 0);
   assert.equal(ellipsoid.name, 'ellipsoid');
@@ -155,7 +155,7 @@ test('inspectPixel reports the object and its normals: the used and the correct 
   const times = (m, v) => [0, 1, 2].map((i) => m[i] * v[0] + m[3 + i] * v[1] + m[6 + i] * v[2]);
   const inverse = (m) => mat3.invert(new Float64Array(9), Float64Array.from(m));
   const a = times(inverse(naive), ellipsoid.normalEye);
-  const b = times(inverse(sphere.normalMatrix), ellipsoid.correctNormalEye);
+  const b = times(inverse(sphere.objects[0].normalMatrix), ellipsoid.correctNormalEye);
   for (let i = 0; i < 3; i++) assert.ok(Math.abs(a[i] - b[i]) < 1e-9, `${a} and ${b}`);
   const box = inspectPixel(scene, SIZE - 12, SIZE / 2);
   assert.equal(box.object, 1);

@@ -9,7 +9,7 @@ import { renderAnalyticSphere } from '../../src/reference/analytic-sphere.js';
 import { compareImages, edgeBand } from '../../src/reference/metrics.js';
 import { CUBE_HALF_SIZE, createMesh } from '../../src/scene/meshes.js';
 import { NORMAL_ERROR_RAMP, normalErrorColor } from '../../src/lighting/normal-error.js';
-import { objectOf, withObjects } from '../support/objects.js';
+import { inErrorView, objectOf, withObjects } from '../support/objects.js';
 
 const SIZE = 256;
 const sceneOf = (patch, size = SIZE) => buildScene(validate(patch).state, [size, size]);
@@ -136,11 +136,6 @@ test('the edge band follows silhouettes and creases, not the smooth interior', (
 // ---- Several objects, one depth buffer ----------------------------------------------------------
 
 /** A scene reduced to its top-level object, as before scenes had `objects`. */
-const single = (scene) => {
-  const copy = { ...scene };
-  delete copy.objects;
-  return copy;
-};
 const triangleCount = ({ kind, segments }) => createMesh(kind, segments).indices.length / 3;
 
 /**
@@ -184,10 +179,10 @@ const cubeScene = sceneOf({
 }, SMALL);
 
 test('two objects share one depth buffer: each pixel shows the object a ray meets first, in either draw order', () => {
-  const sphere = renderReference(single(sphereScene));
-  const cube = renderReference(single(cubeScene));
-  const nSphere = triangleCount(sphereScene.mesh), nCube = triangleCount(cubeScene.mesh);
-  assert.deepEqual([sphereScene.frontFace, cubeScene.frontFace], [1, -1], 'each object is culled by its own front face');
+  const sphere = renderReference(sphereScene);
+  const cube = renderReference(cubeScene);
+  const nSphere = triangleCount(sphereScene.objects[0].mesh), nCube = triangleCount(cubeScene.objects[0].mesh);
+  assert.deepEqual([sphereScene.objects[0].frontFace, cubeScene.objects[0].frontFace], [1, -1], 'each object is culled by its own front face');
   const orders = [
     { objects: [objectOf(sphereScene, 'sphere'), objectOf(cubeScene, 'cube')], first: { sphere: 0, cube: nSphere } },
     { objects: [objectOf(cubeScene, 'cube'), objectOf(sphereScene, 'sphere')], first: { cube: 0, sphere: nCube } },
@@ -212,8 +207,8 @@ test('two objects share one depth buffer: each pixel shows the object a ray meet
       } else if (!sphere.coverage[i]) {
         expectAt(i, 'cube', cube);
       } else {
-        const s = castRay(sphereScene, sphereScene.modelView, 'sphere', x, y);
-        const c = castRay(cubeScene, cubeScene.modelView, 'cube', x, y);
+        const s = castRay(sphereScene, sphereScene.objects[0].modelView, 'sphere', x, y);
+        const c = castRay(cubeScene, cubeScene.objects[0].modelView, 'cube', x, y);
         // The mesh sphere lies within 0.0013 of the true one; along a ray at cos ≥ 0.3 to the normal,
         // that moves its depth by less than 0.005, a tenth of the margin.
         if (!s || !c || s.cos < 0.3 || Math.abs(s.t - c.t) < 0.05) continue;
@@ -232,7 +227,7 @@ test('triangle ids are global and corners of different objects are never continu
   const right = sceneOf({ mesh: { kind: 'cube' }, transform: { translate: [0.8, 0, 0], rotate: [30, 40, 0], scale: [0.6, 0.6, 0.6] } }, SMALL);
   const scene = withObjects(left, [objectOf(left, 'left'), objectOf(right, 'right')]);
   const image = renderReference(scene);
-  const alone = renderReference(single(left));
+  const alone = renderReference(left);
   assert.equal(image.corners.length, 3 * 24);
   const seen = { left: new Set(), right: new Set() };
   for (let i = 0; i < SMALL * SMALL; i++) {
@@ -252,7 +247,7 @@ test('triangle ids are global and corners of different objects are never continu
   }
   // A sphere and a cube: no triangle of one meets a triangle of the other.
   const mixed = renderReference(withObjects(sphereScene, [objectOf(sphereScene, 'sphere'), objectOf(cubeScene, 'cube')]));
-  const n = triangleCount(sphereScene.mesh);
+  const n = triangleCount(sphereScene.objects[0].mesh);
   assert.equal(mixed.corners.length, 3 * (n + 12));
   for (let s = 0; s < n; s++) {
     for (let t = n; t < n + 12; t++) assert.equal(continuous(mixed.corners, s, t), false, `sphere ${s} and cube ${t}`);
@@ -263,7 +258,7 @@ test('where two objects meet, the edge band marks the occlusion', () => {
   const scene = withObjects(sphereScene, [objectOf(sphereScene, 'sphere'), objectOf(cubeScene, 'cube')]);
   const image = renderReference(scene);
   const band = edgeBand(SMALL, SMALL, image.coverage, image);
-  const n = triangleCount(sphereScene.mesh);
+  const n = triangleCount(sphereScene.objects[0].mesh);
   let meetings = 0;
   for (let y = 0; y < SMALL; y++) {
     for (let x = 0; x + 1 < SMALL; x++) {
@@ -277,22 +272,12 @@ test('where two objects meet, the edge band marks the occlusion', () => {
   assert.ok(meetings > 20, `${meetings} meetings`);
 });
 
-test('a scene without `objects` draws its top-level object, bit for bit as with objects = [it]', () => {
-  for (const patch of [{ mesh: { kind: 'torus', segments: 24 }, transform: { rotate: [50, 20, 0], scale: [1, 0.3, 1] } },
-    { shading: 'vertex', transform: { scale: [-1, 1, 1] } }]) {
-    const scene = sceneOf(patch, 64);
-    const implicit = renderReference(single(scene));
-    const explicit = renderReference(withObjects(scene, [objectOf(scene, 'object')]));
-    for (const key of ['rgba', 'coverage', 'triangle', 'corners', 'tie']) assert.deepEqual(explicit[key], implicit[key], key);
-  }
-});
-
 test('the mesh option replaces the first object\'s mesh only', () => {
   const coarse = createMesh('sphere', 6);
   const both = renderReference(withObjects(sphereScene, [objectOf(sphereScene, 'sphere'), objectOf(cubeScene, 'cube')]), { mesh: coarse });
-  const sphere = renderReference(single(sphereScene), { mesh: coarse });
-  const fine = renderReference(single(sphereScene));
-  const cube = renderReference(single(cubeScene));
+  const sphere = renderReference(sphereScene, { mesh: coarse });
+  const fine = renderReference(sphereScene);
+  const cube = renderReference(cubeScene);
   assert.ok(compareImages(sphere.rgba, fine.rgba).max > 20, 'the coarse sphere looks different');
   let checked = 0;
   for (let i = 0; i < SMALL * SMALL; i++) {
@@ -309,7 +294,7 @@ test('the mesh option replaces the first object\'s mesh only', () => {
 
 /** The upper-left 3×3 of MV: the naive normal matrix, as uploaded. */
 const naiveNormalMatrix = (modelView) => Array.from(Float32Array.from(mat3.fromMat4(new Float64Array(9), Float64Array.from(modelView))));
-const errorView = (scene, normalMatrix) => ({ ...withObjects(scene, [objectOf(scene, 'object', normalMatrix)]), output: 'normal-error' });
+const errorView = (scene, normalMatrix) => inErrorView(withObjects(scene, [objectOf(scene, 'object', normalMatrix)]));
 
 test('the error view is the 0° colour everywhere when the normal matrix used is the correct one', () => {
   const zero = NORMAL_ERROR_RAMP[0].map((c) => Math.round(c * 255)); // [13, 26, 89] today
@@ -318,8 +303,8 @@ test('the error view is the 0° colour everywhere when the normal matrix used is
     { mesh: { kind: 'sphere', segments: 24 }, transform: { scale: [2, 0.5, -1] }, shading: 'vertex' },
   ]) {
     const scene = sceneOf(patch, 64);
-    const lit = renderReference(single(scene));
-    const image = renderReference(errorView(scene, scene.normalMatrix));
+    const lit = renderReference(scene);
+    const image = renderReference(errorView(scene, scene.objects[0].normalMatrix));
     assert.deepEqual(image.coverage, lit.coverage, 'the error view covers what the lit view covers');
     let covered = 0;
     for (let i = 0; i < 64 * 64; i++) {
@@ -333,11 +318,11 @@ test('the error view is the 0° colour everywhere when the normal matrix used is
 
 test('the error view under a non-uniform scale with N = M shows the angle between M·n and (M⁻¹)ᵀ·n', () => {
   const scene = sceneOf({ mesh: { kind: 'sphere', segments: 128 }, transform: { rotate: [0, 0, 30], scale: [2, 0.5, 1] } }, 128);
-  const naive = naiveNormalMatrix(scene.modelView);
+  const naive = naiveNormalMatrix(scene.objects[0].modelView);
   const image = renderReference(errorView(scene, naive));
   // Independently: where the ray meets the exact ellipsoid, the object-space normal is the hit point p,
   // and the two eye-space normals are M·p and (M⁻¹)ᵀ·p.
-  const M = mat3.fromMat4(new Float64Array(9), Float64Array.from(scene.modelView));
+  const M = mat3.fromMat4(new Float64Array(9), Float64Array.from(scene.objects[0].modelView));
   const normalM = mat3.transpose(new Float64Array(9), mat3.invert(new Float64Array(9), M));
   const times = (m, v) => [0, 1, 2].map((i) => m[i] * v[0] + m[3 + i] * v[1] + m[6 + i] * v[2]);
   const angle = (a, b) => {
@@ -348,7 +333,7 @@ test('the error view under a non-uniform scale with N = M shows the angle betwee
   for (let y = 0; y < 128; y += 3) {
     for (let x = 0; x < 128; x += 3) {
       const i = y * 128 + x;
-      const hit = castRay(scene, scene.modelView, 'sphere', x, y);
+      const hit = castRay(scene, scene.objects[0].modelView, 'sphere', x, y);
       if (!hit || !image.coverage[i]) continue;
       // Away from the outline, where the mesh and the ellipsoid are close along the ray.
       if (hit.cos < 0.5) continue;
@@ -374,11 +359,11 @@ test('the error view interpolates the normals per fragment whatever the shading 
   const patch = { mesh: { kind: 'sphere', segments: 8 }, transform: { rotate: [20, 30, 0], scale: [1.8, 0.6, 1] } };
   const fragment = sceneOf(patch, 64);
   const vertex = sceneOf({ ...patch, shading: 'vertex' }, 64);
-  const naive = naiveNormalMatrix(fragment.modelView);
+  const naive = naiveNormalMatrix(fragment.objects[0].modelView);
   const a = renderReference(errorView(fragment, naive));
   const b = renderReference(errorView(vertex, naive));
   assert.deepEqual(b.rgba, a.rgba);
   // On a coarse sphere, per-vertex colours would be visibly flatter: the views are not trivially equal.
-  const lit = [renderReference(single(fragment)), renderReference(single(vertex))];
+  const lit = [renderReference(fragment), renderReference(vertex)];
   assert.ok(compareImages(lit[0].rgba, lit[1].rgba).max > 5);
 });

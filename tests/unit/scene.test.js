@@ -9,9 +9,9 @@ const near = (a, b, eps = 1e-6) => assert.ok(a.every((v, i) => Math.abs(v - b[i]
 
 test('the default camera sits at (0, 0, 4) looking at the origin: MV is that translation', () => {
   const scene = buildScene(presetState('lecture'), [512, 512]);
-  near(scene.modelView, Array.from(mat4.fromTranslation([], [0, 0, -4])));
-  near(scene.normalMatrix, [1, 0, 0, 0, 1, 0, 0, 0, 1]);
-  assert.equal(scene.frontFace, 1);
+  near(scene.objects[0].modelView, Array.from(mat4.fromTranslation([], [0, 0, -4])));
+  near(scene.objects[0].normalMatrix, [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+  assert.equal(scene.objects[0].frontFace, 1);
 });
 
 test('the projection is a 45° perspective with the canvas aspect ratio', () => {
@@ -45,21 +45,21 @@ test('MV = V · T · Rx · Ry · Rz · S, and N follows it', () => {
   mat4.rotateY(m, m, 20 * d);
   mat4.rotateZ(m, m, 30 * d);
   mat4.scale(m, m, [2, 1, 0.5]);
-  near(scene.modelView, Array.from(m));
+  near(scene.objects[0].modelView, Array.from(m));
   // N·n is perpendicular to M·t for a tangent t of n.
   const n = [0, 0, 1];
   const t = [1, 0, 0];
-  const N = scene.normalMatrix;
+  const N = scene.objects[0].normalMatrix;
   const nEye = vec3.transformMat3([], n, N);
   const tEye = vec3.transformMat3([], t, [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]);
   assert.ok(Math.abs(vec3.dot(nEye, tEye)) < 1e-6);
 });
 
 test('a mirrored preset flips the front face; a flattened one keeps a finite normal matrix', () => {
-  assert.equal(buildScene(presetState('mirrored'), [512, 512]).frontFace, -1);
+  assert.equal(buildScene(presetState('mirrored'), [512, 512]).objects[0].frontFace, -1);
   const flat = buildScene(presetState('flattened'), [512, 512]);
-  assert.equal(flat.frontFace, 1);
-  assert.ok(flat.normalMatrix.every(Number.isFinite) && flat.normalMatrix.some((v) => v !== 0));
+  assert.equal(flat.objects[0].frontFace, 1);
+  assert.ok(flat.objects[0].normalMatrix.every(Number.isFinite) && flat.objects[0].normalMatrix.some((v) => v !== 0));
 });
 
 test('the scene is plain JSON numbers', () => {
@@ -73,7 +73,7 @@ test('the camera orbits the origin: yaw 90° puts the eye on +x, and the lights 
   const V = mat4.lookAt([], [4, 0, 0], [0, 0, 0], [0, 1, 0]);
   near(scene.viewMatrix, Array.from(V));
   near(scene.lights[0].positionEye, [0, 0, 0, 1], 1e-5); // a light at the eye
-  near(scene.modelView, Array.from(V));
+  near(scene.objects[0].modelView, Array.from(V));
   const pitched = buildScene(validate({ camera: { yaw: 0, pitch: 30 } }).state, [512, 512]);
   const eye = [0, 4 * Math.sin(Math.PI / 6), 4 * Math.cos(Math.PI / 6)];
   near(pitched.viewMatrix, Array.from(mat4.lookAt([], eye, [0, 0, 0], [0, 1, 0])));
@@ -89,7 +89,7 @@ test('MV = V · T · Rx · Ry · Rz · S · R₂: preRotate turns the object bef
   mat4.rotateZ(m, m, 30 * d);
   mat4.scale(m, m, [2, 0.5, 1]);
   mat4.rotateZ(m, m, 45 * d);
-  near(scene.modelView, Array.from(m));
+  near(scene.objects[0].modelView, Array.from(m));
   assert.deepEqual(scene.operations.map((o) => o.text), ['load V', 'rotate(30°, z)', 'scale(2, 0.5, 1)', 'rotate(45°, z)', 'draw object (sphere)']);
 });
 

@@ -1,0 +1,54 @@
+// Page input that is not a state edit, as pure functions: the ?size query, and where a click or an
+// arrow key puts the pixel inspector.
+
+/** The smallest and largest fixed drawing-buffer size ?size=N accepts. */
+export const SIZE_RANGE = Object.freeze([16, 4096]);
+
+/**
+ * Reads ?size=N, which fixes the drawing buffer at N×N pixels whatever the device pixel ratio.
+ * @param {string} search location.search
+ * @returns {{size: number|null, messages: string[]}} size null: the canvas follows the window
+ */
+export function parseSizeQuery(search) {
+  const query = new URLSearchParams(search);
+  if (!query.has('size')) return { size: null, messages: [] };
+  const text = query.get('size');
+  const n = /^\d{1,4}$/.test(text) ? Number(text) : NaN;
+  if (n >= SIZE_RANGE[0] && n <= SIZE_RANGE[1]) return { size: n, messages: [] };
+  return {
+    size: null,
+    messages: [`URL: size: expected a whole number of pixels from ${SIZE_RANGE[0]} to ${SIZE_RANGE[1]}, got "${text.slice(0, 20)}"; the canvas follows the window`],
+  };
+}
+
+/**
+ * The drawing-buffer pixel under a pointer, clamped to the buffer.
+ * @param {{clientX: number, clientY: number}} point
+ * @param {{left: number, top: number, width: number, height: number}} rect the canvas' client rectangle
+ * @param {[number, number]} size the drawing buffer's width and height
+ * @returns {[number, number]} [x, y], y from the top
+ */
+export function pixelAt({ clientX, clientY }, rect, [width, height]) {
+  const x = Math.floor(((clientX - rect.left) / rect.width) * width);
+  const y = Math.floor(((clientY - rect.top) / rect.height) * height);
+  return [Math.min(Math.max(x, 0), width - 1), Math.min(Math.max(y, 0), height - 1)];
+}
+
+/**
+ * How a key on the focused canvas moves the inspected pixel: the arrows by 1 (10 with Shift); Enter
+ * and Space select the current pixel (the centre if none). null: not the inspector's key.
+ * @param {{key: string, shiftKey: boolean}} event
+ * @returns {[number, number]|null}
+ */
+export function inspectorMove({ key, shiftKey }) {
+  const step = shiftKey ? 10 : 1;
+  switch (key) {
+    case 'ArrowLeft': return [-step, 0];
+    case 'ArrowRight': return [step, 0];
+    case 'ArrowUp': return [0, -step];
+    case 'ArrowDown': return [0, step];
+    case 'Enter':
+    case ' ': return [0, 0];
+    default: return null;
+  }
+}

@@ -1,0 +1,12 @@
+// The page's automation hook (src/main.js; README.md describes each member).
+interface Window {
+  demo: {
+    ready: Promise<void>;
+    get(): import('./scene/state.js').State;
+    set(patch: unknown): Promise<{ messages: string[] }>;
+    scene(): import('./scene/scene.js').Scene | null;
+    stats(): Record<string, number>;
+    messages(): string[];
+    inspected(): object | null;
+  };
+}

@@ -1,0 +1,69 @@
+// One frame on one WebGL2 context: the shaded objects (Renderer), then the teaching overlays the
+// scene's view asks for (LineRenderer), both through one GLState. Also what the page reads back from
+// the drawing buffer. A restored context gets a new FrameRenderer (its GL objects are gone).
+import { GLState } from '../gl/gl-state.js';
+import { Renderer } from './renderer.js';
+import { LineRenderer } from './lines.js';
+
+/**
+ * @typedef {object} FrameShaders
+ * @property {{vertex: string, fragment: string, chunks: Record<string, string>}} phong
+ * @property {{vertex: string, fragment: string}} lines
+ *
+ * @typedef {import('./renderer.js').RendererStats} RendererStats
+ */
+
+export class FrameRenderer {
+  /**
+   * @param {WebGL2RenderingContext} gl
+   * @param {FrameShaders} shaders
+   * @param {RendererStats} [stats] counters to continue (after a context restore)
+   */
+  constructor(gl, shaders, stats) {
+    this.gl = gl;
+    this.state = new GLState(gl);
+    this.renderer = new Renderer(gl, shaders.phong, { state: this.state, stats });
+    this.lines = new LineRenderer(gl, shaders.lines, { state: this.state });
+    /** The GPU snaps vertex positions to 2^-subpixelBits of a pixel; the reference renderer does too. */
+    this.subpixelBits = gl.getParameter(gl.SUBPIXEL_BITS);
+    this.pixel = new Uint8Array(4);
+  }
+
+  /** Whether the context is lost: drawing then does nothing, and a restore needs a new FrameRenderer. */
+  isLost() {
+    return this.gl.isContextLost();
+  }
+
+  /** @returns {RendererStats} */
+  get stats() {
+    return this.renderer.stats;
+  }
+
+  /**
+   * Draws the scene and its overlays: the normals by N and by M, and the axes (the world's and the
+   * eye's once, with the first object's).
+   * @param {import('../scene/scene.js').Scene} scene
+   */
+  draw(scene) {
+    this.renderer.draw(scene);
+    if (scene.view.normals) this.lines.drawNormals(scene, scene.objects);
+    if (scene.view.axes) {
+      scene.objects.forEach((object, i) => this.lines.drawAxes(scene, {
+        object: object.modelView, world: i === 0 ? scene.viewMatrix : null, eye: i === 0,
+      }));
+    }
+    this.lines.endFrame();
+  }
+
+  /**
+   * The RGBA the last frame left at one pixel (the context keeps its drawing buffer).
+   * @param {number} x column, from the left
+   * @param {number} y row, from the top
+   * @returns {number[]}
+   */
+  readPixel(x, y) {
+    const { gl } = this;
+    gl.readPixels(x, gl.canvas.height - 1 - y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, this.pixel);
+    return Array.from(this.pixel);
+  }
+}
