@@ -81,6 +81,54 @@ export function defaults(schema = SCHEMA) {
 
 export const DEFAULT_STATE = Object.freeze(defaults());
 
+/**
+ * The schema of the value at `path`: a field, a list entry, or a vector's component (a number schema
+ * with the vector's range). Undefined when the state has no such place.
+ * @param {(string|number)[]} path keys and indices, e.g. ['lights', 0, 'position', 2]
+ * @param {object} [schema] where the path starts, SCHEMA if omitted (LIGHT_SCHEMA for one light)
+ * @returns {object|undefined}
+ */
+export function schemaAt(path, schema = SCHEMA) {
+  for (const key of path) {
+    if (schema?.type === 'object' && Object.hasOwn(schema.fields, key)) schema = schema.fields[key];
+    else if (schema?.type === 'array' && isIndex(key, schema.maxLength)) schema = schema.item;
+    else if (schema?.type === 'vector' && isIndex(key, schema.default.length)) schema = number(schema.min, schema.max, schema.default[key]);
+    else return undefined;
+  }
+  return schema;
+}
+
+/**
+ * The smallest patch that sets the value at `path` to `value` when validate(patch, state) merges it.
+ * validate() takes a vector whole and a list entry by entry, with the patch's length as the list's,
+ * so a vector component sends the whole vector and a list entry sends every current entry ({} for
+ * the others). The value itself is not checked here: that is validate()'s job.
+ * @param {object} state the valid state the patch will be merged over
+ * @param {(string|number)[]} path e.g. ['lights', 2, 'enabled'] or ['transform', 'scale', 0]
+ * @param {unknown} value
+ * @returns {object} the patch
+ */
+export function patchAt(state, path, value) {
+  if (schemaAt(path) === undefined) throw new RangeError(`the state has no field at ${JSON.stringify(path)}`);
+  return patchBelow(SCHEMA, state, path, value);
+}
+
+function patchBelow(schema, current, path, value) {
+  if (path.length === 0) return value;
+  const [key, ...rest] = path;
+  switch (schema.type) {
+    case 'object': return { [key]: patchBelow(schema.fields[key], current[key], rest, value) };
+    case 'array':
+      // Entries past the end (this one, and any between) start from the item's defaults, as in validate().
+      return Array.from({ length: Math.max(current.length, key + 1) }, (_, i) =>
+        (i === key ? patchBelow(schema.item, current[i] ?? defaults(schema.item), rest, value) : {}));
+    case 'vector': return current.map((v, i) => (i === key ? value : v));
+    default: throw new RangeError(`unexpected schema type ${schema.type}`);
+  }
+}
+
+const isIndex = (key, length) => Number.isInteger(key) && key >= 0 && key < length;
+
 /** The most messages one validation reports; the rest are counted. */
 const MAX_MESSAGES = 20;
 

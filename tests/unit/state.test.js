@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { DEFAULT_STATE, MAX_LIGHTS, validate } from '../../src/scene/state.js';
+import { DEFAULT_STATE, LIGHT_SCHEMA, MAX_LIGHTS, patchAt, schemaAt, validate } from '../../src/scene/state.js';
 
 test('the defaults are valid and validate an empty patch to themselves', () => {
   const { state, messages } = validate({});
@@ -84,4 +84,46 @@ test('the number of messages is bounded', () => {
   const { messages } = validate(patch);
   assert.ok(messages.length <= 21);
   assert.match(messages.at(-1), /and 480 more problems/);
+});
+
+test('schemaAt finds a field, a light\'s field and a vector component, and nothing else', () => {
+  assert.deepEqual([schemaAt(['mesh', 'segments']).min, schemaAt(['mesh', 'segments']).max], [3, 512]);
+  assert.equal(schemaAt(['lights', 7, 'type']).type, 'enum');
+  assert.equal(schemaAt(['type'], LIGHT_SCHEMA), schemaAt(['lights', 0, 'type']));
+  assert.deepEqual(schemaAt(['transform', 'scale', 2]), { type: 'number', min: -4, max: 4, default: 1, integer: false });
+  for (const path of [['mesh', 'colour'], ['lights', 8], ['lights', 'x'], ['transform', 'scale', 3], ['shading', 0], ['__proto__']]) {
+    assert.equal(schemaAt(path), undefined, JSON.stringify(path));
+  }
+});
+
+test('patchAt: a vector component sends the whole vector', () => {
+  const base = validate({ transform: { scale: [1.5, 0.6, 1] } }).state;
+  const patch = patchAt(base, ['transform', 'scale', 1], 2);
+  assert.deepEqual(patch, { transform: { scale: [1.5, 2, 1] } });
+  assert.deepEqual(base.transform.scale, [1.5, 0.6, 1], 'the state is not changed');
+  const { state, messages } = validate(patch, base);
+  assert.deepEqual(messages, []);
+  assert.deepEqual(state.transform.scale, [1.5, 2, 1]);
+});
+
+test('patchAt: one light\'s field lists every light, so the others stay as they are', () => {
+  const base = validate({ lights: [{ type: 'point' }, { position: [0, 3, 0] }, { diffuse: [1, 0, 0] }] }).state;
+  const patch = patchAt(base, ['lights', 2, 'enabled'], false);
+  assert.deepEqual(patch, { lights: [{}, {}, { enabled: false }] });
+  const { state, messages } = validate(patch, base);
+  assert.deepEqual(messages, []);
+  assert.equal(state.lights.length, 3);
+  assert.equal(state.lights[2].enabled, false);
+  assert.deepEqual(state.lights.slice(0, 2), base.lights.slice(0, 2));
+  assert.deepEqual({ ...state.lights[2], enabled: true }, base.lights[2]);
+  // A light's vector component: the list, then the whole vector.
+  assert.deepEqual(patchAt(base, ['lights', 1, 'position', 0], -2), { lights: [{}, { position: [-2, 3, 0] }, {}] });
+});
+
+test('patchAt: a top-level enum, and the value is left for validate() to check', () => {
+  assert.deepEqual(patchAt(DEFAULT_STATE, ['specularModel'], 'phong'), { specularModel: 'phong' });
+  const { state, messages } = validate(patchAt(DEFAULT_STATE, ['material', 'shininess'], 4096), DEFAULT_STATE);
+  assert.equal(state.material.shininess, 2048);
+  assert.deepEqual(messages, ['state.material.shininess: 4096 is outside 1 to 2048; clamped to 2048']);
+  assert.throws(() => patchAt(DEFAULT_STATE, ['material', 'gloss'], 1), /no field at \["material","gloss"\]/);
 });
