@@ -1,0 +1,114 @@
+// The control panel as data: one entry per control, in the panel's order, saying what a person sees
+// (label, the lecture's symbol, scale, step, digits, section) and which state path it sets. No range
+// is written here: the builder (controls.js) reads min, max and whole-number-ness from the state's
+// schema at the entry's path, so each range lives in one place. DOM-free, so node can check the
+// table against the schema (tests/unit/control-table.test.js).
+//
+// The kind of control follows from the schema type at the path: a number is a slider, a vector a
+// set of sliders (with a colour sample for 'rgb'), an enum a select, a boolean a checkbox.
+
+/**
+ * @typedef {object} ControlEntry
+ * @property {string} group the section it sits in, a key of SECTIONS
+ * @property {(string|number)[]} [path] the state path it sets; in LIGHT_CONTROLS, relative to one light
+ * @property {string} [id] the element's id (vector components: id-0, id-1, id-2; lights: light-<i>-id)
+ * @property {string} [label] the words, after the symbol if there is one
+ * @property {string} [symbol] the lecture's symbol, e.g. 'm_d'; in LIGHT_CONTROLS 'l_{d,i}', i the light's number
+ * @property {'linear'|'log'} [scale] numbers and vectors: how the slider maps to the value (log: log2)
+ * @property {number} [step] numbers and vectors: the slider's step, in slider units (log: of log2 s)
+ * @property {number} [digits] numbers and vectors: decimals shown beside the slider; absent, the value as it is
+ * @property {'xyz'|'rgb'} [components] vectors: the components' names; 'rgb' is a colour
+ * @property {[string, string][]} [options] enums: [value, label] in the schema's order; absent, the values are the labels
+ * @property {string} [row] inline controls (selects, checkboxes, inline slots) with the same row share one
+ *   `div.row <row>`; without one, each has its own row
+ * @property {{id: string, shown: (state: object) => boolean}} [box] consecutive entries with the same box
+ *   sit in one div with that id, hidden unless shown(state)
+ * @property {string} [slot] not a state control: a widget the builder makes under this name (the preset
+ *   menu, the term-view shortcut, colour keys, the lights list, a light's Remove button)
+ */
+
+/** The panel's sections in order: key -> title. */
+export const SECTIONS = {
+  scene: 'Scene',
+  object: 'Object',
+  normals: 'Normals and axes',
+  transform: 'Transform (MV = V·T·Rx·Ry·Rz·S·R₂)',
+  camera: 'Camera (V)',
+  material: 'Material',
+  ambient: 'Global ambient',
+  lights: 'Lights',
+};
+
+/** A vector control's component names. */
+export const COMPONENTS = { xyz: ['x', 'y', 'z'], rgb: ['R', 'G', 'B'] };
+
+const ARM_ONLY = { id: 'arm-controls', shown: (state) => state.scene === 'arm' };
+
+/** The entries of one section, in order. @returns {ControlEntry[]} */
+const group = (key, entries) => entries.map((entry) => ({ group: key, ...entry }));
+const position = { scale: 'linear', step: 0.01, digits: 2, components: 'xyz' };
+const angles = { scale: 'linear', step: 1, digits: 0, components: 'xyz' };
+const degrees = { scale: 'linear', step: 1 };
+const color = (id, path, symbol, label) => ({ id, path, symbol, label, scale: 'linear', step: 0.01, digits: 2, components: 'rgb' });
+
+/** @type {ControlEntry[]} every control of the panel except those of one light, in the panel's order */
+export const CONTROLS = [
+  ...group('scene', [
+    { slot: 'preset' },
+  ]),
+  ...group('object', [
+    { id: 'scene-kind', path: ['scene'], label: 'scene', options: [['single', 'one object'], ['arm', 'base and arm (push/pop)']] },
+    { id: 'mesh-kind', path: ['mesh', 'kind'], label: 'mesh' },
+    { id: 'segments', path: ['mesh', 'segments'], label: 'segments', scale: 'linear', step: 1, digits: 0 },
+    { id: 'shading', path: ['shading'], label: 'shading', options: [['fragment', 'per-fragment (Phong shading)'], ['vertex', 'per-vertex (Gouraud shading)']] },
+    { id: 'term-ambient', path: ['terms', 'ambient'], symbol: 'I_a', label: 'ambient', row: 'terms' },
+    { id: 'term-diffuse', path: ['terms', 'diffuse'], symbol: 'I_d', label: 'diffuse', row: 'terms' },
+    { id: 'term-specular', path: ['terms', 'specular'], symbol: 'I_s', label: 'specular', row: 'terms' },
+    { slot: 'term-view' },
+    { id: 'specular-model', path: ['specularModel'], label: 'specular', options: [['blinn', 'Blinn: (ĥ·n̂)^s, half-angle'], ['phong', 'Phong: (r̂·v̂)^s, reflection']] },
+  ]),
+  ...group('normals', [
+    { id: 'normal-matrix', path: ['view', 'normalMatrix'], label: 'normals transformed by', options: [['correct', 'N = (M⁻¹)ᵀ (correct)'], ['naive', 'M (naive)'], ['object', 'nothing (object space)']] },
+    { id: 'output', path: ['view', 'output'], label: 'picture', options: [['shaded', 'lit'], ['normal-error', 'normal error (degrees)']] },
+    { id: 'show-normals', path: ['view', 'normals'], label: 'normal vectors:', row: 'normals' },
+    { slot: 'normals-key', row: 'normals' },
+    { id: 'show-axes', path: ['view', 'axes'], label: 'axes:', row: 'axes' },
+    { slot: 'axes-key', row: 'axes' },
+  ]),
+  ...group('transform', [
+    { id: 'translate', path: ['transform', 'translate'], label: 'translate T', ...position },
+    { id: 'rotate', path: ['transform', 'rotate'], label: 'rotate R (degrees)', ...angles },
+    { id: 'scale', path: ['transform', 'scale'], label: 'scale S (through 0 to negative: flattened, mirrored)', ...position },
+    { id: 'pre-rotate', path: ['transform', 'preRotate'], label: 'rotate R₂ before scaling (degrees)', ...angles },
+    { id: 'arm-base', path: ['arm', 'base'], label: 'arm: base°', ...degrees, box: ARM_ONLY },
+    { id: 'arm-elbow', path: ['arm', 'elbow'], label: 'arm: joint°', ...degrees, box: ARM_ONLY },
+  ]),
+  ...group('camera', [
+    { id: 'camera-yaw', path: ['camera', 'yaw'], label: 'yaw°', ...degrees },
+    { id: 'camera-pitch', path: ['camera', 'pitch'], label: 'pitch°', ...degrees },
+  ]),
+  ...group('material', [
+    color('material-ambient', ['material', 'ambient'], 'm_a', 'ambient'),
+    color('material-diffuse', ['material', 'diffuse'], 'm_d', 'diffuse'),
+    color('material-specular', ['material', 'specular'], 'm_s', 'specular'),
+    // s from 1 to 2048 is 0 to 11 on a log2 slider.
+    { id: 'shininess', path: ['material', 'shininess'], symbol: 's', label: 'shininess', scale: 'log', step: 0.01, digits: 2 },
+  ]),
+  ...group('ambient', [
+    color('global-ambient', ['globalAmbient'], 'g_a', 'global ambient'),
+  ]),
+  ...group('lights', [
+    { slot: 'lights' },
+  ]),
+];
+
+/** @type {ControlEntry[]} the controls of one light, in the order they appear in its section */
+export const LIGHT_CONTROLS = group('lights', [
+  { id: 'enabled', path: ['enabled'], label: 'on', row: 'head' },
+  { id: 'type', path: ['type'], label: 'type', row: 'head' },
+  { slot: 'remove', row: 'head' },
+  { id: 'position', path: ['position'], label: 'position (world; for a directional light, the direction toward it)', ...position },
+  color('ambient', ['ambient'], 'l_{a,i}', 'ambient'),
+  color('diffuse', ['diffuse'], 'l_{d,i}', 'diffuse'),
+  color('specular', ['specular'], 'l_{s,i}', 'specular'),
+]);

@@ -1,0 +1,71 @@
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS } from '../../src/ui/control-table.js';
+import { LIGHT_SCHEMA, SCHEMA, schemaAt } from '../../src/scene/state.js';
+
+const LEAF_TYPES = ['number', 'vector', 'enum', 'boolean'];
+const key = (path) => path.join('.');
+
+/** Every leaf of a schema as a path; a list of lights stands for LIGHT_SCHEMA's leaves. */
+function leaves(schema, path = []) {
+  if (schema.type === 'object') return Object.entries(schema.fields).flatMap(([k, s]) => leaves(s, [...path, k]));
+  if (schema.type === 'array') {
+    assert.equal(schema.item, LIGHT_SCHEMA, `${key(path)}: the only list is the lights, with their own table`);
+    return [];
+  }
+  return [path];
+}
+
+const tables = [['CONTROLS', CONTROLS, SCHEMA], ['LIGHT_CONTROLS', LIGHT_CONTROLS, LIGHT_SCHEMA]];
+
+test('every entry\'s path is a leaf of the schema, and every leaf has exactly one entry', () => {
+  for (const [name, table, schema] of tables) {
+    const entries = table.filter((e) => e.path);
+    for (const entry of entries) {
+      assert.ok(LEAF_TYPES.includes(schemaAt(entry.path, schema)?.type), `${name}: ${key(entry.path)} is not a leaf of the schema`);
+    }
+    const counts = new Map(leaves(schema).map((path) => [key(path), 0]));
+    for (const entry of entries) counts.set(key(entry.path), (counts.get(key(entry.path)) ?? 0) + 1);
+    const wrong = [...counts].filter(([, n]) => n !== 1);
+    assert.deepEqual(wrong, [], `${name}: leaves without exactly one control (path, entries)`);
+  }
+});
+
+test('no entry types a range: min, max and whole numbers come from the schema', () => {
+  for (const [name, table] of tables) {
+    for (const entry of table) {
+      for (const field of ['min', 'max', 'integer', 'values', 'default']) {
+        assert.equal(Object.hasOwn(entry, field), false, `${name}: ${entry.id ?? entry.slot} has its own ${field}`);
+      }
+    }
+  }
+});
+
+test('each entry has what its kind of control needs', () => {
+  const ids = new Set();
+  for (const [name, table, schema] of tables) {
+    for (const entry of table) {
+      const where = `${name}: ${entry.id ?? entry.slot}`;
+      assert.ok(Object.hasOwn(SECTIONS, entry.group), `${where}: unknown section ${entry.group}`);
+      if (entry.slot) {
+        assert.equal(entry.path, undefined, `${where}: a slot sets no path itself`);
+        continue;
+      }
+      assert.ok(entry.id && !ids.has(`${name}:${entry.id}`), `${where}: an id, used once`);
+      ids.add(`${name}:${entry.id}`);
+      assert.ok(typeof entry.label === 'string' && entry.label.length > 0, `${where}: a label`);
+      const field = schemaAt(entry.path, schema);
+      if (field.type === 'number' || field.type === 'vector') {
+        assert.ok(['linear', 'log'].includes(entry.scale), `${where}: scale`);
+        assert.ok(entry.step > 0, `${where}: step`);
+        if (entry.scale === 'log') assert.ok(field.min > 0, `${where}: a log scale needs a positive minimum`);
+      }
+      if (field.type === 'vector') {
+        assert.equal(COMPONENTS[entry.components]?.length, field.default.length, `${where}: one name per component`);
+      }
+      if (field.type === 'enum' && entry.options) {
+        assert.deepEqual(entry.options.map(([value]) => value), field.values, `${where}: the options are the schema's values`);
+      }
+    }
+  }
+});
