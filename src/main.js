@@ -1,6 +1,6 @@
 // The browser shell: wires the URL, the controls, the state, the renderer and window.demo together.
 // Everything it calls is testable without it; it holds no logic of its own beyond the wiring.
-import { validate } from './scene/state.js';
+import { patchAt, validate } from './scene/state.js';
 import { PRESETS, presetState } from './scene/presets.js';
 import { decodeHash, encodeHash } from './scene/url.js';
 import { SceneBuilder } from './scene/scene.js';
@@ -37,13 +37,14 @@ let shownScene = null; // state.scene when the panels were last refreshed
 const sceneBuilder = new SceneBuilder();
 let broken = false; // a fatal error is on screen: draw nothing more
 
+// A control's change is a patch like any other input's: validated, its messages shown ("control: ...").
+const fromControl = (patch) => {
+  const result = validate(patch, state);
+  apply(result.state, null, result.messages.map((m) => `control: ${m}`));
+};
 const controls = createControls(document.getElementById('controls'), {
-  getState: () => state,
-  update: (mutate) => {
-    const draft = structuredClone(state);
-    mutate(draft);
-    apply(draft, null);
-  },
+  edit: (path, value) => fromControl(patchAt(state, path, value)),
+  update: fromControl,
   loadPreset: (name) => apply(presetState(name), name),
 });
 
