@@ -213,6 +213,38 @@ test('the controls drive the state: drag a slider, press keys, toggle a term, pi
   assert.equal(await page.$eval('#segments', (el) => el.value), '64');
 }));
 
+test('a control that gives an invalid value is clamped with the URL\'s message, prefixed "control: "', async () => {
+  // Through the URL: the messages validate() gives for these values.
+  const tooBig = { mesh: { segments: 600 }, material: { shininess: 4096 }, lights: [{ position: [25, 1, 1] }] };
+  const fromUrl = await withPage(at(stateHash(tooBig)), (page) => page.evaluate(() => window.demo.messages()));
+  assert.equal(fromUrl.length, 3, fromUrl.join('\n'));
+  const urlMessage = (field) => fromUrl.find((m) => m.startsWith(`URL: state.${field}:`))?.slice('URL: '.length);
+
+  // Through the controls: each slider's max raised in the page, an out-of-range value, an input event.
+  await withPage(at(), async (page, errors) => {
+    const cases = [
+      { id: '#segments', schemaMax: '512', max: '600', value: '600', field: 'mesh.segments', clamped: (s) => s.mesh.segments, limit: 512 },
+      { id: '#shininess', schemaMax: '11', max: '12', value: '12', field: 'material.shininess', clamped: (s) => s.material.shininess, limit: 2048 }, // log2: 2^12 = 4096
+      { id: '#light-0-position-0', schemaMax: '20', max: '30', value: '25', field: 'lights[0].position[0]', clamped: (s) => s.lights[0].position[0], limit: 20 },
+    ];
+    for (const { id, schemaMax, max, value, field, clamped, limit } of cases) {
+      assert.equal(await page.$eval(id, (el) => el.max), schemaMax, `${id} ends at the schema's limit`);
+      const messages = await page.$eval(id, (el, max, value) => {
+        el.max = max;
+        el.value = value;
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+        return window.demo.messages();
+      }, max, value);
+      assert.ok(urlMessage(field), `the URL named ${field}`);
+      assert.deepEqual(messages, [`control: ${urlMessage(field)}`], id);
+      assert.equal(clamped(await page.evaluate(() => window.demo.get())), limit, `${id} is clamped to the schema's limit`);
+    }
+    await animationFrames(page, 2);
+    assert.equal((await page.evaluate(() => window.demo.scene())).mesh.segments, 512, 'the clamped value is drawn');
+    assert.deepEqual(errors, []);
+  });
+});
+
 test('lights can be added up to 8 and removed', () => withPage(at(), async (page) => {
   for (let i = 0; i < 7; i++) await page.click('xpath/.//button[text()="Add a light"]');
   await animationFrames(page, 2);
