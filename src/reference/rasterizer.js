@@ -266,7 +266,10 @@ const CORRECT_NORMAL = 6; // correctNormalMatrix · n
 const GOURAUD = 9;        // the colour lit at the vertex (per-vertex shading only)
 const VARYINGS = 12;
 
-/** What the fragments of a scene show: 'normal-error', or the lighting 'vertex' or 'fragment' shaded. */
+/**
+ * What the fragments of a scene show: 'normal-error', or the lighting 'vertex' or 'fragment' shaded.
+ * @param {Scene} scene
+ */
 function outputOf(scene) {
   if (scene.view.output === 'normal-error') return 'normal-error';
   return scene.shading === 'vertex' ? 'vertex' : 'fragment';
@@ -293,7 +296,10 @@ function frameOf(scene, subpixelBits, [ox, oy]) {
   return { width, height, snap, ox, oy };
 }
 
-/** Vertex shader and viewport transform, for every vertex of one draw's mesh. */
+/**
+ * Vertex shader and viewport transform, for every vertex of one draw's mesh.
+ * @param {Scene} scene
+ */
 function vertexStage(scene, draw, frame) {
   const { modelView: MV, normalMatrix: N, correctNormalMatrix: C } = draw;
   const P = scene.projection;
@@ -495,6 +501,8 @@ function interpolate(out, tri, w) {
 /**
  * The fragment shader for a scene: a function that writes the RGB colour of the fragment whose
  * varyings are in attr (interpolated there) to out and returns out.
+ * @param {Scene} scene
+ * @param {Float64Array} attr
  */
 function fragmentShader(scene, attr) {
   const position = attr.subarray(POSITION, POSITION + 3);

@@ -1,5 +1,5 @@
-// The GLSL sources of the main program and of the line overlays (render/lines.js), as Vite bundles them (?raw): one place for the page and the
-// benchmark. Chunks are spliced in by `#include <name>` (see gl/program.js).
+// The GLSL sources of the main program and of the line overlays (render/lines.js), as Vite bundles
+// them (?raw): one place for the page and the benchmark. Chunks are spliced in by `#include <name>` (see gl/program.js).
 import vertex from '../../shaders/phong.vert?raw';
 import fragment from '../../shaders/phong.frag?raw';
 import lighting from '../../shaders/lighting.glsl?raw';

@@ -25,7 +25,9 @@ const SCALES = {
 };
 
 /** One term alone, or all three: the term-view shortcut for the three term switches. */
-const TERM_VIEWS = { all: [true, true, true], ambient: [true, false, false], diffuse: [false, true, false], specular: [false, false, true] };
+const TERM_VIEWS = {
+  all: [true, true, true], ambient: [true, false, false], diffuse: [false, true, false], specular: [false, false, true],
+};
 
 /** Fills a colour sample. @param {HTMLElement} el @param {number[]} rgb in [0, 1] */
 const paint = (el, rgb) => { el.style.background = `rgb(${rgb.map((c) => Math.round(c * 255)).join(' ')})`; };

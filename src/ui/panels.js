@@ -42,7 +42,8 @@ export function createMatrixPanel(root) {
   function update(scene) {
     last = scene;
     const { objects } = scene;
-    if (picker.options.length !== objects.length || objects.some((o, i) => picker.options[i].value !== String(i) || picker.options[i].text !== o.name)) {
+    const listed = (o, i) => picker.options[i].value === String(i) && picker.options[i].text === o.name;
+    if (picker.options.length !== objects.length || !objects.every(listed)) {
       picker.replaceChildren(...objects.map((o, i) => h('option', { value: String(i) }, o.name)));
     }
     chosen = Math.min(chosen, objects.length - 1);

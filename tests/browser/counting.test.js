@@ -45,9 +45,16 @@ async function cost(patch) {
 const uniformCalls = (calls) => Object.fromEntries(Object.entries(calls).filter(([name]) => name.startsWith('uniform')));
 
 test('an idle page issues no GL calls and draws no frames', async () => {
-  const before = await page.evaluate(() => ({ calls: Object.values(window.glCalls).reduce((a, b) => a + b, 0), frames: window.demo.stats().frames }));
-  await page.evaluate(() => new Promise((resolve) => { let n = 10; const f = () => (--n ? requestAnimationFrame(f) : resolve()); requestAnimationFrame(f); }));
-  const after = await page.evaluate(() => ({ calls: Object.values(window.glCalls).reduce((a, b) => a + b, 0), frames: window.demo.stats().frames }));
+  const totals = () => page.evaluate(() => ({
+    calls: Object.values(window.glCalls).reduce((a, b) => a + b, 0), frames: window.demo.stats().frames,
+  }));
+  const before = await totals();
+  await page.evaluate(() => new Promise((resolve) => {
+    let n = 10;
+    const f = () => (--n ? requestAnimationFrame(f) : resolve());
+    requestAnimationFrame(f);
+  }));
+  const after = await totals();
   assert.deepEqual(after, before);
 });
 

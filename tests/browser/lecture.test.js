@@ -41,7 +41,8 @@ async function clickPixel(x, y) {
 const differingPixels = (a, b) => {
   let n = 0;
   for (let i = 0; i < a.data.length; i += 4) {
-    if (Math.max(Math.abs(a.data[i] - b.data[i]), Math.abs(a.data[i + 1] - b.data[i + 1]), Math.abs(a.data[i + 2] - b.data[i + 2])) > 2) n++;
+    const off = Math.max(Math.abs(a.data[i] - b.data[i]), Math.abs(a.data[i + 1] - b.data[i + 1]), Math.abs(a.data[i + 2] - b.data[i + 2]));
+    if (off > 2) n++;
   }
   return n;
 };
@@ -273,7 +274,9 @@ test('the normals and axes toggles draw the overlays on the page, and switching 
   const count = (png, rgb) => {
     const want = rgb.map(to8bit);
     let n = 0;
-    for (let i = 0; i < png.data.length; i += 4) if (Math.abs(png.data[i] - want[0]) <= 2 && Math.abs(png.data[i + 1] - want[1]) <= 2 && Math.abs(png.data[i + 2] - want[2]) <= 2) n++;
+    for (let i = 0; i < png.data.length; i += 4) {
+      if ([0, 1, 2].every((c) => Math.abs(png.data[i + c] - want[c]) <= 2)) n++;
+    }
     return n;
   };
   await loadPreset('non-uniform-scale');

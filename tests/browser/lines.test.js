@@ -219,7 +219,8 @@ test('object and world axes: x right of the origin on screen, hidden behind the 
 
 test('the eye gizmo sits in the lower-left corner, x right and y up, over an object that fills the view', async () => {
   // A sphere 0.36 from the eye along the view's corners, nearer than the gizmo (1 in front of the eye).
-  const { image } = await frame({ state: { transform: { translate: [0, 0, 2.5], scale: [1.2, 1.2, 1.2] } }, steps: [{ axes: { eye: true } }] });
+  const state = { transform: { translate: [0, 0, 2.5], scale: [1.2, 1.2, 1.2] } };
+  const { image } = await frame({ state, steps: [{ axes: { eye: true } }] });
   shoot('eye-gizmo', image);
   const corner = Array.from(image.data.subarray(0, 3)); // the top-left pixel
   assert.notDeepEqual(corner, [26, 26, 26], 'the object covers the corners');

@@ -153,7 +153,11 @@ export function stressGroups(perGroup = 24, seed = 2026) {
       matrices: many((i) => compose(rand, SHAPES[Object.keys(SHAPES)[i % 3]](10), { translate: [t, -t, t / 2] })) });
   }
   groups.push({ name: 'NaN, ±Infinity entries', kappa: NaN, kind: 'non-finite',
-    matrices: many((i) => { const m = compose(rand, [1, 2, 3]); m[[0, 5, 10, 4][i % 4]] = [NaN, Infinity, -Infinity][i % 3]; return m; }) });
+    matrices: many((i) => {
+      const m = compose(rand, [1, 2, 3]);
+      m[[0, 5, 10, 4][i % 4]] = [NaN, Infinity, -Infinity][i % 3];
+      return m;
+    }) });
   return groups;
 }
 

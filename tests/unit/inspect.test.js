@@ -65,7 +65,8 @@ function scenes() {
     name: 'mirrored torus, random 5',
     scene: smallRandom(5, 24, (s) => {
       s.mesh.kind = 'torus';
-      s.transform.scale = [-Math.abs(s.transform.scale[0]) || -1, Math.abs(s.transform.scale[1]) || 0.8, Math.abs(s.transform.scale[2]) || 1.2];
+      const [x, y, z] = s.transform.scale.map(Math.abs);
+      s.transform.scale = [-x || -1, y || 0.8, z || 1.2];
     }),
     frontFace: -1,
   });
