@@ -105,6 +105,22 @@ test('eight lights of which seven are off use the one-light program', async () =
   assert.equal(sizes['u_lightPosEye[0]'], 1, 'the light arrays have one entry');
 });
 
+test('one owner of the GL state: with both overlays on, a frame reads no GL state back and skips what is already set', async () => {
+  await cost({ view: { normals: true, axes: true } });
+  try {
+    const { calls } = await cost({ material: { shininess: 20 } });
+    assert.equal(calls.getParameter, undefined, 'no getParameter');
+    assert.equal(calls.isEnabled, undefined, 'no isEnabled');
+    // The shaded pass and the overlays alternate programs, but nothing is set twice in a row:
+    // the Phong program, the naive and the correct normals, and three sets of axes.
+    assert.equal(calls.useProgram, 6);
+    assert.equal(calls.enable, 1, 'the depth test again after the eye gizmo');
+    assert.equal(calls.disable, 1, 'the depth test off for the eye gizmo');
+  } finally {
+    await cost({ view: { normals: false, axes: false } });
+  }
+});
+
 test('mesh buffers are rebuilt only when the mesh or its segment count changes', async () => {
   assert.equal((await cost({ material: { diffuse: [0.1, 0.2, 0.3] } })).calls.bufferData, undefined);
   const rebuilt = await cost({ mesh: { segments: 40 } });

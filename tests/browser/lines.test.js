@@ -48,9 +48,9 @@ function installLines(page, size) {
       gl[name] = (...args) => { calls[name] = (calls[name] ?? 0) + 1; return value.apply(gl, args); };
     }
     // Both passes share one owner of the GL state, as on the page.
-    const state = new GLState(gl);
-    const renderer = new Renderer(gl, PHONG_SHADERS, { state });
-    const lines = new LineRenderer(gl, { vertex: await raw('/shaders/lines.vert'), fragment: await raw('/shaders/lines.frag') }, { state });
+    const glState = new GLState(gl);
+    const renderer = new Renderer(gl, PHONG_SHADERS, { state: glState });
+    const lines = new LineRenderer(gl, { vertex: await raw('/shaders/lines.vert'), fragment: await raw('/shaders/lines.frag') }, { state: glState });
 
     /**
      * steps: [{normals: options} | {axes: {object: bool, world: bool, eye: bool, length}}], drawn in order
@@ -84,10 +84,10 @@ function installLines(page, size) {
         // the renderer's next frame sets what the lines changed (read back here, never in the page).
         const known = (value, expected) => expected === undefined || value === expected;
         const restored = {
-          program: known(gl.getParameter(gl.CURRENT_PROGRAM), state.program),
-          depthFunc: known(gl.getParameter(gl.DEPTH_FUNC), state.depthFunction),
-          depthTest: known(gl.isEnabled(gl.DEPTH_TEST), state.capabilities.get(gl.DEPTH_TEST)),
-          cullFace: known(gl.isEnabled(gl.CULL_FACE), state.capabilities.get(gl.CULL_FACE)),
+          program: known(gl.getParameter(gl.CURRENT_PROGRAM), glState.program),
+          depthFunc: known(gl.getParameter(gl.DEPTH_FUNC), glState.depthFunction),
+          depthTest: known(gl.isEnabled(gl.DEPTH_TEST), glState.capabilities.get(gl.DEPTH_TEST)),
+          cullFace: known(gl.isEnabled(gl.CULL_FACE), glState.capabilities.get(gl.CULL_FACE)),
         };
         const pixels = new Uint8Array(size * size * 4);
         gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, pixels);

@@ -190,7 +190,7 @@ test('the controls drive the state: drag a slider, press keys, toggle a term, pi
   await page.mouse.move(box.x - 20, box.y + box.height / 2, { steps: 5 });
   await page.mouse.up();
   await animationFrames(page, 2);
-  assert.equal((await page.evaluate(() => window.demo.scene())).mesh.segments, 3);
+  assert.equal((await page.evaluate(() => window.demo.scene())).objects[0].mesh.segments, 3);
 
   // Keyboard: shininess up by one step (log2 slider, 0.01 per step).
   await page.focus('#shininess');
@@ -240,7 +240,7 @@ test('a control that gives an invalid value is clamped with the URL\'s message, 
       assert.equal(clamped(await page.evaluate(() => window.demo.get())), limit, `${id} is clamped to the schema's limit`);
     }
     await animationFrames(page, 2);
-    assert.equal((await page.evaluate(() => window.demo.scene())).mesh.segments, 512, 'the clamped value is drawn');
+    assert.equal((await page.evaluate(() => window.demo.scene())).objects[0].mesh.segments, 512, 'the clamped value is drawn');
     assert.deepEqual(errors, []);
   });
 });

@@ -1,0 +1,140 @@
+// The app without a page: a fake view records what each panel is told, a fake GPU records the scenes
+// it is asked to draw, and animation frames run when the test says so.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { CONTEXT_LOST, CUSTOM_CAPTION, NO_WEBGL2, createApp } from '../../src/app/app.js';
+import { ShaderError } from '../../src/gl/program.js';
+import { decodeHash } from '../../src/scene/url.js';
+import { PRESETS } from '../../src/scene/presets.js';
+
+function fakePage({ hash = '', graphics = true, draw = () => {} } = {}) {
+  const log = { calls: [], hashes: [], messages: [], fatal: null, drawn: [], created: [] };
+  const record = (name) => ({ [name === 'controls' ? 'sync' : 'update']: (...args) => log.calls.push([name, ...args]) });
+  let lost = false;
+  const frames = [];
+  const app = createApp({
+    view: {
+      controls: record('controls'),
+      equation: record('equation'),
+      matrices: record('matrices'),
+      stack: record('stack'),
+      inspector: record('inspector'),
+      caption: (text) => log.calls.push(['caption', text]),
+      legend: (visible) => log.calls.push(['legend', visible]),
+      openStack: () => log.calls.push(['openStack']),
+      messages: (messages) => log.messages.push(messages),
+      fatal: (title, details) => { log.fatal = { title, details }; },
+    },
+    createGraphics: graphics ? (stats = { frames: 0, compiles: 0, meshBuilds: 0 }) => {
+      log.created.push(stats);
+      return {
+        stats,
+        isLost: () => lost,
+        draw(scene) { draw(scene); log.drawn.push(scene); stats.frames++; },
+      };
+    } : null,
+    viewport: () => [64, 48],
+    writeHash: (text) => log.hashes.push(text),
+    hash,
+    requestFrame: (callback) => frames.push(callback),
+  });
+  return {
+    app,
+    log,
+    /** Runs the animation frames requested so far; returns how many ran. */
+    flush() { const n = frames.length; frames.splice(0).forEach((f) => f()); return n; },
+    lose(value) { lost = value; },
+    names: () => log.calls.map(([name]) => name),
+  };
+}
+
+test('the first frame draws the linked scene at the canvas size, then the panels get the drawn scene', async () => {
+  const page = fakePage({ hash: '#preset=two-lights' });
+  assert.equal(page.app.state.mesh.kind, 'torus');
+  assert.deepEqual(page.log.calls.find(([n]) => n === 'caption'), ['caption', PRESETS['two-lights'].caption]);
+  assert.equal(page.flush(), 1);
+  await page.app.ready;
+  assert.equal(page.log.drawn.length, 1);
+  const [scene] = page.log.drawn;
+  assert.deepEqual(scene.viewport, [64, 48]);
+  assert.equal(page.app.scene, scene);
+  for (const panel of ['matrices', 'stack', 'inspector']) {
+    assert.equal(page.log.calls.find(([n]) => n === panel)[1], scene, `${panel} shows the drawn scene`);
+  }
+});
+
+test('a control\'s out-of-range value is clamped and named like the URL\'s, with "control:" for "URL:"', async () => {
+  const page = fakePage();
+  page.flush();
+  const done = page.app.edit(['material', 'shininess'], 5000);
+  assert.equal(page.app.state.material.shininess, 2048);
+  const fromUrl = decodeHash(`#state=${encodeURIComponent(JSON.stringify({ material: { shininess: 5000 } }))}`).messages;
+  assert.deepEqual(fromUrl, ['URL: state.material.shininess: 5000 is outside 1 to 2048; clamped to 2048']);
+  assert.deepEqual(page.log.messages.at(-1), fromUrl.map((m) => m.replace(/^URL: /, 'control: ')));
+  page.flush();
+  assert.deepEqual(await done, { messages: ['state.material.shininess: 5000 is outside 1 to 2048; clamped to 2048'] });
+  // A light's field among several lights keeps the others.
+  page.app.set({ lights: [{}, { type: 'point' }] });
+  page.app.edit(['lights', 1, 'position'], [1, 2, 99]);
+  assert.equal(page.app.state.lights.length, 2);
+  assert.deepEqual(page.app.state.lights[1].position, [1, 2, 20]);
+  assert.equal(page.app.state.lights[1].type, 'point');
+});
+
+test('many edits before a frame draw one frame; the URL holds the preset name or the whole state', async () => {
+  const page = fakePage();
+  page.flush();
+  for (let i = 0; i < 20; i++) page.app.edit(['material', 'shininess'], 10 + i);
+  assert.equal(page.flush(), 1);
+  assert.equal(page.log.drawn.length, 2);
+  assert.equal(page.log.drawn[1].material.shininess, 29);
+  assert.equal(decodeHash(page.log.hashes.at(-1)).state.material.shininess, 29);
+  page.app.loadPreset('mirrored');
+  assert.equal(page.log.hashes.at(-1), '#preset=mirrored');
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'caption').at(-1), ['caption', PRESETS.mirrored.caption]);
+  page.app.edit(['material', 'shininess'], 3);
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'caption').at(-1), ['caption', CUSTOM_CAPTION]);
+});
+
+test('a lost context keeps the state, draws nothing and says so; the restore rebuilds the GPU side with its counters', async () => {
+  const page = fakePage();
+  page.flush();
+  page.lose(true);
+  page.app.contextLost();
+  assert.deepEqual(page.log.messages.at(-1), [CONTEXT_LOST]);
+  page.app.set({ material: { shininess: 48 } });
+  page.flush();
+  assert.equal(page.log.drawn.length, 1, 'nothing drawn while lost');
+  page.lose(false);
+  const restored = page.app.contextRestored();
+  assert.deepEqual(page.log.messages.at(-1), []);
+  page.flush();
+  await restored;
+  assert.equal(page.log.created.length, 2);
+  assert.equal(page.log.created[1], page.log.created[0], 'the new GPU side continues the counters');
+  assert.equal(page.log.drawn.at(-1).material.shininess, 48);
+  assert.equal(page.app.stats().frames, 2);
+});
+
+test('no WebGL2: the fatal message, and ready rejects; a shader error: its summary and log, and no more frames', async () => {
+  const none = fakePage({ graphics: false });
+  assert.deepEqual(none.log.fatal, { title: NO_WEBGL2[0], details: NO_WEBGL2[1] });
+  await assert.rejects(none.app.ready);
+
+  const broken = fakePage({ draw: () => { throw new ShaderError('The shader x failed to compile.', '1: log'); } });
+  broken.flush();
+  await assert.rejects(broken.app.ready, ShaderError);
+  assert.deepEqual(broken.log.fatal, { title: 'The shader x failed to compile.', details: '1: log' });
+  broken.app.set({ material: { shininess: 3 } }).catch(() => {});
+  broken.flush();
+  assert.equal(broken.log.drawn.length, 0);
+});
+
+test('the arm scene opens the stack listing once; the error view shows its legend', () => {
+  const page = fakePage();
+  page.app.set({ scene: 'arm' });
+  page.app.set({ arm: { base: 10 } });
+  assert.equal(page.names().filter((n) => n === 'openStack').length, 1);
+  page.app.set({ view: { output: 'normal-error' } });
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'legend').at(-1), ['legend', true]);
+});
