@@ -4,6 +4,7 @@ interface Window {
     ready: Promise<void>;
     get(): import('./scene/state.js').State;
     set(patch: unknown): Promise<{ messages: string[] }>;
+    settled(): Promise<void>;
     scene(): import('./scene/scene.js').Scene | null;
     stats(): Record<string, number>;
     messages(): string[];

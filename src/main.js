@@ -40,9 +40,11 @@ const inspector = createInspector(byId('inspector'), {
   marker: byId('marker'),
 });
 const controls = createControls(byId('controls'), {
+  getState: () => app.state,
   edit: (path, value) => app.edit(path, value),
   update: (patch) => app.update(patch),
   loadPreset: (name) => app.loadPreset(name),
+  link: () => { app.flushUrl(); return location.href; },
 });
 
 if (fixedSize) {
@@ -57,8 +59,8 @@ const app = createApp({
     matrices: createMatrixPanel(byId('matrices')),
     stack: createStackPanel(byId('stack')),
     inspector,
-    caption: (text) => { byId('caption').textContent = text; },
-    legend: (visible) => { legend.hidden = !visible; },
+    caption: (text) => { const el = byId('caption'); if (el.textContent !== text) el.textContent = text; },
+    legend: (visible) => { if (legend.hidden === visible) legend.hidden = !visible; },
     openStack: () => { /** @type {HTMLDetailsElement} */ (byId('stack-panel')).open = true; },
     messages: (messages) => showMessages(messageBox, messages),
     fatal: (title, details) => showFatal(byId('fatal'), title, details),
@@ -90,6 +92,9 @@ if (gl) {
   canvas.addEventListener('webglcontextrestored', () => app.contextRestored());
 }
 window.addEventListener('hashchange', () => app.openHash(location.hash));
+// The URL is written a few times a second at most; write the latest change before the page goes away.
+window.addEventListener('pagehide', () => app.flushUrl());
+document.addEventListener('visibilitychange', () => { if (document.hidden) app.flushUrl(); });
 
 // The drawing buffer follows the canvas' laid-out size (unless ?size fixes it).
 if (!fixedSize) {
@@ -111,6 +116,7 @@ window.demo = {
   ready: app.ready,
   get: () => structuredClone(app.state),
   set: (patch) => app.set(patch),
+  settled: () => app.settled(),
   scene: () => structuredClone(app.scene),
   stats: () => app.stats(),
   messages: () => Array.from(messageBox.children, (li) => li.textContent),

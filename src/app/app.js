@@ -2,6 +2,11 @@
 // a preset), each through validate(); what a frame draws and which panels it refreshes; the standing
 // notices; and recovery from a lost WebGL context. DOM-free: main.js hands it the panels (anything with
 // the methods below) and a factory for the GPU side, so node tests drive it with fakes.
+//
+// Pixels first: an input only records the new state and asks for a frame. The frame draws, and only
+// then, in a task after it (so the picture is on screen first), the panels catch up with the latest
+// state and scene, once however many inputs came. The URL is written off that path too: at most
+// every URL_INTERVAL ms, and at once when a link is asked for or the page is hidden.
 import { patchAt, validate } from '../scene/state.js';
 import { PRESETS, presetState } from '../scene/presets.js';
 import { decodeHash, encodeHash } from '../scene/url.js';
@@ -41,7 +46,21 @@ import { ShaderError } from '../gl/program.js';
  * @property {string[]} [startMessages] problems found before the app started (the ?size query)
  * @property {string[]} [notices] standing warnings about this browser
  * @property {(callback: () => void) => void} [requestFrame] requestAnimationFrame by default
+ * @property {(callback: () => void) => void} [afterFrame] runs callback in a task after the frame (a
+ *   MessageChannel message by default: no timer clamping, and after the browser has shown the frame)
+ * @property {(callback: () => void, ms: number) => unknown} [setTimer] setTimeout by default
  */
+
+/** The shortest time between two URL writes, in ms: a few a second while sliders move. */
+export const URL_INTERVAL = 300;
+
+/** A task after the current one, through a MessageChannel (setTimeout(0) is clamped to 4 ms when nested). */
+function nextTask() {
+  const channel = new MessageChannel();
+  const queue = [];
+  channel.port1.onmessage = () => queue.shift()();
+  return (callback) => { queue.push(callback); channel.port2.postMessage(null); };
+}
 
 export const CUSTOM_CAPTION = 'A custom scene: copy the link to share it exactly.';
 export const CONTEXT_LOST = 'The WebGL context was lost; the picture comes back when the browser restores it.';
@@ -55,25 +74,33 @@ export const NO_WEBGL2 = [
 const from = (source, messages) => messages.map((m) => `${source}: ${m}`);
 
 /** @param {AppOptions} options */
-export function createApp({ view, createGraphics, viewport, writeHash, hash, startMessages = [], notices = [], requestFrame }) {
+export function createApp(options) {
+  const { view, createGraphics, viewport, writeHash, hash, startMessages = [], notices = [] } = options;
+  const requestFrame = options.requestFrame ?? ((callback) => requestAnimationFrame(callback));
+  const setTimer = options.setTimer ?? ((callback, ms) => setTimeout(callback, ms));
   const start = decodeHash(hash);
-  let { state, preset } = start;
+  // preset: the preset shown unchanged (its caption shows), or null; base: the preset the state was
+  // made from, which the link names.
+  let { state, preset, base } = start;
   /** @type {Scene|null} */
   let scene = null;
   let shownScene = null; // state.scene when the panels were last refreshed
   let broken = false; // a fatal error is on screen: draw nothing more
+  /** The latest change's messages, and whether the state panels have yet to show that change. */
+  let pending = { messages: [...startMessages, ...start.messages], due: true };
+  /** @type {Scene|null} the scene the scene panels (matrices, stack, inspector) show */
+  let panelScene = null;
+  let urlDue = false;
+  let urlTimer = null;
   const builder = new SceneBuilder();
   let graphics = createGraphics ? createGraphics() : null;
-  const scheduler = new FrameScheduler(drawFrame, requestFrame ?? ((callback) => requestAnimationFrame(callback)));
+  const frames = new FrameScheduler(drawFrame, requestFrame);
+  const panels = new FrameScheduler(updatePanels, options.afterFrame ?? nextTask());
 
-  function drawFrame() {
-    if (broken || !graphics || graphics.isLost()) return;
+  /** Runs one step of a frame; a failure replaces the picture with what went wrong. */
+  function guarded(step) {
     try {
-      scene = builder.build(state, viewport());
-      graphics.draw(scene);
-      view.matrices.update(scene);
-      view.stack.update(scene);
-      view.inspector.update(scene);
+      step();
     } catch (error) {
       broken = true;
       if (error instanceof ShaderError) view.fatal(error.summary, error.details);
@@ -82,8 +109,45 @@ export function createApp({ view, createGraphics, viewport, writeHash, hash, sta
     }
   }
 
+  /** @type {Promise<void>} the panel pass the latest frame scheduled */
+  let panelsAfterFrame = Promise.resolve();
+
+  function drawFrame() {
+    panelsAfterFrame = panels.request();
+    if (broken || !graphics || graphics.isLost()) return;
+    guarded(() => {
+      scene = builder.build(state, viewport());
+      graphics.draw(scene);
+    });
+  }
+
+  /** After the frame: the panels catch up with the latest state and the latest drawn scene. */
+  function updatePanels() {
+    if (pending.due) refresh(pending.messages);
+    if (broken || scene === panelScene) return;
+    panelScene = scene;
+    guarded(() => {
+      view.matrices.update(scene);
+      view.stack.update(scene);
+      view.inspector.update(scene);
+    });
+  }
+
+  /** Schedules the frame for a change and resolves once it is drawn and the panels show it. */
+  function redraw() {
+    return frames.request().then(() => panelsAfterFrame);
+  }
+
+  function writeUrl() {
+    urlTimer = null;
+    if (!urlDue) return;
+    urlDue = false;
+    writeHash(`#${encodeHash(state, base)}`);
+  }
+
   /** The panels that follow the state (not the drawn scene), and the messages. */
   function refresh(messages) {
+    pending = { messages, due: false };
     view.controls.sync(state, preset);
     view.equation.update(state);
     // The arm scene is about the stack: open its listing when the scene appears.
@@ -95,17 +159,19 @@ export function createApp({ view, createGraphics, viewport, writeHash, hash, sta
   }
 
   /**
-   * Makes `next` (valid) the state, updates the page and the URL, and schedules one frame.
+   * Makes `next` (valid) the state and schedules one frame; the panels and the URL follow after it.
    * @param {State} next
-   * @param {string|null} presetName
+   * @param {string|null} presetName the preset shown unchanged, or null for a changed scene
    * @param {string[]} messages
    */
   function apply(next, presetName, messages) {
     state = next;
     preset = presetName;
-    writeHash(`#${presetName ? `preset=${presetName}` : encodeHash(state)}`);
-    refresh(messages);
-    return scheduler.request();
+    if (presetName) base = presetName;
+    pending = { messages, due: true };
+    urlDue = true;
+    urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
+    return redraw();
   }
 
   /**
@@ -123,8 +189,8 @@ export function createApp({ view, createGraphics, viewport, writeHash, hash, sta
     broken = true;
     view.fatal(...NO_WEBGL2);
   }
-  refresh([...startMessages, ...start.messages]);
-  const ready = broken ? Promise.reject(new Error('no WebGL2')) : scheduler.request();
+  refresh(pending.messages);
+  const ready = broken ? Promise.reject(new Error('no WebGL2')) : redraw();
   ready.catch(() => {}); // the fatal box already says what went wrong
 
   return {
@@ -145,13 +211,16 @@ export function createApp({ view, createGraphics, viewport, writeHash, hash, sta
     /** The URL's hash changed (a pasted link, back and forward). */
     openHash(nextHash) {
       const decoded = decodeHash(nextHash);
-      state = decoded.state;
-      preset = decoded.preset;
-      refresh(decoded.messages);
-      return scheduler.request();
+      ({ state, preset, base } = decoded);
+      pending = { messages: decoded.messages, due: true };
+      return redraw();
     },
+    /** Resolves once every change so far is drawn and shown in the panels. */
+    settled: () => (frames.pending ? frames.pending.promise.then(() => panelsAfterFrame) : panelsAfterFrame),
+    /** Writes the URL now if a change is not in it yet (a link is asked for, the page is hidden). */
+    flushUrl: writeUrl,
     /** The canvas changed size: draw again at the new size. */
-    resized: () => scheduler.request(),
+    resized: () => redraw(),
     stats: () => ({ ...graphics?.stats, ...builder.stats }),
     contextLost() {
       if (!notices.includes(CONTEXT_LOST)) notices.push(CONTEXT_LOST);
@@ -162,7 +231,7 @@ export function createApp({ view, createGraphics, viewport, writeHash, hash, sta
       if (notices.includes(CONTEXT_LOST)) notices.splice(notices.indexOf(CONTEXT_LOST), 1);
       graphics = createGraphics(graphics.stats);
       refresh([]);
-      return scheduler.request();
+      return redraw();
     },
   };
 }

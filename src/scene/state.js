@@ -176,6 +176,41 @@ function patchBelow(schema, current, path, value) {
 
 const isIndex = (key, length) => Number.isInteger(key) && key >= 0 && key < length;
 
+/**
+ * The smallest patch that validate(patch, base) turns into `state`: only the fields that differ (a
+ * vector whole; a list entry by entry, {} for an unchanged one, when the lists differ at all). An
+ * empty object when the two are equal. Short links are `base` and this patch.
+ * @param {State} base a valid state
+ * @param {State} state a valid state
+ * @returns {Partial<State>}
+ */
+export function diffState(base, state) {
+  return /** @type {Partial<State>} */ (diffBelow(SCHEMA, base, state) ?? {});
+}
+
+/** The patch for one field, or undefined where the two values are the same. */
+function diffBelow(schema, base, value) {
+  switch (schema.type) {
+    case 'object': {
+      let out;
+      for (const key in schema.fields) {
+        const patch = diffBelow(schema.fields[key], base[key], value[key]);
+        if (patch !== undefined) (out ??= {})[key] = patch;
+      }
+      return out;
+    }
+    case 'array': {
+      const entries = value.map((v, i) => diffBelow(schema.item, base[i] ?? defaults(schema.item), v) ?? {});
+      const same = value.length === base.length && entries.every((e) => Object.keys(e).length === 0);
+      return same ? undefined : entries;
+    }
+    case 'vector':
+      return value.every((v, i) => Object.is(v, base[i])) ? undefined : value.slice();
+    default:
+      return Object.is(value, base) ? undefined : value;
+  }
+}
+
 /** The most messages one validation reports; the rest are counted. */
 const MAX_MESSAGES = 20;
 

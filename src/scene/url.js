@@ -1,63 +1,94 @@
-// The URL hash holds the whole state, so a link restores the exact scene:
-//   #state=<JSON>                 the full state (what the page writes)
-//   #preset=<name>                a named preset
-//   #preset=<name>&state=<JSON>   a patch over a preset
+// The URL hash holds the scene, so a link restores it exactly:
+//   #preset=<name>                a named preset, unchanged
+//   #preset=<name>&state=<JSON>   what differs from that preset (what the page writes)
+//   #state=<JSON>                 a patch over the default preset (older, full links read the same)
 // Everything read from the hash goes through validate(); nothing is inserted as HTML or evaluated.
 import { DEFAULT_PRESET, PRESETS, presetState } from './presets.js';
-import { validate } from './state.js';
+import { diffState, validate } from './state.js';
 
 /** Longer hashes are ignored whole: no scene needs more, and parsing one costs time. */
 export const MAX_HASH_LENGTH = 16384;
 
 /**
- * @param {object} state a valid state
+ * The hash for a state: the preset it started from, and only what differs from it, so a link is short
+ * enough to read and paste into a slide. JSON punctuation that a URL fragment may hold ({ } [ ] : ,)
+ * is left as it is; the rest is percent-encoded.
+ * @param {import('./state.js').State} state a valid state
+ * @param {string} [base] the preset the state was made from (DEFAULT_PRESET if omitted)
  * @returns {string} the hash, without the leading '#'
  */
-export function encodeHash(state) {
-  return new URLSearchParams({ state: JSON.stringify(state) }).toString();
+export function encodeHash(state, base = DEFAULT_PRESET) {
+  const patch = diffState(presetState(base), state);
+  if (Object.keys(patch).length === 0) return `preset=${base}`;
+  const json = encodeURIComponent(JSON.stringify(patch)).replace(/%(7B|7D|5B|5D|3A|2C)/g, (code) => decodeURIComponent(code));
+  return `preset=${base}&state=${json}`;
+}
+
+/**
+ * A `+` typed in a hash, read as a person means it: in an exponent (1e+3, 2.5E+2) it is a plus;
+ * anywhere else it is a space, as form encoding (and so URLSearchParams) writes one. %2B is always +.
+ * @param {string} text one raw parameter
+ */
+const plusAsMeant = (text) => text.replace(/\+/g, (plus, at) => (/[\d.][eE]$/.test(text.slice(0, at)) && /^\d/.test(text.slice(at + 1)) ? plus : ' '));
+
+/**
+ * The parameters of a hash, each decoded with decodeURIComponent after plusAsMeant().
+ * @param {string} text the hash without '#'
+ * @returns {[string, string][]|null} null if a parameter is not valid percent-encoding
+ */
+function parameters(text) {
+  const decode = (raw) => decodeURIComponent(plusAsMeant(raw));
+  try {
+    return text.split('&').filter((part) => part.length > 0).map((part) => {
+      const at = part.indexOf('=');
+      return at < 0 ? [decode(part), ''] : [decode(part.slice(0, at)), decode(part.slice(at + 1))];
+    });
+  } catch {
+    return null;
+  }
 }
 
 /**
  * Reads a state from a URL hash. Never throws; problems become messages and defaults.
  * @param {string} hash location.hash, with or without the leading '#'
- * @returns {{state: object, messages: string[], preset: string|null}}
+ * @returns {{state: import('./state.js').State, messages: string[], preset: string|null, base: string}}
+ *   preset: the preset shown unchanged (null for a changed or no preset); base: the preset the state
+ *   was made from, for the next link
  */
 export function decodeHash(hash) {
   const text = hash.startsWith('#') ? hash.slice(1) : hash;
-  const fallback = (messages) => ({ state: presetState(DEFAULT_PRESET), messages, preset: null });
+  const fallback = (messages) => ({ state: presetState(DEFAULT_PRESET), messages, preset: null, base: DEFAULT_PRESET });
   if (text.length === 0) return fallback([]);
   if (text.length > MAX_HASH_LENGTH) {
     return fallback([`URL: the hash is ${text.length} characters long, over the limit of ${MAX_HASH_LENGTH}; ignored it and loaded the '${DEFAULT_PRESET}' preset`]);
   }
 
   const messages = [];
-  let params;
-  try {
-    params = new URLSearchParams(text);
-  } catch {
-    return fallback(['URL: the hash could not be read; loaded the default scene']);
-  }
-  for (const key of new Set(params.keys())) {
+  const params = parameters(text);
+  if (!params) return fallback(['URL: the hash could not be read; loaded the default scene']);
+  const get = (name) => params.find(([key]) => key === name)?.[1] ?? null;
+  for (const key of new Set(params.map(([k]) => k))) {
     if (key !== 'preset' && key !== 'state') messages.push(`URL: unknown parameter '${key.slice(0, 40)}' ignored`);
   }
 
-  let preset = params.get('preset');
+  let preset = get('preset');
   if (preset !== null && !Object.hasOwn(PRESETS, preset)) {
     messages.push(`URL: preset: unknown preset "${preset.slice(0, 40)}"; loaded '${DEFAULT_PRESET}' (presets: ${Object.keys(PRESETS).join(', ')})`);
     preset = null;
   }
-  const base = presetState(preset ?? DEFAULT_PRESET);
+  const base = preset ?? DEFAULT_PRESET;
+  const baseState = presetState(base);
 
-  const json = params.get('state');
-  if (json === null) return { state: base, messages, preset };
+  const json = get('state');
+  if (json === null) return { state: baseState, messages, preset, base };
   let patch;
   try {
     patch = JSON.parse(json);
   } catch {
     messages.push('URL: state: not valid JSON; ignored it');
-    return { state: base, messages, preset };
+    return { state: baseState, messages, preset, base };
   }
-  const result = validate(patch, base);
+  const result = validate(patch, baseState);
   // A patched preset is a custom scene: `preset` is null so the page does not show the preset's caption.
-  return { state: result.state, messages: messages.concat(result.messages.map((m) => `URL: ${m}`)), preset: null };
+  return { state: result.state, messages: messages.concat(result.messages.map((m) => `URL: ${m}`)), preset: null, base };
 }

@@ -30,7 +30,16 @@ const TERM_VIEWS = {
 };
 
 /** Fills a colour sample. @param {HTMLElement} el @param {number[]} rgb in [0, 1] */
-const paint = (el, rgb) => { el.style.background = `rgb(${rgb.map((c) => Math.round(c * 255)).join(' ')})`; };
+/** Paints a colour sample; only a new colour touches the element. */
+const paint = (el, rgb) => {
+  const css = `rgb(${rgb.map((c) => Math.round(c * 255)).join(' ')})`;
+  if (el.dataset.rgb !== css) {
+    el.style.background = css;
+    el.dataset.rgb = css;
+  }
+};
+/** el.hidden = hidden, only if that changes it (setting an attribute to its value is still a DOM mutation). */
+const setHidden = (el, hidden) => { if (el.hidden !== hidden) el.hidden = hidden; };
 const swatch = (rgb) => {
   const el = h('span', { class: 'swatch', 'aria-hidden': 'true' });
   if (rgb) paint(el, rgb);
@@ -45,23 +54,30 @@ const fragment = (...nodes) => {
 /**
  * @param {HTMLElement} root the panel element
  * @param {object} app
+ * @param {() => import('../scene/state.js').State} app.getState the current state (the controls may show an older one)
  * @param {(path: (string|number)[], value: unknown) => void} app.edit sets the value at a state path
  * @param {(patch: object) => void} app.update merges a partial state
  * @param {(name: string) => void} app.loadPreset
+ * @param {() => string} app.link the exact link to the current scene (written to the URL first)
  * @returns {{sync: (state: object, preset: string|null) => void}}
  */
 export function createControls(root, app) {
   const syncs = [];
-  let current = null; // the state of the last sync
 
   /** Connects an input to a state path: its input event edits the state, sync() writes the value back. */
   function bind(input, path, { toUi = (v) => v, fromUi = (v) => v } = {}) {
     const raw = () => (input.type === 'checkbox' ? input.checked : input.type === 'range' || input.type === 'number' ? Number(input.value) : input.value);
     input.addEventListener('input', () => app.edit(path, fromUi(raw())));
+    // sync() writes only what differs from what the control shows, so a state change touches only
+    // the controls of the values that changed.
     syncs.push((state) => {
       const value = read(state, path);
-      if (input.type === 'checkbox') input.checked = value;
-      else input.value = String(toUi(value));
+      if (input.type === 'checkbox') {
+        if (input.checked !== value) input.checked = value;
+      } else {
+        const text = String(toUi(value));
+        if (input.value !== text) input.value = text;
+      }
     });
     return input;
   }
@@ -72,7 +88,10 @@ export function createControls(root, app) {
     const scale = SCALES[entry.scale];
     const input = bind(h('input', { type: 'range', id, min: scale.toUi(min), max: scale.toUi(max), step: entry.step }), path, scale);
     const output = h('output', { for: id });
-    syncs.push((state) => { output.value = scale.format(read(state, path), entry.digits); });
+    syncs.push((state) => {
+      const text = scale.format(read(state, path), entry.digits);
+      if (output.value !== text) output.value = text;
+    });
     return h('div', { class: 'slider' }, h('label', { for: id }, label), input, output);
   }
 
@@ -125,7 +144,7 @@ export function createControls(root, app) {
         box = entry.box ? { spec: entry.box, el: h('div', { id: entry.box.id }) } : null;
         if (box) {
           const { el, spec } = box;
-          syncs.push((state) => { el.hidden = !spec.shown(state); });
+          syncs.push((state) => setHidden(el, !spec.shown(state)));
           nodes.push(el);
         }
       }
@@ -162,18 +181,22 @@ export function createControls(root, app) {
   syncs.push((state) => {
     const { ambient, diffuse, specular } = state.terms;
     const match = Object.entries(TERM_VIEWS).find(([, t]) => t[0] === ambient && t[1] === diffuse && t[2] === specular);
-    termView.value = match ? match[0] : '';
+    const value = match ? match[0] : '';
+    if (termView.value !== value) termView.value = value;
   });
 
   const lightsBox = h('div', { class: 'lights' });
   const addLight = h('button', {
     type: 'button',
-    onclick: () => { if (current.lights.length < MAX_LIGHTS) app.update({ lights: [...current.lights, defaults(LIGHT_SCHEMA)] }); },
+    onclick: () => {
+      const { lights } = app.getState();
+      if (lights.length < MAX_LIGHTS) app.update({ lights: [...lights, defaults(LIGHT_SCHEMA)] });
+    },
   }, 'Add a light');
 
   const SLOTS = {
     preset: () => [h('label', { for: 'preset' }, 'preset '), presetSelect,
-      h('button', { type: 'button', onclick: () => copyLink(copied) }, 'Copy link'), copied],
+      h('button', { type: 'button', onclick: () => copyLink(app.link(), copied) }, 'Copy link'), copied],
     'term-view': () => [h('label', { for: 'term-view' }, 'show '), termView],
     'normals-key': () => [h('span', { class: 'hint' }, swatch(LINE_COLORS.correct), ' N·n (correct), ', swatch(LINE_COLORS.naive), ' M·n (naive)')],
     'axes-key': () => [h('span', { class: 'hint' }, 'x ', swatch(LINE_COLORS.axes[0]), ' y ', swatch(LINE_COLORS.axes[1]), ' z ', swatch(LINE_COLORS.axes[2]),
@@ -183,7 +206,7 @@ export function createControls(root, app) {
     remove: ({ i, n }) => [h('button', {
       type: 'button',
       'aria-label': `Remove light ${n}`,
-      onclick: () => app.update({ lights: current.lights.filter((_, j) => j !== i) }),
+      onclick: () => app.update({ lights: app.getState().lights.filter((_, j) => j !== i) }),
     }, 'Remove')],
   };
 
@@ -209,22 +232,26 @@ export function createControls(root, app) {
 
   return {
     sync(state, preset) {
-      current = state;
       if (state.lights.length !== lightCount) {
         lightCount = state.lights.length;
         buildLights(lightCount);
       }
-      presetSelect.value = preset ?? '';
-      addLight.disabled = state.lights.length >= MAX_LIGHTS;
+      if (presetSelect.value !== (preset ?? '')) presetSelect.value = preset ?? '';
+      const full = state.lights.length >= MAX_LIGHTS;
+      if (addLight.disabled !== full) addLight.disabled = full;
       for (const s of syncs) s(state);
       for (const s of lightSyncs) s(state);
     },
   };
 }
 
-async function copyLink(status) {
+/**
+ * @param {string} link
+ * @param {HTMLElement} status
+ */
+async function copyLink(link, status) {
   try {
-    await navigator.clipboard.writeText(location.href);
+    await navigator.clipboard.writeText(link);
     status.textContent = 'Link copied.';
   } catch {
     status.textContent = 'Copy the address from the address bar (the clipboard is not available here).';

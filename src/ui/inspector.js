@@ -39,6 +39,15 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
   const hint = h('p', { class: 'hint' }, 'Click a pixel of the picture (or focus it and use the arrow keys) to see the equation there.');
   const body = h('div', { class: 'inspector-body', 'aria-live': 'polite' });
   root.replaceChildren(hint, body);
+  // A collapsed inspector does nothing: it catches up when it is opened.
+  const details = root.closest('details');
+  let stale = false;
+  const refresh = () => {
+    if (details && !details.open) { stale = true; return; }
+    stale = false;
+    show();
+  };
+  details?.addEventListener('toggle', () => { if (stale) refresh(); });
 
   function show() {
     if (!pixel || !scene) { body.replaceChildren(); marker.hidden = true; result = null; return; }
@@ -99,11 +108,11 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
   }
 
   return {
-    select(x, y) { pixel = [x, y]; show(); },
+    select(x, y) { pixel = [x, y]; refresh(); },
     move(dx, dy) {
       if (!scene) return;
       pixel = pixel ? [pixel[0] + dx, pixel[1] + dy] : [scene.viewport[0] >> 1, scene.viewport[1] >> 1];
-      show();
+      refresh();
     },
     update(next) {
       // A resized canvas keeps the inspected spot: the pixel scales with the drawing buffer.
@@ -111,7 +120,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
         pixel = pixel.map((p, i) => Math.floor(((p + 0.5) / scene.viewport[i]) * next.viewport[i]));
       }
       scene = next;
-      if (pixel) show();
+      if (pixel) refresh();
     },
     result: () => structuredClone(result),
   };

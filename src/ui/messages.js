@@ -8,6 +8,8 @@ import { h } from './dom.js';
  * @param {string[]} messages
  */
 export function showMessages(box, messages) {
+  const shown = Array.from(box.children, (li) => li.textContent);
+  if (shown.length === messages.length && shown.every((text, i) => text === messages[i])) return;
   box.replaceChildren(...messages.map((text) => h('li', {}, text)));
   box.hidden = messages.length === 0;
 }

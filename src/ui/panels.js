@@ -28,19 +28,45 @@ export function matrixTable(m, n, label) {
       h('tr', {}, ...Array.from({ length: n }, (_, c) => h('td', {}, cell(m[c * n + r])))))));
 }
 
+/**
+ * A panel that renders only while the <details> around its root is open, and only when key(scene)
+ * changed since it last rendered; opening it renders what it missed. A closed panel does no DOM work.
+ * @template T
+ * @param {HTMLElement} root
+ * @param {(value: T) => string} key what the rendering depends on
+ * @param {(value: T) => void} render
+ * @returns {{update(value: T): void, refresh(): void}} refresh renders again whatever the key
+ */
+export function lazyPanel(root, key, render) {
+  const details = root.closest('details');
+  let latest = null;
+  let shownKey = null;
+  const run = () => {
+    if (latest === null || (details && !details.open)) return;
+    const next = key(latest);
+    if (next === shownKey) return;
+    shownKey = next;
+    render(latest);
+  };
+  details?.addEventListener('toggle', run);
+  return {
+    update(value) { latest = value; run(); },
+    refresh() { shownKey = null; run(); },
+  };
+}
+
 const figure = (title, content) => h('figure', { class: 'matrix-figure' }, h('figcaption', {}, ...title), content);
 
 /** @param {HTMLElement} root */
 export function createMatrixPanel(root) {
   let chosen = 0;
-  let last = null;
   const picker = h('select', { id: 'matrices-object', 'aria-label': 'object whose matrices are shown' });
-  picker.addEventListener('change', () => { chosen = Number(picker.value); if (last) update(last); });
+  picker.addEventListener('change', () => { chosen = Number(picker.value); panel.refresh(); });
   const body = h('div', { class: 'matrices-body' });
   root.replaceChildren(h('div', { class: 'row' }, h('label', { for: 'matrices-object' }, 'object '), picker), body);
 
-  function update(scene) {
-    last = scene;
+  /** @param {import('../scene/scene.js').Scene} scene */
+  function render(scene) {
     const { objects } = scene;
     const listed = (o, i) => picker.options[i].value === String(i) && picker.options[i].text === o.name;
     if (picker.options.length !== objects.length || !objects.every(listed)) {
@@ -79,7 +105,10 @@ export function createMatrixPanel(root) {
       d.singular ? null : figure(['R1 · S⁻¹ · R2'], matrixTable(d.normalFromSvd, 3, 'R1 times S inverse times R2')),
       ...notes(d, scene.view.normalMatrix));
   }
-  return { update };
+  // What the panel shows depends on the objects' names and MVs and on the normal-matrix mode only.
+  const panel = lazyPanel(root, (scene) => JSON.stringify([chosen, scene.view.normalMatrix,
+    scene.objects.map((o) => [o.name, o.modelView])]), render);
+  return { update: panel.update };
 }
 
 function notes(d, mode) {
@@ -93,20 +122,14 @@ function notes(d, mode) {
 
 /** The matrix-stack operations of the frame, each with the matrix it left on top of the stack. */
 export function createStackPanel(root) {
-  let key = '';
-  return {
-    update(scene) {
-      const next = JSON.stringify(scene.operations);
-      if (next === key) return;
-      key = next;
+  return lazyPanel(root, (scene) => JSON.stringify(scene.operations), (scene) => {
       root.replaceChildren(
         h('p', { class: 'hint' }, 'Each operation, indented by the stack depth, with the matrix it leaves on top of the stack (the MV a draw uses):'),
         h('ol', { class: 'stack' }, ...scene.operations.map((op) =>
           h('li', { style: `--depth: ${op.depth}`, class: op.text.startsWith('draw') ? 'draw' : '' },
             h('code', {}, op.text), op.depth ? h('span', { class: 'hint' }, ` depth ${op.depth}`) : null,
             matrixTable(op.matrix, 4, `matrix after ${op.text}`)))));
-    },
-  };
+  });
 }
 
 /** The colour ramp of the normal-error view, 0° to 90°. */

@@ -24,6 +24,13 @@ before(async () => {
           return original.apply(this, args);
         };
       }
+      // URL writes, counted the same way.
+      window.urlWrites = 0;
+      const replaceState = History.prototype.replaceState;
+      History.prototype.replaceState = function counted(...args) {
+        window.urlWrites++;
+        return replaceState.apply(this, args);
+      };
     }),
   }));
 });
@@ -151,4 +158,92 @@ test('a burst of slider input events draws at most one frame per animation frame
   });
   assert.equal(drawn, 1);
   assert.deepEqual(errors, [], 'no page errors in the whole file');
+});
+
+/** Sets a slider's value and sends its input event, as a drag step would. */
+const slide = (id, value) => page.evaluate((id, value) => {
+  const slider = document.getElementById(id);
+  slider.value = String(value);
+  slider.dispatchEvent(new Event('input'));
+}, id, value);
+
+test('the URL is written off the input path: not in the input\'s frame, once for a burst of 50, exactly for Copy link', async () => {
+  const inFrame = await page.evaluate(async () => {
+    const before = window.urlWrites;
+    const slider = document.getElementById('shininess');
+    slider.value = '5';
+    slider.dispatchEvent(new Event('input'));
+    const frames = window.demo.stats().frames;
+    // This callback runs after the page's own frame callback, which the input requested first.
+    await new Promise((resolve) => { requestAnimationFrame(resolve); });
+    return { writes: window.urlWrites - before, drawn: window.demo.stats().frames - frames };
+  });
+  assert.deepEqual(inFrame, { writes: 0, drawn: 1 });
+
+  const burst = await page.evaluate(async () => {
+    const before = window.urlWrites;
+    const slider = document.getElementById('shininess');
+    for (let i = 0; i < 50; i++) {
+      slider.value = String(2 + i * 0.1);
+      slider.dispatchEvent(new Event('input'));
+    }
+    const shininess = window.demo.get().material.shininess;
+    // Wait for the state, not for time: until the URL holds the burst's last value.
+    while (!decodeURIComponent(location.hash).includes(`"shininess":${shininess}`)) {
+      await new Promise((resolve) => { requestAnimationFrame(resolve); });
+    }
+    return window.urlWrites - before;
+  });
+  assert.equal(burst, 1, 'one URL write for 50 inputs');
+
+  const context = session.browser.defaultBrowserContext();
+  await context.overridePermissions(session.url.replace(/\/$/, ''), ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+  await page.bringToFront();
+  const copied = await page.evaluate(async () => {
+    const slider = document.getElementById('shininess');
+    slider.value = '7.5';
+    slider.dispatchEvent(new Event('input'));
+    const button = [...document.querySelectorAll('button')].find((b) => b.textContent === 'Copy link');
+    button.click(); // in the same task as the input: no frame, no timer has run yet
+    const status = document.querySelector('.hint[role="status"]');
+    while (!/copied/.test(status.textContent)) await new Promise((resolve) => { requestAnimationFrame(resolve); });
+    return { link: await navigator.clipboard.readText(), shininess: window.demo.get().material.shininess };
+  });
+  const { decodeHash } = await import('../../src/scene/url.js');
+  assert.equal(decodeHash(new URL(copied.link).hash).state.material.shininess, copied.shininess);
+});
+
+test('a collapsed panel gets no DOM mutations while sliders move; the open matrices panel none for a colour', async () => {
+  const watch = () => page.evaluate(() => {
+    window.mutations = {};
+    window.observers?.forEach((o) => o.disconnect());
+    window.observers = ['matrices-panel', 'stack-panel', 'inspector-panel'].map((id) => {
+      const observer = new MutationObserver((records) => { window.mutations[id] = (window.mutations[id] ?? 0) + records.length; });
+      observer.observe(document.getElementById(id), { subtree: true, childList: true, attributes: true, characterData: true });
+      return observer;
+    });
+  });
+  const mutations = () => page.evaluate(() => window.demo.set({}).then(() => ({ ...window.mutations })));
+  // A selected pixel, so the inspector has work to skip.
+  await page.evaluate(() => document.getElementById('view').dispatchEvent(new MouseEvent('click', { clientX: 40, clientY: 40, bubbles: true })));
+  await page.evaluate(() => {
+    for (const id of ['matrices-panel', 'stack-panel', 'inspector-panel']) document.getElementById(id).open = false;
+  });
+  await page.evaluate(() => window.demo.set({}));
+  await watch();
+  for (const [id, value] of [['shininess', 4], ['rotate-0', 30], ['material-diffuse-0', 0.9], ['translate-1', 0.5]]) await slide(id, value);
+  assert.deepEqual(await mutations(), {}, 'nothing happens in a collapsed panel');
+
+  await page.evaluate(() => { document.getElementById('matrices-panel').open = true; });
+  await page.evaluate(() => window.demo.set({}));
+  await watch();
+  await slide('material-diffuse-1', 0.2);
+  await slide('shininess', 6);
+  assert.deepEqual(await mutations(), {}, 'the matrices do not depend on the material');
+  await slide('rotate-1', 40);
+  assert.ok((await mutations())['matrices-panel'] > 0, 'a rotation updates the open matrices panel');
+  await page.evaluate(() => {
+    window.observers.forEach((o) => o.disconnect());
+    document.getElementById('inspector-panel').open = true;
+  });
 });

@@ -164,9 +164,10 @@ test('without WebGL2 the page says so instead of showing a blank canvas', () => 
 test('a link restores the exact scene: same state, same picture', async () => {
   const { href, state, shot } = await withPage(at('#preset=two-lights'), async (page) => {
     await page.evaluate(() => window.demo.set({ transform: { rotate: [10, 20, 30], scale: [1.2, 0.8, 1] }, shading: 'vertex', mesh: { kind: 'torus', segments: 40 } }));
+    await page.waitForFunction(() => location.hash.includes('state=')); // the URL is written a few times a second
     return { href: page.url(), state: await page.evaluate(() => window.demo.get()), shot: await screenshotCanvas(page) };
   });
-  assert.match(href, /#state=/);
+  assert.match(href, /#preset=two-lights&state=/, 'the preset and what differs from it');
   await withPage(href, async (page) => {
     assert.deepEqual(await page.evaluate(() => window.demo.get()), state);
     assert.deepEqual(await page.evaluate(() => window.demo.messages()), []);
@@ -202,11 +203,13 @@ test('the controls drive the state: drag a slider, press keys, toggle a term, pi
   await page.click('#term-specular');
   await animationFrames(page, 2);
   assert.equal((await page.evaluate(() => window.demo.scene())).terms.specular, false);
-  assert.match(page.url(), /#state=/, 'the URL follows the state');
+  await page.waitForFunction(() => location.hash.includes('specular'));
+  assert.match(page.url(), /#preset=lecture&state=/, 'the URL follows the state');
 
   await page.select('#preset', 'ambient-only');
   await animationFrames(page, 2);
   assert.equal((await page.evaluate(() => window.demo.get())).terms.diffuse, false);
+  await page.waitForFunction(() => location.hash === '#preset=ambient-only');
   assert.match(page.url(), /#preset=ambient-only$/);
   // The controls show the new state.
   assert.equal(await page.$eval('#term-diffuse', (el) => el.checked), false);
@@ -233,7 +236,7 @@ test('a control that gives an invalid value is clamped with the URL\'s message, 
         el.max = max;
         el.value = value;
         el.dispatchEvent(new Event('input', { bubbles: true }));
-        return window.demo.messages();
+        return window.demo.settled().then(() => window.demo.messages()); // shown after the frame
       }, max, value);
       assert.ok(urlMessage(field), `the URL named ${field}`);
       assert.deepEqual(messages, [`control: ${urlMessage(field)}`], id);

@@ -2,7 +2,7 @@
 // it is asked to draw, and animation frames run when the test says so.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { CONTEXT_LOST, CUSTOM_CAPTION, NO_WEBGL2, createApp } from '../../src/app/app.js';
+import { CONTEXT_LOST, CUSTOM_CAPTION, NO_WEBGL2, URL_INTERVAL, createApp } from '../../src/app/app.js';
 import { ShaderError } from '../../src/gl/program.js';
 import { decodeHash } from '../../src/scene/url.js';
 import { PRESETS } from '../../src/scene/presets.js';
@@ -12,6 +12,8 @@ function fakePage({ hash = '', graphics = true, draw = () => {} } = {}) {
   const record = (name) => ({ [name === 'controls' ? 'sync' : 'update']: (...args) => log.calls.push([name, ...args]) });
   let lost = false;
   const frames = [];
+  const tasks = [];
+  const timers = [];
   const app = createApp({
     view: {
       controls: record('controls'),
@@ -37,12 +39,21 @@ function fakePage({ hash = '', graphics = true, draw = () => {} } = {}) {
     writeHash: (text) => log.hashes.push(text),
     hash,
     requestFrame: (callback) => frames.push(callback),
+    afterFrame: (callback) => tasks.push(callback),
+    setTimer: (callback, ms) => timers.push({ callback, ms }),
   });
   return {
     app,
     log,
-    /** Runs the animation frames requested so far; returns how many ran. */
-    flush() { const n = frames.length; frames.splice(0).forEach((f) => f()); return n; },
+    /** Runs the animation frames requested so far, then the tasks after them; returns how many frames ran. */
+    flush() {
+      const n = frames.length;
+      frames.splice(0).forEach((f) => f());
+      tasks.splice(0).forEach((t) => t());
+      return n;
+    },
+    /** Runs the timers set so far (the URL writes); returns their delays. */
+    tick() { return timers.splice(0).map(({ callback, ms }) => { callback(); return ms; }); },
     lose(value) { lost = value; },
     names: () => log.calls.map(([name]) => name),
   };
@@ -68,10 +79,10 @@ test('a control\'s out-of-range value is clamped and named like the URL\'s, with
   page.flush();
   const done = page.app.edit(['material', 'shininess'], 5000);
   assert.equal(page.app.state.material.shininess, 2048);
+  page.flush();
   const fromUrl = decodeHash(`#state=${encodeURIComponent(JSON.stringify({ material: { shininess: 5000 } }))}`).messages;
   assert.deepEqual(fromUrl, ['URL: state.material.shininess: 5000 is outside 1 to 2048; clamped to 2048']);
   assert.deepEqual(page.log.messages.at(-1), fromUrl.map((m) => m.replace(/^URL: /, 'control: ')));
-  page.flush();
   assert.deepEqual(await done, { messages: ['state.material.shininess: 5000 is outside 1 to 2048; clamped to 2048'] });
   // A light's field among several lights keeps the others.
   page.app.set({ lights: [{}, { type: 'point' }] });
@@ -81,19 +92,44 @@ test('a control\'s out-of-range value is clamped and named like the URL\'s, with
   assert.equal(page.app.state.lights[1].type, 'point');
 });
 
-test('many edits before a frame draw one frame; the URL holds the preset name or the whole state', async () => {
+test('many edits before a frame draw one frame, then refresh each panel once, after the frame', () => {
   const page = fakePage();
   page.flush();
+  page.log.calls.length = 0;
   for (let i = 0; i < 20; i++) page.app.edit(['material', 'shininess'], 10 + i);
+  assert.deepEqual(page.names(), [], 'an input does no panel work before its frame');
   assert.equal(page.flush(), 1);
   assert.equal(page.log.drawn.length, 2);
   assert.equal(page.log.drawn[1].material.shininess, 29);
-  assert.equal(decodeHash(page.log.hashes.at(-1)).state.material.shininess, 29);
+  assert.deepEqual(page.names().sort(), ['caption', 'controls', 'equation', 'inspector', 'legend', 'matrices', 'stack']);
+  assert.equal(page.log.calls.find(([n]) => n === 'controls')[1].material.shininess, 29, 'the panels show the latest state');
+});
+
+test('the URL is written after the input, once for a burst, short, and at once when a link is asked for', () => {
+  const page = fakePage();
+  page.flush();
+  for (let i = 0; i < 50; i++) page.app.edit(['material', 'shininess'], 10 + i);
+  page.flush();
+  assert.deepEqual(page.log.hashes, [], 'no URL write in the input or its frame');
+  assert.deepEqual(page.tick(), [URL_INTERVAL]);
+  assert.deepEqual(page.log.hashes, ['#preset=lecture&state={%22material%22:{%22shininess%22:59}}']);
+  assert.deepEqual(page.tick(), [], 'nothing more to write');
   page.app.loadPreset('mirrored');
+  page.app.flushUrl();
   assert.equal(page.log.hashes.at(-1), '#preset=mirrored');
-  assert.deepEqual(page.log.calls.filter(([n]) => n === 'caption').at(-1), ['caption', PRESETS.mirrored.caption]);
   page.app.edit(['material', 'shininess'], 3);
+  page.app.flushUrl();
+  assert.equal(page.log.hashes.at(-1), '#preset=mirrored&state={%22material%22:{%22shininess%22:3}}');
+  assert.equal(decodeHash(page.log.hashes.at(-1)).state.material.shininess, 3);
+  page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'caption').at(-1), ['caption', CUSTOM_CAPTION]);
+});
+
+test('a preset shows its caption', () => {
+  const page = fakePage();
+  page.app.loadPreset('mirrored');
+  page.flush();
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'caption').at(-1), ['caption', PRESETS.mirrored.caption]);
 });
 
 test('a lost context keeps the state, draws nothing and says so; the restore rebuilds the GPU side with its counters', async () => {
@@ -133,8 +169,11 @@ test('no WebGL2: the fatal message, and ready rejects; a shader error: its summa
 test('the arm scene opens the stack listing once; the error view shows its legend', () => {
   const page = fakePage();
   page.app.set({ scene: 'arm' });
+  page.flush();
   page.app.set({ arm: { base: 10 } });
+  page.flush();
   assert.equal(page.names().filter((n) => n === 'openStack').length, 1);
   page.app.set({ view: { output: 'normal-error' } });
+  page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'legend').at(-1), ['legend', true]);
 });

@@ -2,7 +2,9 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { PRESETS, presetState } from '../../src/scene/presets.js';
 import { decodeHash, encodeHash, MAX_HASH_LENGTH } from '../../src/scene/url.js';
-import { DEFAULT_STATE } from '../../src/scene/state.js';
+import { DEFAULT_STATE, diffState, validate } from '../../src/scene/state.js';
+import { randomState } from '../support/random-state.js';
+import { random } from '../support/random.js';
 
 test('the lecture asks for these presets, and each is a valid state', () => {
   for (const name of ['lecture', 'non-uniform-scale', 'high-shininess', 'ambient-only', 'mirrored', 'flattened', 'two-lights']) {
@@ -35,7 +37,7 @@ test('#preset=name loads the preset; a state patch over it is a custom scene', (
 });
 
 test('an empty hash is the lecture preset with no messages', () => {
-  assert.deepEqual(decodeHash(''), { state: DEFAULT_STATE, messages: [], preset: null });
+  assert.deepEqual(decodeHash(''), { state: DEFAULT_STATE, messages: [], preset: null, base: 'lecture' });
 });
 
 test('bad URLs fall back with a message that names the problem', () => {
@@ -56,4 +58,50 @@ test('bad URLs fall back with a message that names the problem', () => {
 
 test('the encoded hash of the lecture preset is short enough to share', () => {
   assert.ok(encodeHash(DEFAULT_STATE).length < 1200, `${encodeHash(DEFAULT_STATE).length} characters`);
+});
+
+test('a link holds only what differs from its preset: an unchanged preset is just #preset=<name>', () => {
+  for (const name of Object.keys(PRESETS)) assert.equal(encodeHash(presetState(name), name), `preset=${name}`);
+  const state = validate({ material: { shininess: 10 } }).state;
+  assert.equal(encodeHash(state), 'preset=lecture&state={%22material%22:{%22shininess%22:10}}');
+  const decoded = decodeHash(`#${encodeHash(state)}`);
+  assert.deepEqual(decoded.state, state);
+  assert.equal(decoded.base, 'lecture');
+});
+
+test('short links round-trip exactly: every preset with a change, and 100 random states over random presets', () => {
+  const names = Object.keys(PRESETS);
+  const r = random(7);
+  const cases = names.map((name) => [name, validate({ lights: [{ enabled: false }, {}] }, presetState(name)).state]);
+  for (let seed = 1; seed <= 100; seed++) cases.push([names[Math.floor(r() * names.length)], randomState(seed)]);
+  for (const [base, state] of cases) {
+    const hash = encodeHash(state, base);
+    const decoded = decodeHash(`#${hash}`);
+    assert.deepEqual(decoded.messages, [], hash);
+    assert.deepEqual(decoded.state, state, hash);
+    // Never longer than the old link, the whole state form-encoded.
+    const whole = new URLSearchParams({ state: JSON.stringify(state) }).toString().length;
+    assert.ok(hash.length < whole, `${hash.length} characters, the whole state ${whole}`);
+  }
+});
+
+test('diffState: only the fields that differ, vectors whole, lists entry by entry', () => {
+  const base = presetState('two-lights');
+  assert.deepEqual(diffState(base, base), {});
+  const moved = validate({ lights: [{}, { position: [3, 0, 2.5] }], transform: { scale: [1, 2, 1] } }, base).state;
+  assert.deepEqual(diffState(base, moved), { transform: { scale: [1, 2, 1] }, lights: [{}, { position: [3, 0, 2.5] }] });
+  const fewer = validate({ lights: [{}] }, base).state;
+  assert.deepEqual(diffState(base, fewer), { lights: [{}] });
+});
+
+test('a link typed or edited by hand reads as a person means it: 1e+3 is a number, %-escapes or not', () => {
+  assert.equal(decodeHash('#state={"material":{"shininess":1e+3}}').state.material.shininess, 1000);
+  assert.equal(decodeHash('#preset=lecture&state=%7B%22material%22%3A%7B%22shininess%22%3A1e%2B3%7D%7D').state.material.shininess, 1000);
+  assert.match(decodeHash('#state=%E0%A4%A').messages.join(), /could not be read/);
+  // Elsewhere a + is a space, as form encoding writes one.
+  const formEncoded = `#${new URLSearchParams({ state: '{"shading": "vertex", "mesh": {"kind": "cube", "segments": 12}}' })}`;
+  assert.ok(formEncoded.includes('+'), formEncoded);
+  const decoded = decodeHash(formEncoded);
+  assert.deepEqual([decoded.messages, decoded.state.shading, decoded.state.mesh.kind], [[], 'vertex', 'cube']);
+  assert.match(decodeHash('#state={"a+b":1}').messages.join(), /unknown field 'a b'/);
 });
