@@ -11,3 +11,9 @@ interface Window {
     inspected(): object | null;
   };
 }
+
+// KaTeX's HTML for each piece of the equation, typeset at build time (vite.config.js).
+declare module 'virtual:typeset-equation' {
+  const html: Record<string, string | null>;
+  export default html;
+}

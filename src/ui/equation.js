@@ -1,82 +1,30 @@
 // The page's lighting equation (Blinn-Phong in eye coordinates, summed over the enabled lights i),
-// typeset with KaTeX. Each term and each line is a separately rendered KaTeX piece inside a wrapper
-// of ours, so switching a term on or off, or the specular model, only toggles classes and `hidden`:
-// nothing is typeset again. KaTeX's output keeps its MathML for screen readers; a piece that KaTeX
-// cannot render shows the formula as plain text instead.
-import katex from 'katex';
+// typeset with KaTeX ahead of time: the build runs KaTeX on every piece of equation-source.js (the
+// typeset-equation plugin in vite.config.js), so the page carries KaTeX's HTML and CSS but not KaTeX
+// itself, and the first frame waits for no typesetting. Each term and each line is a separate piece
+// inside a wrapper of ours, so switching a term on or off, or the specular model, only toggles classes
+// and `hidden`. KaTeX's output keeps its MathML for screen readers; a piece that KaTeX could not render
+// shows the formula as plain text instead.
+import typeset from 'virtual:typeset-equation';
 import 'katex/dist/katex.min.css';
 import './equation.css';
 import { h } from './dom.js';
-
-const TERMS = ['ambient', 'diffuse', 'specular'];
-const normalize = (x) => `{\\operatorname{normalize}(${x})}`; // braces: no line break inside
-const pEye = '\\mathbf{p}_{\\text{eye}}';
+import { LINES, TERMS, TOTAL } from './equation-source.js';
 
 /**
- * One piece of the equation: a formula (KaTeX source and the plain text shown if KaTeX throws), or
- * words between formulas, which wrap like text (`*x*` is a symbol).
- * @typedef {{tex?: string, text?: string, words?: string, term?: string}} Piece
+ * A span holding one typeset formula (or its plain text where KaTeX failed), or words.
+ * @param {import('./equation-source.js').Piece} piece
  */
-/** @type {(tex: string, text: string) => Piece} */
-const f = (tex, text) => ({ tex, text });
-/** @type {(text: string) => Piece} */
-const words = (text) => ({ words: text });
-
-// The top line, in pieces so that each term has its own wrapper.
-const TOTAL = [
-  f('I = \\operatorname{clamp}(', 'I = clamp('),
-  { term: 'ambient', ...f('I_a', 'I_a') },
-  f('{}+{}', ' + '),
-  { term: 'diffuse', ...f('I_d', 'I_d') },
-  f('{}+{}', ' + '),
-  { term: 'specular', ...f('I_s', 'I_s') },
-  f(',\\, 0,\\, 1)', ', 0, 1)'),
-];
-
-const GATE = '{[\\hat{l}_i \\cdot \\hat{n} > 0]}\\,\\allowbreak';
-const TAIL = '\\,\\allowbreak l_{s,i}\\, m_s';
-
-// The other lines; a line wraps between its formulas on a narrow screen.
-const LINES = [
-  { term: 'ambient', formulas: [f('I_a = g_a + \\sum\\nolimits_i l_{a,i}\\, m_a', 'I_a = g_a + Σ_i l_{a,i} m_a')] },
-  { term: 'diffuse', formulas: [f('I_d = \\sum\\nolimits_i {\\max(\\hat{l}_i \\cdot \\hat{n},\\, 0)}\\,\\allowbreak l_{d,i}\\, m_d',
-    'I_d = Σ_i max(l̂_i·n̂, 0) l_{d,i} m_d')] },
-  { term: 'specular', model: 'blinn', formulas: [
-    f(`I_s = \\sum\\nolimits_i ${GATE} {\\max(\\hat{h}_i \\cdot \\hat{n},\\, 0)^s} ${TAIL},`,
-      'I_s = Σ_i [l̂_i·n̂ > 0] max(ĥ_i·n̂, 0)^s l_{s,i} m_s,'),
-    f(`\\hat{h}_i = ${normalize('\\hat{l}_i + \\hat{v}')}`, 'ĥ_i = normalize(l̂_i + v̂)'),
-  ] },
-  { term: 'specular', model: 'phong', formulas: [
-    f(`I_s = \\sum\\nolimits_i ${GATE} {\\max(\\hat{r}_i \\cdot \\hat{v},\\, 0)^s} ${TAIL},`,
-      'I_s = Σ_i [l̂_i·n̂ > 0] max(r̂_i·v̂, 0)^s l_{s,i} m_s,'),
-    f('\\hat{r}_i = 2(\\hat{n} \\cdot \\hat{l}_i)\\,\\hat{n} - \\hat{l}_i', 'r̂_i = 2(n̂·l̂_i)n̂ − l̂_i'),
-  ] },
-  { formulas: [
-    f(`\\hat{v} = ${normalize(`-${pEye}`)},`, 'v̂ = normalize(−p_eye),'),
-    f(`\\hat{l}_i = ${normalize(`\\mathbf{p}_{\\text{light},i} - ${pEye}`)}`, 'l̂_i = normalize(p_{light,i} − p_eye)'),
-    words('for a point light, or the unit direction toward light *i* for a directional one'),
-  ] },
-  { formulas: [
-    f(`\\hat{n} = ${normalize('N\\, \\mathbf{n}_{\\text{object}}')},`, 'n̂ = normalize(N n_object),'),
-    f('N = (M^{-1})^{\\mathsf{T}},', 'N = (M⁻¹)ᵀ,'),
-    f('M = \\text{upper-left } 3 \\times 3 \\text{ of } MV', 'M = upper-left 3×3 of MV'),
-  ] },
-];
-
-/**
- * A span holding one typeset formula (or its plain text if KaTeX throws), or words.
- * @param {Piece} piece
- */
-function typeset({ tex, text, words }) {
+function piece({ tex, text, words }) {
   if (words) {
     const parts = words.split(/\*([^*]+)\*/); // odd indices are the *symbols*
     return h('span', { class: 'eq-words' }, ...parts.map((part, i) => (i % 2 ? h('var', {}, part) : part)));
   }
   const el = h('span', { class: 'eq-math' });
-  try {
-    katex.render(tex, el, { displayMode: false, throwOnError: true });
-  } catch (error) {
-    console.warn('equation: KaTeX could not render', tex, error);
+  const html = typeset[tex];
+  if (html) {
+    el.innerHTML = html; // KaTeX's output for our own source, made at build time: no input reaches it
+  } else {
     el.className = 'eq-math eq-fallback';
     el.textContent = text;
   }
@@ -102,11 +50,11 @@ export function createEquation(container) {
     return wrapper;
   };
 
-  const total = h('div', { class: 'eq-line eq-total' }, ...TOTAL.map((piece) => (piece.term
-    ? mark(h('span', { class: 'eq-term' }, typeset(piece)), piece.term, ' (off)')
-    : typeset(piece))));
+  const total = h('div', { class: 'eq-line eq-total' }, ...TOTAL.map((part) => (part.term
+    ? mark(h('span', { class: 'eq-term' }, piece(part)), part.term, ' (off)')
+    : piece(part))));
   const lines = LINES.map(({ term, model, formulas }) => {
-    const line = h('div', { class: term ? 'eq-line eq-term' : 'eq-line' }, ...formulas.map(typeset));
+    const line = h('div', { class: term ? 'eq-line eq-term' : 'eq-line' }, ...formulas.map(piece));
     if (model) models[model] = line;
     return term ? mark(line, term, 'off') : line;
   });

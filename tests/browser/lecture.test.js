@@ -296,3 +296,36 @@ test('the normals and axes toggles draw the overlays on the page, and switching 
   await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
   assert.equal(differingPixels(plain, await readCanvasPixels(page())), 0, 'all overlays off: the plain picture again');
 });
+
+test('the equation is typeset (KaTeX output with MathML, no plain-text fallback) and marks the terms that are off', async () => {
+  const { ALL_TEX } = await import('../../src/ui/equation-source.js');
+  await loadPreset('lecture');
+  const shown = () => page().evaluate(() => {
+    const root = document.getElementById('equation');
+    const lines = [...root.querySelectorAll('.eq-line')];
+    return {
+      pieces: root.querySelectorAll('.eq-math').length,
+      katex: root.querySelectorAll('.eq-math > .katex').length,
+      mathml: root.querySelectorAll('.katex math').length,
+      fallback: root.querySelectorAll('.eq-fallback').length,
+      off: root.querySelectorAll('.eq-disabled').length,
+      visibleLines: lines.filter((line) => !line.hidden).map((line) => line.textContent),
+    };
+  });
+  const lit = await shown();
+  assert.equal(lit.pieces, ALL_TEX.length);
+  assert.deepEqual([lit.katex, lit.mathml, lit.fallback, lit.off], [ALL_TEX.length, ALL_TEX.length, 0, 0]);
+  await page().click('#term-specular');
+  await page().evaluate(() => window.demo.settled());
+  const off = await shown();
+  assert.equal(off.off, 3, 'I_s in the sum, and its line for each specular model (one of them hidden)');
+  await choose('#specular-model', 'phong');
+  await page().evaluate(() => window.demo.settled());
+  const phong = await shown();
+  // KaTeX's MathML spells r̂ as r^: the Phong line (r̂_i·v̂) shows, the Blinn line (ĥ_i·n̂) does not.
+  assert.ok(phong.visibleLines.some((t) => t.includes('r^i⋅v^')), JSON.stringify(phong.visibleLines));
+  assert.ok(!phong.visibleLines.some((t) => t.includes('h^i⋅n^')), JSON.stringify(phong.visibleLines));
+  assert.notDeepEqual(phong.visibleLines, off.visibleLines, 'the Phong line replaces the Blinn one');
+  await page().click('#term-specular');
+  await choose('#specular-model', 'blinn');
+});

@@ -79,3 +79,10 @@ test('explainShading() lists the vectors and each light\'s terms, and they add u
   near(sum('ambient').map((v, c) => v + s.globalAmbient[c]), e.terms.ambient);
   near(e.terms.diffuse, terms([0.2, 0.1, -2], [0.1, 0.2, 2], s).diffuse);
 });
+
+test('every piece of the page\'s equation typesets with KaTeX (the build does it ahead of time)', async () => {
+  const { default: katex } = await import('katex');
+  const { ALL_TEX } = await import('../../src/ui/equation-source.js');
+  assert.ok(ALL_TEX.length >= 12, `${ALL_TEX.length} pieces`);
+  for (const tex of ALL_TEX) assert.match(katex.renderToString(tex, { throwOnError: true }), /<math/, tex);
+});
