@@ -118,14 +118,23 @@ function installProbe(ids) {
     next(guardMs) {
       if (done.length) return Promise.resolve(done.shift());
       return new Promise((resolve, reject) => {
-        const guard = setTimeout(() => reject(new Error(`no frame within ${guardMs} ms of the input`)), guardMs);
-        waiters.push((result) => { clearTimeout(guard); resolve(result); });
+        const waiter = (result) => { clearTimeout(guard); resolve(result); };
+        const guard = setTimeout(() => {
+          waiters.splice(waiters.indexOf(waiter), 1);
+          reject(new Error(`no frame within ${guardMs} ms of the input (did the input change the slider?)`));
+        }, guardMs);
+        waiters.push(waiter);
       });
     },
     /** Waits for a frame and for every measurement in flight, and drops their results. */
-    async settle() {
+    async settle(guardMs) {
       await afterFrame();
-      if (inflight) await new Promise((resolve) => { idle.push(resolve); });
+      if (inflight) {
+        await new Promise((resolve, reject) => {
+          const guard = setTimeout(() => reject(new Error(`a frame still not drawn after ${guardMs} ms`)), guardMs);
+          idle.push(() => { clearTimeout(guard); resolve(); });
+        });
+      }
       return done.splice(0).length;
     },
     floor(on) { floor = on; },
@@ -188,12 +197,12 @@ async function openPeer(browser, url) {
 }
 
 const next = (tab) => tab.evaluate((ms) => window.__probe.next(ms), GUARD_MS);
-const settle = (tab) => tab.evaluate(() => window.__probe.settle());
+const settle = (tab) => tab.evaluate((ms) => window.__probe.settle(ms), GUARD_MS);
 
 /**
  * Sends `count` inputs of one kind to a slider and returns each one's result.
  * keys: ArrowRight and ArrowLeft alternately. drag: Home (the thumb to the left end, if not there),
- * mouse down at the left end, then `count` moves across the slider, then mouse up.
+ * mouse down on the thumb, then `count` moves across the slider, then mouse up.
  * floor: Shift, which changes nothing.
  */
 async function drive(tab, kind, slider, count) {
@@ -217,12 +226,14 @@ async function drive(tab, kind, slider, count) {
     await settle(tab);
     const box = await handle.boundingBox();
     const y = box.y + box.height / 2;
-    const [x0, x1] = [box.x + 2, box.x + box.width - 2];
-    await tab.mouse.move(x0, y);
+    // Down on the thumb at the left end; the moves stay 20 px inside both ends, past the half-thumb where
+    // the value is pinned at min or max, so that every move changes the value and draws a frame.
+    await tab.mouse.move(box.x + 2, y);
     await tab.mouse.down();
     await settle(tab);
-    for (let i = 1; i <= count; i++) {
-      await tab.mouse.move(x0 + ((x1 - x0) * i) / count, y);
+    const [x0, x1] = [box.x + 20, box.x + box.width - 20];
+    for (let i = 0; i < count; i++) {
+      await tab.mouse.move(x0 + ((x1 - x0) * i) / (count - 1), y);
       results.push(await next(tab));
     }
     await tab.mouse.up();
