@@ -124,7 +124,7 @@ export function vertexShader(scene, { modelView: MV, normalMatrix: N, correctNor
     /** @param {Float64Array} clip @param {number} at @param {number} i */
     position(clip, at, i) {
       toEye(i);
-      const [ex, ey, ez, ew] = eye;
+      const ex = eye[0], ey = eye[1], ez = eye[2], ew = eye[3];
       clip[at] = P[0] * ex + P[4] * ey + P[8] * ez + P[12] * ew;
       clip[at + 1] = P[1] * ex + P[5] * ey + P[9] * ez + P[13] * ew;
       clip[at + 2] = P[2] * ex + P[6] * ey + P[10] * ez + P[14] * ew;

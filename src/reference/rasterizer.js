@@ -4,11 +4,12 @@
 // the eye-space position and normals (per-fragment) or of the vertex colours (per-vertex), and one
 // depth test for all the scene's objects, drawn in order as the GPU draws them.
 //
-// One pipeline (pipeline.js) serves the whole picture (renderReference) and a single pixel (inspectPixel).
+// One pipeline (pipeline.js) serves the whole picture (renderReference) and a single pixel (inspectPixel,
+// through locator.js).
 import {
-  CORRECT_NORMAL, NORMAL, POSITION, VARYINGS,
-  covers, depthAt, drawCalls, forEachTriangle, fragmentShader, frameOf, interpolate, nearer, to8bit, vertexStage,
+  VARYINGS, covers, depthAt, drawCalls, forEachTriangle, fragmentShader, frameOf, interpolate, nearer, to8bit, vertexStage,
 } from './pipeline.js';
+import { PixelLocator } from './locator.js';
 
 export { to8bit };
 
@@ -33,19 +34,7 @@ export { to8bit };
  *   keeps is rounding
  */
 
-/**
- * What the inspector shows about one pixel: the fragment that won the depth test there.
- * @typedef {object} PixelInspection
- * @property {number} object its index in scene.objects
- * @property {string} name that object's name
- * @property {number} triangle its global triangle id, as in ReferenceImage.triangle
- * @property {number[]} positionEye interpolated p_eye
- * @property {number[]} normalEye the interpolated normal the lighting uses (normalMatrix · n), not normalized
- * @property {number[]} correctNormalEye the interpolated correctNormalMatrix · n, not normalized
- * @property {number[]} color RGB in [0, 1]: what the reference computes there (the lighting, the
- *   interpolated Gouraud colour, or the normal-error colour)
- * @property {number[]} rgba8 [r, g, b, 255], the pixel as renderReference draws it
- */
+/** @typedef {import('./locator.js').PixelInspection} PixelInspection */
 
 /** Window-space depths closer than this are a tie: a 24-bit depth buffer resolves 2^-24 at best. */
 export const DEPTH_TIE = 2 ** -20;
@@ -110,56 +99,21 @@ export function renderReference(scene, { mesh, subpixelBits, sampleOffset = [0, 
   return { width, height, rgba, coverage, triangle, corners: globalCorners(draws), tie };
 }
 
+/** The locator behind inspectPixel: it keeps the geometry of the last scene asked about. */
+const locator = new PixelLocator();
+
 /**
- * The fragment that renderReference keeps at one pixel, found by rasterizing only the triangles whose
- * pixel box (the range renderReference loops over) holds the pixel.
+ * The fragment that renderReference keeps at one pixel, found by a PixelLocator (locator.js): only
+ * the triangles whose pixel box holds the pixel are rasterized, and the grid of them is kept from one
+ * call to the next while the scene's geometry stays the same.
  * @param {Scene} scene
  * @param {number} x column, from the left
  * @param {number} y row, from the top (as in a screenshot or a click on the canvas)
- * @param {object} [options] the same as renderReference's
- * @param {number} [options.subpixelBits]
- * @param {import('../scene/meshes.js').Mesh} [options.mesh] replaces the mesh of scene.objects[0]
- * @param {number[]} [options.sampleOffset]
+ * @param {import('./locator.js').LocateOptions} [options] the same as renderReference's
  * @returns {PixelInspection|null} null where the background shows
  */
-export function inspectPixel(scene, x, y, { subpixelBits, mesh, sampleOffset = [0, 0] } = {}) {
-  const frame = frameOf(scene, subpixelBits, sampleOffset);
-  const { width, height } = frame;
-  if (!Number.isInteger(x) || !Number.isInteger(y) || x < 0 || y < 0 || x >= width || y >= height) {
-    throw new RangeError(`inspectPixel(): (${x}, ${y}) is not a pixel of the ${width}×${height} canvas`);
-  }
-  const px = x, py = height - 1 - y; // window rows go up
-  const cx = px + 0.5 + frame.ox, cy = py + 0.5 + frame.oy;
-  const w = new Float64Array(3);
-  const attr = new Float64Array(VARYINGS);
-  let nearest = 1; // the cleared depth
-  /** @type {{draw: any, id: number, varyings: Float64Array}|null} */
-  let winner = null;
-  for (const draw of drawCalls(scene, mesh)) {
-    forEachTriangle(draw, vertexStage(scene, draw, frame), frame, (tri, id) => {
-      if (px < tri.minX || px > tri.maxX || py < tri.minY || py > tri.maxY) return;
-      if (!covers(tri, cx, cy, w)) return;
-      const z = depthAt(tri, w);
-      if (!nearer(z, nearest)) return;
-      nearest = z;
-      interpolate(attr, tri, w);
-      winner = { draw, id, varyings: attr.slice() };
-    });
-  }
-  if (!winner) return null;
-  attr.set(winner.varyings);
-  const color = fragmentShader(scene, attr)([0, 0, 0]);
-  const slot = (at) => Array.from(attr.subarray(at, at + 3));
-  return {
-    object: winner.draw.index,
-    name: winner.draw.name,
-    triangle: winner.id,
-    positionEye: slot(POSITION),
-    normalEye: slot(NORMAL),
-    correctNormalEye: slot(CORRECT_NORMAL),
-    color,
-    rgba8: [to8bit(color[0]), to8bit(color[1]), to8bit(color[2]), 255],
-  };
+export function inspectPixel(scene, x, y, options = {}) {
+  return locator.locate(scene, x, y, options);
 }
 
 /**
