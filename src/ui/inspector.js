@@ -1,9 +1,11 @@
 // The pixel inspector: click (or move with the arrow keys) to a pixel of the canvas and see what the
 // lecture's equation computes there, in float64, next to the colour the GPU wrote. The surface point
 // comes from the reference rasterizer (the same snapping, fill rule and depth test as the GPU), the
-// numbers from the shared equation (src/lighting/equation.js).
+// numbers from the shared equation (src/lighting/equation.js). One PixelLocator serves every lookup, so
+// a frame that changes only the lighting reuses the scene's geometry.
 import { h } from './dom.js';
-import { inspectPixel, to8bit } from '../reference/rasterizer.js';
+import { to8bit } from '../reference/rasterizer.js';
+import { PixelLocator } from '../reference/locator.js';
 import { explainShading } from '../lighting/equation.js';
 import { angleDegrees } from '../lighting/normal-error.js';
 
@@ -17,7 +19,7 @@ const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
  * @property {number[]} pixel [x, y], y from the top
  * @property {number[]} gpu RGBA the GPU wrote
  * @property {number[]} reference RGBA of the float64 reference
- * @property {import('../reference/rasterizer.js').PixelInspection|null} hit null on the background
+ * @property {import('../reference/locator.js').PixelInspection|null} hit null on the background
  * @property {ReturnType<typeof explainShading>} [explained] the equation's numbers (lit views)
  * @property {number} [angle] degrees between the used and the correct normal (the error view)
  */
@@ -29,13 +31,16 @@ const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
  * @param {() => number} page.subpixelBits gl.SUBPIXEL_BITS
  * @param {HTMLElement} page.marker an element placed over the inspected pixel
  * @returns {{select(x: number, y: number): void, move(dx: number, dy: number): void,
- *   update(scene: import('../scene/scene.js').Scene): void, result: () => Inspection|null}}
+ *   update(scene: import('../scene/scene.js').Scene): void, result: () => Inspection|null,
+ *   stats: () => PixelLocator['stats']}} stats: the locator's counters (geometries built, grids,
+ *   lookups, triangles visited)
  */
 export function createInspector(root, { readPixel, subpixelBits, marker }) {
   let pixel = null; // [x, y]
   let scene = null;
   /** @type {Inspection|null} */
   let result = null;
+  const locator = new PixelLocator();
   const hint = h('p', { class: 'hint' }, 'Click a pixel of the picture (or focus it and use the arrow keys) to see the equation there.');
   const body = h('div', { class: 'inspector-body', 'aria-live': 'polite' });
   root.replaceChildren(hint, body);
@@ -49,7 +54,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
     marker.style.left = `${((x + 0.5) / width) * 100}%`;
     marker.style.top = `${((y + 0.5) / height) * 100}%`;
     const gpu = readPixel(x, y);
-    const hit = inspectPixel(scene, x, y, { subpixelBits: subpixelBits() });
+    const hit = locator.locate(scene, x, y, { subpixelBits: subpixelBits() });
     if (!hit) {
       result = { pixel: [x, y], gpu, reference: scene.background.map(to8bit), hit: null };
       body.replaceChildren(h('p', {}, `Pixel (${x}, ${y}): the background. The GPU wrote ${rgb8(gpu)}.`));
@@ -114,6 +119,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
       if (pixel) show();
     },
     result: () => structuredClone(result),
+    stats: () => ({ ...locator.stats }),
   };
 }
 
