@@ -118,7 +118,10 @@ window.demo = {
   set: (patch) => app.set(patch),
   settled: () => app.settled(),
   scene: () => structuredClone(app.scene),
-  stats: () => app.stats(),
+  stats: () => {
+    const { lookups, visited } = inspector.stats();
+    return { ...app.stats(), inspectorLookups: lookups, inspectorTriangles: visited };
+  },
   messages: () => Array.from(messageBox.children, (li) => li.textContent),
   /** What the pixel inspector shows: the pixel, the GPU's and the reference's colours, the equation's numbers. */
   inspected: () => inspector.result(),

@@ -247,3 +247,20 @@ test('a collapsed panel gets no DOM mutations while sliders move; the open matri
     document.getElementById('inspector-panel').open = true;
   });
 });
+
+test('with a pixel selected, a slider frame looks the pixel up once and examines few of the 65k triangles', async () => {
+  await page.evaluate(() => window.demo.set({ mesh: { kind: 'sphere', segments: 256 } }));
+  await page.evaluate(() => document.getElementById('view').dispatchEvent(new MouseEvent('click', { clientX: 120, clientY: 110, bubbles: true })));
+  await slide('shininess', 5); // the first lookups of this geometry scan it and bin it into a grid
+  await page.evaluate(() => window.demo.settled());
+  const before = await page.evaluate(() => window.demo.stats());
+  await slide('shininess', 7);
+  const after = await page.evaluate(() => window.demo.settled().then(() => window.demo.stats()));
+  assert.ok((await page.evaluate(() => window.demo.inspected())).hit, 'the pixel is on the sphere');
+  assert.equal(after.frames - before.frames, 1);
+  assert.equal(after.inspectorLookups - before.inspectorLookups, 1, 'one lookup for the frame');
+  const triangles = 256 * 128 * 2;
+  const examined = after.inspectorTriangles - before.inspectorTriangles;
+  assert.ok(examined > 0 && examined <= 0.01 * triangles, `${examined} of ${triangles} triangles examined`);
+  await page.evaluate(() => window.demo.set({ mesh: { segments: 64 } }));
+});
