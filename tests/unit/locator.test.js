@@ -46,10 +46,11 @@ test('the mesh option and the sample offset mean what they mean to renderReferen
 });
 
 test('at 256 segments on 512×512, a lookup examines at most 1% of the triangles, and still agrees at every pixel', () => {
-  // The bound: before the locator, every lookup set up all 65k triangles. With the grid it examines only
-  // those listed in the pixel's cell (boxes that meet it). The worst pixel is a pole, where the boxes of
-  // the cap's 256 thin triangles all meet: about 180 triangles there, 0.3%, and 35 on average. 1% leaves
-  // room for a different cell size, yet a grid with one cell, cells of 64 px or a scan examines more.
+  // The bound: before the locator, every lookup set up all 65k triangles; now one examines only those
+  // its cell lists (the boxes that meet the cell). The worst pixel is a pole seen end on, where the
+  // boxes of the cap's 256 triangles all hold the pixel and the next ring's share its cell: 537 (0.8%)
+  // for the tilted ellipsoid below, 176 for the sphere, 163 for the torus. On average over the pixels
+  // drawn a cell lists 33 to 55 (under 0.1%). A scan, or cells of 64 px, examines thousands.
   for (const patch of [{}, { mesh: { kind: 'torus' } }, { transform: { rotate: [30, 40, 0], scale: [1.6, 0.6, 1] } }]) {
     const state = validate({ ...patch, mesh: { ...patch.mesh, segments: 256 } }).state;
     const scene = buildScene(state, [512, 512]);
@@ -57,18 +58,23 @@ test('at 256 segments on 512×512, a lookup examines at most 1% of the triangles
     const image = renderReference(scene, { subpixelBits: 4 });
     const locator = new PixelLocator();
     locator.locate(scene, 0, 0, { subpixelBits: 4 }); // the first lookup of a geometry scans
-    let worst = 0;
+    let worst = 0, sum = 0, drawn = 0;
     for (let y = 0; y < 512; y++) {
       for (let x = 0; x < 512; x++) {
         const before = locator.stats.visited;
         const hit = locator.locate(scene, x, y, { subpixelBits: 4 });
-        worst = Math.max(worst, locator.stats.visited - before);
+        const visited = locator.stats.visited - before;
+        worst = Math.max(worst, visited);
         const i = y * 512 + x;
         assert.equal(hit ? hit.triangle : -1, image.triangle[i], `${state.mesh.kind} (${x}, ${y})`);
-        if (hit) assert.deepEqual(hit.rgba8.slice(0, 3), [...image.rgba.subarray(4 * i, 4 * i + 3)], `${state.mesh.kind} (${x}, ${y})`);
+        if (!hit) continue;
+        assert.deepEqual(hit.rgba8.slice(0, 3), [...image.rgba.subarray(4 * i, 4 * i + 3)], `${state.mesh.kind} (${x}, ${y})`);
+        sum += visited;
+        drawn++;
       }
     }
     assert.ok(worst > 0 && worst <= 0.01 * triangles, `${state.mesh.kind}: at most ${worst} of ${triangles} triangles in one lookup`);
+    assert.ok(sum / drawn <= 0.001 * triangles, `${state.mesh.kind}: ${sum / drawn} triangles a lookup on average`);
     assert.equal(locator.stats.grids, 1);
   }
 });
