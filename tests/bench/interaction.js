@@ -46,10 +46,11 @@ function lights(n) {
   });
 }
 
+// peer: the same mesh and lights on the three.js page (peer.js), so each row compares like with like.
 const SCENES = [
-  { name: 'default', patch: null },
-  { name: '8 lights', patch: { lights: lights(8) } },
-  { name: '256 segments', patch: { mesh: { segments: 256 } } },
+  { name: 'default', patch: null, peer: { segments: 64, lights: 1 } },
+  { name: '8 lights', patch: { lights: lights(8) }, peer: { segments: 64, lights: 8 } },
+  { name: '256 segments', patch: { mesh: { segments: 256 } }, peer: { segments: 256, lights: 1 } },
 ];
 // The peer has one slider, #shininess: every input drives that one there.
 const INPUT_KINDS = [
@@ -345,7 +346,8 @@ async function main() {
         const site = await openSite(browser, siteUrl, scene, inspect);
         canvas ??= await site.evaluate(() => { const c = document.getElementById('view'); return [c.width, c.height]; });
         for (const input of INPUT_KINDS) {
-          const peer = await openPeer(browser, peerUrl);
+          // The peer at the page's canvas size, with the case's mesh and lights.
+          const peer = await openPeer(browser, `${peerUrl}?size=${canvas[0]}&segments=${scene.peer.segments}&lights=${scene.peer.lights}`);
           const runs = {};
           const jobs = [
             ['site', () => drive(site, input.kind, input.slider, WARMUP + INPUTS)],
@@ -365,7 +367,7 @@ async function main() {
 
     // The floor: the same driver, a key that changes nothing; one animation frame and the pixel read.
     const floorSite = await openSite(browser, siteUrl, SCENES[0], false);
-    const floorPeer = await openPeer(browser, peerUrl);
+    const floorPeer = await openPeer(browser, `${peerUrl}?size=${canvas[0]}`);
     const floor = {
       site: summary(await drive(floorSite, 'floor', 'shininess', WARMUP + INPUTS)),
       peer: summary(await drive(floorPeer, 'floor', 'shininess', WARMUP + INPUTS)),
@@ -391,7 +393,7 @@ function report({ rows, floor, first, canvas, load, errors, sizes }) {
   const extraFrames = rows.flatMap((r) => [...r.site.drawn, ...r.peer.drawn]).filter((d) => d !== 1).length;
   const gaps = rows.map((r) => r.site.gap).filter((g) => g !== null);
   const lines = [
-    `Input to new pixels, built page (${VIEWPORT.width}×${VIEWPORT.height} viewport, canvas ${canvas.join('×')}) against a one-slider three.js page (512×512, MeshPhongMaterial, 64 segments, 1 directional light).`,
+    `Input to new pixels, built page (${VIEWPORT.width}×${VIEWPORT.height} viewport, canvas ${canvas.join('×')}) against a one-slider three.js page (MeshPhongMaterial) at the same canvas size with each case's mesh and directional lights.`,
     `Headless Chromium, SwiftShader. Per case ${INPUTS} inputs after ${WARMUP} warm-up inputs; page and peer runs alternate. Load average ${load.map((l) => l.toFixed(1)).join(' → ')}.`,
     'Time: the key or pointer event\'s timeStamp → the frame counter has grown (checked after each animation frame) → a 1-pixel gl.readPixels → performance.now().',
     'The peer has one slider (shininess): every row\'s peer columns drive that slider, with the row\'s kind of input.',

@@ -1,9 +1,11 @@
 // The interaction benchmark's peer (tests/bench/interaction.js): the smallest three.js page that does
 // what the teaching page does for one slider. A 512×512 canvas, a MeshPhongMaterial sphere of 64
 // segments (as the page's: 64 around, 32 from pole to pole), one directional light and the page's
-// camera; the slider's input event sets the shininess and requests one render in the next animation
-// frame (render on demand, at most one frame per animation frame). window.demo exposes what the driver
-// reads on the page: `ready` (the first frame is drawn) and `stats().frames`.
+// camera; ?size=N, ?segments=N and ?lights=N match a case of the page (its canvas size, its mesh, its
+// directional lights placed as the benchmark places them); the slider's input event sets the
+// shininess and requests one render in the next animation frame (render on demand, at most one frame
+// per animation frame). window.demo exposes what the driver reads on the page: `ready` (the first
+// frame is drawn) and `stats().frames`.
 import * as THREE from 'three';
 
 const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('view'));
@@ -11,9 +13,15 @@ const slider = /** @type {HTMLInputElement} */ (document.getElementById('shinine
 
 // The page's context options: no antialiasing, and a drawing buffer that survives compositing, so a
 // readPixels after the frame reads the picture.
+const query = new URLSearchParams(location.search);
+const option = (name, fallback) => Number(query.get(name) ?? fallback);
+const size = option('size', 512);
+const segments = option('segments', 64);
+const lightCount = option('lights', 1);
+
 const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, alpha: false, preserveDrawingBuffer: true });
 renderer.setPixelRatio(1);
-renderer.setSize(512, 512, false);
+renderer.setSize(size, size, false);
 
 const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 100);
 camera.position.set(0, 0, 4);
@@ -26,11 +34,16 @@ const material = new THREE.MeshPhongMaterial({
 });
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0.1, 0.1, 0.1);
-scene.add(new THREE.Mesh(new THREE.SphereGeometry(1, 64, 32), material));
+scene.add(new THREE.Mesh(new THREE.SphereGeometry(1, segments, segments / 2), material));
 scene.add(new THREE.AmbientLight(0xffffff, 0.05));
-const light = new THREE.DirectionalLight(0xffffff, 0.8);
-light.position.set(1, 1, 1);
-scene.add(light);
+for (let i = 0; i < lightCount; i++) {
+  // One light where the page's default one is; several around the viewer, as interaction.js sets them.
+  const a = (2 * Math.PI * i) / lightCount;
+  const light = new THREE.DirectionalLight(0xffffff, lightCount === 1 ? 0.8 : 0.8 * Math.min(1, 1.2 / lightCount));
+  if (lightCount === 1) light.position.set(1, 1, 1);
+  else light.position.set(Math.cos(a) + 0.5, Math.sin(a) + 0.5, 1.5);
+  scene.add(light);
+}
 
 const stats = { frames: 0 };
 /** @type {Promise<void>|null} */
