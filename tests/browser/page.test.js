@@ -249,13 +249,20 @@ test('a control that gives an invalid value is clamped with the URL\'s message, 
 });
 
 test('lights can be added up to 8 and removed', () => withPage(at(), async (page) => {
-  for (let i = 0; i < 7; i++) await page.click('xpath/.//button[text()="Add a light"]');
+  // Each click rebuilds the lights list after its frame, which moves the button: wait for that (a
+  // state, not a time) before the next click, as a person waits to see the new light.
+  const settled = () => page.evaluate(() => window.demo.settled());
+  for (let i = 0; i < 7; i++) {
+    await page.click('xpath/.//button[text()="Add a light"]');
+    await settled();
+  }
   await animationFrames(page, 2);
   assert.equal((await page.evaluate(() => window.demo.get())).lights.length, 8);
   assert.equal(await page.$eval('xpath/.//button[text()="Add a light"]', (el) => el.disabled), true);
   assert.equal((await page.evaluate(() => window.demo.scene())).lights.length, 8);
   await page.click('xpath/.//summary[text()="Light 8"]'); // open its section, as a person would
   await page.click('[aria-label="Remove light 8"]');
+  await settled();
   await page.click('#light-0-enabled');
   await animationFrames(page, 2);
   assert.equal((await page.evaluate(() => window.demo.get())).lights.length, 7);
