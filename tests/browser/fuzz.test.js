@@ -45,6 +45,7 @@ test(`${COUNT} fuzzed scenes through the URL and window.demo.set draw finite, co
     const hash = `#${new URLSearchParams({ state: JSON.stringify(patch) })}`;
     await page.evaluate((h) => { location.hash = h; }, hash);
     await page.waitForFunction((n) => window.demo.stats().frames > n, {}, frames);
+    await page.evaluate(() => window.demo.settled()); // the messages show after the frame
     const viaUrl = await page.evaluate(() => ({ state: window.demo.get(), messages: window.demo.messages() }));
     const problems = checkOutcome(viaUrl.state, viaUrl.messages, invalid, 'URL');
     let result = await compareCanvas(target, `fuzz-${seed}-url`);

@@ -27,10 +27,12 @@ const loadPreset = async (name) => {
   await page().evaluate(() => window.demo.ready); // the frame is drawn on the next animation frame
   await page().waitForFunction((n) => document.getElementById('preset').value === n, {}, name);
   await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
+  await page().evaluate(() => window.demo.settled()); // the panels show after the frame
 };
 const choose = async (selector, value) => {
   await page().select(selector, value);
   await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
+  await page().evaluate(() => window.demo.settled()); // the panels show after the frame
 };
 /** Clicks the canvas at drawing-buffer pixel (x, y), y from the top, as a mouse would. */
 async function clickPixel(x, y) {

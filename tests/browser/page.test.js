@@ -179,6 +179,7 @@ test('editing the hash by hand loads the new scene', () => withPage(at(), async 
   const before = await page.evaluate(() => window.demo.stats().frames);
   await page.evaluate(() => { location.hash = '#preset=mirrored'; });
   await page.waitForFunction((n) => window.demo.stats().frames > n, {}, before);
+  await page.evaluate(() => window.demo.settled()); // the caption shows after the frame
   assert.equal((await page.evaluate(() => window.demo.get())).mesh.kind, 'cube');
   assert.match(await page.$eval('#caption', (el) => el.textContent), /mirrors the cube/);
 }));
