@@ -91,7 +91,8 @@ if (gl) {
   });
   canvas.addEventListener('webglcontextrestored', () => app.contextRestored());
 }
-window.addEventListener('hashchange', () => app.openHash(location.hash));
+// The event's own URL: a URL write of the previous change may have replaced location.hash since.
+window.addEventListener('hashchange', (event) => app.openHash(new URL(event.newURL).hash));
 // The URL is written a few times a second at most; write the latest change before the page goes away.
 window.addEventListener('pagehide', () => app.flushUrl());
 document.addEventListener('visibilitychange', () => { if (document.hidden) app.flushUrl(); });

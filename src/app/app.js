@@ -213,6 +213,10 @@ export function createApp(options) {
       const decoded = decodeHash(nextHash);
       ({ state, preset, base } = decoded);
       pending = { messages: decoded.messages, due: true };
+      // A write of the previous state may be due, or may just have replaced the new link: the URL
+      // follows the state just loaded.
+      urlDue = true;
+      urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
       return redraw();
     },
     /** Resolves once every change so far is drawn and shown in the panels. */

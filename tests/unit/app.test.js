@@ -177,3 +177,16 @@ test('the arm scene opens the stack listing once; the error view shows its legen
   page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'legend').at(-1), ['legend', true]);
 });
+
+test('a link opened just after a URL write of the older edit is loaded, and the URL is written again to follow it', () => {
+  const page = fakePage();
+  page.flush();
+  page.app.edit(['material', 'shininess'], 5);
+  // The write of that edit lands between the new link's navigation and its hashchange event, so the
+  // address bar shows the older state: main.js passes the event's own URL, and the app writes again.
+  page.tick();
+  page.app.openHash('#preset=mirrored');
+  assert.equal(page.app.state.mesh.kind, 'cube');
+  page.tick();
+  assert.deepEqual(page.log.hashes, ['#preset=lecture&state={%22material%22:{%22shininess%22:5}}', '#preset=mirrored']);
+});
