@@ -1,7 +1,7 @@
 // The browser shell: finds the page's elements, makes the WebGL2 context and the panels, and wires
 // the events to the app (src/app/app.js), which holds all the behaviour. Also window.demo.
 import { createApp } from './app/app.js';
-import { inspectorMove, parseSizeQuery, pixelAt } from './app/input.js';
+import { inspectorMove, pageKey, parseSizeQuery, pixelAt } from './app/input.js';
 import { FrameRenderer } from './render/frame-renderer.js';
 import { LINE_SHADERS, PHONG_SHADERS } from './render/shaders.js';
 import { createControls } from './ui/controls.js';
@@ -9,6 +9,8 @@ import { showFatal, showMessages } from './ui/messages.js';
 import { createEquation } from './ui/equation.js';
 import { createInspector } from './ui/inspector.js';
 import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.js';
+import { createPresentation } from './ui/presentation.js';
+import { createTour } from './ui/tour.js';
 
 const byId = (id) => document.getElementById(id);
 const canvas = /** @type {HTMLCanvasElement} */ (byId('view'));
@@ -47,9 +49,21 @@ const controls = createControls(byId('controls'), {
   link: () => { app.flushUrl(); return location.href; },
 });
 
+const tour = createTour(byId('tour'), {
+  loadPreset: (name) => app.loadPreset(name),
+  present: () => presentation.toggle(true),
+});
+const presentation = createPresentation({
+  root: document.documentElement,
+  button: /** @type {HTMLButtonElement} */ (byId('present')),
+  location,
+  history,
+});
+
 if (fixedSize) {
   canvas.width = canvas.height = fixedSize;
   canvas.style.width = canvas.style.height = `${fixedSize}px`;
+  canvas.parentElement.classList.add('fixed-size');
 }
 
 const app = createApp({
@@ -59,7 +73,7 @@ const app = createApp({
     matrices: createMatrixPanel(byId('matrices')),
     stack: createStackPanel(byId('stack')),
     inspector,
-    caption: (text) => { const el = byId('caption'); if (el.textContent !== text) el.textContent = text; },
+    tour,
     legend: (visible) => { if (legend.hidden === visible) legend.hidden = !visible; },
     openStack: () => { /** @type {HTMLDetailsElement} */ (byId('stack-panel')).open = true; },
     messages: (messages) => showMessages(messageBox, messages),
@@ -76,6 +90,17 @@ const app = createApp({
 canvas.addEventListener('click', (event) => {
   if (!app.scene) return;
   inspector.select(...pixelAt(event, canvas.getBoundingClientRect(), [canvas.width, canvas.height]));
+});
+// The tour's keys and presentation mode's, wherever the focus is unless the focused element uses the key.
+document.addEventListener('keydown', (event) => {
+  if (event.defaultPrevented) return;
+  const action = pageKey(event, /** @type {HTMLElement|null} */ (document.activeElement));
+  if (!action || (action === 'leave' && !presentation.on)) return;
+  event.preventDefault();
+  if (action === 'next') tour.go(1);
+  else if (action === 'previous') tour.go(-1);
+  else if (action === 'present') presentation.toggle(true);
+  else presentation.leave();
 });
 canvas.addEventListener('keydown', (event) => {
   const move = inspectorMove(event);

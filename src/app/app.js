@@ -8,7 +8,7 @@
 // state and scene, once however many inputs came. The URL is written off that path too: at most
 // every URL_INTERVAL ms, and at once when a link is asked for or the page is hidden.
 import { patchAt, validate } from '../scene/state.js';
-import { PRESETS, presetState } from '../scene/presets.js';
+import { presetState } from '../scene/presets.js';
 import { decodeHash, encodeHash } from '../scene/url.js';
 import { SceneBuilder } from '../scene/scene.js';
 import { FrameScheduler } from '../render/schedule.js';
@@ -31,7 +31,8 @@ import { ShaderError } from '../gl/program.js';
  * @property {{update(scene: Scene): void}} matrices
  * @property {{update(scene: Scene): void}} stack
  * @property {{update(scene: Scene): void}} inspector
- * @property {(text: string) => void} caption
+ * @property {{update(state: State, preset: string|null, base: string): void}} tour the tour's step, title
+ *   and caption: the step of `base`, changed unless `preset` names it
  * @property {(visible: boolean) => void} legend shows the normal-error legend
  * @property {() => void} openStack opens the matrix-stack listing
  * @property {(messages: string[]) => void} messages the notices and the latest change's problems
@@ -62,7 +63,6 @@ function nextTask() {
   return (callback) => { queue.push(callback); channel.port2.postMessage(null); };
 }
 
-export const CUSTOM_CAPTION = 'A custom scene: copy the link to share it exactly.';
 export const CONTEXT_LOST = 'The WebGL context was lost; the picture comes back when the browser restores it.';
 /** @type {[string, string]} */
 export const NO_WEBGL2 = [
@@ -154,7 +154,7 @@ export function createApp(options) {
     if (state.scene === 'arm' && shownScene !== 'arm') view.openStack();
     shownScene = state.scene;
     view.legend(state.view.output === 'normal-error');
-    view.caption(preset ? PRESETS[preset].caption : CUSTOM_CAPTION);
+    view.tour.update(state, preset, base);
     view.messages([...notices, ...messages]);
   }
 

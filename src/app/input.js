@@ -52,3 +52,32 @@ export function inspectorMove({ key, shiftKey }) {
     default: return null;
   }
 }
+
+/** Elements whose own arrow keys move something: a slider, a menu, the inspected pixel. */
+const OWN_ARROWS = new Set(['INPUT', 'SELECT', 'CANVAS']);
+
+/**
+ * A page-wide key: the tour's next and previous step (the arrows, and PageUp/PageDown, which
+ * presentation clickers send), P to present, Escape to leave. The arrows are left to a focused slider,
+ * menu or canvas; PageUp/PageDown to a slider or menu; every key to a text field; and any key with
+ * Ctrl, Alt or Meta to the browser.
+ * @param {{key: string, ctrlKey?: boolean, altKey?: boolean, metaKey?: boolean}} event
+ * @param {{tagName: string, isContentEditable?: boolean}|null} target the focused element
+ * @returns {'next'|'previous'|'present'|'leave'|null}
+ */
+export function pageKey({ key, ctrlKey, altKey, metaKey }, target) {
+  if (ctrlKey || altKey || metaKey) return null;
+  const tag = target?.tagName ?? '';
+  if (tag === 'TEXTAREA' || target?.isContentEditable) return null;
+  const control = tag === 'INPUT' || tag === 'SELECT';
+  switch (key) {
+    case 'PageDown': return control ? null : 'next';
+    case 'PageUp': return control ? null : 'previous';
+    case 'ArrowRight': return OWN_ARROWS.has(tag) ? null : 'next';
+    case 'ArrowLeft': return OWN_ARROWS.has(tag) ? null : 'previous';
+    case 'p':
+    case 'P': return control ? null : 'present';
+    case 'Escape': return 'leave';
+    default: return null;
+  }
+}

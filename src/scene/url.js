@@ -2,9 +2,12 @@
 //   #preset=<name>                a named preset, unchanged
 //   #preset=<name>&state=<JSON>   what differs from that preset (what the page writes)
 //   #state=<JSON>                 a patch over the default preset (older, full links read the same)
+//   #step=<n>                     the guided tour's step n (src/scene/tour.js), read but never written:
+//                                 the page writes the step's preset name, which outlives a reordering
 // Everything read from the hash goes through validate(); nothing is inserted as HTML or evaluated.
 import { DEFAULT_PRESET, PRESETS, presetState } from './presets.js';
 import { diffState, validate } from './state.js';
+import { STEPS } from './tour.js';
 
 /** Longer hashes are ignored whole: no scene needs more, and parsing one costs time. */
 export const MAX_HASH_LENGTH = 16384;
@@ -57,7 +60,8 @@ function parameters(text) {
  */
 export function decodeHash(hash) {
   const text = hash.startsWith('#') ? hash.slice(1) : hash;
-  const fallback = (messages) => ({ state: presetState(DEFAULT_PRESET), messages, preset: null, base: DEFAULT_PRESET });
+  // The default preset, shown as itself: the bare URL opens the tour's first step with its caption.
+  const fallback = (messages) => ({ state: presetState(DEFAULT_PRESET), messages, preset: DEFAULT_PRESET, base: DEFAULT_PRESET });
   if (text.length === 0) return fallback([]);
   if (text.length > MAX_HASH_LENGTH) {
     return fallback([`URL: the hash is ${text.length} characters long, over the limit of ${MAX_HASH_LENGTH}; ignored it and loaded the '${DEFAULT_PRESET}' preset`]);
@@ -68,10 +72,18 @@ export function decodeHash(hash) {
   if (!params) return fallback(['URL: the hash could not be read; loaded the default scene']);
   const get = (name) => params.find(([key]) => key === name)?.[1] ?? null;
   for (const key of new Set(params.map(([k]) => k))) {
-    if (key !== 'preset' && key !== 'state') messages.push(`URL: unknown parameter '${key.slice(0, 40)}' ignored`);
+    if (key !== 'preset' && key !== 'state' && key !== 'step') messages.push(`URL: unknown parameter '${key.slice(0, 40)}' ignored`);
   }
 
   let preset = get('preset');
+  const step = get('step');
+  if (step !== null && preset === null) {
+    const n = /^\d{1,3}$/.test(step.trim()) ? Number(step) : NaN;
+    if (n >= 1 && n <= STEPS.length) preset = STEPS[n - 1].preset;
+    else messages.push(`URL: step: "${step.slice(0, 40)}" is not a step of the tour (1 to ${STEPS.length}); loaded step 1`);
+  } else if (step !== null) {
+    messages.push('URL: step: ignored, since the link names a preset');
+  }
   if (preset !== null && !Object.hasOwn(PRESETS, preset)) {
     messages.push(`URL: preset: unknown preset "${preset.slice(0, 40)}"; loaded '${DEFAULT_PRESET}' (presets: ${Object.keys(PRESETS).join(', ')})`);
     preset = null;
@@ -80,13 +92,14 @@ export function decodeHash(hash) {
   const baseState = presetState(base);
 
   const json = get('state');
-  if (json === null) return { state: baseState, messages, preset, base };
+  // Without a patch the state is the base preset itself, shown with its caption.
+  if (json === null) return { state: baseState, messages, preset: base, base };
   let patch;
   try {
     patch = JSON.parse(json);
   } catch {
     messages.push('URL: state: not valid JSON; ignored it');
-    return { state: baseState, messages, preset, base };
+    return { state: baseState, messages, preset: base, base };
   }
   const result = validate(patch, baseState);
   // A patched preset is a custom scene: `preset` is null so the page does not show the preset's caption.

@@ -5,7 +5,7 @@
 import { h, symbol } from './dom.js';
 import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS } from './control-table.js';
 import { LIGHT_SCHEMA, MAX_LIGHTS, SCHEMA, defaults, schemaAt } from '../scene/state.js';
-import { PRESETS } from '../scene/presets.js';
+import { SECTIONS as TOUR } from '../scene/tour.js';
 import { LINE_COLORS } from '../core/colors.js';
 
 const read = (state, path) => path.reduce((o, k) => o[k], state);
@@ -165,9 +165,12 @@ export function createControls(root, app) {
   }
 
   // The widgets that are not one state value.
+  // The presets in the tour's order and groups, each named by its step.
+  let number = 0;
   const presetSelect = h('select', { id: 'preset' },
-    ...Object.keys(PRESETS).map((name) => h('option', { value: name }, name)),
-    h('option', { value: '', disabled: true }, 'custom (modified)'));
+    ...TOUR.map((section) => h('optgroup', { label: section.title },
+      ...section.steps.map((s) => h('option', { value: s.preset }, `${++number}. ${s.title}`)))),
+    h('option', { value: '', disabled: true }, 'changed (copy the link to keep it)'));
   presetSelect.addEventListener('change', () => app.loadPreset(presetSelect.value));
   const copied = h('span', { class: 'hint', role: 'status' });
 
@@ -195,7 +198,7 @@ export function createControls(root, app) {
   }, 'Add a light');
 
   const SLOTS = {
-    preset: () => [h('label', { for: 'preset' }, 'preset '), presetSelect,
+    preset: () => [h('label', { for: 'preset' }, 'step '), presetSelect,
       h('button', { type: 'button', onclick: () => copyLink(app.link(), copied) }, 'Copy link'), copied],
     'term-view': () => [h('label', { for: 'term-view' }, 'show '), termView],
     'normals-key': () => [h('span', { class: 'hint' }, swatch(LINE_COLORS.correct), ' N·n (correct), ', swatch(LINE_COLORS.naive), ' M·n (naive)')],

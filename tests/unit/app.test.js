@@ -2,10 +2,9 @@
 // it is asked to draw, and animation frames run when the test says so.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { CONTEXT_LOST, CUSTOM_CAPTION, NO_WEBGL2, URL_INTERVAL, createApp } from '../../src/app/app.js';
+import { CONTEXT_LOST, NO_WEBGL2, URL_INTERVAL, createApp } from '../../src/app/app.js';
 import { ShaderError } from '../../src/gl/program.js';
 import { decodeHash } from '../../src/scene/url.js';
-import { PRESETS } from '../../src/scene/presets.js';
 
 function fakePage({ hash = '', graphics = true, draw = () => {} } = {}) {
   const log = { calls: [], hashes: [], messages: [], fatal: null, drawn: [], created: [] };
@@ -21,7 +20,7 @@ function fakePage({ hash = '', graphics = true, draw = () => {} } = {}) {
       matrices: record('matrices'),
       stack: record('stack'),
       inspector: record('inspector'),
-      caption: (text) => log.calls.push(['caption', text]),
+      tour: { update: (state, preset, base) => log.calls.push(['tour', preset, base]) },
       legend: (visible) => log.calls.push(['legend', visible]),
       openStack: () => log.calls.push(['openStack']),
       messages: (messages) => log.messages.push(messages),
@@ -62,7 +61,7 @@ function fakePage({ hash = '', graphics = true, draw = () => {} } = {}) {
 test('the first frame draws the linked scene at the canvas size, then the panels get the drawn scene', async () => {
   const page = fakePage({ hash: '#preset=two-lights' });
   assert.equal(page.app.state.mesh.kind, 'torus');
-  assert.deepEqual(page.log.calls.find(([n]) => n === 'caption'), ['caption', PRESETS['two-lights'].caption]);
+  assert.deepEqual(page.log.calls.find(([n]) => n === 'tour'), ['tour', 'two-lights', 'two-lights'], 'the tour shows the step');
   assert.equal(page.flush(), 1);
   await page.app.ready;
   assert.equal(page.log.drawn.length, 1);
@@ -101,7 +100,7 @@ test('many edits before a frame draw one frame, then refresh each panel once, af
   assert.equal(page.flush(), 1);
   assert.equal(page.log.drawn.length, 2);
   assert.equal(page.log.drawn[1].material.shininess, 29);
-  assert.deepEqual(page.names().sort(), ['caption', 'controls', 'equation', 'inspector', 'legend', 'matrices', 'stack']);
+  assert.deepEqual(page.names().sort(), ['controls', 'equation', 'inspector', 'legend', 'matrices', 'stack', 'tour']);
   assert.equal(page.log.calls.find(([n]) => n === 'controls')[1].material.shininess, 29, 'the panels show the latest state');
 });
 
@@ -122,14 +121,15 @@ test('the URL is written after the input, once for a burst, short, and at once w
   assert.equal(page.log.hashes.at(-1), '#preset=mirrored&state={%22material%22:{%22shininess%22:3}}');
   assert.equal(decodeHash(page.log.hashes.at(-1)).state.material.shininess, 3);
   page.flush();
-  assert.deepEqual(page.log.calls.filter(([n]) => n === 'caption').at(-1), ['caption', CUSTOM_CAPTION]);
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', null, 'mirrored'], 'a changed step');
 });
 
-test('a preset shows its caption', () => {
+test('a preset is shown as its tour step, unchanged; the bare URL as the first step', () => {
   const page = fakePage();
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', 'lecture', 'lecture']);
   page.app.loadPreset('mirrored');
   page.flush();
-  assert.deepEqual(page.log.calls.filter(([n]) => n === 'caption').at(-1), ['caption', PRESETS.mirrored.caption]);
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', 'mirrored', 'mirrored']);
 });
 
 test('a lost context keeps the state, draws nothing and says so; the restore rebuilds the GPU side with its counters', async () => {

@@ -2,6 +2,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { PRESETS, presetState } from '../../src/scene/presets.js';
 import { decodeHash, encodeHash, MAX_HASH_LENGTH } from '../../src/scene/url.js';
+import { STEPS } from '../../src/scene/tour.js';
 import { DEFAULT_STATE, diffState, validate } from '../../src/scene/state.js';
 import { randomState } from '../support/random-state.js';
 import { random } from '../support/random.js';
@@ -36,8 +37,22 @@ test('#preset=name loads the preset; a state patch over it is a custom scene', (
   assert.deepEqual(patched.state.transform, presetState('mirrored').transform);
 });
 
-test('an empty hash is the lecture preset with no messages', () => {
-  assert.deepEqual(decodeHash(''), { state: DEFAULT_STATE, messages: [], preset: null, base: 'lecture' });
+test('an empty hash is the lecture preset, shown as itself (the tour\'s first step), with no messages', () => {
+  assert.deepEqual(decodeHash(''), { state: DEFAULT_STATE, messages: [], preset: 'lecture', base: 'lecture' });
+});
+
+test('#step=n opens the tour\'s step n; a bad step says so and opens step 1', () => {
+  for (const [i, { preset }] of STEPS.entries()) {
+    assert.deepEqual(decodeHash(`#step=${i + 1}`), { state: presetState(preset), messages: [], preset, base: preset });
+  }
+  for (const bad of ['0', String(STEPS.length + 1), 'two', '1e1', '-3', '']) {
+    const { preset, messages } = decodeHash(`#step=${bad}`);
+    assert.equal(preset, STEPS[0].preset, bad);
+    assert.match(messages.join('\n'), /URL: step: .* is not a step of the tour \(1 to \d+\); loaded step 1/, bad);
+  }
+  const both = decodeHash('#preset=mirrored&step=2');
+  assert.equal(both.preset, 'mirrored');
+  assert.match(both.messages.join('\n'), /step: ignored, since the link names a preset/);
 });
 
 test('bad URLs fall back with a message that names the problem', () => {

@@ -1,0 +1,60 @@
+// The guided tour: every preset once, in the lecture's order (../shared/LECTURE.md), grouped in the
+// lecture's sections. A step is its preset, so a link names the step by the preset's name
+// (#preset=diffuse-only), which survives a reordering of the tour; #step=3 opens a step by number.
+// The preset menu follows the same order and groups.
+/**
+ * One step: the preset it loads, a short title, and the values that matter for it (state paths that
+ * presentation mode shows in large type beside the picture).
+ * @typedef {{preset: string, title: string, values: string[]}} TourStep
+ * @typedef {{title: string, steps: TourStep[]}} TourSection
+ */
+
+/** @type {(preset: string, title: string, values?: string[]) => TourStep} */
+const step = (preset, title, values = []) => ({ preset, title, values });
+
+/** @type {TourSection[]} */
+export const SECTIONS = [
+  { title: 'The lighting equation', steps: [
+    step('lecture', 'The three terms: ambient, diffuse, specular', ['material.shininess']),
+    step('ambient-only', 'Ambient alone', ['globalAmbient']),
+    step('diffuse-only', 'Diffuse alone'),
+    step('specular-only', 'Specular alone', ['material.shininess']),
+    step('high-shininess', 'The shininess exponent s', ['material.shininess']),
+    step('phong-specular', 'Phong against Blinn-Phong', ['specularModel', 'material.shininess']),
+  ] },
+  { title: 'Many lights', steps: [
+    step('two-lights', 'The sum over lights'),
+  ] },
+  { title: 'Transforming normals', steps: [
+    step('normals-are-directions', 'Normals are directions', ['transform.scale', 'view.normalMatrix']),
+    step('translation-only', 'Translation leaves normals alone', ['transform.translate', 'view.normalMatrix']),
+    step('rotation-only', 'Rotation turns them with the surface', ['transform.rotate', 'view.normalMatrix']),
+    step('uniform-scale', 'A uniform scale only changes their length', ['transform.scale', 'view.normalMatrix']),
+    step('non-uniform-scale', 'A non-uniform scale needs N', ['transform.scale', 'transform.rotate']),
+    step('naive-normals', 'The naive M against N', ['transform.scale', 'view.normalMatrix']),
+    step('normal-error', 'How wrong M is, pixel by pixel', ['transform.scale', 'view.output']),
+    step('rotate-scale-rotate', 'M = R1·S·R2, N = R1·S⁻¹·R2', ['transform.preRotate', 'transform.scale', 'transform.rotate']),
+    step('mirrored', 'A mirror: det M < 0', ['transform.scale']),
+    step('flattened', 'Flattened: M has no inverse', ['transform.scale']),
+  ] },
+  { title: 'Where the lighting happens', steps: [
+    step('eye-coordinates', 'Eye coordinates', ['camera.yaw', 'camera.pitch']),
+    step('object-space-normals', 'Normals left in object space', ['view.normalMatrix']),
+    step('matrix-stack', 'The matrix stack', ['arm.base', 'arm.elbow']),
+  ] },
+  { title: 'Shading', steps: [
+    step('per-vertex', 'Per vertex against per fragment', ['shading', 'mesh.segments']),
+  ] },
+];
+
+/** Every step in order. */
+export const STEPS = SECTIONS.flatMap((section) => section.steps);
+
+/** The one line under the first step that says how to use the page. */
+export const HINT = 'Step through the lecture with Next (→ or Page Down); drag the sliders; click the picture to inspect a pixel; P presents.';
+
+/**
+ * The index (0-based) of the step that shows a preset, or -1.
+ * @param {string|null} preset
+ */
+export const stepOf = (preset) => STEPS.findIndex((s) => s.preset === preset);

@@ -1,0 +1,236 @@
+// The room the page is used in, measured by bounding boxes: what stays in view at the window sizes
+// people use, the guided tour by button and by key, and presentation mode's type size. Every wait is
+// for a state (the canvas' drawing buffer at its laid-out size and a frame drawn at it, the panels
+// settled), never for time.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { openPage, startSession } from './harness.js';
+import { STEPS } from '../../src/scene/tour.js';
+
+let session;
+before(async () => { session = await startSession(); });
+after(async () => { await session?.close(); });
+
+/** Opens the page at a window size and waits until the picture is drawn at the canvas' laid-out size. */
+async function openAt(width, height, target = '', { deviceScaleFactor = 1 } = {}) {
+  const before = (p) => p.setViewport({ width, height, deviceScaleFactor });
+  const { page, errors } = await openPage(session.browser, session.url + target, { before });
+  await drawnAtSize(page);
+  return { page, errors };
+}
+
+/** Waits for the drawing buffer to follow the canvas' box and a frame drawn at it, then the panels. */
+async function drawnAtSize(page) {
+  await page.waitForFunction(() => {
+    const canvas = document.getElementById('view');
+    const laidOut = Math.max(1, Math.round(canvas.clientWidth * devicePixelRatio));
+    const { viewport } = window.demo.scene();
+    return canvas.width === laidOut && viewport[0] === canvas.width && viewport[1] === canvas.height;
+  });
+  await page.evaluate(() => window.demo.settled());
+}
+
+/** The client rectangles of the selectors, and the page's scroll width. */
+const measure = (page, selectors) => page.evaluate((list) => ({
+  scrollWidth: document.documentElement.scrollWidth,
+  boxes: Object.fromEntries(list.map((s) => {
+    const r = document.querySelector(s)?.getBoundingClientRect();
+    return [s, r ? [r.left, r.top, r.right, r.bottom].map(Math.round) : null];
+  })),
+}), selectors);
+
+const inView = ([left, top, right, bottom], width, height) => left >= 0 && top >= 0 && right <= width && bottom <= height && bottom > top;
+
+/** Clicks the canvas on the torus of the two-lights preset (left of its hole) and waits for the inspector. */
+async function clickObject(page) {
+  const view = await (await page.$('#view')).boundingBox();
+  await page.mouse.click(view.x + view.width * 0.35, view.y + view.height * 0.4);
+  await page.waitForFunction(() => window.demo.inspected()?.hit);
+  await page.evaluate(() => window.demo.settled());
+}
+
+const WIDE = [[1280, 800], [1366, 768], [1440, 900], [1920, 1080], [1024, 768]];
+const EXPLAINS = ['#view', '#caption', '#equation', '#inspector .inspector-colour'];
+
+for (const [width, height] of WIDE) {
+  test(`${width}×${height}: the picture, the caption, the equation and the inspector's result show together, the page never widens`, async () => {
+    const { page, errors } = await openAt(width, height, '#preset=two-lights');
+    try {
+      assert.ok((await measure(page, [])).scrollWidth <= width, 'no horizontal scroll before a click');
+      await clickObject(page);
+      const { scrollWidth, boxes } = await measure(page, EXPLAINS);
+      assert.ok(scrollWidth <= width, `after a click the page is ${scrollWidth}px wide`);
+      for (const [selector, box] of Object.entries(boxes)) {
+        assert.ok(box && inView(box, width, height), `${selector} at ${box} is not all inside ${width}×${height}`);
+      }
+      const [, , w] = boxes['#view'];
+      assert.ok(w - boxes['#view'][0] >= Math.min(400, width * 0.33), `the canvas is ${w - boxes['#view'][0]}px wide`);
+      // The controls scroll in their own column: at their bottom, the picture has not moved.
+      await page.evaluate(() => { const c = document.getElementById('controls'); c.scrollTop = c.scrollHeight; });
+      const after = await measure(page, ['#view', '#controls .section:last-of-type']);
+      assert.deepEqual(after.boxes['#view'], boxes['#view'], 'the picture stays put while the controls scroll');
+      assert.ok(after.boxes['#controls .section:last-of-type'][3] <= height, 'the last controls are reachable');
+      assert.deepEqual(errors, []);
+    } finally {
+      await page.close();
+    }
+  });
+}
+
+for (const [width, height] of [[375, 667], [800, 1000]]) {
+  test(`${width}×${height}: the picture sits at the top and stays while the page scrolls beneath it; nothing widens the page`, async () => {
+    const { page } = await openAt(width, height, '#preset=two-lights');
+    try {
+      await clickObject(page);
+      await page.evaluate(() => { document.querySelectorAll('details').forEach((d) => { d.open = true; }); });
+      await page.evaluate(() => window.demo.settled());
+      const before = await measure(page, ['#view']);
+      assert.ok(before.scrollWidth <= width, `the page is ${before.scrollWidth}px wide`);
+      assert.ok(inView(before.boxes['#view'], width, height), `the canvas at ${before.boxes['#view']}`);
+      await page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
+      await page.waitForFunction(() => window.scrollY > 0);
+      const { boxes } = await measure(page, ['#view', '#controls .section:last-of-type']);
+      assert.ok(inView(boxes['#view'], width, height), `scrolled to the bottom, the canvas is at ${boxes['#view']}`);
+      assert.ok(boxes['#controls .section:last-of-type'][3] <= height, 'the last controls are reachable');
+    } finally {
+      await page.close();
+    }
+  });
+}
+
+test('the bare URL opens step 1 of the tour with its caption and the hint; the menu follows the tour', async () => {
+  const { page } = await openAt(1280, 800);
+  try {
+    const shown = await page.evaluate(() => ({
+      counter: document.getElementById('step-counter').textContent,
+      title: document.getElementById('step-title').textContent,
+      hint: document.getElementById('tour-hint').hidden ? null : document.getElementById('tour-hint').textContent,
+      preset: document.getElementById('preset').value,
+      menu: Array.from(document.querySelectorAll('#preset option:not([disabled])'), (o) => o.value),
+      groups: document.querySelectorAll('#preset optgroup').length,
+    }));
+    assert.equal(shown.counter, `Step 1 of ${STEPS.length}`);
+    assert.equal(shown.title, STEPS[0].title);
+    assert.match(shown.hint, /Next/);
+    assert.equal(shown.preset, STEPS[0].preset);
+    assert.deepEqual(shown.menu, STEPS.map((s) => s.preset));
+    assert.ok(shown.groups >= 4);
+  } finally {
+    await page.close();
+  }
+});
+
+test('the tour: next and previous by button, by the arrow keys and by PageUp/PageDown; the step is in the URL and survives a reload', async () => {
+  const { page } = await openAt(1280, 800);
+  const step = () => page.evaluate(() => document.getElementById('step-counter').textContent.match(/^Step (\d+)/)[1]).then(Number);
+  const go = async (action) => {
+    const from = await step();
+    await action();
+    await page.waitForFunction((n) => !document.getElementById('step-counter').textContent.startsWith(`Step ${n} `), {}, from);
+    await page.evaluate(() => window.demo.settled());
+    return step();
+  };
+  try {
+    assert.equal(await go(() => page.click('#tour-next')), 2);
+    assert.equal(await go(() => page.click('#tour-next')), 3);
+    assert.equal(await go(() => page.click('#tour-previous')), 2);
+    await page.evaluate(() => document.activeElement?.blur());
+    assert.equal(await go(() => page.keyboard.press('ArrowRight')), 3);
+    assert.equal(await go(() => page.keyboard.press('PageDown')), 4);
+    assert.equal(await go(() => page.keyboard.press('PageUp')), 3);
+    assert.equal(await go(() => page.keyboard.press('ArrowLeft')), 2);
+    // A slider keeps its own arrow keys.
+    await page.focus('#shininess');
+    const s = await page.evaluate(() => window.demo.get().material.shininess);
+    await page.keyboard.press('ArrowRight');
+    await page.evaluate(() => window.demo.settled());
+    assert.equal(await step(), 2, 'an arrow on a slider moves the slider, not the tour');
+    assert.notEqual(await page.evaluate(() => window.demo.get().material.shininess), s);
+    // The step's preset is in the URL (the page writes it a few times a second; ask for it now).
+    await page.click('#tour-next'); // step 3, unchanged
+    await page.waitForFunction(() => document.getElementById('step-counter').textContent === 'Step 3 of 21');
+    await page.evaluate(() => window.dispatchEvent(new Event('pagehide')));
+    await page.waitForFunction((name) => location.hash === `#preset=${name}`, {}, STEPS[2].preset);
+    await page.reload({ waitUntil: 'load' });
+    await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.settled()));
+    assert.equal(await step(), 3, 'a reload restores the step');
+    // #step=n opens a step by number; the last step has no Next.
+    await page.evaluate((n) => { location.hash = `#step=${n}`; }, STEPS.length);
+    await page.waitForFunction((n) => document.getElementById('step-counter').textContent === `Step ${n} of ${n}`, {}, STEPS.length);
+    assert.equal(await page.$eval('#tour-next', (b) => b.disabled), true);
+  } finally {
+    await page.close();
+  }
+});
+
+test('a changed step says so and Reset brings the step back', async () => {
+  const { page } = await openAt(1280, 800, '#preset=mirrored');
+  try {
+    await page.evaluate(() => window.demo.set({ material: { shininess: 8 } }));
+    await page.waitForFunction(() => /\(changed\)/.test(document.getElementById('step-counter').textContent));
+    assert.match(await page.$eval('#caption', (el) => el.textContent), /You changed this step/);
+    await page.click('#tour-reset');
+    await page.waitForFunction(() => !/\(changed\)/.test(document.getElementById('step-counter').textContent));
+    assert.equal((await page.evaluate(() => window.demo.get())).material.shininess, 64);
+  } finally {
+    await page.close();
+  }
+});
+
+/** The smallest computed font size of the visible text in the selector's elements, sub- and superscripts aside. */
+const smallestText = (page, selector) => page.$$eval(selector, (roots) => Math.min(...roots.flatMap((root) => [root, ...root.querySelectorAll('*')])
+  .filter((el) => !el.closest('sub, sup') && el.getClientRects().length
+    && Array.from(el.childNodes).some((n) => n.nodeType === 3 && n.textContent.trim()))
+  .map((el) => parseFloat(getComputedStyle(el).fontSize))));
+
+test('presentation mode: P enters it, the picture fills the height, the step, caption, equation and values read from the back; Esc leaves', async () => {
+  const { page } = await openAt(1920, 1080, '#preset=non-uniform-scale');
+  try {
+    await page.evaluate(() => document.activeElement?.blur());
+    await page.keyboard.press('p');
+    await page.waitForFunction(() => document.documentElement.classList.contains('presenting'));
+    await drawnAtSize(page);
+    assert.match(await page.evaluate(() => location.search), /present/);
+    const { boxes } = await measure(page, ['#view', '#caption', '#equation', '#step-values', '#controls']);
+    const [left, top, right, bottom] = boxes['#view'];
+    assert.ok(bottom - top >= 1000 && right - left >= 1000, `the picture is ${right - left}×${bottom - top}`);
+    for (const s of ['#view', '#caption', '#equation', '#step-values']) assert.ok(inView(boxes[s], 1920, 1080), `${s} at ${boxes[s]}`);
+    assert.equal(boxes['#controls'][3] - boxes['#controls'][1], 0, 'the controls are hidden');
+    const words = await smallestText(page, '#step-title, #caption, #step-values');
+    assert.ok(words >= 28, `the step's smallest text is ${words}px`);
+    // The equation's base size (KaTeX sets its sub- and superscripts smaller, as print does).
+    const formula = Math.min(...await page.$$eval('#equation .katex', (els) => els.map((el) => parseFloat(getComputedStyle(el).fontSize))));
+    assert.ok(formula >= 28, `the equation's type is ${formula}px`);
+    assert.match(await page.$eval('#step-values', (el) => el.textContent), /1\.5, 0\.6, 1/);
+    await page.keyboard.press('Escape');
+    await page.waitForFunction(() => !document.documentElement.classList.contains('presenting'));
+    assert.doesNotMatch(await page.evaluate(() => location.search), /present/);
+  } finally {
+    await page.close();
+  }
+});
+
+test('?present opens in presentation mode; at 200% zoom nothing is cut off: the words scroll in their column', async () => {
+  // Browser zoom at 200% on a 1920×1080 screen is a 960×540 window at a device pixel ratio of 2.
+  const { page } = await openAt(960, 540, '?present#preset=rotate-scale-rotate', { deviceScaleFactor: 2 });
+  try {
+    assert.ok(await page.evaluate(() => document.documentElement.classList.contains('presenting')));
+    const layout = await page.evaluate(() => {
+      const notes = document.querySelector('.notes');
+      return {
+        scrollWidth: document.documentElement.scrollWidth,
+        notes: [notes.scrollWidth, notes.clientWidth, notes.scrollHeight, notes.clientHeight, getComputedStyle(notes).overflowY],
+        eq: Array.from(document.querySelectorAll('#equation .eq-line'), (l) => l.scrollWidth <= l.clientWidth + 1),
+      };
+    });
+    assert.ok(layout.scrollWidth <= 960, `the page is ${layout.scrollWidth}px wide`);
+    const [sw, cw, sh, ch, overflow] = layout.notes;
+    assert.ok(sw <= cw, `the words are ${sw}px wide in a ${cw}px column`);
+    assert.ok(sh <= ch || overflow === 'auto', 'what does not fit scrolls');
+    assert.ok(layout.eq.every(Boolean), 'no equation line is cut');
+    const { boxes } = await measure(page, ['#view', '#caption']);
+    assert.ok(inView(boxes['#view'], 960, 540) && inView(boxes['#caption'], 960, 540));
+  } finally {
+    await page.close();
+  }
+});
