@@ -1,4 +1,5 @@
-// M = R1·S·R2 (singular value decomposition) of the model-view 3×3, and the matrices panel built on it.
+// M = R1·S·R2 of the model-view 3×3 (the sliders' factors, or the singular value decomposition), and the
+// matrices panel built on it.
 //
 // For a rotation R (det 1), (R⁻¹)ᵀ = (Rᵀ)ᵀ = R: rotations pass normals unchanged, N = R. For
 // M = R1·S·R2 with R1, R2 rotations and S diagonal, (M⁻¹)ᵀ = (R2ᵀ·S⁻¹·R1ᵀ)ᵀ = R1·S⁻¹·R2: the normal
@@ -112,22 +113,81 @@ export function svd3(m) {
 }
 
 /**
+ * The 24 rotations that permute and sign the axes (signed permutation matrices with det +1), column-major.
+ * @type {{matrix: number[], from: number[]}[]} from[j]: the axis whose scale lands on axis j
+ */
+const AXIS_ROTATIONS = [[0, 1, 2], [1, 2, 0], [2, 0, 1], [0, 2, 1], [2, 1, 0], [1, 0, 2]].flatMap((p, k) =>
+  [[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]].map((signs) => {
+    const matrix = new Array(9).fill(0);
+    // Column j of Q is ±e_{p[j]}; an odd permutation (k ≥ 3) takes one more sign flip to stay proper.
+    p.forEach((row, j) => { matrix[3 * j + row] = signs[j] * (k >= 3 && j === 0 ? -1 : 1); });
+    return { matrix, from: p };
+  }));
+
+/** Columns of M this close to orthogonal (cosine) are taken as M = R1·S with R2 = I. */
+const AXIS_ALIGNED = 1e-6;
+
+/**
+ * M = R1·S·R2 for a matrix the page did not build from one R·S·R₂: the SVD, with its factors ordered
+ * and signed to follow the object's own axes. Where the columns of M are already orthogonal (a turn
+ * times a scale along the object's axes, as the arm scene's stack makes), R2 = I and S holds their
+ * lengths in the object's axis order, the smallest one negative if M mirrors; otherwise svd3's
+ * R1·S·R2 turned by the axis rotation Q that brings R2 closest to I: (R1·Q)·(Qᵀ·S·Q)·(Qᵀ·R2).
+ * @param {ArrayLike<number>} M 9 numbers, column-major
+ * @param {{R1: Mat3, S: number[], R2: Mat3}} svd svd3(M)
+ * @returns {{R1: number[], S: number[], R2: number[]}}
+ */
+export function alignedSvd(M, svd) {
+  const columns = [0, 1, 2].map((c) => [M[3 * c], M[3 * c + 1], M[3 * c + 2]]);
+  const lengths = columns.map(norm);
+  const orthogonal = PAIRS.every(([p, q]) => Math.abs(dot(columns[p], columns[q])) <= AXIS_ALIGNED * lengths[p] * lengths[q]);
+  if (orthogonal && lengths.every((l) => l > 0)) {
+    const S = lengths.slice();
+    if (mat3.determinant(/** @type {Mat3} */ (/** @type {unknown} */ (M))) < 0) {
+      // The smallest length; of lengths equal but for rounding, the last one.
+      const min = Math.min(...lengths);
+      const smallest = [0, 1, 2].filter((i) => lengths[i] <= min * (1 + 1e-9)).at(-1);
+      S[smallest] = -S[smallest];
+    }
+    return { R1: columns.flatMap((col, c) => col.map((x) => x / S[c])), S, R2: [1, 0, 0, 0, 1, 0, 0, 0, 1] };
+  }
+  const { R1, S, R2 } = svd;
+  const closeness = (Q) => Q.reduce((sum, q, i) => sum + q * R2[i], 0); // trace(Qᵀ·R2)
+  const best = AXIS_ROTATIONS.reduce((a, b) => (closeness(b.matrix) > closeness(a.matrix) + 1e-12 ? b : a));
+  const Q = best.matrix;
+  return {
+    R1: Array.from(mat3.multiply(new Float64Array(9), R1, Q)),
+    S: best.from.map((i) => S[i]),
+    R2: Array.from(mat3.multiply(new Float64Array(9), mat3.transpose(new Float64Array(9), Q), R2)),
+  };
+}
+
+/** R1·diag(d)·R2 as a new matrix. */
+const sandwich = (R1, d, R2) => mat3.multiply(new Float64Array(9),
+  mat3.multiply(new Float64Array(9), R1, new Float64Array([d[0], 0, 0, 0, d[1], 0, 0, 0, d[2]])), R2);
+
+/**
  * Everything the matrices panel shows for a model-view matrix. M is its upper-left 3×3.
  *
  * "Singular" means σ_min ≤ 1e-12·σ_max, or det M exactly 0 in double precision (only for a degenerate
  * M or max|M| below about 1e-100), so that det, inverse and singular never disagree. A singular M has
- * no (M⁻¹)ᵀ worth showing, although normalMatrix() of normal-matrix.js is still defined at rank 2;
- * its own rank-≤-1 cut (largest cofactor ≤ 1e-14·max|M|², so σ2 ≤ 3e-14·σ1) lies inside this one:
- * whatever it replaces by the identity is singular here too.
+ * no (M⁻¹)ᵀ, although normalMatrix() of normal-matrix.js is still defined at rank 2, as
+ * cof(M) = R1·cof(S)·R2; its own rank-≤-1 cut (largest cofactor ≤ 1e-14·max|M|², so σ2 ≤ 3e-14·σ1)
+ * lies inside this one: whatever it replaces by the identity is singular here too.
  * @param {import('gl-matrix').ReadonlyMat4} mv 16 numbers, column-major mat4
+ * @param {{R1: ArrayLike<number>, S: number[], R2: ArrayLike<number>}|null} [built] M = R1·S·R2 as the
+ *   page built it (the sliders' factors), or null: then the factors are alignedSvd()'s
  * @returns {{M: Float64Array, det: number, inverse: Mat3|null, normalMatrix: Mat3|null,
- *   condition: number, svd: {R1: Mat3, S: number[], R2: Mat3}, normalFromSvd:
- *   Mat3|null, similarity: boolean, mirrored: boolean, singular: boolean} | null}
- *   inverse = M⁻¹, normalMatrix = (M⁻¹)ᵀ and normalFromSvd = R1·S⁻¹·R2 (equal to (M⁻¹)ᵀ) are null
- *   when M is singular; condition = σ_max/σ_min, Infinity when singular; mirrored = det M < 0 by the
- *   very formula of orientation(), which sets the front-face winding. null if M is not finite.
+ *   condition: number, svd: {R1: Mat3, S: number[], R2: Mat3},
+ *   factors: {R1: ArrayLike<number>, S: number[], R2: ArrayLike<number>, source: 'sliders'|'svd'},
+ *   normalFromFactors: Mat3|null, cofactorS: number[],
+ *   similarity: boolean, mirrored: boolean, singular: boolean} | null}
+ *   inverse = M⁻¹, normalMatrix = (M⁻¹)ᵀ and normalFromFactors = R1·S⁻¹·R2 (equal to (M⁻¹)ᵀ) are null
+ *   when M is singular; cofactorS = the diagonal of cof(S), so cof(M) = R1·cof(S)·R2; condition =
+ *   σ_max/σ_min, Infinity when singular; mirrored = det M < 0 by the very formula of orientation(),
+ *   which sets the front-face winding. null if M is not finite.
  */
-export function describeTransform(mv) {
+export function describeTransform(mv, built = null) {
   const M = new Float64Array(9);
   mat3.fromMat4(M, mv);
   const svd = svd3(M);
@@ -135,23 +195,23 @@ export function describeTransform(mv) {
   const det = mat3.determinant(M);
   const sMax = Math.abs(svd.S[0]), sMin = Math.abs(svd.S[2]);
   const singular = sMin <= SINGULAR_TOLERANCE * sMax || det === 0;
+  const factors = built ? { ...built, source: /** @type {const} */ ('sliders') } : { ...alignedSvd(M, svd), source: /** @type {const} */ ('svd') };
+  const [s1, s2, s3] = factors.S;
 
-  let inverse = null, normal = null, normalFromSvd = null;
+  let inverse = null, normal = null, normalFromFactors = null;
   if (!singular) {
     // M⁻¹ = (M/k)⁻¹/k: gl-matrix's 1/det would overflow or underflow long before M⁻¹ does.
     const k = Math.max(...Array.from(M, Math.abs));
     inverse = mat3.invert(new Float64Array(9), M.map((x) => x / k));
     mat3.multiplyScalar(inverse, inverse, 1 / k);
     normal = mat3.transpose(new Float64Array(9), inverse);
-    const [s1, s2, s3] = svd.S;
-    normalFromSvd = mat3.multiply(new Float64Array(9), svd.R1,
-      new Float64Array([1 / s1, 0, 0, 0, 1 / s2, 0, 0, 0, 1 / s3]));
-    mat3.multiply(normalFromSvd, normalFromSvd, svd.R2);
+    normalFromFactors = sandwich(factors.R1, [1 / s1, 1 / s2, 1 / s3], factors.R2);
   }
   return {
     M, det, inverse, normalMatrix: normal,
     condition: singular ? Infinity : sMax / sMin,
-    svd, normalFromSvd,
+    svd, factors, normalFromFactors,
+    cofactorS: [s2 * s3 + 0, s3 * s1 + 0, s1 * s2 + 0],
     similarity: isSimilarity(mv),
     mirrored: orientation(mv) < 0,
     singular,

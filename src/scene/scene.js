@@ -20,6 +20,15 @@ import { isSimilarity, normalMatrix, orientation, similarityNormalMatrix } from 
  * @property {number[]} correctNormalMatrix N = (M⁻¹)ᵀ up to a positive factor (see normal-matrix.js)
  * @property {number[]} naiveNormalMatrix M, the upper-left 3×3 of MV
  * @property {number} frontFace +1: counter-clockwise triangles face the viewer; -1: M mirrors, clockwise ones do
+ * @property {Factors|null} factors M = R1·S·R2 as the page built it from the sliders, or null where M is
+ *   a longer product (the arm scene)
+ *
+ * The factors of M = R1·S·R2 in the single-object scene, from the sliders' own numbers (float64): MV =
+ * V·T·Rx·Ry·Rz·S·R₂, and T does not touch the 3×3, so M = (V₃·Rx·Ry·Rz)·S·R₂.
+ * @typedef {object} Factors
+ * @property {number[]} R1 V₃·Rx·Ry·Rz, the camera's turn times the rotate sliders, 3×3 column-major
+ * @property {number[]} S the scale sliders, signs as set (the diagonal of S)
+ * @property {number[]} R2 R₂ = Rx·Ry·Rz of the preRotate sliders, 3×3 column-major
  *
  * One operation on the matrix stack, with the matrix it leaves on top.
  * @typedef {object} StackOperation
@@ -97,13 +106,38 @@ const f = (v) => String(Math.round(v * 1000) / 1000);
 const triple = (v) => v.map(f).join(', ');
 
 /**
+ * Rx·Ry·Rz for angles in degrees, the order the stack applies them in (float64).
+ * @param {number[]} degrees [x, y, z]
+ * @returns {number[]} 3×3, column-major
+ */
+function rotationXYZ(degrees) {
+  const m = mat4.identity(new Float64Array(16));
+  mat4.rotateX(m, m, degrees[0] * DEG);
+  mat4.rotateY(m, m, degrees[1] * DEG);
+  mat4.rotateZ(m, m, degrees[2] * DEG);
+  return Array.from(mat3.fromMat4(new Float64Array(9), m));
+}
+
+/**
+ * The single-object scene's M = R1·S·R2 from the sliders: R1 = V₃·Rx·Ry·Rz, S = scale, R2 = R₂.
+ * @param {import('gl-matrix').ReadonlyMat4} view V
+ * @param {State['transform']} transform
+ * @returns {Factors}
+ */
+export function sliderFactors(view, transform) {
+  const R1 = mat3.multiply(new Float64Array(9), mat3.fromMat4(new Float64Array(9), view), rotationXYZ(transform.rotate));
+  return { R1: Array.from(R1, (v) => v + 0), S: copy3(transform.scale), R2: rotationXYZ(transform.preRotate).map((v) => v + 0) };
+}
+
+/**
  * Places the scene's objects on a matrix stack, as the lecture's render() does: load V, then the
  * scene's transform T · Rx · Ry · Rz · S · R₂, then for the arm scene a base and an arm drawn between
  * push() and pop(). Every operation is recorded with the matrix it leaves on top of the stack.
  * @param {MatrixStack} ms
  * @param {import('gl-matrix').mat4} view V
  * @param {State} state a valid state
- * @returns {{objects: {name: string, mesh: MeshRef, modelView: Float32Array}[], operations: StackOperation[]}}
+ * @returns {{objects: {name: string, mesh: MeshRef, modelView: Float32Array, factors: Factors|null}[],
+ *   operations: StackOperation[]}}
  */
 export function placeObjects(ms, view, state) {
   /** @type {StackOperation[]} */
@@ -120,7 +154,7 @@ export function placeObjects(ms, view, state) {
   const pop = () => { ms.pop(); note('pop'); };
   const draw = (name, mesh) => {
     // The GPU draws with the float32 MV, so N is derived from exactly those numbers.
-    objects.push({ name, mesh: { kind: mesh.kind, segments: mesh.segments }, modelView: Float32Array.from(ms.current()) });
+    objects.push({ name, mesh: { kind: mesh.kind, segments: mesh.segments }, modelView: Float32Array.from(ms.current()), factors: null });
     note(`draw ${name} (${mesh.kind})`);
   };
   const { translate: t, rotate: r, scale: s, preRotate: r2 } = state.transform;
@@ -133,6 +167,7 @@ export function placeObjects(ms, view, state) {
 
   if (state.scene === 'single') {
     draw('object', state.mesh);
+    objects[0].factors = sliderFactors(view, state.transform);
     return { objects, operations };
   }
   // The arm: a flat base, and on top of it a joint that turns an arm (the scene's mesh, stretched).
@@ -233,7 +268,7 @@ export class SceneBuilder {
     return {
       view,
       operations,
-      objects: objects.map(({ name, mesh, modelView: mv }) => {
+      objects: objects.map(({ name, mesh, modelView: mv, factors }) => {
         // A similarity (rotation, translation, uniform scale, mirror) has N = M up to a positive factor.
         const similar = isSimilarity(mv);
         if (similar) this.stats.similarities++;
@@ -249,6 +284,7 @@ export class SceneBuilder {
           naiveNormalMatrix: naive,
           // +1: counter-clockwise triangles face the viewer; -1: M mirrors space, so clockwise ones do.
           frontFace: orientation(mv),
+          factors,
         };
       }),
     };

@@ -1,6 +1,7 @@
 // The read-only panels beside the canvas: the matrices of one object (MV, M, M⁻¹, N, det M, κ and
-// M = R1·S·R2 with N = R1·S⁻¹·R2), the matrix-stack operations that drew the frame, and the legend of
-// the normal-error view. Each is rebuilt from the scene the renderer drew, as text only.
+// M = R1·S·R2 from the sliders, or the SVD, with N = R1·S⁻¹·R2 or, for a singular M, the cofactor N),
+// the matrix-stack operations that drew the frame, and the legend of the normal-error view. Each is
+// rebuilt from the scene the renderer drew, as text only.
 import { h, symbol } from './dom.js';
 import { describeTransform } from '../math/decompose.js';
 import { NORMAL_ERROR_MAX_DEGREES, NORMAL_ERROR_RAMP, normalErrorColor } from '../lighting/normal-error.js';
@@ -76,39 +77,79 @@ export function createMatrixPanel(root) {
     picker.value = String(chosen);
     picker.parentElement.hidden = objects.length < 2;
     const object = objects[chosen];
-    const d = describeTransform(object.modelView);
+    const d = describeTransform(object.modelView, object.factors);
     if (!d) {
       body.replaceChildren(h('p', { class: 'warning' }, 'MV is not finite: there is nothing to decompose.'));
       return;
     }
-    const { R1, S, R2 } = d.svd;
-    const diag = (s) => [s[0], 0, 0, 0, s[1], 0, 0, 0, s[2]];
-    body.replaceChildren(
+    // replaceChildren() would print a null as the text "null": leave the missing parts out instead.
+    body.replaceChildren(...[
       h('div', { class: 'matrix-row' },
         figure(['MV (4×4)'], matrixTable(object.modelView, 4, 'model-view matrix')),
         figure([symbol('M'), ' = upper-left 3×3'], matrixTable(d.M, 3, 'M'))),
       h('p', { class: 'figures' },
         'det M = ', h('span', { id: 'det-m' }, formatNumber(d.det)),
         ', condition number κ = σ_max/σ_min = ', h('span', { id: 'condition' }, Number.isFinite(d.condition) ? formatNumber(d.condition) : '∞')),
-      d.singular
-        ? h('p', { class: 'warning', role: 'note' }, 'M is singular (det M = 0): M⁻¹ does not exist. The page uses the cofactor form sign(det M)·cof(M), which is (M⁻¹)ᵀ up to scale where M is invertible and keeps a flattened surface\'s one normal; an object squashed to a line gets the identity.')
-        : h('div', { class: 'matrix-row' },
-          figure(['M⁻¹'], matrixTable(d.inverse, 3, 'inverse of M')),
-          figure(['N = (M⁻¹)ᵀ'], matrixTable(d.normalMatrix, 3, 'normal matrix'))),
-      h('p', { class: 'figures' }, 'M = R1 · S · R2 (rotations R1, R2; scale S):'),
-      h('div', { class: 'matrix-row' },
-        figure(['R1'], matrixTable(R1, 3, 'R1')),
-        figure(['S'], matrixTable(diag(S), 3, 'S')),
-        figure(['R2'], matrixTable(R2, 3, 'R2'))),
-      d.singular ? null : h('p', { class: 'figures' }, 'N = R1 · S⁻¹ · R2 with S⁻¹ = diag(',
-        S.map((s) => formatNumber(1 / s)).join(', '), '): the same rotations, the scale inverted, and the same N as (M⁻¹)ᵀ above:'),
-      d.singular ? null : figure(['R1 · S⁻¹ · R2'], matrixTable(d.normalFromSvd, 3, 'R1 times S inverse times R2')),
-      ...notes(d, scene.view.normalMatrix));
+      d.singular ? null : h('div', { class: 'matrix-row' },
+        figure(['M⁻¹'], matrixTable(d.inverse, 3, 'inverse of M')),
+        figure(['N = (M⁻¹)ᵀ'], matrixTable(d.normalMatrix, 3, 'normal matrix'))),
+      ...factorsPart(d),
+      ...(d.singular ? singularPart(d, object.correctNormalMatrix) : derivationPart(d)),
+      ...notes(d, scene.view.normalMatrix),
+    ].filter(Boolean));
   }
-  // What the panel shows depends on the objects' names and MVs and on the normal-matrix mode only.
+  // What the panel shows depends on the objects' names, MVs and factors and on the normal-matrix mode only.
   const panel = lazyPanel(root, (scene) => JSON.stringify([chosen, scene.view.normalMatrix,
-    scene.objects.map((o) => [o.name, o.modelView])]), render);
+    scene.objects.map((o) => [o.name, o.modelView, o.factors])]), render);
   return { update: panel.update };
+}
+
+const diagonal = (s) => [s[0], 0, 0, 0, s[1], 0, 0, 0, s[2]];
+const diagText = (s) => `diag(${s.map(formatNumber).join(', ')})`;
+
+/** M = R1·S·R2: where the factors come from, and the three tables. */
+function factorsPart(d) {
+  const { R1, S, R2, source } = d.factors;
+  const where = source === 'sliders'
+    ? ['M = R1 · S · R2 as the page built it from the sliders: R1 = V·R, the camera\'s turn V times the rotate sliders R = Rx·Ry·Rz; S = ',
+      diagText(S), ', the scale sliders (signs as set); R2 = R₂, the preRotate sliders (Rx·Ry·Rz). The translation T does not enter M.']
+    : ['M = R1 · S · R2 by the singular value decomposition: here M is a longer product (the stack\'s own scales and turns), not one R·S·R₂ of the sliders. ',
+      'Its factors are ordered and signed to follow the object\'s own axes (R2 as close to the identity as the decomposition allows): S = ', diagText(S), '.'];
+  return [
+    h('p', { class: 'figures', id: 'factors-source' }, ...where),
+    h('div', { class: 'matrix-row' },
+      figure(['R1'], matrixTable(R1, 3, 'R1')),
+      figure(['S'], matrixTable(diagonal(S), 3, 'S')),
+      figure(['R2'], matrixTable(R2, 3, 'R2'))),
+  ];
+}
+
+/** The lecture's derivation of N from the factors, with the inverse's order right. */
+function derivationPart(d) {
+  return [
+    h('div', { class: 'derivation', id: 'derivation' },
+      h('p', { class: 'figures' }, 'N from the factors, with the inverse in the right order:'),
+      h('p', { class: 'figures' }, 'M = R1 · S · R2'),
+      h('p', { class: 'figures' }, 'M⁻¹ = R2⁻¹ · S⁻¹ · R1⁻¹ = R2ᵀ · S⁻¹ · R1ᵀ (the inverse of a product takes the factors in reverse order; a rotation\'s inverse is its transpose)'),
+      h('p', { class: 'figures' }, 'N = (M⁻¹)ᵀ = (R1ᵀ)ᵀ · (S⁻¹)ᵀ · (R2ᵀ)ᵀ = R1 · S⁻¹ · R2 (the transpose reverses the order again; S⁻¹ is diagonal, its own transpose)'),
+      h('p', { class: 'hint' }, 'The lecture\'s slide writes M⁻¹ = R1⁻¹S⁻¹R2⁻¹: the order is R2⁻¹S⁻¹R1⁻¹. Its final N = R1S⁻¹R2 is right.')),
+    h('p', { class: 'figures' }, `N = R1 · S⁻¹ · R2 with S⁻¹ = ${diagText(d.factors.S.map((s) => 1 / s))}: the same rotations, the scale inverted, and the same N as (M⁻¹)ᵀ above:`),
+    figure(['R1 · S⁻¹ · R2'], matrixTable(d.normalFromFactors, 3, 'R1 times S inverse times R2')),
+  ];
+}
+
+/** A singular M: no M⁻¹, but the cofactor N the renderer uses, and why it still works. */
+function singularPart(d, uploaded) {
+  const nonzero = [0, 1, 2].filter((i) => d.cofactorS[i] !== 0);
+  const rankTwo = nonzero.length > 0;
+  const onto = nonzero.length === 1 ? `a multiple of R1's ${['first', 'second', 'third'][nonzero[0]]} column` : 'nearly one direction';
+  const why = rankTwo
+    ? `The page uses N = sign(det M)·cof(M), the cofactor matrix (columns b×c, c×a, a×b of M = [a b c]): wherever M is invertible it is (M⁻¹)ᵀ·det M, a multiple that normalize() removes. Here cof(M) = R1·cof(S)·R2 with cof(S) = diag(s_y·s_z, s_z·s_x, s_x·s_y) = ${diagText(d.cofactorS)}: it sends every normal of the surface to ${onto}, the flattened surface's one normal, which lights it.`
+    : 'M squashes the object to a line or a point, which covers no pixels: cof(M) is zero as well, so the page uploads the identity as N.';
+  return [
+    h('p', { class: 'warning', role: 'note', id: 'singular-note' }, 'M is singular (det M = 0): M⁻¹ and S⁻¹ do not exist, so N = (M⁻¹)ᵀ cannot be formed. ', why),
+    figure([rankTwo ? 'N = sign(det M)·cof(M), as uploaded (largest entry 1)' : 'N, as uploaded (the identity)'], matrixTable(uploaded, 3, 'normal matrix')),
+  ];
 }
 
 function notes(d, mode) {

@@ -183,7 +183,7 @@ test('the matrices panel shows det M, κ and the decomposition; similarity, mirr
   const panel = () => page().$eval('#matrices', (el) => el.textContent);
   assert.equal(await page().$eval('#det-m', (el) => el.textContent), '0.900');
   assert.equal(await page().$eval('#condition', (el) => el.textContent), '2.500');
-  assert.match(await panel(), /S⁻¹ = diag\(0\.667, 1\.000, 1\.667\)/);
+  assert.match(await panel(), /S⁻¹ = diag\(0\.667, 1\.667, 1\.000\)/); // the sliders' order
   assert.doesNotMatch(await panel(), /similarity/i);
   await loadPreset('rotation-only');
   assert.match(await panel(), /A similarity/);

@@ -1,7 +1,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mat3, mat4, vec3 } from 'gl-matrix';
-import { svd3, describeTransform } from '../../src/math/decompose.js';
+import { alignedSvd, svd3, describeTransform } from '../../src/math/decompose.js';
 import { normalMatrix } from '../../src/math/normal-matrix.js';
 import { random } from '../support/random.js';
 
@@ -130,14 +130,14 @@ test('tiny and huge scales (1e-200 to 1e200), uniform and mixed, stay accurate a
   }
 });
 
-test('normalFromSvd = R1·S⁻¹·R2 equals gl-matrix\'s (M⁻¹)ᵀ for well-conditioned M', () => {
+test('normalFromFactors = R1·S⁻¹·R2 (of the SVD) equals gl-matrix\'s (M⁻¹)ᵀ for well-conditioned M', () => {
   const rand = random(7);
   for (let i = 0; i < 500; i++) {
     const { m } = randomKnown(rand, { mirror: i % 2 === 1, decades: 1 }); // condition ≤ 100
     const panel = describeTransform(modelView(m));
     const expected = mat3.transpose(f64(9), mat3.invert(f64(9), m));
     assert.equal(panel.singular, false);
-    assertClose(panel.normalFromSvd, expected, 1e-12 * maxAbs(expected), `#${i} normalFromSvd`);
+    assertClose(panel.normalFromFactors, expected, 1e-12 * maxAbs(expected), `#${i} normalFromFactors`);
     assertClose(panel.normalMatrix, expected, 1e-12 * maxAbs(expected), `#${i} normalMatrix`);
     assertClose(panel.inverse, mat3.invert(f64(9), m), 1e-12 * maxAbs(expected), `#${i} inverse`);
   }
@@ -148,7 +148,7 @@ test('a rotation is its own normal matrix: N = M, det 1, condition 1, a similari
   const panel = describeTransform(modelView(R));
   assertClose(panel.M, R, 0);
   assertClose(panel.normalMatrix, R, 1e-15);
-  assertClose(panel.normalFromSvd, R, 1e-15);
+  assertClose(panel.normalFromFactors, R, 1e-15);
   assertClose(panel.svd.S, [1, 1, 1], 1e-15);
   assert.ok(Math.abs(panel.det - 1) < 1e-15 && Math.abs(panel.condition - 1) < 1e-14);
   assert.deepEqual([panel.similarity, panel.mirrored, panel.singular], [true, false, false]);
@@ -171,8 +171,8 @@ test('describeTransform flags similarity, mirror and singular', () => {
 
   assert.equal(describeTransform(modelView(diag([1, 1, 1e-11]))).condition, 1e11);
   const flat = describeTransform(modelView(product(R, diag([1.5, 0.7, 0]))));
-  const { inverse, normalMatrix: N, normalFromSvd, condition } = flat;
-  assert.deepEqual([inverse, N, normalFromSvd, condition], [null, null, null, Infinity]);
+  const { inverse, normalMatrix: N, normalFromFactors, condition } = flat;
+  assert.deepEqual([inverse, N, normalFromFactors, condition], [null, null, null, Infinity]);
   // What normalMatrix() gives up on as rank ≤ 1 (the identity) is singular here too.
   for (const d of [[1, 0, 0], [1, 1e-15, 0], [1, 1e-15, 1e-15]]) {
     const mv = modelView(product(R, diag(d)));
@@ -190,4 +190,59 @@ test('non-finite input gives null without throwing; so does a singular value bey
   }
   assert.equal(svd3(f64(9).fill(1e308)), null);
   assert.ok(describeTransform(mat4.fromTranslation(f64(16), [NaN, 0, 0])), 'translation is not part of M');
+});
+
+/** A rotation by less than maxRadians about a random axis: close to the identity. */
+function smallRotation(rand, maxRadians) {
+  const axis = vec3.normalize([], [rand() - 0.5, rand() - 0.5, rand() - 0.5]);
+  return mat3.fromMat4(f64(9), mat4.fromRotation(f64(16), maxRadians * rand(), axis));
+}
+
+test('the SVD for a product the page did not build: ordered and signed to follow the object\'s own axes', () => {
+  const rand = random(10);
+  for (let i = 0; i < 200; i++) {
+    // Unsorted, distinct singular values; a mirror puts the minus on the smallest, as svd3 does.
+    const s = [[0.5, 2, 1], [3, 0.25, 1.5], [1, 1.8, 0.6]][i % 3].slice();
+    if (i % 2) s[s.indexOf(Math.min(...s))] *= -1;
+    const Ra = randomRotation(rand), Rb = smallRotation(rand, 0.6);
+    const m = product(Ra, diag(s), Rb);
+    const { R1, S, R2 } = alignedSvd(m, svd3(m));
+    assertClose(S, s, 1e-12, `#${i} S in the object's axis order, signed`);
+    assertClose(R2, Rb, 1e-12, `#${i} R2`);
+    assertClose(R1, Ra, 1e-12, `#${i} R1`);
+  }
+});
+
+test('a turn times a scale along the object\'s axes (the arm scene\'s stack) gives R2 = I and S in axis order', () => {
+  const rand = random(11);
+  for (const d of [[0.25, 0.8, 0.25], [0.9, 0.2, 0.9], [1, 1, 1], [0.25, 0.8, -0.25], [-2, 0.5, 0.5]]) {
+    const R = randomRotation(rand);
+    const m = product(R, diag(d));
+    const { R1, S, R2 } = alignedSvd(m, svd3(m));
+    // A mirror's minus lands on the smallest length, the last of equal ones.
+    const expected = d.map(Math.abs);
+    if (d.some((x) => x < 0)) expected[expected.lastIndexOf(Math.min(...expected))] *= -1;
+    assertClose(S, expected, 1e-12, `${d}: S`);
+    assertClose(R2, mat3.identity(f64(9)), 0, `${d}: R2`);
+    assertRotation(Float64Array.from(R1), `${d}: R1`);
+    assertClose(product(Float64Array.from(R1), diag(S)), m, 1e-12, `${d}: R1·S = M`);
+  }
+});
+
+test('describeTransform takes the sliders\' factors as given, and derives N = R1·S⁻¹·R2 and cof(S) from them', () => {
+  const rand = random(12);
+  const R1 = randomRotation(rand), R2 = randomRotation(rand);
+  const panel = describeTransform(modelView(product(R1, diag([2, -0.5, 1]), R2)), { R1, S: [2, -0.5, 1], R2 });
+  assert.equal(panel.factors.source, 'sliders');
+  assert.deepEqual(panel.factors.S, [2, -0.5, 1], 'the negative scale stays where it was set');
+  assertClose(panel.normalFromFactors, panel.normalMatrix, 1e-12, 'R1·S⁻¹·R2 = (M⁻¹)ᵀ');
+  assert.deepEqual(panel.cofactorS, [-0.5, 2, -1]);
+  const flat = describeTransform(modelView(product(R1, diag([1, 1, 0]), R2)), { R1, S: [1, 1, 0], R2 });
+  assert.deepEqual([flat.singular, flat.normalFromFactors, flat.cofactorS], [true, null, [0, 0, 1]]);
+  // cof(M) = R1·cof(S)·R2: the page's N is a multiple of it (sign(det M) of a rounded 0 may be either).
+  const N = normalMatrix(f64(9), modelView(product(R1, diag([1, 1, 0]), R2)));
+  const cof = product(R1, diag(flat.cofactorS), R2);
+  const k = (maxAbs(N) / maxAbs(cof)) * Math.sign(N[8] * cof[8]);
+  assertClose(N, cof.map((x) => x * k), 1e-12, 'N ∝ R1·cof(S)·R2');
+  assert.equal(describeTransform(modelView(R1)).factors.source, 'svd');
 });

@@ -4,6 +4,7 @@ import { mat3, mat4, vec3 } from 'gl-matrix';
 import { buildScene, CAMERA, SceneBuilder } from '../../src/scene/scene.js';
 import { presetState } from '../../src/scene/presets.js';
 import { validate } from '../../src/scene/state.js';
+import { random } from '../support/random.js';
 
 const near = (a, b, eps = 1e-6) => assert.ok(a.every((v, i) => Math.abs(v - b[i]) <= eps), `${a} != ${b}`);
 
@@ -132,6 +133,30 @@ test('the arm scene: the base\'s scale stays between its push and pop, the arm i
   assert.equal(popped.text, 'pop');
   near(popped.matrix, Array.from(root), 1e-6); // pop restored the matrix from before the base
   assert.equal(ops.at(-1).depth, 0, 'every push has its pop');
+});
+
+test('the scene records M = R1·S·R2 from the sliders: R1 = V·Rx·Ry·Rz, S the scale as set, R2 = R₂; none for the arm', () => {
+  const rand = random(5);
+  const angle = () => 720 * rand() - 360;
+  for (let i = 0; i < 50; i++) {
+    const scale = [0, 1, 2].map(() => 8 * rand() - 4);
+    const [rotate, preRotate] = [[angle(), angle(), angle()], [angle(), angle(), angle()]];
+    const transform = { translate: [rand(), rand(), rand()], rotate, scale, preRotate };
+    const { state } = validate({ transform, camera: { yaw: angle() / 2, pitch: angle() / 4 } });
+    const object = buildScene(state, [64, 64]).objects[0];
+    const { R1, S, R2 } = object.factors;
+    assert.deepEqual(S, scale, 'a negative scale stays negative in S');
+    const product = mat3.multiply([], mat3.multiply([], R1, [S[0], 0, 0, 0, S[1], 0, 0, 0, S[2]]), R2);
+    near(product, object.naiveNormalMatrix, 1e-5 * Math.max(1, ...scale.map(Math.abs)));
+    for (const R of [R1, R2]) {
+      near(mat3.multiply([], R, mat3.transpose([], R)), [1, 0, 0, 0, 1, 0, 0, 0, 1], 1e-12);
+      assert.ok(Math.abs(mat3.determinant(R) - 1) < 1e-12, 'a rotation');
+    }
+  }
+  const identity = buildScene(presetState('lecture'), [64, 64]).objects[0].factors;
+  assert.deepEqual(identity, { R1: [1, 0, 0, 0, 1, 0, 0, 0, 1], S: [1, 1, 1], R2: [1, 0, 0, 0, 1, 0, 0, 0, 1] });
+  const arm = buildScene(presetState('matrix-stack'), [64, 64]);
+  assert.deepEqual(arm.objects.map((o) => o.factors), [null, null], 'the arm scene\'s M is a longer product');
 });
 
 test('the scene builder recomputes MV and N for a new camera, scene or mode, and not for a new colour', () => {
