@@ -10,6 +10,17 @@ const pEye = '\\mathbf{p}_{\\text{eye}}';
  * One piece of the equation: a formula (KaTeX source and the plain text shown if KaTeX throws), or
  * words between formulas, which wrap like text (`*x*` is a symbol).
  * @typedef {{tex?: string, text?: string, words?: string, term?: string}} Piece
+ *
+ * What the page draws, as far as the equation's text depends on it.
+ * @typedef {{specularModel: 'blinn'|'phong', normalMatrix: 'correct'|'naive'|'object',
+ *   shading: 'fragment'|'vertex', output: 'shaded'|'normal-error'}} Mode
+ *
+ * One line: its formulas; `term` if it is a lighting term's line (marked on or off); `lighting` if it
+ * belongs to the lighting equation (dimmed in the error view, which evaluates none of it); `when`,
+ * the modes it is shown in (every key it names must match; none: always); `badge`, a word shown on it;
+ * `warn`, a choice the page makes wrong on purpose.
+ * @typedef {{formulas: Piece[], term?: string, lighting?: boolean, when?: Partial<Mode>, badge?: string,
+ *   warn?: boolean}} Line
  */
 /** @type {(tex: string, text: string) => Piece} */
 const f = (tex, text) => ({ tex, text });
@@ -29,33 +40,82 @@ export const TOTAL = [
 
 const GATE = '{[\\hat{l}_i \\cdot \\hat{n} > 0]}\\,\\allowbreak';
 const TAIL = '\\,\\allowbreak l_{s,i}\\, m_s';
+const nObject = '\\mathbf{n}_{\\text{object}}';
+const UPPER_LEFT = f('M = \\text{upper-left } 3 \\times 3 \\text{ of } MV', 'M = upper-left 3×3 of MV');
 
 // The other lines; a line wraps between its formulas on a narrow screen.
+/** @type {Line[]} */
 export const LINES = [
-  { term: 'ambient', formulas: [f('I_a = g_a + \\sum\\nolimits_i l_{a,i}\\, m_a', 'I_a = g_a + Σ_i l_{a,i} m_a')] },
-  { term: 'diffuse', formulas: [f('I_d = \\sum\\nolimits_i {\\max(\\hat{l}_i \\cdot \\hat{n},\\, 0)}\\,\\allowbreak l_{d,i}\\, m_d',
+  // The error view: what its picture shows, above the lighting it does not evaluate.
+  { when: { output: 'normal-error' }, badge: 'error view', formulas: [
+    f('\\theta = \\arccos(\\hat{n}_{\\text{used}} \\cdot \\hat{n}_{\\text{correct}})', 'θ = arccos(n̂_used · n̂_correct)'),
+    words('at every pixel, between the normal the page would light with (*n̂* below) and the correct *N* n, both interpolated across the triangle (computed as atan2(|a×b|, a·b), exact near 0°), mapped to the colour ramp from 0° to 90°: the picture is an angle, not lighting.'),
+  ] },
+  { term: 'ambient', lighting: true, formulas: [f('I_a = g_a + \\sum\\nolimits_i l_{a,i}\\, m_a', 'I_a = g_a + Σ_i l_{a,i} m_a')] },
+  { term: 'diffuse', lighting: true, formulas: [f('I_d = \\sum\\nolimits_i {\\max(\\hat{l}_i \\cdot \\hat{n},\\, 0)}\\,\\allowbreak l_{d,i}\\, m_d',
     'I_d = Σ_i max(l̂_i·n̂, 0) l_{d,i} m_d')] },
-  { term: 'specular', model: 'blinn', formulas: [
+  { term: 'specular', lighting: true, when: { specularModel: 'blinn' }, formulas: [
     f(`I_s = \\sum\\nolimits_i ${GATE} {\\max(\\hat{h}_i \\cdot \\hat{n},\\, 0)^s} ${TAIL},`,
       'I_s = Σ_i [l̂_i·n̂ > 0] max(ĥ_i·n̂, 0)^s l_{s,i} m_s,'),
     f(`\\hat{h}_i = ${normalize('\\hat{l}_i + \\hat{v}')}`, 'ĥ_i = normalize(l̂_i + v̂)'),
   ] },
-  { term: 'specular', model: 'phong', formulas: [
+  { term: 'specular', lighting: true, when: { specularModel: 'phong' }, formulas: [
     f(`I_s = \\sum\\nolimits_i ${GATE} {\\max(\\hat{r}_i \\cdot \\hat{v},\\, 0)^s} ${TAIL},`,
       'I_s = Σ_i [l̂_i·n̂ > 0] max(r̂_i·v̂, 0)^s l_{s,i} m_s,'),
     f('\\hat{r}_i = 2(\\hat{n} \\cdot \\hat{l}_i)\\,\\hat{n} - \\hat{l}_i', 'r̂_i = 2(n̂·l̂_i)n̂ − l̂_i'),
   ] },
-  { formulas: [
+  { lighting: true, formulas: [
     f(`\\hat{v} = ${normalize(`-${pEye}`)},`, 'v̂ = normalize(−p_eye),'),
     f(`\\hat{l}_i = ${normalize(`\\mathbf{p}_{\\text{light},i} - ${pEye}`)}`, 'l̂_i = normalize(p_{light,i} − p_eye)'),
     words('for a point light, or the unit direction toward light *i* for a directional one'),
   ] },
-  { formulas: [
-    f(`\\hat{n} = ${normalize('N\\, \\mathbf{n}_{\\text{object}}')},`, 'n̂ = normalize(N n_object),'),
+  // The normal the page actually uses (view.normalMatrix).
+  { when: { normalMatrix: 'correct' }, formulas: [
+    f(`\\hat{n} = ${normalize(`N\\, ${nObject}`)},`, 'n̂ = normalize(N n_object),'),
     f('N = (M^{-1})^{\\mathsf{T}},', 'N = (M⁻¹)ᵀ,'),
-    f('M = \\text{upper-left } 3 \\times 3 \\text{ of } MV', 'M = upper-left 3×3 of MV'),
+    UPPER_LEFT,
+  ] },
+  { when: { normalMatrix: 'naive' }, badge: 'wrong', warn: true, formulas: [
+    f(`\\hat{n} = ${normalize(`M\\, ${nObject}`)},`, 'n̂ = normalize(M n_object),'),
+    UPPER_LEFT,
+    words('the naive choice: wrong for a non-uniform scale, which tilts *M* n away from the surface\'s normal; the right matrix is *N* = (*M*⁻¹)ᵀ'),
+  ] },
+  { when: { normalMatrix: 'object' }, badge: 'untransformed', warn: true, formulas: [
+    f(`\\hat{n} = ${normalize(nObject)}`, 'n̂ = normalize(n_object)'),
+    words('the object-space normal as it is, whatever *MV* turns or scales: the lighting does not follow the object'),
+  ] },
+  // Where the equation is evaluated (shading); the error view has its own line.
+  { when: { shading: 'fragment', output: 'shaded' }, formulas: [
+    words('Evaluated per fragment (Phong shading): the eye-space position and the normal are interpolated across each triangle, *n̂* is normalized again, and *I* is computed at every pixel.'),
+  ] },
+  { when: { shading: 'vertex', output: 'shaded' }, formulas: [
+    words('Evaluated per vertex (Gouraud shading): *I* is computed at each vertex and the colours are interpolated across each triangle, so a highlight between vertices is smeared or lost.'),
   ] },
 ];
+
+/**
+ * The mode of a state (or a scene): the four choices the equation's text follows.
+ * @param {{specularModel: Mode['specularModel'], shading: Mode['shading'],
+ *   view: {normalMatrix: Mode['normalMatrix'], output: Mode['output']}}} state
+ * @returns {Mode}
+ */
+export function modeOf(state) {
+  return {
+    specularModel: state.specularModel === 'phong' ? 'phong' : 'blinn',
+    normalMatrix: state.view.normalMatrix,
+    shading: state.shading,
+    output: state.view.output,
+  };
+}
+
+/**
+ * Whether a line is shown in a mode: every key of its `when` matches.
+ * @param {Line} line
+ * @param {Mode} mode
+ */
+export function shows(line, mode) {
+  return Object.entries(line.when ?? {}).every(([key, value]) => mode[key] === value);
+}
 
 /** Every KaTeX source of the equation, in order. */
 export const ALL_TEX = [...TOTAL, ...LINES.flatMap((line) => line.formulas)].filter((piece) => piece.tex).map((piece) => piece.tex);

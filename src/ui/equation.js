@@ -9,7 +9,7 @@ import typeset from 'virtual:typeset-equation';
 import 'katex/dist/katex.min.css';
 import './equation.css';
 import { h } from './dom.js';
-import { LINES, TERMS, TOTAL } from './equation-source.js';
+import { LINES, modeOf, shows, TERMS, TOTAL } from './equation-source.js';
 
 /**
  * A span holding one typeset formula (or its plain text where KaTeX failed), or words.
@@ -34,14 +34,14 @@ function piece({ tex, text, words }) {
 /**
  * Renders the lighting equation into `container` (emptied first).
  * @param {HTMLElement} container
- * @returns {{update: (state: {terms: {ambient: boolean, diffuse: boolean, specular: boolean},
- *   specularModel: 'blinn'|'phong'}) => void}}
+ * @returns {{update: (state: Parameters<typeof modeOf>[0] & {terms: {ambient: boolean, diffuse: boolean,
+ *   specular: boolean}}) => void}}
  */
 export function createEquation(container) {
   /** Wrappers to mark on or off, each with the "off" text it shows or hides, by term. */
   const marked = Object.fromEntries(TERMS.map((t) => [t, []]));
-  /** Specular lines, by model. */
-  const models = {};
+  /** The lines shown only in some modes. */
+  const conditional = [];
 
   const mark = (wrapper, term, offText) => {
     const off = h('span', { class: offText === 'off' ? 'eq-badge' : 'eq-sr', hidden: true }, offText);
@@ -53,35 +53,55 @@ export function createEquation(container) {
   const total = h('div', { class: 'eq-line eq-total' }, ...TOTAL.map((part) => (part.term
     ? mark(h('span', { class: 'eq-term' }, piece(part)), part.term, ' (off)')
     : piece(part))));
-  const lines = LINES.map(({ term, model, formulas }) => {
-    const line = h('div', { class: term ? 'eq-line eq-term' : 'eq-line' }, ...formulas.map(piece));
-    if (model) models[model] = line;
-    return term ? mark(line, term, 'off') : line;
+  const lines = LINES.map((line) => {
+    const { term, when, badge, warn, formulas } = line;
+    const el = h('div', { class: `eq-line${term ? ' eq-term' : ''}${warn ? ' eq-wrong' : ''}` },
+      ...formulas.map(piece), badge ? h('span', { class: 'eq-badge' }, badge) : null);
+    if (when) conditional.push({ line, el });
+    return term ? mark(el, term, 'off') : el;
   });
-  container.replaceChildren(h('div', { class: 'eq' }, total, ...lines));
+  // The error view evaluates none of the lighting equation: it is dimmed, and says so.
+  const idleNote = h('p', { class: 'eq-idle-note', hidden: true },
+    'Not evaluated in the normal-error view: the picture shows the angle θ above, not the lighting.');
+  // In source order, with the lighting lines (and the top line) in one block where the first of them stands.
+  const first = LINES.findIndex((line) => line.lighting);
+  const lighting = h('div', { class: 'eq-lighting' }, idleNote, total, ...lines.filter((_, i) => LINES[i].lighting));
+  container.replaceChildren(h('div', { class: 'eq' }, ...lines.slice(0, first), lighting,
+    ...lines.filter((_, i) => i > first && !LINES[i].lighting)));
 
-  /** @type {{ambient?: boolean, diffuse?: boolean, specular?: boolean, model?: string}} */
+  /** @type {{ambient?: boolean, diffuse?: boolean, specular?: boolean, idle?: boolean, mode?: string}} */
   let shown = {};
   const equation = {
-    /** Marks each term on or off and shows the chosen specular model's line; touches only what changed. */
-    update({ terms, specularModel }) {
-      /** @type {{ambient?: boolean, diffuse?: boolean, specular?: boolean, model?: string}} */
-      const next = Object.fromEntries(TERMS.map((t) => [t, Boolean(terms?.[t])]));
-      next.model = specularModel === 'phong' ? 'phong' : 'blinn';
+    /**
+     * Marks each term on or off (and none highlighted in the error view) and shows the lines of the
+     * page's mode: the specular model, the normal used, per fragment or per vertex, the error view.
+     * Touches only what changed.
+     */
+    update(state) {
+      const mode = modeOf(state);
+      /** @type {{ambient?: boolean, diffuse?: boolean, specular?: boolean, idle?: boolean, mode?: string}} */
+      const next = Object.fromEntries(TERMS.map((t) => [t, Boolean(state.terms?.[t])]));
+      next.idle = mode.output === 'normal-error';
+      next.mode = JSON.stringify(mode);
       for (const term of TERMS) {
-        if (shown[term] === next[term]) continue;
+        if (shown[term] === next[term] && shown.idle === next.idle) continue;
         for (const { wrapper, off } of marked[term]) {
-          wrapper.classList.toggle('eq-on', next[term]);
+          wrapper.classList.toggle('eq-on', next[term] && !next.idle);
           wrapper.classList.toggle('eq-disabled', !next[term]);
           off.hidden = next[term];
         }
       }
-      if (shown.model !== next.model) {
-        for (const [model, line] of Object.entries(models)) line.hidden = model !== next.model;
+      if (shown.idle !== next.idle) {
+        lighting.classList.toggle('eq-idle', next.idle);
+        idleNote.hidden = !next.idle;
+      }
+      if (shown.mode !== next.mode) {
+        for (const { line, el } of conditional) el.hidden = !shows(line, mode);
       }
       shown = next;
     },
   };
-  equation.update({ terms: { ambient: true, diffuse: true, specular: true }, specularModel: 'blinn' });
+  equation.update({ terms: { ambient: true, diffuse: true, specular: true }, specularModel: 'blinn', shading: 'fragment',
+    view: { normalMatrix: 'correct', output: 'shaded' } });
   return equation;
 }
