@@ -3,14 +3,15 @@
 
 /**
  * @typedef {object} Mesh
- * @property {string} kind 'sphere' | 'cube' | 'torus'
- * @property {number} segments the segment count it was built with (the cube ignores it)
+ * @property {string} kind one of MESH_KINDS
+ * @property {number} segments the segment count it was built with (the cube and the letter ignore it)
  * @property {Float32Array} positions xyz per vertex, object space
  * @property {Float32Array} normals unit xyz per vertex, object space
  * @property {Uint16Array|Uint32Array} indices three per triangle
  */
 
-export const MESH_KINDS = ['sphere', 'cube', 'torus'];
+// 'letter-f' is a block letter F: unlike the others it has no mirror symmetry, so a mirror shows.
+export const MESH_KINDS = ['sphere', 'cube', 'torus', 'letter-f'];
 
 /**
  * Which mesh a scene object draws: the kind and the segment count it is built with.
@@ -31,6 +32,28 @@ export const SPHERE_RADIUS = 1;
 export const CUBE_HALF_SIZE = 0.7;
 export const TORUS_MAJOR_RADIUS = 0.7;
 export const TORUS_MINOR_RADIUS = 0.3;
+/** The letter F's grid unit and half depth: 3 × 5 units, centred, so every corner is within 1 of the origin. */
+export const LETTER_UNIT = 0.32;
+export const LETTER_HALF_DEPTH = 0.25;
+
+/**
+ * Half the size of each mesh's axis-aligned bounding box in object space (any segment count): every
+ * vertex lies within ±extent on each axis.
+ * @param {string} kind one of MESH_KINDS
+ * @returns {[number, number, number]}
+ */
+export function meshExtent(kind) {
+  switch (kind) {
+    case 'sphere': return [SPHERE_RADIUS, SPHERE_RADIUS, SPHERE_RADIUS];
+    case 'cube': return [CUBE_HALF_SIZE, CUBE_HALF_SIZE, CUBE_HALF_SIZE];
+    case 'torus': {
+      const r = TORUS_MAJOR_RADIUS + TORUS_MINOR_RADIUS;
+      return [r, r, TORUS_MINOR_RADIUS];
+    }
+    case 'letter-f': return [1.5 * LETTER_UNIT, 2.5 * LETTER_UNIT, LETTER_HALF_DEPTH];
+    default: throw new Error(`meshExtent(): unknown mesh kind '${kind}'`);
+  }
+}
 
 /**
  * @param {string} kind one of MESH_KINDS
@@ -42,6 +65,7 @@ export function createMesh(kind, segments) {
     case 'sphere': return sphere(segments);
     case 'cube': return cube(segments);
     case 'torus': return torus(segments);
+    case 'letter-f': return letterF(segments);
     default: throw new Error(`createMesh(): unknown mesh kind '${kind}'`);
   }
 }
@@ -79,10 +103,23 @@ function grid(kind, segments, rows, cols, surface, skipTriangle) {
   return { kind, segments, positions, normals, indices: indexArray(count, indices) };
 }
 
+/**
+ * A radius the UV sphere's triangles all lie outside of: each is within half its cell's diagonal
+ * (π/rows by 2π/segments of arc) of its vertices on the unit sphere. (tests/unit/meshes.test.js checks it.)
+ * @param {number} segments
+ */
+export function sphereInnerRadius(segments) {
+  const rows = sphereRows(segments);
+  // Less 1e-6 for the float32 positions.
+  return SPHERE_RADIUS * Math.cos(Math.hypot(Math.PI / rows, (2 * Math.PI) / segments) / 2) - 1e-6;
+}
+
+const sphereRows = (segments) => Math.max(2, Math.round(segments / 2));
+
 /** UV sphere: φ around the y axis (φ = 0 faces +z), θ from the north pole (+y) to the south pole. */
 function sphere(segments) {
   const cols = segments;
-  const rows = Math.max(2, Math.round(segments / 2));
+  const rows = sphereRows(segments);
   return grid('sphere', segments, rows, cols, (u, v, p, n) => {
     const theta = u * Math.PI;
     const phi = v * 2 * Math.PI;
@@ -140,4 +177,47 @@ function cube(segments) {
     indices.push(b, b + 1, b + 2, b, b + 2, b + 3);
   });
   return { kind: 'cube', segments, positions, normals, indices: indexArray(24, indices) };
+}
+
+// The letter F on a 3 × 5 grid, counter-clockwise seen from +z, and its front triangles: only outline
+// vertices (no T-junctions), so the extruded solid is closed edge for edge.
+const LETTER_F_OUTLINE = [[0, 0], [1, 0], [1, 2], [2.5, 2], [2.5, 3], [1, 3], [1, 4], [3, 4], [3, 5], [0, 5]];
+const LETTER_F_TRIANGLES = [[0, 1, 2], [0, 2, 5], [0, 5, 6], [0, 6, 9], [2, 3, 4], [2, 4, 5], [6, 7, 8], [6, 8, 9]];
+
+/**
+ * A block letter F extruded along z, with flat normals: its front (+z) and back faces, and one
+ * rectangle per outline edge, each with its own four vertices and outward normal.
+ */
+function letterF(segments) {
+  const positions = [];
+  const normals = [];
+  const indices = [];
+  const u = LETTER_UNIT;
+  const d = LETTER_HALF_DEPTH;
+  /** @type {(q: number[], z: number) => number[]} */
+  const at = (q, z) => [(q[0] - 1.5) * u, (q[1] - 2.5) * u, z];
+  const vertex = (p, n) => { positions.push(...p); normals.push(...n); return positions.length / 3 - 1; };
+  for (const [z, sign] of [[d, 1], [-d, -1]]) {
+    const first = positions.length / 3;
+    for (const q of LETTER_F_OUTLINE) vertex(at(q, z), [0, 0, sign]);
+    // The back face is the front seen from behind: the same triangles wound the other way.
+    for (const [a, b, c] of LETTER_F_TRIANGLES) indices.push(first + a, first + (sign > 0 ? b : c), first + (sign > 0 ? c : b));
+  }
+  LETTER_F_OUTLINE.forEach((a, i) => {
+    const b = LETTER_F_OUTLINE[(i + 1) % LETTER_F_OUTLINE.length];
+    // Outward is to the right of a counter-clockwise edge: (dy, -dx), a unit vector on this grid.
+    const dx = Math.sign(b[0] - a[0]);
+    const dy = Math.sign(b[1] - a[1]);
+    const n = [dy, -dx, 0];
+    const k = vertex(at(a, -d), n);
+    vertex(at(b, -d), n); vertex(at(b, d), n); vertex(at(a, d), n);
+    indices.push(k, k + 1, k + 2, k, k + 2, k + 3);
+  });
+  return {
+    kind: 'letter-f',
+    segments,
+    positions: new Float32Array(positions),
+    normals: new Float32Array(normals),
+    indices: indexArray(positions.length / 3, indices),
+  };
 }

@@ -38,6 +38,25 @@ for (const name of Object.keys(PRESETS)) {
   });
 }
 
+// The letter F, the one mesh without a mirror symmetry, in every shading mode, plain and mirrored, lit
+// from the side by a point light so each face gets its own shade, and in the error view.
+const LETTER_STATES = {
+  'per-fragment': { shading: 'fragment' },
+  'per-vertex': { shading: 'vertex' },
+  'mirrored in y, per-vertex': { shading: 'vertex', transform: { scale: [1, -1, 1] } },
+  'the naive M in the error view': { transform: { scale: [1.4, 0.7, 1] }, view: { normalMatrix: 'naive', output: 'normal-error' } },
+};
+for (const [name, patch] of Object.entries(LETTER_STATES)) {
+  test(`the letter F, ${name}: the GPU matches the float64 reference`, async () => {
+    const base = { mesh: { kind: 'letter-f' }, transform: { rotate: [-20, 35, 10] }, lights: [{ type: 'point', position: [2, 1.5, 2] }] };
+    const { state, messages } = validate({ ...patch, transform: { ...base.transform, ...patch.transform } }, validate(base).state);
+    assert.deepEqual(messages, []);
+    const result = await measureState(large, `accuracy-letter-${name.replace(/\W+/g, '-')}`, state);
+    assert.ok(result.ok, `${name}: ${describeResult(result)}`);
+    assert.deepEqual(large.errors, []);
+  });
+}
+
 test(`${RANDOM_STATES} seeded random scenes: the GPU matches the float64 reference`, async () => {
   const failures = [];
   const rows = [];

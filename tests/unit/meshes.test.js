@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { createMesh, MESH_KINDS } from '../../src/scene/meshes.js';
+import { createMesh, MESH_KINDS, meshExtent, sphereInnerRadius } from '../../src/scene/meshes.js';
 
 const CASES = MESH_KINDS.flatMap((kind) => [3, 8, 64, 300].map((segments) => ({ kind, segments })));
 
@@ -64,8 +64,61 @@ test('the sphere\'s normals are its positions (radius 1) and indices fit their t
   assert.ok(big.indices.reduce((a, b) => Math.max(a, b)) < big.positions.length / 3);
 });
 
-test('the segment count sets the tessellation; the cube keeps its 12 triangles', () => {
+test('the segment count sets the tessellation; the cube keeps its 12 triangles, the letter F its 36', () => {
   assert.ok(createMesh('sphere', 128).indices.length > createMesh('sphere', 16).indices.length);
   assert.equal(createMesh('cube', 64).indices.length, 36);
+  assert.deepEqual([3, 64].map((n) => createMesh('letter-f', n).indices.length), [108, 108], '8 + 8 cap triangles, 10 sides of 2');
   assert.throws(() => createMesh('teapot', 8), /unknown mesh kind/);
+});
+
+test('every mesh fits its meshExtent box and touches each of its faces', () => {
+  for (const { kind, segments } of CASES) {
+    const { positions } = createMesh(kind, segments);
+    const extent = meshExtent(kind);
+    for (let axis = 0; axis < 3; axis++) {
+      let max = 0;
+      for (let i = axis; i < positions.length; i += 3) max = Math.max(max, Math.abs(positions[i]));
+      assert.ok(max <= extent[axis] * (1 + 1e-6), `${kind}/${segments} axis ${axis}: ${max} > ${extent[axis]}`);
+      // The sphere's coarsest grids miss its equator's extremes; the box is still a bound.
+      if (kind !== 'sphere' && kind !== 'torus') assert.ok(max >= extent[axis] * (1 - 1e-6), `${kind} axis ${axis}: ${max} < ${extent[axis]}`);
+    }
+  }
+  assert.throws(() => meshExtent('teapot'), /unknown mesh kind/);
+});
+
+test('the letter F has no mirror symmetry: mirrored in x or in y it is a different solid (a cube is not)', () => {
+  const key = (p) => p.map((v) => Math.round(v * 1e5) + 0).join(',');
+  const pointSet = (positions) => new Set(Array.from({ length: positions.length / 3 }, (_, i) => key(vertex(positions, i))));
+  // Centred on its box, the letter's mirror images in x and in y land on points it does not have.
+  const mirrors = (kind, axis) => {
+    const { positions } = createMesh(kind, 8);
+    const points = pointSet(positions);
+    const flipped = positions.map((v, i) => (i % 3 === axis ? -v : v));
+    return [...pointSet(flipped)].every((p) => points.has(p));
+  };
+  assert.deepEqual([0, 1].map((axis) => mirrors('letter-f', axis)), [false, false]);
+  assert.deepEqual([0, 1, 2].map((axis) => mirrors('cube', axis)), [true, true, true]);
+  // Its front face (+z) is the F's area: 5 + 2 + 1.5 grid squares of LETTER_UNIT².
+  const { positions, normals, indices } = createMesh('letter-f', 8);
+  let front = 0;
+  for (let t = 0; t < indices.length; t += 3) {
+    if (normals[3 * indices[t] + 2] !== 1) continue;
+    const [a, b, c] = [indices[t], indices[t + 1], indices[t + 2]].map((i) => vertex(positions, i));
+    front += cross(sub(b, a), sub(c, a))[2] / 2;
+  }
+  assert.ok(Math.abs(front - 8.5 * 0.32 ** 2) < 1e-6, `front area ${front}`);
+});
+
+test('every triangle of the sphere lies outside its sphereInnerRadius, and only just', () => {
+  for (const segments of [3, 4, 5, 6, 7, 8, 12, 13, 16, 24, 64, 127, 300]) {
+    const { positions, indices } = createMesh('sphere', segments);
+    let nearest = Infinity;
+    for (let t = 0; t < indices.length; t += 3) {
+      const [a, b, c] = [indices[t], indices[t + 1], indices[t + 2]].map((i) => vertex(positions, i));
+      const n = cross(sub(b, a), sub(c, a));
+      nearest = Math.min(nearest, dot(n, a) / Math.hypot(...n)); // the plane's distance from the centre
+    }
+    const inner = sphereInnerRadius(segments);
+    assert.ok(inner <= nearest && inner > nearest - 0.2, `${segments} segments: inner radius ${inner}, nearest plane ${nearest}`);
+  }
 });
