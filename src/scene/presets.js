@@ -25,8 +25,8 @@ export const PRESETS = {
     patch: { terms: { diffuse: false, specular: false }, globalAmbient: white(0.1), lights: [{ ambient: white(0.5) }] },
   },
   mirrored: {
-    caption: 'Scale x = −1 mirrors the cube: det M < 0, so N keeps its sign and the front faces are flipped.',
-    patch: { mesh: { kind: 'cube' }, transform: { rotate: [25, 35, 0], scale: [-1, 1, 1] } },
+    caption: 'Scale x = −1 mirrors the letter F: it reads backwards. det M < 0, and N keeps that sign, so the lighting is still right (the faces toward the light, upper right, are lit); the mirror turns the triangles\' winding round, so the front faces are the clockwise ones.',
+    patch: { mesh: { kind: 'letter-f' }, transform: { rotate: [-15, 30, 0], scale: [-1, 1, 1] } },
   },
   flattened: {
     caption: 'Scale z = 0 flattens the sphere to a disc: M has no inverse, yet N (the cofactor form) still gives the disc its one normal, lit here by a point light above it.',
@@ -53,6 +53,9 @@ export const PRESETS = {
 
 // The lecture's points, one preset each (README.md lists them with their links).
 const STRETCH = { rotate: [0, 0, 30], scale: [1.5, 0.6, 1] };
+// The similarities are lit with the naive M, which is right for them; the error view is one toggle away.
+const NAIVE = { normalMatrix: 'naive' };
+const ONE_TOGGLE = ' Switch "picture" to "normal error" in the controls: 0° (dark blue) everywhere.';
 Object.assign(PRESETS, {
   'diffuse-only': {
     caption: 'Only I_d = Σ max(l̂·n̂, 0)·l_d·m_d: the diffuse term alone, brightest where the surface faces the light and black where it turns away.',
@@ -71,16 +74,16 @@ Object.assign(PRESETS, {
     patch: { transform: STRETCH, mesh: { segments: 16 }, view: { normals: true } },
   },
   'translation-only': {
-    caption: 'Translation does not affect normals: the model transform here only moves the sphere, so even the naive M gives the correct normals, 0° of error everywhere.',
-    patch: { transform: { translate: [0.6, 0.3, -0.5] }, view: { normalMatrix: 'naive', output: 'normal-error' } },
+    caption: `Translation does not affect normals: the model transform here only moves the sphere, so even lit with the naive M (normals transformed by M) it is lit correctly.${ONE_TOGGLE}`,
+    patch: { transform: { translate: [0.6, 0.3, -0.5] }, view: NAIVE },
   },
   'rotation-only': {
-    caption: 'Rotation turns normals with the surface: for a rotation R, (R⁻¹)ᵀ = R, so the naive M is right, 0° of error everywhere.',
-    patch: { mesh: { kind: 'torus' }, transform: { rotate: [-40, 30, 0] }, view: { normalMatrix: 'naive', output: 'normal-error' } },
+    caption: `Rotation turns normals with the surface: for a rotation R, (R⁻¹)ᵀ = R, so the torus lit with the naive M is lit correctly.${ONE_TOGGLE}`,
+    patch: { mesh: { kind: 'torus' }, transform: { rotate: [-40, 30, 0] }, view: NAIVE },
   },
   'uniform-scale': {
-    caption: 'A uniform scale only changes the length of M·n, which normalize() removes: the naive M still gives 0° of error.',
-    patch: { transform: { scale: [0.6, 0.6, 0.6] }, view: { normalMatrix: 'naive', output: 'normal-error' } },
+    caption: `A uniform scale (0.6) only changes the length of M·n, which normalize() removes: the small sphere lit with the naive M is lit correctly.${ONE_TOGGLE}`,
+    patch: { transform: { scale: [0.6, 0.6, 0.6] }, view: NAIVE },
   },
   'naive-normals': {
     caption: 'The same stretched sphere lit with the naive M instead of N: the normals tilt toward the stretch, so the shading and the highlight land in the wrong places.',

@@ -45,8 +45,11 @@ import { isSimilarity, normalMatrix, orientation, similarityNormalMatrix } from 
  * @property {import('./state.js').View} view the teaching views: normal-matrix mode, output, overlays
  */
 
-/** The clear colour behind the object, RGBA in [0, 1]. */
-export const BACKGROUND = Object.freeze([0.1, 0.1, 0.1, 1]);
+/**
+ * The clear colour behind the object, RGBA in [0, 1]: a mid grey, so that a black side (diffuse-only,
+ * specular-only), the error view's dark blue 0° and the blue material all stand out from it.
+ */
+export const BACKGROUND = Object.freeze([0.4, 0.4, 0.4, 1]);
 
 export const CAMERA = Object.freeze({
   fovy: Math.PI / 4,

@@ -33,7 +33,7 @@ const material = new THREE.MeshPhongMaterial({
   color: new THREE.Color(0.2, 0.35, 0.7), specular: new THREE.Color(0.8, 0.8, 0.8), shininess: shininess(),
 });
 const scene = new THREE.Scene();
-scene.background = new THREE.Color(0.1, 0.1, 0.1);
+scene.background = new THREE.Color(0.4, 0.4, 0.4); // the page's BACKGROUND
 scene.add(new THREE.Mesh(new THREE.SphereGeometry(1, segments, segments / 2), material));
 scene.add(new THREE.AmbientLight(0xffffff, 0.05));
 for (let i = 0; i < lightCount; i++) {

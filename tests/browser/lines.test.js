@@ -8,7 +8,7 @@ import path from 'node:path';
 import { PNG } from 'pngjs';
 import { mat3, vec3, vec4 } from 'gl-matrix';
 import { createMesh } from '../../src/scene/meshes.js';
-import { buildScene } from '../../src/scene/scene.js';
+import { BACKGROUND, buildScene } from '../../src/scene/scene.js';
 import { validate } from '../../src/scene/state.js';
 import { AXIS_TINTS, LINE_COLORS } from '../../src/core/colors.js';
 import { openPage, startSession } from './harness.js';
@@ -223,7 +223,7 @@ test('the eye gizmo sits in the lower-left corner, x right and y up, over an obj
   const { image } = await frame({ state, steps: [{ axes: { eye: true } }] });
   shoot('eye-gizmo', image);
   const corner = Array.from(image.data.subarray(0, 3)); // the top-left pixel
-  assert.notDeepEqual(corner, [26, 26, 26], 'the object covers the corners');
+  assert.notDeepEqual(corner, BACKGROUND.slice(0, 3).map((c) => Math.round(c * 255)), 'the object covers the corners');
   const [red, green, blue] = LINE_COLORS.axes.map((color) => pixelsOf(image, tinted(color, AXIS_TINTS.eye)));
   for (const set of [red, green, blue]) {
     assert.ok(set.length >= 3, 'every axis shows');

@@ -11,7 +11,7 @@ after(async () => { await session?.close(); });
 const at = (hash = '') => `${session.url}?size=512${hash}`;
 const stateHash = (patch) => `#${new URLSearchParams({ state: JSON.stringify(patch) })}`;
 const pixel = (png, x, y) => Array.from(png.data.subarray((y * png.width + x) * 4, (y * png.width + x) * 4 + 4));
-const BACKGROUND = [26, 26, 26, 255]; // scene.js BACKGROUND, 0.1, in 8 bits
+const BACKGROUND = [102, 102, 102, 255]; // scene.js BACKGROUND, 0.4, in 8 bits
 
 /** Waits for n animation frames inside the page. */
 const animationFrames = (page, n) => page.evaluate((n) => new Promise((resolve) => {
@@ -89,7 +89,7 @@ test('a bad URL names each bad field, falls back, and still draws the scene', ()
   assert.match(text, /state\.material\.shininess: expected a number/);
   assert.match(text, /state\.material\.diffuse\[1\]/);
   assert.match(text, /state\.material\.diffuse\[2\]: 2 is outside 0 to 1; clamped to 1/);
-  assert.match(text, /state\.mesh\.kind: expected one of sphere, cube, torus/);
+  assert.match(text, /state\.mesh\.kind: expected one of sphere, cube, torus, letter-f/);
   assert.match(text, /unknown field '<img src=x onerror/);
   const visible = await page.$eval('#messages', (el) => !el.hidden && el.getBoundingClientRect().height > 0);
   assert.ok(visible, 'the messages are on the page');
@@ -180,8 +180,8 @@ test('editing the hash by hand loads the new scene', () => withPage(at(), async 
   await page.evaluate(() => { location.hash = '#preset=mirrored'; });
   await page.waitForFunction((n) => window.demo.stats().frames > n, {}, before);
   await page.evaluate(() => window.demo.settled()); // the caption shows after the frame
-  assert.equal((await page.evaluate(() => window.demo.get())).mesh.kind, 'cube');
-  assert.match(await page.$eval('#caption', (el) => el.textContent), /mirrors the cube/);
+  assert.equal((await page.evaluate(() => window.demo.get())).mesh.kind, 'letter-f');
+  assert.match(await page.$eval('#caption', (el) => el.textContent), /mirrors the letter F/);
 }));
 
 test('the controls drive the state: drag a slider, press keys, toggle a term, pick a preset', () => withPage(at(), async (page) => {

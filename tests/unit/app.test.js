@@ -186,7 +186,7 @@ test('a link opened just after a URL write of the older edit is loaded, and the 
   // address bar shows the older state: main.js passes the event's own URL, and the app writes again.
   page.tick();
   page.app.openHash('#preset=mirrored');
-  assert.equal(page.app.state.mesh.kind, 'cube');
+  assert.equal(page.app.state.mesh.kind, 'letter-f');
   page.tick();
   assert.deepEqual(page.log.hashes, ['#preset=lecture&state={%22material%22:{%22shininess%22:5}}', '#preset=mirrored']);
 });

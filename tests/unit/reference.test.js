@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { buildScene } from '../../src/scene/scene.js';
+import { BACKGROUND, buildScene } from '../../src/scene/scene.js';
 import { presetState } from '../../src/scene/presets.js';
 import { validate } from '../../src/scene/state.js';
 import { mat3, mat4 } from 'gl-matrix';
@@ -10,6 +10,8 @@ import { compareImages, edgeBand } from '../../src/reference/metrics.js';
 import { CUBE_HALF_SIZE, createMesh } from '../../src/scene/meshes.js';
 import { NORMAL_ERROR_RAMP, normalErrorColor } from '../../src/lighting/normal-error.js';
 import { inErrorView, objectOf, withObjects } from '../support/objects.js';
+
+const BACKGROUND_8BIT = BACKGROUND.slice(0, 3).map(to8bit);
 
 const SIZE = 256;
 const sceneOf = (patch, size = SIZE) => buildScene(validate(patch).state, [size, size]);
@@ -34,9 +36,10 @@ test('a pixel where l̂·n̂ < 0 shows only the ambient term, g_a + l_a·m_a', (
   assert.notDeepEqual(at(image, SIZE / 2 + 50, SIZE / 2), [23, 31, 48], 'the lit side is brighter');
 });
 
-test('the background is the clear colour, 0.1 → 26, and is not covered', () => {
+test('the background is the clear colour, 0.4 → 102, and is not covered', () => {
+  assert.deepEqual(BACKGROUND_8BIT, [102, 102, 102]);
   const image = renderReference(sceneOf({}));
-  assert.deepEqual(at(image, 0, 0), [26, 26, 26]);
+  assert.deepEqual(at(image, 0, 0), BACKGROUND_8BIT);
   assert.equal(image.coverage[0], 0);
   assert.ok(image.coverage[(SIZE / 2) * SIZE + SIZE / 2] > 0);
 });
@@ -201,7 +204,7 @@ test('two objects share one depth buffer: each pixel shows the object a ray meet
       if (!sphere.coverage[i] && !cube.coverage[i]) {
         assert.equal(both.coverage[i], 0);
         assert.equal(both.triangle[i], -1);
-        assert.deepEqual(Array.from(both.rgba.subarray(4 * i, 4 * i + 3)), [26, 26, 26]);
+        assert.deepEqual(Array.from(both.rgba.subarray(4 * i, 4 * i + 3)), BACKGROUND_8BIT);
       } else if (!cube.coverage[i]) {
         expectAt(i, 'sphere', sphere);
       } else if (!sphere.coverage[i]) {
@@ -310,7 +313,7 @@ test('the error view is the 0° colour everywhere when the normal matrix used is
     for (let i = 0; i < 64 * 64; i++) {
       const rgb = Array.from(image.rgba.subarray(4 * i, 4 * i + 3));
       if (image.coverage[i]) covered++;
-      assert.deepEqual(rgb, image.coverage[i] ? zero : [26, 26, 26], `pixel ${i}`);
+      assert.deepEqual(rgb, image.coverage[i] ? zero : BACKGROUND_8BIT, `pixel ${i}`);
     }
     assert.ok(covered > 300);
   }
