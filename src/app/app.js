@@ -11,6 +11,7 @@ import { patchAt, validate } from '../scene/state.js';
 import { PRESETS, presetState } from '../scene/presets.js';
 import { decodeHash, encodeHash } from '../scene/url.js';
 import { SceneBuilder } from '../scene/scene.js';
+import { emptyPicture } from '../scene/explain.js';
 import { FrameScheduler } from '../render/schedule.js';
 import { ShaderError } from '../gl/program.js';
 
@@ -126,6 +127,7 @@ export function createApp(options) {
     if (pending.due) refresh(pending.messages);
     if (broken || scene === panelScene) return;
     panelScene = scene;
+    showMessages();
     guarded(() => {
       view.matrices.update(scene);
       view.stack.update(scene);
@@ -155,7 +157,12 @@ export function createApp(options) {
     shownScene = state.scene;
     view.legend(state.view.output === 'normal-error');
     view.caption(preset ? PRESETS[preset].caption : CUSTOM_CAPTION);
-    view.messages([...notices, ...messages]);
+    showMessages();
+  }
+
+  /** The notices, the latest change's problems, and why the drawn picture shows nothing, if it does not. */
+  function showMessages() {
+    view.messages([...notices, ...pending.messages, ...(scene ? emptyPicture(scene) : [])]);
   }
 
   /**

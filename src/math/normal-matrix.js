@@ -24,19 +24,16 @@ export function orientation(mv) {
 }
 
 /**
- * Normal matrix of a model-view matrix: sign(det M)·cof(M), scaled so its largest entry is 1.
- * Never null, NaN or zero: where M has rank ≤ 1 (an object squashed to a line or a point, which
- * covers no pixels) or is not finite, the result is the identity.
- * @param {Float32Array|Float64Array|number[]} out 9 numbers, column-major mat3
+ * The cofactor matrix of M, columns b×c, c×a, a×b, into out.
+ * @param {Float32Array|Float64Array|number[]} out 9 numbers
  * @param {ArrayLike<number>} mv 16 numbers, column-major mat4
- * @returns out
+ * @returns {number} its largest entry's size, or 0 where M has rank ≤ 1 or is not finite
  */
-export function normalMatrix(out, mv) {
+function cofactors(out, mv) {
   const a0 = mv[0], a1 = mv[1], a2 = mv[2];
   const b0 = mv[4], b1 = mv[5], b2 = mv[6];
   const c0 = mv[8], c1 = mv[9], c2 = mv[10];
 
-  // Columns of the cofactor matrix: b×c, c×a, a×b.
   out[0] = b1 * c2 - b2 * c1; out[1] = b2 * c0 - b0 * c2; out[2] = b0 * c1 - b1 * c0;
   out[3] = c1 * a2 - c2 * a1; out[4] = c2 * a0 - c0 * a2; out[5] = c0 * a1 - c1 * a0;
   out[6] = a1 * b2 - a2 * b1; out[7] = a2 * b0 - a0 * b2; out[8] = a0 * b1 - a1 * b0;
@@ -48,9 +45,33 @@ export function normalMatrix(out, mv) {
   );
   let maxC = 0;
   for (let i = 0; i < 9; i++) maxC = Math.max(maxC, Math.abs(out[i]));
-
   // NaN fails every comparison, so a non-finite input lands here too.
-  if (!(maxC > RANK_ONE_TOLERANCE * maxM * maxM) || !Number.isFinite(maxC)) {
+  return maxC > RANK_ONE_TOLERANCE * maxM * maxM && Number.isFinite(maxC) ? maxC : 0;
+}
+
+const scratch = new Float64Array(9);
+
+/**
+ * Whether the upper-left 3×3 of a model-view matrix has rank ≤ 1 (or is not finite): the object is
+ * squashed to a line or a point and covers no pixels. Exactly where normalMatrix() gives the identity.
+ * @param {ArrayLike<number>} mv 16 numbers, column-major
+ * @returns {boolean}
+ */
+export function rankAtMostOne(mv) {
+  return cofactors(scratch, mv) === 0;
+}
+
+/**
+ * Normal matrix of a model-view matrix: sign(det M)·cof(M), scaled so its largest entry is 1.
+ * Never null, NaN or zero: where M has rank ≤ 1 (an object squashed to a line or a point, which
+ * covers no pixels) or is not finite, the result is the identity.
+ * @param {Float32Array|Float64Array|number[]} out 9 numbers, column-major mat3
+ * @param {ArrayLike<number>} mv 16 numbers, column-major mat4
+ * @returns out
+ */
+export function normalMatrix(out, mv) {
+  const maxC = cofactors(out, mv);
+  if (maxC === 0) {
     out.fill(0);
     out[0] = out[4] = out[8] = 1;
     return out;
