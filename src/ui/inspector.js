@@ -94,7 +94,8 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
       ['n̂', `${vec(e.n)} (normals by ${{ correct: 'N', naive: 'M', object: 'nothing' }[scene.view.normalMatrix]})`],
       ['v̂ = normalize(−p_eye)', vec(e.v)],
     ]));
-    lines.push(h('table', { class: 'lights-table' },
+    // Focusable, so the keyboard can scroll it where it is wider than the panel.
+    lines.push(h('table', { class: 'lights-table', tabIndex: 0, 'aria-label': 'each light\'s vectors and terms' },
       h('thead', {}, h('tr', {}, ...['light', 'l̂_i', 'l̂·n̂', blinn ? 'ĥ_i' : 'r̂_i', blinn ? '(ĥ·n̂)^s' : '(r̂·v̂)^s', 'l_a·m_a', 'diffuse', 'specular'].map((t) => h('th', {}, t)))),
       h('tbody', {}, ...e.lights.map((l, i) => h('tr', {},
         h('td', {}, String(i + 1)), h('td', {}, vec(l.l)), h('td', {}, fmt(l.ln)), h('td', {}, vec(l.specularVector)),
