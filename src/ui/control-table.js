@@ -17,6 +17,7 @@
  * @property {'linear'|'log'} [scale] numbers and vectors: how the slider maps to the value (log: log2)
  * @property {number} [step] numbers and vectors: the slider's step, in slider units (log: of log2 s)
  * @property {number} [digits] numbers and vectors: decimals shown beside the slider; absent, the value as it is
+ * @property {string} [unit] numbers and vectors: the unit a screen reader says after the value ('degrees')
  * @property {'xyz'|'rgb'} [components] vectors: the components' names; 'rgb' is a colour
  * @property {[string, string][]} [options] enums: [value, label] in the schema's order; absent, the values are the labels
  * @property {string} [row] inline controls (selects, checkboxes, inline slots) with the same row share one
@@ -39,16 +40,47 @@ export const SECTIONS = {
   lights: 'Lights',
 };
 
-/** A vector control's component names. */
+/** A vector control's component names, as shown and as said (in the slider's accessible name). */
 export const COMPONENTS = { xyz: ['x', 'y', 'z'], rgb: ['R', 'G', 'B'] };
+const SPOKEN_COMPONENTS = { xyz: ['x', 'y', 'z'], rgb: ['red', 'green', 'blue'] };
+
+/** A lecture symbol as plain text, with the light's number for i: 'l_{d,i}' for light 1 is 'l_d,1'. */
+const symbolText = (symbol, n) => (n ? symbol.replace(',i}', `,${n}}`) : symbol).replace(/[{}]/g, '');
+
+/**
+ * A control's accessible name: its group (the light, the symbol, the label without its note in
+ * parentheses) and, for a vector's slider, the component: 'scale S, x', 'light 1 position, z',
+ * 'm_d diffuse, red', 'light 2 l_s,2 specular, blue', 'light 1 on'.
+ * @param {ControlEntry} entry
+ * @param {{n?: number, component?: number}} [at] n: the light's number (LIGHT_CONTROLS); component: its index
+ * @returns {string}
+ */
+export function controlName(entry, { n, component } = {}) {
+  const words = [n ? `light ${n}` : '', entry.symbol ? symbolText(entry.symbol, n) : '', entry.label.replace(/\s*\(.*\)$/, '')];
+  const name = words.filter(Boolean).join(' ');
+  return component === undefined ? name : `${name}, ${SPOKEN_COMPONENTS[entry.components][component]}`;
+}
+
+/**
+ * A slider's aria-valuetext: the value shown beside it (without trailing zeros), after the symbol of
+ * a one-number control ('s = 64', where the slider itself is at log2 s = 6) or before its unit ('30 degrees').
+ * @param {ControlEntry} entry
+ * @param {string} shown the text beside the slider
+ * @returns {string}
+ */
+export function sliderValueText(entry, shown) {
+  const value = String(Number(shown));
+  if (entry.unit) return `${value} ${entry.unit}`;
+  return entry.symbol && !entry.components ? `${entry.symbol} = ${value}` : value;
+}
 
 const ARM_ONLY = { id: 'arm-controls', shown: (state) => state.scene === 'arm' };
 
 /** The entries of one section, in order. @returns {ControlEntry[]} */
 const group = (key, entries) => entries.map((entry) => ({ group: key, ...entry }));
 const position = { scale: 'linear', step: 0.01, digits: 2, components: 'xyz' };
-const angles = { scale: 'linear', step: 1, digits: 0, components: 'xyz' };
-const degrees = { scale: 'linear', step: 1 };
+const angles = { scale: 'linear', step: 1, digits: 0, components: 'xyz', unit: 'degrees' };
+const degrees = { scale: 'linear', step: 1, unit: 'degrees' };
 const color = (id, path, symbol, label) => ({ id, path, symbol, label, scale: 'linear', step: 0.01, digits: 2, components: 'rgb' });
 
 /** @type {ControlEntry[]} every control of the panel except those of one light, in the panel's order */

@@ -3,7 +3,7 @@
 // schema. Controls keep no state of their own: an input calls app.edit(path, value), which the page
 // validates like any other input, and sync() writes the current state back into every control.
 import { h, symbol } from './dom.js';
-import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS } from './control-table.js';
+import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, controlName, sliderValueText } from './control-table.js';
 import { LIGHT_SCHEMA, MAX_LIGHTS, SCHEMA, defaults, schemaAt } from '../scene/state.js';
 import { PRESETS } from '../scene/presets.js';
 import { LINE_COLORS } from '../core/colors.js';
@@ -84,13 +84,20 @@ export function createControls(root, app) {
 
   // One maker per schema type: (entry, element id, full path, schema, text) -> a block element, or
   // an array of inline nodes that go in a row. text.label() and text.symbol() make fresh nodes.
-  function slider(entry, id, path, { min, max }, label) {
+  // A slider says what the output beside it shows ('s = 64', not the log2 s it is at), from the
+  // input itself, so a screen reader hears the new value as the slider moves, before the frame.
+  function slider(entry, id, path, { min, max }, label, name) {
     const scale = SCALES[entry.scale];
-    const input = bind(h('input', { type: 'range', id, min: scale.toUi(min), max: scale.toUi(max), step: entry.step }), path, scale);
+    const input = bind(h('input', { type: 'range', id, min: scale.toUi(min), max: scale.toUi(max), step: entry.step, 'aria-label': name }), path, scale);
     const output = h('output', { for: id });
+    const say = (text) => input.setAttribute('aria-valuetext', sliderValueText(entry, text));
+    input.addEventListener('input', () => say(scale.format(scale.fromUi(Number(input.value)), entry.digits)));
     syncs.push((state) => {
       const text = scale.format(read(state, path), entry.digits);
-      if (output.value !== text) output.value = text;
+      if (output.value !== text) {
+        output.value = text;
+        say(text);
+      }
     });
     return h('div', { class: 'slider' }, h('label', { for: id }, label), input, output);
   }
@@ -100,20 +107,20 @@ export function createControls(root, app) {
     if (sample) syncs.push((state) => paint(sample, read(state, path)));
     return h('fieldset', { class: 'vector' },
       h('legend', {}, text.label(), sample),
-      ...COMPONENTS[entry.components].map((name, k) => slider(entry, `${id}-${k}`, [...path, k], schema, name)));
+      ...COMPONENTS[entry.components].map((name, k) => slider(entry, `${id}-${k}`, [...path, k], schema, name, text.name(k))));
   }
 
-  function select(entry, id, path, schema) {
+  function select(entry, id, path, schema, text) {
     const options = entry.options ?? schema.values.map((value) => [value, value]);
     return [h('label', { for: id }, `${entry.label} `),
-      bind(h('select', { id }, ...options.map(([value, text]) => h('option', { value }, text))), path)];
+      bind(h('select', { id, 'aria-label': text.lightName() }, ...options.map(([value, label]) => h('option', { value }, label))), path)];
   }
 
   const checkbox = (entry, id, path, schema, text) =>
-    [h('label', { class: 'toggle' }, bind(h('input', { type: 'checkbox', id }), path), text.symbol(), ` ${entry.label}`)];
+    [h('label', { class: 'toggle' }, bind(h('input', { type: 'checkbox', id, 'aria-label': text.lightName() }), path), text.symbol(), ` ${entry.label}`)];
 
   const MAKERS = {
-    number: (entry, id, path, schema, text) => slider(entry, id, path, schema, text.label()),
+    number: (entry, id, path, schema, text) => slider(entry, id, path, schema, text.label(), text.name()),
     vector,
     enum: select,
     boolean: checkbox,
@@ -128,6 +135,9 @@ export function createControls(root, app) {
     const text = {
       symbol: () => (entry.symbol ? symbol(at.n ? entry.symbol.replace(',i}', `,${at.n}}`) : entry.symbol) : null),
       label: () => (entry.symbol ? h('span', {}, text.symbol(), ` ${entry.label}`) : entry.label),
+      // The accessible name, with the group; a light's select or checkbox needs one for the light's number.
+      name: (component) => controlName(entry, { n: at.n, component }),
+      lightName: () => (at.n ? controlName(entry, { n: at.n }) : null),
     };
     const schema = schemaAt(entry.path, at.schema);
     return MAKERS[schema.type](entry, `${at.id}${entry.id}`, [...at.path, ...entry.path], schema, text);

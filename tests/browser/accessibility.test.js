@@ -57,3 +57,47 @@ for (const setup of SETUPS) {
     }
   });
 }
+
+/** The accessibility tree's node of one element: its role, computed name and value. */
+const axNode = async (page, selector) => page.accessibility.snapshot({ root: await page.$(selector), interestingOnly: false });
+const settled = (page) => page.evaluate(() => window.demo.settled());
+test('each slider\'s accessible name says its group, and the shininess slider says s = 64, not its log2', async () => {
+  const { page, errors } = await openPage(session.browser, session.url);
+  try {
+    await settled(page);
+    const names = {
+      '#scale-0': 'scale S, x', '#translate-1': 'translate T, y', '#rotate-2': 'rotate R, z',
+      '#light-0-position-2': 'light 1 position, z', '#material-diffuse-0': 'm_d diffuse, red', '#shininess': 's shininess',
+    };
+    for (const [selector, name] of Object.entries(names)) {
+      const node = await axNode(page, selector);
+      assert.deepEqual([node.role, node.name], ['slider', name], selector);
+    }
+    const valueText = (selector) => page.$eval(selector, (el) => el.getAttribute('aria-valuetext'));
+    const shown = (selector) => page.$eval(`output[for="${selector.slice(1)}"]`, (el) => el.value);
+    assert.equal(await page.$eval('#shininess', (el) => el.value), '6', 'the slider is at log2 64');
+    assert.equal(await valueText('#shininess'), 's = 64');
+    assert.equal(await valueText('#rotate-0'), '0 degrees');
+    // It follows the slider as it moves: in the input event itself (recorded by a listener that runs
+    // after the page's), before any frame, and it is then the number shown.
+    await page.$eval('#shininess', (el) => el.addEventListener('input', () => { el.dataset.saidOnInput = el.getAttribute('aria-valuetext'); }));
+    await page.focus('#shininess');
+    for (const key of ['PageUp', 'ArrowRight', 'ArrowRight', 'End']) {
+      await page.keyboard.press(key);
+      await settled(page);
+      const { shininess } = (await page.evaluate(() => window.demo.get())).material;
+      assert.equal(await valueText('#shininess'), `s = ${Number(await shown('#shininess'))}`, `after ${key}: the number shown`);
+      assert.equal(await page.$eval('#shininess', (el) => el.dataset.saidOnInput), await valueText('#shininess'), `after ${key}: said in the input event`);
+      assert.ok(Math.abs(shininess - Number(await shown('#shininess'))) < 0.5, `after ${key}: s = ${shininess}`);
+    }
+    assert.equal(await valueText('#shininess'), 's = 2048');
+    // Every slider says the number shown beside it.
+    const mismatched = await page.$$eval('input[type=range]', (inputs) => inputs
+      .filter((el) => !el.getAttribute('aria-valuetext')?.includes(String(Number(el.nextElementSibling.value))))
+      .map((el) => `${el.id}: ${el.getAttribute('aria-valuetext')} beside ${el.nextElementSibling.value}`));
+    assert.deepEqual(mismatched, []);
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});

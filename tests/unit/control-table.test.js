@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS } from '../../src/ui/control-table.js';
+import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, controlName, sliderValueText } from '../../src/ui/control-table.js';
 import { LIGHT_SCHEMA, SCHEMA, schemaAt } from '../../src/scene/state.js';
 
 const LEAF_TYPES = ['number', 'vector', 'enum', 'boolean'];
@@ -68,4 +68,38 @@ test('each entry has what its kind of control needs', () => {
       }
     }
   }
+});
+
+const byId = (table, id) => table.find((entry) => entry.id === id);
+
+test('a slider\'s accessible name says its group: the light, the symbol, the label without its note, the component', () => {
+  assert.equal(controlName(byId(CONTROLS, 'scale'), { component: 0 }), 'scale S, x');
+  assert.equal(controlName(byId(CONTROLS, 'translate'), { component: 1 }), 'translate T, y');
+  assert.equal(controlName(byId(CONTROLS, 'rotate'), { component: 2 }), 'rotate R, z');
+  assert.equal(controlName(byId(CONTROLS, 'material-diffuse'), { component: 0 }), 'm_d diffuse, red');
+  assert.equal(controlName(byId(CONTROLS, 'shininess')), 's shininess');
+  assert.equal(controlName(byId(LIGHT_CONTROLS, 'position'), { n: 1, component: 2 }), 'light 1 position, z');
+  assert.equal(controlName(byId(LIGHT_CONTROLS, 'specular'), { n: 2, component: 2 }), 'light 2 l_s,2 specular, blue');
+  assert.equal(controlName(byId(LIGHT_CONTROLS, 'enabled'), { n: 3 }), 'light 3 on');
+});
+
+test('no two sliders share a name, across the panel and two lights', () => {
+  const names = [];
+  const add = (entry, n) => {
+    if (!entry.scale) return;
+    if (entry.components) names.push(...COMPONENTS[entry.components].map((_, k) => controlName(entry, { n, component: k })));
+    else names.push(controlName(entry, { n }));
+  };
+  for (const entry of CONTROLS) add(entry);
+  for (const n of [1, 2]) for (const entry of LIGHT_CONTROLS) add(entry, n);
+  assert.deepEqual(names.filter((name, i) => names.indexOf(name) !== i), []);
+});
+
+test('a slider\'s value text is the number shown, with the symbol of a one-number control or the unit', () => {
+  assert.equal(sliderValueText(byId(CONTROLS, 'shininess'), '64.00'), 's = 64', 'the shininess slider sits at log2 s');
+  assert.equal(sliderValueText(byId(CONTROLS, 'shininess'), '1024'), 's = 1024');
+  assert.equal(sliderValueText(byId(CONTROLS, 'rotate'), '30'), '30 degrees');
+  assert.equal(sliderValueText(byId(CONTROLS, 'camera-yaw'), '-15'), '-15 degrees');
+  assert.equal(sliderValueText(byId(CONTROLS, 'material-diffuse'), '0.80'), '0.8');
+  assert.equal(sliderValueText(byId(CONTROLS, 'segments'), '64'), '64');
 });
