@@ -40,6 +40,9 @@ export const SECTIONS = {
   lights: 'Lights',
 };
 
+/** The sections the skip links at the top of the panel move to, in the links' order; each link says its key. */
+export const SKIP_LINKS = ['material', 'lights', 'transform', 'camera'];
+
 /** A vector control's component names, as shown and as said (in the slider's accessible name). */
 export const COMPONENTS = { xyz: ['x', 'y', 'z'], rgb: ['R', 'G', 'B'] };
 const SPOKEN_COMPONENTS = { xyz: ['x', 'y', 'z'], rgb: ['red', 'green', 'blue'] };

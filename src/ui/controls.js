@@ -3,10 +3,11 @@
 // schema. Controls keep no state of their own: an input calls app.edit(path, value), which the page
 // validates like any other input, and sync() writes the current state back into every control.
 import { h, symbol } from './dom.js';
-import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, controlName, sliderValueText } from './control-table.js';
+import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, SKIP_LINKS, controlName, sliderValueText } from './control-table.js';
 import { LIGHT_SCHEMA, MAX_LIGHTS, SCHEMA, defaults, schemaAt } from '../scene/state.js';
 import { PRESETS } from '../scene/presets.js';
 import { LINE_COLORS } from '../core/colors.js';
+import './controls.css';
 
 const read = (state, path) => path.reduce((o, k) => o[k], state);
 
@@ -236,9 +237,10 @@ export function createControls(root, app) {
   }
 
   const top = { id: '', path: [], schema: SCHEMA };
-  root.replaceChildren(...Object.entries(SECTIONS).map(([key, title]) =>
-    h('details', { class: 'section', open: true }, h('summary', {}, title),
-      ...layout(CONTROLS.filter((entry) => entry.group === key), top))));
+  const sections = Object.fromEntries(Object.entries(SECTIONS).map(([key, title]) => [key,
+    h('details', { class: 'section', id: `section-${key}`, open: true }, h('summary', {}, title),
+      ...layout(CONTROLS.filter((entry) => entry.group === key), top))]));
+  root.replaceChildren(skipLinks(sections), ...Object.values(sections));
 
   return {
     sync(state, preset) {
@@ -253,6 +255,24 @@ export function createControls(root, app) {
       for (const s of lightSyncs) s(state);
     },
   };
+}
+
+/**
+ * The links at the top of the panel that move the keyboard to a section (SKIP_LINKS), opening it if
+ * it was closed: focus goes to its summary, so the next Tab is its first control.
+ * @param {Record<string, HTMLDetailsElement>} sections by key
+ */
+function skipLinks(sections) {
+  const link = (key) => h('a', {
+    href: `#section-${key}`,
+    onclick: (/** @type {MouseEvent} */ event) => {
+      event.preventDefault(); // the URL's hash holds the scene
+      sections[key].open = true;
+      sections[key].querySelector('summary').focus();
+    },
+  }, key);
+  return h('nav', { class: 'skip-links', 'aria-label': 'Skip to a section' },
+    'Skip to: ', ...SKIP_LINKS.flatMap((key, i) => (i ? [' · ', link(key)] : [link(key)])));
 }
 
 /**

@@ -101,3 +101,54 @@ test('each slider\'s accessible name says its group, and the shininess slider sa
     await page.close();
   }
 });
+
+/** A short description of the focused element, for messages. */
+const focused = (page) => page.evaluate(() => {
+  const el = document.activeElement;
+  return `${el.tagName.toLowerCase()}${el.id ? `#${el.id}` : ''} "${(el.getAttribute('aria-label') ?? el.textContent).trim().slice(0, 30)}"`;
+});
+
+/** Presses Tab until `selector` has the focus; returns the number of presses (at most `limit`). */
+async function tabTo(page, selector, limit = 200) {
+  for (let presses = 1; presses <= limit; presses++) {
+    await page.keyboard.press('Tab');
+    if (await page.evaluate((s) => document.activeElement.matches(s), selector)) return presses;
+  }
+  assert.fail(`${selector} not reached in ${limit} Tab presses (the focus is on ${await focused(page)})`);
+}
+
+test('the skip links take the keyboard to the material and light controls in a few presses, opening a closed section', async () => {
+  const { page, errors } = await openPage(session.browser, session.url);
+  try {
+    await settled(page);
+    const hash = await page.evaluate(() => location.hash);
+    // Material closed: the link opens it, and the focus lands in it.
+    await page.evaluate(() => { document.getElementById('section-material').open = false; });
+    await page.focus('.skip-links a[href="#section-material"]');
+    await page.keyboard.press('Enter');
+    assert.equal(await page.$eval('#section-material', (el) => el.open), true, 'the link opens the section');
+    assert.ok(await page.evaluate(() => document.getElementById('section-material').contains(document.activeElement)),
+      `the focus is in the material section, not on ${await focused(page)}`);
+    assert.equal(await page.evaluate(() => location.hash), hash, 'the URL still holds the scene');
+    // From the top of the controls: to the link, Enter, then the first material slider.
+    const top = await page.$eval('#controls', (el) => el.querySelector('a, button, input, select, summary').outerHTML);
+    assert.match(top, /skip-links|section-/, 'the skip links come first in the controls');
+    await page.focus('#controls .skip-links a');
+    let presses = await page.evaluate(() => [...document.querySelectorAll('#controls .skip-links a')]
+      .findIndex((a) => a.getAttribute('href') === '#section-material'));
+    await page.keyboard.press('Enter');
+    presses += await tabTo(page, '#material-ambient-0');
+    assert.ok(presses <= 3, `${presses} Tab presses from the top of the controls to m_a's first slider through the skip link`);
+    await page.focus('#controls .skip-links a');
+    const without = await tabTo(page, '#material-ambient-0');
+    assert.ok(without > 20, `${without} presses without the skip link: the link is the short way`);
+    // The lights' link: the next Tab is in the lights.
+    await page.focus('.skip-links a[href="#section-lights"]');
+    await page.keyboard.press('Enter');
+    await tabTo(page, '#section-lights *', 1);
+    assert.deepEqual(await page.evaluate(() => window.demo.messages()), []);
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});

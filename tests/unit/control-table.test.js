@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, controlName, sliderValueText } from '../../src/ui/control-table.js';
+import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, SKIP_LINKS, controlName, sliderValueText } from '../../src/ui/control-table.js';
 import { LIGHT_SCHEMA, SCHEMA, schemaAt } from '../../src/scene/state.js';
 
 const LEAF_TYPES = ['number', 'vector', 'enum', 'boolean'];
@@ -102,4 +102,10 @@ test('a slider\'s value text is the number shown, with the symbol of a one-numbe
   assert.equal(sliderValueText(byId(CONTROLS, 'camera-yaw'), '-15'), '-15 degrees');
   assert.equal(sliderValueText(byId(CONTROLS, 'material-diffuse'), '0.80'), '0.8');
   assert.equal(sliderValueText(byId(CONTROLS, 'segments'), '64'), '64');
+});
+
+test('the skip links go to sections that exist, once each', () => {
+  for (const key of SKIP_LINKS) assert.ok(Object.hasOwn(SECTIONS, key), `${key} is not a section`);
+  assert.equal(new Set(SKIP_LINKS).size, SKIP_LINKS.length);
+  assert.ok(SKIP_LINKS.includes('material') && SKIP_LINKS.includes('lights'));
 });
