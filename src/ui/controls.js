@@ -224,6 +224,9 @@ export function createControls(root, app) {
   let lightCount = -1;
   const lightSyncs = [];
   function buildLights(count) {
+    // A rebuild (a light removed or added) must not drop the keyboard focus to the page's start:
+    // focus inside the list moves to the summary of the light now at that place, or to "Add a light".
+    const focused = [...lightsBox.children].findIndex((light) => light.contains(document.activeElement));
     lightsBox.replaceChildren();
     lightSyncs.length = 0;
     for (let i = 0; i < count; i++) {
@@ -234,6 +237,7 @@ export function createControls(root, app) {
       // The light's syncs belong to this build of the list; move them out of the fixed ones.
       lightSyncs.push(...syncs.splice(before));
     }
+    if (focused >= 0) (lightsBox.children[Math.min(focused, count - 1)]?.querySelector('summary') ?? addLight).focus();
   }
 
   const top = { id: '', path: [], schema: SCHEMA };

@@ -152,3 +152,100 @@ test('the skip links take the keyboard to the material and light controls in a f
     await page.close();
   }
 });
+
+// What the keyboard can focus, in the page's order, and each element's own key for a change and its undo.
+const FOCUSABLE = 'a[href], button, input, select, summary, [tabindex]:not([tabindex="-1"])';
+
+test('Tab reaches every control in the page\'s order, and leaves nowhere trapped', async () => {
+  const { page, errors } = await openPage(session.browser, `${session.url}#preset=two-lights`);
+  try {
+    await openEverything(page);
+    await selectCentrePixel(page);
+    const expected = await page.$$eval(FOCUSABLE, (els) => els
+      .filter((el) => !el.disabled && el.checkVisibility())
+      .map((el, i) => { el.dataset.tabOrder = String(i); return i; }));
+    await page.focus('[data-tab-order="0"]');
+    const reached = [0];
+    for (let i = 0; i < expected.length + 3 && (reached.length < 2 || reached.at(-1) !== 0); i++) {
+      await page.keyboard.press('Tab');
+      const order = await page.evaluate(() => document.activeElement.dataset.tabOrder);
+      if (order !== undefined) reached.push(Number(order));
+    }
+    assert.ok(expected.length > 80, `${expected.length} focusable elements`);
+    assert.deepEqual(reached, [...expected, 0], 'each focusable element once, in order, then back to the first');
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test('every control works from the keyboard: each slider, select and switch changes the scene, and the opposite key undoes it', async () => {
+  const { page, errors } = await openPage(session.browser, `${session.url}#preset=matrix-stack`);
+  const state = () => page.evaluate(() => JSON.stringify(window.demo.get()));
+  try {
+    await settled(page);
+    const ids = await page.$$eval('#controls input, #controls select', (els) => els.filter((el) => el.checkVisibility()).map((el) => el.id));
+    assert.ok(ids.length > 50, `${ids.length} controls`);
+    for (const id of ids) {
+      const keys = await page.$eval(`#${id}`, (el) => {
+        if (el instanceof HTMLSelectElement) {
+          const enabled = [...el.options].filter((o) => !o.disabled);
+          return enabled.at(-1).selected ? ['ArrowUp', 'ArrowDown'] : ['ArrowDown', 'ArrowUp'];
+        }
+        if (el.type === 'checkbox') return ['Space', 'Space'];
+        return Number(el.value) >= Number(el.max) ? ['ArrowLeft', 'ArrowRight'] : ['ArrowRight', 'ArrowLeft'];
+      });
+      const before = await state();
+      await page.focus(`#${id}`);
+      await page.keyboard.press(keys[0]);
+      await settled(page);
+      assert.notEqual(await state(), before, `#${id}: ${keys[0]} changes nothing`);
+      await page.keyboard.press(keys[1]);
+      await settled(page);
+      assert.equal(await state(), before, `#${id}: ${keys[1]} does not undo ${keys[0]}`);
+    }
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test('the buttons, the panels\' summaries and the canvas work from the keyboard, and removing a light keeps the focus in the lights', async () => {
+  const { page, errors } = await openPage(session.browser, session.url);
+  const lights = () => page.evaluate(() => window.demo.get().lights.length);
+  try {
+    await settled(page);
+    await page.focus('#controls button:not([aria-label])'); // Copy link
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => document.querySelector('#controls [role=status]').textContent !== '');
+    const addLight = await page.evaluateHandle(() => [...document.querySelectorAll('#controls button')].find((b) => b.textContent === 'Add a light'));
+    await addLight.focus();
+    await page.keyboard.press('Enter');
+    await settled(page);
+    assert.equal(await lights(), 2, 'Enter on "Add a light"');
+    // The new light's section is closed: open it with Enter on its summary, then Tab to its Remove.
+    await page.focus('#section-lights details.light:nth-of-type(2) > summary');
+    await page.keyboard.press('Enter');
+    await tabTo(page, '[aria-label="Remove light 2"]', 3);
+    await page.keyboard.press('Space');
+    await settled(page);
+    assert.equal(await lights(), 1, 'Space on "Remove light 2"');
+    assert.ok(await page.evaluate(() => document.getElementById('section-lights').contains(document.activeElement)),
+      `after removing a light the focus is in the lights, not on ${await focused(page)}`);
+    for (const id of ['inspector-panel', 'matrices-panel', 'stack-panel', 'section-camera']) {
+      const open = () => page.$eval(`#${id}`, (el) => el.open);
+      const was = await open();
+      await page.focus(`#${id} > summary`);
+      await page.keyboard.press('Enter');
+      assert.equal(await open(), !was, `Enter on #${id}'s summary`);
+      await page.keyboard.press('Space');
+      assert.equal(await open(), was, `Space on #${id}'s summary`);
+    }
+    await page.focus('#view');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => window.demo.inspected()?.pixel);
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
