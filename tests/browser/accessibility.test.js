@@ -35,6 +35,14 @@ const SETUPS = [
   { name: 'matrix-stack: the arm and the stack listing', hash: '#preset=matrix-stack', shows: '#stack li', prepare: openEverything },
   { name: 'normal-error: its legend', hash: '#preset=normal-error', shows: '#legend:not([hidden])', prepare: openEverything },
   { name: 'two-lights: both lights open', hash: '#preset=two-lights', shows: '#light-1-position-0', prepare: openEverything },
+  { name: 'in the tour: the next step, then changed (Reset shown)', hash: '#step=3', shows: '#tour-reset',
+    prepare: async (page) => {
+      await page.click('#tour-next');
+      await page.waitForFunction(() => document.getElementById('step-counter').textContent.startsWith('Step 4 '));
+      await page.evaluate(() => window.demo.set({ material: { shininess: 9 } }));
+      await openEverything(page);
+    } },
+  { name: 'presentation mode', hash: '?present#preset=non-uniform-scale', shows: '#step-values dt', prepare: (page) => page.evaluate(() => window.demo.settled()) },
 ];
 
 /** One line per violation: its rule, what it asks, and the elements that break it. */

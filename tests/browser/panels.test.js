@@ -146,10 +146,11 @@ test('the arm scene shows an SVD, its factors in the object\'s own axes: R1·S·
 const equation = () => page.evaluate(() => {
   const root = document.getElementById('equation');
   const visible = (el) => el.offsetParent !== null;
-  // A term's line fades in 0.15 s: finish its transitions to read the opacity it settles at.
+  // A term's line fades in 0.15 s: finish its transitions to read the colour it settles at. Dimmed is
+  // the muted colour instead of the equation's own.
   const dimmed = (el) => {
     for (const animation of el.getAnimations()) animation.finish();
-    return Number(getComputedStyle(el).opacity) < 1;
+    return getComputedStyle(el).color !== getComputedStyle(root).color;
   };
   const text = (el) => (el.classList.contains('eq-math') ? el.querySelector('semantics > :first-child')?.textContent ?? el.textContent : el.textContent);
   return {
