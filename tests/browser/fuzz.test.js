@@ -4,6 +4,7 @@
 // FUZZ_STATES raises the count for a longer soak; FUZZ_SEED picks the first seed.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { emptyPicture } from '../../src/scene/explain.js';
 import { validate } from '../../src/scene/state.js';
 import { encodeSpecial, fuzzPatch } from '../support/fuzz-state.js';
 import { startSession } from './harness.js';
@@ -56,10 +57,12 @@ test(`${COUNT} fuzzed scenes through the URL and window.demo.set draw finite, co
       const special = { __NaN__: NaN, __Infinity__: Infinity, '__-Infinity__': -Infinity, '__-0__': -0 };
       const patch = JSON.parse(json, (key, v) => (typeof v === 'string' && v in special ? special[v] : v));
       const { messages } = await window.demo.set(patch);
-      return { state: window.demo.get(), messages, shown: window.demo.messages() };
+      return { state: window.demo.get(), messages, shown: window.demo.messages(), scene: window.demo.scene() };
     }, encodeSpecial(patch));
     problems.push(...checkOutcome(viaSet.state, viaSet.messages, invalid, 'set'));
-    if (viaSet.shown.join('\n') !== viaSet.messages.join('\n')) problems.push('set: the page does not show the messages set() returned');
+    // The page shows set()'s messages, then why the picture is empty if it is (a fuzzed scene may be).
+    const expected = [...viaSet.messages, ...emptyPicture(viaSet.scene)];
+    if (viaSet.shown.join('\n') !== expected.join('\n')) problems.push(`set: the page shows ${JSON.stringify(viaSet.shown)}, not ${JSON.stringify(expected)}`);
     result = await compareCanvas(target, `fuzz-${seed}-set`);
     if (!result.ok) problems.push(`set: ${describeResult(result)}`);
 

@@ -70,6 +70,12 @@ for (const [width, height] of WIDE) {
       const after = await measure(page, ['#view', '#controls .section:last-of-type']);
       assert.deepEqual(after.boxes['#view'], boxes['#view'], 'the picture stays put while the controls scroll');
       assert.ok(after.boxes['#controls .section:last-of-type'][3] <= height, 'the last controls are reachable');
+      // Every panel open (the matrices, the stack listing, every light): nothing widens the page or a column.
+      await page.evaluate(() => { document.querySelectorAll('details').forEach((d) => { d.open = true; }); });
+      await page.evaluate(() => window.demo.settled());
+      const widths = await page.evaluate(() => [document.documentElement.scrollWidth,
+        ...['.notes', '.controls', '.stage'].map((s) => { const el = document.querySelector(s); return el.scrollWidth - el.clientWidth; })]);
+      assert.deepEqual(widths, [Math.min(widths[0], width), 0, 0, 0], `page width, and each column's overflow: ${widths}`);
       assert.deepEqual(errors, []);
     } finally {
       await page.close();
@@ -202,6 +208,14 @@ test('presentation mode: P enters it, the picture fills the height, the step, ca
     const formula = Math.min(...await page.$$eval('#equation .katex', (els) => els.map((el) => parseFloat(getComputedStyle(el).fontSize))));
     assert.ok(formula >= 28, `the equation's type is ${formula}px`);
     assert.match(await page.$eval('#step-values', (el) => el.textContent), /1\.5, 0\.6, 1/);
+    // The steps with the longest equations (a warning on the normal; the error view) fit too.
+    for (const preset of ['naive-normals', 'normal-error', 'object-space-normals', 'per-vertex']) {
+      await page.evaluate((name) => { location.hash = `#preset=${name}`; }, preset);
+      await page.waitForFunction((n) => document.getElementById('step-counter').textContent.startsWith(`Step ${n} `), {}, STEPS.findIndex((st) => st.preset === preset) + 1);
+      await page.evaluate(() => window.demo.settled());
+      const shown = (await measure(page, ['#equation', '#step-values', '#caption'])).boxes;
+      for (const [s, box] of Object.entries(shown)) assert.ok(inView(box, 1920, 1080), `${preset}: ${s} at ${box}`);
+    }
     await page.keyboard.press('Escape');
     await page.waitForFunction(() => !document.documentElement.classList.contains('presenting'));
     assert.doesNotMatch(await page.evaluate(() => location.search), /present/);
