@@ -87,6 +87,9 @@ for (const [width, height] of [[375, 667], [800, 1000]]) {
   test(`${width}×${height}: the picture sits at the top and stays while the page scrolls beneath it; nothing widens the page`, async () => {
     const { page } = await openAt(width, height, '#preset=two-lights');
     try {
+      // The first screen: the picture, the step's caption and the equation's first line.
+      const first = (await measure(page, ['#view', '#caption', '#equation .eq-total'])).boxes;
+      for (const [selector, box] of Object.entries(first)) assert.ok(inView(box, width, height), `${selector} at ${box}`);
       await clickObject(page);
       await page.evaluate(() => { document.querySelectorAll('details').forEach((d) => { d.open = true; }); });
       await page.evaluate(() => window.demo.settled());
