@@ -2,6 +2,8 @@
 // the events to the app (src/app/app.js), which holds all the behaviour. Also window.demo.
 import { createApp } from './app/app.js';
 import { inspectorMove, pageKey, parseSizeQuery, pixelAt } from './app/input.js';
+import { createGestures } from './app/gestures.js';
+import { presetState } from './scene/presets.js';
 import { FrameRenderer } from './render/frame-renderer.js';
 import { LINE_SHADERS, PHONG_SHADERS } from './render/shaders.js';
 import { createControls } from './ui/controls.js';
@@ -47,6 +49,7 @@ const controls = createControls(byId('controls'), {
   update: (patch) => app.update(patch),
   loadPreset: (name) => app.loadPreset(name),
   link: () => { app.flushUrl(); return location.href; },
+  resetView: () => resetView(),
 });
 
 const tour = createTour(byId('tour'), {
@@ -87,8 +90,29 @@ const app = createApp({
   notices,
 });
 
+// Orbit, zoom and the lights' handles on the canvas (src/app/gestures.js); double-click, 0 or Home, or
+// the Reset view button put the camera back where the step's preset has it.
+const resetView = () => app.update({ camera: presetState(app.base).camera });
+const gestures = createGestures({
+  getState: () => app.state,
+  getScene: () => app.scene,
+  update: (patch) => app.update(patch),
+  resetView,
+  rect: () => canvas.getBoundingClientRect(),
+  size: () => [canvas.width, canvas.height],
+});
+canvas.addEventListener('pointerdown', (event) => {
+  if (event.button !== 0 || !gestures.down(event)) return;
+  canvas.setPointerCapture(event.pointerId);
+});
+canvas.addEventListener('pointermove', (event) => gestures.move(event));
+canvas.addEventListener('pointerup', (event) => gestures.up(event));
+canvas.addEventListener('pointercancel', (event) => gestures.up(event));
+canvas.addEventListener('wheel', (event) => { event.preventDefault(); gestures.wheel(event); }, { passive: false });
+canvas.addEventListener('dblclick', resetView);
+canvas.addEventListener('keydown', (event) => { if (gestures.key(event)) event.preventDefault(); });
 canvas.addEventListener('click', (event) => {
-  if (!app.scene) return;
+  if (!app.scene || !gestures.clickInspects()) return;
   inspector.select(...pixelAt(event, canvas.getBoundingClientRect(), [canvas.width, canvas.height]));
 });
 // The tour's keys and presentation mode's, wherever the focus is unless the focused element uses the key.

@@ -208,6 +208,8 @@ export function createApp(options) {
     get scene() { return scene; },
     /** @returns {Graphics|null} */
     get graphics() { return graphics; },
+    /** @returns {string} the preset the state was made from (the tour's step) */
+    get base() { return base; },
     /** Sets one value from a control, as the URL would: validated, clamped, named in a message. */
     edit: (path, value) => change(patchAt(state, path, value), 'control'),
     /** Merges a patch from a control (several values at once). */

@@ -4,6 +4,7 @@
 import { GLState } from '../gl/gl-state.js';
 import { Renderer } from './renderer.js';
 import { LineRenderer } from './lines.js';
+import { lightHandles } from '../scene/light-handles.js';
 
 /**
  * @typedef {object} FrameShaders
@@ -52,6 +53,7 @@ export class FrameRenderer {
         object: object.modelView, world: i === 0 ? scene.viewMatrix : null, eye: i === 0,
       }));
     }
+    if (scene.view.lights) this.lines.drawLights(scene, lightHandles(scene));
     this.lines.endFrame();
   }
 

@@ -7,6 +7,8 @@
 // (with one object; several objects' normals share their slots). The axes use the AXES variant, with
 // a per-vertex colour in their 6-vertex buffer and u_color as a tint. GL state goes through the
 // GLState shared with the main renderer, so nothing is saved, read back or restored here.
+// The lights' handles (src/scene/light-handles.js) are eye-space segments in the axes' layout, drawn
+// over everything in each light's diffuse colour; their buffer is rebuilt only when they move.
 import { mat3, mat4 } from 'gl-matrix';
 import { ProgramCache } from '../gl/program.js';
 import { GLState } from '../gl/gl-state.js';
@@ -14,6 +16,7 @@ import { ATTRIBUTES } from '../gl/mesh-buffers.js';
 import { createVertexArray, deleteVertexArray, drawVertexArray } from '../gl/vertex-array.js';
 import { createMesh } from '../scene/meshes.js';
 import { MeshCache } from './mesh-cache.js';
+import { handleSegments } from '../scene/light-handles.js';
 import { AXIS_TINTS, LINE_COLORS } from '../core/colors.js';
 
 /** Attribute locations of shaders/lines.vert: position and normal as for the meshes, then the line's own. */
@@ -29,7 +32,9 @@ const { a_position, a_normal, a_end, a_color } = LINE_ATTRIBUTES;
 const NORMAL_LAYOUT = [[a_position, 3], [a_normal, 3], [a_end, 1]];
 /** @type {[number, number][]} */
 const AXIS_LAYOUT = [...NORMAL_LAYOUT, [a_color, 3]];
-const SLOT_DEFINES = { correct: [], naive: [], object: ['AXES'], world: ['AXES'], eye: ['AXES'] };
+const SLOT_DEFINES = { correct: [], naive: [], object: ['AXES'], world: ['AXES'], eye: ['AXES'], lights: ['AXES'] };
+const IDENTITY4 = Object.freeze([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+const WHITE = Object.freeze([1, 1, 1]);
 
 export class LineRenderer {
   /**
@@ -53,6 +58,10 @@ export class LineRenderer {
     }, (lines) => deleteVertexArray(gl, state, lines));
     /** @type {import('../gl/vertex-array.js').VertexArray|null} */
     this.axes = null;
+    /** @type {import('../gl/vertex-array.js').VertexArray|null} the lights' handles, and the data they were made from */
+    this.handles = null;
+    /** @type {Float32Array} */
+    this.handleData = new Float32Array(0);
     this.naiveMatrix = new Float32Array(9);
     this.gizmo = new Float32Array(16);
   }
@@ -116,6 +125,26 @@ export class LineRenderer {
   }
 
   /**
+   * Draws the lights' handles (lightHandles() of src/scene/light-handles.js) over the picture, each in
+   * its light's diffuse colour.
+   * @param {import('../scene/scene.js').Scene} scene
+   * @param {import('../scene/light-handles.js').Handle[]} handles
+   */
+  drawLights(scene, handles) {
+    const { gl, state } = this;
+    const data = handleVertices(handleSegments(scene, handles));
+    if (data.length === 0) return;
+    if (!this.handles || !sameNumbers(data, this.handleData)) {
+      if (this.handles) deleteVertexArray(gl, state, this.handles);
+      this.handles = createVertexArray(gl, state, [{ data, layout: AXIS_LAYOUT }]);
+      this.handleData = data;
+    }
+    this.begin(scene);
+    state.set(gl.DEPTH_TEST, false);
+    this.draw('lights', this.handles, { u_projection: scene.projection, u_modelView: IDENTITY4, u_length: 1, u_color: WHITE });
+  }
+
+  /**
    * @param {keyof SLOT_DEFINES} slot
    * @param {import('../gl/vertex-array.js').VertexArray} lines
    * @param {Record<string, number|ArrayLike<number>>} values uniforms
@@ -150,7 +179,8 @@ export class LineRenderer {
     this.programs.dispose(this.state);
     this.normals.clear();
     if (this.axes) deleteVertexArray(this.gl, this.state, this.axes);
-    this.axes = null;
+    if (this.handles) deleteVertexArray(this.gl, this.state, this.handles);
+    this.axes = this.handles = null;
   }
 }
 
@@ -173,6 +203,22 @@ export function normalLineVertices({ positions, normals }) {
   }
   return data;
 }
+
+/**
+ * Segments as AXIS_LAYOUT vertices: [from xyz, to − from, end, colour rgb], drawn with u_length 1.
+ * @param {{from: number[], to: number[], color: number[]}[]} segments
+ * @returns {Float32Array<ArrayBuffer>}
+ */
+function handleVertices(segments) {
+  const data = [];
+  for (const { from, to, color } of segments) {
+    const along = [to[0] - from[0], to[1] - from[1], to[2] - from[2]];
+    for (const end of [0, 1]) data.push(...from, ...along, end, ...color);
+  }
+  return new Float32Array(data);
+}
+
+const sameNumbers = (a, b) => a.length === b.length && a.every((v, i) => v === b[i]);
 
 /** Three axes from the origin, as [origin xyz, direction xyz, end, colour rgb] per vertex. */
 function axisVertices() {

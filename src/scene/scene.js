@@ -64,7 +64,7 @@ export const CAMERA = Object.freeze({
   fovy: Math.PI / 4,
   near: 0.1,
   far: 100,
-  distance: 4, // from the target; state.camera turns the eye around it
+  distance: 4, // from the target by default (state.camera.distance); state.camera turns the eye around it
   target: [0, 0, 0],
   up: [0, 1, 0],
 });
@@ -82,12 +82,12 @@ const DEG = Math.PI / 180;
 const IDENTITY3 = Object.freeze([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 
 /**
- * The eye position in world space: CAMERA.distance from the target, turned by yaw about +y and then
- * pitch up. Yaw 0, pitch 0 is (0, 0, 4).
- * @param {{yaw: number, pitch: number}} camera degrees
+ * The eye position in world space: `distance` from the target, turned by yaw about +y and then
+ * pitch up. Yaw 0, pitch 0 at the default distance is (0, 0, 4).
+ * @param {{yaw: number, pitch: number, distance?: number}} camera degrees; distance CAMERA.distance if omitted
  */
-export function cameraEye({ yaw, pitch }) {
-  const d = CAMERA.distance;
+export function cameraEye({ yaw, pitch, distance = CAMERA.distance }) {
+  const d = distance;
   return [
     d * Math.sin(yaw * DEG) * Math.cos(pitch * DEG),
     d * Math.sin(pitch * DEG),
@@ -98,7 +98,7 @@ export function cameraEye({ yaw, pitch }) {
 /**
  * The view matrix V (world → eye).
  * @param {mat4} out
- * @param {{yaw: number, pitch: number}} [camera] state.camera
+ * @param {{yaw: number, pitch: number, distance?: number}} [camera] state.camera
  * @returns {mat4} out
  */
 export function viewMatrix(out, camera = { yaw: 0, pitch: 0 }) {

@@ -3,6 +3,7 @@
 // globalAmbient = g_a, lights[i].ambient = l_a,i, material.diffuse = m_d, material.shininess = s.
 import { MESH_KINDS } from './meshes.js';
 import { MAX_LIGHTS } from '../core/limits.js';
+import { CAMERA } from './scene.js';
 
 export { MAX_LIGHTS };
 
@@ -34,6 +35,7 @@ export { MAX_LIGHTS };
  * @property {'shaded'|'normal-error'} output
  * @property {boolean} normals the per-vertex normals as lines
  * @property {boolean} axes object, world and eye axes
+ * @property {boolean} lights each light's handle: an arrow toward a directional light, a disc at a point light
  *
  * The whole page state, as SCHEMA describes it (README.md shows it with its ranges).
  * @typedef {object} State
@@ -41,7 +43,7 @@ export { MAX_LIGHTS };
  * @property {{translate: Vec3, rotate: Vec3, scale: Vec3, preRotate: Vec3}} transform MV = V·T·Rx·Ry·Rz·S·R₂
  * @property {'single'|'arm'} scene
  * @property {{base: number, elbow: number}} arm degrees
- * @property {{yaw: number, pitch: number}} camera degrees
+ * @property {{yaw: number, pitch: number, distance: number}} camera yaw and pitch in degrees; distance from the origin
  * @property {Vec3} globalAmbient g_a
  * @property {Material} material
  * @property {Light[]} lights at most MAX_LIGHTS
@@ -88,10 +90,12 @@ export const SCHEMA = record({
     base: number(-180, 180, 30),  // the base's turn about its vertical axis, degrees
     elbow: number(-150, 150, 40), // the arm's angle at the joint, degrees
   }),
-  // The camera orbits the origin at a fixed distance: V = lookAt(eye(yaw, pitch), origin, +y).
+  // The camera orbits the origin: V = lookAt(eye(yaw, pitch, distance), origin, +y).
   camera: record({
     yaw: number(-180, 180, 0),
     pitch: number(-85, 85, 0),
+    // From outside the unit sphere to far enough that the objects are a few pixels.
+    distance: number(1.5, 20, CAMERA.distance),
   }),
   globalAmbient: color([0.05, 0.05, 0.05]),
   material: record({
@@ -114,6 +118,7 @@ export const SCHEMA = record({
     output: oneOf(['shaded', 'normal-error'], 'shaded'),
     normals: flag(false), // per-vertex normals as lines, the correct and the naive ones
     axes: flag(false),    // object, world and eye axes
+    lights: flag(false),  // the lights' handles, to see and drag
   }),
 });
 

@@ -109,6 +109,7 @@ export const CONTROLS = [
     { slot: 'normals-key', row: 'normals' },
     { id: 'show-axes', path: ['view', 'axes'], label: 'axes:', row: 'axes' },
     { slot: 'axes-key', row: 'axes' },
+    { id: 'show-lights', path: ['view', 'lights'], label: 'lights (drag a handle to move its light):', row: 'lights' },
   ]),
   ...group('transform', [
     { id: 'translate', path: ['transform', 'translate'], label: 'translate T', ...position },
@@ -121,6 +122,8 @@ export const CONTROLS = [
   ...group('camera', [
     { id: 'camera-yaw', path: ['camera', 'yaw'], label: 'yaw°', ...degrees },
     { id: 'camera-pitch', path: ['camera', 'pitch'], label: 'pitch°', ...degrees },
+    { id: 'camera-distance', path: ['camera', 'distance'], label: 'distance', scale: 'linear', step: 0.01, digits: 2 },
+    { slot: 'reset-view' },
   ]),
   ...group('material', [
     color('material-ambient', ['material', 'ambient'], 'm_a', 'ambient'),

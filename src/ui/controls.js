@@ -60,6 +60,7 @@ const fragment = (...nodes) => {
  * @param {(patch: object) => void} app.update merges a partial state
  * @param {(name: string) => void} app.loadPreset
  * @param {() => string} app.link the exact link to the current scene (written to the URL first)
+ * @param {() => void} app.resetView the camera back to the step's preset
  * @returns {{sync: (state: object, preset: string|null) => void}}
  */
 export function createControls(root, app) {
@@ -216,6 +217,8 @@ export function createControls(root, app) {
     'axes-key': () => [h('span', { class: 'hint' }, 'x ', swatch(LINE_COLORS.axes[0]), ' y ', swatch(LINE_COLORS.axes[1]), ' z ', swatch(LINE_COLORS.axes[2]),
       '; the object\'s bright, the world\'s dim, the eye\'s lower left')],
     lights: () => fragment(lightsBox, addLight),
+    // The camera of the step's preset (what double-click and 0 on the canvas do).
+    'reset-view': () => [h('button', { type: 'button', id: 'reset-view', onclick: () => app.resetView() }, 'Reset view')],
     // The list without light i: the others are sent whole, since validate() merges entry by entry.
     remove: ({ i, n }) => [h('button', {
       type: 'button',

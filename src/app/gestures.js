@@ -1,0 +1,123 @@
+// The canvas' gestures, from pointer, wheel and key events (plain objects with the events' fields)
+// to edits through the app: one pointer drags to orbit, or drags a light's handle it went down on;
+// two pointers pinch to zoom; the wheel zooms; a press without a drag stays a click (the inspector's).
+// DOM-free: main.js passes the events in and does the pointer capture and preventDefault.
+import { DRAG_THRESHOLD, cameraKey, orbit, pinchZoom, wheelZoom, zoom } from './orbit.js';
+import { dragLight, handleAt, lightHandles } from '../scene/light-handles.js';
+
+/**
+ * @typedef {{pointerId: number, clientX: number, clientY: number}} PointerLike
+ *
+ * @typedef {object} GestureHost
+ * @property {() => import('../scene/state.js').State} getState
+ * @property {() => import('../scene/scene.js').Scene|null} getScene the scene of the latest frame
+ * @property {(patch: object) => unknown} update an edit through the app (validated, one frame)
+ * @property {() => void} resetView the camera back to the step's preset
+ * @property {() => {left: number, top: number, width: number, height: number}} rect the canvas' client rectangle
+ * @property {() => [number, number]} size the drawing buffer's size
+ */
+
+/** @param {GestureHost} host */
+export function createGestures(host) {
+  /** @type {Map<number, {x: number, y: number}>} */
+  const pointers = new Map();
+  /** @type {null|{mode: 'press'|'orbit'|'light'|'pinch'|'done', x: number, y: number, camera: object, grab?: object}} */
+  let gesture = null;
+  let swallowClick = false;
+
+  /** A client point in drawing-buffer pixels (continuous), and buffer pixels per CSS pixel. */
+  function toBuffer(x, y) {
+    const rect = host.rect();
+    const [width, height] = host.size();
+    return { pixel: /** @type {[number, number]} */ ([((x - rect.left) / rect.width) * width, ((y - rect.top) / rect.height) * height]),
+      scale: width / (rect.width || 1) };
+  }
+
+  /** A handle under the point, with what dragging it needs; null if the handles are hidden or none is near. */
+  function grabAt(x, y) {
+    const state = host.getState();
+    const scene = host.getScene();
+    if (!state.view.lights || !scene) return null;
+    const { pixel, scale } = toBuffer(x, y);
+    const handle = handleAt(lightHandles(scene, state.lights), pixel, scale);
+    if (!handle) return null;
+    const offset = [handle.pixel[0] - pixel[0], handle.pixel[1] - pixel[1]];
+    return { scene, handle, position: state.lights[handle.index].position.slice(), offset };
+  }
+
+  const span = () => {
+    const [a, b] = [...pointers.values()];
+    return Math.hypot(a.x - b.x, a.y - b.y);
+  };
+
+  return {
+    /** @param {PointerLike} event @returns {boolean} whether the canvas should capture the pointer */
+    down(event) {
+      pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
+      const camera = { ...host.getState().camera };
+      if (pointers.size === 1) {
+        swallowClick = false;
+        const grab = grabAt(event.clientX, event.clientY);
+        gesture = { mode: grab ? 'light' : 'press', x: event.clientX, y: event.clientY, camera, grab };
+        if (grab) swallowClick = true;
+      } else if (pointers.size === 2) {
+        gesture = { mode: 'pinch', x: span(), y: 0, camera };
+        swallowClick = true;
+      }
+      return true;
+    },
+    /** @param {PointerLike} event */
+    move(event) {
+      const pointer = pointers.get(event.pointerId);
+      if (!pointer || !gesture) return;
+      pointer.x = event.clientX;
+      pointer.y = event.clientY;
+      const dx = event.clientX - gesture.x;
+      const dy = event.clientY - gesture.y;
+      if (gesture.mode === 'press' && Math.hypot(dx, dy) >= DRAG_THRESHOLD) {
+        gesture.mode = 'orbit';
+        swallowClick = true;
+      }
+      if (gesture.mode === 'orbit') host.update({ camera: orbit(gesture.camera, dx, dy) });
+      else if (gesture.mode === 'pinch' && pointers.size === 2) {
+        host.update({ camera: { distance: pinchZoom(gesture.camera.distance, gesture.x, span()) } });
+      } else if (gesture.mode === 'light') {
+        const { scene, handle, position, offset } = gesture.grab;
+        const { pixel } = toBuffer(event.clientX, event.clientY);
+        const moved = dragLight(scene, handle, [pixel[0] + offset[0], pixel[1] + offset[1]], position);
+        const lights = host.getState().lights.map((light, i) => (i === handle.index ? { position: moved } : {}));
+        host.update({ lights });
+      }
+    },
+    /** A pointer went up or was cancelled. @param {PointerLike} event */
+    up(event) {
+      if (!pointers.delete(event.pointerId)) return;
+      // After a pinch the last finger does not start an orbit.
+      if (pointers.size === 0) gesture = null;
+      else if (gesture) gesture.mode = 'done';
+    },
+    /** The click after a press: false when that press was a drag, a pinch or a handle's drag. */
+    clickInspects() {
+      const inspects = !swallowClick;
+      swallowClick = false;
+      return inspects;
+    },
+    /** @param {{deltaY: number, deltaMode?: number}} event */
+    wheel(event) {
+      host.update({ camera: { distance: wheelZoom(host.getState().camera.distance, event) } });
+    },
+    /**
+     * A key on the focused canvas. @returns {boolean} whether it was a camera key
+     * @param {{key: string, shiftKey?: boolean, ctrlKey?: boolean, altKey?: boolean, metaKey?: boolean}} event
+     */
+    key(event) {
+      const action = cameraKey(event);
+      if (!action) return false;
+      const { camera } = host.getState();
+      if ('orbit' in action) host.update({ camera: orbit(camera, ...action.orbit) });
+      else if ('zoom' in action) host.update({ camera: { distance: zoom(camera.distance, action.zoom) } });
+      else host.resetView();
+      return true;
+    },
+  };
+}
