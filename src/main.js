@@ -106,14 +106,15 @@ canvas.addEventListener('pointerdown', (event) => {
   canvas.setPointerCapture(event.pointerId);
 });
 canvas.addEventListener('pointermove', (event) => gestures.move(event));
-canvas.addEventListener('pointerup', (event) => gestures.up(event));
-canvas.addEventListener('pointercancel', (event) => gestures.up(event));
+const inspectAt = (event) => inspector.select(...pixelAt(event, canvas.getBoundingClientRect(), [canvas.width, canvas.height]));
+canvas.addEventListener('pointerup', (event) => { if (gestures.up(event) && app.scene) inspectAt(event); });
+canvas.addEventListener('pointercancel', (event) => gestures.up(event, true));
+canvas.addEventListener('lostpointercapture', (event) => gestures.up(event, true));
 canvas.addEventListener('wheel', (event) => { event.preventDefault(); gestures.wheel(event); }, { passive: false });
 canvas.addEventListener('dblclick', resetView);
 canvas.addEventListener('keydown', (event) => { if (gestures.key(event)) event.preventDefault(); });
 canvas.addEventListener('click', (event) => {
-  if (!app.scene || !gestures.clickInspects()) return;
-  inspector.select(...pixelAt(event, canvas.getBoundingClientRect(), [canvas.width, canvas.height]));
+  if (app.scene && gestures.clickInspects()) inspectAt(event);
 });
 // The tour's keys and presentation mode's, wherever the focus is unless the focused element uses the key.
 document.addEventListener('keydown', (event) => {

@@ -89,14 +89,23 @@ export function createGestures(host) {
         host.update({ lights });
       }
     },
-    /** A pointer went up or was cancelled. @param {PointerLike} event */
-    up(event) {
-      if (!pointers.delete(event.pointerId)) return;
+    /**
+     * A pointer went up or was cancelled.
+     * @param {PointerLike} event
+     * @param {boolean} [cancelled]
+     * @returns {boolean} true for a tap: one pointer up where it went down (give or take DRAG_THRESHOLD)
+     */
+    up(event, cancelled = false) {
+      if (!pointers.delete(event.pointerId)) return false;
+      const tap = !cancelled && pointers.size === 0 && gesture?.mode === 'press';
       // After a pinch the last finger does not start an orbit.
       if (pointers.size === 0) gesture = null;
       else if (gesture) gesture.mode = 'done';
+      // The tap inspects at once (a touch may bring no click); the click that may follow does not.
+      if (tap) swallowClick = true;
+      return tap;
     },
-    /** The click after a press: false when that press was a drag, a pinch or a handle's drag. */
+    /** A click: true unless it ends a pointer's press (a tap already inspected; a drag, pinch or handle's drag does not). */
     clickInspects() {
       const inspects = !swallowClick;
       swallowClick = false;
