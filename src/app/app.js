@@ -7,7 +7,7 @@
 // then, in a task after it (so the picture is on screen first), the panels catch up with the latest
 // state and scene, once however many inputs came. The URL is written off that path too: at most
 // every URL_INTERVAL ms, and at once when a link is asked for or the page is hidden.
-import { patchAt, validate } from '../scene/state.js';
+import { LIGHT_SCHEMA, defaults, diffState, patchAt, validate } from '../scene/state.js';
 import { presetState } from '../scene/presets.js';
 import { decodeHash, encodeHash } from '../scene/url.js';
 import { SceneBuilder } from '../scene/scene.js';
@@ -27,7 +27,8 @@ import { ShaderError } from '../gl/program.js';
  *
  * The page around the app: every panel is only told what to show.
  * @typedef {object} View
- * @property {{sync(state: State, preset: string|null): void}} controls
+ * @property {{sync(state: State, preset: string|null, history: {undo: number, redo: number}): void}} controls the
+ *   state, the preset shown unchanged, and how many undo and redo steps there are
  * @property {{update(state: State): void}} equation
  * @property {{update(scene: Scene): void}} matrices
  * @property {{update(scene: Scene): void}} stack
@@ -55,6 +56,9 @@ import { ShaderError } from '../gl/program.js';
 
 /** The shortest time between two URL writes, in ms: a few a second while sliders move. */
 export const URL_INTERVAL = 300;
+
+/** The most undo steps kept; the oldest go first. */
+export const HISTORY_LIMIT = 100;
 
 /** A task after the current one, through a MessageChannel (setTimeout(0) is clamped to 4 ms when nested). */
 function nextTask() {
@@ -150,7 +154,7 @@ export function createApp(options) {
   /** The panels that follow the state (not the drawn scene), and the messages. */
   function refresh(messages) {
     pending = { messages, due: false };
-    view.controls.sync(state, preset);
+    view.controls.sync(state, preset, { undo: past.length, redo: future.length });
     view.equation.update(state);
     // The arm scene is about the stack: open its listing when the scene appears.
     if (state.scene === 'arm' && shownScene !== 'arm') view.openStack();
@@ -171,7 +175,8 @@ export function createApp(options) {
    * @param {string|null} presetName the preset shown unchanged, or null for a changed scene
    * @param {string[]} messages
    */
-  function apply(next, presetName, messages) {
+  function apply(next, presetName, messages, group = null) {
+    remember(next, presetName ?? null, presetName ?? base, group);
     state = next;
     preset = presetName;
     if (presetName) base = presetName;
@@ -186,10 +191,54 @@ export function createApp(options) {
    * @param {unknown} patch
    * @param {string|null} source names the door in the messages ('control'), or null for none
    */
-  function change(patch, source) {
+  function change(patch, source, group = null) {
     const result = validate(patch, state);
     const messages = source ? from(source, result.messages) : result.messages;
-    return apply(result.state, null, messages).then(() => ({ messages: result.messages }));
+    return apply(result.state, null, messages, group).then(() => ({ messages: result.messages }));
+  }
+
+  // Undo and redo: snapshots of {state, preset, base} before each change (states are never mutated,
+  // so a snapshot is a reference). A control's edits of one path coalesce into one step until the
+  // control says the gesture ended (endEdit: a slider's change event); any other change ends it too.
+  /** @typedef {{state: State, preset: string|null, base: string}} Snapshot */
+  /** @type {Snapshot[]} */
+  const past = [];
+  /** @type {Snapshot[]} */
+  const future = [];
+  /** @type {string|null} the path whose edits still join the latest undo step */
+  let openGroup = null;
+
+  /** Records the scene before a change to `next`, unless nothing changes or the change joins the open group. */
+  function remember(next, nextPreset, nextBase, group) {
+    const same = nextPreset === preset && nextBase === base && Object.keys(diffState(state, next)).length === 0;
+    if (same) return;
+    if (group === null || group !== openGroup) {
+      past.push({ state, preset, base });
+      if (past.length > HISTORY_LIMIT) past.shift();
+    }
+    openGroup = group;
+    future.length = 0;
+  }
+
+  /** Moves one step from `from` to `to` (undo or redo); false when there is none. */
+  function travel(from, to) {
+    const snapshot = from.pop();
+    if (!snapshot) return false;
+    to.push({ state, preset, base });
+    openGroup = null;
+    ({ state, preset, base } = snapshot);
+    pending = { messages: [], due: true };
+    urlDue = true;
+    urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
+    redraw();
+    return true;
+  }
+
+  /** The current step's preset value at `path`, for a reset. */
+  function resetValue(path) {
+    const step = presetState(base);
+    const lights = state.lights.map((_, i) => step.lights[i] ?? defaults(LIGHT_SCHEMA));
+    return path.reduce((o, k) => o[k], { ...step, lights });
   }
 
   if (!graphics) {
@@ -208,8 +257,24 @@ export function createApp(options) {
     get scene() { return scene; },
     /** @returns {Graphics|null} */
     get graphics() { return graphics; },
-    /** Sets one value from a control, as the URL would: validated, clamped, named in a message. */
-    edit: (path, value) => change(patchAt(state, path, value), 'control'),
+    /**
+     * Sets one value from a control, as the URL would: validated, clamped, named in a message. Edits of
+     * one path join one undo step until endEdit().
+     */
+    edit: (path, value) => change(patchAt(state, path, value), 'control', JSON.stringify(path)),
+    /** A control's gesture ended (a slider let go, a key pressed): its next edit starts a new undo step. */
+    endEdit: () => { openGroup = null; },
+    /** Undoes the latest change (any door: a control, set(), a preset, a link); false if there is none. */
+    undo: () => travel(past, future),
+    /** Redoes the latest undone change; false if there is none. */
+    redo: () => travel(future, past),
+    /** @returns {{undo: number, redo: number}} how many steps each way */
+    get history() { return { undo: past.length, redo: future.length }; },
+    /**
+     * Sets the value at `path` back to the current step's preset (the preset the state was made from;
+     * a light the preset does not have gets the schema's defaults).
+     */
+    reset: (path) => change(patchAt(state, path, resetValue(path)), 'control'),
     /** Merges a patch from a control (several values at once). */
     update: (patch) => change(patch, 'control'),
     /** window.demo.set: messages name the field only. */
@@ -218,6 +283,7 @@ export function createApp(options) {
     /** The URL's hash changed (a pasted link, back and forward). */
     openHash(nextHash) {
       const decoded = decodeHash(nextHash);
+      remember(decoded.state, decoded.preset, decoded.base, null);
       ({ state, preset, base } = decoded);
       pending = { messages: decoded.messages, due: true };
       // A write of the previous state may be due, or may just have replaced the new link: the URL

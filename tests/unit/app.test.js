@@ -2,7 +2,7 @@
 // it is asked to draw, and animation frames run when the test says so.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { CONTEXT_LOST, NO_WEBGL2, URL_INTERVAL, createApp } from '../../src/app/app.js';
+import { CONTEXT_LOST, HISTORY_LIMIT, NO_WEBGL2, URL_INTERVAL, createApp } from '../../src/app/app.js';
 import { ShaderError } from '../../src/gl/program.js';
 import { decodeHash } from '../../src/scene/url.js';
 
@@ -189,4 +189,85 @@ test('a link opened just after a URL write of the older edit is loaded, and the 
   assert.equal(page.app.state.mesh.kind, 'letter-f');
   page.tick();
   assert.deepEqual(page.log.hashes, ['#preset=lecture&state={%22material%22:{%22shininess%22:5}}', '#preset=mirrored']);
+});
+
+test('undo and redo step through every kind of change, back to the exact states, and the URL follows', () => {
+  const page = fakePage();
+  page.flush();
+  const states = [page.app.state];
+  const changes = [
+    () => page.app.edit(['material', 'shininess'], 10),
+    () => page.app.set({ terms: { specular: false } }),
+    () => page.app.loadPreset('mirrored'),
+    () => page.app.update({ lights: [{}, { type: 'point' }] }),
+    () => page.app.openHash('#preset=two-lights&state={"material":{"shininess":3}}'),
+  ];
+  for (const change of changes) {
+    change();
+    states.push(page.app.state);
+  }
+  assert.deepEqual(page.app.history, { undo: 5, redo: 0 });
+  for (let i = states.length - 2; i >= 0; i--) {
+    assert.equal(page.app.undo(), true);
+    assert.deepEqual(page.app.state, states[i], `undo to state ${i}`);
+  }
+  assert.equal(page.app.undo(), false, 'nothing left to undo');
+  page.flush();
+  page.app.flushUrl();
+  assert.equal(page.log.hashes.at(-1), '#preset=lecture', 'the URL follows an undo');
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'controls').at(-1)[3], { undo: 0, redo: 5 }, 'the controls are told the counts');
+  for (let i = 1; i < states.length; i++) {
+    assert.equal(page.app.redo(), true);
+    assert.deepEqual(page.app.state, states[i], `redo to state ${i}`);
+  }
+  assert.equal(page.app.redo(), false);
+  page.app.undo();
+  page.app.flushUrl();
+  assert.equal(page.log.hashes.at(-1), '#preset=mirrored&state={%22lights%22:[{},{%22type%22:%22point%22}]}', 'undoing a link');
+  assert.equal(page.app.state.lights.length, 2);
+  page.app.edit(['material', 'shininess'], 20);
+  assert.deepEqual(page.app.history, { undo: 5, redo: 0 }, 'a new change drops the redo steps');
+});
+
+test('a drag (many edits of one path) is one undo step until endEdit; another path, or nothing changed, is not', () => {
+  const page = fakePage();
+  for (let i = 0; i < 30; i++) page.app.edit(['material', 'shininess'], 10 + i);
+  assert.deepEqual(page.app.history, { undo: 1, redo: 0 });
+  page.app.endEdit();
+  page.app.edit(['material', 'shininess'], 50);
+  page.app.edit(['material', 'diffuse', 0], 0.5);
+  page.app.edit(['material', 'diffuse', 0], 0.6);
+  assert.deepEqual(page.app.history, { undo: 3, redo: 0 });
+  page.app.set({});
+  page.app.edit(['material', 'diffuse', 0], 0.6);
+  assert.deepEqual(page.app.history, { undo: 3, redo: 0 }, 'a change that changes nothing is no step');
+  page.app.undo();
+  assert.equal(page.app.state.material.diffuse[0], 0.2);
+  assert.equal(page.app.state.material.shininess, 50);
+  page.app.undo();
+  page.app.undo();
+  assert.equal(page.app.state.material.shininess, 64);
+});
+
+test('the history keeps the latest HISTORY_LIMIT steps', () => {
+  const page = fakePage();
+  for (let i = 0; i < HISTORY_LIMIT + 20; i++) page.app.set({ material: { shininess: 1 + i } });
+  assert.deepEqual(page.app.history, { undo: HISTORY_LIMIT, redo: 0 });
+  while (page.app.undo());
+  assert.equal(page.app.state.material.shininess, 20, 'the oldest 20 steps are gone');
+});
+
+test('reset sets one control back to the current step\'s preset, a light the preset lacks to the defaults', () => {
+  const page = fakePage({ hash: '#preset=two-lights' });
+  const preset = page.app.state;
+  page.app.set({ material: { shininess: 5, diffuse: [1, 0, 0] }, lights: [{}, { position: [3, 3, 3] }, { type: 'point' }] });
+  page.app.reset(['material', 'diffuse']);
+  assert.deepEqual(page.app.state.material.diffuse, preset.material.diffuse);
+  assert.equal(page.app.state.material.shininess, 5, 'the others stay');
+  page.app.reset(['lights', 1, 'position']);
+  assert.deepEqual(page.app.state.lights[1].position, preset.lights[1].position);
+  page.app.reset(['lights', 2, 'type']);
+  assert.equal(page.app.state.lights[2].type, 'directional');
+  page.app.undo();
+  assert.equal(page.app.state.lights[2].type, 'point', 'a reset is a step to undo');
 });
