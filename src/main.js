@@ -1,7 +1,7 @@
 // The browser shell: finds the page's elements, makes the WebGL2 context and the panels, and wires
 // the events to the app (src/app/app.js), which holds all the behaviour. Also window.demo.
 import { createApp } from './app/app.js';
-import { inspectorMove, pageKey, parseSizeQuery, pixelAt } from './app/input.js';
+import { historyKey, inspectorMove, pageKey, parseSizeQuery, pixelAt } from './app/input.js';
 import { FrameRenderer } from './render/frame-renderer.js';
 import { LINE_SHADERS, PHONG_SHADERS } from './render/shaders.js';
 import { createControls } from './ui/controls.js';
@@ -47,6 +47,12 @@ const controls = createControls(byId('controls'), {
   update: (patch) => app.update(patch),
   loadPreset: (name) => app.loadPreset(name),
   link: () => { app.flushUrl(); return location.href; },
+  // Undo, redo and resets (the controls work).
+  endEdit: () => app.endEdit(),
+  reset: (path) => app.reset(path),
+  resetAll: () => app.resetAll(),
+  undo: () => app.undo(),
+  redo: () => app.redo(),
 });
 
 const tour = createTour(byId('tour'), {
@@ -101,6 +107,13 @@ document.addEventListener('keydown', (event) => {
   else if (action === 'previous') tour.go(-1);
   else if (action === 'present') presentation.toggle(true);
   else presentation.leave();
+});
+// Undo and redo (the controls work): Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y; a text field keeps its own undo.
+document.addEventListener('keydown', (event) => {
+  const action = event.defaultPrevented ? null : historyKey(event, /** @type {HTMLElement|null} */ (document.activeElement));
+  if (!action) return;
+  event.preventDefault();
+  app[action]();
 });
 canvas.addEventListener('keydown', (event) => {
   const move = inspectorMove(event);

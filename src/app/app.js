@@ -280,6 +280,8 @@ export function createApp(options) {
     /** window.demo.set: messages name the field only. */
     set: (patch) => change(patch, null),
     loadPreset: (name) => apply(presetState(name), name, []),
+    /** Reset all: the current step's preset, whole. */
+    resetAll: () => apply(presetState(base), base, []),
     /** The URL's hash changed (a pasted link, back and forward). */
     openHash(nextHash) {
       const decoded = decodeHash(nextHash);

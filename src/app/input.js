@@ -81,3 +81,22 @@ export function pageKey({ key, ctrlKey, altKey, metaKey }, target) {
     default: return null;
   }
 }
+
+/** Inputs where the browser's own undo edits the text. */
+const TEXT_INPUTS = new Set(['text', 'number', 'search', 'email', 'url', 'tel', 'password']);
+
+/**
+ * The page's undo and redo keys: Ctrl+Z (Cmd+Z) undoes, Ctrl+Shift+Z and Ctrl+Y redo; none while the
+ * focus is in a text field, whose own undo edits the text.
+ * @param {{key: string, ctrlKey?: boolean, metaKey?: boolean, shiftKey?: boolean, altKey?: boolean}} event
+ * @param {{tagName: string, type?: string, isContentEditable?: boolean}|null} target the focused element
+ * @returns {'undo'|'redo'|null}
+ */
+export function historyKey({ key, ctrlKey, metaKey, shiftKey, altKey }, target) {
+  if (!(ctrlKey || metaKey) || altKey) return null;
+  const tag = target?.tagName ?? '';
+  if (tag === 'TEXTAREA' || target?.isContentEditable || (tag === 'INPUT' && TEXT_INPUTS.has(target.type))) return null;
+  const letter = key.toLowerCase();
+  if (letter === 'z') return shiftKey ? 'redo' : 'undo';
+  return letter === 'y' && !shiftKey ? 'redo' : null;
+}

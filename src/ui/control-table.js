@@ -18,6 +18,8 @@
  * @property {number} [step] numbers and vectors: the slider's step, in slider units (log: of log2 s)
  * @property {number} [digits] numbers and vectors: decimals shown beside the slider; absent, the value as it is
  * @property {string} [unit] numbers and vectors: the unit a screen reader says after the value ('degrees')
+ * @property {number} [reach] numbers and vectors: the slider covers only ±reach (within the schema's range), the
+ *   useful region; the number field beside it takes the schema's whole range
  * @property {'xyz'|'rgb'} [components] vectors: the components' names; 'rgb' is a colour
  * @property {[string, string][]} [options] enums: [value, label] in the schema's order; absent, the values are the labels
  * @property {string} [row] inline controls (selects, checkboxes, inline slots) with the same row share one
@@ -90,6 +92,7 @@ const color = (id, path, symbol, label) => ({ id, path, symbol, label, scale: 'l
 export const CONTROLS = [
   ...group('scene', [
     { slot: 'preset' },
+    { slot: 'history' },
   ]),
   ...group('object', [
     { id: 'scene-kind', path: ['scene'], label: 'scene', options: [['single', 'one object'], ['arm', 'base and arm (push/pop)']] },
@@ -142,7 +145,10 @@ export const LIGHT_CONTROLS = group('lights', [
   { id: 'enabled', path: ['enabled'], label: 'on', row: 'head' },
   { id: 'type', path: ['type'], label: 'type', row: 'head' },
   { slot: 'remove', row: 'head' },
-  { id: 'position', path: ['position'], label: 'position (world; for a directional light, the direction toward it)', ...position },
+  // ±5 holds every useful light: the objects fit in the unit sphere and the eye is 4 away, a point light
+  // farther out is nearly a directional one, and a direction's length does not matter. Links may hold
+  // up to the schema's ±20; the number field takes those.
+  { id: 'position', path: ['position'], label: 'position (world; for a directional light, the direction toward it)', ...position, reach: 5 },
   color('ambient', ['ambient'], 'l_{a,i}', 'ambient'),
   color('diffuse', ['diffuse'], 'l_{d,i}', 'diffuse'),
   color('specular', ['specular'], 'l_{s,i}', 'specular'),

@@ -7,6 +7,7 @@ import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, SKIP_LINKS, controlName
 import { LIGHT_SCHEMA, MAX_LIGHTS, SCHEMA, defaults, schemaAt } from '../scene/state.js';
 import { SECTIONS as TOUR } from '../scene/tour.js';
 import { LINE_COLORS } from '../core/colors.js';
+import { fromHex, fromHue, hueOf, intensityOf, toHex } from './color-intensity.js';
 import './controls.css';
 
 const read = (state, path) => path.reduce((o, k) => o[k], state);
@@ -60,7 +61,12 @@ const fragment = (...nodes) => {
  * @param {(patch: object) => void} app.update merges a partial state
  * @param {(name: string) => void} app.loadPreset
  * @param {() => string} app.link the exact link to the current scene (written to the URL first)
- * @returns {{sync: (state: object, preset: string|null) => void}}
+ * @param {() => void} app.endEdit a gesture ended: the next edit of the same path is a new undo step
+ * @param {(path: (string|number)[]) => void} app.reset sets the value at a path back to the step's preset
+ * @param {() => void} app.resetAll the whole step's preset
+ * @param {() => void} app.undo
+ * @param {() => void} app.redo
+ * @returns {{sync: (state: object, preset: string|null, history?: {undo: number, redo: number}) => void}}
  */
 export function createControls(root, app) {
   const syncs = [];
@@ -69,6 +75,7 @@ export function createControls(root, app) {
   function bind(input, path, { toUi = (v) => v, fromUi = (v) => v } = {}) {
     const raw = () => (input.type === 'checkbox' ? input.checked : input.type === 'range' || input.type === 'number' ? Number(input.value) : input.value);
     input.addEventListener('input', () => app.edit(path, fromUi(raw())));
+    input.addEventListener('change', () => app.endEdit());
     // sync() writes only what differs from what the control shows, so a state change touches only
     // the controls of the values that changed.
     syncs.push((state) => {
@@ -85,29 +92,137 @@ export function createControls(root, app) {
 
   // One maker per schema type: (entry, element id, full path, schema, text) -> a block element, or
   // an array of inline nodes that go in a row. text.label() and text.symbol() make fresh nodes.
-  // A slider says what the output beside it shows ('s = 64', not the log2 s it is at), from the
+  // A slider says what the field beside it shows ('s = 64', not the log2 s it is at), from the
   // input itself, so a screen reader hears the new value as the slider moves, before the frame.
+  // A slider with a reach covers ±reach, the useful region; its field takes the schema's whole range.
   function slider(entry, id, path, { min, max }, label, name) {
     const scale = SCALES[entry.scale];
-    const input = bind(h('input', { type: 'range', id, min: scale.toUi(min), max: scale.toUi(max), step: entry.step, 'aria-label': name }), path, scale);
-    const output = h('output', { for: id });
+    const [low, high] = entry.reach ? [Math.max(min, -entry.reach), Math.min(max, entry.reach)] : [min, max];
+    const input = bind(h('input', { type: 'range', id, min: scale.toUi(low), max: scale.toUi(high), step: entry.step, 'aria-label': name }), path, scale);
+    const field = valueField(`${id}-value`, name, {
+      value: (state) => read(state, path),
+      format: (v) => scale.format(v, entry.digits),
+      step: entry.scale === 'log' ? 1 : entry.step,
+      // A typed value goes to validate() as typed: a number, or the text itself, which it names.
+      edit: (typed) => app.edit(path, typed),
+    });
     const say = (text) => input.setAttribute('aria-valuetext', sliderValueText(entry, text));
     input.addEventListener('input', () => say(scale.format(scale.fromUi(Number(input.value)), entry.digits)));
+    let said = null;
     syncs.push((state) => {
       const text = scale.format(read(state, path), entry.digits);
-      if (output.value !== text) {
-        output.value = text;
+      if (said !== text) {
+        said = text;
         say(text);
       }
     });
-    return h('div', { class: 'slider' }, h('label', { for: id }, label), input, output);
+    const labelEl = h('label', { for: id, ondblclick: () => app.reset(path) }, label);
+    return h('div', { class: 'slider' }, labelEl, input, field, entry.components ? null : resetButton(name, path));
+  }
+
+  /** The ↺ button that sets a control back to the current step's preset (as does a double-click on its label). */
+  const resetButton = (name, path) => h('button', {
+    type: 'button', class: 'reset', 'aria-label': `reset ${name}`, title: 'Reset to this step\'s value (or double-click the label)',
+    onclick: () => app.reset(path),
+  }, '↺');
+
+  /**
+   * The number field beside a slider: shows the value, takes a typed one on Enter or leaving the
+   * field (a bad one gets validate()'s message, and the field shows the value kept), and steps by
+   * `step` with the up and down arrows. While it is being typed in, sync() leaves it alone.
+   */
+  function valueField(id, name, { value, format, step, edit }) {
+    const field = h('input', { type: 'text', inputmode: 'decimal', id, class: 'value', 'aria-label': `${name}, value`, autocomplete: 'off', spellcheck: false });
+    let typing = false;
+    const decimals = (String(step).split('.')[1] ?? '').length;
+    field.addEventListener('input', () => { typing = true; });
+    field.addEventListener('blur', () => { typing = false; });
+    field.addEventListener('change', () => {
+      typing = false;
+      const text = field.value.trim();
+      const n = Number(text);
+      edit(text !== '' && !Number.isNaN(n) ? n : text);
+      app.endEdit();
+      // A kept value: the state did not change, so put the shown value back here.
+      field.value = format(value(app.getState()));
+    });
+    field.addEventListener('keydown', (/** @type {KeyboardEvent} */ event) => {
+      const sign = { ArrowUp: 1, ArrowDown: -1 }[event.key];
+      if (!sign) return;
+      event.preventDefault();
+      typing = false;
+      edit(Number((value(app.getState()) + sign * step).toFixed(decimals)));
+      app.endEdit();
+    });
+    syncs.push((state) => {
+      const text = format(value(state));
+      if (!typing && field.value !== text) field.value = text;
+    });
+    return field;
+  }
+
+  /**
+   * A colour: a picker for its hue, an intensity slider (its largest component) with a field, and the
+   * R, G, B sliders under "RGB". The hue is kept while the colour is the one these controls wrote, so
+   * an intensity taken to 0 and back keeps it; picking a colour at intensity 0 picks it at 1.
+   */
+  function color(entry, id, path, schema, text) {
+    const sample = swatch();
+    syncs.push((state) => paint(sample, read(state, path)));
+    let kept = null; // {hue, rgb}: the hue behind the colour last written here
+    const hueNow = (rgb) => (kept && kept.rgb.every((c, k) => c === rgb[k]) ? kept.hue : hueOf(rgb));
+    const write = (hue, intensity) => {
+      kept = { hue, rgb: fromHue(hue, intensity) };
+      return app.edit(path, kept.rgb);
+    };
+    const name = text.name();
+    const picker = h('input', { type: 'color', id: `${id}-picker`, 'aria-label': `${name}, colour` });
+    picker.addEventListener('input', () => {
+      const intensity = intensityOf(read(app.getState(), path));
+      write(fromHex(picker.value), intensity > 0 ? intensity : 1);
+    });
+    picker.addEventListener('change', () => app.endEdit());
+    syncs.push((state) => {
+      const hex = toHex(hueNow(read(state, path)));
+      if (picker.value !== hex) picker.value = hex;
+    });
+    const intensityId = `${id}-intensity`;
+    const intensityName = `${name}, intensity`;
+    const setIntensity = (value) => {
+      const rgb = read(app.getState(), path);
+      // Not a number: validate() names the text in each component it would have set.
+      if (typeof value !== 'number' || !Number.isFinite(value)) return app.edit(path, rgb.map(() => value));
+      return write(hueNow(rgb), value);
+    };
+    const format = (v) => v.toFixed(entry.digits);
+    const intensity = h('input', { type: 'range', id: intensityId, min: 0, max: 1, step: entry.step, 'aria-label': intensityName });
+    const say = (value) => intensity.setAttribute('aria-valuetext', sliderValueText(entry, value));
+    intensity.addEventListener('input', () => { say(format(Number(intensity.value))); setIntensity(Number(intensity.value)); });
+    intensity.addEventListener('change', () => app.endEdit());
+    let said = null;
+    syncs.push((state) => {
+      const shown = format(intensityOf(read(state, path)));
+      if (intensity.value !== shown) intensity.value = shown;
+      if (said !== shown) {
+        said = shown;
+        say(shown);
+      }
+    });
+    const field = valueField(`${intensityId}-value`, intensityName, {
+      value: (state) => intensityOf(read(state, path)), format, step: entry.step, edit: setIntensity,
+    });
+    return h('fieldset', { class: 'vector color' },
+      h('legend', {}, text.label(), sample, resetButton(name, path)),
+      h('div', { class: 'slider' }, h('label', { for: picker.id, ondblclick: () => app.reset(path) }, 'colour'), picker),
+      h('div', { class: 'slider' }, h('label', { for: intensityId, ondblclick: () => app.reset(path) }, 'intensity'), intensity, field),
+      h('details', { class: 'rgb' }, h('summary', {}, 'RGB'),
+        ...COMPONENTS.rgb.map((label, k) => slider(entry, `${id}-${k}`, [...path, k], schema, label, text.name(k)))));
   }
 
   function vector(entry, id, path, schema, text) {
-    const sample = entry.components === 'rgb' ? swatch() : null;
-    if (sample) syncs.push((state) => paint(sample, read(state, path)));
+    if (entry.components === 'rgb') return color(entry, id, path, schema, text);
     return h('fieldset', { class: 'vector' },
-      h('legend', {}, text.label(), sample),
+      h('legend', {}, text.label(), resetButton(text.name(), path)),
       ...COMPONENTS[entry.components].map((name, k) => slider(entry, `${id}-${k}`, [...path, k], schema, name, text.name(k))));
   }
 
@@ -208,7 +323,13 @@ export function createControls(root, app) {
     },
   }, 'Add a light');
 
+  // Undo, redo and reset all; the keys (Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y) are the page's (main.js).
+  const undo = h('button', { type: 'button', id: 'undo', 'aria-keyshortcuts': 'Control+Z', title: 'Undo (Ctrl+Z)', onclick: () => app.undo() }, '↶ Undo');
+  const redo = h('button', { type: 'button', id: 'redo', 'aria-keyshortcuts': 'Control+Shift+Z Control+Y', title: 'Redo (Ctrl+Shift+Z or Ctrl+Y)', onclick: () => app.redo() }, '↷ Redo');
+  const resetAll = h('button', { type: 'button', id: 'reset-all', title: 'Every control back to this step\'s preset', onclick: () => app.resetAll() }, 'Reset all');
+
   const SLOTS = {
+    history: () => [undo, redo, resetAll],
     preset: () => [h('label', { for: 'preset' }, 'step '), presetSelect,
       h('button', { type: 'button', onclick: () => copyLink(app.link(), copied) }, 'Copy link'), copied],
     'term-view': () => [h('label', { for: 'term-view' }, 'show '), termView],
@@ -250,7 +371,9 @@ export function createControls(root, app) {
   root.replaceChildren(skipLinks(sections), ...Object.values(sections));
 
   return {
-    sync(state, preset) {
+    sync(state, preset, history = { undo: 0, redo: 0 }) {
+      if (undo.disabled !== !history.undo) undo.disabled = !history.undo;
+      if (redo.disabled !== !history.redo) redo.disabled = !history.redo;
       if (state.lights.length !== lightCount) {
         lightCount = state.lights.length;
         buildLights(lightCount);

@@ -82,7 +82,7 @@ test('each slider\'s accessible name says its group, and the shininess slider sa
       assert.deepEqual([node.role, node.name], ['slider', name], selector);
     }
     const valueText = (selector) => page.$eval(selector, (el) => el.getAttribute('aria-valuetext'));
-    const shown = (selector) => page.$eval(`output[for="${selector.slice(1)}"]`, (el) => el.value);
+    const shown = (selector) => page.$eval(`${selector}-value`, (el) => el.value);
     assert.equal(await page.$eval('#shininess', (el) => el.value), '6', 'the slider is at log2 64');
     assert.equal(await valueText('#shininess'), 's = 64');
     assert.equal(await valueText('#rotate-0'), '0 degrees');
@@ -201,8 +201,11 @@ test('every control works from the keyboard: each slider, select and switch chan
           return enabled.at(-1).selected ? ['ArrowUp', 'ArrowDown'] : ['ArrowDown', 'ArrowUp'];
         }
         if (el.type === 'checkbox') return ['Space', 'Space'];
+        if (el.type === 'color') return null; // its keys open the browser's picker; its hue is the RGB sliders'
+        if (el.type === 'text') return ['ArrowUp', 'ArrowDown']; // a number field steps with the up and down arrows
         return Number(el.value) >= Number(el.max) ? ['ArrowLeft', 'ArrowRight'] : ['ArrowRight', 'ArrowLeft'];
       });
+      if (!keys) continue;
       const before = await state();
       await page.focus(`#${id}`);
       await page.keyboard.press(keys[0]);

@@ -229,10 +229,10 @@ test('a control that gives an invalid value is clamped with the URL\'s message, 
     const cases = [
       { id: '#segments', schemaMax: '512', max: '600', value: '600', field: 'mesh.segments', clamped: (s) => s.mesh.segments, limit: 512 },
       { id: '#shininess', schemaMax: '11', max: '12', value: '12', field: 'material.shininess', clamped: (s) => s.material.shininess, limit: 2048 }, // log2: 2^12 = 4096
-      { id: '#light-0-position-0', schemaMax: '20', max: '30', value: '25', field: 'lights[0].position[0]', clamped: (s) => s.lights[0].position[0], limit: 20 },
+      { id: '#light-0-position-0', schemaMax: '5', max: '30', value: '25', field: 'lights[0].position[0]', clamped: (s) => s.lights[0].position[0], limit: 20 },
     ];
     for (const { id, schemaMax, max, value, field, clamped, limit } of cases) {
-      assert.equal(await page.$eval(id, (el) => el.max), schemaMax, `${id} ends at the schema's limit`);
+      assert.equal(await page.$eval(id, (el) => el.max), schemaMax, `${id} ends at the schema's limit (a light's position at its reach, 5)`);
       const messages = await page.$eval(id, (el, max, value) => {
         el.max = max;
         el.value = value;

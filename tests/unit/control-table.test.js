@@ -59,6 +59,7 @@ test('each entry has what its kind of control needs', () => {
         assert.ok(['linear', 'log'].includes(entry.scale), `${where}: scale`);
         assert.ok(entry.step > 0, `${where}: step`);
         if (entry.scale === 'log') assert.ok(field.min > 0, `${where}: a log scale needs a positive minimum`);
+        if (entry.reach !== undefined) assert.ok(entry.reach > 0 && -entry.reach >= field.min && entry.reach <= field.max, `${where}: the reach is inside the schema's range`);
       }
       if (field.type === 'vector') {
         assert.equal(COMPONENTS[entry.components]?.length, field.default.length, `${where}: one name per component`);
