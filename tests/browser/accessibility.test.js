@@ -72,6 +72,7 @@ const settled = (page) => page.evaluate(() => window.demo.settled());
 test('each slider\'s accessible name says its group, and the shininess slider says s = 64, not its log2', async () => {
   const { page, errors } = await openPage(session.browser, session.url);
   try {
+    await page.evaluate(() => { for (const d of document.querySelectorAll('details.rgb')) d.open = true; }); // the RGB sliders
     await settled(page);
     const names = {
       '#scale-0': 'scale S, x', '#translate-1': 'translate T, y', '#rotate-2': 'rotate R, z',
@@ -145,10 +146,10 @@ test('the skip links take the keyboard to the material and light controls in a f
     let presses = await page.evaluate(() => [...document.querySelectorAll('#controls .skip-links a')]
       .findIndex((a) => a.getAttribute('href') === '#section-material'));
     await page.keyboard.press('Enter');
-    presses += await tabTo(page, '#material-ambient-0');
-    assert.ok(presses <= 3, `${presses} Tab presses from the top of the controls to m_a's first slider through the skip link`);
+    presses += await tabTo(page, '#material-ambient-picker');
+    assert.ok(presses <= 3, `${presses} Tab presses from the top of the controls to m_a's picker through the skip link`);
     await page.focus('#controls .skip-links a');
-    const without = await tabTo(page, '#material-ambient-0');
+    const without = await tabTo(page, '#material-ambient-picker');
     assert.ok(without > 20, `${without} presses without the skip link: the link is the short way`);
     // The lights' link: the next Tab is in the lights.
     await page.focus('.skip-links a[href="#section-lights"]');
@@ -202,7 +203,9 @@ test('every control works from the keyboard: each slider, select and switch chan
         }
         if (el.type === 'checkbox') return ['Space', 'Space'];
         if (el.type === 'color') return null; // its keys open the browser's picker; its hue is the RGB sliders'
-        if (el.type === 'text') return ['ArrowUp', 'ArrowDown']; // a number field steps with the up and down arrows
+        if (el.type === 'text') { // a number field steps with the up and down arrows; its slider is just before it
+          return Number(el.value) >= Number(el.previousElementSibling.max) ? ['ArrowDown', 'ArrowUp'] : ['ArrowUp', 'ArrowDown'];
+        }
         return Number(el.value) >= Number(el.max) ? ['ArrowLeft', 'ArrowRight'] : ['ArrowRight', 'ArrowLeft'];
       });
       if (!keys) continue;
