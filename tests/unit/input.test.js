@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { pageKey } from '../../src/app/input.js';
+import { historyKey, pageKey } from '../../src/app/input.js';
 
 const on = (tagName) => ({ tagName });
 
@@ -32,4 +32,16 @@ test('a focused slider, menu, canvas or text field keeps its own keys, and the b
   assert.equal(pageKey({ key: 'ArrowLeft', altKey: true }, null), null, 'Alt+← is the browser\'s Back');
   assert.equal(pageKey({ key: 'p', ctrlKey: true }, null), null, 'Ctrl+P prints');
   assert.equal(pageKey({ key: 'p', metaKey: true }, null), null);
+});
+
+test('Ctrl+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo, except in a text field, whose own undo edits the text', () => {
+  const slider = { tagName: 'INPUT', type: 'range' };
+  assert.equal(historyKey({ key: 'z', ctrlKey: true }, slider), 'undo');
+  assert.equal(historyKey({ key: 'Z', ctrlKey: true, shiftKey: true }, null), 'redo');
+  assert.equal(historyKey({ key: 'y', ctrlKey: true }, { tagName: 'BODY' }), 'redo');
+  assert.equal(historyKey({ key: 'z', metaKey: true }, { tagName: 'BUTTON' }), 'undo', 'Cmd+Z on a Mac');
+  assert.equal(historyKey({ key: 'z' }, null), null, 'a plain z');
+  assert.equal(historyKey({ key: 'z', ctrlKey: true }, { tagName: 'INPUT', type: 'text' }), null, 'a number field');
+  assert.equal(historyKey({ key: 'y', ctrlKey: true }, { tagName: 'TEXTAREA' }), null);
+  assert.equal(pageKey({ key: 'z', ctrlKey: true }, null), null, 'not a tour key');
 });
