@@ -1,7 +1,7 @@
 // The browser shell: finds the page's elements, makes the WebGL2 context and the panels, and wires
 // the events to the app (src/app/app.js), which holds all the behaviour. Also window.demo.
 import { createApp } from './app/app.js';
-import { inspectorMove, pageKey, parseSizeQuery, pixelAt } from './app/input.js';
+import { historyKey, inspectorMove, pageKey, parseSizeQuery, pixelAt } from './app/input.js';
 import { createGestures } from './app/gestures.js';
 import { presetState } from './scene/presets.js';
 import { FrameRenderer } from './render/frame-renderer.js';
@@ -50,6 +50,12 @@ const controls = createControls(byId('controls'), {
   loadPreset: (name) => app.loadPreset(name),
   link: () => { app.flushUrl(); return location.href; },
   resetView: () => resetView(),
+  // Undo, redo and resets (the controls work).
+  endEdit: () => app.endEdit(),
+  reset: (path) => app.reset(path),
+  resetAll: () => app.resetAll(),
+  undo: () => app.undo(),
+  redo: () => app.redo(),
 });
 
 const tour = createTour(byId('tour'), {
@@ -96,7 +102,8 @@ const resetView = () => app.update({ camera: presetState(app.base).camera });
 const gestures = createGestures({
   getState: () => app.state,
   getScene: () => app.scene,
-  update: (patch) => app.update(patch),
+  // One gesture (a drag, a pinch, a burst of wheel turns) is one undo step; letting go ends it.
+  update: (patch) => app.update(patch, 'canvas'),
   resetView,
   rect: () => canvas.getBoundingClientRect(),
   size: () => [canvas.width, canvas.height],
@@ -107,8 +114,8 @@ canvas.addEventListener('pointerdown', (event) => {
 });
 canvas.addEventListener('pointermove', (event) => gestures.move(event));
 const inspectAt = (event) => inspector.select(...pixelAt(event, canvas.getBoundingClientRect(), [canvas.width, canvas.height]));
-canvas.addEventListener('pointerup', (event) => { if (gestures.up(event) && app.scene) inspectAt(event); });
-canvas.addEventListener('pointercancel', (event) => gestures.up(event, true));
+canvas.addEventListener('pointerup', (event) => { app.endEdit(); if (gestures.up(event) && app.scene) inspectAt(event); });
+canvas.addEventListener('pointercancel', (event) => { app.endEdit(); gestures.up(event, true); });
 canvas.addEventListener('lostpointercapture', (event) => gestures.up(event, true));
 canvas.addEventListener('wheel', (event) => { event.preventDefault(); gestures.wheel(event); }, { passive: false });
 canvas.addEventListener('dblclick', resetView);
@@ -126,6 +133,13 @@ document.addEventListener('keydown', (event) => {
   else if (action === 'previous') tour.go(-1);
   else if (action === 'present') presentation.toggle(true);
   else presentation.leave();
+});
+// Undo and redo (the controls work): Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y; a text field keeps its own undo.
+document.addEventListener('keydown', (event) => {
+  const action = event.defaultPrevented ? null : historyKey(event, /** @type {HTMLElement|null} */ (document.activeElement));
+  if (!action) return;
+  event.preventDefault();
+  app[action]();
 });
 canvas.addEventListener('keydown', (event) => {
   const move = inspectorMove(event);
