@@ -64,7 +64,9 @@ test('a drag orbits by DEGREES_PER_PIXEL per pixel, and the picture is the refer
   const { camera } = await state();
   assert.deepEqual(camera, { yaw: -40 * DEGREES_PER_PIXEL, pitch: -20 * DEGREES_PER_PIXEL, distance: 4 });
   assert.equal(await page.evaluate(() => window.demo.inspected()), null, 'a drag is not a click: nothing inspected');
-  assert.match(await page.evaluate(() => location.hash), /camera/, 'the link keeps the camera');
+  // The page writes the URL a few times a second: ask for it now, then wait for it.
+  await page.evaluate(() => window.dispatchEvent(new Event('pagehide')));
+  await page.waitForFunction(() => /camera/.test(location.hash));
   await assertMatchesReference('camera-drag');
 });
 
@@ -209,7 +211,7 @@ test('dragging the directional handle turns the light toward the drag; the point
   // A pixel's worth of the handle's place (the drag lands on whole CSS pixels): about 0.01 of the direction.
   moved.position.forEach((v, i) => assert.ok(Math.abs(v - (toward[i] / length) * Math.sqrt(3)) < 0.03, `${moved.position} toward ${toward}`));
   assert.deepEqual((await state()).camera, LIGHTS.camera, 'grabbing a handle does not orbit');
-  const shown = await page.$$eval('output[for^="light-0-position-"]', (outputs) => outputs.map((o) => Number(o.value)));
+  const shown = await page.$$eval('[id^="light-0-position-"][id$="-value"]', (fields) => fields.map((f) => Number(f.value)));
   assert.deepEqual(shown, moved.position.map((v) => Number(v.toFixed(2))));
 
   // The point light at depth 4 − 1.5 = 2.5: 20 px right and 10 px up move it by 20 and 10 pixels' worth.
@@ -219,6 +221,6 @@ test('dragging the directional handle turns the light toward the drag; the point
   const [, point] = (await state()).lights;
   const expected = [-0.6 + 20 * perPixel, -0.5 + 10 * perPixel, 1.5];
   point.position.forEach((v, i) => assert.ok(Math.abs(v - expected[i]) < 1e-4, `${point.position} against ${expected}`));
-  assert.equal(await page.$eval('output[for="light-1-position-2"]', (o) => o.value), '1.50');
+  assert.equal(await page.$eval('#light-1-position-2-value', (f) => f.value), '1.50');
   assert.deepEqual(target.errors, []);
 });
