@@ -10,6 +10,7 @@ import { createEquation } from './ui/equation.js';
 import { createInspector } from './ui/inspector.js';
 import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.js';
 import { createPresentation } from './ui/presentation.js';
+import { createSplitLabels } from './ui/split-labels.js';
 import { createTour } from './ui/tour.js';
 
 const byId = (id) => document.getElementById(id);
@@ -75,6 +76,7 @@ const app = createApp({
     inspector,
     tour,
     legend: (visible) => { if (legend.hidden === visible) legend.hidden = !visible; },
+    splitLabels: createSplitLabels(/** @type {HTMLElement} */ (canvas.parentElement)),
     openStack: () => { /** @type {HTMLDetailsElement} */ (byId('stack-panel')).open = true; },
     messages: (messages) => showMessages(messageBox, messages),
     fatal: (title, details) => showFatal(byId('fatal'), title, details),

@@ -12,6 +12,7 @@ import { presetState } from '../scene/presets.js';
 import { decodeHash, encodeHash } from '../scene/url.js';
 import { SceneBuilder } from '../scene/scene.js';
 import { emptyPicture } from '../scene/explain.js';
+import { splitLabels } from '../scene/split.js';
 import { FrameScheduler } from '../render/schedule.js';
 import { ShaderError } from '../gl/program.js';
 
@@ -35,6 +36,7 @@ import { ShaderError } from '../gl/program.js';
  * @property {{update(state: State, preset: string|null, base: string): void}} tour the tour's step, title
  *   and caption: the step of `base`, changed unless `preset` names it
  * @property {(visible: boolean) => void} legend shows the normal-error legend
+ * @property {(labels: [string, string]|null) => void} splitLabels labels the split view's halves, or hides the labels
  * @property {() => void} openStack opens the matrix-stack listing
  * @property {(messages: string[]) => void} messages the notices and the latest change's problems
  * @property {(title: string, details?: string) => void} fatal replaces the picture with an error
@@ -156,6 +158,7 @@ export function createApp(options) {
     if (state.scene === 'arm' && shownScene !== 'arm') view.openStack();
     shownScene = state.scene;
     view.legend(state.view.output === 'normal-error');
+    view.splitLabels(splitLabels(state));
     view.tour.update(state, preset, base);
     showMessages();
   }

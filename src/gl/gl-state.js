@@ -20,6 +20,7 @@ export class GLState {
     /** @type {number|undefined} */
     this.frontFaceMode = undefined;
     this.viewportBox = [NaN, NaN, NaN, NaN];
+    this.scissorBox = [NaN, NaN, NaN, NaN];
   }
 
   /** @param {WebGLProgram|null} program */
@@ -65,12 +66,32 @@ export class GLState {
   /**
    * @param {number} width
    * @param {number} height
+   * @param {number} [x] the lower-left corner (a half of the split view starts at its first column)
+   * @param {number} [y]
    */
-  viewport(width, height) {
+  viewport(width, height, x = 0, y = 0) {
     const box = this.viewportBox;
-    if (box[2] === width && box[3] === height && box[0] === 0 && box[1] === 0) return;
-    this.gl.viewport(0, 0, width, height);
-    box[0] = 0; box[1] = 0; box[2] = width; box[3] = height;
+    if (box[2] === width && box[3] === height && box[0] === x && box[1] === y) return;
+    this.gl.viewport(x, y, width, height);
+    box[0] = x; box[1] = y; box[2] = width; box[3] = height;
+  }
+
+  /**
+   * Limits clears and drawing to a box (gl.SCISSOR_TEST on, gl.scissor), or, with null, to nothing less
+   * than the drawing buffer (the test off; GL's default, so an unsplit page never makes the call).
+   * @param {number[]|null} box [x, y, width, height]
+   */
+  scissor(box) {
+    const { gl } = this;
+    if (!box) {
+      if (this.capabilities.get(gl.SCISSOR_TEST)) this.set(gl.SCISSOR_TEST, false);
+      return;
+    }
+    this.set(gl.SCISSOR_TEST, true);
+    const s = this.scissorBox;
+    if (s[0] === box[0] && s[1] === box[1] && s[2] === box[2] && s[3] === box[3]) return;
+    gl.scissor(box[0], box[1], box[2], box[3]);
+    s[0] = box[0]; s[1] = box[1]; s[2] = box[2]; s[3] = box[3];
   }
 
   /**

@@ -51,6 +51,7 @@ export const DEPTH_TIE = 2 ** -20;
  * @returns {ReferenceImage}
  */
 export function renderReference(scene, { mesh, subpixelBits, sampleOffset = [0, 0] } = {}) {
+  if (scene.halves) return renderHalves(scene, { mesh, subpixelBits, sampleOffset });
   const frame = frameOf(scene, subpixelBits, sampleOffset);
   const { width, height, ox, oy } = frame;
   const rgba = new Uint8ClampedArray(width * height * 4);
@@ -97,6 +98,47 @@ export function renderReference(scene, { mesh, subpixelBits, sampleOffset = [0, 
     });
   }
   return { width, height, rgba, coverage, triangle, corners: globalCorners(draws), tie };
+}
+
+/**
+ * A split scene: each half drawn as the single view it is, at its own viewport, and put in its place
+ * side by side. The right half's triangle and corner numbers follow the left's, so the halves never
+ * count as continuous across the seam.
+ * @param {Scene} scene with halves
+ * @param {Parameters<typeof renderReference>[1]} options
+ * @returns {ReferenceImage}
+ */
+function renderHalves(scene, options) {
+  const [width, height] = scene.viewport;
+  const out = {
+    width, height,
+    rgba: new Uint8ClampedArray(width * height * 4),
+    coverage: new Uint8Array(width * height),
+    triangle: new Int32Array(width * height).fill(-1),
+    corners: new Uint32Array(0),
+    tie: new Uint8Array(width * height),
+  };
+  let firstTriangle = 0, firstCorner = 0;
+  const corners = [];
+  for (const { origin, scene: view } of scene.halves) {
+    const half = renderReference(view, options);
+    for (let row = 0; row < height; row++) {
+      // Rows from the top in both images; the halves are the full height.
+      const from = row * half.width, to = row * width + origin[0];
+      out.rgba.set(half.rgba.subarray(4 * from, 4 * (from + half.width)), 4 * to);
+      out.coverage.set(half.coverage.subarray(from, from + half.width), to);
+      out.tie.set(half.tie.subarray(from, from + half.width), to);
+      for (let i = 0; i < half.width; i++) {
+        const t = half.triangle[from + i];
+        out.triangle[to + i] = t < 0 ? -1 : t + firstTriangle;
+      }
+    }
+    corners.push(half.corners.map((c) => c + firstCorner));
+    firstTriangle += half.corners.length / 3;
+    firstCorner += half.corners.reduce((m, c) => Math.max(m, c + 1), 0);
+  }
+  out.corners = Uint32Array.from(corners.flatMap((c) => Array.from(c)));
+  return out;
 }
 
 /** The locator behind inspectPixel: it keeps the geometry of the last scene asked about. */

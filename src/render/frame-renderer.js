@@ -40,11 +40,21 @@ export class FrameRenderer {
   }
 
   /**
-   * Draws the scene and its overlays: the normals by N and by M, and the axes (the world's and the
-   * eye's once, with the first object's).
+   * Draws the scene, or each half of a split one in its own viewport, and then the line overlays.
    * @param {import('../scene/scene.js').Scene} scene
    */
   draw(scene) {
+    if (scene.halves) for (const half of scene.halves) this.drawView(half.scene);
+    else this.drawView(scene);
+    this.lines.endFrame();
+  }
+
+  /**
+   * Draws one view and its overlays: the normals by N and by M, and the axes (the world's and the
+   * eye's once, with the first object's).
+   * @param {import('../scene/scene.js').Scene} scene
+   */
+  drawView(scene) {
     this.renderer.draw(scene);
     if (scene.view.normals) this.lines.drawNormals(scene, scene.objects);
     if (scene.view.axes) {
@@ -52,7 +62,6 @@ export class FrameRenderer {
         object: object.modelView, world: i === 0 ? scene.viewMatrix : null, eye: i === 0,
       }));
     }
-    this.lines.endFrame();
   }
 
   /**

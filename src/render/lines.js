@@ -135,7 +135,7 @@ export class LineRenderer {
    */
   begin(scene) {
     const { gl, state } = this;
-    state.viewport(scene.viewport[0], scene.viewport[1]);
+    state.viewport(scene.viewport[0], scene.viewport[1], ...scene.viewportOrigin);
     state.set(gl.DEPTH_TEST, true);
     state.depthFunc(gl.LEQUAL);
   }

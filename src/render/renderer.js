@@ -39,7 +39,11 @@ export class Renderer {
     this.lighting = lightingArrays(); // allocated once
   }
 
-  /** @param {import('../scene/scene.js').Scene} scene */
+  /**
+   * Clears the scene's viewport (with the scissor test where it is a half of the drawing buffer) and
+   * draws its objects.
+   * @param {import('../scene/scene.js').Scene} scene
+   */
   draw(scene) {
     const { gl, state } = this;
     const { key, defines } = variantOf(scene);
@@ -49,7 +53,9 @@ export class Renderer {
     state.set(gl.DEPTH_TEST, true);
     state.depthFunc(gl.LESS);
     state.set(gl.CULL_FACE, true); // every mesh is closed: back faces are never visible
-    state.viewport(scene.viewport[0], scene.viewport[1]);
+    const [x, y] = scene.viewportOrigin;
+    state.viewport(scene.viewport[0], scene.viewport[1], x, y);
+    state.scissor(scene.halves === null && x === 0 && y === 0 ? null : [x, y, scene.viewport[0], scene.viewport[1]]);
     gl.clearColor(scene.background[0], scene.background[1], scene.background[2], scene.background[3]);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     state.useProgram(program);

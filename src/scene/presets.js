@@ -33,8 +33,8 @@ export const PRESETS = {
     patch: { transform: { rotate: [-50, 0, 0], scale: [1, 1, 0] }, lights: [{ type: 'point', position: [0, 3, 0] }] },
   },
   'per-vertex': {
-    caption: 'Per-vertex (Gouraud) shading on a 24-segment sphere: the equation runs only at the vertices and the colours are interpolated, so the highlight takes the shape of the triangles.',
-    patch: { shading: 'vertex', mesh: { segments: 24 } },
+    caption: 'The same 24-segment sphere shaded per fragment (left) and per vertex, Gouraud (right): on the right the equation runs only at the vertices and the colours are interpolated, so the highlight takes the shape of the triangles.',
+    patch: { shading: 'vertex', mesh: { segments: 24 }, view: { split: 'shading' } },
   },
   'two-lights': {
     caption: 'Two point lights on a torus, warm from the left and cool from the right: each adds its own diffuse and specular term.',
@@ -86,8 +86,8 @@ Object.assign(PRESETS, {
     patch: { transform: { scale: [0.6, 0.6, 0.6] }, view: NAIVE },
   },
   'naive-normals': {
-    caption: 'The same stretched sphere lit with the naive M instead of N: the normals tilt toward the stretch, so the shading and the highlight land in the wrong places.',
-    patch: { transform: STRETCH, view: { normalMatrix: 'naive' } },
+    caption: 'The same stretched sphere twice: on the left its normals are transformed by N = (M⁻¹)ᵀ, on the right by the naive M, where they tilt toward the stretch, so the shading and the highlight land in the wrong places.',
+    patch: { transform: STRETCH, view: { normalMatrix: 'naive', split: 'normal-matrix' } },
   },
   'normal-error': {
     caption: 'The angle between M·n and the correct N·n under the scale (1.5, 0.6, 1): none where the surface faces an axis of the scale, the most in between.',

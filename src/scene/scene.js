@@ -5,6 +5,7 @@
 import { mat3, mat4, vec4 } from 'gl-matrix';
 import { MatrixStack } from '../math/matrix-stack.js';
 import { isSimilarity, normalMatrix, orientation, similarityNormalMatrix } from '../math/normal-matrix.js';
+import { SIDES, SPLITS, halfStates, halfViewports } from './split.js';
 
 /**
  * @typedef {import('./state.js').State} State
@@ -39,7 +40,9 @@ import { isSimilarity, normalMatrix, orientation, similarityNormalMatrix } from 
  * Everything one frame draws, as plain numbers: what the renderer uploads and the reference renderer
  * checks. Built by SceneBuilder.build() from a valid state and a viewport.
  * @typedef {object} Scene
- * @property {[number, number]} viewport drawing-buffer size in pixels
+ * @property {[number, number]} viewport drawing-buffer size in pixels (a half's own size, in a half)
+ * @property {[number, number]} viewportOrigin where the viewport starts in the drawing buffer, [x, y] from
+ *   the lower left: [0, 0], or the right half's first column
  * @property {number[]} background the clear colour, RGBA in [0, 1]
  * @property {number[]} projection P, 4×4, float32-rounded
  * @property {number[]} viewMatrix V, 4×4, float32-rounded
@@ -52,6 +55,15 @@ import { isSimilarity, normalMatrix, orientation, similarityNormalMatrix } from 
  * @property {'blinn'|'phong'} specularModel
  * @property {'fragment'|'vertex'} shading
  * @property {import('./state.js').View} view the teaching views: normal-matrix mode, output, overlays
+ * @property {SceneHalf[]|null} halves the split view's two halves, left then right, which are drawn instead
+ *   of this scene's objects; null when the view is not split (and in a half)
+ *
+ * One half of the split view: a single-view scene of the half's setting at the half's viewport.
+ * @typedef {object} SceneHalf
+ * @property {'left'|'right'} side
+ * @property {string} label what the half shows, e.g. 'M (naive)'
+ * @property {[number, number]} origin the half's viewportOrigin
+ * @property {Scene} scene
  */
 
 /**
@@ -196,13 +208,16 @@ export function placeObjects(ms, view, state) {
  * changed. `stats` counts that work, so tests can prove it is skipped.
  */
 export class SceneBuilder {
-  constructor() {
+  /** @param {{projections: number, modelViews: number, similarities: number}} [stats] counters to share */
+  constructor(stats = { projections: 0, modelViews: 0, similarities: 0 }) {
     this.stack = new MatrixStack();
     this.viewport = null;
     this.placementKey = null;
     this.projection = null;
     this.placement = null; // {view, objects, operations}
-    this.stats = { projections: 0, modelViews: 0, similarities: 0 };
+    this.stats = stats;
+    /** @type {SceneBuilder[]|null} the split view's halves' builders, made when first split */
+    this.halfBuilders = null;
   }
 
   /**
@@ -211,13 +226,14 @@ export class SceneBuilder {
    * directional one (the direction toward the light). `objects` are drawn in order.
    * @param {State} state a valid state
    * @param {[number, number]} viewport drawing-buffer size in pixels
+   * @param {[number, number]} [origin] where it starts in the drawing buffer (a half's)
    * @returns {Scene}
    */
-  build(state, viewport) {
+  build(state, viewport, origin = [0, 0]) {
     const [width, height] = viewport;
     if (!this.viewport || this.viewport[0] !== width || this.viewport[1] !== height) {
       this.viewport = [width, height];
-      this.projection = asUploaded(mat4.perspective(new Float64Array(16), CAMERA.fovy, width / height, CAMERA.near, CAMERA.far));
+      this.projection = asUploaded(perspective(new Float64Array(16), width, height));
       this.stats.projections++;
     }
     const key = JSON.stringify([state.transform, state.scene, state.arm, state.camera, state.view.normalMatrix, state.mesh]);
@@ -239,6 +255,7 @@ export class SceneBuilder {
     });
     return {
       viewport: [width, height],
+      viewportOrigin: [origin[0], origin[1]],
       background: BACKGROUND.slice(),
       projection: this.projection,
       viewMatrix: asUploaded(view),
@@ -256,7 +273,28 @@ export class SceneBuilder {
       specularModel: state.specularModel,
       shading: state.shading,
       view: { ...state.view },
+      halves: this.halves(state, viewport),
     };
+  }
+
+  /**
+   * The split view's halves: each half's setting drawn as a single view in its half of the viewport,
+   * by a builder of its own (so each keeps its own cached projection and placement).
+   * @param {State} state
+   * @param {[number, number]} viewport
+   * @returns {SceneHalf[]|null}
+   */
+  halves(state, viewport) {
+    const pairing = SPLITS[state.view.split];
+    if (!pairing) return null;
+    this.halfBuilders ??= SIDES.map(() => new SceneBuilder(this.stats));
+    const states = halfStates(state);
+    return halfViewports(viewport).map(({ origin, size }, i) => ({
+      side: SIDES[i],
+      label: pairing[i].label,
+      origin,
+      scene: this.halfBuilders[i].build(states[i], size, origin),
+    }));
   }
 
   /**
@@ -292,6 +330,20 @@ export class SceneBuilder {
       }),
     };
   }
+}
+
+/**
+ * The projection P: perspective with CAMERA.fovy across the viewport's shorter side, so a viewport
+ * taller than wide (a half of the split view) keeps the whole object's width in sight.
+ * @param {mat4} out
+ * @param {number} width
+ * @param {number} height
+ * @returns {mat4} out
+ */
+export function perspective(out, width, height) {
+  const aspect = width / height;
+  const fovy = aspect < 1 ? 2 * Math.atan(Math.tan(CAMERA.fovy / 2) / aspect) : CAMERA.fovy;
+  return mat4.perspective(out, fovy, aspect, CAMERA.near, CAMERA.far);
 }
 
 /**

@@ -3,6 +3,7 @@
 // globalAmbient = g_a, lights[i].ambient = l_a,i, material.diffuse = m_d, material.shininess = s.
 import { MESH_KINDS } from './meshes.js';
 import { MAX_LIGHTS } from '../core/limits.js';
+import { SPLIT_KINDS } from './split.js';
 
 export { MAX_LIGHTS };
 
@@ -34,6 +35,7 @@ export { MAX_LIGHTS };
  * @property {'shaded'|'normal-error'} output
  * @property {boolean} normals the per-vertex normals as lines
  * @property {boolean} axes object, world and eye axes
+ * @property {'none'|'normal-matrix'|'shading'|'specular'|'output'} split the split view's pairing (split.js), or none
  *
  * The whole page state, as SCHEMA describes it (README.md shows it with its ranges).
  * @typedef {object} State
@@ -114,6 +116,8 @@ export const SCHEMA = record({
     output: oneOf(['shaded', 'normal-error'], 'shaded'),
     normals: flag(false), // per-vertex normals as lines, the correct and the naive ones
     axes: flag(false),    // object, world and eye axes
+    // The split view: two halves side by side, each with one setting of the pairing (src/scene/split.js).
+    split: oneOf(SPLIT_KINDS, 'none'),
   }),
 });
 

@@ -8,6 +8,7 @@ import { to8bit } from '../reference/rasterizer.js';
 import { PixelLocator } from '../reference/locator.js';
 import { explainShading } from '../lighting/equation.js';
 import { angleDegrees } from '../lighting/normal-error.js';
+import { halfAt } from '../scene/split.js';
 
 const fmt = (x) => (Math.abs(x) < 5e-5 ? 0 : x).toFixed(4);
 const vec = (v) => `(${Array.from(v, fmt).join(', ')})`;
@@ -22,6 +23,8 @@ const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
  * @property {import('../reference/locator.js').PixelInspection|null} hit null on the background
  * @property {ReturnType<typeof explainShading>} [explained] the equation's numbers (lit views)
  * @property {number} [angle] degrees between the used and the correct normal (the error view)
+ * @property {{side: 'left'|'right', label: string, pixel: number[]}|null} half the split view's half the
+ *   pixel is in, its label and the pixel within it; null when the view is not split
  */
 
 /**
@@ -41,6 +44,8 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
   /** @type {Inspection|null} */
   let result = null;
   const locator = new PixelLocator();
+  // One more for each half of the split view, so that moving between the halves rebuilds no geometry.
+  const halfLocators = { left: new PixelLocator(), right: new PixelLocator() };
   const hint = h('p', { class: 'hint' }, 'Click a pixel of the picture (or focus it and use the arrow keys) to see the equation there.');
   const body = h('div', { class: 'inspector-body', 'aria-live': 'polite' });
   root.replaceChildren(hint, body);
@@ -63,18 +68,28 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
     marker.style.left = `${((x + 0.5) / width) * 100}%`;
     marker.style.top = `${((y + 0.5) / height) * 100}%`;
     const gpu = readPixel(x, y);
-    const hit = locator.locate(scene, x, y, { subpixelBits: subpixelBits() });
+    // In the split view the half under the pixel is a single view of its own: inspect it there.
+    const inHalf = scene.halves ? halfAt(scene.halves, x) : null;
+    const view = inHalf ? inHalf.half.scene : scene;
+    const half = inHalf ? { side: inHalf.half.side, label: inHalf.half.label, pixel: [inHalf.x, y] } : null;
+    const where = half ? `, ${half.side} half (${half.label})` : '';
+    const hit = (half ? halfLocators[half.side] : locator).locate(view, half ? half.pixel[0] : x, y, { subpixelBits: subpixelBits() });
     if (!hit) {
-      result = { pixel: [x, y], gpu, reference: scene.background.map(to8bit), hit: null };
-      body.replaceChildren(h('p', {}, `Pixel (${x}, ${y}): the background. The GPU wrote ${rgb8(gpu)}.`));
+      result = { pixel: [x, y], gpu, reference: scene.background.map(to8bit), hit: null, half };
+      body.replaceChildren(h('p', {}, `Pixel (${x}, ${y})${where}: the background. The GPU wrote ${rgb8(gpu)}.`));
       return;
     }
     const lines = [];
     const difference = Math.max(...[0, 1, 2].map((c) => Math.abs(gpu[c] - hit.rgba8[c])));
     lines.push(h('p', { class: 'inspector-colour' },
-      `Pixel (${x}, ${y}), ${hit.name}: the GPU wrote ${rgb8(gpu)}; the float64 reference gives ${rgb8(hit.rgba8)} `,
+      `Pixel (${x}, ${y})${where}, ${hit.name}: the GPU wrote ${rgb8(gpu)}; the float64 reference gives ${rgb8(hit.rgba8)} `,
       h('span', { class: difference <= 1 ? 'ok' : 'warning' }, `(${difference <= 1 ? 'within' : 'off by more than'} 1 level)`), '.'));
-    result = { pixel: [x, y], gpu, reference: hit.rgba8, hit };
+    result = { pixel: [x, y], gpu, reference: hit.rgba8, hit, half };
+    explainHit(view, hit, lines);
+  }
+
+  /** The equation's numbers at the hit, from the view (the scene, or the half) the pixel is in. */
+  function explainHit(scene, hit, lines) {
     if (scene.view.output === 'normal-error') {
       const angle = angleDegrees(hit.normalEye, hit.correctNormalEye);
       result.angle = angle;
@@ -129,7 +144,11 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
       if (pixel) refresh();
     },
     result: () => structuredClone(result),
-    stats: () => ({ ...locator.stats }),
+    stats: () => {
+      const all = [locator, halfLocators.left, halfLocators.right].map((l) => l.stats);
+      const sum = (key) => all.reduce((n, s) => n + s[key], 0);
+      return /** @type {PixelLocator['stats']} */ (Object.fromEntries(Object.keys(locator.stats).map((k) => [k, sum(k)])));
+    },
   };
 }
 

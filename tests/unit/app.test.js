@@ -22,6 +22,7 @@ function fakePage({ hash = '', graphics = true, draw = () => {} } = {}) {
       inspector: record('inspector'),
       tour: { update: (state, preset, base) => log.calls.push(['tour', preset, base]) },
       legend: (visible) => log.calls.push(['legend', visible]),
+      splitLabels: (labels) => log.calls.push(['splitLabels', labels]),
       openStack: () => log.calls.push(['openStack']),
       messages: (messages) => log.messages.push(messages),
       fatal: (title, details) => { log.fatal = { title, details }; },
@@ -100,7 +101,7 @@ test('many edits before a frame draw one frame, then refresh each panel once, af
   assert.equal(page.flush(), 1);
   assert.equal(page.log.drawn.length, 2);
   assert.equal(page.log.drawn[1].material.shininess, 29);
-  assert.deepEqual(page.names().sort(), ['controls', 'equation', 'inspector', 'legend', 'matrices', 'stack', 'tour']);
+  assert.deepEqual(page.names().sort(), ['controls', 'equation', 'inspector', 'legend', 'matrices', 'splitLabels', 'stack', 'tour']);
   assert.equal(page.log.calls.find(([n]) => n === 'controls')[1].material.shininess, 29, 'the panels show the latest state');
 });
 

@@ -1,0 +1,22 @@
+// The split view's labels: one over each half of the canvas, saying which setting that half draws.
+// Plain positioned text in the canvas' box, so screen readers and the page's zoom treat it like any text.
+import { h } from './dom.js';
+
+/**
+ * @param {HTMLElement} box the canvas' positioned box
+ * @returns {(labels: [string, string]|null) => void} shows the two labels, left then right, or hides them
+ */
+export function createSplitLabels(box) {
+  const group = h('div', { class: 'split-labels', role: 'group', 'aria-label': 'the split view: the left half, then the right half' });
+  const left = h('p', { class: 'split-label split-left', id: 'split-left' });
+  const right = h('p', { class: 'split-label split-right', id: 'split-right' });
+  group.append(left, right);
+  group.hidden = true;
+  box.prepend(group); // before the fatal box, which covers it
+  return (labels) => {
+    group.hidden = !labels;
+    if (!labels) return;
+    if (left.textContent !== labels[0]) left.textContent = labels[0];
+    if (right.textContent !== labels[1]) right.textContent = labels[1];
+  };
+}
