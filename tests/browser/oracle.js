@@ -48,7 +48,7 @@ export function writeImage(file, width, height, rgba) {
  * @returns {Promise<{ok: boolean, interior, band, glError: number, files?: string[]}>}
  */
 export async function compareCanvas(target, name) {
-  const { page, size, subpixelBits } = target;
+  const { page, subpixelBits } = target;
   const { scene, glError } = await page.evaluate(() => ({
     scene: window.demo.scene(),
     glError: document.getElementById('view').getContext('webgl2').getError(),
@@ -56,12 +56,21 @@ export async function compareCanvas(target, name) {
   // The drawing buffer itself (byte for byte the screenshot, see page.test.js), without the DOM on top
   // of the canvas, such as the pixel inspector's marker.
   const gpu = await readCanvasPixels(page);
+  return compareImage(gpu.data, scene, { glError, subpixelBits, name });
+}
+
+/**
+ * Compares an image (8-bit RGBA, rows from the top, the scene's viewport size) with the reference for the scene.
+ * @returns {{ok: boolean, interior, band, glError: number, files?: string[]}}
+ */
+export function compareImage(pixels, scene, { glError = 0, subpixelBits, name }) {
+  const [width, height] = scene.viewport;
   const reference = renderReference(scene, { subpixelBits });
-  const band = edgeBand(size, size, coverageOf(gpu.data, scene.background.map(to8bit)), reference);
+  const band = edgeBand(width, height, coverageOf(pixels, scene.background.map(to8bit)), reference);
   let interior = band.map((b) => 1 - b);
   const result = {
-    interior: compareImages(gpu.data, reference.rgba, interior),
-    band: compareImages(gpu.data, reference.rgba, band),
+    interior: compareImages(pixels, reference.rgba, interior),
+    band: compareImages(pixels, reference.rgba, band),
     glError,
     finite: scene.objects[0].modelView.concat(scene.objects[0].normalMatrix, scene.projection).every(Number.isFinite),
     unstable: 0,
@@ -74,17 +83,17 @@ export async function compareCanvas(target, name) {
     const unstable = unstablePixels(scene, reference, subpixelBits);
     result.unstable = unstable.reduce((n, u) => n + u, 0);
     interior = interior.map((v, i) => v && !unstable[i]);
-    result.interior = compareImages(gpu.data, reference.rgba, interior);
-    result.band = compareImages(gpu.data, reference.rgba, band.map((v, i) => v && !unstable[i]));
+    result.interior = compareImages(pixels, reference.rgba, interior);
+    result.band = compareImages(pixels, reference.rgba, band.map((v, i) => v && !unstable[i]));
   }
   result.ok = result.interior.max <= INTERIOR_MAX && result.band.over1 <= BAND_SHARE * result.band.pixels &&
     glError === 0 && result.finite;
   if (!result.ok) {
     const base = path.join(OUTPUT_DIR, `${name}`);
     result.files = [
-      writeImage(`${base}.gpu.png`, size, size, gpu.data),
-      writeImage(`${base}.reference.png`, size, size, reference.rgba),
-      writeImage(`${base}.heatmap.png`, size, size, errorHeatmap(gpu.data, reference.rgba, band)),
+      writeImage(`${base}.gpu.png`, width, height, pixels),
+      writeImage(`${base}.reference.png`, width, height, reference.rgba),
+      writeImage(`${base}.heatmap.png`, width, height, errorHeatmap(pixels, reference.rgba, band)),
     ];
   }
   return result;
