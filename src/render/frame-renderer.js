@@ -44,18 +44,20 @@ export class FrameRenderer {
    * @param {import('../scene/scene.js').Scene} scene
    */
   draw(scene) {
-    if (scene.halves) for (const half of scene.halves) this.drawView(half.scene);
+    if (scene.halves) for (const half of scene.halves) this.drawView(half.scene, true);
     else this.drawView(scene);
     this.lines.endFrame();
+    this.renderer.stats.frames++;
   }
 
   /**
    * Draws one view and its overlays: the normals by N and by M, and the axes (the world's and the
    * eye's once, with the first object's).
    * @param {import('../scene/scene.js').Scene} scene
+   * @param {boolean} [half] a half of the split view, drawn inside its own scissor box
    */
-  drawView(scene) {
-    this.renderer.draw(scene);
+  drawView(scene, half = false) {
+    this.renderer.draw(scene, half);
     if (scene.view.normals) this.lines.drawNormals(scene, scene.objects);
     if (scene.view.axes) {
       scene.objects.forEach((object, i) => this.lines.drawAxes(scene, {

@@ -12,7 +12,7 @@ import { MeshCache } from './mesh-cache.js';
 
 /**
  * @typedef {object} RendererStats
- * @property {number} frames drawn
+ * @property {number} frames drawn (counted by FrameRenderer: a split frame draws twice, and is one frame)
  * @property {number} compiles Phong variants compiled
  * @property {number} meshBuilds mesh vertex arrays built
  */
@@ -40,11 +40,12 @@ export class Renderer {
   }
 
   /**
-   * Clears the scene's viewport (with the scissor test where it is a half of the drawing buffer) and
-   * draws its objects.
+   * Clears the scene's viewport and draws its objects.
    * @param {import('../scene/scene.js').Scene} scene
+   * @param {boolean} [scissor] the viewport is part of the drawing buffer (a half of the split view):
+   *   the scissor test keeps the clear inside it
    */
-  draw(scene) {
+  draw(scene, scissor = false) {
     const { gl, state } = this;
     const { key, defines } = variantOf(scene);
     const { program, uniforms } = this.programs.get(key, defines);
@@ -55,7 +56,7 @@ export class Renderer {
     state.set(gl.CULL_FACE, true); // every mesh is closed: back faces are never visible
     const [x, y] = scene.viewportOrigin;
     state.viewport(scene.viewport[0], scene.viewport[1], x, y);
-    state.scissor(scene.halves === null && x === 0 && y === 0 ? null : [x, y, scene.viewport[0], scene.viewport[1]]);
+    state.scissor(scissor ? [x, y, scene.viewport[0], scene.viewport[1]] : null);
     gl.clearColor(scene.background[0], scene.background[1], scene.background[2], scene.background[3]);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     state.useProgram(program);
@@ -71,7 +72,6 @@ export class Renderer {
       drawVertexArray(gl, state, this.meshes.get(object.mesh), gl.TRIANGLES);
     }
     this.meshes.sweep();
-    this.stats.frames++;
   }
 
   /** Deletes every program and vertex array. */

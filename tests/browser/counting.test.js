@@ -128,6 +128,27 @@ test('one owner of the GL state: with both overlays on, a frame reads no GL stat
   }
 });
 
+test('a split frame draws the scene twice, each half in its own viewport and scissor box; one picture again turns the scissor off', async () => {
+  const first = await cost({ view: { split: 'normal-matrix' } });
+  try {
+    assert.equal(first.calls.enable, 1, 'the scissor test, once');
+    const { calls, stats } = await cost({});
+    assert.deepEqual(stats, { frames: 1 });
+    assert.equal(calls.drawElements, 2, 'one draw per half');
+    assert.equal(calls.clear, 2, 'each half clears its own box');
+    if (process.env.COUNT_REPORT) console.log('a split frame where nothing changed:', JSON.stringify(calls));
+    assert.equal(calls.viewport, 2);
+    assert.equal(calls.scissor, 2);
+    assert.equal(calls.compileShader, undefined);
+    // Both halves use the one Phong variant; only the normal matrix differs (N on the left, M on the right).
+    assert.deepEqual(uniformCalls(calls), { uniformMatrix3fv: 2 });
+  } finally {
+    const back = await cost({ view: { split: 'none' } });
+    assert.equal(back.calls.disable, 1, 'the scissor test off');
+    assert.equal(back.calls.drawElements, 1);
+  }
+});
+
 test('mesh buffers are rebuilt only when the mesh or its segment count changes', async () => {
   assert.equal((await cost({ material: { diffuse: [0.1, 0.2, 0.3] } })).calls.bufferData, undefined);
   const rebuilt = await cost({ mesh: { segments: 40 } });
