@@ -12,7 +12,7 @@ import { MeshCache } from './mesh-cache.js';
 
 /**
  * @typedef {object} RendererStats
- * @property {number} frames drawn
+ * @property {number} frames drawn (counted by FrameRenderer: a split frame draws twice, and is one frame)
  * @property {number} compiles Phong variants compiled
  * @property {number} meshBuilds mesh vertex arrays built
  */
@@ -39,8 +39,13 @@ export class Renderer {
     this.lighting = lightingArrays(); // allocated once
   }
 
-  /** @param {import('../scene/scene.js').Scene} scene */
-  draw(scene) {
+  /**
+   * Clears the scene's viewport and draws its objects.
+   * @param {import('../scene/scene.js').Scene} scene
+   * @param {boolean} [scissor] the viewport is part of the drawing buffer (a half of the split view):
+   *   the scissor test keeps the clear inside it
+   */
+  draw(scene, scissor = false) {
     const { gl, state } = this;
     const { key, defines } = variantOf(scene);
     const { program, uniforms } = this.programs.get(key, defines);
@@ -49,7 +54,9 @@ export class Renderer {
     state.set(gl.DEPTH_TEST, true);
     state.depthFunc(gl.LESS);
     state.set(gl.CULL_FACE, true); // every mesh is closed: back faces are never visible
-    state.viewport(scene.viewport[0], scene.viewport[1]);
+    const [x, y] = scene.viewportOrigin;
+    state.viewport(scene.viewport[0], scene.viewport[1], x, y);
+    state.scissor(scissor ? [x, y, scene.viewport[0], scene.viewport[1]] : null);
     gl.clearColor(scene.background[0], scene.background[1], scene.background[2], scene.background[3]);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     state.useProgram(program);
@@ -65,7 +72,6 @@ export class Renderer {
       drawVertexArray(gl, state, this.meshes.get(object.mesh), gl.TRIANGLES);
     }
     this.meshes.sweep();
-    this.stats.frames++;
   }
 
   /** Deletes every program and vertex array. */

@@ -4,6 +4,7 @@
 import { MESH_KINDS } from './meshes.js';
 import { MAX_LIGHTS } from '../core/limits.js';
 import { CAMERA } from './scene.js';
+import { SPLIT_KINDS } from './split.js';
 
 export { MAX_LIGHTS };
 
@@ -36,6 +37,7 @@ export { MAX_LIGHTS };
  * @property {boolean} normals the per-vertex normals as lines
  * @property {boolean} axes object, world and eye axes
  * @property {boolean} lights each light's handle: an arrow toward a directional light, a disc at a point light
+ * @property {'none'|'normal-matrix'|'shading'|'specular'|'output'} split the split view's pairing (split.js), or none
  *
  * The whole page state, as SCHEMA describes it (README.md shows it with its ranges).
  * @typedef {object} State
@@ -119,6 +121,8 @@ export const SCHEMA = record({
     normals: flag(false), // per-vertex normals as lines, the correct and the naive ones
     axes: flag(false),    // object, world and eye axes
     lights: flag(false),  // the lights' handles, to see and drag
+    // The split view: two halves side by side, each with one setting of the pairing (src/scene/split.js).
+    split: oneOf(SPLIT_KINDS, 'none'),
   }),
 });
 
