@@ -11,6 +11,7 @@ import { createInspector } from './ui/inspector.js';
 import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.js';
 import { createPresentation } from './ui/presentation.js';
 import { createTour } from './ui/tour.js';
+import { createMeshFile } from './ui/mesh-file.js';
 
 const byId = (id) => document.getElementById(id);
 const canvas = /** @type {HTMLCanvasElement} */ (byId('view'));
@@ -41,12 +42,18 @@ const inspector = createInspector(byId('inspector'), {
   subpixelBits: () => /** @type {FrameRenderer} */ (app.graphics).subpixelBits,
   marker: byId('marker'),
 });
+// The OBJ file door: a button in the controls, and files dropped on the page.
+const meshFile = createMeshFile({ update: (patch) => app.update(patch), notify: (messages) => app.notify(messages) });
+document.addEventListener('dragover', (event) => event.preventDefault());
+document.addEventListener('drop', (event) => meshFile.drop(event));
+
 const controls = createControls(byId('controls'), {
   getState: () => app.state,
   edit: (path, value) => app.edit(path, value),
   update: (patch) => app.update(patch),
   loadPreset: (name) => app.loadPreset(name),
   link: () => { app.flushUrl(); return location.href; },
+  slots: { 'mesh-file': meshFile.nodes },
 });
 
 const tour = createTour(byId('tour'), {

@@ -215,6 +215,11 @@ export function createApp(options) {
     /** window.demo.set: messages name the field only. */
     set: (patch) => change(patch, null),
     loadPreset: (name) => apply(presetState(name), name, []),
+    /** Messages from a door that changes no state (a file that could not be opened), until the next change. */
+    notify(messages) {
+      pending = { messages, due: pending.due };
+      showMessages();
+    },
     /** The URL's hash changed (a pasted link, back and forward). */
     openHash(nextHash) {
       const decoded = decodeHash(nextHash);

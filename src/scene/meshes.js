@@ -1,5 +1,6 @@
 // Triangle meshes with analytic normals, as typed arrays ready for gl.bufferData. Built once per
 // change of mesh kind or segment count; every triangle winds counter-clockwise seen from outside.
+import { teapot, teapotExtent } from './teapot.js';
 
 /**
  * @typedef {object} Mesh
@@ -11,7 +12,30 @@
  */
 
 // 'letter-f' is a block letter F: unlike the others it has no mirror symmetry, so a mirror shows.
-export const MESH_KINDS = ['sphere', 'cube', 'torus', 'letter-f'];
+// 'teapot' is the Utah teapot (src/scene/teapot.js), the other asymmetric one.
+export const MESH_KINDS = ['sphere', 'cube', 'torus', 'letter-f', 'teapot'];
+
+/**
+ * The kind of the mesh read from an opened OBJ file (src/scene/obj.js): not built from a kind and a
+ * segment count but held below, one file at a time, and never in a link.
+ */
+export const FILE_KIND = 'file';
+
+/** @type {{mesh: Mesh, extent: [number, number, number], id: number}|null} the opened file's mesh */
+let opened = null;
+let openedCount = 0;
+
+/**
+ * Makes `mesh` the opened file's mesh (kind FILE_KIND), replacing the one before.
+ * @param {Mesh} mesh positions centred and within 1 of the origin
+ * @param {[number, number, number]} extent half the size of its box
+ */
+export function openFileMesh(mesh, extent) {
+  opened = { mesh, extent, id: ++openedCount };
+}
+
+/** Whether a file's mesh is open (mesh kind FILE_KIND draws it). */
+export const hasFileMesh = () => opened !== null;
 
 /**
  * Which mesh a scene object draws: the kind and the segment count it is built with.
@@ -25,7 +49,7 @@ export const MESH_KINDS = ['sphere', 'cube', 'torus', 'letter-f'];
  * @param {MeshRef} mesh
  * @returns {string}
  */
-export const meshKey = ({ kind, segments }) => `${kind}:${segments}`;
+export const meshKey = ({ kind, segments }) => (kind === FILE_KIND ? `${kind}#${opened?.id ?? 0}` : `${kind}:${segments}`);
 
 /** Sizes chosen so every mesh fits the default view (eye at z = 4, fovy 45°) at any rotation. */
 export const SPHERE_RADIUS = 1;
@@ -51,6 +75,8 @@ export function meshExtent(kind) {
       return [r, r, TORUS_MINOR_RADIUS];
     }
     case 'letter-f': return [1.5 * LETTER_UNIT, 2.5 * LETTER_UNIT, LETTER_HALF_DEPTH];
+    case 'teapot': return teapotExtent();
+    case FILE_KIND: return openedFile('meshExtent').extent;
     default: throw new Error(`meshExtent(): unknown mesh kind '${kind}'`);
   }
 }
@@ -66,8 +92,15 @@ export function createMesh(kind, segments) {
     case 'cube': return cube(segments);
     case 'torus': return torus(segments);
     case 'letter-f': return letterF(segments);
+    case 'teapot': return teapot(segments);
+    case FILE_KIND: return openedFile('createMesh').mesh;
     default: throw new Error(`createMesh(): unknown mesh kind '${kind}'`);
   }
+}
+
+function openedFile(caller) {
+  if (!opened) throw new Error(`${caller}(): no OBJ file is open`);
+  return opened;
 }
 
 function indexArray(vertexCount, indices) {

@@ -1,7 +1,7 @@
 // The one plain state object behind the page: its schema, its defaults and the validator that every
 // input (URL, sliders, window.demo.set) goes through. Keys follow the lecture's symbols:
 // globalAmbient = g_a, lights[i].ambient = l_a,i, material.diffuse = m_d, material.shininess = s.
-import { MESH_KINDS } from './meshes.js';
+import { FILE_KIND, MESH_KINDS, hasFileMesh } from './meshes.js';
 import { MAX_LIGHTS } from '../core/limits.js';
 
 export { MAX_LIGHTS };
@@ -71,7 +71,7 @@ export const LIGHT_SCHEMA = record({
 
 export const SCHEMA = record({
   mesh: record({
-    kind: oneOf(MESH_KINDS, 'sphere'),
+    kind: oneOf([...MESH_KINDS, FILE_KIND], 'sphere'), // FILE_KIND: an opened OBJ file, while one is open
     segments: number(3, 512, 64, true),
   }),
   // The object (or, in the arm scene, the whole arm): MV = V · T · R · S · R₂, R = Rx·Ry·Rz in degrees.
@@ -227,6 +227,11 @@ export function validate(patch, base = DEFAULT_STATE) {
   let dropped = 0;
   const report = (text) => (messages.length < MAX_MESSAGES ? messages.push(text) : dropped++);
   const state = check(SCHEMA, patch, base, 'state', report);
+  if (state.mesh.kind === FILE_KIND && !hasFileMesh()) {
+    const kept = base.mesh.kind === FILE_KIND ? DEFAULT_STATE.mesh.kind : base.mesh.kind;
+    report(`state.mesh.kind: no OBJ file is open (open one with the file button or drop it on the page); kept ${kept}`);
+    state.mesh.kind = kept;
+  }
   if (dropped) messages.push(`… and ${dropped} more problems`);
   return { state, messages };
 }

@@ -8,6 +8,7 @@
 import { DEFAULT_PRESET, PRESETS, presetState } from './presets.js';
 import { diffState, validate } from './state.js';
 import { STEPS } from './tour.js';
+import { FILE_KIND } from './meshes.js';
 
 /** Longer hashes are ignored whole: no scene needs more, and parsing one costs time. */
 export const MAX_HASH_LENGTH = 16384;
@@ -21,11 +22,28 @@ export const MAX_HASH_LENGTH = 16384;
  * @returns {string} the hash, without the leading '#'
  */
 export function encodeHash(state, base = DEFAULT_PRESET) {
-  const patch = diffState(presetState(base), state);
+  const patch = diffState(presetState(base), withoutFile(state, base));
   if (Object.keys(patch).length === 0) return `preset=${base}`;
   const json = encodeURIComponent(JSON.stringify(patch)).replace(/%(7B|7D|5B|5D|3A|2C)/g, (code) => decodeURIComponent(code));
   return `preset=${base}&state=${json}`;
 }
+
+/**
+ * An opened OBJ file is not in a link (a link holds numbers, not a mesh): a state showing one is
+ * linked with the base preset's mesh in its place.
+ * @param {import('./state.js').State} state
+ * @param {string} base
+ */
+function withoutFile(state, base) {
+  return state.mesh.kind === FILE_KIND ? { ...state, mesh: { ...state.mesh, kind: presetState(base).mesh.kind } } : state;
+}
+
+/**
+ * What the page says while it shows an opened file.
+ * @param {string} base the preset the link names
+ */
+export const fileNotInLink = (base) =>
+  `an opened file is not in the link; the link shows this scene with the '${base}' step's mesh (${presetState(base).mesh.kind})`;
 
 /**
  * A `+` typed in a hash, read as a person means it: in an exponent (1e+3, 2.5E+2) it is a plus;
@@ -100,6 +118,10 @@ export function decodeHash(hash) {
   } catch {
     messages.push('URL: state: not valid JSON; ignored it');
     return { state: baseState, messages, preset: base, base };
+  }
+  if (patch?.mesh?.kind === FILE_KIND) {
+    patch = { ...patch, mesh: { ...patch.mesh, kind: baseState.mesh.kind } };
+    messages.push(`URL: state.mesh.kind: ${fileNotInLink(base)}`);
   }
   const result = validate(patch, baseState);
   // A patched preset is a custom scene: `preset` is null so the page does not show the preset's caption.

@@ -93,7 +93,8 @@ export const CONTROLS = [
   ]),
   ...group('object', [
     { id: 'scene-kind', path: ['scene'], label: 'scene', options: [['single', 'one object'], ['arm', 'base and arm (push/pop)']] },
-    { id: 'mesh-kind', path: ['mesh', 'kind'], label: 'mesh', options: [['sphere', 'sphere'], ['cube', 'cube'], ['torus', 'torus'], ['letter-f', 'letter F (asymmetric)']] },
+    { id: 'mesh-kind', path: ['mesh', 'kind'], label: 'mesh', options: [['sphere', 'sphere'], ['cube', 'cube'], ['torus', 'torus'], ['letter-f', 'letter F (asymmetric)'], ['teapot', 'Utah teapot'], ['file', 'opened OBJ file']] },
+    { slot: 'mesh-file' }, // "Open an OBJ file…": src/ui/mesh-file.js
     { id: 'segments', path: ['mesh', 'segments'], label: 'segments', scale: 'linear', step: 1, digits: 0 },
     { id: 'shading', path: ['shading'], label: 'shading', options: [['fragment', 'per-fragment (Phong shading)'], ['vertex', 'per-vertex (Gouraud shading)']] },
     { id: 'term-ambient', path: ['terms', 'ambient'], symbol: 'I_a', label: 'ambient', row: 'terms' },

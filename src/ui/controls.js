@@ -60,6 +60,7 @@ const fragment = (...nodes) => {
  * @param {(patch: object) => void} app.update merges a partial state
  * @param {(name: string) => void} app.loadPreset
  * @param {() => string} app.link the exact link to the current scene (written to the URL first)
+ * @param {Record<string, () => Node[]>} [app.slots] the DOM of slots other modules own (the OBJ file's button)
  * @returns {{sync: (state: object, preset: string|null) => void}}
  */
 export function createControls(root, app) {
@@ -132,7 +133,7 @@ export function createControls(root, app) {
    * is where the entry's path starts, `n` is a light's number (for the i in l_{d,i}).
    */
   function make(entry, at) {
-    if (entry.slot) return SLOTS[entry.slot](at);
+    if (entry.slot) return (SLOTS[entry.slot] ?? app.slots[entry.slot])(at);
     const text = {
       symbol: () => (entry.symbol ? symbol(at.n ? entry.symbol.replace(',i}', `,${at.n}}`) : entry.symbol) : null),
       label: () => (entry.symbol ? h('span', {}, text.symbol(), ` ${entry.label}`) : entry.label),
