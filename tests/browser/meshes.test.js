@@ -151,10 +151,11 @@ test('a 2 MB file loads a chunk per animation frame: the page draws frames all t
   const { page } = target;
   const text = gridObj(175);
   assert.ok(text.length > 2e6, `${text.length} bytes`);
+  // Frames from the file input's change event (the load starts) to the message that it is open.
   await page.evaluate(() => {
     window.framesDuringLoad = 0;
     const tick = () => { window.framesDuringLoad++; if (!window.demo.messages().some((m) => m.includes('big.obj'))) requestAnimationFrame(tick); };
-    requestAnimationFrame(tick);
+    document.getElementById('mesh-file').addEventListener('change', () => requestAnimationFrame(tick), { capture: true, once: true });
   });
   await upload(page, 'big.obj', text);
   assert.match(await messageFor(page, 'big.obj'), /opened big\.obj: 61250 triangles/);

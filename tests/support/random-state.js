@@ -2,6 +2,9 @@
 // types, shininess from 1 to 2048, non-uniform, zero and negative scales, both specular models, every
 // normal-matrix mode, the error view, the arm scene and camera orbits. Valid by construction.
 import { MESH_KINDS } from '../../src/scene/meshes.js';
+
+// The kinds before the teapot, so each seed keeps its scene (tests/browser/meshes.test.js covers the teapot).
+const SEEDED_KINDS = MESH_KINDS.filter((kind) => kind !== 'teapot');
 import { MAX_LIGHTS, validate } from '../../src/scene/state.js';
 import { random } from './random.js';
 
@@ -31,7 +34,7 @@ export function randomState(seed) {
     };
   });
   const patch = {
-    mesh: { kind: pick(MESH_KINDS), segments: pick([3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]) },
+    mesh: { kind: pick(SEEDED_KINDS), segments: pick([3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]) },
     transform: {
       translate: [round(range(-0.8, 0.8)), round(range(-0.8, 0.8)), round(range(-1.5, 1.5))],
       rotate: [round(range(-180, 180), 1), round(range(-180, 180), 1), round(range(-180, 180), 1)],
