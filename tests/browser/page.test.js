@@ -81,7 +81,7 @@ test('an idle page draws nothing, and a burst of changes draws one frame', () =>
 
 test('a bad URL names each bad field, falls back, and still draws the scene', () => withPage(at(stateHash({
   material: { shininess: 'shiny', diffuse: [0.5, null, 2] },
-  mesh: { kind: 'teapot' },
+  mesh: { kind: 'dodecahedron' },
   '<img src=x onerror=window.pwned=1>': 1,
 })), async (page, errors) => {
   const messages = await page.evaluate(() => window.demo.messages());
@@ -89,7 +89,7 @@ test('a bad URL names each bad field, falls back, and still draws the scene', ()
   assert.match(text, /state\.material\.shininess: expected a number/);
   assert.match(text, /state\.material\.diffuse\[1\]/);
   assert.match(text, /state\.material\.diffuse\[2\]: 2 is outside 0 to 1; clamped to 1/);
-  assert.match(text, /state\.mesh\.kind: expected one of sphere, cube, torus, letter-f/);
+  assert.match(text, /state\.mesh\.kind: expected one of sphere, cube, torus, letter-f, teapot, file/);
   assert.match(text, /unknown field '<img src=x onerror/);
   const visible = await page.$eval('#messages', (el) => !el.hidden && el.getBoundingClientRect().height > 0);
   assert.ok(visible, 'the messages are on the page');
