@@ -7,7 +7,7 @@ import { randomState } from './random-state.js';
 
 const INVALID_NUMBERS = [NaN, Infinity, -Infinity, null, 'x', true, [], {}, 1e9, -1e9];
 const DEGENERATE_NUMBERS = [0, -0, 1e-7, -1e-7, 5e-324];
-const INVALID_OTHERS = [42, 'teapot', null, [], {}];
+const INVALID_OTHERS = [42, 'dodecahedron', null, [], {}];
 
 /**
  * @param {number} seed
