@@ -14,6 +14,7 @@ import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.j
 import { createPresentation } from './ui/presentation.js';
 import { createSplitLabels } from './ui/split-labels.js';
 import { createTour } from './ui/tour.js';
+import { createMeshFile } from './ui/mesh-file.js';
 
 const byId = (id) => document.getElementById(id);
 const canvas = /** @type {HTMLCanvasElement} */ (byId('view'));
@@ -44,6 +45,11 @@ const inspector = createInspector(byId('inspector'), {
   subpixelBits: () => /** @type {FrameRenderer} */ (app.graphics).subpixelBits,
   marker: byId('marker'),
 });
+// The OBJ file door: a button in the controls, and files dropped on the page.
+const meshFile = createMeshFile({ update: (patch) => app.update(patch), notify: (messages) => app.notify(messages) });
+document.addEventListener('dragover', (event) => event.preventDefault());
+document.addEventListener('drop', (event) => meshFile.drop(event));
+
 const controls = createControls(byId('controls'), {
   getState: () => app.state,
   edit: (path, value) => app.edit(path, value),
@@ -57,6 +63,7 @@ const controls = createControls(byId('controls'), {
   resetAll: () => app.resetAll(),
   undo: () => app.undo(),
   redo: () => app.redo(),
+  slots: { 'mesh-file': meshFile.nodes },
 });
 
 const tour = createTour(byId('tour'), {

@@ -291,6 +291,11 @@ export function createApp(options) {
     loadPreset: (name) => apply(presetState(name), name, []),
     /** Reset all: the current step's preset, whole. */
     resetAll: () => apply(presetState(base), base, []),
+    /** Messages from a door that changes no state (a file that could not be opened), until the next change. */
+    notify(messages) {
+      pending = { messages, due: pending.due };
+      showMessages();
+    },
     /** The URL's hash changed (a pasted link, back and forward). */
     openHash(nextHash) {
       const decoded = decodeHash(nextHash);

@@ -67,6 +67,7 @@ const fragment = (...nodes) => {
  * @param {() => void} app.resetAll the whole step's preset
  * @param {() => void} app.undo
  * @param {() => void} app.redo
+ * @param {Record<string, () => Node[]>} [app.slots] the DOM of slots other modules own (the OBJ file's button)
  * @returns {{sync: (state: object, preset: string|null, history?: {undo: number, redo: number}) => void}}
  */
 export function createControls(root, app) {
@@ -248,7 +249,7 @@ export function createControls(root, app) {
    * is where the entry's path starts, `n` is a light's number (for the i in l_{d,i}).
    */
   function make(entry, at) {
-    if (entry.slot) return SLOTS[entry.slot](at);
+    if (entry.slot) return (SLOTS[entry.slot] ?? app.slots[entry.slot])(at);
     const text = {
       symbol: () => (entry.symbol ? symbol(at.n ? entry.symbol.replace(',i}', `,${at.n}}`) : entry.symbol) : null),
       label: () => (entry.symbol ? h('span', {}, text.symbol(), ` ${entry.label}`) : entry.label),
