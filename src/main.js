@@ -40,6 +40,7 @@ const inspector = createInspector(byId('inspector'), {
   readPixel: (x, y) => /** @type {FrameRenderer} */ (app.graphics).readPixel(x, y),
   subpixelBits: () => /** @type {FrameRenderer} */ (app.graphics).subpixelBits,
   marker: byId('marker'),
+  redraw: () => app.redraw(),
 });
 const controls = createControls(byId('controls'), {
   getState: () => app.state,
@@ -85,6 +86,7 @@ const app = createApp({
   hash: location.hash,
   startMessages,
   notices,
+  overlay: (scene) => inspector.overlay(scene),
 });
 
 canvas.addEventListener('click', (event) => {

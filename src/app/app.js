@@ -21,7 +21,7 @@ import { ShaderError } from '../gl/program.js';
  *
  * What draws a scene: a FrameRenderer on the page, a fake in tests.
  * @typedef {object} Graphics
- * @property {(scene: Scene) => void} draw
+ * @property {(scene: Scene, overlay?: import('../render/frame-renderer.js').InspectorOverlay|null) => void} draw
  * @property {() => boolean} isLost whether its WebGL context is lost (drawing would do nothing)
  * @property {{frames: number, compiles: number, meshBuilds: number}} stats
  *
@@ -51,6 +51,8 @@ import { ShaderError } from '../gl/program.js';
  * @property {(callback: () => void) => void} [afterFrame] runs callback in a task after the frame (a
  *   MessageChannel message by default: no timer clamping, and after the browser has shown the frame)
  * @property {(callback: () => void, ms: number) => unknown} [setTimer] setTimeout by default
+ * @property {(scene: Scene) => (import('../render/frame-renderer.js').InspectorOverlay|null)} [overlay] what the
+ *   frame draws over the scene for the pixel inspector (its arrows), or null
  */
 
 /** The shortest time between two URL writes, in ms: a few a second while sliders move. */
@@ -118,7 +120,7 @@ export function createApp(options) {
     if (broken || !graphics || graphics.isLost()) return;
     guarded(() => {
       scene = builder.build(state, viewport());
-      graphics.draw(scene);
+      graphics.draw(scene, options.overlay?.(scene) ?? null);
     });
   }
 
@@ -232,6 +234,8 @@ export function createApp(options) {
     flushUrl: writeUrl,
     /** The canvas changed size: draw again at the new size. */
     resized: () => redraw(),
+    /** Draws again with the same state (the inspected pixel moved, so its arrows do). */
+    redraw: () => redraw(),
     stats: () => ({ ...graphics?.stats, ...builder.stats }),
     contextLost() {
       if (!notices.includes(CONTEXT_LOST)) notices.push(CONTEXT_LOST);

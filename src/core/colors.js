@@ -12,3 +12,11 @@ export const LINE_COLORS = Object.freeze({
  * object's; dim enough to be darker than the grey background (at 0.55 they matched its brightness).
  */
 export const AXIS_TINTS = Object.freeze({ object: [1, 1, 1], world: [0.3, 0.3, 0.3], eye: [1, 1, 1] });
+
+/** The pixel inspector's arrows (src/render/inspector-arrows.js) and their key (src/ui/inspector.js). */
+export const ARROW_COLORS = Object.freeze({
+  n: [1, 1, 1], // n̂: white
+  v: [1, 0.85, 0], // v̂: yellow
+  l: [1, 0.2, 0.8], // l̂_i: magenta
+  h: [0, 0.75, 1], // ĥ_i (r̂_i for Phong): sky blue
+});

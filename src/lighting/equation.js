@@ -33,20 +33,21 @@ import { vec3 } from 'gl-matrix';
 
 /**
  * One light's vectors and factors at a surface point: l̂, l̂·n̂, the specular model's vector (ĥ for
- * Blinn, r̂ for Phong) and max(ĥ·n̂, 0)^s or max(r̂·v̂, 0)^s. Factors are 0 where the light adds nothing.
+ * Blinn, r̂ for Phong), its dot product before the exponent (ĥ·n̂ or r̂·v̂: specularDot) and
+ * max(ĥ·n̂, 0)^s or max(r̂·v̂, 0)^s. Factors are 0 where the light adds nothing.
  * @param {{positionEye: number[]}} light
  * @param {number[]} p p_eye
  * @param {number[]} n n̂ (unit, or zero)
  * @param {number[]} v v̂ (unit)
  * @param {number} shininess s
  * @param {'blinn'|'phong'} model
- * @returns {{l: number[], ln: number, diffuse: number, specularVector: number[], specular: number}}
+ * @returns {{l: number[], ln: number, diffuse: number, specularVector: number[], specularDot: number, specular: number}}
  */
 export function lightFactors(light, p, n, v, shininess, model = 'blinn') {
   const [lx0, ly0, lz0, w] = light.positionEye;
   const t = w === 0 ? [lx0, ly0, lz0] : [lx0 - p[0], ly0 - p[1], lz0 - p[2]];
   const lLen = Math.hypot(t[0], t[1], t[2]);
-  const none = { l: [0, 0, 0], ln: 0, diffuse: 0, specularVector: [0, 0, 0], specular: 0 };
+  const none = { l: [0, 0, 0], ln: 0, diffuse: 0, specularVector: [0, 0, 0], specularDot: 0, specular: 0 };
   if (lLen === 0) return none; // no direction: a point light at the surface, or a zero direction
   const l = [t[0] / lLen, t[1] / lLen, t[2] / lLen];
   const ln = dot(l, n);
@@ -63,8 +64,8 @@ export function lightFactors(light, p, n, v, shininess, model = 'blinn') {
     specularVector = hLen > 0 ? [h[0] / hLen, h[1] / hLen, h[2] / hLen] : [0, 0, 0];
     base = dot(specularVector, n);
   }
-  if (ln <= 0) return { l, ln, diffuse: 0, specularVector, specular: 0 }; // the [l̂·n̂ > 0] gate
-  return { l, ln, diffuse: ln, specularVector, specular: Math.max(base, 0) ** shininess };
+  if (ln <= 0) return { l, ln, diffuse: 0, specularVector, specularDot: base, specular: 0 }; // the [l̂·n̂ > 0] gate
+  return { l, ln, diffuse: ln, specularVector, specularDot: base, specular: Math.max(base, 0) ** shininess };
 }
 
 const { dot } = vec3;

@@ -4,6 +4,7 @@
 import { GLState } from '../gl/gl-state.js';
 import { Renderer } from './renderer.js';
 import { LineRenderer } from './lines.js';
+import { InspectorArrows } from './inspector-arrows.js';
 
 /**
  * @typedef {object} FrameShaders
@@ -11,6 +12,11 @@ import { LineRenderer } from './lines.js';
  * @property {{vertex: string, fragment: string}} lines
  *
  * @typedef {import('./renderer.js').RendererStats} RendererStats
+ *
+ * The pixel inspector's part of a frame: its pixel, read before anything covers it, and its arrows.
+ * @typedef {object} InspectorOverlay
+ * @property {[number, number]} probe [x, y], y from the top
+ * @property {import('./inspector-arrows.js').Arrow[]} arrows
  */
 
 export class FrameRenderer {
@@ -27,6 +33,10 @@ export class FrameRenderer {
     /** The GPU snaps vertex positions to 2^-subpixelBits of a pixel; the reference renderer does too. */
     this.subpixelBits = gl.getParameter(gl.SUBPIXEL_BITS);
     this.pixel = new Uint8Array(4);
+    /** @type {InspectorArrows|null} made when a pixel is first inspected */
+    this.arrows = null;
+    /** @type {{x: number, y: number, rgba: number[]}|null} the inspected pixel of the last frame, before its arrows */
+    this.probe = null;
   }
 
   /** Whether the context is lost: drawing then does nothing, and a restore needs a new FrameRenderer. */
@@ -43,8 +53,9 @@ export class FrameRenderer {
    * Draws the scene and its overlays: the normals by N and by M, and the axes (the world's and the
    * eye's once, with the first object's).
    * @param {import('../scene/scene.js').Scene} scene
+   * @param {InspectorOverlay|null} [inspector] a selected pixel's arrows, drawn last
    */
-  draw(scene) {
+  draw(scene, inspector = null) {
     this.renderer.draw(scene);
     if (scene.view.normals) this.lines.drawNormals(scene, scene.objects);
     if (scene.view.axes) {
@@ -52,17 +63,26 @@ export class FrameRenderer {
         object: object.modelView, world: i === 0 ? scene.viewMatrix : null, eye: i === 0,
       }));
     }
+    this.probe = null;
+    if (inspector) {
+      const [x, y] = inspector.probe;
+      this.probe = { x, y, rgba: this.readPixel(x, y) };
+      this.arrows ??= new InspectorArrows(this.gl, this.state);
+      this.arrows.draw(this.lines, scene, inspector.arrows);
+    }
     this.lines.endFrame();
   }
 
   /**
-   * The RGBA the last frame left at one pixel (the context keeps its drawing buffer).
+   * The RGBA the last frame left at one pixel (the context keeps its drawing buffer); at the inspected
+   * pixel, what it held before the inspector's arrows were drawn over it.
    * @param {number} x column, from the left
    * @param {number} y row, from the top
    * @returns {number[]}
    */
   readPixel(x, y) {
-    const { gl } = this;
+    const { gl, probe } = this;
+    if (probe && probe.x === x && probe.y === y) return probe.rgba.slice();
     gl.readPixels(x, gl.canvas.height - 1 - y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, this.pixel);
     return Array.from(this.pixel);
   }

@@ -29,7 +29,7 @@ const { a_position, a_normal, a_end, a_color } = LINE_ATTRIBUTES;
 const NORMAL_LAYOUT = [[a_position, 3], [a_normal, 3], [a_end, 1]];
 /** @type {[number, number][]} */
 const AXIS_LAYOUT = [...NORMAL_LAYOUT, [a_color, 3]];
-const SLOT_DEFINES = { correct: [], naive: [], object: ['AXES'], world: ['AXES'], eye: ['AXES'] };
+const SLOT_DEFINES = { correct: [], naive: [], object: ['AXES'], world: ['AXES'], eye: ['AXES'], arrows: ['AXES'] };
 
 export class LineRenderer {
   /**

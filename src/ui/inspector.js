@@ -3,7 +3,13 @@
 // comes from the reference rasterizer (the same snapping, fill rule and depth test as the GPU), the
 // numbers from the shared equation (src/lighting/equation.js). One PixelLocator serves every lookup, so
 // a frame that changes only the lighting reuses the scene's geometry.
+//
+// A selected pixel's vectors are also drawn on the canvas (src/render/inspector-arrows.js): the frame
+// asks overlay() for them, and the panel, after the frame, reuses that frame's lookup. Beside the table,
+// a plot of the specular factor against the angle (src/ui/specular-plot.js).
 import { h } from './dom.js';
+import { specularPlot } from './specular-plot.js';
+import { ARROW_COLORS } from '../core/colors.js';
 import { to8bit } from '../reference/rasterizer.js';
 import { PixelLocator } from '../reference/locator.js';
 import { explainShading } from '../lighting/equation.js';
@@ -30,17 +36,23 @@ const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
  * @param {(x: number, y: number) => number[]} page.readPixel RGBA the GPU wrote at (x, y), y from the top
  * @param {() => number} page.subpixelBits gl.SUBPIXEL_BITS
  * @param {HTMLElement} page.marker an element placed over the inspected pixel
+ * @param {() => void} [page.redraw] asks for a frame (the arrows follow the pixel); without it, the
+ *   panel shows a new pixel at once
  * @returns {{select(x: number, y: number): void, move(dx: number, dy: number): void,
  *   update(scene: import('../scene/scene.js').Scene): void, result: () => Inspection|null,
- *   stats: () => PixelLocator['stats']}} stats: the locator's counters (geometries built, grids,
- *   lookups, triangles visited)
+ *   overlay(scene: import('../scene/scene.js').Scene): {probe: [number, number],
+ *   arrows: {origin: number[], direction: number[], color: readonly number[]}[]}|null,
+ *   stats: () => PixelLocator['stats']}} overlay: the frame's part (render/frame-renderer.js'
+ *   InspectorOverlay); stats: the locator's counters (geometries built, grids, lookups, triangles visited)
  */
-export function createInspector(root, { readPixel, subpixelBits, marker }) {
+export function createInspector(root, { readPixel, subpixelBits, marker, redraw }) {
   let pixel = null; // [x, y]
   let scene = null;
   /** @type {Inspection|null} */
   let result = null;
   const locator = new PixelLocator();
+  /** The latest lookup, which the panel after a frame shares with that frame's arrows. */
+  let looked = { scene: null, x: -1, y: -1, hit: null, explained: null, arrows: null };
   const hint = h('p', { class: 'hint' }, 'Click a pixel of the picture (or focus it and use the arrow keys) to see the equation there.');
   const body = h('div', { class: 'inspector-body', 'aria-live': 'polite' });
   root.replaceChildren(hint, body);
@@ -53,17 +65,29 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
     show();
   };
   details?.addEventListener('toggle', () => { if (stale) refresh(); });
+  // A new pixel: its arrows need a frame, after which update() shows it; with no frames, show it now.
+  const moved = () => (redraw ? redraw() : refresh());
+
+  /** The surface point under the pixel in `at` and, in a lit view, the equation there, looked up once. */
+  function lookup(at) {
+    const [width, height] = at.viewport;
+    pixel = [Math.min(Math.max(pixel[0], 0), width - 1), Math.min(Math.max(pixel[1], 0), height - 1)];
+    const [x, y] = pixel;
+    if (looked.scene === at && looked.x === x && looked.y === y) return looked;
+    const hit = locator.locate(at, x, y, { subpixelBits: subpixelBits() });
+    const explained = hit && at.view.output !== 'normal-error' ? explainShading(hit.positionEye, hit.normalEye, at) : null;
+    looked = { scene: at, x, y, hit, explained, arrows: explained && arrowsOf(explained) };
+    return looked;
+  }
 
   function show() {
     if (!pixel || !scene) { body.replaceChildren(); marker.hidden = true; result = null; return; }
+    const { x, y, hit, explained: e } = lookup(scene);
     const [width, height] = scene.viewport;
-    pixel = [Math.min(Math.max(pixel[0], 0), width - 1), Math.min(Math.max(pixel[1], 0), height - 1)];
-    const [x, y] = pixel;
     marker.hidden = false;
     marker.style.left = `${((x + 0.5) / width) * 100}%`;
     marker.style.top = `${((y + 0.5) / height) * 100}%`;
     const gpu = readPixel(x, y);
-    const hit = locator.locate(scene, x, y, { subpixelBits: subpixelBits() });
     if (!hit) {
       result = { pixel: [x, y], gpu, reference: scene.background.map(to8bit), hit: null };
       body.replaceChildren(h('p', {}, `Pixel (${x}, ${y}): the background. The GPU wrote ${rgb8(gpu)}.`));
@@ -86,9 +110,9 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
       body.replaceChildren(...lines);
       return;
     }
-    const e = explainShading(hit.positionEye, hit.normalEye, scene);
     result.explained = e;
     const blinn = scene.specularModel !== 'phong';
+    const [a, b] = blinn ? ['ĥ', 'n̂'] : ['r̂', 'v̂'];
     lines.push(table([
       ['p_eye', vec(e.p)],
       ['n̂', `${vec(e.n)} (normals by ${{ correct: 'N', naive: 'M', object: 'nothing' }[scene.view.normalMatrix]})`],
@@ -96,10 +120,10 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
     ]));
     // Focusable, so the keyboard can scroll it where it is wider than the panel.
     lines.push(h('table', { class: 'lights-table', tabIndex: 0, 'aria-label': 'each light\'s vectors and terms' },
-      h('thead', {}, h('tr', {}, ...['light', 'l̂_i', 'l̂·n̂', blinn ? 'ĥ_i' : 'r̂_i', blinn ? '(ĥ·n̂)^s' : '(r̂·v̂)^s', 'l_a·m_a', 'diffuse', 'specular'].map((t) => h('th', {}, t)))),
+      h('thead', {}, h('tr', {}, ...['light', 'l̂_i', 'l̂·n̂', `${a}_i`, `${a}·${b}`, `(${a}·${b})^s`, 'l_a·m_a', 'diffuse', 'specular'].map((t) => h('th', {}, t)))),
       h('tbody', {}, ...e.lights.map((l, i) => h('tr', {},
         h('td', {}, String(i + 1)), h('td', {}, vec(l.l)), h('td', {}, fmt(l.ln)), h('td', {}, vec(l.specularVector)),
-        h('td', {}, fmt(l.specular)), h('td', {}, vec(l.ambient)), h('td', {}, vec(l.diffuseTerm)), h('td', {}, vec(l.specularTerm)))))));
+        h('td', { class: 'specular-dot' }, fmt(l.specularDot)), h('td', {}, fmt(l.specular)), h('td', {}, vec(l.ambient)), h('td', {}, vec(l.diffuseTerm)), h('td', {}, vec(l.specularTerm)))))));
     const on = (key) => (scene.terms[key] ? '' : ' (off)');
     lines.push(table([
       [`I_a = g_a + Σ l_a·m_a${on('ambient')}`, vec(e.terms.ambient)],
@@ -107,6 +131,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
       [`I_s${on('specular')}`, vec(e.terms.specular)],
       ['I = clamp(sum of the terms that are on)', `${vec(e.color)} → ${rgb8(e.color.map(to8bit))}`],
     ]));
+    lines.push(arrowKey(a), specularPlot(scene.material.shininess, e.lights.map((l) => l.specularDot), scene.specularModel ?? 'blinn'));
     if (scene.shading === 'vertex') {
       lines.push(h('p', { class: 'note' }, `Per-vertex shading: the GPU interpolated the colour from the vertices, ${rgb8(hit.rgba8)} by the reference; the equation at this pixel itself gives ${rgb8(e.color.map(to8bit))}.`));
     }
@@ -114,23 +139,44 @@ export function createInspector(root, { readPixel, subpixelBits, marker }) {
   }
 
   return {
-    select(x, y) { pixel = [x, y]; refresh(); },
+    select(x, y) { pixel = [x, y]; moved(); },
     move(dx, dy) {
       if (!scene) return;
       pixel = pixel ? [pixel[0] + dx, pixel[1] + dy] : [scene.viewport[0] >> 1, scene.viewport[1] >> 1];
-      refresh();
+      moved();
     },
     update(next) {
       // A resized canvas keeps the inspected spot: the pixel scales with the drawing buffer.
       if (pixel && scene && (next.viewport[0] !== scene.viewport[0] || next.viewport[1] !== scene.viewport[1])) {
         pixel = pixel.map((p, i) => Math.floor(((p + 0.5) / scene.viewport[i]) * next.viewport[i]));
+        redraw?.(); // the frame drew the arrows at the old pixel
       }
       scene = next;
       if (pixel) refresh();
     },
     result: () => structuredClone(result),
+    /** The frame's part: the selected pixel and its arrows, or null (no pixel, the background, the error view). */
+    overlay(at) {
+      if (!pixel) return null;
+      const { x, y, arrows } = lookup(at);
+      return arrows ? { probe: [x, y], arrows } : null;
+    },
     stats: () => ({ ...locator.stats }),
   };
+}
+
+/** The arrows for explained vectors: n̂ and v̂, then each light's l̂ and ĥ (or r̂), from p_eye. */
+function arrowsOf({ p, n, v, lights }) {
+  const arrow = (direction, key) => ({ origin: p, direction, color: ARROW_COLORS[key] });
+  return [arrow(n, 'n'), arrow(v, 'v'), ...lights.flatMap((l) => [arrow(l.l, 'l'), arrow(l.specularVector, 'h')])];
+}
+
+/** The arrows' colours, for the key under the table. */
+function arrowKey(a) {
+  const css = (c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
+  const entries = [['n', 'n̂'], ['v', 'v̂'], ['l', 'l̂_i'], ['h', `${a}_i`]];
+  return h('p', { class: 'arrow-key' }, 'Arrows on the picture: ', ...entries.flatMap(([key, name]) => [
+    h('span', { class: 'swatch', style: `background: ${css(ARROW_COLORS[key])}`, 'aria-hidden': 'true' }), `${name} `]));
 }
 
 function table(rows) {

@@ -3,7 +3,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import zlib from 'node:zlib';
 import { PNG } from 'pngjs';
-import { LINK_KEYWORD, PngError, addTextChunk, crc32, readChunks, readTextChunk } from '../../src/app/png-link.js';
+import { LINK_KEYWORD, PngError, addTextChunk, crc32, readChunks, readTextChunk } from '../../src/core/png-link.js';
 
 const png = () => new Uint8Array(PNG.sync.write(Object.assign(new PNG({ width: 2, height: 2 }), { data: Buffer.alloc(16, 200) })));
 const LINK = 'http://localhost:5173/#preset=lecture&state={"material":{"shininess":10}}&note=n̂·ĥ';

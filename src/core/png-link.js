@@ -1,6 +1,6 @@
 // The scene's link inside a PNG: an iTXt chunk (PNG spec 11.3.4.5, uncompressed UTF-8 text) written
 // before IEND, and read back. Pure bytes in, bytes out, so node tests load it; the page's save button
-// and picture drop (src/ui/picture-file.js) use it.
+// and picture drop (src/ui/picture-file.js) use it. In core: the ui and the app layers both read it.
 
 /** The chunk's keyword (1 to 79 Latin-1 characters, PNG spec 11.3.4.2). */
 export const LINK_KEYWORD = 'phong-demo-link';

@@ -1,0 +1,97 @@
+// The pixel inspector made visible: its arrows on the canvas at the selected pixel, ĥ·n̂ before the
+// exponent, and the plot of max(ĥ·n̂, 0)^s against the angle for the current s.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { openPage, readCanvasPixels, startSession } from './harness.js';
+import { ARROW_COLORS } from '../../src/core/colors.js';
+
+const SIZE = 512;
+const PIXEL = [317, 194]; // on the sphere, up and right of the centre, where the arrows lean outward
+let session;
+let page;
+before(async () => {
+  session = await startSession();
+  ({ page } = await openPage(session.browser, `${session.url}?size=${SIZE}#preset=high-shininess`));
+});
+after(async () => { await session?.close(); });
+
+async function clickPixel([x, y]) {
+  const box = await (await page.$('#view')).boundingBox();
+  await page.mouse.click(box.x + ((x + 0.5) / SIZE) * box.width, box.y + ((y + 0.5) / SIZE) * box.height);
+  await page.evaluate(() => window.demo.settled());
+}
+
+/** Pixels of each arrow colour (exactly, in 8 bits): in the whole canvas, and within `radius` of `center`. */
+async function arrowPixels(center = [0, 0], radius = 0) {
+  const png = await readCanvasPixels(page);
+  const zero = () => Object.fromEntries(Object.keys(ARROW_COLORS).map((k) => [k, 0]));
+  const all = zero();
+  const near = zero();
+  const targets = Object.entries(ARROW_COLORS).map(([k, c]) => [k, c.map((x) => Math.round(x * 255))]);
+  for (let y = 0; y < SIZE; y++) {
+    for (let x = 0; x < SIZE; x++) {
+      const i = 4 * (y * SIZE + x);
+      for (const [k, [r, g, b]] of targets) {
+        if (png.data[i] !== r || png.data[i + 1] !== g || png.data[i + 2] !== b) continue;
+        all[k]++;
+        if (Math.max(Math.abs(x - center[0]), Math.abs(y - center[1])) <= radius) near[k]++;
+      }
+    }
+  }
+  return { all, near };
+}
+
+test('no arrows without a selected pixel; with one, v̂, l̂ and ĥ are drawn from it in their colours', async () => {
+  const { all: none } = await arrowPixels();
+  assert.deepEqual({ v: none.v, l: none.l, h: none.h }, { v: 0, l: 0, h: 0 }, 'no arrow colours before a pixel is selected');
+  await clickPixel(PIXEL);
+  // 0.6 eye units at p_eye's depth of about 3 are about 90 pixels here.
+  const { all, near } = await arrowPixels(PIXEL, 100);
+  for (const key of ['v', 'l', 'h']) assert.ok(near[key] >= 5, `${key} arrow: ${near[key]} pixels near the selected pixel`);
+  for (const key of ['v', 'l', 'h']) assert.equal(all[key], near[key], `${key}: every arrow pixel is near the selected pixel`);
+  const inspected = await page.evaluate(() => window.demo.inspected());
+  assert.deepEqual(inspected.gpu, inspected.reference, 'the inspected pixel is read before the arrows cover it');
+});
+
+test('ĥ·n̂ is shown before the exponent and equals the float64 dot product of ĥ and n̂', async () => {
+  await clickPixel(PIXEL);
+  const { explained } = await page.evaluate(() => window.demo.inspected());
+  const [light] = explained.lights;
+  const dot = light.specularVector.reduce((sum, hc, c) => sum + hc * explained.n[c], 0);
+  assert.ok(Math.abs(light.specularDot - dot) < 1e-12, `${light.specularDot} against ${dot}`);
+  const cells = await page.$$eval('#inspector .lights-table tr', (rows) => rows.map((r) => Array.from(r.children, (c) => c.textContent)));
+  const column = cells[0].indexOf('ĥ·n̂');
+  assert.equal(cells[0][column + 1], '(ĥ·n̂)^s', 'ĥ·n̂ comes just before (ĥ·n̂)^s');
+  assert.equal(cells[1][column], dot.toFixed(4));
+  assert.equal(cells[1][column + 1], (Math.max(dot, 0) ** 1024).toFixed(4));
+});
+
+for (const s of [1, 64, 2048]) {
+  test(`the plot follows max(cos θ, 0)^s at s = ${s}, with the pixel's point on it`, async () => {
+    await clickPixel(PIXEL);
+    await page.evaluate((shininess) => window.demo.set({ material: { shininess } }), s);
+    const plot = await page.$eval('#inspector .specular-plot', (svg) => ({
+      area: svg.dataset.plot.split(' ').map(Number),
+      shininess: Number(svg.dataset.shininess),
+      d: svg.querySelector('.plot-curve').getAttribute('d'),
+      points: Array.from(svg.querySelectorAll('.plot-point'), (c) => ['cx', 'cy', 'data-dot'].map((a) => Number(c.getAttribute(a)))),
+    }));
+    assert.equal(plot.shininess, s);
+    const [left, top, width, height] = plot.area;
+    const points = plot.d.slice(1).split('L').map((p) => p.split(',').map(Number));
+    assert.ok(points.length > 100, `${points.length} points`);
+    assert.equal(points[0][0], left, 'starts at 0°');
+    assert.equal(points.at(-1)[0], left + width, 'ends at 90°');
+    const factor = (degrees) => Math.max(Math.cos((degrees * Math.PI) / 180), 0) ** s;
+    for (const [x, y] of points) {
+      const expected = top + (1 - factor(((x - left) / width) * 90)) * height;
+      assert.ok(Math.abs(y - expected) < 0.05, `at x = ${x}: y ${y}, expected ${expected}`);
+    }
+    const { explained } = await page.evaluate(() => window.demo.inspected());
+    const [[cx, cy, dot]] = plot.points;
+    assert.equal(dot, explained.lights[0].specularDot);
+    const degrees = (Math.acos(dot) * 180) / Math.PI;
+    assert.ok(Math.abs(cx - (left + (degrees / 90) * width)) < 0.01, 'the point at the pixel\'s angle');
+    assert.ok(Math.abs(cy - (top + (1 - factor(degrees)) * height)) < 0.05, 'the point on the curve');
+  });
+}
