@@ -11,6 +11,7 @@ import { createInspector } from './ui/inspector.js';
 import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.js';
 import { createPresentation } from './ui/presentation.js';
 import { createTour } from './ui/tour.js';
+import { attachPictureDrop, savePicture } from './ui/picture-file.js';
 
 const byId = (id) => document.getElementById(id);
 const canvas = /** @type {HTMLCanvasElement} */ (byId('view'));
@@ -138,6 +139,14 @@ if (!fixedSize) {
   resize();
   new ResizeObserver(() => { if (resize()) app.resized(); }).observe(canvas);
 }
+
+// Save the picture with its link in the PNG; a dropped picture opens its link like a pasted one.
+byId('save-picture').addEventListener('click', () => {
+  app.flushUrl();
+  savePicture(canvas, location.href, 'phong-scene.png')
+    .catch((error) => app.report([`picture: could not save the picture (${error.message})`]));
+});
+attachPictureDrop(document, { open: (hash) => app.openHash(hash), report: (messages) => app.report(messages) });
 
 /** The automation hook for tests and benchmarks; see README.md. */
 window.demo = {

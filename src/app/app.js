@@ -234,6 +234,8 @@ export function createApp(options) {
     flushUrl: writeUrl,
     /** The canvas changed size: draw again at the new size. */
     resized: () => redraw(),
+    /** Shows messages about an input that changed nothing (a dropped picture without a link). */
+    report: (messages) => refresh(messages),
     /** Draws again with the same state (the inspected pixel moved, so its arrows do). */
     redraw: () => redraw(),
     stats: () => ({ ...graphics?.stats, ...builder.stats }),
