@@ -65,8 +65,8 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
     show();
   };
   details?.addEventListener('toggle', () => { if (stale) refresh(); });
-  // A new pixel: its arrows need a frame, after which update() shows it; with no frames, show it now.
-  const moved = () => (redraw ? redraw() : refresh());
+  // A new pixel: shown at once, and its arrows need a frame, after which update() shows it again.
+  const moved = () => { refresh(); redraw?.(); };
 
   /** The surface point under the pixel in `at` and, in a lit view, the equation there, looked up once. */
   function lookup(at) {
