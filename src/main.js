@@ -15,6 +15,7 @@ import { createPresentation } from './ui/presentation.js';
 import { createSplitLabels } from './ui/split-labels.js';
 import { createTour } from './ui/tour.js';
 import { createMeshFile } from './ui/mesh-file.js';
+import { attachPictureDrop, savePicture } from './ui/picture-file.js';
 
 const byId = (id) => document.getElementById(id);
 const canvas = /** @type {HTMLCanvasElement} */ (byId('view'));
@@ -44,6 +45,7 @@ const inspector = createInspector(byId('inspector'), {
   readPixel: (x, y) => /** @type {FrameRenderer} */ (app.graphics).readPixel(x, y),
   subpixelBits: () => /** @type {FrameRenderer} */ (app.graphics).subpixelBits,
   marker: byId('marker'),
+  redraw: () => app.redraw(),
 });
 // The OBJ file door: a button in the controls, and files dropped on the page.
 const meshFile = createMeshFile({ update: (patch) => app.update(patch), notify: (messages) => app.notify(messages) });
@@ -103,6 +105,7 @@ const app = createApp({
   hash: location.hash,
   startMessages,
   notices,
+  overlay: (scene) => inspector.overlay(scene),
 });
 
 // Orbit, zoom and the lights' handles on the canvas (src/app/gestures.js); double-click, 0 or Home, or
@@ -184,6 +187,14 @@ if (!fixedSize) {
   resize();
   new ResizeObserver(() => { if (resize()) app.resized(); }).observe(canvas);
 }
+
+// Save the picture with its link in the PNG; a dropped picture opens its link like a pasted one.
+byId('save-picture').addEventListener('click', () => {
+  app.flushUrl();
+  savePicture(canvas, location.href, 'phong-scene.png')
+    .catch((error) => app.report([`picture: could not save the picture (${error.message})`]));
+});
+attachPictureDrop(document, { open: (hash) => app.openHash(hash), report: (messages) => app.report(messages) });
 
 /** The automation hook for tests and benchmarks; see README.md. */
 window.demo = {

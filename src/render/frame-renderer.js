@@ -5,6 +5,7 @@ import { GLState } from '../gl/gl-state.js';
 import { Renderer } from './renderer.js';
 import { LineRenderer } from './lines.js';
 import { lightHandles } from '../scene/light-handles.js';
+import { InspectorArrows } from './inspector-arrows.js';
 
 /**
  * @typedef {object} FrameShaders
@@ -12,6 +13,11 @@ import { lightHandles } from '../scene/light-handles.js';
  * @property {{vertex: string, fragment: string}} lines
  *
  * @typedef {import('./renderer.js').RendererStats} RendererStats
+ *
+ * The pixel inspector's part of a frame: its pixel, read before anything covers it, and its arrows.
+ * @typedef {object} InspectorOverlay
+ * @property {[number, number]} probe [x, y], y from the top
+ * @property {import('./inspector-arrows.js').Arrow[]} arrows
  */
 
 export class FrameRenderer {
@@ -28,6 +34,10 @@ export class FrameRenderer {
     /** The GPU snaps vertex positions to 2^-subpixelBits of a pixel; the reference renderer does too. */
     this.subpixelBits = gl.getParameter(gl.SUBPIXEL_BITS);
     this.pixel = new Uint8Array(4);
+    /** @type {InspectorArrows|null} made when a pixel is first inspected */
+    this.arrows = null;
+    /** @type {{x: number, y: number, rgba: number[]}|null} the inspected pixel of the last frame, before its arrows */
+    this.probe = null;
   }
 
   /** Whether the context is lost: drawing then does nothing, and a restore needs a new FrameRenderer. */
@@ -43,17 +53,25 @@ export class FrameRenderer {
   /**
    * Draws the scene, or each half of a split one in its own viewport, and then the line overlays.
    * @param {import('../scene/scene.js').Scene} scene
+   * @param {InspectorOverlay|null} [inspector] a selected pixel's arrows, drawn last
    */
-  draw(scene) {
+  draw(scene, inspector = null) {
     if (scene.halves) for (const half of scene.halves) this.drawView(half.scene, true);
     else this.drawView(scene);
+    this.probe = null;
+    if (inspector) {
+      const [x, y] = inspector.probe;
+      this.probe = { x, y, rgba: this.readPixel(x, y) };
+      this.arrows ??= new InspectorArrows(this.gl, this.state);
+      this.arrows.draw(this.lines, scene, inspector.arrows);
+    }
     this.lines.endFrame();
     this.renderer.stats.frames++;
   }
 
   /**
-   * Draws one view and its overlays: the normals by N and by M, and the axes (the world's and the
-   * eye's once, with the first object's).
+   * Draws one view and its overlays: the normals by N and by M, the axes (the world's and the eye's
+   * once, with the first object's) and the lights' handles.
    * @param {import('../scene/scene.js').Scene} scene
    * @param {boolean} [half] a half of the split view, drawn inside its own scissor box
    */
@@ -69,13 +87,15 @@ export class FrameRenderer {
   }
 
   /**
-   * The RGBA the last frame left at one pixel (the context keeps its drawing buffer).
+   * The RGBA the last frame left at one pixel (the context keeps its drawing buffer); at the inspected
+   * pixel, what it held before the inspector's arrows were drawn over it.
    * @param {number} x column, from the left
    * @param {number} y row, from the top
    * @returns {number[]}
    */
   readPixel(x, y) {
-    const { gl } = this;
+    const { gl, probe } = this;
+    if (probe && probe.x === x && probe.y === y) return probe.rgba.slice();
     gl.readPixels(x, gl.canvas.height - 1 - y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, this.pixel);
     return Array.from(this.pixel);
   }
