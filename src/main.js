@@ -154,6 +154,8 @@ document.addEventListener('keydown', (event) => {
   app[action]();
 });
 canvas.addEventListener('keydown', (event) => {
+  // Escape on the canvas lets go of the inspected pixel (and its arrows); in presentation mode it leaves.
+  if (event.key === 'Escape' && !presentation.on) { event.preventDefault(); inspector.clear(); return; }
   const move = inspectorMove(event);
   if (!move) return;
   event.preventDefault();

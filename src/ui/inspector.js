@@ -42,7 +42,7 @@ const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
  * @param {HTMLElement} page.marker an element placed over the inspected pixel
  * @param {() => void} [page.redraw] asks for a frame (the arrows follow the pixel); without it, the
  *   panel shows a new pixel at once
- * @returns {{select(x: number, y: number): void, move(dx: number, dy: number): void,
+ * @returns {{select(x: number, y: number): void, clear(): void, move(dx: number, dy: number): void,
  *   update(scene: import('../scene/scene.js').Scene): void, result: () => Inspection|null,
  *   overlay(scene: import('../scene/scene.js').Scene): {probe: [number, number],
  *   arrows: {origin: number[], direction: number[], color: readonly number[]}[]}|null,
@@ -157,6 +157,13 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
 
   return {
     select(x, y) { pixel = [x, y]; moved(); },
+    /** No pixel selected: the panel shows its hint only, and the next frame draws no arrows. */
+    clear() {
+      if (!pixel) return;
+      pixel = null;
+      looked = { scene: null, x: -1, y: -1, hit: null, explained: null, arrows: null, view: null, half: null };
+      moved();
+    },
     move(dx, dy) {
       if (!scene) return;
       pixel = pixel ? [pixel[0] + dx, pixel[1] + dy] : [scene.viewport[0] >> 1, scene.viewport[1] >> 1];

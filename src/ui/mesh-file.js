@@ -22,7 +22,7 @@ const nextFrame = () => new Promise((resolve) => { requestAnimationFrame(() => r
  * @returns {{nodes: () => Node[], drop: (event: DragEvent) => boolean, open: (file: File) => Promise<void>}}
  */
 export function createMeshFile(app) {
-  const input = /** @type {HTMLInputElement} */ (h('input', { type: 'file', id: 'mesh-file', accept: '.obj,text/plain', hidden: true }));
+  const input = /** @type {HTMLInputElement} */ (h('input', { type: 'file', id: 'mesh-file', accept: '.obj,text/plain', hidden: true, 'aria-label': 'OBJ file to open' }));
   input.addEventListener('change', () => {
     if (input.files.length > 0) open(input.files[0]);
     input.value = ''; // the same file again is a new change

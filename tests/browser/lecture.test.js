@@ -116,6 +116,11 @@ test('the inspector moves with the arrow keys and follows the scene as it change
   assert.deepEqual(after.pixel, [91, 101]);
   assert.notDeepEqual(after.gpu, before.gpu, 'the colour changed with the terms');
   assert.ok(Math.max(...[0, 1, 2].map((c) => Math.abs(after.gpu[c] - after.reference[c]))) <= 1);
+  // Escape on the canvas lets go of the pixel and its arrows: the pictures after this carry none.
+  const frames = await page().evaluate(() => window.demo.stats().frames);
+  await page().keyboard.press('Escape');
+  await page().waitForFunction((n) => window.demo.inspected() === null && window.demo.stats().frames > n, {}, frames);
+  await page().evaluate(() => window.demo.settled());
 });
 
 test('naive normals (M) change the picture under a non-uniform scale and not under a uniform one', async () => {
