@@ -28,6 +28,10 @@ before(async () => {
 });
 after(async () => { await session?.close(); });
 beforeEach(async () => {
+  // Let go of a pixel an earlier test inspected (its arrows would be in the picture), then the lecture.
+  await page.focus('#view');
+  await page.keyboard.press('Escape');
+  await page.waitForFunction(() => window.demo.inspected() === null);
   await page.evaluate((s) => window.demo.set(s), presetState('lecture'));
 });
 
@@ -122,6 +126,10 @@ test('touch: one finger orbits, a tap inspects, two fingers pinch the distance',
   await touch('touchStart', [[70.5, 80.5]]);
   await touch('touchEnd', []);
   await page.waitForFunction(() => window.demo.inspected()?.pixel[0] === 70);
+  // Let go of it: its arrows would be in the picture compared below.
+  await page.focus('#view');
+  await page.keyboard.press('Escape');
+  await page.waitForFunction(() => window.demo.inspected() === null);
   // Fingers from 40 px apart to 80 px apart: half the distance.
   await touch('touchStart', [[108, 128], [148, 128]]);
   await touch('touchMove', [[98, 128], [158, 128]]);
