@@ -7,6 +7,7 @@ import { presetState } from './scene/presets.js';
 import { FrameRenderer } from './render/frame-renderer.js';
 import { LINE_SHADERS, PHONG_SHADERS } from './render/shaders.js';
 import { createControls } from './ui/controls.js';
+import { h } from './ui/dom.js';
 import { showFatal, showMessages } from './ui/messages.js';
 import { createEquation } from './ui/equation.js';
 import { createInspector } from './ui/inspector.js';
@@ -65,7 +66,12 @@ const controls = createControls(byId('controls'), {
   resetAll: () => app.resetAll(),
   undo: () => app.undo(),
   redo: () => app.redo(),
-  slots: { 'mesh-file': meshFile.nodes },
+  slots: {
+    'mesh-file': meshFile.nodes,
+    // Beside "Copy link": the picture with the same link inside it.
+    'save-picture': () => [h('button', { type: 'button', id: 'save-picture', class: 'save-picture',
+      title: 'A PNG of the picture whose metadata holds this scene\'s link: drop it on the page to open the scene again' }, 'Save picture (PNG)')],
+  },
 });
 
 const tour = createTour(byId('tour'), {

@@ -92,6 +92,7 @@ const color = (id, path, symbol, label) => ({ id, path, symbol, label, scale: 'l
 export const CONTROLS = [
   ...group('scene', [
     { slot: 'preset' },
+    { slot: 'save-picture' },
     { slot: 'history' },
   ]),
   ...group('object', [

@@ -114,20 +114,21 @@ test('every bad file gets its message, and the mesh before it stays', async () =
   assert.deepEqual(target.errors, []);
 });
 
-test('a file dropped on the page opens; a PNG is left to its own handler', async () => {
+test('a file dropped on the page opens; a PNG goes to the saved picture\'s handler, not the mesh\'s', async () => {
   const { page } = target;
   await page.evaluate((s) => window.demo.set(s), TEAPOT);
-  const handled = await page.evaluate((text) => {
-    const drop = (file) => {
-      const data = new DataTransfer();
-      data.items.add(file);
-      const event = new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true });
-      document.body.dispatchEvent(event);
-      return event.defaultPrevented;
-    };
-    return [drop(new File(['\x89PNG'], 'picture.png', { type: 'image/png' })), drop(new File([text], 'dropped.obj'))];
-  }, CUBE_OBJ);
-  assert.deepEqual(handled, [false, true]);
+  // One drop at a time: each door's message replaces the one before.
+  const drop = (text, name, type) => page.evaluate((t, n, ty) => {
+    const data = new DataTransfer();
+    data.items.add(new File([t], n, { type: ty }));
+    const event = new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true });
+    document.body.dispatchEvent(event);
+    return event.defaultPrevented;
+  }, text, name, type);
+  assert.equal(await drop('\x89PNG', 'picture.png', 'image/png'), true, 'the PNG is handled (by src/ui/picture-file.js)');
+  await page.waitForFunction(() => window.demo.messages().some((m) => m.startsWith('picture: ')));
+  assert.equal((await page.evaluate(() => window.demo.get())).mesh.kind, 'teapot', 'a PNG is not a mesh');
+  assert.equal(await drop(CUBE_OBJ, 'dropped.obj', ''), true);
   assert.match(await messageFor(page, 'dropped.obj'), /opened dropped\.obj: 12 triangles/);
   assert.equal((await page.evaluate(() => window.demo.get())).mesh.kind, 'file');
 });
