@@ -3,6 +3,7 @@
 // html.presenting). Entered by the Present button, the P key or ?present in the URL; Escape, the
 // Leave button or leaving full screen ends it. The URL's query says whether it is on, so a link
 // opens the page the way it was shared.
+import { h } from './dom.js';
 
 /**
  * @param {{root: HTMLElement, button: HTMLButtonElement, location: Location, history: History}} page
@@ -11,12 +12,8 @@
  *   through its ResizeObserver
  */
 export function createPresentation({ root, button, location, history }) {
-  const leave = document.createElement('button');
-  leave.type = 'button';
-  leave.id = 'leave-presentation';
-  leave.textContent = 'Leave (Esc)';
-  leave.setAttribute('aria-keyshortcuts', 'Escape');
-  leave.hidden = true;
+  // Present and Leave swap places; their hidden flags, set here, decide which shows.
+  const leave = h('button', { type: 'button', id: 'leave-presentation', 'aria-keyshortcuts': 'Escape', hidden: true }, 'Leave (Esc)');
   button.after(leave);
 
   const query = () => new URLSearchParams(location.search);

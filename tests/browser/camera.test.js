@@ -9,7 +9,7 @@ import { lightHandles } from '../../src/scene/light-handles.js';
 import { presetState } from '../../src/scene/presets.js';
 import { validate } from '../../src/scene/state.js';
 import { compareWithReference, readCanvasPixels, startSession } from './harness.js';
-import { compareCanvas, describeResult, openTarget } from './oracle.js';
+import { compareCanvas, describeResult, letGoOfPixel, openTarget } from './oracle.js';
 
 const SIZE = 256;
 let session;
@@ -29,9 +29,7 @@ before(async () => {
 after(async () => { await session?.close(); });
 beforeEach(async () => {
   // Let go of a pixel an earlier test inspected (its arrows would be in the picture), then the lecture.
-  await page.focus('#view');
-  await page.keyboard.press('Escape');
-  await page.waitForFunction(() => window.demo.inspected() === null);
+  await letGoOfPixel(page);
   await page.evaluate((s) => window.demo.set(s), presetState('lecture'));
 });
 
@@ -126,10 +124,7 @@ test('touch: one finger orbits, a tap inspects, two fingers pinch the distance',
   await touch('touchStart', [[70.5, 80.5]]);
   await touch('touchEnd', []);
   await page.waitForFunction(() => window.demo.inspected()?.pixel[0] === 70);
-  // Let go of it: its arrows would be in the picture compared below.
-  await page.focus('#view');
-  await page.keyboard.press('Escape');
-  await page.waitForFunction(() => window.demo.inspected() === null);
+  await letGoOfPixel(page); // its arrows would be in the picture compared below
   // Fingers from 40 px apart to 80 px apart: half the distance.
   await touch('touchStart', [[108, 128], [148, 128]]);
   await touch('touchMove', [[98, 128], [158, 128]]);

@@ -5,7 +5,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { openPage, readCanvasPixels, startSession } from './harness.js';
-import { compareCanvas, describeResult, openTarget } from './oracle.js';
+import { compareCanvas, describeResult, letGoOfPixel, openTarget } from './oracle.js';
 import { renderReference, to8bit } from '../../src/reference/rasterizer.js';
 import { lightingTerms, newTerms } from '../../src/lighting/equation.js';
 import { NORMAL_ERROR_RAMP } from '../../src/lighting/normal-error.js';
@@ -117,10 +117,8 @@ test('the inspector moves with the arrow keys and follows the scene as it change
   assert.notDeepEqual(after.gpu, before.gpu, 'the colour changed with the terms');
   assert.ok(Math.max(...[0, 1, 2].map((c) => Math.abs(after.gpu[c] - after.reference[c]))) <= 1);
   // Escape on the canvas lets go of the pixel and its arrows: the pictures after this carry none.
-  const frames = await page().evaluate(() => window.demo.stats().frames);
-  await page().keyboard.press('Escape');
-  await page().waitForFunction((n) => window.demo.inspected() === null && window.demo.stats().frames > n, {}, frames);
-  await page().evaluate(() => window.demo.settled());
+  await letGoOfPixel(page());
+  assert.equal(await page().evaluate(() => window.demo.inspected()), null);
 });
 
 test('naive normals (M) change the picture under a non-uniform scale and not under a uniform one', async () => {

@@ -47,6 +47,20 @@ export function writeImage(file, width, height, rgba) {
  * Compares what the target's canvas shows now with the reference for the scene it drew.
  * @returns {Promise<{ok: boolean, interior, band, glError: number, files?: string[]}>}
  */
+/**
+ * Lets go of the inspected pixel, as a person would (Escape on the focused canvas), and waits for the
+ * frame without its arrows: a whole-picture comparison after an inspection needs it.
+ * @param {import('puppeteer').Page} page
+ */
+export async function letGoOfPixel(page) {
+  const frames = await page.evaluate(() => (window.demo.inspected() ? window.demo.stats().frames : null));
+  if (frames === null) return; // nothing inspected, nothing drawn over the picture
+  await page.focus('#view');
+  await page.keyboard.press('Escape');
+  await page.waitForFunction((n) => window.demo.inspected() === null && window.demo.stats().frames > n, {}, frames);
+  await page.evaluate(() => window.demo.settled());
+}
+
 export async function compareCanvas(target, name) {
   const { page, subpixelBits } = target;
   const { scene, glError } = await page.evaluate(() => ({
