@@ -2,7 +2,7 @@
 // sliders, a select or a checkbox, by the schema type at its path, with its range read from the
 // schema. Controls keep no state of their own: an input calls app.edit(path, value), which the page
 // validates like any other input, and sync() writes the current state back into every control.
-import { h, symbol } from './dom.js';
+import { h, setHidden, symbol } from './dom.js';
 import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, SKIP_LINKS, controlName, sliderValueText } from './control-table.js';
 import { LIGHT_SCHEMA, MAX_LIGHTS, SCHEMA, defaults, schemaAt } from '../scene/state.js';
 import { SECTIONS as TOUR } from '../scene/tour.js';
@@ -40,8 +40,6 @@ const paint = (el, rgb) => {
     el.dataset.rgb = css;
   }
 };
-/** el.hidden = hidden, only if that changes it (setting an attribute to its value is still a DOM mutation). */
-const setHidden = (el, hidden) => { if (el.hidden !== hidden) el.hidden = hidden; };
 const swatch = (rgb) => {
   const el = h('span', { class: 'swatch', 'aria-hidden': 'true' });
   if (rgb) paint(el, rgb);
@@ -72,11 +70,25 @@ const fragment = (...nodes) => {
  */
 export function createControls(root, app) {
   const syncs = [];
+  /** @type {((state: object) => void)[]} the syncs of the current list of lights (rebuilt when it changes length) */
+
+  /**
+   * Sets a value from a control and shows it in every control at once, in the input's own frame: the
+   * field beside a slider, its spoken value, a colour's swatch and picker change with the thumb, and
+   * the panel pass after the frame finds the controls already right (no second frame to composite).
+   */
+  function edit(path, value) {
+    const done = app.edit(path, value);
+    const state = app.getState();
+    for (const s of syncs) s(state);
+    for (const s of lightSyncs) s(state);
+    return done;
+  }
 
   /** Connects an input to a state path: its input event edits the state, sync() writes the value back. */
   function bind(input, path, { toUi = (v) => v, fromUi = (v) => v } = {}) {
     const raw = () => (input.type === 'checkbox' ? input.checked : input.type === 'range' || input.type === 'number' ? Number(input.value) : input.value);
-    input.addEventListener('input', () => app.edit(path, fromUi(raw())));
+    input.addEventListener('input', () => edit(path, fromUi(raw())));
     input.addEventListener('change', () => app.endEdit());
     // sync() writes only what differs from what the control shows, so a state change touches only
     // the controls of the values that changed.
@@ -94,8 +106,8 @@ export function createControls(root, app) {
 
   // One maker per schema type: (entry, element id, full path, schema, text) -> a block element, or
   // an array of inline nodes that go in a row. text.label() and text.symbol() make fresh nodes.
-  // A slider says what the field beside it shows ('s = 64', not the log2 s it is at), from the
-  // input itself, so a screen reader hears the new value as the slider moves, before the frame.
+  // A slider says what the field beside it shows ('s = 64', not the log2 s it is at), written by edit()
+  // in the input event itself, so a screen reader hears the new value as the slider moves, before the frame.
   // A slider with a reach covers ±reach, the useful region; its field takes the schema's whole range.
   function slider(entry, id, path, { min, max }, label, name) {
     const scale = SCALES[entry.scale];
@@ -106,10 +118,9 @@ export function createControls(root, app) {
       format: (v) => scale.format(v, entry.digits),
       step: entry.scale === 'log' ? 1 : entry.step,
       // A typed value goes to validate() as typed: a number, or the text itself, which it names.
-      edit: (typed) => app.edit(path, typed),
+      edit: (typed) => edit(path, typed),
     });
     const say = (text) => input.setAttribute('aria-valuetext', sliderValueText(entry, text));
-    input.addEventListener('input', () => say(scale.format(scale.fromUi(Number(input.value)), entry.digits)));
     let said = null;
     syncs.push((state) => {
       const text = scale.format(read(state, path), entry.digits);
@@ -175,7 +186,7 @@ export function createControls(root, app) {
     const hueNow = (rgb) => (kept && kept.rgb.every((c, k) => c === rgb[k]) ? kept.hue : hueOf(rgb));
     const write = (hue, intensity) => {
       kept = { hue, rgb: fromHue(hue, intensity) };
-      return app.edit(path, kept.rgb);
+      return edit(path, kept.rgb);
     };
     const name = text.name();
     const picker = h('input', { type: 'color', id: `${id}-picker`, 'aria-label': `${name}, colour` });
@@ -193,13 +204,13 @@ export function createControls(root, app) {
     const setIntensity = (value) => {
       const rgb = read(app.getState(), path);
       // Not a number: validate() names the text in each component it would have set.
-      if (typeof value !== 'number' || !Number.isFinite(value)) return app.edit(path, rgb.map(() => value));
+      if (typeof value !== 'number' || !Number.isFinite(value)) return edit(path, rgb.map(() => value));
       return write(hueNow(rgb), value);
     };
     const format = (v) => v.toFixed(entry.digits);
     const intensity = h('input', { type: 'range', id: intensityId, min: 0, max: 1, step: entry.step, 'aria-label': intensityName });
     const say = (value) => intensity.setAttribute('aria-valuetext', sliderValueText(entry, value));
-    intensity.addEventListener('input', () => { say(format(Number(intensity.value))); setIntensity(Number(intensity.value)); });
+    intensity.addEventListener('input', () => setIntensity(Number(intensity.value)));
     intensity.addEventListener('change', () => app.endEdit());
     let said = null;
     syncs.push((state) => {
@@ -372,7 +383,10 @@ export function createControls(root, app) {
   const sections = Object.fromEntries(Object.entries(SECTIONS).map(([key, title]) => [key,
     h('details', { class: 'section', id: `section-${key}`, open: true }, h('summary', {}, title),
       ...layout(CONTROLS.filter((entry) => entry.group === key), top))]));
-  root.replaceChildren(skipLinks(sections), ...Object.values(sections));
+  // The panel's background is on a box inside the column, not on the scrolling column itself: Chrome
+  // composites a scroller with an opaque background into layers of its own, and on a software
+  // compositor (SwiftShader) that doubled what every frame cost (docs/speed.md, "The controls' column").
+  root.replaceChildren(h('div', { class: 'controls-body' }, skipLinks(sections), ...Object.values(sections)));
 
   return {
     sync(state, preset, history = { undo: 0, redo: 0 }) {

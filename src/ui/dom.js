@@ -25,6 +25,16 @@ export function h(tag, attributes = {}, ...children) {
   return el;
 }
 
+/** el.hidden = hidden, only if that changes it: setting an attribute to its own value is still a DOM mutation. */
+export function setHidden(el, hidden) {
+  if (el.hidden !== hidden) el.hidden = hidden;
+}
+
+/** el.textContent = text, only if that changes it (a new text node means layout, paint and a composite). */
+export function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+
 /**
  * A lecture symbol such as `l_{d,1}` or `m_s` as text with a <sub> subscript.
  * @param {string} text

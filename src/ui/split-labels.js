@@ -1,6 +1,6 @@
 // The split view's labels: one over each half of the canvas, saying which setting that half draws.
 // Plain positioned text in the canvas' box, so screen readers and the page's zoom treat it like any text.
-import { h } from './dom.js';
+import { h, setHidden, setText } from './dom.js';
 
 /**
  * @param {HTMLElement} box the canvas' positioned box
@@ -14,9 +14,9 @@ export function createSplitLabels(box) {
   group.hidden = true;
   box.prepend(group); // before the fatal box, which covers it
   return (labels) => {
-    group.hidden = !labels;
+    setHidden(group, !labels);
     if (!labels) return;
-    if (left.textContent !== labels[0]) left.textContent = labels[0];
-    if (right.textContent !== labels[1]) right.textContent = labels[1];
+    setText(left, labels[0]);
+    setText(right, labels[1]);
   };
 }

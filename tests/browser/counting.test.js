@@ -188,6 +188,56 @@ const slide = (id, value) => page.evaluate((id, value) => {
   slider.dispatchEvent(new Event('input'));
 }, id, value);
 
+test('a slider shows its value in its own input event, and the panel pass after the frame changes nothing else', async () => {
+  assert.equal(await page.evaluate(() => window.demo.inspected()), null, 'no pixel selected: the inspector has nothing to show');
+  await slide('shininess', 3); // the step is now a changed one: the tour's box says so once
+  await page.evaluate(() => window.demo.settled());
+  const { field, aria, after } = await page.evaluate(async () => {
+    const records = [];
+    const observer = new MutationObserver((list) => records.push(...list));
+    observer.observe(document.body, { subtree: true, childList: true, attributes: true, characterData: true });
+    const slider = /** @type {HTMLInputElement} */ (document.getElementById('shininess'));
+    slider.value = '5';
+    slider.dispatchEvent(new Event('input'));
+    // Still in the input's task, before any frame: the field and the spoken value show s = 2^5.
+    const seen = { field: /** @type {HTMLInputElement} */ (document.getElementById('shininess-value')).value, aria: slider.getAttribute('aria-valuetext') };
+    observer.takeRecords();
+    records.length = 0;
+    await window.demo.settled();
+    // What is not rendered (the step's values, shown only in presentation mode) paints nothing.
+    const shown = (r) => (r.target.nodeType === Node.ELEMENT_NODE ? r.target : r.target.parentElement).checkVisibility();
+    const late = [...records, ...observer.takeRecords()].filter(shown).map((r) => `${r.type} ${r.attributeName ?? ''} on ${r.target.nodeName}#${r.target.id ?? ''}`);
+    observer.disconnect();
+    return { ...seen, after: late };
+  });
+  assert.equal(Number(field), 32);
+  assert.match(aria, /32/);
+  // Each visible DOM change after the frame is a second frame to lay out, paint and composite; on a
+  // software compositor that doubled the input-to-pixels time (docs/speed.md). Seen red with the tour's
+  // box rewritten on every change, and with the slider's field written after the frame (not in its input).
+  assert.deepEqual(after, [], 'the panels found nothing to change');
+});
+
+test('the scrolling columns get no composited layers of their own: the root and the canvas only', async () => {
+  const client = await page.createCDPSession();
+  const trees = [];
+  client.on('LayerTree.layerTreeDidChange', ({ layers }) => { if (layers) trees.push(layers); });
+  await client.send('LayerTree.enable');
+  await slide('shininess', 4); // a frame, so that the layer tree is sent
+  await page.evaluate(() => window.demo.settled());
+  await page.waitForFunction(() => new Promise((resolve) => { requestAnimationFrame(() => requestAnimationFrame(() => resolve(true))); }));
+  await client.send('LayerTree.disable');
+  await client.detach();
+  assert.ok(trees.length > 0, 'a layer tree was sent');
+  const { width, height } = page.viewport();
+  const canvas = await page.$eval('#view', (c) => [Math.round(c.getBoundingClientRect().width), Math.round(c.getBoundingClientRect().height)]);
+  // A scroller with an opaque background of its own (the controls' column, the inspector's box) is
+  // composited into layers of its own, which a software compositor redraws in every frame.
+  const others = trees.at(-1).filter((l) => l.width > 0 && l.height > 0 && !(l.width === width && l.height === height) &&
+    !(l.width === canvas[0] && l.height === canvas[1]));
+  assert.deepEqual(others.map((l) => `${l.width}×${l.height}`), []);
+});
+
 test('the URL is written off the input path: not in the input\'s frame, once for a burst of 50, exactly for Copy link', async () => {
   const inFrame = await page.evaluate(async () => {
     const before = window.urlWrites;
