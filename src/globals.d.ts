@@ -9,6 +9,8 @@ interface Window {
     stats(): Record<string, number>;
     messages(): string[];
     inspected(): object | null;
+    play(on?: boolean): void;
+    playing(): boolean;
   };
 }
 

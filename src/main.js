@@ -15,6 +15,7 @@ import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.j
 import { createPresentation } from './ui/presentation.js';
 import { createSplitLabels } from './ui/split-labels.js';
 import { createTour } from './ui/tour.js';
+import { createPlayButtons } from './ui/play-button.js';
 import { createMeshFile } from './ui/mesh-file.js';
 import { attachPictureDrop, savePicture } from './ui/picture-file.js';
 
@@ -53,6 +54,8 @@ const meshFile = createMeshFile({ update: (patch) => app.update(patch), notify: 
 document.addEventListener('dragover', (event) => event.preventDefault());
 document.addEventListener('drop', (event) => meshFile.drop(event));
 
+// Play: K, and a button in the transform section (and in the tour's box for a step that plays).
+const play = createPlayButtons(() => app.play());
 const controls = createControls(byId('controls'), {
   getState: () => app.state,
   edit: (path, value) => app.edit(path, value),
@@ -68,6 +71,7 @@ const controls = createControls(byId('controls'), {
   redo: () => app.redo(),
   slots: {
     'mesh-file': meshFile.nodes,
+    play: () => [play.button('play')],
     // Beside "Copy link": the picture with the same link inside it.
     'save-picture': () => [h('button', { type: 'button', id: 'save-picture', class: 'save-picture',
       title: 'A PNG of the picture whose metadata holds this scene\'s link: drop it on the page to open the scene again' }, 'Save picture (PNG)')],
@@ -77,6 +81,8 @@ const controls = createControls(byId('controls'), {
 const tour = createTour(byId('tour'), {
   loadPreset: (name) => app.loadPreset(name),
   present: () => presentation.toggle(true),
+  playButton: play.button('tour-play'),
+  playing: () => play.on,
 });
 const presentation = createPresentation({
   root: document.documentElement,
@@ -103,6 +109,7 @@ const app = createApp({
     splitLabels: createSplitLabels(/** @type {HTMLElement} */ (canvas.parentElement)),
     openStack: () => { /** @type {HTMLDetailsElement} */ (byId('stack-panel')).open = true; },
     messages: (messages) => showMessages(messageBox, messages),
+    playing: (on) => { play.playing(on); tour.playing(on); },
     fatal: (title, details) => showFatal(byId('fatal'), title, details),
   },
   createGraphics: gl ? (stats) => new FrameRenderer(gl, { phong: PHONG_SHADERS, lines: LINE_SHADERS }, stats) : null,
@@ -112,6 +119,8 @@ const app = createApp({
   startMessages,
   notices,
   overlay: (scene) => inspector.overlay(scene),
+  // A step that plays by default stays still for a reader who asked for reduced motion (Play still works).
+  autoplay: () => !window.matchMedia('(prefers-reduced-motion: reduce)').matches,
 });
 
 // Orbit, zoom and the lights' handles on the canvas (src/app/gestures.js); double-click, 0 or Home, or
@@ -150,6 +159,7 @@ document.addEventListener('keydown', (event) => {
   if (action === 'next') tour.go(1);
   else if (action === 'previous') tour.go(-1);
   else if (action === 'present') presentation.toggle(true);
+  else if (action === 'play') app.play();
   else presentation.leave();
 });
 // Undo and redo (the controls work): Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y; a text field keeps its own undo.
@@ -209,6 +219,9 @@ window.demo = {
   ready: app.ready,
   get: () => structuredClone(app.state),
   set: (patch) => app.set(patch),
+  /** Starts or stops turning the object (toggles without an argument); playing() says whether it turns. */
+  play: (on) => app.play(on),
+  playing: () => app.playing,
   settled: () => app.settled(),
   scene: () => structuredClone(app.scene),
   stats: () => {

@@ -8,7 +8,7 @@
 // state and scene, once however many inputs came. The URL is written off that path too: at most
 // every URL_INTERVAL ms, and at once when a link is asked for or the page is hidden.
 import { LIGHT_SCHEMA, defaults, diffState, patchAt, validate } from '../scene/state.js';
-import { presetState } from '../scene/presets.js';
+import { PRESETS, presetState } from '../scene/presets.js';
 import { decodeHash, encodeHash } from '../scene/url.js';
 import { SceneBuilder } from '../scene/scene.js';
 import { emptyPicture } from '../scene/explain.js';
@@ -40,6 +40,7 @@ import { ShaderError } from '../gl/program.js';
  * @property {(labels: [string, string]|null) => void} splitLabels labels the split view's halves, or hides the labels
  * @property {() => void} openStack opens the matrix-stack listing
  * @property {(messages: string[]) => void} messages the notices and the latest change's problems
+ * @property {(on: boolean) => void} playing shows whether the object is turning (the Play button)
  * @property {(title: string, details?: string) => void} fatal replaces the picture with an error
  *
  * @typedef {object} AppOptions
@@ -56,6 +57,9 @@ import { ShaderError } from '../gl/program.js';
  * @property {(callback: () => void, ms: number) => unknown} [setTimer] setTimeout by default
  * @property {(scene: Scene) => (import('../render/frame-renderer.js').InspectorOverlay|null)} [overlay] what the
  *   frame draws over the scene for the pixel inspector (its arrows), or null
+ * @property {() => number} [now] the time in ms (performance.now by default): how far play turns the object
+ * @property {() => boolean} [autoplay] whether a step that plays by default may start on its own (false when
+ *   the reader asked for reduced motion); true by default
  */
 
 /** The shortest time between two URL writes, in ms: a few a second while sliders move. */
@@ -63,6 +67,23 @@ export const URL_INTERVAL = 300;
 
 /** The most undo steps kept; the oldest go first. */
 export const HISTORY_LIMIT = 100;
+
+/** Play turns the object about its y axis (the rotate y slider) at this many degrees a second: a turn in 12 s. */
+export const PLAY_SPEED = 30;
+/** The most one frame of play turns, in s of PLAY_SPEED: after a stall or a hidden tab the object does not jump. */
+export const PLAY_MAX_STEP = 0.1;
+
+/**
+ * The state with the rotate y angle moved by `degrees`, kept in [-180, 180).
+ * @param {State} state
+ * @param {number} degrees
+ * @returns {State} a new state (states are never mutated)
+ */
+export function turned(state, degrees) {
+  const [x, y, z] = state.transform.rotate;
+  const turnedY = ((((y + degrees + 180) % 360) + 360) % 360) - 180;
+  return { ...state, transform: { ...state.transform, rotate: [x, turnedY, z] } };
+}
 
 /** A task after the current one, through a MessageChannel (setTimeout(0) is clamped to 4 ms when nested). */
 function nextTask() {
@@ -86,6 +107,8 @@ const from = (source, messages) => messages.map((m) => `${source}: ${m}`);
 export function createApp(options) {
   const { view, createGraphics, viewport, writeHash, hash, startMessages = [], notices = [] } = options;
   const requestFrame = options.requestFrame ?? ((callback) => requestAnimationFrame(callback));
+  const now = options.now ?? (() => performance.now());
+  const autoplay = options.autoplay ?? (() => true);
   const setTimer = options.setTimer ?? ((callback, ms) => setTimeout(callback, ms));
   const start = decodeHash(hash);
   // preset: the preset shown unchanged (its caption shows), or null; base: the preset the state was
@@ -122,6 +145,10 @@ export function createApp(options) {
   let panelsAfterFrame = Promise.resolve();
 
   function drawFrame() {
+    if (play) {
+      advancePlay();
+      frames.request(); // the next frame: playing draws at the display's rate
+    }
     panelsAfterFrame = panels.request();
     if (broken || !graphics || graphics.isLost()) return;
     guarded(() => {
@@ -174,6 +201,56 @@ export function createApp(options) {
     view.messages([...notices, ...pending.messages, ...(scene ? emptyPicture(scene) : [])]);
   }
 
+  // Play: the object turns (its rotate y angle) in every animation frame while playing, by the time
+  // since the last one. The turn is not an edit: no undo step, no URL write and no "changed" step per
+  // frame; the step stays named while it turns. The turn so far becomes one undo step, and the scene a
+  // changed one with its link written, when play stops or another change comes.
+  /** @type {{start: Snapshot, last: number|null}|null} the scene when the turn began, and the last frame's time */
+  let play = null;
+
+  function advancePlay() {
+    const t = now();
+    const seconds = play.last === null ? 0 : Math.min(PLAY_MAX_STEP, Math.max(0, (t - play.last) / 1000));
+    play.last = t;
+    if (seconds === 0) return;
+    state = turned(state, PLAY_SPEED * seconds);
+    pending = { messages: pending.messages, due: true };
+  }
+
+  /** The turn so far becomes one undo step and the scene a changed one; playing goes on from here. */
+  function commitTurn() {
+    if (!play || state === play.start.state) return;
+    past.push(play.start);
+    if (past.length > HISTORY_LIMIT) past.shift();
+    future.length = 0;
+    openGroup = null;
+    preset = null;
+    pending = { messages: pending.messages, due: true };
+    urlDue = true;
+    urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
+    play.start = { state, preset, base };
+  }
+
+  function startPlay() {
+    if (play || broken) return;
+    play = { start: { state, preset, base }, last: null };
+    view.playing(true);
+    redraw();
+  }
+
+  function stopPlay() {
+    if (!play) return;
+    commitTurn();
+    play = null;
+    view.playing(false);
+    redraw();
+  }
+
+  /** After a step is loaded: it plays if its preset says so and the reader has not asked for reduced motion. */
+  function playIfStep(name) {
+    if (name && PRESETS[name]?.play && autoplay()) startPlay();
+  }
+
   /**
    * Makes `next` (valid) the state and schedules one frame; the panels and the URL follow after it.
    * @param {State} next
@@ -185,6 +262,7 @@ export function createApp(options) {
     state = next;
     preset = presetName;
     if (presetName) base = presetName;
+    if (play) play.start = { state, preset, base };
     pending = { messages, due: true };
     urlDue = true;
     urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
@@ -215,6 +293,7 @@ export function createApp(options) {
 
   /** Records the scene before a change to `next`, unless nothing changes or the change joins the open group. */
   function remember(next, nextPreset, nextBase, group) {
+    commitTurn(); // a change while the object turns: the turn so far is the step before it
     const same = nextPreset === preset && nextBase === base && Object.keys(diffState(state, next)).length === 0;
     if (same) return;
     if (group === null || group !== openGroup) {
@@ -227,6 +306,7 @@ export function createApp(options) {
 
   /** Moves one step from `from` to `to` (undo or redo); false when there is none. */
   function travel(from, to) {
+    stopPlay();
     const snapshot = from.pop();
     if (!snapshot) return false;
     to.push({ state, preset, base });
@@ -250,9 +330,12 @@ export function createApp(options) {
     broken = true;
     view.fatal(...NO_WEBGL2);
   }
+  view.playing(false);
   refresh(pending.messages);
   const ready = broken ? Promise.reject(new Error('no WebGL2')) : redraw();
   ready.catch(() => {}); // the fatal box already says what went wrong
+  // A step that plays starts after its first frame, which is its preset exactly.
+  ready.then(() => playIfStep(preset), () => {});
 
   return {
     ready,
@@ -290,9 +373,26 @@ export function createApp(options) {
     update: (patch, group = null) => change(patch, 'control', group),
     /** window.demo.set: messages name the field only. */
     set: (patch) => change(patch, null),
-    loadPreset: (name) => apply(presetState(name), name, []),
-    /** Reset all: the current step's preset, whole. */
-    resetAll: () => apply(presetState(base), base, []),
+    loadPreset(name) {
+      stopPlay();
+      const drawn = apply(presetState(name), name, []);
+      playIfStep(name);
+      return drawn;
+    },
+    /** Reset all: the current step's preset, whole (and its play, if it plays). */
+    resetAll() {
+      stopPlay();
+      const drawn = apply(presetState(base), base, []);
+      playIfStep(base);
+      return drawn;
+    },
+    /** Starts or stops turning the object; toggles without an argument. */
+    play(on = !play) {
+      if (on) startPlay();
+      else stopPlay();
+    },
+    /** @returns {boolean} whether the object is turning */
+    get playing() { return play !== null; },
     /** Messages from a door that changes no state (a file that could not be opened), until the next change. */
     notify(messages) {
       pending = { messages, due: pending.due };
@@ -300,6 +400,7 @@ export function createApp(options) {
     },
     /** The URL's hash changed (a pasted link, back and forward). */
     openHash(nextHash) {
+      stopPlay();
       const decoded = decodeHash(nextHash);
       remember(decoded.state, decoded.preset, decoded.base, null);
       ({ state, preset, base } = decoded);
@@ -308,7 +409,9 @@ export function createApp(options) {
       // follows the state just loaded.
       urlDue = true;
       urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
-      return redraw();
+      const drawn = redraw();
+      playIfStep(preset);
+      return drawn;
     },
     /** Resolves once every change so far is drawn and shown in the panels. */
     settled: () => (frames.pending ? frames.pending.promise.then(() => panelsAfterFrame) : panelsAfterFrame),

@@ -58,12 +58,13 @@ const OWN_ARROWS = new Set(['INPUT', 'SELECT', 'CANVAS']);
 
 /**
  * A page-wide key: the tour's next and previous step (the arrows, and PageUp/PageDown, which
- * presentation clickers send), P to present, Escape to leave. The arrows are left to a focused slider,
+ * presentation clickers send), P to present, K to play or pause (as video players do), Escape to
+ * leave. The arrows are left to a focused slider,
  * menu or canvas; PageUp/PageDown to a slider or menu; every key to a text field; and any key with
  * Ctrl, Alt or Meta to the browser.
  * @param {{key: string, ctrlKey?: boolean, altKey?: boolean, metaKey?: boolean}} event
  * @param {{tagName: string, isContentEditable?: boolean}|null} target the focused element
- * @returns {'next'|'previous'|'present'|'leave'|null}
+ * @returns {'next'|'previous'|'present'|'play'|'leave'|null}
  */
 export function pageKey({ key, ctrlKey, altKey, metaKey }, target) {
   if (ctrlKey || altKey || metaKey) return null;
@@ -77,6 +78,8 @@ export function pageKey({ key, ctrlKey, altKey, metaKey }, target) {
     case 'ArrowLeft': return OWN_ARROWS.has(tag) ? null : 'previous';
     case 'p':
     case 'P': return control ? null : 'present';
+    case 'k':
+    case 'K': return control ? null : 'play';
     case 'Escape': return 'leave';
     default: return null;
   }

@@ -96,6 +96,9 @@ Object.assign(PRESETS, {
   'object-space-normals': {
     caption: 'Normals left in object space: the torus turns but its lighting does not, because untransformed normals ignore every rotation.',
     patch: { mesh: { kind: 'torus' }, transform: { rotate: [-60, 0, 40] }, view: { normalMatrix: 'object' } },
+    // The caption is about motion: the step turns the torus on its own (Play), unless the reader asked
+    // for reduced motion.
+    play: true,
   },
   'rotate-scale-rotate': {
     caption: 'M = R1·S·R2 on a cube: turned 40° about z, scaled (1, 0.45, 0.7), then turned again. The matrices panel decomposes M and shows N = R1·S⁻¹·R2, the same rotations with the scale inverted.',

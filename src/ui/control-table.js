@@ -120,6 +120,7 @@ export const CONTROLS = [
   ...group('transform', [
     { id: 'translate', path: ['transform', 'translate'], label: 'translate T', ...position },
     { id: 'rotate', path: ['transform', 'rotate'], label: 'rotate R (degrees)', ...angles },
+    { slot: 'play' }, // Play: turns rotate y (src/ui/play-button.js, owned by main.js)
     { id: 'scale', path: ['transform', 'scale'], label: 'scale S (through 0 to negative: flattened, mirrored)', ...position },
     { id: 'pre-rotate', path: ['transform', 'preRotate'], label: 'rotate R₂ before scaling (degrees)', ...angles },
     { id: 'arm-base', path: ['arm', 'base'], label: 'arm: base°', ...degrees, box: ARM_ONLY },

@@ -1,7 +1,7 @@
 // The guided tour's box above the equation: which step of the lecture this is, its title and caption,
 // Previous/Next, and in presentation mode the values that matter for the step in large type.
 // The steps themselves are data (src/scene/tour.js); moving between them loads their presets.
-import { h, symbol } from './dom.js';
+import { h, setHidden, setText, symbol } from './dom.js';
 import { CONTROLS } from './control-table.js';
 import { PRESETS } from '../scene/presets.js';
 import { HINT, SECTIONS, STEPS, stepOf } from '../scene/tour.js';
@@ -34,8 +34,10 @@ export function describeValue(state, path) {
 
 /**
  * @param {HTMLElement} root the <nav id="tour">
- * @param {{loadPreset(name: string): void, present(): void}} actions
- * @returns {{update(state: object, preset: string|null, base: string): void, go(delta: number): void}}
+ * @param {{loadPreset(name: string): void, present(): void, playButton: HTMLButtonElement,
+ *   playing(): boolean}} actions playButton: Play's button for the box (src/ui/play-button.js)
+ * @returns {{update(state: object, preset: string|null, base: string): void, go(delta: number): void,
+ *   playing(on: boolean): void}}
  */
 export function createTour(root, actions) {
   const counter = h('span', { id: 'step-counter' });
@@ -48,13 +50,17 @@ export function createTour(root, actions) {
   const next = h('button', { type: 'button', id: 'tour-next', 'aria-keyshortcuts': 'ArrowRight PageDown', onclick: () => go(1) }, 'Next →');
   const reset = h('button', { type: 'button', id: 'tour-reset', onclick: () => actions.loadPreset(STEPS[current].preset) }, 'Reset this step');
   const present = h('button', { type: 'button', id: 'present', 'aria-keyshortcuts': 'P', onclick: () => actions.present() }, 'Present (P)');
+  // Play's button, in the box of a step that plays on its own or while the object turns.
+  const play = actions.playButton;
   root.replaceChildren(
     h('p', { class: 'tour-head' }, counter, ' · ', section),
     title, caption, hint, values,
-    h('div', { class: 'tour-buttons' }, previous, next, reset, present));
+    h('div', { class: 'tour-buttons' }, previous, next, reset, present, play));
 
   let current = 0;
-  let shown = '';
+  let shownStep = ''; // the step and whether it was changed, as last shown
+  /** @type {string[]|null} the values' texts as last shown, null when the list must be built */
+  let shownValues = null;
 
   /** Moves `delta` steps from the current one (the step the scene was made from), within the tour. */
   function go(delta) {
@@ -62,30 +68,49 @@ export function createTour(root, actions) {
     if (target !== current || delta === 0) actions.loadPreset(STEPS[target].preset);
   }
 
+  /** The step's texts and buttons: written only when the step, or whether it was changed, changes. */
+  function showStep(at, changed) {
+    const key = `${at} ${changed}`;
+    if (key === shownStep) return;
+    shownStep = key;
+    shownValues = null;
+    current = at;
+    const step = STEPS[at];
+    setText(counter, `Step ${at + 1} of ${STEPS.length}${changed ? ' (changed)' : ''}`);
+    setText(section, SECTION_OF[at]);
+    setText(title, step.title);
+    setText(caption, changed
+      ? 'You changed this step\'s scene. Copy the link to share it exactly, or reset the step to see what it shows.'
+      : PRESETS[step.preset].caption);
+    setHidden(hint, at !== 0);
+    setHidden(play, !actions.playing() && !PRESETS[step.preset].play);
+    setHidden(reset, !changed);
+    if (previous.disabled !== (at === 0)) previous.disabled = at === 0;
+    if (next.disabled !== (at === STEPS.length - 1)) next.disabled = at === STEPS.length - 1;
+  }
+
+  /** The step's values (shown in presentation mode): the list built once per step, then only changed values written. */
+  function showValues(state, paths) {
+    const described = paths.map((path) => describeValue(state, path));
+    if (!shownValues) {
+      values.replaceChildren(...described.flatMap(({ label, value }) => [h('dt', {}, ...label), h('dd', {}, value)]));
+    } else {
+      const dds = values.querySelectorAll('dd');
+      described.forEach(({ value }, i) => { if (shownValues[i] !== value) dds[i].textContent = value; });
+    }
+    shownValues = described.map(({ value }) => value);
+  }
+
   return {
     go,
+    /** Play started or stopped: the box shows its button while the object turns, or if the step plays. */
+    playing(on) {
+      setHidden(play, !on && !PRESETS[STEPS[current].preset].play);
+    },
     update(state, preset, base) {
       const at = Math.max(0, stepOf(base));
-      const step = STEPS[at];
-      const changed = preset === null;
-      const key = JSON.stringify([at, changed, step.values.map((p) => describeValue(state, p).value)]);
-      if (key === shown) return;
-      shown = key;
-      current = at;
-      counter.textContent = `Step ${at + 1} of ${STEPS.length}${changed ? ' (changed)' : ''}`;
-      section.textContent = SECTION_OF[at];
-      title.textContent = step.title;
-      caption.textContent = changed
-        ? 'You changed this step\'s scene. Copy the link to share it exactly, or reset the step to see what it shows.'
-        : PRESETS[step.preset].caption;
-      hint.hidden = at !== 0;
-      reset.hidden = !changed;
-      previous.disabled = at === 0;
-      next.disabled = at === STEPS.length - 1;
-      values.replaceChildren(...step.values.flatMap((path) => {
-        const { label, value } = describeValue(state, path);
-        return [h('dt', {}, ...label), h('dd', {}, value)];
-      }));
+      showStep(at, preset === null);
+      showValues(state, STEPS[at].values);
     },
   };
 }

@@ -105,13 +105,16 @@ export async function startSession() {
 
 /**
  * Opens the page and waits for its first frame. Collects console errors and page errors.
+ * The page is told that the reader prefers reduced motion unless `motion` is set, so a step that
+ * plays by default (Play) stays still and its picture can be compared; tests of Play ask for motion.
  * @param {import('puppeteer').Browser} browser
  * @param {string} url
- * @param {{wait?: boolean, before?: (page) => Promise<void>}} [options]
+ * @param {{wait?: boolean, motion?: boolean, before?: (page) => Promise<void>}} [options]
  */
-export async function openPage(browser, url, { wait = true, before } = {}) {
+export async function openPage(browser, url, { wait = true, motion = false, before } = {}) {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+  if (!motion) await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
   const errors = [];
   page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
   page.on('pageerror', (error) => errors.push(String(error)));

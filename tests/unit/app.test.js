@@ -2,12 +2,14 @@
 // it is asked to draw, and animation frames run when the test says so.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { CONTEXT_LOST, HISTORY_LIMIT, NO_WEBGL2, URL_INTERVAL, createApp } from '../../src/app/app.js';
+import { CONTEXT_LOST, HISTORY_LIMIT, NO_WEBGL2, PLAY_MAX_STEP, PLAY_SPEED, URL_INTERVAL, createApp, turned } from '../../src/app/app.js';
+import { presetState } from '../../src/scene/presets.js';
 import { ShaderError } from '../../src/gl/program.js';
 import { decodeHash } from '../../src/scene/url.js';
 
-function fakePage({ hash = '', graphics = true, draw = () => {} } = {}) {
-  const log = { calls: [], hashes: [], messages: [], fatal: null, drawn: [], created: [] };
+function fakePage({ hash = '', graphics = true, draw = () => {}, autoplay = true } = {}) {
+  const log = { calls: [], hashes: [], messages: [], fatal: null, drawn: [], created: [], playing: [] };
+  const clock = { ms: 0 };
   const record = (name) => ({ [name === 'controls' ? 'sync' : 'update']: (...args) => log.calls.push([name, ...args]) });
   let lost = false;
   const frames = [];
@@ -26,6 +28,7 @@ function fakePage({ hash = '', graphics = true, draw = () => {} } = {}) {
       openStack: () => log.calls.push(['openStack']),
       messages: (messages) => log.messages.push(messages),
       fatal: (title, details) => { log.fatal = { title, details }; },
+      playing: (on) => log.playing.push(on),
     },
     createGraphics: graphics ? (stats = { frames: 0, compiles: 0, meshBuilds: 0 }) => {
       log.created.push(stats);
@@ -41,10 +44,13 @@ function fakePage({ hash = '', graphics = true, draw = () => {} } = {}) {
     requestFrame: (callback) => frames.push(callback),
     afterFrame: (callback) => tasks.push(callback),
     setTimer: (callback, ms) => timers.push({ callback, ms }),
+    now: () => clock.ms,
+    autoplay: () => autoplay,
   });
   return {
     app,
     log,
+    clock,
     /** Runs the animation frames requested so far, then the tasks after them; returns how many frames ran. */
     flush() {
       const n = frames.length;
@@ -288,4 +294,105 @@ test('reset sets one control back to the current step\'s preset, a light the pre
   assert.equal(page.app.state.lights[2].type, 'directional');
   page.app.undo();
   assert.equal(page.app.state.lights[2].type, 'point', 'a reset is a step to undo');
+});
+
+// Play: one frame per animation frame while playing, turned by the time between frames; none once paused.
+const ROTATE = presetState('object-space-normals').transform.rotate;
+/** Runs `n` animation frames 16 ms apart; returns how many frames each flush ran. */
+function frames(page, n, ms = 16) {
+  return Array.from({ length: n }, () => { page.clock.ms += ms; return page.flush(); });
+}
+
+test('turned() moves rotate y and keeps it in [-180, 180), leaving the state it was given alone', () => {
+  const state = presetState('object-space-normals');
+  assert.deepEqual(turned(state, 30).transform.rotate, [ROTATE[0], 30, ROTATE[2]]);
+  assert.equal(turned(turned(state, 170), 20).transform.rotate[1], -170);
+  assert.equal(turned(state, -190).transform.rotate[1], 170);
+  assert.deepEqual(state.transform.rotate, ROTATE, 'not mutated');
+});
+
+test('a step that plays starts after its first frame and draws one frame per animation frame, turned by the time', async () => {
+  const page = fakePage({ hash: '#preset=object-space-normals' });
+  assert.equal(page.flush(), 1);
+  assert.deepEqual(page.app.state.transform.rotate, ROTATE, 'the first frame draws the preset');
+  await page.app.ready;
+  assert.equal(page.app.playing, true);
+  assert.deepEqual(page.log.playing, [false, true]);
+  assert.deepEqual(frames(page, 10), Array(10).fill(1), 'one frame per animation frame');
+  assert.equal(page.log.drawn.length, 11);
+  // The first playing frame starts the clock; each later one turns by 16 ms of PLAY_SPEED.
+  assert.ok(Math.abs(page.app.state.transform.rotate[1] - 9 * 0.016 * PLAY_SPEED) < 1e-9, String(page.app.state.transform.rotate[1]));
+  assert.deepEqual(page.tick(), [], 'no URL write while it turns');
+  assert.deepEqual(page.app.history, { undo: 0, redo: 0 }, 'no undo step per frame');
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', 'object-space-normals', 'object-space-normals'], 'the step stays named');
+  // A stall (a hidden tab, a busy machine) turns by PLAY_MAX_STEP at most.
+  const before = page.app.state.transform.rotate[1];
+  frames(page, 1, 5000);
+  assert.ok(Math.abs(page.app.state.transform.rotate[1] - before - PLAY_MAX_STEP * PLAY_SPEED) < 1e-9);
+});
+
+test('pausing draws no more frames; the turn is one undo step, the step a changed one with its link written', async () => {
+  const page = fakePage({ hash: '#preset=object-space-normals' });
+  page.flush();
+  await page.app.ready;
+  frames(page, 5);
+  page.app.play(false);
+  assert.equal(page.app.playing, false);
+  assert.deepEqual(frames(page, 3), [1, 0, 0], 'the pause\'s own frame, then none');
+  const angle = page.app.state.transform.rotate[1];
+  assert.ok(angle > 0);
+  assert.deepEqual(page.app.history, { undo: 1, redo: 0 });
+  assert.deepEqual(page.tick(), [URL_INTERVAL]);
+  assert.equal(decodeHash(page.log.hashes.at(-1)).state.transform.rotate[1], angle, 'the link holds the angle it stopped at');
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', null, 'object-space-normals'], 'a changed step');
+  page.app.undo();
+  assert.deepEqual(page.app.state.transform.rotate, ROTATE, 'undo goes back to where the turn began');
+  page.flush();
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', 'object-space-normals', 'object-space-normals']);
+  assert.deepEqual(frames(page, 2), [0, 0], 'undo does not play again');
+});
+
+test('an edit while playing: the turn so far is one undo step, the edit the next, and the object goes on turning', async () => {
+  const page = fakePage({ hash: '#preset=object-space-normals' });
+  page.flush();
+  await page.app.ready;
+  frames(page, 4);
+  const angle = page.app.state.transform.rotate[1];
+  page.app.edit(['material', 'shininess'], 3);
+  assert.deepEqual(page.app.history, { undo: 2, redo: 0 });
+  assert.deepEqual(frames(page, 3), [1, 1, 1], 'still playing');
+  assert.ok(page.app.state.transform.rotate[1] > angle);
+  assert.equal(page.app.state.material.shininess, 3);
+  page.app.play(false);
+  assert.deepEqual(page.app.history, { undo: 3, redo: 0 }, 'the turn after the edit is a step of its own');
+  page.app.undo();
+  assert.equal(page.app.state.transform.rotate[1], angle);
+  assert.equal(page.app.state.material.shininess, 3);
+  page.app.undo();
+  assert.equal(page.app.state.material.shininess, presetState('object-space-normals').material.shininess);
+});
+
+test('another step stops play, a step that plays starts it, and with reduced motion no step starts on its own', async () => {
+  const page = fakePage({ hash: '#preset=object-space-normals' });
+  page.flush();
+  await page.app.ready;
+  page.app.loadPreset('mirrored');
+  assert.equal(page.app.playing, false);
+  assert.deepEqual(frames(page, 3), [1, 0, 0]);
+  page.app.loadPreset('object-space-normals');
+  assert.equal(page.app.playing, true);
+  assert.deepEqual(page.app.state.transform.rotate, ROTATE, 'from the preset\'s own angle');
+  page.app.openHash('#preset=lecture');
+  assert.equal(page.app.playing, false);
+
+  const still = fakePage({ hash: '#preset=object-space-normals', autoplay: false });
+  still.flush();
+  await still.app.ready;
+  assert.equal(still.app.playing, false);
+  assert.deepEqual(frames(still, 3), [0, 0, 0], 'no frames: nothing moves');
+  still.app.play();
+  assert.equal(still.app.playing, true, 'Play still works');
+  assert.deepEqual(frames(still, 3), [1, 1, 1]);
+  still.app.play();
+  assert.equal(still.app.playing, false, 'play() toggles');
 });

@@ -4,7 +4,7 @@ import { historyKey, pageKey } from '../../src/app/input.js';
 
 const on = (tagName) => ({ tagName });
 
-test('the tour keys: arrows and PageUp/PageDown step, P presents, Escape leaves', () => {
+test('the tour keys: arrows and PageUp/PageDown step, P presents, K plays or pauses, Escape leaves', () => {
   for (const target of [null, on('BODY'), on('BUTTON'), on('SUMMARY')]) {
     assert.equal(pageKey({ key: 'ArrowRight' }, target), 'next');
     assert.equal(pageKey({ key: 'ArrowLeft' }, target), 'previous');
@@ -12,6 +12,8 @@ test('the tour keys: arrows and PageUp/PageDown step, P presents, Escape leaves'
     assert.equal(pageKey({ key: 'PageUp' }, target), 'previous');
     assert.equal(pageKey({ key: 'p' }, target), 'present');
     assert.equal(pageKey({ key: 'P' }, target), 'present');
+    assert.equal(pageKey({ key: 'k' }, target), 'play');
+    assert.equal(pageKey({ key: 'K' }, target), 'play');
     assert.equal(pageKey({ key: 'Escape' }, target), 'leave');
     assert.equal(pageKey({ key: 'x' }, target), null);
   }
@@ -26,6 +28,7 @@ test('a focused slider, menu, canvas or text field keeps its own keys, and the b
   for (const tag of ['INPUT', 'SELECT']) {
     assert.equal(pageKey({ key: 'PageDown' }, on(tag)), null, tag);
     assert.equal(pageKey({ key: 'p' }, on(tag)), null, tag);
+    assert.equal(pageKey({ key: 'k' }, on(tag)), null, `${tag}: a typed k is a k`);
   }
   assert.equal(pageKey({ key: 'p' }, on('TEXTAREA')), null);
   assert.equal(pageKey({ key: 'p' }, { tagName: 'DIV', isContentEditable: true }), null);
