@@ -2,6 +2,7 @@
 interface Window {
   demo: {
     ready: Promise<void>;
+    firstFrame: Promise<void>;
     get(): import('./scene/state.js').State;
     set(patch: unknown): Promise<{ messages: string[] }>;
     settled(): Promise<void>;

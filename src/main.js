@@ -56,7 +56,30 @@ document.addEventListener('drop', (event) => meshFile.drop(event));
 
 // Play: K, and a button in the transform section (and in the tour's box for a step that plays).
 const play = createPlayButtons(() => app.play());
-const controls = createControls(byId('controls'), {
+// The controls and the equation and matrix panels are most of the page's DOM: they are built by the
+// first panel pass, after the first frame is drawn (pixels first; the layout keeps their columns' size).
+/**
+ * A panel made on its first call.
+ * @template T
+ * @param {() => T} make
+ * @param {string} method the one method the app calls
+ * @returns {T}
+ */
+const lazy = (make, method) => {
+  let panel = null;
+  return /** @type {T} */ (/** @type {unknown} */ ({ [method]: (...args) => (panel ??= make())[method](...args) }));
+};
+// Save the picture with its link in the PNG (beside "Copy link"); a dropped picture opens its link like a pasted one.
+const savePictureButton = () => h('button', {
+  type: 'button', id: 'save-picture', class: 'save-picture',
+  title: 'A PNG of the picture whose metadata holds this scene\'s link: drop it on the page to open the scene again',
+  onclick: () => {
+    app.flushUrl();
+    savePicture(canvas, location.href, 'phong-scene.png')
+      .catch((error) => app.report([`picture: could not save the picture (${error.message})`]));
+  },
+}, 'Save picture (PNG)');
+const controls = lazy(() => createControls(byId('controls'), {
   getState: () => app.state,
   edit: (path, value) => app.edit(path, value),
   update: (patch) => app.update(patch),
@@ -73,10 +96,9 @@ const controls = createControls(byId('controls'), {
     'mesh-file': meshFile.nodes,
     play: () => [play.button('play')],
     // Beside "Copy link": the picture with the same link inside it.
-    'save-picture': () => [h('button', { type: 'button', id: 'save-picture', class: 'save-picture',
-      title: 'A PNG of the picture whose metadata holds this scene\'s link: drop it on the page to open the scene again' }, 'Save picture (PNG)')],
+    'save-picture': () => [savePictureButton()],
   },
-});
+}), 'sync');
 
 const tour = createTour(byId('tour'), {
   loadPreset: (name) => app.loadPreset(name),
@@ -100,9 +122,9 @@ if (fixedSize) {
 const app = createApp({
   view: {
     controls,
-    equation: createEquation(byId('equation')),
-    matrices: createMatrixPanel(byId('matrices')),
-    stack: createStackPanel(byId('stack')),
+    equation: lazy(() => createEquation(byId('equation')), 'update'),
+    matrices: lazy(() => createMatrixPanel(byId('matrices')), 'update'),
+    stack: lazy(() => createStackPanel(byId('stack')), 'update'),
     inspector,
     tour,
     legend: (visible) => { if (legend.hidden === visible) legend.hidden = !visible; },
@@ -206,17 +228,12 @@ if (!fixedSize) {
   new ResizeObserver(() => { if (resize()) app.resized(); }).observe(canvas);
 }
 
-// Save the picture with its link in the PNG; a dropped picture opens its link like a pasted one.
-byId('save-picture').addEventListener('click', () => {
-  app.flushUrl();
-  savePicture(canvas, location.href, 'phong-scene.png')
-    .catch((error) => app.report([`picture: could not save the picture (${error.message})`]));
-});
 attachPictureDrop(document, { open: (hash) => app.openHash(hash), report: (messages) => app.report(messages) });
 
 /** The automation hook for tests and benchmarks; see README.md. */
 window.demo = {
   ready: app.ready,
+  firstFrame: app.firstFrame,
   get: () => structuredClone(app.state),
   set: (patch) => app.set(patch),
   /** Starts or stops turning the object (toggles without an argument); playing() says whether it turns. */

@@ -330,15 +330,21 @@ export function createApp(options) {
     broken = true;
     view.fatal(...NO_WEBGL2);
   }
-  view.playing(false);
-  refresh(pending.messages);
-  const ready = broken ? Promise.reject(new Error('no WebGL2')) : redraw();
+  // Pixels first from the start: the first frame draws before any panel is shown (or built: main.js
+  // builds the controls and most panels on their first call), and the panel pass after it shows them.
+  // Without WebGL2 there is no frame: the panels show the state now, under the fatal box.
+  if (broken) refresh(pending.messages);
+  const firstFrame = broken ? Promise.reject(new Error('no WebGL2')) : frames.request();
+  const ready = firstFrame.then(() => panelsAfterFrame);
+  firstFrame.catch(() => {});
   ready.catch(() => {}); // the fatal box already says what went wrong
   // A step that plays starts after its first frame, which is its preset exactly.
   ready.then(() => playIfStep(preset), () => {});
 
   return {
     ready,
+    /** Resolves once the first frame is drawn, before the panels show it. */
+    firstFrame,
     /** @returns {State} */
     get state() { return state; },
     /** @returns {Scene|null} the scene of the latest frame */

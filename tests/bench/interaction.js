@@ -155,7 +155,10 @@ function firstFrameHook() {
     get: () => demo,
     set(value) {
       demo = value;
-      Promise.resolve(value?.ready).then(() => { window.__firstFrame ??= performance.now(); }, () => {});
+      // The first frame on the canvas: demo.firstFrame on the page (before its panels are built), the
+      // first render on the peer (its ready); and, on the page, everything shown (demo.ready).
+      Promise.resolve(value?.firstFrame ?? value?.ready).then(() => { window.__firstFrame ??= performance.now(); }, () => {});
+      Promise.resolve(value?.ready).then(() => { window.__ready ??= performance.now(); }, () => {});
     },
   });
 }
@@ -258,13 +261,17 @@ const summary = (results) => {
   return { median: median(ms), p95: p95(ms), n: ms.length, gap: gaps.length ? median(gaps) : null, drawn: kept.map((r) => r.drawn) };
 };
 
-/** Navigation to the first frame: performance.now() when window.demo.ready resolves, in a fresh tab. */
+/**
+ * Navigation to the first frame, in a fresh tab: performance.now() when window.demo.firstFrame resolves
+ * (the peer has no such promise: its ready, after its first render), and when window.demo.ready does.
+ */
 async function firstFrame(browser, url) {
   const tab = await newTab(browser);
   try {
     await tab.evaluateOnNewDocument(firstFrameHook);
     await tab.goto(url, { waitUntil: 'load' });
-    return await (await tab.waitForFunction(() => window.__firstFrame, { timeout: GUARD_MS })).jsonValue();
+    await tab.waitForFunction(() => window.__firstFrame && window.__ready, { timeout: GUARD_MS });
+    return await tab.evaluate(() => ({ frame: window.__firstFrame, ready: window.__ready }));
   } finally {
     await tab.close();
   }
@@ -385,6 +392,7 @@ async function main() {
 }
 
 function report({ rows, floor, first, canvas, load, errors, sizes }) {
+  const frames = { site: first.site.map((t) => t.frame), peer: first.peer.map((t) => t.frame) };
   const f = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : '–');
   const kb = (bytes) => `${(bytes / 1024).toFixed(1)} KiB`;
   const total = (list, key) => list.reduce((sum, s) => sum + s[key], 0);
@@ -403,7 +411,7 @@ function report({ rows, floor, first, canvas, load, errors, sizes }) {
     ...rows.map((r) => line(r.case, r.input, r.site, r.peer)),
     line('floor (idle page)', 'Shift key: 1 animation frame + pixel read', floor.site, floor.peer),
     '',
-    `Navigation → first frame (window.demo.ready, performance.now()), median of ${LOADS} loads after one warm-up: page ${f(median(first.site), 0)} ms, peer ${f(median(first.peer), 0)} ms (page loads ${first.site.map((t) => f(t, 0)).join(', ')}; peer ${first.peer.map((t) => f(t, 0)).join(', ')})`,
+    `Navigation → first frame (performance.now() at window.demo.firstFrame; the peer's at its first render), median of ${LOADS} loads after one warm-up: page ${f(median(frames.site), 0)} ms, peer ${f(median(frames.peer), 0)} ms (page loads ${frames.site.map((t) => f(t, 0)).join(', ')}; peer ${frames.peer.map((t) => f(t, 0)).join(', ')}). Page with every panel shown (window.demo.ready): ${f(median(first.site.map((t) => t.ready)), 0)} ms.`,
     `Page JS (built): ${sizes.site.map((s) => `${s.name} ${kb(s.raw)} (gzip ${kb(s.gzip)})`).join('; ')}; total ${kb(total(sizes.site, 'raw'))}, gzip ${kb(total(sizes.site, 'gzip'))}`,
     `Peer JS (built): total ${kb(total(sizes.peer, 'raw'))}, gzip ${kb(total(sizes.peer, 'gzip'))}`,
     `Median gap between the key/pointer event and the slider's input event (page): ${f(median(gaps), 2)} ms. Inputs that drew other than one frame: ${extraFrames}.`,

@@ -65,12 +65,14 @@ function fakePage({ hash = '', graphics = true, draw = () => {}, autoplay = true
   };
 }
 
-test('the first frame draws the linked scene at the canvas size, then the panels get the drawn scene', async () => {
+test('the first frame draws the linked scene at the canvas size before any panel, then the panels get the drawn scene', async () => {
   const page = fakePage({ hash: '#preset=two-lights' });
   assert.equal(page.app.state.mesh.kind, 'torus');
-  assert.deepEqual(page.log.calls.find(([n]) => n === 'tour'), ['tour', 'two-lights', 'two-lights'], 'the tour shows the step');
+  assert.deepEqual(page.names(), [], 'no panel work (nor building) before the first frame');
   assert.equal(page.flush(), 1);
+  await page.app.firstFrame;
   await page.app.ready;
+  assert.deepEqual(page.log.calls.find(([n]) => n === 'tour'), ['tour', 'two-lights', 'two-lights'], 'the tour shows the step');
   assert.equal(page.log.drawn.length, 1);
   const [scene] = page.log.drawn;
   assert.deepEqual(scene.viewport, [64, 48]);
@@ -133,6 +135,7 @@ test('the URL is written after the input, once for a burst, short, and at once w
 
 test('a preset is shown as its tour step, unchanged; the bare URL as the first step', () => {
   const page = fakePage();
+  page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', 'lecture', 'lecture']);
   page.app.loadPreset('mirrored');
   page.flush();
@@ -317,7 +320,7 @@ test('a step that plays starts after its first frame and draws one frame per ani
   assert.deepEqual(page.app.state.transform.rotate, ROTATE, 'the first frame draws the preset');
   await page.app.ready;
   assert.equal(page.app.playing, true);
-  assert.deepEqual(page.log.playing, [false, true]);
+  assert.deepEqual(page.log.playing, [true]);
   assert.deepEqual(frames(page, 10), Array(10).fill(1), 'one frame per animation frame');
   assert.equal(page.log.drawn.length, 11);
   // The first playing frame starts the clock; each later one turns by 16 ms of PLAY_SPEED.
