@@ -51,3 +51,34 @@ export function symbol(text) {
   fragment.append(h('var', {}, base), h('sub', {}, braced ?? single), rest);
   return fragment;
 }
+
+/** Whether `a` can be patched into `b`: both text, or elements of one tag in one namespace. */
+const sameKind = (a, b) => a.nodeType === b.nodeType &&
+  (a.nodeType === Node.TEXT_NODE || (a.nodeName === b.nodeName && a.namespaceURI === b.namespaceURI));
+
+/**
+ * Makes `parent`'s children look like `nodes` and touches only what differs: an old child of the new
+ * one's kind keeps its place and takes the new one's attributes and text (its children patched the same
+ * way); any other is replaced. A panel that shows new numbers in the same tables every frame (the pixel
+ * inspector) then changes those numbers' text, not the panel: less to lay out, paint and raster.
+ * Listeners are not copied: a patched node keeps the old one's.
+ * @param {Node} parent
+ * @param {Node[]} nodes fresh nodes (built with h()), not in the document
+ */
+export function patchChildren(parent, nodes) {
+  const old = [...parent.childNodes];
+  nodes.forEach((node, i) => {
+    const was = old[i];
+    if (!was) parent.appendChild(node);
+    else if (!sameKind(was, node)) parent.replaceChild(node, was);
+    else if (node.nodeType === Node.TEXT_NODE) {
+      if (was.nodeValue !== node.nodeValue) was.nodeValue = node.nodeValue;
+    } else {
+      const [from, to] = [/** @type {Element} */ (node), /** @type {Element} */ (was)];
+      for (const { name } of [...to.attributes]) if (!from.hasAttribute(name)) to.removeAttribute(name);
+      for (const { name, value } of from.attributes) if (to.getAttribute(name) !== value) to.setAttribute(name, value);
+      patchChildren(to, [...from.childNodes]);
+    }
+  });
+  for (const extra of old.slice(nodes.length)) parent.removeChild(extra);
+}

@@ -7,7 +7,7 @@
 // A selected pixel's vectors are also drawn on the canvas (src/render/inspector-arrows.js): the frame
 // asks overlay() for them, and the panel, after the frame, reuses that frame's lookup. Beside the table,
 // a plot of the specular factor against the angle (src/ui/specular-plot.js).
-import { h } from './dom.js';
+import { h, patchChildren } from './dom.js';
 import { specularPlot } from './specular-plot.js';
 import { ARROW_COLORS } from '../core/colors.js';
 import { halfAt } from '../scene/split.js';
@@ -102,7 +102,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
     const gpu = readPixel(x, y);
     if (!hit) {
       result = { pixel: [x, y], gpu, reference: scene.background.map(to8bit), hit: null, half };
-      body.replaceChildren(h('p', {}, `Pixel (${x}, ${y})${where}: the background. The GPU wrote ${rgb8(gpu)}.`));
+      patchChildren(body, [h('p', {}, `Pixel (${x}, ${y})${where}: the background. The GPU wrote ${rgb8(gpu)}.`)]);
       return;
     }
     const lines = [];
@@ -124,7 +124,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
         ['correct N·n', vec(hit.correctNormalEye)],
         ['angle between them', `${angle.toFixed(2)}°`],
       ]));
-      body.replaceChildren(...lines);
+      patchChildren(body, lines);
       return;
     }
     result.explained = e;
@@ -152,7 +152,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
     if (scene.shading === 'vertex') {
       lines.push(h('p', { class: 'note' }, `Per-vertex shading: the GPU interpolated the colour from the vertices, ${rgb8(hit.rgba8)} by the reference; the equation at this pixel itself gives ${rgb8(e.color.map(to8bit))}.`));
     }
-    body.replaceChildren(...lines);
+    patchChildren(body, lines);
   }
 
   return {

@@ -335,3 +335,29 @@ test('with a pixel selected, a slider frame looks the pixel up once and examines
   assert.ok(examined > 0 && examined <= 0.01 * triangles, `${examined} of ${triangles} triangles examined`);
   await page.evaluate(() => window.demo.set({ mesh: { segments: 64 } }));
 });
+
+test('with a pixel selected, a slider\'s frame changes the inspector\'s numbers in place: no element is added or removed', async () => {
+  await page.evaluate(() => {
+    const view = document.getElementById('view');
+    const r = view.getBoundingClientRect(); // a little above the middle: on the sphere
+    view.dispatchEvent(new MouseEvent('click', { clientX: r.left + r.width / 2, clientY: r.top + r.height * 0.4, bubbles: true }));
+  });
+  await slide('shininess', 5);
+  await page.evaluate(() => window.demo.settled());
+  assert.ok((await page.evaluate(() => window.demo.inspected())).hit, 'the pixel is on the object');
+  const kinds = await page.evaluate(async () => {
+    const records = [];
+    const observer = new MutationObserver((list) => records.push(...list));
+    observer.observe(document.getElementById('inspector'), { subtree: true, childList: true, attributes: true, characterData: true });
+    const slider = /** @type {HTMLInputElement} */ (document.getElementById('shininess'));
+    slider.value = '6';
+    slider.dispatchEvent(new Event('input'));
+    await window.demo.settled();
+    records.push(...observer.takeRecords());
+    observer.disconnect();
+    return records.reduce((n, r) => ({ ...n, [r.type]: (n[r.type] ?? 0) + 1 }), {});
+  });
+  // (ĥ·n̂)^s, the specular terms, I and the plot's curve change; the tables around them stay.
+  assert.ok(kinds.characterData > 0 && kinds.attributes > 0, JSON.stringify(kinds));
+  assert.equal(kinds.childList, undefined, `no element added or removed: ${JSON.stringify(kinds)}`);
+});
