@@ -1,20 +1,34 @@
 name: test
-on: [push, pull_request]
+# Every push and pull request, and pages.yml before it deploys (workflow_call: one definition of the tests).
+on:
+  push:
+  pull_request:
+  workflow_call:
+permissions:
+  contents: read
 jobs:
   test:
     runs-on: ubuntu-latest
+    # The reference images (tests/reference/*.png) were made with Debian 12's chromium package and its
+    # SwiftShader, and another Chromium may round a few pixels differently; so the tests run on Debian 12
+    # with Node 20, where .ci/run installs that chromium with apt-get (the job runs as root in the container).
+    container:
+      image: node:20-bookworm
+      # Docker's default /dev/shm is 64 MB, which headless Chromium can run out of.
+      options: --shm-size=1g
     steps:
       - uses: actions/checkout@v4
-      - uses: actions/setup-node@v4
+      # npm's cache is ~/.npm; in a container job HOME is /github/home for this action and for npm alike.
+      - uses: actions/cache@v4
         with:
-          node-version: 20
-          cache: npm
-      - run: npm ci
-      # The reference images were made with Chromium's SwiftShader; GitHub's runners ship Google Chrome,
-      # which the tests find on their own (see tests/browser/harness.js, findBrowser).
-      - run: npm test
+          path: ~/.npm
+          key: npm-node20-bookworm-${{ hashFiles('package-lock.json') }}
+          restore-keys: npm-node20-bookworm-
+      # Installs Debian's chromium when missing, then `npm ci` and `npm test`.
+      - run: .ci/run
       - uses: actions/upload-artifact@v4
         if: failure()
         with:
           name: test-output
           path: test-output/
+          if-no-files-found: ignore
