@@ -29,6 +29,7 @@ function typesetEquation() {
   };
 }
 
+// vite.single.config.js builds on this config (mergeConfig): what changes here changes in both builds.
 export default defineConfig({
   // Relative asset URLs: the built site works from any sub-path, and from a plain folder.
   base: './',

@@ -1,0 +1,59 @@
+// `npm run build`'s second pass: the whole page as one HTML file, dist/phong-lighting.html, with its
+// JavaScript, CSS, shaders (already strings, `?raw`) and KaTeX's fonts inlined, so that it works opened
+// from disk (file://, where Chrome blocks module scripts loaded from files) and from any plain file
+// server, with no request but its own. It is the normal build (vite.config.js, merged: the same
+// plugins and settings) plus vite-plugin-singlefile, and writes only that file: dist/ is not emptied,
+// so the multi-file build that ran before stays beside it.
+import { defineConfig, mergeConfig } from 'vite';
+import { viteSingleFile } from 'vite-plugin-singlefile';
+import baseConfig from './vite.config.js';
+
+export const SINGLE_FILE = 'phong-lighting.html';
+
+/**
+ * KaTeX's CSS gives each @font-face three sources, woff2, woff and ttf; inlined, the three would make
+ * the file about three times the fonts' size. Every browser that runs WebGL2 reads woff2, so the single
+ * file keeps only that source. A KaTeX whose CSS no longer has this shape stops the build rather than
+ * inlining fonts nobody loads.
+ */
+function katexWoff2Only() {
+  const katexCss = /[\\/]katex[\\/]dist[\\/]katex(?:\.min)?\.css$/;
+  const otherSource = /,\s*url\([^)]*\.(?:woff|ttf)\)\s*format\(["'](?:woff|truetype)["']\)/g;
+  return {
+    name: 'katex-woff2-only',
+    enforce: 'pre',
+    transform(code, id) {
+      if (!katexCss.test(id.split('?')[0])) return null;
+      const faces = code.match(/@font-face\s*\{[^}]*\}/g) ?? [];
+      const kept = code.replace(otherSource, '');
+      const left = kept.match(/@font-face\s*\{[^}]*\}/g) ?? [];
+      const woff2Only = (face) => /url\([^)]*\.woff2\)\s*format\(["']woff2["']\)\s*[;}]/.test(face) && !/\.(?:woff|ttf)\)/.test(face);
+      if (faces.length === 0 || !left.every(woff2Only)) {
+        this.error(`katex-woff2-only: ${id} does not have the @font-face sources this plugin expects (woff2, woff, ttf)`);
+      }
+      return { code: kept, map: null };
+    },
+  };
+}
+
+/** Stops the build if anything but the one HTML file was written (an asset the plugin could not inline). */
+function onlyTheSingleFile() {
+  return {
+    name: 'only-the-single-file',
+    writeBundle(_options, bundle) {
+      const others = Object.keys(bundle).filter((name) => name !== SINGLE_FILE);
+      if (!(SINGLE_FILE in bundle) || others.length > 0) {
+        this.error(`the single-file build wrote ${Object.keys(bundle).join(', ')}; it should write only ${SINGLE_FILE}`);
+      }
+    },
+  };
+}
+
+export default mergeConfig(baseConfig, defineConfig({
+  // vite-plugin-singlefile's recommended config inlines every asset whatever its size (it replaces
+  // the multi-file build's assetsInlineLimit: 0), puts the CSS in one file and turns code splitting off.
+  plugins: [katexWoff2Only(), viteSingleFile({ outputFileName: SINGLE_FILE }), onlyTheSingleFile()],
+  // Nothing is copied beside the file: it must not need anything beside it.
+  publicDir: false,
+  build: { emptyOutDir: false },
+}));
