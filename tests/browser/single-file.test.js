@@ -1,0 +1,171 @@
+// `npm run build`'s single file, dist/phong-lighting.html: the whole page in one HTML file that works
+// opened from disk (file://) and from a plain file server, and requests nothing but itself. And the
+// multi-file build's index.html, which Chrome leaves blank from disk, says so and names the single file.
+// Both builds go into one temporary folder, as `npm run build` puts them into dist/.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, statSync } from 'node:fs';
+import { createServer } from 'node:http';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { build } from 'vite';
+import { compareWithReference, launchBrowser, openPage, screenshotCanvas } from './harness.js';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const SINGLE = 'phong-lighting.html';
+/** Measured 599,666 bytes (KaTeX's 20 fonts as woff2 only, base64: 346 kB; JS 217 kB; CSS 35 kB); ~10% headroom. */
+const MAX_BYTES = 660_000;
+const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
+
+let outDir;
+let server;
+let origin;
+let browser;
+
+before(async () => {
+  outDir = mkdtempSync(path.join(tmpdir(), 'phong-single-'));
+  await build({ root: ROOT, logLevel: 'error', build: { outDir, emptyOutDir: true } });
+  await build({ root: ROOT, configFile: path.join(ROOT, 'vite.single.config.js'), logLevel: 'error', build: { outDir } });
+  server = createServer((request, response) => {
+    const { pathname } = new URL(request.url, 'http://localhost');
+    const file = path.resolve(outDir, `.${pathname}`);
+    if (!file.startsWith(outDir)) return response.writeHead(404).end();
+    try {
+      response.writeHead(200, { 'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+    } catch {
+      response.writeHead(404).end();
+    }
+  });
+  await new Promise((resolve) => { server.listen(0, '127.0.0.1', resolve); });
+  origin = `http://127.0.0.1:${server.address().port}`;
+  browser = await launchBrowser();
+});
+
+after(async () => {
+  await browser?.close();
+  await new Promise((resolve) => { if (server) server.close(resolve); else resolve(); });
+  if (outDir) rmSync(outDir, { recursive: true, force: true });
+});
+
+const withoutHash = (url) => url.replace(/#.*$/, '');
+
+/**
+ * Opens a page with every request recorded. Requests that `allow` refuses are aborted: for the single
+ * file, everything but its own document and data: URLs (the inlined fonts), so a file that still
+ * needed something beside it could not draw. `others()` lists the requests so far other than those two kinds;
+ * `warned()` says whether the page ever showed the file:// warning box.
+ * @param {string} url
+ * @param {{wait?: boolean, allow?: (requested: string) => boolean}} [options]
+ */
+async function openRecorded(url, { wait = true, allow } = {}) {
+  const requests = [];
+  const pageErrors = [];
+  const own = (requested) => withoutHash(requested) === withoutHash(url) || requested.startsWith('data:');
+  const { page, errors } = await openPage(browser, url, {
+    wait,
+    before: async (p) => {
+      p.on('pageerror', (error) => pageErrors.push(String(error)));
+      // Whether the file:// warning box was ever in the page, even for a moment (it removes itself
+      // once a module script has run).
+      await p.evaluateOnNewDocument(() => {
+        new MutationObserver(() => {
+          if (document.getElementById('file-warning')) window.fileWarningSeen = true;
+        }).observe(document, { childList: true, subtree: true });
+      });
+      await p.setRequestInterception(true);
+      p.on('request', (request) => {
+        requests.push(request.url());
+        if ((allow ?? own)(request.url())) request.continue();
+        else request.abort();
+      });
+    },
+  });
+  const warned = () => page.evaluate(() => window.fileWarningSeen === true);
+  return { page, errors, pageErrors, requests, others: () => requests.filter((requested) => !own(requested)), warned };
+}
+
+/** The single file's page: drawn like the reference, no messages, no warning box, KaTeX's fonts loaded. */
+async function checkSinglePage({ page, errors, warned }, as) {
+  const result = compareWithReference('lecture', await screenshotCanvas(page), { as, update: false });
+  assert.ok(result.ok, result.report);
+  assert.deepEqual(errors, [], 'console errors and page errors');
+  assert.deepEqual(await page.evaluate(() => window.demo.messages()), [], 'page messages');
+  assert.equal(await warned(), false, 'no file:// warning in the single file');
+  const fonts = await page.evaluate(async () => {
+    await document.fonts.ready;
+    return [...document.fonts].filter((face) => face.status === 'loaded').map((face) => face.family);
+  });
+  for (const family of ['KaTeX_Main', 'KaTeX_Math']) assert.ok(fonts.includes(family), `${family} loaded (loaded: ${fonts.join(', ')})`);
+}
+
+test('the single file opened from disk draws the lecture picture and requests nothing but itself', async () => {
+  const url = `${pathToFileURL(path.join(outDir, SINGLE)).href}?size=512#preset=lecture`;
+  const opened = await openRecorded(url);
+  const { page, requests, others } = opened;
+  try {
+    await checkSinglePage(opened, 'single-file-lecture');
+    assert.deepEqual(others(), [], 'requests other than the file itself and data: URLs');
+    assert.ok(requests.some((requested) => requested.startsWith('data:font/woff2')), 'the fonts come from data: URLs');
+  } finally {
+    await page.close();
+  }
+});
+
+test('the single file from a plain file server works the same and requests nothing but itself', async () => {
+  const opened = await openRecorded(`${origin}/${SINGLE}?size=512#preset=lecture`);
+  const { page, others } = opened;
+  try {
+    await checkSinglePage(opened, 'single-file-http-lecture');
+    assert.deepEqual(others(), [], 'requests other than the file itself and data: URLs');
+  } finally {
+    await page.close();
+  }
+});
+
+test(`the single file is one file under ${MAX_BYTES} bytes, with KaTeX's fonts as woff2 only, beside the multi-file build`, () => {
+  const file = path.join(outDir, SINGLE);
+  const { size } = statSync(file);
+  assert.ok(size < MAX_BYTES, `${SINGLE} is ${size} bytes, over ${MAX_BYTES}`);
+  const html = readFileSync(file, 'utf8');
+  assert.doesNotMatch(html, /<script[^>]*\ssrc=|<link[^>]*rel="?stylesheet/, 'no external script or stylesheet');
+  const formats = html.match(/format\("[^"]*"\)/g) ?? [];
+  assert.ok(formats.length >= 20, `KaTeX's @font-face sources are inlined (${formats.length} found)`);
+  assert.deepEqual([...new Set(formats)], ['format("woff2")'], 'only woff2 font sources');
+  assert.doesNotMatch(html, /url\((?!data:)[^)]*\.(?:woff2?|ttf)\)/, 'no font by URL');
+  // The second build did not empty the folder: the multi-file build is still there.
+  assert.ok(existsSync(path.join(outDir, 'index.html')), 'index.html of the multi-file build');
+  assert.ok(readdirSync(path.join(outDir, 'assets')).some((name) => name.endsWith('.js')), 'the multi-file build\'s assets');
+});
+
+test('the multi-file index.html opened from disk says to open phong-lighting.html, with no page error', async () => {
+  // Chrome itself blocks the module script (and the stylesheet, which Vite marks crossorigin): nothing is aborted here.
+  const { page, pageErrors, warned } = await openRecorded(pathToFileURL(path.join(outDir, 'index.html')).href, { wait: false, allow: () => true });
+  try {
+    // openPage returns after the load event: by then the module script has failed and the box has stayed.
+    const box = await page.waitForSelector('#file-warning[role="alert"]', { visible: true });
+    const { text, width, height } = await box.evaluate((element) => {
+      const { width: w, height: h } = element.getBoundingClientRect();
+      return { text: element.textContent, width: w, height: h };
+    });
+    assert.match(text, /phong-lighting\.html/);
+    assert.match(text, /npm run preview/);
+    assert.ok(width > 100 && height > 20, `the box has a size (${width}×${height})`);
+    assert.equal(await page.evaluate(() => document.querySelector('#file-warning a')?.getAttribute('href')), SINGLE);
+    assert.equal(await warned(), true, 'the observer that the other tests rely on saw the box');
+    assert.deepEqual(pageErrors, [], 'page errors');
+  } finally {
+    await page.close();
+  }
+});
+
+test('the multi-file index.html over http draws and shows no file:// warning', async () => {
+  const { page, errors, others, warned } = await openRecorded(`${origin}/index.html?size=512#preset=lecture`, { allow: () => true });
+  try {
+    assert.equal(await warned(), false, 'the warning box never appeared');
+    assert.deepEqual(errors, []);
+    assert.deepEqual(others().filter((requested) => !requested.startsWith(`${origin}/`)), [], 'requests stay on the server');
+  } finally {
+    await page.close();
+  }
+});
