@@ -18,6 +18,9 @@ import { createTour } from './ui/tour.js';
 import { createPlayButtons } from './ui/play-button.js';
 import { createMeshFile } from './ui/mesh-file.js';
 import { attachPictureDrop, savePicture } from './ui/picture-file.js';
+import { createEmbed, embedButton, embedSnippet, embedTitle, listenToHost, readEmbedQuery } from './ui/embed.js';
+import './ui/embed.css';
+import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.js';
 
 const byId = (id) => document.getElementById(id);
 const canvas = /** @type {HTMLCanvasElement} */ (byId('view'));
@@ -25,7 +28,10 @@ const messageBox = byId('messages');
 const legend = byId('legend');
 createLegend(legend);
 
-const { size: fixedSize, messages: startMessages } = parseSizeQuery(location.search);
+const { size: fixedSize, messages: sizeMessages } = parseSizeQuery(location.search);
+// ?embed: the picture, its caption and at most one panel, for an iframe (src/ui/embed.js).
+const embed = readEmbedQuery(location.search);
+const startMessages = [...sizeMessages, ...embed.messages];
 
 const gl = canvas.getContext('webgl2', {
   antialias: false,
@@ -97,6 +103,8 @@ const controls = lazy(() => createControls(byId('controls'), {
     play: () => [play.button('play')],
     // Beside "Copy link": the picture with the same link inside it.
     'save-picture': () => [savePictureButton()],
+    // An <iframe> of this scene in embed mode, to paste into a slide.
+    embed: () => embedButton(() => { app.flushUrl(); return embedSnippet(location.href, embedTitle(app.base)); }),
   },
 }), 'sync');
 
@@ -112,6 +120,16 @@ const presentation = createPresentation({
   location,
   history,
 });
+
+if (embed.on) {
+  createEmbed({
+    root: document.documentElement,
+    layout: document.querySelector('main.layout'),
+    panel: embed.panel,
+    panels: { inspector: byId('inspector-panel'), matrices: byId('matrices-panel') },
+    href: () => { app.flushUrl(); return location.href; },
+  });
+}
 
 if (fixedSize) {
   canvas.width = canvas.height = fixedSize;
@@ -180,7 +198,7 @@ document.addEventListener('keydown', (event) => {
   event.preventDefault();
   if (action === 'next') tour.go(1);
   else if (action === 'previous') tour.go(-1);
-  else if (action === 'present') presentation.toggle(true);
+  else if (action === 'present') { if (!embed.on) presentation.toggle(true); }
   else if (action === 'play') app.play();
   else presentation.leave();
 });
@@ -226,6 +244,17 @@ if (!fixedSize) {
   };
   resize();
   new ResizeObserver(() => { if (resize()) app.resized(); }).observe(canvas);
+}
+
+// The host page of an iframe drives the scene with postMessage (src/app/embed-messages.js has the
+// protocol): the same patches as window.demo.set, through validate(); the page says when it is ready.
+const hostDoor = {
+  set: (patch) => app.set(patch),
+  get: () => app.state,
+  preset: (name) => app.loadPreset(name),
+};
+if (listenToHost(window, (data) => answerRequest(data, hostDoor), replyOrigin)) {
+  app.ready.then(() => window.parent.postMessage(readyMessage(), '*'), () => {});
 }
 
 attachPictureDrop(document, { open: (hash) => app.openHash(hash), report: (messages) => app.report(messages) });

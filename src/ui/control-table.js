@@ -93,6 +93,7 @@ export const CONTROLS = [
   ...group('scene', [
     { slot: 'preset' },
     { slot: 'save-picture' },
+    { slot: 'embed' }, // "Embed": an <iframe> of this scene in embed mode (src/ui/embed.js, owned by main.js)
     { slot: 'history' },
   ]),
   ...group('object', [
