@@ -126,7 +126,10 @@ if (embed.on) {
     root: document.documentElement,
     layout: document.querySelector('main.layout'),
     panel: embed.panel,
-    panels: { inspector: byId('inspector-panel'), matrices: byId('matrices-panel') },
+    panels: {
+      caption: byId('caption'), inspector: byId('inspector-panel'), matrices: byId('matrices-panel'),
+      equation: document.querySelector('section.equation'),
+    },
     href: () => { app.flushUrl(); return location.href; },
   });
 }

@@ -84,14 +84,17 @@ export function embedSnippet(href, title) {
  * Turns embed mode on: the class on <html> (and embed-<panel>), the chosen panel opened, and the link
  * to the full page (its address follows the scene: it is written when the link is used).
  * @param {{root: HTMLElement, layout: HTMLElement, panel: string|null, panels: Record<string, HTMLElement>,
- *   href: () => string}} page root: the <html>; layout: where the link goes; panels: the <details> of
- *   the panels that fold (opened when chosen); href: the current scene's URL (after a URL flush)
+ *   href: () => string}} page root: the <html>; layout: where the link goes; panels: the caption and each
+ *   panel's box by name (a <details> is opened when chosen); href: the current scene's URL (after a URL flush)
  */
 export function createEmbed({ root, layout, panel, panels, href }) {
   root.classList.add('embedded');
   if (panel) root.classList.add(`embed-${panel}`);
-  const details = panel ? panels[panel] : null;
-  if (details instanceof HTMLDetailsElement) details.open = true;
+  const box = panel ? panels[panel] : null;
+  if (box instanceof HTMLDetailsElement) box.open = true;
+  // The caption and a panel may scroll in their boxes: the keyboard reaches them (a panel that folds
+  // has its summary for that).
+  for (const scroller of [panels.caption, box instanceof HTMLDetailsElement ? null : box]) scroller?.setAttribute('tabindex', '0');
   const link = h('a', {
     class: 'embed-link', target: '_blank', rel: 'noopener', href: fullPageUrl(location.href),
     title: 'This scene on the full page, with its controls, in a new tab',

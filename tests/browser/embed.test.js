@@ -6,6 +6,7 @@
 // the same scene. Every wait is for a state (a frame's ready message, a reply, a drawn frame).
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { AxePuppeteer } from '@axe-core/puppeteer';
 import { openPage, readCanvasPixels, startSession } from './harness.js';
 import { compareImage, describeResult } from './oracle.js';
 import { validate } from '../../src/scene/state.js';
@@ -18,7 +19,10 @@ const PANEL_SELECTOR = { '': null, inspector: '#inspector-panel', matrices: '#ma
 
 let session;
 before(async () => { session = await startSession(); });
-after(async () => { await session?.close(); });
+after(async () => {
+  await host?.close(); // the protocol tests' host page, below
+  await session?.close();
+});
 
 /**
  * Opens the host page with its frames and waits until each frame said it is ready and drew at its
@@ -74,7 +78,11 @@ const inspectFrame = (frame, allowed) => frame.evaluate((selectors) => {
 /** Checks one frame's layout: only the allowed elements, inside the frame, no scrollbars; returns the measures. */
 async function checkLayout(frame, panel) {
   const selectors = ['#view', '#caption', '.embed-link', ...(PANEL_SELECTOR[panel] ? [PANEL_SELECTOR[panel]] : [])];
-  const m = await inspectFrame(frame, selectors);
+  const m = await inspectFrame(frame, [...selectors, 'header']);
+  // The page's title stays for screen readers, in a 1-pixel clipped box (as in presentation mode).
+  const header = m.boxes.pop();
+  m.shown.pop();
+  assert.ok(header.width <= 1 && header.height <= 1, `the title is out of sight (${JSON.stringify(header)})`);
   const [width, height] = frame.name().split('x').map(Number);
   const where = `${frame.name()} ?embed=${panel}`;
   assert.deepEqual(m.extra, [], `${where}: nothing else is rendered`);
@@ -138,15 +146,37 @@ test('an unknown ?embed value: a message on the page and no panel', async () => 
   try {
     for (const [name, value] of [['320x240', 'bogus'], ['640x360', 'inspector?'], ['1280x720', 'Matrices']]) {
       const frame = host.frame(name);
-      const m = await inspectFrame(frame, ['#view', '#caption', '.embed-link', '#messages']);
+      const m = await inspectFrame(frame, ['#view', '#caption', '.embed-link', '#messages', 'header']);
       assert.deepEqual(m.extra, [], `${name}: no panel`);
-      assert.deepEqual(m.shown, [true, true, true, true], `${name}: the message is shown`);
+      assert.deepEqual(m.shown, [true, true, true, true, true], `${name}: the message is shown`);
       assert.deepEqual(m.messages, [`URL: embed: expected nothing or one of inspector, matrices, equation, got "${value}"; showing the picture and its caption only`]);
       assert.ok(m.scroll[0] <= m.client[0] && m.scroll[1] <= m.client[1], `${name}: no scrollbars`);
     }
     assert.deepEqual(host.errors, []);
   } finally {
     await host.close();
+  }
+});
+
+test('axe finds no accessibility violations in embed mode, with each panel, at 320×240 and 640×360', async () => {
+  for (const [width, height, target] of [[320, 240, '?embed=equation'], [320, 240, '?embed#preset=two-lights'],
+    [640, 360, '?embed=inspector#preset=two-lights'], [640, 360, '?embed=matrices'], [640, 360, '?embed=equation']]) {
+    const before = (p) => p.setViewport({ width, height, deviceScaleFactor: 1 });
+    const { page, errors } = await openPage(session.browser, session.url + target, { before });
+    try {
+      if (target.includes('inspector')) {
+        const box = await (await page.$('#view')).boundingBox();
+        await page.mouse.click(box.x + box.width * 0.3, box.y + box.height * 0.45);
+        await page.waitForFunction(() => window.demo.inspected()?.hit);
+        await page.evaluate(() => window.demo.settled());
+      }
+      const results = await new AxePuppeteer(page).analyze();
+      const found = results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+      assert.deepEqual(found, [], `${width}×${height} ${target}`);
+      assert.deepEqual(errors, []);
+    } finally {
+      await page.close();
+    }
   }
 });
 
@@ -174,8 +204,15 @@ test('in each wide frame the picture equals the float64 reference at the frame\'
   }
 });
 
-// The protocol, with one host page: its 640×360 frame is the one driven, the 320×240 one a sibling.
-let host;
+// The protocol, with one host page (opened by the first test that needs it, so each can run alone):
+// its 640×360 frame is the one driven, the 320×240 one a sibling.
+let host = null;
+async function drivenHost() {
+  host ??= await openHost('?panels=,inspector,');
+  await host.page.bringToFront(); // a page in the background gets no animation frames
+  return host;
+}
+
 const TARGET = '640x360';
 const SIBLING = '320x240';
 /** Posts a request from the host page and resolves with the reply. */
@@ -202,8 +239,7 @@ async function assertNothingRan(name = TARGET) {
 }
 
 test('postMessage: a valid patch changes the scene, drawn before the reply, which has no messages', async () => {
-  host = await openHost('?panels=,inspector,');
-  await host.page.bringToFront();
+  await drivenHost();
   const reply = await ask({ type: 'phong:set', id: 1, patch: { material: { shininess: 8 }, camera: { yaw: 25 }, lights: [{ diffuse: [1, 0.5, 0.2] }] } });
   assert.deepEqual(reply, { type: 'phong:result', id: 1, messages: [] });
   const frame = host.frame(TARGET);
@@ -252,6 +288,7 @@ async function postThenGet(make, from = null) {
 }
 
 test('postMessage: messages that are not ours, and our own reply types, are ignored without a reply', async () => {
+  await drivenHost();
   const before = await stateOf();
   const { got, since } = await postThenGet(() => [
     42, null, [1, 2], '<img src=x onerror="window.pwned = 1">', '{"type":"phong:set","patch":{"camera":{"yaw":1}}}',
@@ -265,6 +302,7 @@ test('postMessage: messages that are not ours, and our own reply types, are igno
 });
 
 test('postMessage: from a sibling frame or from the page itself, even a valid request is ignored', async () => {
+  await drivenHost();
   const before = await stateOf();
   const set = { type: 'phong:set', id: 'sibling', patch: { camera: { yaw: -40 } } };
   const sibling = await postThenGet(new Function(`return () => [${JSON.stringify(set)}]`)(), SIBLING);
@@ -291,23 +329,26 @@ async function adversarial(label, make, check) {
 }
 
 test('postMessage: a string of script, as the patch or in a field, is refused or kept as text', async () => {
+  await drivenHost();
   await adversarial('script patch', () => ({ type: 'phong:set', id: 's1', patch: '<img src=x onerror="window.pwned = 1"><script>window.pwned = 2</script>' }),
     (reply, before, after) => {
       assert.equal(reply.type, 'phong:error');
       assert.match(reply.messages[0], /^request: patch: expected an object, as window.demo.set takes, got a string \("<img src=x/);
       assert.deepEqual(after, before);
     });
+  const kind = (await stateOf()).mesh.kind;
   const { messages } = await adversarial('script field', () => ({ type: 'phong:set', id: 's2', patch: { mesh: { kind: '<img src=x onerror="window.pwned = 1">' } } }),
     (reply, before, after) => {
       assert.equal(reply.type, 'phong:result');
       assert.deepEqual(reply.messages, [`state.mesh.kind: expected one of sphere, cube, torus, letter-f, teapot, file, got "<img src=x onerror="window.pwned = 1">"; kept ${before.mesh.kind}`]);
       assert.deepEqual(after, before);
     });
-  assert.deepEqual(messages, [`state.mesh.kind: expected one of sphere, cube, torus, letter-f, teapot, file, got "<img src=x onerror="window.pwned = 1">"; kept torus`],
+  assert.deepEqual(messages, [`state.mesh.kind: expected one of sphere, cube, torus, letter-f, teapot, file, got "<img src=x onerror="window.pwned = 1">"; kept ${kind}`],
     'the page shows it as text');
 });
 
 test('postMessage: __proto__, constructor and prototype keys are unknown fields and pollute nothing', async () => {
+  await drivenHost();
   await adversarial('prototype keys', () => ({
     type: 'phong:set', id: 'proto',
     patch: JSON.parse('{"__proto__": {"polluted": true}, "constructor": {"prototype": {"polluted": true}}, "prototype": {"evil": 1}, "material": {"__proto__": {"shininess": 2}}}'),
@@ -323,6 +364,7 @@ test('postMessage: __proto__, constructor and prototype keys are unknown fields 
 });
 
 test('postMessage: NaN and Infinity keep the current values, each named', async () => {
+  await drivenHost();
   await adversarial('NaN', () => ({ type: 'phong:set', id: 'nan', patch: { material: { shininess: NaN }, camera: { distance: Infinity, yaw: -Infinity } } }),
     (reply, before, after) => {
       assert.equal(reply.type, 'phong:result');
@@ -336,6 +378,7 @@ test('postMessage: NaN and Infinity keep the current values, each named', async 
 });
 
 test('postMessage: 10 000 lights keep the first 8; a list with holes is refused', async () => {
+  await drivenHost();
   await adversarial('10 000 lights', () => ({ type: 'phong:set', id: 'many', patch: { lights: Array.from({ length: 10000 }, () => ({})) } }),
     (reply, before, after) => {
       assert.deepEqual(reply, { type: 'phong:result', id: 'many', messages: ['state.lights: at most 8 entries, got 10000; kept the first 8'] });
@@ -352,6 +395,7 @@ test('postMessage: 10 000 lights keep the first 8; a list with holes is refused'
 });
 
 test('postMessage: a 1 MB payload is refused above the limit; malformed requests name their problem', async () => {
+  await drivenHost();
   for (const [make, pattern] of [
     [() => ({ type: 'phong:set', id: 'mb', patch: { mesh: { kind: 'x'.repeat(1 << 20) } } }), /^request: larger than the limit of 65536/],
     [() => ({ type: 'phong:set', id: 'mb2', patch: {}, padding: new Array(1 << 20).fill(0) }), /^request: larger than the limit of 65536/],
@@ -375,8 +419,6 @@ test('postMessage: a 1 MB payload is refused above the limit; malformed requests
   assert.equal(bad.type, 'phong:error');
   assert.match(bad.messages[0], /id must be a string/);
   assert.deepEqual(host.errors, [], 'no console errors');
-  await host.close();
-  host = null;
 });
 
 test('the Embed button copies an iframe snippet of the current scene (after a URL flush) that opens it in embed mode', async () => {
