@@ -30,8 +30,8 @@ export const REPLY_TYPES = ['phong:result', 'phong:state', 'phong:error', 'phong
 
 /**
  * The most a request may weigh, in size units: every value (string, number, boolean, null, object or
- * list) counts 1, and every string and object key adds its length. A whole state with 8 lights is under
- * 2 000; a list of 10 000 empty lights is about 10 000 (validate() keeps the first 8); a 1 MB string is
+ * list) counts 1, and every string and object key adds its length. A whole state with 8 lights is about
+ * 900; a list of 10 000 empty lights is about 10 000 (validate() keeps the first 8); a 1 MB string is
  * refused. Measuring stops as soon as the limit is passed, so a huge request costs little more than
  * the browser's own copy of it.
  */
