@@ -287,8 +287,10 @@ function check(schema, value, base, path, report) {
       if (value.length > schema.maxLength) {
         report(`${path}: at most ${schema.maxLength} entries, got ${value.length}; kept the first ${schema.maxLength}`);
       }
-      // Entry i is merged over the current entry i, or over the item's defaults for a new entry.
-      return value.slice(0, schema.maxLength).map((v, i) =>
+      // Entry i is merged over the current entry i, or over the item's defaults for a new entry. Array.from
+      // visits a list's holes too (map skips them and would keep them: new Array(2) from demo.set or a
+      // structured clone), so a hole is checked as undefined and named like any bad entry.
+      return Array.from(value.slice(0, schema.maxLength), (v, i) =>
         check(schema.item, v, base[i] ?? defaults(schema.item), `${path}[${i}]`, report));
     }
     default:

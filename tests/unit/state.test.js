@@ -127,3 +127,12 @@ test('patchAt: a top-level enum, and the value is left for validate() to check',
   assert.deepEqual(messages, ['state.material.shininess: 4096 is outside 1 to 2048; clamped to 2048']);
   assert.throws(() => patchAt(DEFAULT_STATE, ['material', 'gloss'], 1), /no field at \["material","gloss"\]/);
 });
+
+test('a list with holes (new Array(2), from demo.set or a structured clone) gets valid entries and a message per hole', () => {
+  const { state, messages } = validate({ lights: new Array(2) });
+  assert.equal(state.lights.length, 2);
+  assert.ok(state.lights.every((light) => light && typeof light.enabled === 'boolean'), 'no hole is kept');
+  assert.equal(validate(state).messages.length, 0, 'the result is a valid state');
+  assert.equal(messages.length, 2, messages.join('; '));
+  assert.match(messages[0], /lights\[0\]/);
+});
