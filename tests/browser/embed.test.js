@@ -141,6 +141,24 @@ test('tall frames: the picture across the frame\'s width, the caption and the pa
   }
 });
 
+test('the embed layout is on before the page\'s body is parsed, so the full page never paints in a frame', async () => {
+  const before = (page) => page.evaluateOnNewDocument(() => {
+    // Whether <html> is embedded when <body> first exists: nothing of the page can paint before that.
+    const seen = new MutationObserver(() => {
+      if (!document.body) return;
+      window.embeddedAtBody = document.documentElement.classList.contains('embedded');
+      seen.disconnect();
+    });
+    seen.observe(document, { childList: true, subtree: true });
+  });
+  for (const [query, expected] of [['?embed', true], ['?embed=matrices', true], ['', false]]) {
+    const { page, errors } = await openPage(session.browser, `${session.url}${query}#preset=lecture`, { before });
+    assert.equal(await page.evaluate(() => window.embeddedAtBody), expected, query || 'the full page');
+    assert.deepEqual(errors, []);
+    await page.close();
+  }
+});
+
 test('an unknown ?embed value: a message on the page and no panel', async () => {
   const host = await openHost('?panels=bogus,inspector%3F,Matrices&sizes=320x240,640x360,1280x720');
   try {
