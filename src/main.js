@@ -127,7 +127,7 @@ if (embed.on) {
     layout: document.querySelector('main.layout'),
     panel: embed.panel,
     panels: {
-      caption: byId('caption'), inspector: byId('inspector-panel'), matrices: byId('matrices-panel'),
+      caption: byId('caption'), legend, inspector: byId('inspector-panel'), matrices: byId('matrices-panel'),
       equation: document.querySelector('section.equation'),
     },
     href: () => { app.flushUrl(); return location.href; },

@@ -94,7 +94,8 @@ export function createEmbed({ root, layout, panel, panels, href }) {
   if (box instanceof HTMLDetailsElement) box.open = true;
   // The caption and a panel may scroll in their boxes: the keyboard reaches them (a panel that folds
   // has its summary for that).
-  for (const scroller of [panels.caption, box instanceof HTMLDetailsElement ? null : box]) scroller?.setAttribute('tabindex', '0');
+  // So may the normal-error legend, shown in embed mode while that view is on.
+  for (const scroller of [panels.caption, panels.legend, box instanceof HTMLDetailsElement ? null : box]) scroller?.setAttribute('tabindex', '0');
   const link = h('a', {
     class: 'embed-link', target: '_blank', rel: 'noopener', href: fullPageUrl(location.href),
     title: 'This scene on the full page, with its controls, in a new tab',

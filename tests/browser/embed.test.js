@@ -159,6 +159,26 @@ test('the embed layout is on before the page\'s body is parsed, so the full page
   }
 });
 
+test('the normal-error view brings its colour legend, beside or under the picture, with no scrollbars', async () => {
+  const host = await openHost('?panels=,,&hash=%23preset%3Dnormal-error&sizes=320x240,640x360,360x640');
+  try {
+    for (const name of ['320x240', '640x360', '360x640']) {
+      const m = await inspectFrame(host.frame(name), ['#view', '#caption', '#legend', '.embed-link', 'header']);
+      const [width, height] = name.split('x').map(Number);
+      assert.deepEqual(m.extra, [], `${name}: nothing else is rendered`);
+      assert.deepEqual(m.shown.slice(0, 4), [true, true, true, true], `${name}: the picture, the caption, the legend and the link`);
+      assert.ok(m.scroll[0] <= width && m.scroll[1] <= height, `${name}: nothing to scroll (${m.scroll})`);
+      const [canvas, , legendBox] = m.boxes;
+      assert.ok(legendBox.left >= canvas.right - 0.5 || legendBox.top >= canvas.bottom - 0.5, `${name}: the legend is not over the picture`);
+      assert.ok(legendBox.bottom <= height + 0.5 && legendBox.right <= width + 0.5, `${name}: the legend lies inside the frame`);
+      assert.equal(await host.frame(name).$eval('#legend', (el) => el.tabIndex), 0, `${name}: the keyboard reaches the legend (it may scroll)`);
+    }
+    assert.deepEqual(host.errors, []);
+  } finally {
+    await host.close();
+  }
+});
+
 test('an unknown ?embed value: a message on the page and no panel', async () => {
   const host = await openHost('?panels=bogus,inspector%3F,Matrices&sizes=320x240,640x360,1280x720');
   try {
