@@ -7,7 +7,7 @@ import { presetState } from './scene/presets.js';
 import { FrameRenderer } from './render/frame-renderer.js';
 import { LINE_SHADERS, PHONG_SHADERS } from './render/shaders.js';
 import { createControls } from './ui/controls.js';
-import { h } from './ui/dom.js';
+import { h, setHidden } from './ui/dom.js';
 import { showFatal, showMessages } from './ui/messages.js';
 import { createEquation } from './ui/equation.js';
 import { createInspector } from './ui/inspector.js';
@@ -148,7 +148,7 @@ const app = createApp({
     stack: lazy(() => createStackPanel(byId('stack')), 'update'),
     inspector,
     tour,
-    legend: (visible) => { if (legend.hidden === visible) legend.hidden = !visible; },
+    legend: (visible) => setHidden(legend, !visible),
     splitLabels: createSplitLabels(/** @type {HTMLElement} */ (canvas.parentElement)),
     openStack: () => { /** @type {HTMLDetailsElement} */ (byId('stack-panel')).open = true; },
     messages: (messages) => showMessages(messageBox, messages),

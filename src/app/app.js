@@ -175,6 +175,12 @@ export function createApp(options) {
     return frames.request().then(() => panelsAfterFrame);
   }
 
+  /** The URL follows the state: written within URL_INTERVAL (or at once when a link is asked for). */
+  function urlLater() {
+    urlDue = true;
+    urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
+  }
+
   function writeUrl() {
     urlTimer = null;
     if (!urlDue) return;
@@ -220,14 +226,12 @@ export function createApp(options) {
   /** The turn so far becomes one undo step and the scene a changed one; playing goes on from here. */
   function commitTurn() {
     if (!play || state === play.start.state) return;
-    past.push(play.start);
-    if (past.length > HISTORY_LIMIT) past.shift();
+    pushPast(play.start);
     future.length = 0;
     openGroup = null;
     preset = null;
     pending = { messages: pending.messages, due: true };
-    urlDue = true;
-    urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
+    urlLater();
     play.start = { state, preset, base };
   }
 
@@ -264,8 +268,7 @@ export function createApp(options) {
     if (presetName) base = presetName;
     if (play) play.start = { state, preset, base };
     pending = { messages, due: true };
-    urlDue = true;
-    urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
+    urlLater();
     return redraw();
   }
 
@@ -291,15 +294,18 @@ export function createApp(options) {
   /** @type {string|null} the path whose edits still join the latest undo step */
   let openGroup = null;
 
+  /** One undo step more; past HISTORY_LIMIT the oldest goes. */
+  function pushPast(snapshot) {
+    past.push(snapshot);
+    if (past.length > HISTORY_LIMIT) past.shift();
+  }
+
   /** Records the scene before a change to `next`, unless nothing changes or the change joins the open group. */
   function remember(next, nextPreset, nextBase, group) {
     commitTurn(); // a change while the object turns: the turn so far is the step before it
     const same = nextPreset === preset && nextBase === base && Object.keys(diffState(state, next)).length === 0;
     if (same) return;
-    if (group === null || group !== openGroup) {
-      past.push({ state, preset, base });
-      if (past.length > HISTORY_LIMIT) past.shift();
-    }
+    if (group === null || group !== openGroup) pushPast({ state, preset, base });
     openGroup = group;
     future.length = 0;
   }
@@ -313,8 +319,7 @@ export function createApp(options) {
     openGroup = null;
     ({ state, preset, base } = snapshot);
     pending = { messages: [], due: true };
-    urlDue = true;
-    urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
+    urlLater();
     redraw();
     return true;
   }
@@ -413,8 +418,7 @@ export function createApp(options) {
       pending = { messages: decoded.messages, due: true };
       // A write of the previous state may be due, or may just have replaced the new link: the URL
       // follows the state just loaded.
-      urlDue = true;
-      urlTimer ??= setTimer(writeUrl, URL_INTERVAL);
+      urlLater();
       const drawn = redraw();
       playIfStep(preset);
       return drawn;

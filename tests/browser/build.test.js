@@ -2,45 +2,32 @@
 // serve it under /course/phong/ from a plain file server, and compare with the dev server's picture.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
-import { createServer } from 'node:http';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { build } from 'vite';
-import { compareWithReference, launchBrowser, openPage, screenshotCanvas } from './harness.js';
+import { compareWithReference, launchBrowser, openPage, screenshotCanvas, serveFolder } from './harness.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const PREFIX = '/course/phong/';
-const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
 
 let outDir;
-let server;
+/** @type {(() => Promise<void>)|undefined} */
+let stopServer;
 let browser;
 let origin;
 
 before(async () => {
   outDir = mkdtempSync(path.join(tmpdir(), 'phong-build-'));
   await build({ root: ROOT, logLevel: 'error', build: { outDir, emptyOutDir: true } });
-  server = createServer((request, response) => {
-    const { pathname } = new URL(request.url, 'http://localhost');
-    const relative = pathname.startsWith(PREFIX) ? pathname.slice(PREFIX.length) || 'index.html' : null;
-    const file = relative && path.resolve(outDir, relative);
-    if (!file || !file.startsWith(outDir)) return response.writeHead(404).end();
-    try {
-      response.writeHead(200, { 'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
-    } catch {
-      response.writeHead(404).end();
-    }
-  });
-  await new Promise((resolve) => { server.listen(0, '127.0.0.1', resolve); });
-  origin = `http://127.0.0.1:${server.address().port}`;
+  ({ origin, close: stopServer } = await serveFolder(outDir, PREFIX));
   browser = await launchBrowser();
 });
 
 after(async () => {
   await browser?.close();
-  await new Promise((resolve) => { if (server) server.close(resolve); else resolve(); });
+  await stopServer?.();
   if (outDir) rmSync(outDir, { recursive: true, force: true });
 });
 

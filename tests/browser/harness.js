@@ -1,6 +1,7 @@
 // Shared set-up for the browser tests: finds a Chromium, starts the page on a Vite dev server at a
 // free loopback port, and compares canvas screenshots with the committed reference images.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { createServer as createHttpServer } from 'node:http';
 import { createServer as createNetServer } from 'node:net';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -77,6 +78,34 @@ export async function freePort() {
 /** A headless Chromium with deterministic software WebGL. */
 export function launchBrowser() {
   return puppeteer.launch({ executablePath: findBrowser(), headless: true, args: LAUNCH_ARGS });
+}
+
+const CONTENT_TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
+
+/**
+ * A plain file server on a free loopback port for a built folder, as a course site that serves plain
+ * files would: `prefix` + a path inside `dir` (the prefix itself is index.html); anything else is 404.
+ * @param {string} dir
+ * @param {string} [prefix] the sub-path the site is served under, with both slashes
+ * @returns {Promise<{origin: string, close: () => Promise<void>}>}
+ */
+export async function serveFolder(dir, prefix = '/') {
+  const server = createHttpServer((request, response) => {
+    const { pathname } = new URL(request.url, 'http://localhost');
+    const relative = pathname.startsWith(prefix) ? pathname.slice(prefix.length) || 'index.html' : null;
+    const file = relative && path.resolve(dir, relative);
+    if (!file || !file.startsWith(dir)) return response.writeHead(404).end();
+    try {
+      response.writeHead(200, { 'content-type': CONTENT_TYPES[path.extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+    } catch {
+      response.writeHead(404).end();
+    }
+  });
+  await new Promise((resolve) => { server.listen(0, '127.0.0.1', resolve); });
+  return {
+    origin: `http://127.0.0.1:${/** @type {import('node:net').AddressInfo} */ (server.address()).port}`,
+    close: () => new Promise((resolve) => { server.close(() => resolve()); }),
+  };
 }
 
 /**

@@ -5,21 +5,20 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, statSync } from 'node:fs';
-import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { build } from 'vite';
-import { compareWithReference, launchBrowser, openPage, screenshotCanvas } from './harness.js';
+import { compareWithReference, launchBrowser, openPage, screenshotCanvas, serveFolder } from './harness.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const SINGLE = 'phong-lighting.html';
 /** Measured 599,666 bytes (KaTeX's 20 fonts as woff2 only, base64: 346 kB; JS 217 kB; CSS 35 kB); ~10% headroom. */
 const MAX_BYTES = 660_000;
-const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
 
 let outDir;
-let server;
+/** @type {(() => Promise<void>)|undefined} */
+let stopServer;
 let origin;
 let browser;
 
@@ -27,24 +26,13 @@ before(async () => {
   outDir = mkdtempSync(path.join(tmpdir(), 'phong-single-'));
   await build({ root: ROOT, logLevel: 'error', build: { outDir, emptyOutDir: true } });
   await build({ root: ROOT, configFile: path.join(ROOT, 'vite.single.config.js'), logLevel: 'error', build: { outDir } });
-  server = createServer((request, response) => {
-    const { pathname } = new URL(request.url, 'http://localhost');
-    const file = path.resolve(outDir, `.${pathname}`);
-    if (!file.startsWith(outDir)) return response.writeHead(404).end();
-    try {
-      response.writeHead(200, { 'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
-    } catch {
-      response.writeHead(404).end();
-    }
-  });
-  await new Promise((resolve) => { server.listen(0, '127.0.0.1', resolve); });
-  origin = `http://127.0.0.1:${server.address().port}`;
+  ({ origin, close: stopServer } = await serveFolder(outDir));
   browser = await launchBrowser();
 });
 
 after(async () => {
   await browser?.close();
-  await new Promise((resolve) => { if (server) server.close(resolve); else resolve(); });
+  await stopServer?.();
   if (outDir) rmSync(outDir, { recursive: true, force: true });
 });
 
