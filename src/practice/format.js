@@ -1,0 +1,38 @@
+// Numbers as a lecture writes them: 2, −1, 1/2, −√2/2, 1/3; anything else to 3 decimals. The exercises
+// are built from integer-friendly numbers, so what the page prints is exact.
+
+const MINUS = '\u2212';
+const EPSILON = 1e-9;
+
+/**
+ * @param {number} x
+ * @returns {string} e.g. '1/2', '−√2/2', '3', '0.125' (never '-0')
+ */
+export function exact(x) {
+  if (!Number.isFinite(x)) return String(x);
+  const sign = x < 0 ? MINUS : '';
+  const a = Math.abs(x);
+  if (a < EPSILON) return '0';
+  const fraction = (value, root) => {
+    for (let q = 1; q <= 16; q++) {
+      const p = Math.round(value * q);
+      if (p !== 0 && Math.abs(value - p / q) < EPSILON) {
+        const top = root ? `${p === 1 ? '' : p}√${root}` : String(p);
+        return q === 1 ? top : `${top}/${q}`;
+      }
+    }
+    return null;
+  };
+  const plain = fraction(a, 0) ?? fraction(a / Math.SQRT2, 2) ?? fraction(a / Math.sqrt(3), 3);
+  return sign + (plain ?? String(Number(a.toFixed(3))));
+}
+
+/**
+ * A number for a sentence: 3 decimals at most, the printed minus.
+ * @param {number} x
+ * @param {number} [digits]
+ */
+export function decimal(x, digits = 3) {
+  const text = String(Number(x.toFixed(digits)));
+  return text === '-0' ? '0' : text.replace('-', MINUS);
+}

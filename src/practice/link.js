@@ -1,0 +1,62 @@
+// The practice view's links: #practice opens it; #practice=<kind>&seed=<n> one exercise, so an
+// instructor can hand the same exercise to a class. Read like every other door: never throws, and a
+// bad kind or seed gives a message and a sane fallback (the first kind, a fresh seed).
+import { SEED_MAX } from './random.js';
+
+/**
+ * Whether a hash belongs to the practice view.
+ * @param {string} hash with or without '#'
+ */
+export function isPracticeHash(hash) {
+  return /^#?practice(?:[=&]|$)/.test(hash);
+}
+
+/**
+ * @param {string} hash a practice hash (isPracticeHash)
+ * @param {string[]} kinds the kinds' ids, the first being the fallback
+ * @returns {{kind: string, seed: number|null, messages: string[]}} seed null: draw a fresh one
+ */
+export function readPracticeHash(hash, kinds) {
+  const text = hash.replace(/^#/, '');
+  const messages = [];
+  /** @type {Map<string, string>} */
+  const params = new Map();
+  for (const part of text.split('&')) {
+    if (part === '') continue;
+    const at = part.indexOf('=');
+    let key = at < 0 ? part : part.slice(0, at);
+    let value = at < 0 ? '' : part.slice(at + 1);
+    try {
+      key = decodeURIComponent(key);
+      value = decodeURIComponent(value);
+    } catch {
+      messages.push('practice link: a parameter could not be read; ignored it');
+      continue;
+    }
+    if (key !== 'practice' && key !== 'seed') messages.push(`practice link: unknown parameter '${key.slice(0, 40)}' ignored`);
+    else if (params.has(key)) messages.push(`practice link: '${key}' is given twice; used the first`);
+    else params.set(key, value);
+  }
+  let kind = params.get('practice') ?? '';
+  if (kind === '') kind = kinds[0];
+  else if (!kinds.includes(kind)) {
+    messages.push(`practice link: no exercise kind "${kind.slice(0, 40)}"; opened '${kinds[0]}' (kinds: ${kinds.join(', ')})`);
+    kind = kinds[0];
+  }
+  let seed = null;
+  if (params.has('seed')) {
+    const typed = params.get('seed').trim();
+    if (/^\d{1,6}$/.test(typed) && Number(typed) >= 1 && Number(typed) <= SEED_MAX) seed = Number(typed);
+    else messages.push(`practice link: seed "${typed.slice(0, 40)}" is not a whole number from 1 to ${SEED_MAX}; drew a new exercise`);
+  }
+  return { kind, seed, messages };
+}
+
+/**
+ * @param {string} kind
+ * @param {number} seed
+ * @returns {string} with the '#'
+ */
+export function practiceHash(kind, seed) {
+  return `#practice=${kind}&seed=${seed}`;
+}
