@@ -13,7 +13,7 @@ const builder = new SceneBuilder();
  * @returns {import('../scene/scene.js').Scene}
  */
 export function pictureScene({ state, size, normals, output }) {
-  const view = { ...state.view, normalMatrix: normals === 'unsigned' ? 'correct' : normals, output, split: 'none' };
+  const view = { ...state.view, normalMatrix: normals === 'unsigned' ? 'correct' : normals, output, split: /** @type {const} */ ('none') };
   const scene = structuredClone(builder.build({ ...state, view }, [size, size]));
   if (normals === 'unsigned') {
     // N = sign(det M)·cof(M): dropping the sign turns a mirror's normals inward.
