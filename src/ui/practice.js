@@ -1,0 +1,231 @@
+// The Practice view: exercises drawn from the lecture, generated from a seed and checked by the page
+// (src/practice/: the kinds, the parser, the score). One kind at a time, as tabs; the exercise's
+// link (#practice=<kind>&seed=<n>) is in the address bar, so an instructor can hand one to a class.
+// Everything is local: the score stays in this browser's session storage.
+import { h, setHidden } from './dom.js';
+import { blockNode, createPictureQueue } from './practice-blocks.js';
+import { createAnswerForm } from './practice-forms.js';
+import { practiceHash, readPracticeHash } from '../practice/link.js';
+import { freshSeed } from '../practice/random.js';
+import { exerciseId, readScore, recordCheck, recordShown, scoreText, summary } from '../practice/score.js';
+
+/**
+ * @typedef {import('../practice/exercise.js').ExerciseKind} ExerciseKind
+ * @typedef {import('../practice/exercise.js').Exercise} Exercise
+ * @typedef {import('../practice/exercise.js').Answer} Answer
+ * @typedef {import('../practice/exercise.js').Verdict} Verdict
+ */
+
+const SCORE_KEY = 'phong-practice-score';
+
+/**
+ * @param {HTMLElement} root the view's (empty) element
+ * @param {object} options
+ * @param {ExerciseKind[]} options.kinds
+ * @param {(hash: string) => void} options.writeHash replaces the URL's hash (with the '#')
+ * @param {Pick<Storage, 'getItem'|'setItem'>|null} options.storage where the score is kept (sessionStorage)
+ * @param {() => string} options.link the address to copy
+ */
+export function createPractice(root, { kinds, writeHash, storage, link }) {
+  const ids = kinds.map((k) => k.id);
+  const pictures = createPictureQueue();
+  let score = readScore(safely(() => storage?.getItem(SCORE_KEY)) ?? null);
+  /** @type {ExerciseKind} */
+  let kind = kinds[0];
+  /** @type {Exercise|null} */
+  let exercise = null;
+  let hints = 0;
+  let finished = false;
+  /** @type {Verdict|null} */
+  let verdict = null;
+  /** @type {ReturnType<typeof createAnswerForm>|null} */
+  let form = null;
+
+  const tabs = kinds.map((k) => h('button', {
+    type: 'button', role: 'tab', id: `practice-tab-${k.id}`, 'aria-controls': 'practice-exercise',
+    onclick: () => { if (k !== kind) show(k.id, freshSeed()); },
+  }, k.title));
+  const tablist = h('div', { class: 'practice-kinds', role: 'tablist', 'aria-label': 'Kinds of exercise' }, ...tabs);
+  // Tabs as the ARIA pattern has them: one tab stop; the arrow keys, Home and End move between kinds.
+  tablist.addEventListener('keydown', (event) => {
+    const at = tabs.indexOf(/** @type {HTMLButtonElement} */ (event.target));
+    const to = { ArrowRight: at + 1, ArrowLeft: at - 1, Home: 0, End: tabs.length - 1 }[event.key];
+    if (at < 0 || to === undefined) return;
+    event.preventDefault();
+    const next = tabs[(to + tabs.length) % tabs.length];
+    next.focus();
+    next.click();
+    next.focus();
+  });
+  const messages = h('ul', { class: 'messages', role: 'status', 'aria-live': 'polite', hidden: true });
+  const panel = h('section', { id: 'practice-exercise', class: 'practice-exercise', role: 'tabpanel' });
+  const scoreLine = h('p', { class: 'practice-score', 'aria-live': 'polite' });
+  root.append(
+    h('div', { class: 'practice-head' },
+      h('h2', { id: 'practice-title' }, 'Practice'),
+      h('p', { class: 'hint' }, 'Exercises drawn from the lecture and checked by this page. Each has a link of its own: copy it to hand the same exercise to someone else. Your score stays in this browser.')),
+    tablist, messages, panel, scoreLine);
+
+  const saveScore = (next) => {
+    score = next;
+    safely(() => storage?.setItem(SCORE_KEY, JSON.stringify(score)));
+    scoreLine.textContent = scoreText(summary(score));
+  };
+  scoreLine.textContent = scoreText(summary(score));
+
+  /**
+   * Shows the exercise of kind `id` drawn from `seed`.
+   * @param {string} id
+   * @param {number} seed
+   * @param {string[]} [notes] what the link said that could not be used
+   */
+  function show(id, seed, notes = []) {
+    kind = kinds.find((k) => k.id === id) ?? kinds[0];
+    exercise = kind.generate(seed);
+    hints = 0;
+    finished = false;
+    verdict = null;
+    writeHash(practiceHash(kind.id, seed));
+    messages.replaceChildren(...notes.map((m) => h('li', {}, m)));
+    setHidden(messages, notes.length === 0);
+    tabs.forEach((tab, i) => {
+      const on = kinds[i] === kind;
+      tab.setAttribute('aria-selected', String(on));
+      tab.tabIndex = on ? 0 : -1;
+    });
+    panel.setAttribute('aria-labelledby', `practice-tab-${kind.id}`);
+    render();
+  }
+
+  const heading = () => /** @type {HTMLElement|null} */ (panel.querySelector('h3'));
+
+  function render() {
+    const current = /** @type {Exercise} */ (exercise);
+    const copied = h('span', { class: 'hint', 'aria-live': 'polite' });
+    form = createAnswerForm(current.form, { submit: answer, pictures, id: `practice-${current.kind}` });
+    const feedback = h('div', { class: 'practice-feedback', role: 'status', 'aria-live': 'polite' });
+    if (verdict) feedback.append(...verdictNodes(verdict));
+    const hintList = h('ol', { class: 'practice-hints', 'aria-label': 'Hints' }, ...current.hints.slice(0, hints).map((text) => h('li', {}, text)));
+    const solution = h('section', { class: 'practice-solution', 'aria-label': 'The answer, step by step', hidden: !finished },
+      h('h4', {}, 'The answer, step by step'),
+      ...(finished ? current.solution.map((block) => blockNode(block, pictures, form.marks())) : []));
+    panel.replaceChildren(
+      h('h3', { tabIndex: -1 }, current.title),
+      h('p', { class: 'practice-meta' }, `Practises: ${current.practises}. `,
+        h('span', { class: 'practice-seed' }, `Exercise ${current.seed}. `),
+        h('button', { type: 'button', onclick: () => show(kind.id, freshSeed()) }, 'New exercise'), ' ',
+        h('button', { type: 'button', onclick: () => copy(link(), copied) }, 'Copy link'), ' ', copied),
+      h('div', { class: 'practice-prompt' }, ...current.prompt.map((block) => blockNode(block, pictures))),
+      form.node,
+      h('p', { class: 'practice-buttons' },
+        h('button', {
+          type: 'button', class: 'practice-hint', disabled: hints >= current.hints.length,
+          onclick: () => showHint(),
+        }, hints >= current.hints.length ? 'No more hints' : `Hint (${current.hints.length - hints} left)`), ' ',
+        h('button', {
+          type: 'button', class: 'practice-show', disabled: finished,
+          onclick: () => showAnswer(),
+        }, 'Show the answer')),
+      feedback, hintList, solution);
+  }
+
+  /** The answer without a right answer first: the exercise counts as tried, not right. */
+  function showAnswer() {
+    finished = true;
+    saveScore(recordShown(score, exerciseId(exercise.kind, exercise.seed)));
+    render();
+    panel.querySelector('.practice-solution h4')?.setAttribute('tabindex', '-1');
+    /** @type {HTMLElement|null} */ (panel.querySelector('.practice-solution h4'))?.focus();
+  }
+
+  /** The next hint, read out: the focus goes to it (the list is not a live region, so it is not read twice). */
+  function showHint() {
+    hints += 1;
+    render();
+    const last = /** @type {HTMLElement|null} */ (panel.querySelector('.practice-hints li:last-child'));
+    if (!last) return;
+    last.tabIndex = -1;
+    last.focus();
+  }
+
+  /** @param {Answer} given */
+  function answer(given) {
+    const current = /** @type {Exercise} */ (exercise);
+    try {
+      verdict = kind.check(current, given);
+    } catch (error) {
+      // The kinds never throw (their tests say so); if one did, the student still gets words, not a stack.
+      verdict = { right: false, message: 'The page could not check this answer.', errors: [String(error?.message ?? error)] };
+    }
+    if (!verdict.errors?.length) saveScore(recordCheck(score, exerciseId(current.kind, current.seed), verdict.right));
+    if (verdict.right) finished = true;
+    // Keep what was typed: only the feedback and the solution change.
+    const focused = document.activeElement?.id;
+    const feedback = panel.querySelector('.practice-feedback');
+    feedback.replaceChildren(...verdictNodes(verdict));
+    const outcome = verdict.errors?.length ? 'unread' : verdict.right ? 'right' : 'wrong';
+    feedback.className = `practice-feedback ${outcome}`;
+    if (verdict.right) {
+      const solution = panel.querySelector('.practice-solution');
+      solution.replaceChildren(h('h4', {}, 'The answer, step by step'), ...current.solution.map((block) => blockNode(block, pictures, form.marks())));
+      setHidden(/** @type {HTMLElement} */ (solution), false);
+      /** @type {HTMLButtonElement} */ (panel.querySelector('.practice-show')).disabled = true;
+    }
+    if (focused) document.getElementById(focused)?.focus();
+  }
+
+  return {
+    /**
+     * Opens the view at a practice link.
+     * @param {string} hash
+     */
+    open(hash) {
+      const { kind: id, seed, messages: notes } = readPracticeHash(hash, ids);
+      setHidden(root, false);
+      if (exercise && seed !== null && id === exercise.kind && seed === exercise.seed && notes.length === 0) return;
+      show(id, seed ?? freshSeed(), notes);
+    },
+    close() { setHidden(root, true); },
+    /** Moves the focus to the exercise's title (after the reader followed the Practice link). */
+    focus() { heading()?.focus(); },
+    get on() { return !root.hidden; },
+    /** @returns {Exercise|null} */
+    exercise: () => (exercise ? structuredClone(exercise) : null),
+    /** Resolves once the exercise's pictures are drawn. */
+    drawn: () => pictures.idle(),
+    score: () => summary(score),
+  };
+}
+
+/** @param {Verdict} verdict */
+function verdictNodes(verdict) {
+  if (verdict.errors?.length) {
+    return [h('p', {}, h('strong', {}, 'Could not read the answer. '), verdict.message),
+      h('ul', {}, ...verdict.errors.map((e) => h('li', {}, e)))];
+  }
+  return [h('p', {}, h('strong', {}, verdict.right ? '✓ Right. ' : '✗ Not right. '), verdict.message,
+    verdict.right ? '' : ' Try again, ask for a hint, or show the answer.')];
+}
+
+/**
+ * @template T
+ * @param {() => T} read
+ * @returns {T|undefined} undefined where storage is refused (a sandboxed frame, private modes)
+ */
+function safely(read) {
+  try {
+    return read();
+  } catch {
+    return undefined;
+  }
+}
+
+/** @param {string} text @param {HTMLElement} status */
+async function copy(text, status) {
+  try {
+    await navigator.clipboard.writeText(text);
+    status.textContent = 'Link copied.';
+  } catch {
+    status.textContent = 'Copy the address from the address bar (the clipboard is not available here).';
+  }
+}
