@@ -23,10 +23,11 @@ const pastedCells = (text) => text.replace(/[[\]()]/g, ' ').split(/[\s;]+|,(?=\s
 
 /**
  * @param {Form} form
- * @param {{submit(answer: Answer): void, pictures: Pictures, id: string}} options id: a prefix for element ids
+ * @param {{submit(answer: Answer): void, pictures: Pictures, id: string, buttons?: Node[]}} options id: a prefix for
+ *   element ids; buttons: more buttons beside Check (Hint, Show the answer)
  * @returns {AnswerForm}
  */
-export function createAnswerForm(form, { submit, pictures, id }) {
+export function createAnswerForm(form, { submit, pictures, id, buttons = [] }) {
   const check = h('button', { type: 'submit', class: 'practice-check' }, 'Check');
   /** @type {() => Answer} */
   let read = () => ({ type: 'choice', id: '' });
@@ -126,6 +127,6 @@ export function createAnswerForm(form, { submit, pictures, id }) {
   }
 
   const node = h('form', { class: 'practice-form', 'aria-label': form.label, onsubmit: (event) => { event.preventDefault(); submit(read()); } },
-    h('p', { class: 'practice-form-label' }, form.label), ...body, h('p', { class: 'practice-buttons' }, check));
+    h('p', { class: 'practice-form-label' }, form.label), ...body, h('p', { class: 'practice-buttons' }, check, ...buttons));
   return { node, focus: () => first()?.focus(), marks: () => marks() };
 }

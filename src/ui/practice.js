@@ -36,8 +36,6 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
   let exercise = null;
   let hints = 0;
   let finished = false;
-  /** @type {Verdict|null} */
-  let verdict = null;
   /** @type {ReturnType<typeof createAnswerForm>|null} */
   let form = null;
 
@@ -84,7 +82,6 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
     exercise = kind.generate(seed);
     hints = 0;
     finished = false;
-    verdict = null;
     writeHash(practiceHash(kind.id, seed));
     messages.replaceChildren(...notes.map((m) => h('li', {}, m)));
     setHidden(messages, notes.length === 0);
@@ -98,17 +95,23 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
   }
 
   const heading = () => /** @type {HTMLElement|null} */ (panel.querySelector('h3'));
+  /** The parts of the exercise that change after it is drawn (what was typed is never redrawn). */
+  let parts = null;
+
+  const hintLabel = (current) => (hints >= current.hints.length ? 'No more hints' : `Hint (${current.hints.length - hints} left)`);
 
   function render() {
     const current = /** @type {Exercise} */ (exercise);
     const copied = h('span', { class: 'hint', 'aria-live': 'polite' });
-    form = createAnswerForm(current.form, { submit: answer, pictures, id: `practice-${current.kind}` });
-    const feedback = h('div', { class: 'practice-feedback', role: 'status', 'aria-live': 'polite' });
-    if (verdict) feedback.append(...verdictNodes(verdict));
-    const hintList = h('ol', { class: 'practice-hints', 'aria-label': 'Hints' }, ...current.hints.slice(0, hints).map((text) => h('li', {}, text)));
-    const solution = h('section', { class: 'practice-solution', 'aria-label': 'The answer, step by step', hidden: !finished },
-      h('h4', {}, 'The answer, step by step'),
-      ...(finished ? current.solution.map((block) => blockNode(block, pictures, form.marks())) : []));
+    const hintButton = h('button', { type: 'button', class: 'practice-hint', onclick: () => showHint() }, hintLabel(current));
+    const showButton = h('button', { type: 'button', class: 'practice-show', onclick: () => showAnswer() }, 'Show the answer');
+    form = createAnswerForm(current.form, { submit: answer, pictures, id: `practice-${current.kind}`, buttons: [hintButton, showButton] });
+    parts = {
+      hintButton, showButton,
+      feedback: h('div', { class: 'practice-feedback', role: 'status', 'aria-live': 'polite' }),
+      hintList: h('ol', { class: 'practice-hints', 'aria-label': 'Hints' }),
+      solution: h('section', { class: 'practice-solution', 'aria-label': 'The answer, step by step', hidden: true }),
+    };
     panel.replaceChildren(
       h('h3', { tabIndex: -1 }, current.title),
       h('p', { class: 'practice-meta' }, `Practises: ${current.practises}. `,
@@ -116,41 +119,44 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
         h('button', { type: 'button', onclick: () => show(kind.id, freshSeed()) }, 'New exercise'), ' ',
         h('button', { type: 'button', onclick: () => copy(link(), copied) }, 'Copy link'), ' ', copied),
       h('div', { class: 'practice-prompt' }, ...current.prompt.map((block) => blockNode(block, pictures))),
-      form.node,
-      h('p', { class: 'practice-buttons' },
-        h('button', {
-          type: 'button', class: 'practice-hint', disabled: hints >= current.hints.length,
-          onclick: () => showHint(),
-        }, hints >= current.hints.length ? 'No more hints' : `Hint (${current.hints.length - hints} left)`), ' ',
-        h('button', {
-          type: 'button', class: 'practice-show', disabled: finished,
-          onclick: () => showAnswer(),
-        }, 'Show the answer')),
-      feedback, hintList, solution);
+      form.node, parts.feedback, parts.hintList, parts.solution);
+  }
+
+  /** The solution under the exercise (with the reader's point on a picture, for the highlight). */
+  function finish() {
+    const current = /** @type {Exercise} */ (exercise);
+    finished = true;
+    parts.solution.replaceChildren(h('h4', { tabIndex: -1 }, 'The answer, step by step'),
+      ...current.solution.map((block) => blockNode(block, pictures, form.marks())));
+    setHidden(parts.solution, false);
+    parts.showButton.disabled = true;
   }
 
   /** The answer without a right answer first: the exercise counts as tried, not right. */
   function showAnswer() {
-    finished = true;
+    if (finished) return;
     saveScore(recordShown(score, exerciseId(exercise.kind, exercise.seed)));
-    render();
-    panel.querySelector('.practice-solution h4')?.setAttribute('tabindex', '-1');
-    /** @type {HTMLElement|null} */ (panel.querySelector('.practice-solution h4'))?.focus();
+    finish();
+    /** @type {HTMLElement} */ (parts.solution.firstChild).focus();
   }
 
   /** The next hint, read out: the focus goes to it (the list is not a live region, so it is not read twice). */
   function showHint() {
+    const current = /** @type {Exercise} */ (exercise);
+    if (hints >= current.hints.length) return;
     hints += 1;
-    render();
-    const last = /** @type {HTMLElement|null} */ (panel.querySelector('.practice-hints li:last-child'));
-    if (!last) return;
-    last.tabIndex = -1;
-    last.focus();
+    const item = h('li', { tabIndex: -1 }, current.hints[hints - 1]);
+    parts.hintList.append(item);
+    parts.hintButton.textContent = hintLabel(current);
+    parts.hintButton.disabled = hints >= current.hints.length;
+    item.focus();
   }
 
   /** @param {Answer} given */
   function answer(given) {
     const current = /** @type {Exercise} */ (exercise);
+    /** @type {Verdict} */
+    let verdict;
     try {
       verdict = kind.check(current, given);
     } catch (error) {
@@ -158,20 +164,11 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
       verdict = { right: false, message: 'The page could not check this answer.', errors: [String(error?.message ?? error)] };
     }
     if (!verdict.errors?.length) saveScore(recordCheck(score, exerciseId(current.kind, current.seed), verdict.right));
-    if (verdict.right) finished = true;
-    // Keep what was typed: only the feedback and the solution change.
-    const focused = document.activeElement?.id;
-    const feedback = panel.querySelector('.practice-feedback');
-    feedback.replaceChildren(...verdictNodes(verdict));
     const outcome = verdict.errors?.length ? 'unread' : verdict.right ? 'right' : 'wrong';
-    feedback.className = `practice-feedback ${outcome}`;
-    if (verdict.right) {
-      const solution = panel.querySelector('.practice-solution');
-      solution.replaceChildren(h('h4', {}, 'The answer, step by step'), ...current.solution.map((block) => blockNode(block, pictures, form.marks())));
-      setHidden(/** @type {HTMLElement} */ (solution), false);
-      /** @type {HTMLButtonElement} */ (panel.querySelector('.practice-show')).disabled = true;
-    }
-    if (focused) document.getElementById(focused)?.focus();
+    parts.feedback.className = `practice-feedback ${outcome}`;
+    parts.feedback.replaceChildren(...verdictNodes(verdict));
+    // The focus stays where it was (a cell, Check): the feedback is a live region and is read out.
+    if (verdict.right && !finished) finish();
   }
 
   return {
