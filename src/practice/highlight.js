@@ -1,0 +1,346 @@
+// Practice, "Predict the highlight": a sphere lit by one directional light, drawn without its specular
+// term, and the student clicks where the highlight will be. The true place is the maximum of ĥ·n̂ (so of
+// (ĥ·n̂)^s, for any s) over the visible sphere, found from the picture's own scene in eye coordinates with
+// v̂ = normalize(eye − p) at every point (perspective: v̂ is not the same everywhere), then projected to
+// the picture's pixels. The solution draws the same scene with the specular term on and marks the point.
+import { vec3 } from 'gl-matrix';
+import { createRandom } from './random.js';
+import { decimal } from './format.js';
+import { pictureScene } from './pictures.js';
+import { presetState } from '../scene/presets.js';
+import { validate } from '../scene/state.js';
+import { SPHERE_RADIUS } from '../scene/meshes.js';
+
+/**
+ * @typedef {import('./exercise.js').Exercise} Exercise
+ * @typedef {import('./exercise.js').Answer} Answer
+ * @typedef {import('./exercise.js').Verdict} Verdict
+ * @typedef {import('./exercise.js').PictureSpec} PictureSpec
+ * @typedef {import('../scene/scene.js').Scene} Scene
+ * @typedef {{x: number, y: number}} Pixel a point in the picture, in pixels from its top left (pixel
+ *   (i, j) has its centre at (i + 0.5, j + 0.5))
+ *
+ * What the checker needs.
+ * @typedef {object} HighlightKey
+ * @property {Pixel} max where ĥ·n̂ is largest
+ * @property {Pixel} diffuse where l̂·n̂ is largest: the brightest point of the prompt's picture
+ * @property {Array<Pixel & {kind: string}>} mirrors mirror images of max far enough from it to be a mistake
+ * @property {{x: number, y: number, r: number}} disc the sphere's outline in the picture
+ * @property {number} radius a click this close to max is right
+ */
+
+/** The picture's width and height in pixels. */
+const SIZE = 320;
+
+/**
+ * A click within 8% of the picture (25.6 px) of the true maximum is right: about a quarter of the
+ * sphere's radius on screen at the usual distance (≈100 px), the precision of a prediction made by
+ * reasoning (ĥ halfway between l̂ and v̂) rather than measured. Taking v̂ = +z everywhere (no
+ * perspective) lands 5–8 px from the true point, inside it; clicking the diffuse maximum, the brightest
+ * point of the picture, lands 8 px or more outside it (the generator keeps it so).
+ */
+export const HIGHLIGHT_RADIUS = 0.08 * SIZE;
+
+/** A mistake's point (the diffuse maximum, a mirror image) is at least this far beyond the radius. */
+const CLEARANCE = 6;
+
+const SHININESS = [16, 32, 64, 128];
+const DISTANCES = [3, 4, 5];
+const ATTEMPTS = 100;
+const { dot } = vec3;
+
+/** Directions toward the light with hand-friendly components (hundredths), in front of the sphere. */
+const DIRECTIONS = (() => {
+  const parts = [0, 28, 36, 48, 60, 64, 80, 96, 100];
+  const out = [];
+  for (const a of parts) for (const b of parts) for (const c of parts) {
+    if (a * a + b * b + c * c !== 10000 || c < 28 || c > 80) continue;
+    for (const sx of a ? [1, -1] : [1]) for (const sy of b ? [1, -1] : [1]) out.push([sx * a / 100, sy * b / 100, c / 100]);
+  }
+  return out;
+})();
+
+/** @param {number[]} a */
+const unit = (a) => {
+  const length = Math.hypot(a[0], a[1], a[2]);
+  return [a[0] / length, a[1] / length, a[2] / length];
+};
+
+/**
+ * The sphere in the picture's scene, in eye coordinates: its centre, radius and the light's l̂.
+ * @param {Scene} scene
+ */
+function sphereOf(scene) {
+  const mv = scene.objects[0].modelView;
+  const light = scene.lights[0].positionEye;
+  return {
+    centre: [mv[12], mv[13], mv[14]],
+    radius: SPHERE_RADIUS * Math.hypot(mv[0], mv[1], mv[2]), // a uniform scale: every column has this length
+    l: unit([light[0], light[1], light[2]]),
+  };
+}
+
+/**
+ * A point of the sphere in eye coordinates to the picture's pixels: P, the perspective divide, and the
+ * viewport, with y from the top.
+ * @param {Scene} scene
+ * @param {number[]} p
+ * @returns {Pixel}
+ */
+function toPixel(scene, p) {
+  const m = scene.projection;
+  const x = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
+  const y = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
+  const w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+  const [width, height] = scene.viewport;
+  return { x: (x / w + 1) / 2 * width, y: (1 - y / w) / 2 * height };
+}
+
+/**
+ * The maximum of ĥ·n̂ over the visible sphere, v̂ = normalize(−p) (the eye at the origin): a grid over
+ * the sphere seen from the eye (n̂ = normalize(â + x·x̂ + y·ŷ), â toward the eye), then a pattern search
+ * that halves its step down to 1e-10.
+ * @param {Scene} scene
+ * @returns {{p: number[], n: number[], h: number[], v: number[], value: number}}
+ */
+export function highlightMaximum(scene) {
+  const { centre, radius, l } = sphereOf(scene);
+  const toEye = unit(centre.map((x) => -x));
+  // Two directions across â: x̂ and ŷ of the eye made perpendicular to â.
+  const across = (axis) => unit(axis.map((x, i) => x - dot(axis, toEye) * toEye[i]));
+  const e1 = across(Math.abs(toEye[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]);
+  const e2 = vec3.cross([0, 0, 0], toEye, e1);
+  const at = (x, y) => {
+    const n = unit([0, 1, 2].map((i) => toEye[i] + x * e1[i] + y * e2[i]));
+    const p = n.map((c, i) => centre[i] + radius * c);
+    const v = unit(p.map((c) => -c));
+    const h = unit(l.map((c, i) => c + v[i]));
+    // Only the side facing the eye: (eye − p)·n̂ > 0.
+    return { p, n, h, v, value: dot(v, n) > 0 ? dot(h, n) : -2 };
+  };
+  let best = { x: 0, y: 0, ...at(0, 0) };
+  const limit = Math.sqrt(dot(centre, centre) / (radius * radius) - 1); // tan of the limb's angle from â
+  for (let x = -limit; x <= limit; x += limit / 40) {
+    for (let y = -limit; y <= limit; y += limit / 40) {
+      const point = at(x, y);
+      if (point.value > best.value) best = { x, y, ...point };
+    }
+  }
+  for (let step = limit / 40; step > 1e-10;) {
+    let moved = false;
+    for (const [dx, dy] of [[1, 0], [-1, 0], [0, 1], [0, -1]]) {
+      const point = at(best.x + dx * step, best.y + dy * step);
+      if (point.value > best.value) {
+        best = { x: best.x + dx * step, y: best.y + dy * step, ...point };
+        moved = true;
+      }
+    }
+    if (!moved) step /= 2;
+  }
+  const { p, n, h, v, value } = best;
+  return { p, n, h, v, value };
+}
+
+/**
+ * The sphere's outline: the sphere is centred on the view axis (the camera looks at it), so it is a
+ * circle about the projected centre, of radius P₁₁·tan(asin(r/d))·height/2.
+ * @param {Scene} scene
+ */
+function discOf(scene) {
+  const { centre, radius } = sphereOf(scene);
+  const d = Math.hypot(centre[0], centre[1], centre[2]);
+  const middle = toPixel(scene, centre);
+  return { x: middle.x, y: middle.y, r: scene.projection[5] * (radius / Math.sqrt(d * d - radius * radius)) * scene.viewport[1] / 2 };
+}
+
+const distance = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
+
+/**
+ * The picture of a draw: the lecture's sphere lit by one directional light toward l (world = eye
+ * directions, the camera not turned), with the specular term on or off.
+ * @param {number[]} l
+ * @param {number} shininess
+ * @param {number} cameraDistance
+ * @param {boolean} specular
+ * @returns {PictureSpec|null} null if validate() changed anything (never, for the drawn numbers)
+ */
+function pictureOf(l, shininess, cameraDistance, specular) {
+  const { state, messages } = validate({
+    mesh: { kind: 'sphere' },
+    camera: { yaw: 0, pitch: 0, distance: cameraDistance },
+    lights: [{ enabled: true, type: 'directional', position: l }],
+    material: { shininess },
+    terms: { ambient: true, diffuse: true, specular },
+  }, presetState('lecture'));
+  if (messages.length > 0) return null;
+  return { state, size: SIZE, normals: 'correct', output: 'shaded' };
+}
+
+/**
+ * Where the light is, in words (eye coordinates: +x right, +y up, +z toward the viewer).
+ * @param {number[]} l
+ */
+function whereIs(l) {
+  const sides = [];
+  if (l[1] > 0.15) sides.push('above');
+  if (l[1] < -0.15) sides.push('below');
+  if (l[0] > 0.15) sides.push('to the right of');
+  if (l[0] < -0.15) sides.push('to the left of');
+  return `${sides.join(' and ')} the sphere and in front of it, on the viewer's side`;
+}
+
+/**
+ * Which way `to` lies from `from` on the picture, in words.
+ * @param {Pixel} from
+ * @param {Pixel} to
+ */
+function whichWay(from, to) {
+  const dx = to.x - from.x, dy = to.y - from.y;
+  const words = [];
+  if (Math.abs(dy) > 0.4 * Math.abs(dx)) words.push(dy < 0 ? 'up' : 'down');
+  if (Math.abs(dx) > 0.4 * Math.abs(dy)) words.push(dx > 0 ? 'to the right' : 'to the left');
+  return words.join(' and ');
+}
+
+const px = (x) => String(Math.round(x));
+const text = (t) => ({ type: /** @type {const} */ ('text'), text: t });
+const vectorText = (v) => `(${v.map((x) => decimal(x, 3)).join(', ')})`;
+
+/**
+ * The exercise for one draw, or null if it is not well posed: the maximum must be well inside the
+ * disc, and the diffuse maximum well outside the radius.
+ * @param {number} seed
+ * @param {number[]} l the direction toward the light, eye (= world) coordinates
+ * @param {number} shininess
+ * @param {number} cameraDistance
+ * @returns {Exercise|null}
+ */
+function exerciseOf(seed, l, shininess, cameraDistance) {
+  const picture = pictureOf(l, shininess, cameraDistance, false);
+  const lit = pictureOf(l, shininess, cameraDistance, true);
+  if (!picture || !lit) return null;
+  const scene = pictureScene(picture);
+  const top = highlightMaximum(scene);
+  const max = toPixel(scene, top.p);
+  const { centre, radius, l: lEye } = sphereOf(scene);
+  const diffusePoint = lEye.map((x, i) => centre[i] + radius * x);
+  // n̂ = l̂ must be on the visible side for the point facing the light to be the diffuse maximum.
+  if (dot(unit(diffusePoint.map((x) => -x)), lEye) <= 0.05) return null;
+  const diffuse = toPixel(scene, diffusePoint);
+  const disc = discOf(scene);
+  if (distance(max, disc) > 0.8 * disc.r || distance(max, diffuse) < HIGHLIGHT_RADIUS + CLEARANCE) return null;
+  const mirrors = [
+    { kind: 'mirrored through the disc\'s centre', x: 2 * disc.x - max.x, y: 2 * disc.y - max.y },
+    { kind: 'left and right swapped', x: 2 * disc.x - max.x, y: max.y },
+    { kind: 'up and down swapped', x: max.x, y: 2 * disc.y - max.y },
+  ].filter((m) => distance(m, max) >= HIGHLIGHT_RADIUS + CLEARANCE && distance(m, diffuse) >= HIGHLIGHT_RADIUS + CLEARANCE);
+
+  const where = whereIs(l);
+  const hOrtho = unit([lEye[0], lEye[1], lEye[2] + 1]);
+  return {
+    kind: 'highlight',
+    seed,
+    title: 'Predict the highlight',
+    practises: 'Specular Reflections: the shininess exponent and the half-angle vector ĥ',
+    prompt: [
+      text(`A sphere of radius 1 is lit by one directional light, ${where}: l̂ = ${vectorText(lEye)} in eye coordinates, the direction toward the light. The viewer is at the camera: in eye coordinates the eye is at the origin looking down −z, and the sphere's centre is at (0, 0, −${decimal(cameraDistance)}). The material's shininess is s = ${shininess}.`),
+      text('The picture shows only I_a + I_d, the ambient and diffuse terms: the specular term is switched off. Click where the highlight I_s = max(ĥ·n̂, 0)^s·l_s·m_s will be brightest.'),
+    ],
+    form: { type: 'point', label: 'Click the highlight\'s brightest point', picture },
+    hints: [
+      'The highlight is brightest where ĥ·n̂ is largest, ĥ = normalize(l̂ + v̂): where n̂ points along ĥ. The shininess s only makes the highlight smaller or larger; it does not move it.',
+      'ĥ lies halfway between l̂ (toward the light) and v̂ (toward the eye). The brightest point of this picture is where n̂ = l̂; the centre of the disc is where n̂ points at the eye. The highlight lies between the two — not on the brightest point.',
+      `Near the sphere v̂ ≈ (0, 0, 1), so ĥ ≈ normalize(l̂ + (0, 0, 1)) = ${vectorText(hOrtho)}: the highlight is where n̂ = ĥ, ${whichWay(disc, max)} of the disc's centre, about ${decimal(distance(max, disc) / disc.r, 1)} of the way from the centre to the edge.`,
+    ],
+    solution: [
+      {
+        type: 'picture',
+        label: 'The same sphere with the specular term on',
+        picture: { ...lit, marks: [{ x: max.x, y: max.y, label: 'maximum of (ĥ·n̂)^s' }] },
+      },
+      text(`At the maximum, p_eye = ${vectorText(top.p)}, n̂ = ${vectorText(top.n)} and v̂ = normalize(−p_eye) = ${vectorText(top.v)}, so ĥ = normalize(l̂ + v̂) = ${vectorText(top.h)} and ĥ·n̂ = ${decimal(top.value, 6)}: n̂ = ĥ there: the point where the sphere mirrors the light into the eye, and everywhere else ĥ·n̂ < 1. (v̂ = normalize(−p_eye) changes across the sphere, and ĥ with it.) It is at (${px(max.x)}, ${px(max.y)}) in the picture, pixels from the top left.`),
+      text(`The diffuse term is largest where n̂ = l̂, at (${px(diffuse.x)}, ${px(diffuse.y)}): ${px(distance(max, diffuse))} px from the highlight. The highlight lies between it and the disc's centre (${px(disc.x)}, ${px(disc.y)}), where n̂ faces the eye, because ĥ lies halfway between l̂ and v̂.`),
+    ],
+    key: /** @type {HighlightKey} */ ({ max, diffuse, mirrors, disc, radius: HIGHLIGHT_RADIUS }),
+  };
+}
+
+/**
+ * @param {number} seed
+ * @returns {Exercise}
+ */
+function generate(seed) {
+  const random = createRandom(seed);
+  for (let attempt = 0; attempt < ATTEMPTS; attempt++) {
+    const exercise = exerciseOf(seed, random.pick(DIRECTIONS), random.pick(SHININESS), random.pick(DISTANCES));
+    if (exercise) return exercise;
+  }
+  return highlightFallback(seed);
+}
+
+/**
+ * The fixed exercise generate() falls back on (exported for the tests): the light up and to the right.
+ * @param {number} seed
+ * @returns {Exercise}
+ */
+export function highlightFallback(seed) {
+  const exercise = exerciseOf(seed, [0.6, 0.48, 0.64], 64, 4);
+  if (!exercise) throw new Error('highlight: the fallback draw is not well posed');
+  return exercise;
+}
+
+/**
+ * @param {Exercise} exercise
+ * @param {Answer} answer
+ * @returns {Verdict}
+ */
+function check(exercise, answer) {
+  try {
+    return checkPoint(exercise.key, answer);
+  } catch {
+    // Never reached with an exercise from generate(); a damaged one gets a message, not an exception.
+    return { right: false, message: 'This click could not be checked.', errors: ['The exercise could not be read: open it again.'] };
+  }
+}
+
+/**
+ * @param {HighlightKey} key
+ * @param {any} answer
+ * @returns {Verdict}
+ */
+function checkPoint(key, answer) {
+  if (answer === null || typeof answer !== 'object' || answer.type !== 'point') {
+    const error = 'Click a point in the picture.';
+    return { right: false, message: error, errors: [error] };
+  }
+  const errors = ['x', 'y'].filter((c) => typeof answer[c] !== 'number' || !Number.isFinite(answer[c]))
+    .map((c) => `The click's ${c} is not a number of pixels (${answer[c] === undefined ? 'missing' : String(answer[c]).slice(0, 24)}): click a point in the picture.`);
+  if (errors.length > 0) return { right: false, message: errors[0], errors };
+  const click = { x: answer.x, y: answer.y };
+  const { max, diffuse, mirrors, disc, radius } = key;
+  const away = distance(click, max);
+  const within = `within ${decimal(radius, 1)} px, 8% of the picture`;
+  if (distance(click, disc) > disc.r + 1) {
+    return { right: false, message: `That click is off the sphere: the highlight is on the sphere's surface, where ĥ·n̂ is largest. Your click is ${px(away)} px from it; click on the sphere.` };
+  }
+  if (away <= radius) {
+    return { right: true, message: `Right: your click is ${px(away)} px from the maximum of (ĥ·n̂)^s at (${px(max.x)}, ${px(max.y)}) (${within}).` };
+  }
+  const far = `Your click is ${px(away)} px from the maximum of (ĥ·n̂)^s (it must be ${within}).`;
+  if (distance(click, diffuse) <= radius) {
+    return { right: false, message: `${far} That is the diffuse maximum, where n̂ faces the light and l̂·n̂ is largest: the brightest point of the picture. The highlight is where n̂ faces ĥ = normalize(l̂ + v̂), halfway between the light and the eye: between the brightest point and the centre of the disc.` };
+  }
+  const mirror = mirrors.find((m) => distance(click, m) <= radius);
+  if (mirror) {
+    return { right: false, message: `${far} That is the highlight's mirror image (${mirror.kind}): the highlight is on the side of the sphere toward the light, the same side as the brightest point of the picture.` };
+  }
+  return { right: false, message: `${far} The maximum is ${whichWay(click, max)} of your click. ĥ = normalize(l̂ + v̂) lies halfway between the light and the eye, so the highlight is between the brightest point of the picture (n̂ = l̂) and the disc's centre (n̂ toward the eye).` };
+}
+
+/** @type {import('./exercise.js').ExerciseKind} */
+export const highlightKind = {
+  id: 'highlight',
+  title: 'Predict the highlight',
+  generate,
+  check,
+};
