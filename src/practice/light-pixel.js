@@ -322,7 +322,7 @@ export const LIGHT_PIXEL_MISTAKES = Object.freeze([...MISTAKES.map((m) => m.id),
 
 /**
  * I and the common mistakes that apply, or null if the draw is not well posed: a mistake that applies
- * must be more than MARGIN from I in some channel, no channel's sum may sit just above 1 (where the
+ * must be more than MARGIN from I in some channel (so no channel's sum sits just above 1, where the
  * clamp would be invisible), and each front light's highlight must be worth computing.
  * @param {Draw} draw
  * @returns {{key: LightPixelKey, sum: number[]}|null}
@@ -333,7 +333,6 @@ function keyOf(draw) {
   const rgb = shade([0, 0, 0], p, draw.n, inputs);
   const factors = factorsOf(draw);
   const sum = computeWith(draw, { noClamp: true });
-  if (sum.some((x) => x > 1 && x <= 1 + MARGIN)) return null;
   if (factors.some((k) => k.blinn.ln > 0 && k.blinn.specular < 0.05)) return null;
   const mistakes = [];
   for (const mistake of MISTAKES) {

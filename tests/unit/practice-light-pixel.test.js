@@ -85,7 +85,7 @@ const COMMON_MISTAKES = [
   { id: 's-as-factor', says: /s as a factor/, applies: () => true },
   { id: 'no-clamp', says: /before the final clamp/, applies: (x) => byHand(x, 'no-clamp').some((c) => c > 1), why: 'no channel sums above 1' },
   { id: 'phong-r', says: /reflection vector r̂/, applies: () => true },
-  { id: 'wrong-scale', says: /did you mean 0–255\?/, applies: () => true },
+  { id: 'wrong-scale', says: /right numbers on the 0–255 scale.*did you mean 0–255\?/, applies: () => true },
 ];
 
 const rgb = (values, scale = 1) => ({ type: 'rgb', channels: values.map((x) => (scale === 1 ? x.toFixed(2) : String(Math.round(255 * x)))), scale });
@@ -237,6 +237,6 @@ test('light a pixel: malformed channels get errors that name the channel, never 
 test('light a pixel: numbers above 1 on the 0–1 scale ask "did you mean 0–255?", and 0–1 numbers on 0–255 the reverse', () => {
   const exercise = lightPixelKind.generate(21);
   const right = byHand(inputsOf(exercise));
-  assert.match(lightPixelKind.check(exercise, { type: 'rgb', channels: right.map((c) => String(Math.round(255 * c))), scale: 1 }).message, /did you mean 0–255\?/);
-  assert.match(lightPixelKind.check(exercise, { ...rgb(right), scale: 255 }).message, /did you mean 0–1\?/);
+  assert.match(lightPixelKind.check(exercise, { type: 'rgb', channels: right.map((c) => String(Math.round(255 * c))), scale: 1 }).message, /right numbers on the 0–255 scale.*did you mean 0–255\?/);
+  assert.match(lightPixelKind.check(exercise, { ...rgb(right), scale: 255 }).message, /right numbers on the 0–1 scale.*did you mean 0–1\?/);
 });
