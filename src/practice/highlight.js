@@ -54,7 +54,7 @@ const DIRECTIONS = (() => {
   const parts = [0, 28, 36, 48, 60, 64, 80, 96, 100];
   const out = [];
   for (const a of parts) for (const b of parts) for (const c of parts) {
-    if (a * a + b * b + c * c !== 10000 || c < 28 || c > 80) continue;
+    if (a * a + b * b + c * c !== 10000 || c < 36 || c > 80) continue;
     for (const sx of a ? [1, -1] : [1]) for (const sy of b ? [1, -1] : [1]) out.push([sx * a / 100, sy * b / 100, c / 100]);
   }
   return out;
