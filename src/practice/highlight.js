@@ -39,7 +39,7 @@ const SIZE = 320;
  * perspective) lands 5–8 px from the true point, inside it; clicking the diffuse maximum, the brightest
  * point of the picture, lands 8 px or more outside it (the generator keeps it so).
  */
-export const HIGHLIGHT_RADIUS = 0.08 * SIZE;
+const HIGHLIGHT_RADIUS = 0.08 * SIZE;
 
 /** A mistake's point (the diffuse maximum, a mirror image) is at least this far beyond the radius. */
 const CLEARANCE = 6;
@@ -103,7 +103,7 @@ function toPixel(scene, p) {
  * @param {Scene} scene
  * @returns {{p: number[], n: number[], h: number[], v: number[], value: number}}
  */
-export function highlightMaximum(scene) {
+function highlightMaximum(scene) {
   const { centre, radius, l } = sphereOf(scene);
   const toEye = unit(centre.map((x) => -x));
   // Two directions across â: x̂ and ŷ of the eye made perpendicular to â.

@@ -42,9 +42,10 @@ import { decimal } from './format.js';
 /**
  * How far a typed channel may be from I: a channel rounded to 2 decimals is off by 0.005 at most (a
  * whole number on 0–255 by 0.5), and hand arithmetic with intermediates rounded to 2–3 decimals adds
- * about as much again; 2.5 on 0–255 is the same 0.01 (2.55) kept below the next whole number's reach.
+ * about as much again. 2.5 on 0–255 is the same allowance (0.01·255 = 2.55) on a half, so that a
+ * whole number three away from 255·I is out.
  */
-export const TOLERANCE = Object.freeze({ 1: 0.01, 255: 2.5 });
+const TOLERANCE = Object.freeze({ 1: 0.01, 255: 2.5 });
 
 /**
  * A common mistake's answer is at least this far from I (0–1) in some channel, twice the tolerance:
@@ -316,9 +317,6 @@ const MISTAKES = [
     message: (_d, f) => `That uses the reflection vector r̂ = 2(n̂·l̂)n̂ − l̂ and (r̂·v̂)^s, the Phong model (r̂₁·v̂ = ${decimal(f[0].phong.specularDot, 4)}). This page's equation is Blinn-Phong: the half-angle vector ĥ = normalize(l̂ + v̂) and (ĥ·n̂)^s (ĥ₁·n̂ = ${decimal(f[0].blinn.specularDot, 4)}).`,
   },
 ];
-
-/** The ids of the common mistakes the checker recognises, besides the 0–255 scale typed as 0–1 ('wrong-scale'). */
-export const LIGHT_PIXEL_MISTAKES = Object.freeze([...MISTAKES.map((m) => m.id), 'wrong-scale']);
 
 /**
  * I and the common mistakes that apply, or null if the draw is not well posed: a mistake that applies
