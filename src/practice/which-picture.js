@@ -1,0 +1,399 @@
+// Practice, "Which picture is right?": one scene drawn two or three ways — its normals transformed by
+// N = (M⁻¹)ᵀ, by M itself, not at all, or (for a mirror) by N without the sign of det M — and the student
+// picks the one lit correctly. The generator draws the pictures with the float64 reference renderer, as
+// the page does, and draws the scene again when two of them look alike: the right one must be the only
+// right one, and visibly so.
+import { mat3 } from 'gl-matrix';
+import { createRandom } from './random.js';
+import { decimal, exact } from './format.js';
+import { pictureScene, renderPicture } from './pictures.js';
+import { presetState } from '../scene/presets.js';
+import { validate } from '../scene/state.js';
+
+/**
+ * @typedef {import('./exercise.js').Exercise} Exercise
+ * @typedef {import('./exercise.js').Answer} Answer
+ * @typedef {import('./exercise.js').Verdict} Verdict
+ * @typedef {import('./exercise.js').Block} Block
+ * @typedef {import('./exercise.js').PictureSpec} PictureSpec
+ * @typedef {PictureSpec['normals']} Normals
+ * @typedef {import('../scene/state.js').State} State
+ * @typedef {[number, number, number]} Vec3
+ *
+ * One drawn scene, before it is checked.
+ * @typedef {object} Draw
+ * @property {'stretch'|'turn'|'mirror'} point what the scene shows: a non-uniform scale, a turn, a mirror
+ * @property {string} mesh
+ * @property {Vec3} scale
+ * @property {Vec3} rotate
+ * @property {Vec3} light the direction toward the directional light (world = eye: the camera does not turn)
+ * @property {number} distance the camera's
+ * @property {Normals[]} wrong the wrong pictures' normals, one or two
+ */
+
+/** The picture's width and height: big enough to see a highlight, small enough for three side by side. */
+export const PICTURE_SIZE = 160;
+
+/**
+ * Two pictures are visibly different when at least this share of the object's pixels differ by more
+ * than this many levels (of 255) in some channel. The generator asks for GENERATOR_SHARE, a little
+ * more, so that no last-digit difference between JavaScript engines can bring a pair below the line.
+ */
+const VISIBLE = Object.freeze({ levels: 32, share: 0.1 });
+const GENERATOR_SHARE = 0.12;
+
+/** The object covers at least this share of the picture, and never its border (it is seen whole). */
+const MIN_COVERAGE = 0.12;
+
+const LABELS = ['A', 'B', 'C'];
+const MAX_ATTEMPTS = 12;
+
+const PRACTISES = 'Transforming Normals; Introducing the Normal Matrix, N; Why, oh why?';
+
+/** A draw that is well posed (the tests check it): the lecture's stretched sphere, lit from the upper left. */
+const FALLBACK = /** @type {Draw} */ ({
+  point: 'stretch', mesh: 'sphere', scale: [1.5, 0.6, 1], rotate: [0, 0, 30],
+  light: [-2, 1, 2], distance: 4, wrong: ['naive', 'object'],
+});
+
+const MESH_NAMES = { sphere: 'sphere', torus: 'torus', teapot: 'teapot', 'letter-f': 'letter F' };
+
+/**
+ * One scene, drawn from the random stream. The camera's distance is chosen for each mesh and scale
+ * so that the object fills a good part of the picture and stays whole at any of the turns drawn.
+ * @param {import('./random.js').Random} random
+ * @returns {Draw}
+ */
+function drawScene(random) {
+  const point = random.pick(/** @type {const} */ (['stretch', 'stretch', 'turn', 'mirror']));
+  // From a side and in front: the lit side is in sight, and off the line of sight, so it is clear where it is.
+  const light = /** @type {Vec3} */ ([random.sign() * random.int(1, 2), random.pick([-1, 0, 1, 1, 2]), random.pick([2, 2, 3])]);
+  const three = random.next() < 0.7;
+  if (point === 'stretch') {
+    const mesh = random.pick(['sphere', 'sphere', 'torus', 'teapot']);
+    // One axis of the picture stretched, the other squashed: M and N lean the normals apart the most.
+    const long = random.pick([1.5, 1.6]), short = random.pick([0.5, 0.6, 0.7]);
+    // The teapot, wide and low, is always stretched upright: stretched sideways it would leave the picture.
+    const scale = /** @type {Vec3} */ (mesh !== 'teapot' && random.next() < 0.5 ? [long, short, 1] : [short, long, 1]);
+    // Never 45° about z: the sphere's seam would lie on a diagonal of pixel centres and show as a crack.
+    const turn = random.sign() * random.pick([20, 30, 40]);
+    const rotate = /** @type {Vec3} */ ([random.pick([0, -20, 20, -30]), random.pick([0, -20, 20]), turn]);
+    if (mesh === 'torus') rotate[0] = random.pick([-50, -40, 40]); // seen from above or below, not flat on
+    return { point, mesh, scale, rotate, light, distance: mesh === 'teapot' ? 3 : 4, wrong: three ? ['naive', 'object'] : ['naive'] };
+  }
+  if (point === 'turn') {
+    const mesh = random.pick(['torus', 'teapot', 'sphere']);
+    // A big turn, so that normals left in object space point far from where they should; the teapot
+    // turns about its upright axis and the torus never shows its edge, so each is easy to recognise.
+    /** @type {Vec3} */ let rotate;
+    if (mesh === 'teapot') rotate = [random.pick([-20, 0, 20]), random.sign() * random.pick([50, 70, 90]), 0];
+    else if (mesh === 'torus') rotate = [random.sign() * random.pick([40, 50]), random.sign() * random.pick([0, 20, 30]), random.pick([0, 30, -30])];
+    else rotate = [random.sign() * random.pick([30, 50]), random.sign() * random.pick([30, 50]), random.pick([0, 20, -20])];
+    // A sphere is always stretched too (turned alone it would look the same); the others sometimes.
+    const stretched = mesh === 'sphere' || random.next() < 0.5;
+    const stretches = mesh === 'teapot' ? [[0.7, 1.5, 1], [1, 1.5, 0.6]] : [[1.5, 0.7, 1], [0.7, 1.5, 1], [1.4, 1, 0.6]];
+    const scale = /** @type {Vec3} */ (stretched ? random.pick(stretches) : [1, 1, 1]);
+    const distance = mesh === 'teapot' ? 3 : mesh === 'sphere' || stretched ? 4 : 3.5;
+    return { point, mesh, scale, rotate, light, distance, wrong: three && stretched ? ['object', 'naive'] : ['object'] };
+  }
+  const mesh = random.pick(['letter-f', 'letter-f', 'teapot']);
+  // A mirror in x (the letter reads backwards) or in y (upside down), seen a little from the side. A
+  // mirror alone is a similarity, N = M: M is no wrong answer here, object-space normals are.
+  const scale = /** @type {Vec3} */ (random.next() < 0.6 ? [-1, 1, 1] : [1, -1, 1]);
+  const rotate = /** @type {Vec3} */ ([random.pick([-25, -15, 15]), random.sign() * random.pick([20, 30, 40]), 0]);
+  return { point, mesh, scale, rotate, light, distance: 3, wrong: three ? ['unsigned', 'object'] : ['unsigned'] };
+}
+
+/**
+ * The draw's state: the lecture's scene with this mesh, transform, camera and light.
+ * @param {Draw} draw
+ * @returns {State}
+ */
+function stateOf(draw) {
+  const patch = {
+    mesh: { kind: draw.mesh, segments: 48 },
+    transform: { scale: draw.scale, rotate: draw.rotate },
+    camera: { distance: draw.distance },
+    lights: [{ type: 'directional', position: draw.light }],
+  };
+  return /** @type {State} */ (validate(patch, presetState('lecture')).state);
+}
+
+/**
+ * @param {State} state
+ * @param {Normals} normals
+ * @param {'shaded'|'normal-error'} [output]
+ * @returns {PictureSpec}
+ */
+const spec = (state, normals, output = 'shaded') => ({ state, size: PICTURE_SIZE, normals, output });
+
+/**
+ * The share of the object's pixels where two pictures of the same scene differ by more than
+ * VISIBLE.levels in some channel.
+ * @param {import('../reference/rasterizer.js').ReferenceImage} a
+ * @param {import('../reference/rasterizer.js').ReferenceImage} b
+ */
+function differingShare(a, b) {
+  let object = 0, differ = 0;
+  for (let i = 0; i < a.coverage.length; i++) {
+    if (!a.coverage[i] && !b.coverage[i]) continue;
+    object++;
+    for (let c = 0; c < 3; c++) {
+      if (Math.abs(a.rgba[4 * i + c] - b.rgba[4 * i + c]) > VISIBLE.levels) { differ++; break; }
+    }
+  }
+  return object ? differ / object : 0;
+}
+
+/**
+ * Whether the draw makes a good exercise: its matrices are finite, the object is whole and big enough,
+ * and every two of its pictures are visibly different.
+ * @param {State} state
+ * @param {Normals[]} normals the pictures', the right one first
+ */
+function wellPosed(state, normals) {
+  const scene = pictureScene(spec(state, 'correct'));
+  const numbers = scene.objects.flatMap((o) => [...o.modelView, ...o.normalMatrix, ...o.naiveNormalMatrix]);
+  if (!numbers.every(Number.isFinite)) return false;
+  const images = normals.map((n) => renderPicture(spec(state, n)));
+  const { coverage, width, height } = images[0];
+  const at = (x, y) => coverage[y * width + x];
+  // A crack between two triangles (the sphere's seam along a line of pixel centres) is not the scene.
+  // The sphere is convex: it covers one run of pixels in each row and column, so a pixel left out
+  // between two covered ones is a crack. (The other meshes have notches in their outlines, and the
+  // teapot its own gaps, at the lid.)
+  const convex = state.mesh.kind === 'sphere';
+  let covered = 0;
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      if (!at(x, y)) {
+        const inside = x > 0 && y > 0 && x < width - 1 && y < height - 1;
+        if (convex && inside && ((at(x - 1, y) && at(x + 1, y)) || (at(x, y - 1) && at(x, y + 1)))) return false;
+        continue;
+      }
+      if (x === 0 || y === 0 || x === width - 1 || y === height - 1) return false;
+      covered++;
+    }
+  }
+  if (covered < MIN_COVERAGE * width * height) return false;
+  for (let i = 0; i < images.length; i++) {
+    for (let j = i + 1; j < images.length; j++) {
+      if (differingShare(images[i], images[j]) < GENERATOR_SHARE) return false;
+    }
+  }
+  return true;
+}
+
+/**
+ * M, the upper-left 3×3 of MV, and N = (M⁻¹)ᵀ, from the factors the page builds (float64).
+ * @param {State} state
+ * @returns {{M: mat3, N: mat3, det: number}}
+ */
+function matricesOf(state) {
+  const { factors } = pictureScene(spec(state, 'correct')).objects[0];
+  const S = mat3.fromValues(factors.S[0], 0, 0, 0, factors.S[1], 0, 0, 0, factors.S[2]);
+  const R1S = mat3.multiply(mat3.create(), /** @type {mat3} */ (factors.R1), S);
+  const M = mat3.multiply(mat3.create(), R1S, /** @type {mat3} */ (factors.R2));
+  const N = mat3.transpose(mat3.create(), mat3.invert(mat3.create(), M));
+  return { M, N, det: mat3.determinant(M) };
+}
+
+/**
+ * A 3×3 column-major matrix as display rows.
+ * @param {ArrayLike<number>} m
+ * @returns {string[][]}
+ */
+const rowsOf = (m) => [0, 1, 2].map((r) => [0, 1, 2].map((c) => exact(m[3 * c + r])));
+
+/** @param {readonly number[]} v */
+const tuple = (v) => `(${v.map((x) => decimal(x)).join(', ')})`;
+
+/**
+ * Where a directional light is, in the words of the picture: "upper left" (the lights drawn are all
+ * in front of the object, z > 0).
+ * @param {readonly number[]} light the direction toward it, eye space
+ */
+function lightWords([x, y]) {
+  const vertical = y > 0 ? 'upper' : y < 0 ? 'lower' : '';
+  const side = x < 0 ? 'left' : 'right';
+  return vertical ? `${vertical} ${side}` : side;
+}
+
+/**
+ * The model transform in words, in the order it acts on a point: S, then Rz, Ry, Rx.
+ * @param {Draw} draw
+ */
+function transformWords(draw) {
+  const turns = (angles) => ['x', 'y', 'z'].map((axis, i) => [axis, angles[i]]).filter(([, a]) => a !== 0)
+    .reverse().map(([axis, a]) => `${decimal(a)}° about ${axis}`);
+  const parts = [];
+  if (draw.scale.some((s) => s !== 1)) parts.push(`scaled by ${tuple(draw.scale)}`);
+  if (draw.rotate.some((a) => a !== 0)) parts.push(`turned ${turns(draw.rotate).join(', then ')}`);
+  return parts.join(', then ');
+}
+
+/**
+ * What each way of transforming the normals does to this scene, and why it is wrong (or right).
+ * @param {Normals} normals
+ * @param {string} label
+ * @param {Draw} draw
+ */
+function explain(normals, label, draw) {
+  const light = lightWords(draw.light);
+  switch (normals) {
+    case 'correct':
+      return `${label} transforms the normals with N = (M⁻¹)ᵀ: they stay perpendicular to the transformed surface, so the side that faces the light (the ${light}) is lit and the highlight sits where the surface faces halfway between the light and the eye.`;
+    case 'naive':
+      return `${label} transforms the normals with M itself: under the non-uniform scale ${tuple(draw.scale)} M tilts them toward the stretched axis, so they are no longer perpendicular to the surface, and the shading and the highlight slide along the stretch. N = (M⁻¹)ᵀ scales them by the inverse, ${tuple(draw.scale.map((s) => 1 / s))}, which tilts them the other way, back to perpendicular.`;
+    case 'object':
+      return `${label} uses the object's normals as if they were eye-space ones: they are never turned, so the lighting turns with the object — the lit patch stays on the same part of the surface wherever the object is turned, as if the light were fixed to the object, instead of facing the light (the ${light}).`;
+    default:
+      return `${label} uses N without the sign of det M: the mirror makes det M = ${decimal(draw.scale[0] * draw.scale[1] * draw.scale[2])} < 0, and dropping its sign points the normals inward, so the side that faces the light (the ${light}) is dark and the side away from it is lit.`;
+  }
+}
+
+/** The hint about the scene's own point, second of three. */
+const POINT_HINTS = {
+  stretch: 'The object is stretched. Its normals must stay perpendicular to its surface: where the surface is flattened by the scale they turn toward the squashed axis, so the highlight and the edge between light and dark lie where a normal of the stretched shape faces the light — not dragged along the stretch.',
+  turn: 'The object is turned a long way. Its normals must turn with it: the side of the surface that now faces the light is the lit one, whatever side it was before the turn. A picture whose lit patch ignores where the light is has normals that were never turned.',
+  mirror: 'The object is mirrored (a scale of −1): its surface is still lit by the same light, from the same side. A picture whose side toward the light is dark and whose far side is lit has its normals pointing inward.',
+};
+
+/**
+ * @param {number} seed
+ * @returns {Exercise}
+ */
+function generate(seed) {
+  const random = createRandom(seed);
+  for (let attempt = 0; attempt < MAX_ATTEMPTS; attempt++) {
+    const draw = drawScene(random);
+    const state = stateOf(draw);
+    if (wellPosed(state, ['correct', ...draw.wrong])) return exerciseOf(seed, random, draw, state);
+  }
+  return exerciseOf(seed, random, FALLBACK, stateOf(FALLBACK));
+}
+
+/**
+ * The exercise of the fixed fallback scene, which generate() gives when no draw is well posed (for
+ * the tests: no seed up to SEED_MAX is known to reach it).
+ * @param {number} seed
+ * @returns {Exercise}
+ */
+export function fallbackExercise(seed) {
+  return exerciseOf(seed, createRandom(seed), FALLBACK, stateOf(FALLBACK));
+}
+
+/**
+ * The exercise of a well-posed draw: its options in an order from the random stream, and the texts.
+ * @param {number} seed
+ * @param {import('./random.js').Random} random
+ * @param {Draw} draw
+ * @param {State} state
+ * @returns {Exercise}
+ */
+function exerciseOf(seed, random, draw, state) {
+  // The right picture's place among the options, from the same stream: A, B or C alike.
+  const order = /** @type {Normals[]} */ (['correct', ...draw.wrong]);
+  for (let i = order.length - 1; i > 0; i--) {
+    const j = random.int(0, i);
+    [order[i], order[j]] = [order[j], order[i]];
+  }
+  const options = order.map((normals, i) => ({ id: LABELS[i].toLowerCase(), label: LABELS[i], picture: spec(state, normals) }));
+  const right = options.find((o) => o.picture.normals === 'correct');
+  const { M, N, det } = matricesOf(state);
+  const mesh = MESH_NAMES[draw.mesh];
+  const light = lightWords(draw.light);
+  const count = options.length === 2 ? 'twice' : 'three times';
+
+  /** @type {Block[]} */
+  const prompt = [
+    { type: 'text', text: `The same ${mesh}, ${transformWords(draw)}, drawn ${count}. One directional light shines on it from the ${light} and in front (the direction toward it is ${tuple(draw.light)}); the camera looks at it from the front.` },
+    { type: 'text', text: `Each picture transforms the normals to eye space in its own way, and only one of them with the normal matrix N = (M⁻¹)ᵀ. Which picture is lit correctly?` },
+  ];
+  const hints = [
+    `Find the light first: it shines from the ${light}, and from in front. On the correct picture the parts of the surface that face the ${light} are the bright ones, and the highlight is on that side.`,
+    POINT_HINTS[draw.point],
+    `Rule the wrong ones out: ${draw.wrong.map((n) => GIVEAWAYS[n]).join(' ')} the one left is lit with N.`,
+  ];
+
+  /** @type {Block[]} */
+  const solution = [
+    { type: 'text', text: `${right.label} is right. ${explain('correct', right.label, draw)}` },
+    ...options.filter((o) => o !== right).map((o) => /** @type {Block} */ ({ type: 'text', text: explain(o.picture.normals, o.label, draw) })),
+    { type: 'text', text: 'The normal-error views below colour each pixel by the angle between the normal the picture used and the correct one, N·n: dark blue is 0° (the correct normal), then purple (about 22°), pink (45°), orange (about 67°) and pale yellow at 90° or more. A normal turned inward is 180° off, so it is pale yellow too.' },
+    ...options.map((o) => /** @type {Block} */ ({
+      type: 'picture',
+      label: o === right ? `${o.label}, the normal error: 0° everywhere (N itself)` : `${o.label}, the normal error (${NORMALS_NAMES[o.picture.normals]})`,
+      picture: spec(state, o.picture.normals, 'normal-error'),
+    })),
+    { type: 'text', text: `M is the upper-left 3×3 of the model-view matrix (the camera does not turn here, so it is the model transform's). N = (M⁻¹)ᵀ:` },
+    { type: 'matrix', label: 'M', rows: rowsOf(M) },
+    { type: 'matrix', label: 'N = (M⁻¹)ᵀ', rows: rowsOf(N) },
+    { type: 'text', text: matricesPoint(draw, det) },
+  ];
+
+  return {
+    kind: 'which-picture',
+    seed,
+    title: 'Which picture is right?',
+    practises: PRACTISES,
+    prompt,
+    form: { type: 'choice', label: 'Which picture is lit correctly?', options },
+    hints,
+    solution,
+    key: {
+      right: right.id,
+      normals: Object.fromEntries(options.map((o) => [o.id, o.picture.normals])),
+      explanations: Object.fromEntries(options.map((o) => [o.id, explain(o.picture.normals, o.label, draw)])),
+    },
+  };
+}
+
+const NORMALS_NAMES = { naive: 'normals by M', object: 'normals left in object space', unsigned: 'N without the sign of det M' };
+
+/** What gives each wrong picture away, for the last hint. */
+const GIVEAWAYS = {
+  naive: 'a picture whose highlight and edge between light and dark are dragged along the stretched axis has its normals transformed by M;',
+  object: 'a picture whose bright side does not face the light has its normals left in object space;',
+  unsigned: 'a picture whose side toward the light is dark, and whose far side is lit, has its normals turned inward;',
+};
+
+/**
+ * The matrices' point for this scene.
+ * @param {Draw} draw
+ * @param {number} det
+ */
+function matricesPoint(draw, det) {
+  const stretched = new Set(draw.scale.map(Math.abs)).size > 1;
+  const parts = [];
+  if (stretched) parts.push(`M scales by ${tuple(draw.scale)} and N by the inverse, ${tuple(draw.scale.map((s) => 1 / s))}, along the same turned axes (M = R₁·S·R₂, N = R₁·S⁻¹·R₂): N ≠ M, and M tilts the normals off the surface.`);
+  else parts.push('Without a non-uniform scale M is a rotation (times a mirror or a uniform scale), and N = (M⁻¹)ᵀ = M: the normals turn exactly as the object does.');
+  if (draw.wrong.includes('object')) parts.push('The turns are in both M and N: normals left in object space miss them.');
+  if (det < 0) parts.push(`det M = ${decimal(det)} < 0: the mirror. N = (M⁻¹)ᵀ keeps that sign; computing N as the cofactor matrix of M without the sign of det M turns every normal inward.`);
+  return parts.join(' ');
+}
+
+/**
+ * @param {Exercise} exercise
+ * @param {Answer} answer
+ * @returns {Verdict}
+ */
+function check(exercise, answer) {
+  const form = /** @type {import('./exercise.js').ChoiceForm|undefined} */ (exercise?.form);
+  const options = Array.isArray(form?.options) ? form.options : [];
+  const labels = options.map((o) => o.label).join(', ').replace(/, ([^,]*)$/, ' or $1');
+  const malformed = (error) => ({ right: false, message: `Pick one of the pictures${labels ? `: ${labels}` : ''}.`, errors: [error] });
+  if (answer === null || typeof answer !== 'object' || Array.isArray(answer)) return malformed('The answer is not a choice of picture.');
+  if (answer.type !== 'choice') return malformed(`This exercise is answered by choosing a picture, not by a ${typeof answer.type === 'string' ? answer.type : 'typed'} answer.`);
+  const id = /** @type {{id?: unknown}} */ (answer).id;
+  if (typeof id !== 'string' || id.trim() === '') return malformed('No picture was chosen.');
+  // The page sends an option's id; a label typed by hand ("B") names the same picture.
+  const option = options.find((o) => o.id === id.trim().toLowerCase());
+  if (!option) return malformed(`There is no picture '${id.length > 12 ? `${id.slice(0, 12)}…` : id}'.`);
+  const why = exercise.key?.explanations?.[option.id] ?? '';
+  if (option.id === exercise.key?.right) return { right: true, message: `Right: ${why}` };
+  return { right: false, message: `Not ${option.label}: ${why}` };
+}
+
+/** @type {import('./exercise.js').ExerciseKind} */
+export const whichPictureKind = { id: 'which-picture', title: 'Which picture is right?', generate, check };
