@@ -320,7 +320,7 @@ function exerciseOf(seed, random, draw, state) {
   const solution = [
     { type: 'text', text: `${right.label} is right. ${explain('correct', right.label, draw)}` },
     ...options.filter((o) => o !== right).map((o) => /** @type {Block} */ ({ type: 'text', text: explain(o.picture.normals, o.label, draw) })),
-    { type: 'text', text: 'The normal-error views below colour each pixel by the angle between the normal the picture used and the correct one, N·n: dark blue is 0° (the correct normal), then purple (about 22°), pink (45°), orange (about 67°) and pale yellow at 90° or more. A normal turned inward is 180° off, so it is pale yellow too.' },
+    { type: 'text', text: `The normal-error views below colour each pixel by the angle between the normal the picture used and the correct one, N·n: dark blue is 0° (the correct normal), then purple (about 22°), pink (45°), orange (about 67°) and pale yellow at 90° or more.${draw.wrong.includes('unsigned') ? ' A normal turned inward is 180° off, so it is pale yellow too.' : ''}` },
     ...options.map((o) => /** @type {Block} */ ({
       type: 'picture',
       label: o === right ? `${o.label}, the normal error: 0° everywhere (N itself)` : `${o.label}, the normal error (${NORMALS_NAMES[o.picture.normals]})`,

@@ -8,7 +8,10 @@ import { validate } from '../../src/scene/state.js';
 import { normalErrorColor } from '../../src/lighting/normal-error.js';
 import { to8bit } from '../../src/reference/rasterizer.js';
 
-const SEEDS = Array.from({ length: 50 }, (_, i) => i + 1);
+// 50 seeds: 1 to 40, and ten whose first draw the generator throws away (found once by hand), so that
+// the tests see the draws its retries guard against: pictures too alike (153, 155, 160, 209, 319) and
+// an object cut by the picture's border (96, 161, 236, 280, 321).
+const SEEDS = [...Array.from({ length: 40 }, (_, i) => i + 1), 153, 155, 160, 209, 319, 96, 161, 236, 280, 321];
 
 /**
  * "Visibly different", as this test defines it: at least SHARE of the object's pixels differ by more
@@ -141,6 +144,14 @@ test('the pictures are visibly different from one another, and the object fills 
       }
     }
     assert.ok(covered >= COVERAGE * width * height, `seed ${seed}: the object covers ${covered} pixels`);
+    // A sphere is convex: its pixels make one run in every row and column, or a seam has cracked open.
+    if (exercise.form.options[0].picture.state.mesh.kind === 'sphere') {
+      for (let k = 0; k < width; k++) {
+        const row = Array.from({ length: width }, (_, x) => coverage[k * width + x]).join('');
+        const column = Array.from({ length: height }, (_, y) => coverage[y * width + k]).join('');
+        for (const line of [row, column]) assert.doesNotMatch(line, /10+1/, `seed ${seed}: a crack in line ${k}`);
+      }
+    }
     const names = exercise.form.options.map((o) => `${o.label} (${o.picture.normals})`);
     for (let i = 0; i < images.length; i++) {
       for (let j = i + 1; j < images.length; j++) {
