@@ -1,0 +1,484 @@
+// Practice, "Inverses": invert a translation, a scale or a rotation, as the lecture's slides on
+// matrix inverses do (T(x,y,z)⁻¹ = T(−x,−y,−z), S(x,y,z)⁻¹ = S(1/x,1/y,1/z), R(θ)⁻¹ = R(−θ) = Rᵀ).
+// The answer is checked exactly: √3/2 typed as √3/2 is √3/2, and 3-decimal typing (0.866) is the
+// coarsest that still passes. Also the small matrix helpers the normal-matrix kind shares: matrices are
+// arrays of rows, as the page shows them and as JSON keeps them.
+import { createRandom } from './random.js';
+import { parseNumbers } from './parse.js';
+import { exact } from './format.js';
+
+/** @typedef {number[][]} Matrix row by row */
+/** @typedef {'x'|'y'|'z'} Axis */
+
+/**
+ * How far a typed entry may be from the exact one: 3-decimal typing is off by at most 0.0005
+ * (0.866 for √3/2 by 0.00003, 0.333 for 1/3 by 0.00033); 2 decimals (0.87, 0.33) are not enough.
+ */
+const TOLERANCE = 0.0006;
+/** What the messages say about it. */
+const ACCURACY = 'Checked exactly: √3/2, 1/2 and −1 are exact; a decimal needs 3 places (0.866 for √3/2 is accepted, 0.87 is not).';
+
+/** Angles a rotation is drawn from, in degrees: each one's sine and cosine is 0, ±1/2, ±√2/2, ±√3/2 or ±1. */
+const ANGLES = [30, 45, 60, 90, 120, 135, 150, 180, -30, -45, -60, -90, -120];
+/** Scale factors (never 0; never only ±1, which are their own inverses). */
+const SCALES = [2, 1 / 2, 3, -1, 4, 1 / 3, 1 / 4, -2];
+/** Translations: small integers, never 0, so every entry of the last column matters. */
+const OFFSETS = [-5, -4, -3, -2, -1, 1, 2, 3, 4, 5];
+const AXES = /** @type {const} */ (['x', 'y', 'z']);
+
+/** The values sin and cos take at the drawn angles, so that cos 90° is 0 and not 6e-17. */
+const EXACT_TRIG = [0, 1 / 2, Math.SQRT1_2, Math.sqrt(3) / 2, 1];
+
+// ---- matrices as rows (shared with normal-matrix.js) ----
+
+/**
+ * @param {number} size
+ * @returns {Matrix} the identity
+ */
+export function identity(size) {
+  return Array.from({ length: size }, (_, i) => Array.from({ length: size }, (_, j) => (i === j ? 1 : 0)));
+}
+
+/**
+ * @param {Matrix} a
+ * @param {Matrix} b
+ * @returns {Matrix} a·b
+ */
+export function multiply(a, b) {
+  return a.map((row) => b[0].map((_, j) => clean(row.reduce((sum, x, k) => sum + x * b[k][j], 0))));
+}
+
+/**
+ * @param {Matrix} a
+ * @returns {Matrix} aᵀ
+ */
+export function transpose(a) {
+  return a[0].map((_, j) => a.map((row) => row[j]));
+}
+
+/**
+ * @param {Matrix} a
+ * @param {number} k
+ * @returns {Matrix} k·a
+ */
+export function scaled(a, k) {
+  return a.map((row) => row.map((x) => clean(k * x)));
+}
+
+/**
+ * @param {number[]} d the diagonal
+ * @returns {Matrix}
+ */
+export function diagonal(d) {
+  return d.map((x, i) => d.map((_, j) => (i === j ? x : 0)));
+}
+
+/**
+ * The rotation by degrees about a coordinate axis (column vectors, right-handed: R_z(90°) turns x into y).
+ * @param {Axis} axis
+ * @param {number} degrees
+ * @param {number} [size] 3, or 4 for the homogeneous form
+ * @returns {Matrix}
+ */
+export function rotation(axis, degrees, size = 3) {
+  const c = snap(Math.cos(degrees * Math.PI / 180));
+  const s = snap(Math.sin(degrees * Math.PI / 180));
+  const r = identity(size);
+  const [i, j] = axis === 'x' ? [1, 2] : axis === 'y' ? [2, 0] : [0, 1];
+  r[i][i] = c; r[i][j] = clean(-s);
+  r[j][i] = s; r[j][j] = c;
+  return r;
+}
+
+/**
+ * @param {Matrix} a
+ * @returns {string[][]} display strings, as a MatrixBlock's rows
+ */
+export function display(a) {
+  return a.map((row) => row.map(exact));
+}
+
+/**
+ * The largest difference between two matrices of the same shape.
+ * @param {Matrix} a
+ * @param {Matrix} b
+ */
+export function distance(a, b) {
+  let d = 0;
+  a.forEach((row, i) => row.forEach((x, j) => { d = Math.max(d, Math.abs(x - b[i][j])); }));
+  return d;
+}
+
+/**
+ * Reads a typed size×size matrix. A missing cell (a short row, a missing row) reads as empty, so
+ * its message names it ("Row 2, column 3 is empty"); never throws, whatever `cells` is.
+ * @param {unknown} cells rows of strings
+ * @param {number} size
+ * @returns {{values: Matrix, texts: string[][], errors?: undefined}|{values?: undefined, texts?: undefined, errors: string[]}}
+ *   texts: the cells as typed (trimmed), for the messages
+ */
+export function readCells(cells, size) {
+  if (!Array.isArray(cells)) return { errors: [`No entries were typed: type the ${size * size} entries, row by row.`] };
+  /** @type {string[]} */
+  const errors = [];
+  /** @type {string[]} */
+  const texts = [];
+  /** @type {string[]} */
+  const names = [];
+  for (let r = 0; r < size; r++) {
+    const row = cells[r];
+    if (row != null && !Array.isArray(row)) {
+      errors.push(`Row ${r + 1} is not a list of ${size} entries.`);
+      continue;
+    }
+    if (row && row.length > size) errors.push(`Row ${r + 1} has ${row.length} entries; the matrix has ${size} columns.`);
+    for (let c = 0; c < size; c++) {
+      const cell = row?.[c];
+      texts.push(typeof cell === 'string' || typeof cell === 'number' ? String(cell) : '');
+      names.push(`row ${r + 1}, column ${c + 1}`);
+    }
+  }
+  if (cells.length > size) errors.push(`There are ${cells.length} rows; the matrix has ${size}.`);
+  const parsed = parseNumbers(texts, names);
+  if (parsed.errors) errors.unshift(...parsed.errors);
+  if (errors.length > 0) return { errors };
+  const rows = (/** @type {any[]} */ list) => Array.from({ length: size }, (_, r) => list.slice(r * size, r * size + size));
+  return { values: rows(parsed.values), texts: rows(texts.map((t) => t.trim())) };
+}
+
+/**
+ * The verdict for an answer that could not be read.
+ * @param {string[]} errors
+ * @returns {import('./exercise.js').Verdict}
+ */
+export function unreadable(errors) {
+  const what = errors.length === 1 ? 'One thing could not be read' : `${errors.length} things could not be read`;
+  return { right: false, message: `${what} (listed below): fix ${errors.length === 1 ? 'it' : 'them'}; the answer was not checked yet.`, errors };
+}
+
+/**
+ * "row 2, column 3"
+ * @param {number} i
+ * @param {number} j
+ */
+export const cellName = (i, j) => `row ${i + 1}, column ${j + 1}`;
+
+/** @param {number} x */
+function clean(x) {
+  return Math.abs(x) < 1e-12 ? 0 : x;
+}
+
+/** @param {number} x */
+function snap(x) {
+  for (const v of EXACT_TRIG) if (Math.abs(Math.abs(x) - v) < 1e-9) return v === 0 ? 0 : Math.sign(x) * v;
+  return x;
+}
+
+// ---- the exercise ----
+
+/**
+ * @typedef {object} InverseKey
+ * @property {'translation'|'scale'|'rotation'} transform
+ * @property {number} size 3 or 4
+ * @property {Matrix} M
+ * @property {Matrix} inverse M⁻¹
+ * @property {number[]} [offset] the translation (x, y, z)
+ * @property {number[]} [factors] the scale (x, y, z)
+ * @property {Axis} [axis] the rotation's axis
+ * @property {number} [degrees] the rotation's angle
+ */
+
+/**
+ * @param {number[]} v
+ * @returns {string} '(2, −3, 1)'
+ */
+const triple = (v) => `(${v.map(exact).join(', ')})`;
+
+/**
+ * @param {number} d
+ * @returns {string} '−60°'
+ */
+export const degreesName = (d) => `${exact(d)}°`;
+
+/**
+ * @param {number} seed
+ * @returns {import('./exercise.js').Exercise}
+ */
+function generate(seed) {
+  const random = createRandom(seed);
+  const transform = random.pick(/** @type {const} */ (['translation', 'scale', 'rotation']));
+  if (transform === 'translation') {
+    // Some entries negative: redraw (same stream, bounded) until one is; the fallback has one.
+    let offset = [2, -3, 1];
+    for (let attempt = 0; attempt < 20; attempt++) {
+      const drawn = [random.pick(OFFSETS), random.pick(OFFSETS), random.pick(OFFSETS)];
+      if (drawn.some((x) => x < 0)) { offset = drawn; break; }
+    }
+    return translationExercise(seed, offset);
+  }
+  if (transform === 'scale') {
+    // A scale of only ±1 is its own inverse: nothing to practise, so redraw.
+    let factors = [2, 1 / 2, -1];
+    for (let attempt = 0; attempt < 20; attempt++) {
+      const drawn = [random.pick(SCALES), random.pick(SCALES), random.pick(SCALES)];
+      if (drawn.some((x) => Math.abs(x) !== 1)) { factors = drawn; break; }
+    }
+    return scaleExercise(seed, factors);
+  }
+  const axis = random.pick(AXES);
+  const degrees = random.pick(ANGLES);
+  const size = random.pick([3, 4]);
+  return rotationExercise(seed, axis, degrees, size);
+}
+
+/**
+ * @param {number} seed
+ * @param {number[]} offset
+ * @returns {import('./exercise.js').Exercise}
+ */
+function translationExercise(seed, offset) {
+  const M = identity(4);
+  const inverse = identity(4);
+  offset.forEach((x, i) => { M[i][3] = x; inverse[i][3] = clean(-x); });
+  const back = offset.map((x) => clean(-x));
+  const [x] = offset;
+  return {
+    kind: 'inverse',
+    seed,
+    title: 'Inverses',
+    practises: 'Matrix Inverses (a translation\'s inverse)',
+    prompt: [
+      { type: 'text', text: `M is the translation T${triple(offset)}. Type M⁻¹, the matrix that undoes it: M·M⁻¹ = I.` },
+      { type: 'matrix', label: 'M', rows: display(M) },
+    ],
+    form: { type: 'matrix', size: 4, label: 'M⁻¹' },
+    hints: [
+      `If you move ${Math.abs(x)} to the ${x < 0 ? 'left' : 'right'} along x, how do you get back to where you started?`,
+      'A translation by (−x, −y, −z) undoes a translation by (x, y, z): only the last column changes.',
+      `M⁻¹ = T${triple(back)}: the identity with ${back.map(exact).join(', ')} in the last column.`,
+    ],
+    solution: [
+      { type: 'text', text: `A translation by (−x, −y, −z) undoes a translation by (x, y, z), so M⁻¹ = T${triple(back)}: negate the last column, keep the rest.` },
+      { type: 'matrix', label: 'M⁻¹', rows: display(inverse) },
+      { type: 'text', text: 'Check: M·M⁻¹ = I, the identity.' },
+      { type: 'matrix', label: 'M·M⁻¹', rows: display(multiply(M, inverse)) },
+      { type: 'text', text: `Transpose? Who cares! Mᵀ is not the inverse of a translation: it moves ${offset.map(exact).join(', ')} into the bottom row, where a point's w would pick them up.` },
+    ],
+    key: /** @type {InverseKey} */ ({ transform: 'translation', size: 4, M, inverse, offset }),
+  };
+}
+
+/**
+ * @param {number} seed
+ * @param {number[]} factors
+ * @returns {import('./exercise.js').Exercise}
+ */
+function scaleExercise(seed, factors) {
+  const M = diagonal([...factors, 1]);
+  const undo = factors.map((x) => 1 / x);
+  const inverse = diagonal([...undo, 1]);
+  const example = factors.find((x) => Math.abs(x) !== 1) ?? 2;
+  return {
+    kind: 'inverse',
+    seed,
+    title: 'Inverses',
+    practises: 'Example: Scale Matrix Inverse',
+    prompt: [
+      { type: 'text', text: `M is the scale S${triple(factors)}. Type M⁻¹, the matrix that undoes it: M·M⁻¹ = I.` },
+      { type: 'matrix', label: 'M', rows: display(M) },
+    ],
+    form: { type: 'matrix', size: 4, label: 'M⁻¹' },
+    hints: [
+      `Which number undoes multiplying by ${exact(example)}? It is the same for each axis of a scale.`,
+      'A scale of (1/x, 1/y, 1/z) undoes a scale of (x, y, z); the 1 in the corner stays 1.',
+      `M⁻¹ = S${triple(undo)}: the diagonal ${[...undo, 1].map(exact).join(', ')}.`,
+    ],
+    solution: [
+      { type: 'text', text: `A scale of (1/x, 1/y, 1/z) undoes a scale of (x, y, z): each axis is stretched by x, then shrunk by 1/x. So M⁻¹ = S${triple(undo)}.` },
+      { type: 'matrix', label: 'M⁻¹', rows: display(inverse) },
+      { type: 'text', text: 'Check: M·M⁻¹ = I, the identity.' },
+      { type: 'matrix', label: 'M·M⁻¹', rows: display(multiply(M, inverse)) },
+      { type: 'text', text: 'Notice that Sᵀ = S: a diagonal matrix is its own transpose, so the transpose is no shortcut here. (The normal matrix uses this fact later.)' },
+    ],
+    key: /** @type {InverseKey} */ ({ transform: 'scale', size: 4, M, inverse, factors }),
+  };
+}
+
+/**
+ * @param {number} seed
+ * @param {Axis} axis
+ * @param {number} degrees
+ * @param {number} size
+ * @returns {import('./exercise.js').Exercise}
+ */
+function rotationExercise(seed, axis, degrees, size) {
+  const M = rotation(axis, degrees, size);
+  const inverse = rotation(axis, -degrees, size);
+  const selfInverse = Math.abs(degrees) === 180;
+  return {
+    kind: 'inverse',
+    seed,
+    title: 'Inverses',
+    practises: 'Example: Rotation Matrix Inverse',
+    prompt: [
+      { type: 'text', text: `M is a rotation about the ${axis} axis. Type M⁻¹, the matrix that undoes it: M·M⁻¹ = I.` },
+      { type: 'matrix', label: 'M', rows: display(M) },
+    ],
+    form: { type: 'matrix', size: /** @type {3|4} */ (size), label: 'M⁻¹' },
+    hints: [
+      `M turns space about the ${axis} axis by some angle θ (read it from the cosines and sines). What undoes a turn?`,
+      'A rotation by −θ undoes a rotation by θ about the same axis: R(θ)⁻¹ = R(−θ). For a rotation that is also its transpose, Rᵀ.',
+      `M = R(${degreesName(degrees)}) about ${axis}, so M⁻¹ = R(${degreesName(-degrees)}) = Mᵀ: M with its rows and columns exchanged${selfInverse ? ' (here that is M itself)' : ''}.`,
+    ],
+    solution: [
+      { type: 'text', text: `M is the rotation by θ = ${degreesName(degrees)} about the ${axis} axis. A rotation by −θ about the same axis undoes it: M⁻¹ = R(${degreesName(-degrees)}).` },
+      { type: 'matrix', label: 'M⁻¹', rows: display(inverse) },
+      { type: 'text', text: 'Check: M·M⁻¹ = I, the identity.' },
+      { type: 'matrix', label: 'M·M⁻¹', rows: display(multiply(M, inverse)) },
+      {
+        type: 'text',
+        text: `And R⁻¹ = R(−θ) = Rᵀ: cos(−θ) = cos θ and sin(−θ) = −sin θ, so turning back only moves the sines across the diagonal${selfInverse ? '; at 180° the sines are 0 and R is its own inverse' : ''}. That is why (R⁻¹)ᵀ = R, which the normal matrix uses.`,
+      },
+    ],
+    key: /** @type {InverseKey} */ ({ transform: 'rotation', size, M, inverse, axis, degrees }),
+  };
+}
+
+/**
+ * @param {import('./exercise.js').Exercise} exercise
+ * @param {import('./exercise.js').Answer} answer
+ * @returns {import('./exercise.js').Verdict}
+ */
+function check(exercise, answer) {
+  try {
+    return judge(/** @type {InverseKey} */ (exercise.key), answer);
+  } catch {
+    // Only a broken exercise (a key rebuilt from bad JSON) gets here: the answer is not the student's fault.
+    return { right: false, message: 'This exercise could not be checked: its data are damaged. Draw a new one.', errors: ['The exercise\'s data are damaged.'] };
+  }
+}
+
+/**
+ * @param {InverseKey} key
+ * @param {any} answer
+ * @returns {import('./exercise.js').Verdict}
+ */
+function judge(key, answer) {
+  const { size, M, inverse, transform } = key;
+  if (!answer || answer.type !== 'matrix') {
+    return unreadable([`This exercise takes a ${size}×${size} matrix: type its ${size * size} entries, row by row.`]);
+  }
+  const read = readCells(answer.cells, size);
+  if (read.errors) return unreadable(read.errors);
+  const typed = read.values;
+  const shown = read.texts;
+  const same = (/** @type {Matrix} */ m) => distance(typed, m) <= TOLERANCE;
+
+  if (same(inverse)) {
+    const why = {
+      translation: `T${triple(key.offset ?? [])} moves back what M moved`,
+      scale: `S${triple((key.factors ?? []).map((x) => 1 / x))} scales each axis back by the reciprocal of M's factor`,
+      rotation: `R(${degreesName(-(key.degrees ?? 0))}) = Mᵀ turns back what M turned${Math.abs(key.degrees ?? 0) === 180 ? ' (at 180° that is M itself)' : ''}`,
+    }[transform];
+    return { right: true, message: `Right: M⁻¹ = ${why}, and M·M⁻¹ = I. (${ACCURACY})` };
+  }
+  if (typed.every((row) => row.every((x) => Math.abs(x) <= TOLERANCE))) {
+    return { right: false, message: 'That is the zero matrix: M·0 = 0, never I. The inverse undoes M.' };
+  }
+  if (same(M)) {
+    const message = {
+      translation: `That is M itself: moving by ${triple(key.offset ?? [])} again doubles the move. The inverse moves back: T${triple((key.offset ?? []).map((x) => clean(-x)))}.`,
+      scale: `That is M itself (and also Mᵀ: Sᵀ = S). It applies the scale ${triple(key.factors ?? [])} a second time; the inverse scales back by the reciprocals.`,
+      rotation: `That is M itself, the rotation by the same angle ${degreesName(key.degrees ?? 0)}: it turns further instead of back. The inverse is the rotation by ${degreesName(-(key.degrees ?? 0))}.`,
+    }[transform];
+    return { right: false, message };
+  }
+  if (transform === 'translation') {
+    if (same(transpose(M))) {
+      return { right: false, message: 'That is Mᵀ, the transpose: x, y, z land in the bottom row. Transpose? Who cares! — not for a translation\'s inverse: negate the last column instead.' };
+    }
+    if (same(transpose(inverse))) {
+      return { right: false, message: 'The right numbers in the wrong place: the translation part goes in the last column, not the bottom row (that is (M⁻¹)ᵀ).' };
+    }
+    const offset = key.offset ?? [];
+    const reciprocal = identity(4);
+    offset.forEach((x, i) => { reciprocal[i][3] = 1 / x; });
+    if (same(reciprocal)) {
+      return { right: false, message: 'That puts 1/x in the last column: reciprocals undo a scale. A translation by x is undone by −x.' };
+    }
+  }
+  if (transform === 'scale') {
+    const negated = diagonal([...(key.factors ?? []).map((x) => -x), 1]);
+    if (same(negated)) {
+      return { right: false, message: 'That is the negated scale, −x instead of 1/x: scaling by −2 flips and stretches, it does not undo a scale by 2. A scale of (1/x, 1/y, 1/z) does.' };
+    }
+  }
+  if (transform === 'rotation') {
+    if (same(scaled(M, -1))) {
+      return { right: false, message: 'That is −M, every entry negated: turning back negates only the sines (R(−θ)), not the cosines or the 1.' };
+    }
+  }
+  const flipped = signFlip(typed, inverse);
+  if (flipped) {
+    const [i, j] = flipped;
+    return { right: false, message: `A sign error: ${cellName(i, j)} should be ${exact(inverse[i][j])}, you typed ${shown[i][j]}; ${signReason(key, i, j)}. The rest is right.` };
+  }
+  return { right: false, message: `Not M⁻¹: ${offEntries(typed, shown, key).join('; ')}. ${ACCURACY}` };
+}
+
+/**
+ * Why an entry of M⁻¹ has the sign it has.
+ * @param {InverseKey} key
+ * @param {number} i
+ * @param {number} j
+ */
+function signReason(key, i, j) {
+  if (key.transform === 'translation') {
+    return j === 3 && i < 3 ? 'each entry of the last column is the offset negated' : 'the rest of a translation stays the identity';
+  }
+  if (key.transform === 'scale') return i === 3 ? 'the 1 in the corner stays 1' : 'a scale by x is undone by 1/x, with the same sign';
+  if (i === j) return 'cosines and the axis\' 1 keep their sign: cos(−θ) = cos θ';
+  return 'sin(−θ) = −sin θ, so each sine changes sign once and the two stay opposite';
+}
+
+/**
+ * The one entry whose sign is wrong, if every other entry is right.
+ * @param {Matrix} typed
+ * @param {Matrix} target
+ * @returns {[number, number]|null}
+ */
+function signFlip(typed, target) {
+  /** @type {[number, number][]} */
+  const off = [];
+  target.forEach((row, i) => row.forEach((x, j) => { if (Math.abs(typed[i][j] - x) > TOLERANCE) off.push([i, j]); }));
+  if (off.length !== 1) return null;
+  const [i, j] = off[0];
+  return Math.abs(target[i][j]) > TOLERANCE && Math.abs(typed[i][j] + target[i][j]) <= TOLERANCE ? [i, j] : null;
+}
+
+/**
+ * Which entries are off and, where it is a known slip, which one.
+ * @param {Matrix} typed
+ * @param {string[][]} shown the cells as typed
+ * @param {InverseKey} key
+ * @returns {string[]}
+ */
+function offEntries(typed, shown, key) {
+  const target = key.inverse;
+  /** @type {string[]} */
+  const notes = [];
+  target.forEach((row, i) => row.forEach((x, j) => {
+    const t = typed[i][j];
+    if (Math.abs(t - x) <= TOLERANCE) return;
+    let note = `${cellName(i, j)} should be ${exact(x)}, you typed ${shown[i][j]}`;
+    const m = key.M[i][j];
+    if (Math.abs(t - x) < 0.01) note += ' (close, but not to 3 decimals)';
+    else if (key.transform === 'scale' && i === j && i < 3 && Math.abs(t + m) <= TOLERANCE) note += ' (the negated scale: undo x with 1/x)';
+    else if (Math.abs(t - m) <= TOLERANCE && Math.abs(m - x) > TOLERANCE) note += ' (M\'s entry)';
+    notes.push(note);
+  }));
+  return notes;
+}
+
+/** @type {import('./exercise.js').ExerciseKind} */
+export const inverseKind = { id: 'inverse', title: 'Inverses', generate, check };

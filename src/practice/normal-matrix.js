@@ -1,0 +1,385 @@
+// Practice, "Compute N": the normal matrix of an M built as the lecture derives it, M = R₁·S·R₂ (two
+// rotations by multiples of 90° and a scale), so N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂ has small exact entries. The
+// student types N (any positive multiple: the shader normalizes) or picks a formula; the checker names
+// the usual mistakes (M, M⁻¹, Mᵀ, the factors in the wrong order, normals turned inward, one sign).
+import { createRandom } from './random.js';
+import { decimal, exact } from './format.js';
+import { cellName, degreesName, diagonal, display, identity, multiply, readCells, rotation, scaled, transpose, unreadable } from './inverse.js';
+
+/** @typedef {import('./inverse.js').Matrix} Matrix */
+/** @typedef {{axis: import('./inverse.js').Axis, degrees: number}|null} Turn a rotation, or none (the identity) */
+
+/** Scale factors: their reciprocals (1, 1/2, 1/3, 2) are as easy to type as they are. */
+const SCALES = [1, 2, 3, 1 / 2];
+const ANGLES = [90, 180, -90];
+const AXES = /** @type {const} */ (['x', 'y', 'z']);
+
+/**
+ * How far a typed entry may be from k·(M⁻¹)ᵀ. Entries typed to 2 decimals are off by at most 0.005
+ * (0.33 for 1/3); the factor k is estimated from those same rounded entries, which can add as much
+ * again, so 0.01. The tolerance never exceeds 3% of the largest typed entry, so that a matrix of tiny
+ * numbers is not "a multiple of N" by the absolute rule alone.
+ */
+const TOLERANCE = 0.01;
+const RELATIVE_TOLERANCE = 0.03;
+/** What the messages say about the tolerance. */
+const ACCURACY = 'entries are checked to about 2 decimals: 0.33 for 1/3 is accepted';
+
+const SHORTCUTS = [
+  { id: 'M', label: 'N = M' },
+  { id: 'inverse', label: 'N = M⁻¹' },
+  { id: 'transpose', label: 'N = Mᵀ' },
+  { id: 'inverse-transpose', label: 'N = (M⁻¹)ᵀ' },
+];
+
+/**
+ * @typedef {object} NormalMatrixKey
+ * @property {Matrix} M
+ * @property {Matrix} N (M⁻¹)ᵀ = R₁·S⁻¹·R₂
+ * @property {Matrix} inverse M⁻¹
+ * @property {Matrix} R1
+ * @property {Matrix} R2
+ * @property {number[]} S the scale's diagonal
+ * @property {boolean} similarity |a| = |b| = |c|: M is a rotation (or a mirror) times a number, N a positive multiple of M
+ */
+
+/**
+ * @param {Turn} turn
+ * @returns {string}
+ */
+const turnName = (turn) => (turn ? `the rotation by ${degreesName(turn.degrees)} about ${turn.axis}` : 'the identity (no rotation)');
+
+/**
+ * @param {number[]} d
+ * @returns {string} 'diag(2, 1/2, 3)'
+ */
+const diagName = (d) => `diag(${d.map(exact).join(', ')})`;
+
+/**
+ * @param {Turn} turn
+ * @returns {Matrix}
+ */
+const turnMatrix = (turn) => (turn ? rotation(turn.axis, turn.degrees) : identity(3));
+
+/**
+ * Whether typed = k·target for one k > 0 (or k < 0 with sign -1), within the tolerance.
+ * @param {Matrix} typed
+ * @param {Matrix} target
+ * @param {number} [sign] +1 for a positive multiple, -1 for a negative one
+ * @param {number} [tolerance] the checker's, by default; 1e-9 to compare exact matrices
+ * @returns {number|null} k, or null if it is not such a multiple
+ */
+export function multipleOf(typed, target, sign = 1, tolerance) {
+  const a = typed.flat();
+  const t = target.flat();
+  const largest = Math.max(...a.map(Math.abs));
+  const allowed = tolerance ?? Math.min(TOLERANCE, RELATIVE_TOLERANCE * largest);
+  // The candidates: the ratio at each nonzero entry, and the least-squares factor; the best is the
+  // one whose largest entry error is smallest.
+  const ks = [];
+  let at = 0;
+  let tt = 0;
+  t.forEach((x, i) => {
+    if (Math.abs(x) < 1e-12) return;
+    ks.push(a[i] / x);
+    at += a[i] * x;
+    tt += x * x;
+  });
+  if (tt === 0) return null;
+  ks.push(at / tt);
+  let best = null;
+  let bestError = Infinity;
+  for (const k of ks) {
+    if (!(k * sign > 0)) continue;
+    const error = Math.max(...a.map((x, i) => Math.abs(x - k * t[i])));
+    if (error < bestError) { best = k; bestError = error; }
+  }
+  return best !== null && bestError <= allowed ? best : null;
+}
+
+/**
+ * k as a student would write it: '2', '1/4', or 2 decimals.
+ * @param {number} k
+ */
+function factorName(k) {
+  for (let q = 1; q <= 12; q++) {
+    const p = Math.round(k * q);
+    if (p !== 0 && Math.abs(k - p / q) <= 0.01 * Math.abs(k)) return exact(p / q);
+  }
+  return decimal(k, 2);
+}
+
+/**
+ * k·what as a sentence writes it: '2·(M⁻¹)ᵀ', '−(M⁻¹)ᵀ', 'M' for k = 1.
+ * @param {number} k
+ * @param {string} what
+ */
+const multipleName = (k, what) => (isOne(k) ? what : isOne(-k) ? `−${what}` : `${factorName(k)}·${what}`);
+
+/**
+ * @param {number} k
+ * @returns {boolean} whether k is 1, up to the rounding of typed entries
+ */
+const isOne = (k) => Math.abs(k - 1) <= 0.02;
+
+/**
+ * @param {number} seed
+ * @returns {import('./exercise.js').Exercise}
+ */
+function generate(seed) {
+  const random = createRandom(seed);
+  const drawTurn = () => /** @type {Turn} */ ({ axis: random.pick(AXES), degrees: random.pick(ANGLES) });
+  for (let attempt = 0; attempt < 50; attempt++) {
+    const uniform = random.next() < 0.2;
+    const S = uniform ? Array(3).fill(random.pick(SCALES)) : [random.pick(SCALES), random.pick(SCALES), random.pick(SCALES)];
+    if (!uniform && S[0] === S[1] && S[1] === S[2]) continue;
+    if (random.next() < 0.2) S[random.int(0, 2)] *= -1; // a mirror
+    /** @type {Turn} */
+    let r1 = drawTurn();
+    /** @type {Turn} */
+    let r2 = drawTurn();
+    if (random.next() < 0.4) {
+      if (random.next() < 0.5) r1 = null;
+      else r2 = null;
+    }
+    const exercise = build(seed, r1, S, r2);
+    // Well posed also means the exercise tells the formulas apart: M⁻¹ and Mᵀ must be wrong (they are
+    // right when M is symmetric, e.g. a 180° turn with a scale, or when M² is a multiple of I).
+    const { N, inverse, M } = exercise.key;
+    if (multipleOf(inverse, N, 1, 1e-9) !== null || multipleOf(transpose(M), N, 1, 1e-9) !== null) continue;
+    return exercise;
+  }
+  return build(seed, { axis: 'z', degrees: 90 }, [2, 1, 1 / 2], { axis: 'x', degrees: 90 });
+}
+
+/**
+ * @param {number} seed
+ * @param {Turn} r1
+ * @param {number[]} S
+ * @param {Turn} r2
+ * @returns {import('./exercise.js').Exercise}
+ */
+function build(seed, r1, S, r2) {
+  const R1 = turnMatrix(r1);
+  const R2 = turnMatrix(r2);
+  const undo = S.map((x) => 1 / x);
+  const M = multiply(multiply(R1, diagonal(S)), R2);
+  const N = multiply(multiply(R1, diagonal(undo)), R2);
+  // M⁻¹ = R₂⁻¹·S⁻¹·R₁⁻¹ and a rotation's inverse is its transpose: exact, no division.
+  const inverse = multiply(multiply(transpose(R2), diagonal(undo)), transpose(R1));
+  const det = S[0] * S[1] * S[2];
+  const similarity = Math.abs(S[0]) === Math.abs(S[1]) && Math.abs(S[1]) === Math.abs(S[2]);
+  const k = 1 / (S[0] * S[0]); // N = k·M when similar
+  const mirror = det < 0;
+
+  const hints = [
+    'N = (M⁻¹)ᵀ, the inverse-transpose of M. A rotation comes through it unchanged; a scale comes out inverted. Any positive multiple of N will do: the shader normalizes the normal.',
+    `M = R₁·S·R₂ with R₁ = ${turnName(r1)}, S = ${diagName(S)} and R₂ = ${turnName(r2)}. So N = R₁·S⁻¹·R₂ with S⁻¹ = ${diagName(undo)}.`
+      + (similarity ? ` Notice that S is uniform${mirror ? ' (up to the mirror\'s sign)' : ''}: every column of M has length ${exact(Math.abs(S[0]))}.` : ''),
+    similarity
+      ? `S is uniform, so M is ${exact(Math.abs(S[0]))} times a rotation${mirror ? ' (with a mirror)' : ''} and N = (M⁻¹)ᵀ = ${multipleName(k, 'M')}: a positive multiple of M, so N = M is right here.`
+      : 'M has one nonzero entry in each row and each column, and so does N, in the same places: each of N\'s is the reciprocal of M\'s (where M has 2, N has 1/2; where M has −1/2, N has −2).',
+  ];
+
+  /** @type {import('./exercise.js').Block[]} */
+  const solution = [
+    { type: 'text', text: `M = R₁·S·R₂: R₁ is ${turnName(r1)}, S = ${diagName(S)}, R₂ is ${turnName(r2)}.` },
+    { type: 'matrix', label: 'R₁', rows: display(R1) },
+    { type: 'matrix', label: 'S', rows: display(diagonal(S)) },
+    { type: 'matrix', label: 'R₂', rows: display(R2) },
+    {
+      type: 'text',
+      text: 'M⁻¹ = (R₁·S·R₂)⁻¹ = R₂⁻¹·S⁻¹·R₁⁻¹ (the order reverses), and transposing reverses it back: (M⁻¹)ᵀ = (R₁⁻¹)ᵀ·(S⁻¹)ᵀ·(R₂⁻¹)ᵀ. '
+        + 'A rotation\'s inverse is its transpose, so (R⁻¹)ᵀ = R; S is diagonal, so (S⁻¹)ᵀ = S⁻¹, each entry inverted:',
+    },
+    { type: 'matrix', label: 'S⁻¹', rows: display(diagonal(undo)) },
+    { type: 'text', text: 'N = R₁·S⁻¹·R₂: the rotations stay, the scale is undone.' },
+    { type: 'matrix', label: 'N = R₁·S⁻¹·R₂', rows: display(N) },
+    { type: 'text', text: 'It equals (M⁻¹)ᵀ: here is M⁻¹, N with rows and columns exchanged, and M·M⁻¹ = I.' },
+    { type: 'matrix', label: 'M⁻¹ = R₂ᵀ·S⁻¹·R₁ᵀ', rows: display(inverse) },
+    { type: 'matrix', label: 'M·M⁻¹', rows: display(multiply(M, inverse)) },
+  ];
+  if (similarity) {
+    solution.push({ type: 'text', text: `S is uniform (|a| = |b| = |c| = ${exact(Math.abs(S[0]))}), so N = ${multipleName(k, 'M')}: any positive multiple of M, M itself included, is a right N.` });
+  }
+  if (mirror) {
+    solution.push({ type: 'text', text: `det M = ${exact(det)} < 0: M mirrors space. N keeps the mirror's sign (1/(−x) = −1/x); a negative multiple of N, such as the cofactor matrix det M·N, would turn the normals inward.` });
+  }
+
+  return {
+    kind: 'normal-matrix',
+    seed,
+    title: 'Compute N',
+    practises: 'Introducing the Normal Matrix, N; Deriving the Normal Matrix',
+    prompt: [
+      {
+        type: 'text',
+        text: `M is the upper-left 3×3 of a model-view matrix, built from one or two rotations and a scale. det M = ${exact(det)} ≠ 0, so M is invertible and its normal matrix N exists. `
+          + 'Type N, nine numbers (1/2, 0.5 and −1 are all fine; any positive multiple of N is accepted), or pick the formula N equals.',
+      },
+      { type: 'matrix', label: 'M', rows: display(M) },
+    ],
+    form: { type: 'matrix', size: 3, label: 'N', shortcuts: SHORTCUTS.map((s) => ({ ...s })) },
+    hints,
+    solution,
+    key: /** @type {NormalMatrixKey} */ ({ M, N, inverse, R1, R2, S, similarity }),
+  };
+}
+
+/**
+ * @param {import('./exercise.js').Exercise} exercise
+ * @param {import('./exercise.js').Answer} answer
+ * @returns {import('./exercise.js').Verdict}
+ */
+function check(exercise, answer) {
+  try {
+    return judge(/** @type {NormalMatrixKey} */ (exercise.key), answer);
+  } catch {
+    // Only a broken exercise (a key rebuilt from bad JSON) gets here: the answer is not the student's fault.
+    return { right: false, message: 'This exercise could not be checked: its data are damaged. Draw a new one.', errors: ['The exercise\'s data are damaged.'] };
+  }
+}
+
+/**
+ * @param {NormalMatrixKey} key
+ * @param {any} answer
+ * @returns {import('./exercise.js').Verdict}
+ */
+function judge(key, answer) {
+  const pick = `type the nine entries of N, or pick one of ${SHORTCUTS.map((s) => s.label).join(', ')}`;
+  if (!answer || (answer.type !== 'matrix' && answer.type !== 'shortcut')) return unreadable([`This exercise takes a 3×3 matrix: ${pick}.`]);
+  if (answer.type === 'shortcut') {
+    const named = { M: key.M, inverse: key.inverse, transpose: transpose(key.M), 'inverse-transpose': key.N }[answer.id];
+    if (!named) return unreadable([`There is no choice "${String(answer.id).slice(0, 40)}": ${pick}.`]);
+    return judgeShortcut(key, answer.id, named);
+  }
+  const read = readCells(answer.cells, 3);
+  if (read.errors) return unreadable(read.errors);
+  return judgeMatrix(key, read.values, read.texts);
+}
+
+/**
+ * @param {NormalMatrixKey} key
+ * @param {string} id
+ * @param {Matrix} named the matrix the shortcut names
+ * @returns {import('./exercise.js').Verdict}
+ */
+function judgeShortcut(key, id, named) {
+  const k = multipleOf(named, key.N, 1, 1e-9);
+  if (id === 'inverse-transpose') return { right: true, message: 'Right: N = (M⁻¹)ᵀ, the inverse-transpose of M, for every invertible M.' };
+  if (k !== null) {
+    return { right: true, message: `Right here: S is uniform, so M is a number times a rotation${key.S.some((x) => x < 0) ? ' and a mirror' : ''}, and N = (M⁻¹)ᵀ = ${multipleName(1 / k, 'M')}. Any positive multiple works (the shader normalizes). In general N = (M⁻¹)ᵀ.` };
+  }
+  const message = {
+    M: 'N = M only when M scales every direction alike. This M stretches some axes more than others, and its normals must be squashed where the surface is stretched: N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂.',
+    inverse: 'M⁻¹ undoes M, but N is its transpose: N = (M⁻¹)ᵀ. With rotations in M, M⁻¹ turns the wrong way.',
+    transpose: 'Mᵀ is the transpose alone: it turns the rotations back but does not invert the scale. N = (M⁻¹)ᵀ.',
+  }[id] ?? 'Not N.';
+  return { right: false, message };
+}
+
+/**
+ * @param {NormalMatrixKey} key
+ * @param {Matrix} typed
+ * @param {string[][]} shown the cells as typed
+ * @returns {import('./exercise.js').Verdict}
+ */
+function judgeMatrix(key, typed, shown) {
+  const { M, N, R1, R2, S } = key;
+  const undo = diagonal(S.map((x) => 1 / x));
+  if (typed.flat().every((x) => Math.abs(x) < 1e-9)) {
+    return { right: false, message: 'That is all zeros: every normal would become the zero vector, which the shader cannot normalize. N = (M⁻¹)ᵀ is invertible, like M.' };
+  }
+  const k = multipleOf(typed, N);
+  if (k !== null) {
+    const uniform = key.similarity && multipleOf(typed, M) !== null ? ' (S is uniform, so that is also a multiple of M)' : '';
+    const which = isOne(k)
+      ? 'that is N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂'
+      : `your N is ${multipleName(k, '(M⁻¹)ᵀ')}: the shader normalizes, so any positive multiple works`;
+    return { right: true, message: `Right: ${which}${uniform}. (${capital(ACCURACY)}.)` };
+  }
+
+  /** @type {Array<[Matrix, string]>} */
+  const mistakes = [
+    [M, 'That is M itself, R₁·S·R₂ with S not inverted: a stretched surface needs its normals squashed, so N = R₁·S⁻¹·R₂ = (M⁻¹)ᵀ.'],
+    [key.inverse, 'That is M⁻¹ — N is its transpose, (M⁻¹)ᵀ. M⁻¹ turns the rotations the wrong way.'],
+    [transpose(M), 'That is Mᵀ, the transpose alone: it turns the rotations back (Rᵀ = R⁻¹) but leaves the scale uninverted. N = (M⁻¹)ᵀ: invert as well as transpose.'],
+    [multiply(multiply(R2, undo), R1), 'That is R₂·S⁻¹·R₁: the factors in the wrong order. N = R₁·S⁻¹·R₂, in the same order as M = R₁·S·R₂ (inverting reverses the order, transposing reverses it back).'],
+    [multiply(multiply(transpose(R1), undo), transpose(R2)), 'That is R₁ᵀ·S⁻¹·R₂ᵀ: the rotations were inverted too. In N they stay as they are, since (R⁻¹)ᵀ = R; only S is inverted.'],
+  ];
+  for (const [matrix, message] of mistakes) {
+    if (multipleOf(typed, matrix) !== null) return { right: false, message };
+  }
+  const negative = multipleOf(typed, N, -1);
+  if (negative !== null) {
+    return {
+      right: false,
+      message: `Your N is ${multipleName(negative, '(M⁻¹)ᵀ')}, a negative multiple: every normal turned inward, so lit sides go dark. Only positive multiples work`
+        + (S.some((x) => x < 0) ? ' (det M < 0 here: the cofactor matrix det M·(M⁻¹)ᵀ has exactly this sign error).' : '.'),
+    };
+  }
+  const flipped = signFlip(typed, N);
+  if (flipped) {
+    const [i, j] = flipped.cell;
+    return { right: false, message: `One sign is wrong: ${cellName(i, j)} should be ${exact(flipped.k * N[i][j])}${isOne(flipped.k) ? '' : ` (your other entries are ${multipleName(flipped.k, 'N')})`}, you typed ${shown[i][j]}. The rest is right.` };
+  }
+  return { right: false, message: offEntries(typed, shown, key) };
+}
+
+/**
+ * The one entry of N whose sign the typed matrix flips, every other entry a positive multiple of N.
+ * @param {Matrix} typed
+ * @param {Matrix} N
+ * @returns {{cell: [number, number], k: number}|null}
+ */
+function signFlip(typed, N) {
+  for (let i = 0; i < 3; i++) {
+    for (let j = 0; j < 3; j++) {
+      if (N[i][j] === 0) continue;
+      const flipped = N.map((row, r) => row.map((x, c) => (r === i && c === j ? -x : x)));
+      const k = multipleOf(typed, flipped);
+      if (k !== null) return { cell: [i, j], k };
+    }
+  }
+  return null;
+}
+
+/**
+ * Which entries are off, against the positive multiple of N that most of the typed entries fit: N
+ * itself, or a simple multiple (2·N, N/3, 3/2·N: what clearing fractions gives), never 0.9·N because
+ * two entries were rounded alike.
+ * @param {Matrix} typed
+ * @param {string[][]} shown the cells as typed
+ * @param {NormalMatrixKey} key
+ * @returns {string}
+ */
+function offEntries(typed, shown, key) {
+  const { N, M } = key;
+  const a = typed.flat();
+  const t = N.flat();
+  const tolerance = Math.min(TOLERANCE, RELATIVE_TOLERANCE * Math.max(...a.map(Math.abs)));
+  let best = 1;
+  let fits = -1;
+  const simple = (/** @type {number} */ k) => [1, 2, 3, 4].some((q) => Math.abs(k * q - Math.round(k * q)) <= 0.01 * k * q);
+  for (const k of [1, ...t.map((x, i) => (x === 0 ? 0 : a[i] / x)).filter((x) => x > 0 && simple(x))]) {
+    const count = a.filter((x, i) => Math.abs(x - k * t[i]) <= tolerance).length;
+    if (count > fits || (count === fits && Math.abs(Math.log(k)) < Math.abs(Math.log(best)))) { best = k; fits = count; }
+  }
+  const target = scaled(N, best);
+  /** @type {string[]} */
+  const notes = [];
+  target.forEach((row, i) => row.forEach((x, j) => {
+    if (Math.abs(typed[i][j] - x) > tolerance) notes.push(`${cellName(i, j)} should be ${exact(x)}, you typed ${shown[i][j]}`);
+  }));
+  const pattern = typed.some((row, i) => row.some((x, j) => (Math.abs(x) > tolerance) !== (M[i][j] !== 0)));
+  const scale = isOne(best) ? '' : ` (against ${multipleName(best, 'N')}, the multiple most of your entries fit)`;
+  return `Not a positive multiple of N = (M⁻¹)ᵀ${scale}: ${notes.join('; ')}.`
+    + (pattern ? ' N has its nonzero entries in the same places as M.' : '')
+    + ` (${capital(ACCURACY)}.)`;
+}
+
+/** @param {string} text */
+const capital = (text) => text.charAt(0).toUpperCase() + text.slice(1);
+
+/** @type {import('./exercise.js').ExerciseKind} */
+export const normalMatrixKind = { id: 'normal-matrix', title: 'Compute N', generate, check };
