@@ -16,7 +16,9 @@ import { exact } from './format.js';
  */
 const TOLERANCE = 0.0006;
 /** What the messages say about it. */
-const ACCURACY = 'Checked exactly: √3/2, 1/2 and −1 are exact; a decimal needs 3 places (0.866 for √3/2 is accepted, 0.87 is not).';
+const ACCURACY = 'Checked exactly: √3/2, 1/2 and −1 are exact, and a decimal needs 3 places: 0.866 for √3/2 is accepted, 0.87 is not.';
+/** How close a typed answer must be to a common mistake to be named as it: 2-decimal typing. */
+const LOOSE_TOLERANCE = 0.006;
 
 /** Angles a rotation is drawn from, in degrees: each one's sine and cosine is 0, ±1/2, ±√2/2, ±√3/2 or ±1. */
 const ANGLES = [30, 45, 60, 90, 120, 135, 150, 180, -30, -45, -60, -90, -120];
@@ -294,7 +296,7 @@ function scaleExercise(seed, factors) {
       `M⁻¹ = S${triple(undo)}: the diagonal ${[...undo, 1].map(exact).join(', ')}.`,
     ],
     solution: [
-      { type: 'text', text: `A scale of (1/x, 1/y, 1/z) undoes a scale of (x, y, z): each axis is stretched by x, then shrunk by 1/x. So M⁻¹ = S${triple(undo)}.` },
+      { type: 'text', text: `A scale of (1/x, 1/y, 1/z) undoes a scale of (x, y, z): each axis is scaled by x, then by 1/x, and x·(1/x) = 1. So M⁻¹ = S${triple(undo)}.` },
       { type: 'matrix', label: 'M⁻¹', rows: display(inverse) },
       { type: 'text', text: 'Check: M·M⁻¹ = I, the identity.' },
       { type: 'matrix', label: 'M·M⁻¹', rows: display(multiply(M, inverse)) },
@@ -373,55 +375,62 @@ function judge(key, answer) {
   const typed = read.values;
   const shown = read.texts;
   const same = (/** @type {Matrix} */ m) => distance(typed, m) <= TOLERANCE;
+  // A mistake is named even when typed to 2 decimals (0.71 for √2/2), unless it is too close to the
+  // inverse to tell apart (M itself at 180°).
+  const like = (/** @type {Matrix} */ m) => distance(typed, m) <= LOOSE_TOLERANCE && distance(m, inverse) > 4 * LOOSE_TOLERANCE;
+  const rounding = (/** @type {Matrix} */ m) => (same(m) ? '' : ' (And a decimal needs 3 places: 0.866 for √3/2.)');
+  const offset = key.offset ?? [];
+  const factors = key.factors ?? [];
+  const degrees = key.degrees ?? 0;
 
   if (same(inverse)) {
     const why = {
-      translation: `T${triple(key.offset ?? [])} moves back what M moved`,
-      scale: `S${triple((key.factors ?? []).map((x) => 1 / x))} scales each axis back by the reciprocal of M's factor`,
-      rotation: `R(${degreesName(-(key.degrees ?? 0))}) = Mᵀ turns back what M turned${Math.abs(key.degrees ?? 0) === 180 ? ' (at 180° that is M itself)' : ''}`,
+      translation: `T${triple(offset.map((x) => clean(-x)))} moves back what M moved`,
+      scale: `S${triple(factors.map((x) => 1 / x))} scales each axis back by the reciprocal of M's factor`,
+      rotation: `R(${degreesName(-degrees)}) = Mᵀ turns back what M turned${Math.abs(degrees) === 180 ? ' (at 180° that is M itself)' : ''}`,
     }[transform];
-    return { right: true, message: `Right: M⁻¹ = ${why}, and M·M⁻¹ = I. (${ACCURACY})` };
+    return { right: true, message: `Right: M⁻¹ = ${why}, and M·M⁻¹ = I. ${ACCURACY}` };
   }
   if (typed.every((row) => row.every((x) => Math.abs(x) <= TOLERANCE))) {
     return { right: false, message: 'That is the zero matrix: M·0 = 0, never I. The inverse undoes M.' };
   }
-  if (same(M)) {
-    const message = {
-      translation: `That is M itself: moving by ${triple(key.offset ?? [])} again doubles the move. The inverse moves back: T${triple((key.offset ?? []).map((x) => clean(-x)))}.`,
-      scale: `That is M itself (and also Mᵀ: Sᵀ = S). It applies the scale ${triple(key.factors ?? [])} a second time; the inverse scales back by the reciprocals.`,
-      rotation: `That is M itself, the rotation by the same angle ${degreesName(key.degrees ?? 0)}: it turns further instead of back. The inverse is the rotation by ${degreesName(-(key.degrees ?? 0))}.`,
-    }[transform];
-    return { right: false, message };
-  }
-  if (transform === 'translation') {
-    if (same(transpose(M))) {
-      return { right: false, message: 'That is Mᵀ, the transpose: x, y, z land in the bottom row. Transpose? Who cares! — not for a translation\'s inverse: negate the last column instead.' };
-    }
-    if (same(transpose(inverse))) {
-      return { right: false, message: 'The right numbers in the wrong place: the translation part goes in the last column, not the bottom row (that is (M⁻¹)ᵀ).' };
-    }
-    const offset = key.offset ?? [];
-    const reciprocal = identity(4);
-    offset.forEach((x, i) => { reciprocal[i][3] = 1 / x; });
-    if (same(reciprocal)) {
-      return { right: false, message: 'That puts 1/x in the last column: reciprocals undo a scale. A translation by x is undone by −x.' };
-    }
-  }
-  if (transform === 'scale') {
-    const negated = diagonal([...(key.factors ?? []).map((x) => -x), 1]);
-    if (same(negated)) {
-      return { right: false, message: 'That is the negated scale, −x instead of 1/x: scaling by −2 flips and stretches, it does not undo a scale by 2. A scale of (1/x, 1/y, 1/z) does.' };
-    }
-  }
-  if (transform === 'rotation') {
-    if (same(scaled(M, -1))) {
-      return { right: false, message: 'That is −M, every entry negated: turning back negates only the sines (R(−θ)), not the cosines or the 1.' };
-    }
-  }
+  const itself = {
+    translation: `That is M itself: moving by ${triple(offset)} again doubles the move. The inverse moves back: T${triple(offset.map((x) => clean(-x)))}.`,
+    scale: `That is M itself (and also Mᵀ: Sᵀ = S). It applies the scale ${triple(factors)} a second time; the inverse scales back by the reciprocals.`,
+    rotation: `That is M itself, the rotation by the same angle ${degreesName(degrees)}: it turns further instead of back. The inverse is the rotation by ${degreesName(-degrees)}.`,
+  }[transform];
+  if (like(M)) return { right: false, message: itself + rounding(M) };
+  // Before the mistakes below: one entry off by its sign is that, even where it also makes −M (a 90° turn's 3×3, its 1 negated).
   const flipped = signFlip(typed, inverse);
   if (flipped) {
     const [i, j] = flipped;
     return { right: false, message: `A sign error: ${cellName(i, j)} should be ${exact(inverse[i][j])}, you typed ${shown[i][j]}; ${signReason(key, i, j)}. The rest is right.` };
+  }
+  /** @type {Array<[Matrix, string]>} */
+  const mistakes = [];
+  if (transform === 'translation') {
+    const reciprocal = identity(4);
+    offset.forEach((x, i) => { reciprocal[i][3] = 1 / x; });
+    mistakes.push(
+      [transpose(M), 'That is Mᵀ, the transpose: x, y, z land in the bottom row. Transpose? Who cares! — not for a translation\'s inverse: negate the last column instead.'],
+      [transpose(inverse), 'The right numbers in the wrong place: the translation part goes in the last column, not the bottom row (that is (M⁻¹)ᵀ).'],
+      [reciprocal, 'That puts 1/x in the last column: reciprocals undo a scale. A translation by x is undone by −x.'],
+    );
+  }
+  if (transform === 'scale') {
+    mistakes.push([
+      diagonal([...factors.map((x) => -x), 1]),
+      'That is the negated scale, −x instead of 1/x: scaling by −2 flips and stretches, it does not undo a scale by 2. A scale of (1/x, 1/y, 1/z) does.',
+    ]);
+  }
+  if (transform === 'rotation') {
+    mistakes.push([scaled(M, -1), 'That is −M, every entry negated: turning back negates only the sines (R(−θ)), not the cosines or the 1.']);
+  }
+  for (const [matrix, message] of mistakes) {
+    if (like(matrix)) return { right: false, message: message + rounding(matrix) };
+  }
+  if (distance(typed, inverse) < 0.01) {
+    return { right: false, message: `Close, but rounded: ${offEntries(typed, shown, key).join('; ')}. Type the roots as roots (√2/2) or to 3 decimals (0.707). ${ACCURACY}` };
   }
   return { right: false, message: `Not M⁻¹: ${offEntries(typed, shown, key).join('; ')}. ${ACCURACY}` };
 }

@@ -111,6 +111,17 @@ test('Compute N: for 50 seeds M = R₁·S·R₂ is invertible, the prompt says N
   assert.ok(oneRotation >= 2 && oneRotation < 50, `one rotation only: ${oneRotation} of 50`);
 });
 
+test('seeds across 1..999999 draw an invertible M whose N tells the formulas apart', () => {
+  for (let seed = 1; seed <= 999999; seed += 4999) {
+    const exercise = generate(seed);
+    const c = read(exercise);
+    assert.ok(Math.abs(mat3.determinant(toMat3(c.M))) > 0.1, `seed ${seed}`);
+    assert.ok(!isPositiveMultiple(c.Minv, c.N) && !isPositiveMultiple(tr(c.M), c.N), `seed ${seed}`);
+    assert.equal(check(exercise, typed(c.N, twoDecimals)).right, true, `seed ${seed}`);
+    assert.equal(check(exercise, typed(c.M)).right, c.similarity, `seed ${seed}`);
+  }
+});
+
 test('the solution shows R₁, S, R₂, S⁻¹ and N = R₁·S⁻¹·R₂, which equals (M⁻¹)ᵀ', () => {
   for (const seed of SEEDS) {
     const exercise = generate(seed);
