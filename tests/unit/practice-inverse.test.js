@@ -80,6 +80,7 @@ const WRONG_ANSWERS = [
 
 test('Inverses: for 50 seeds M is an invertible translation, scale or rotation with exact entries', () => {
   const seen = new Set();
+  const angles = new Set(); // (cos θ, a sine) pairs
   for (const seed of SEEDS) {
     const exercise = generate(seed);
     const c = read(exercise);
@@ -110,10 +111,14 @@ test('Inverses: for 50 seeds M is an invertible translation, scale or rotation w
       const cos = c.M.flat().filter((x, i) => i % (c.n + 1) === 0).find((x) => x !== 1) ?? 1;
       const cosines = [1, Math.sqrt(3) / 2, Math.SQRT1_2, 1 / 2, 0, -1 / 2, -Math.SQRT1_2, -Math.sqrt(3) / 2, -1];
       assert.ok(cosines.some((v) => Math.abs(cos - v) < 1e-12), `seed ${seed}: cos θ = ${cos}`);
+      angles.add(`${exact(cos)} ${exact(c.M.flat().find((x) => x !== 0 && x !== 1 && x !== cos) ?? 0)}`);
       assert.equal(exercise.practises, 'Example: Rotation Matrix Inverse');
     }
   }
   assert.deepEqual([...seen].sort(), ['rotation 3×3', 'rotation 4×4', 'scale', 'translation']);
+  // Several angles, and some with roots (30°, 45°, 60°…), not only multiples of 90°.
+  assert.ok(angles.size >= 4, `rotations: ${[...angles]}`);
+  assert.ok([...angles].some((a) => a.includes('√')), `rotations: ${[...angles]}`);
 });
 
 test('the solution shows M⁻¹ and M·M⁻¹ = I, and for a rotation R⁻¹ = R(−θ) = Rᵀ', () => {
