@@ -12,6 +12,13 @@ interface Window {
     inspected(): object | null;
     play(on?: boolean): void;
     playing(): boolean;
+    practice: {
+      on(): boolean;
+      ready(): Promise<void>;
+      exercise(): import('./practice/exercise.js').Exercise | null;
+      score(): { tried: number; right: number; firstTry: number } | null;
+      generate(kind: string, seed: number): Promise<import('./practice/exercise.js').Exercise>;
+    };
   };
 }
 

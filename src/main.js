@@ -21,6 +21,8 @@ import { attachPictureDrop, savePicture } from './ui/picture-file.js';
 import { createEmbed, embedButton, embedSnippet, embedTitle, listenToHost, readEmbedQuery } from './ui/embed.js';
 import './ui/embed.css';
 import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.js';
+import { isPracticeHash } from './practice/link.js';
+import './ui/practice.css';
 
 const byId = (id) => document.getElementById(id);
 const canvas = /** @type {HTMLCanvasElement} */ (byId('view'));
@@ -140,6 +142,55 @@ if (fixedSize) {
   canvas.parentElement.classList.add('fixed-size');
 }
 
+// The Practice view (src/ui/practice.js), loaded when first opened: #practice in the URL, or the
+// Practice link beside the title. While it is open the scene keeps its state but not the URL.
+const layout = /** @type {HTMLElement} */ (document.querySelector('main.layout'));
+const practiceRoot = byId('practice');
+const exploreLink = /** @type {HTMLAnchorElement} */ (byId('explore-link'));
+const practiceLink = byId('practice-link');
+/** @type {ReturnType<typeof import('./ui/practice.js').createPractice>|null} */
+let practice = null;
+let practiceOn = false;
+/** @type {Promise<void>} the practice view's latest opening, with its pictures drawn */
+let practiceOpened = Promise.resolve();
+/** The scene's link when Practice opened: Explore goes back to it (and the scene is still that state). */
+let sceneHash = isPracticeHash(location.hash) ? '' : location.hash;
+const loadPractice = () => Promise.all([import('./ui/practice.js'), import('./practice/kinds.js')]);
+const showView = (practicing) => {
+  practiceOn = practicing;
+  setHidden(layout, practicing);
+  if (!practicing) practice?.close();
+  exploreLink.href = sceneHash || '#';
+  for (const [link, on] of [[exploreLink, !practicing], [practiceLink, practicing]]) {
+    if (on) link.setAttribute('aria-current', 'page');
+    else link.removeAttribute('aria-current');
+  }
+};
+/**
+ * @param {string} hash a practice link
+ * @param {boolean} focus move the focus to the exercise (the reader followed a link to it)
+ */
+function openPractice(hash, focus) {
+  showView(true);
+  practiceOpened = loadPractice().then(([{ createPractice }, { KINDS }]) => {
+    practice ??= createPractice(practiceRoot, {
+      kinds: KINDS,
+      writeHash: (next) => history.replaceState(null, '', next),
+      storage: (() => { try { return window.sessionStorage; } catch { return null; } })(),
+      link: () => location.href,
+    });
+    if (!practiceOn) return undefined; // the reader left before it loaded
+    practice.open(hash);
+    if (focus) practice.focus();
+    return practice.drawn();
+  }).catch((error) => {
+    showView(false);
+    app.report([`practice: the exercises could not be loaded (${error.message})`]);
+  });
+}
+// The scene's link is written before the Practice link is followed, so Explore comes back to it.
+practiceLink.addEventListener('click', () => { if (!practiceOn) app.flushUrl(); });
+
 const app = createApp({
   view: {
     controls,
@@ -157,8 +208,9 @@ const app = createApp({
   },
   createGraphics: gl ? (stats) => new FrameRenderer(gl, { phong: PHONG_SHADERS, lines: LINE_SHADERS }, stats) : null,
   viewport: () => [canvas.width, canvas.height],
-  writeHash: (hash) => history.replaceState(null, '', hash),
-  hash: location.hash,
+  // While Practice is open the address bar holds the exercise's link, not the scene's.
+  writeHash: (hash) => { if (!practiceOn) history.replaceState(null, '', hash); },
+  hash: sceneHash,
   startMessages,
   notices,
   overlay: (scene) => inspector.overlay(scene),
@@ -195,7 +247,7 @@ canvas.addEventListener('click', (event) => {
 });
 // The tour's keys and presentation mode's, wherever the focus is unless the focused element uses the key.
 document.addEventListener('keydown', (event) => {
-  if (event.defaultPrevented) return;
+  if (event.defaultPrevented || practiceOn) return;
   const action = pageKey(event, /** @type {HTMLElement|null} */ (document.activeElement));
   if (!action || (action === 'leave' && !presentation.on)) return;
   event.preventDefault();
@@ -207,7 +259,7 @@ document.addEventListener('keydown', (event) => {
 });
 // Undo and redo (the controls work): Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y; a text field keeps its own undo.
 document.addEventListener('keydown', (event) => {
-  const action = event.defaultPrevented ? null : historyKey(event, /** @type {HTMLElement|null} */ (document.activeElement));
+  const action = event.defaultPrevented || practiceOn ? null : historyKey(event, /** @type {HTMLElement|null} */ (document.activeElement));
   if (!action) return;
   event.preventDefault();
   app[action]();
@@ -229,7 +281,19 @@ if (gl) {
   canvas.addEventListener('webglcontextrestored', () => app.contextRestored());
 }
 // The event's own URL: a URL write of the previous change may have replaced location.hash since.
-window.addEventListener('hashchange', (event) => app.openHash(new URL(event.newURL).hash));
+// A practice link opens Practice; any other closes it, and opens its scene unless it is the scene's own.
+window.addEventListener('hashchange', (event) => {
+  const hash = new URL(event.newURL).hash;
+  if (isPracticeHash(hash)) {
+    if (!practiceOn) sceneHash = new URL(event.oldURL).hash;
+    openPractice(hash, true);
+    return;
+  }
+  const back = practiceOn && hash === sceneHash;
+  if (practiceOn) showView(false);
+  if (!back) app.openHash(hash);
+});
+if (isPracticeHash(location.hash)) openPractice(location.hash, false);
 // The URL is written a few times a second at most; write the latest change before the page goes away.
 window.addEventListener('pagehide', () => app.flushUrl());
 document.addEventListener('visibilitychange', () => { if (document.hidden) app.flushUrl(); });
@@ -280,4 +344,13 @@ window.demo = {
   messages: () => Array.from(messageBox.children, (li) => li.textContent),
   /** What the pixel inspector shows: the pixel, the GPU's and the reference's colours, the equation's numbers. */
   inspected: () => inspector.result(),
+  /** The Practice view: whether it is open, its exercise (plain JSON), its score, and any exercise by seed. */
+  practice: {
+    on: () => practiceOn,
+    /** Resolves once the view is open with its exercise's pictures drawn. */
+    ready: () => practiceOpened.then(() => practice?.drawn()),
+    exercise: () => practice?.exercise() ?? null,
+    score: () => practice?.score() ?? null,
+    generate: (kind, seed) => loadPractice().then(([, { kindById }]) => kindById(kind).generate(seed)),
+  },
 };

@@ -23,8 +23,8 @@ export function exact(x) {
     }
     return null;
   };
-  const plain = fraction(a, 0) ?? fraction(a / Math.SQRT2, 2) ?? fraction(a / Math.sqrt(3), 3);
-  return sign + (plain ?? String(Number(a.toFixed(3))));
+  const plain = fraction(a, 0) ?? fraction(a / Math.SQRT2, 2) ?? fraction(a / Math.sqrt(3), 3) ?? String(Number(a.toFixed(3)));
+  return plain === '0' ? '0' : sign + plain; // −0.0004 prints as 0, not −0
 }
 
 /**

@@ -324,7 +324,7 @@ function checkPoint(key, answer) {
     return { right: false, message: `That click is off the sphere: the highlight is on the sphere's surface, where ĥ·n̂ is largest. Your click is ${px(away)} px from it; click on the sphere.` };
   }
   if (away <= radius) {
-    return { right: true, message: `Right: your click is ${px(away)} px from the maximum of (ĥ·n̂)^s at (${px(max.x)}, ${px(max.y)}) (${within}).` };
+    return { right: true, message: `Your click is ${px(away)} px from the maximum of (ĥ·n̂)^s at (${px(max.x)}, ${px(max.y)}) (${within}).` };
   }
   const far = `Your click is ${px(away)} px from the maximum of (ĥ·n̂)^s (it must be ${within}).`;
   if (distance(click, diffuse) <= radius) {

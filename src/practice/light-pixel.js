@@ -514,7 +514,7 @@ function checkRgb(key, answer) {
   const { rgb, mistakes } = key;
 
   if (within(typed, scale, rgb)) {
-    return { right: true, message: `Right: ${shown(rgb)}. Each channel is accepted within ±${TOLERANCE[1]} of I (±${TOLERANCE[255]} on 0–255).` };
+    return { right: true, message: `${shown(rgb)}. Each channel is accepted within ±${TOLERANCE[1]} of I (±${TOLERANCE[255]} on 0–255).` };
   }
   if (scale === 1 && typed.some((x) => x > 1)) {
     if (within(typed, 255, rgb)) {

@@ -4,7 +4,7 @@
 // the usual mistakes (M, M⁻¹, Mᵀ, the factors in the wrong order, normals turned inward, one sign).
 import { createRandom } from './random.js';
 import { decimal, exact } from './format.js';
-import { cellName, degreesName, diagonal, display, identity, multiply, readCells, rotation, scaled, transpose, unreadable } from './inverse.js';
+import { cellName, degreesName, diagonal, display, identity, multiply, readCells, rotation, scaled, transpose, unreadable } from './matrix.js';
 
 /** @typedef {import('./inverse.js').Matrix} Matrix */
 /** @typedef {{axis: import('./inverse.js').Axis, degrees: number}|null} Turn a rotation, or none (the identity) */
@@ -266,9 +266,9 @@ function judge(key, answer) {
  */
 function judgeShortcut(key, id, named) {
   const k = multipleOf(named, key.N, 1, 1e-9);
-  if (id === 'inverse-transpose') return { right: true, message: 'Right: N = (M⁻¹)ᵀ, the inverse-transpose of M, for every invertible M.' };
+  if (id === 'inverse-transpose') return { right: true, message: 'N = (M⁻¹)ᵀ, the inverse-transpose of M, for every invertible M.' };
   if (k !== null) {
-    return { right: true, message: `Right here: S is uniform, so M is a number times a rotation${key.S.some((x) => x < 0) ? ' and a mirror' : ''}, and N = (M⁻¹)ᵀ = ${multipleName(1 / k, 'M')}. Any positive multiple works (the shader normalizes). In general N = (M⁻¹)ᵀ.` };
+    return { right: true, message: `Here S is uniform, so M is a number times a rotation${key.S.some((x) => x < 0) ? ' and a mirror' : ''}, and N = (M⁻¹)ᵀ = ${multipleName(1 / k, 'M')}. Any positive multiple works (the shader normalizes). In general N = (M⁻¹)ᵀ.` };
   }
   const message = {
     M: 'N = M only when M scales every direction alike. This M stretches some axes more than others, and its normals must be squashed where the surface is stretched: N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂.',
@@ -296,7 +296,7 @@ function judgeMatrix(key, typed, shown) {
     const which = isOne(k)
       ? 'that is N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂'
       : `your N is ${multipleName(k, '(M⁻¹)ᵀ')}: the shader normalizes, so any positive multiple works`;
-    return { right: true, message: `Right: ${which}${uniform}. (${capital(ACCURACY)}.)` };
+    return { right: true, message: `${capital(which)}${uniform}. (${capital(ACCURACY)}.)` };
   }
 
   /** @type {Array<[Matrix, string]>} */

@@ -391,7 +391,7 @@ function check(exercise, answer) {
   const option = options.find((o) => o.id === id.trim().toLowerCase());
   if (!option) return malformed(`There is no picture '${id.length > 12 ? `${id.slice(0, 12)}…` : id}'.`);
   const why = exercise.key?.explanations?.[option.id] ?? '';
-  if (option.id === exercise.key?.right) return { right: true, message: `Right: ${why}` };
+  if (option.id === exercise.key?.right) return { right: true, message: why };
   return { right: false, message: `Not ${option.label}: ${why}` };
 }
 

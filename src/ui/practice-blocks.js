@@ -1,7 +1,7 @@
 // The practice view's blocks (src/practice/exercise.js): text, matrices, vectors and pictures, drawn
 // from an exercise's plain data. Pictures are drawn by the float64 reference renderer, one per task
 // after the text is on screen, so a new exercise shows its words at once.
-import { h, symbol } from './dom.js';
+import { h } from './dom.js';
 import { renderPicture } from '../practice/pictures.js';
 
 /**
@@ -10,8 +10,25 @@ import { renderPicture } from '../practice/pictures.js';
  * @typedef {{x: number, y: number, label: string, kind?: 'truth'|'answer'}} Mark
  */
 
-/** A label such as `l_{d,1}` with its subscript; plain text otherwise. */
-const label = (text) => (text.includes('_') ? symbol(text) : document.createTextNode(text));
+/**
+ * The exercises' plain text with the lecture's sub- and superscripts: `l_a,1`, `p_eye`, `l_{d,i}` and
+ * `(ĥ·n̂)^s` show as l<sub>a,1</sub>, p<sub>eye</sub>, l<sub>d,i</sub> and (ĥ·n̂)<sup>s</sup>.
+ * Text stays text (nothing is parsed as HTML).
+ * @param {string} text
+ * @returns {DocumentFragment}
+ */
+export function lectureText(text) {
+  const fragment = document.createDocumentFragment();
+  const pattern = /([_^])(?:\{([^}]*)\}|([A-Za-z0-9]+(?:,[A-Za-z0-9]+)?))/g;
+  let at = 0;
+  for (const match of String(text).matchAll(pattern)) {
+    fragment.append(text.slice(at, match.index), h(match[1] === '_' ? 'sub' : 'sup', {}, match[2] ?? match[3]));
+    at = match.index + match[0].length;
+  }
+  fragment.append(text.slice(at));
+  return fragment;
+}
+const label = lectureText;
 
 /**
  * A matrix given row by row, as a table with its name, so a screen reader reads its rows and columns.
@@ -113,11 +130,13 @@ export function blockNode(block, pictures, marks) {
   switch (block?.type) {
     case 'matrix': return matrixFigure(block.label, block.rows);
     case 'vector':
-      return h('p', { class: 'practice-vector' }, label(block.label), ` = (${block.values.join(', ')})`);
+      // A scalar (s) without parentheses.
+      return h('p', { class: 'practice-vector' }, label(block.label),
+        block.values.length === 1 ? ` = ${block.values[0]}` : ` = (${block.values.join(', ')})`);
     case 'picture':
       return h('figure', { class: 'practice-figure' },
         pictureCanvas(pictures, block.picture, block.label, marks), h('figcaption', {}, block.label));
-    case 'text': return h('p', {}, block.text);
+    case 'text': return h('p', {}, lectureText(block.text));
     default: return h('p', {}, String(/** @type {any} */ (block)?.text ?? ''));
   }
 }

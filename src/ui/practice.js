@@ -3,7 +3,7 @@
 // link (#practice=<kind>&seed=<n>) is in the address bar, so an instructor can hand one to a class.
 // Everything is local: the score stays in this browser's session storage.
 import { h, setHidden } from './dom.js';
-import { blockNode, createPictureQueue } from './practice-blocks.js';
+import { blockNode, createPictureQueue, lectureText } from './practice-blocks.js';
 import { createAnswerForm } from './practice-forms.js';
 import { practiceHash, readPracticeHash } from '../practice/link.js';
 import { freshSeed } from '../practice/random.js';
@@ -145,7 +145,7 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
     const current = /** @type {Exercise} */ (exercise);
     if (hints >= current.hints.length) return;
     hints += 1;
-    const item = h('li', { tabIndex: -1 }, current.hints[hints - 1]);
+    const item = h('li', { tabIndex: -1 }, lectureText(current.hints[hints - 1]));
     parts.hintList.append(item);
     parts.hintButton.textContent = hintLabel(current);
     parts.hintButton.disabled = hints >= current.hints.length;
@@ -197,10 +197,10 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
 /** @param {Verdict} verdict */
 function verdictNodes(verdict) {
   if (verdict.errors?.length) {
-    return [h('p', {}, h('strong', {}, 'Could not read the answer. '), verdict.message),
+    return [h('p', {}, h('strong', {}, 'Could not read the answer. '), lectureText(verdict.message)),
       h('ul', {}, ...verdict.errors.map((e) => h('li', {}, e)))];
   }
-  return [h('p', {}, h('strong', {}, verdict.right ? '✓ Right. ' : '✗ Not right. '), verdict.message,
+  return [h('p', {}, h('strong', {}, verdict.right ? '✓ Right. ' : '✗ Not right. '), lectureText(verdict.message),
     verdict.right ? '' : ' Try again, ask for a hint, or show the answer.')];
 }
 

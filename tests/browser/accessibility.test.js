@@ -42,6 +42,19 @@ const SETUPS = [
       await page.evaluate(() => window.demo.set({ material: { shininess: 9 } }));
       await openEverything(page);
     } },
+  // Practice, each kind with a hint, a checked (empty, so unread) answer, and the answer shown.
+  ...['normal-matrix', 'which-picture', 'light-pixel', 'highlight', 'inverse'].map((kind) => ({
+    name: `practice: ${kind}, a hint, an answer checked and the answer shown`, hash: `#practice=${kind}&seed=7`,
+    shows: '.practice-solution:not([hidden]) h4',
+    prepare: async (page) => {
+      await page.evaluate(() => window.demo.practice.ready());
+      await page.click('.practice-hint');
+      await page.click('.practice-check');
+      await page.waitForSelector('.practice-feedback > p');
+      await page.click('.practice-show');
+      await page.evaluate(() => window.demo.practice.ready());
+    },
+  })),
   { name: 'presentation mode', hash: '?present#preset=non-uniform-scale', shows: '#step-values dt', prepare: (page) => page.evaluate(() => window.demo.settled()) },
 ];
 

@@ -18,9 +18,11 @@ const ALLOWED = {
   reference: ['core', 'math', 'lighting', 'scene'],
   gl: ['core'],
   render: ['core', 'math', 'lighting', 'scene', 'gl', 'shaders'],
-  ui: ['core', 'math', 'lighting', 'scene', 'reference'],
+  // The practice exercises: generated and checked with the scene, the equation and the reference renderer.
+  practice: ['core', 'math', 'lighting', 'scene', 'reference'],
+  ui: ['core', 'math', 'lighting', 'scene', 'reference', 'practice'],
   app: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui'],
-  main: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui', 'app'],
+  main: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui', 'app', 'practice'],
 };
 
 /** The layer of a file: its folder under src/, `main` for src/main.js, `shaders` for ../shaders/. */

@@ -158,7 +158,7 @@ test('the checker accepts N = (M⁻¹)ᵀ exactly, to 2 decimals, as fractions, 
       assert.equal(verdict.right, true, `seed ${seed}, ${name}: ${verdict.message}`);
       assert.equal(verdict.errors, undefined);
     }
-    assert.match(check(exercise, typed(times(c.N, 2))).message, /your N is 2·\(M⁻¹\)ᵀ: the shader normalizes, so any positive multiple works/);
+    assert.match(check(exercise, typed(times(c.N, 2))).message, /^Your N is 2·\(M⁻¹\)ᵀ: the shader normalizes, so any positive multiple works/);
     assert.match(check(exercise, typed(times(c.N, 1 / 2))).message, /1\/2·\(M⁻¹\)ᵀ/);
     assert.match(check(exercise, typed(c.N, twoDecimals)).message, /0\.33 for 1\/3 is accepted/);
   }

@@ -170,7 +170,7 @@ test('the checker accepts the right picture and names the mistake of each wrong 
       assert.equal(verdict.errors, undefined, `seed ${seed}: ${verdict.errors}`);
       if (option.picture.normals === 'correct') {
         assert.equal(verdict.right, true, `seed ${seed}: the right picture ${option.label} was rejected`);
-        assert.match(verdict.message, /^Right/);
+        assert.match(verdict.message, new RegExp(`^${option.label} transforms the normals with N`));
         assert.match(verdict.message, /\(M⁻¹\)ᵀ/);
       } else {
         assert.equal(verdict.right, false, `seed ${seed}: the wrong picture ${option.label} (${option.picture.normals}) was accepted`);

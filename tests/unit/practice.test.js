@@ -87,7 +87,7 @@ test('several numbers: every malformed one is named, or all the values', () => {
 
 test('exact() prints what the lecture would write', () => {
   const cases = [[2, '2'], [-1, '−1'], [0.5, '1/2'], [-1 / 3, '−1/3'], [Math.SQRT1_2, '√2/2'], [-Math.sqrt(3) / 2, '−√3/2'],
-    [2 / Math.sqrt(3), '2√3/3'], [Math.SQRT2, '√2'], [-0, '0'], [1e-12, '0'], [0.1234, '0.123'], [1.5, '3/2']];
+    [2 / Math.sqrt(3), '2√3/3'], [Math.SQRT2, '√2'], [-0, '0'], [1e-12, '0'], [-0.0004, '0'], [0.1234, '0.123'], [1.5, '3/2']];
   for (const [x, text] of cases) assert.equal(exact(x), text, String(x));
   // Whatever exact() prints, parseNumber reads back as the same number (to display precision).
   for (const x of [0.5, -1 / 3, Math.SQRT1_2, -Math.sqrt(3) / 2, 2 / Math.sqrt(3), 7, -2.25]) {
