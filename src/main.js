@@ -153,8 +153,10 @@ let practice = null;
 let practiceOn = false;
 /** @type {Promise<void>} the practice view's latest opening, with its pictures drawn */
 let practiceOpened = Promise.resolve();
-/** The scene's link when Practice opened: Explore goes back to it (and the scene is still that state). */
+/** The scene's link: where Explore goes back to (the scene keeps its state while Practice is open). */
 let sceneHash = isPracticeHash(location.hash) ? '' : location.hash;
+/** The address Practice was opened from: going Back to it is going back to the scene too. */
+let enteredFrom = sceneHash;
 const loadPractice = () => Promise.all([import('./ui/practice.js'), import('./practice/kinds.js')]);
 const showView = (practicing) => {
   practiceOn = practicing;
@@ -209,7 +211,11 @@ const app = createApp({
   createGraphics: gl ? (stats) => new FrameRenderer(gl, { phong: PHONG_SHADERS, lines: LINE_SHADERS }, stats) : null,
   viewport: () => [canvas.width, canvas.height],
   // While Practice is open the address bar holds the exercise's link, not the scene's.
-  writeHash: (hash) => { if (!practiceOn) history.replaceState(null, '', hash); },
+  // While Practice is open the address bar holds the exercise's link: the scene's goes to Explore's link.
+  writeHash: (hash) => {
+    if (!practiceOn) history.replaceState(null, '', hash);
+    else exploreLink.href = sceneHash = hash;
+  },
   hash: sceneHash,
   startMessages,
   notices,
@@ -285,12 +291,14 @@ if (gl) {
 window.addEventListener('hashchange', (event) => {
   const hash = new URL(event.newURL).hash;
   if (isPracticeHash(hash)) {
-    if (!practiceOn) sceneHash = new URL(event.oldURL).hash;
+    if (!practiceOn) sceneHash = enteredFrom = new URL(event.oldURL).hash;
     openPractice(hash, true);
     return;
   }
-  const back = practiceOn && hash === sceneHash;
+  const back = practiceOn && (hash === sceneHash || hash === enteredFrom);
   if (practiceOn) showView(false);
+  // Back to the scene: the address is its latest link (a change written while Practice was open).
+  if (back && hash !== sceneHash) history.replaceState(null, '', sceneHash || location.pathname + location.search);
   if (!back) app.openHash(hash);
 });
 if (isPracticeHash(location.hash)) openPractice(location.hash, false);

@@ -13,8 +13,12 @@ import { compareWithReference, launchBrowser, openPage, screenshotCanvas, serveF
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const SINGLE = 'phong-lighting.html';
-/** Measured 599,666 bytes (KaTeX's 20 fonts as woff2 only, base64: 346 kB; JS 217 kB; CSS 35 kB); ~10% headroom. */
-const MAX_BYTES = 660_000;
+/**
+ * Measured 599,666 bytes (KaTeX's 20 fonts as woff2 only, base64: 346 kB; JS 217 kB; CSS 35 kB), then 687,182
+ * with Practice (issue 15: its five kinds' generators, checkers and the words of their messages and
+ * solutions, 52 kB of minified JS, and its view, 11 kB); ~10% headroom.
+ */
+const MAX_BYTES = 756_000;
 
 let outDir;
 /** @type {(() => Promise<void>)|undefined} */
