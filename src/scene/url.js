@@ -1,31 +1,37 @@
 // The URL hash holds the scene, so a link restores it exactly:
-//   #preset=<name>                a named preset, unchanged
-//   #preset=<name>&state=<JSON>   what differs from that preset (what the page writes)
-//   #state=<JSON>                 a patch over the default preset (older, full links read the same)
-//   #step=<n>                     the guided tour's step n (src/scene/tour.js), read but never written:
-//                                 the page writes the step's preset name, which outlives a reordering
-// Everything read from the hash goes through validate(); nothing is inserted as HTML or evaluated.
-import { DEFAULT_PRESET, PRESETS, presetState } from './presets.js';
+//   #v=1&preset=<name>              a named preset, as it is today (the point of the lecture)
+//   #v=1&preset=<name>&state=<JSON> what differs from that preset as link format 1 defined it (what the
+//                                   page writes): the same scene for as long as the page reads format 1
+//   #state=<JSON>                   a patch over the default preset (older, full links read the same)
+//   #step=<n>                       the guided tour's step n (src/scene/tour.js), read but never written:
+//                                   the page writes the step's preset name, which outlives a reordering
+// v is the link format (src/scene/link-format.js: its presets and migrations); a link without one is
+// format 1, as every link written before v existed. Everything read from the hash goes through
+// validate(); nothing is inserted as HTML or evaluated.
+import { DEFAULT_PRESET, PRESETS } from './presets.js';
 import { diffState, validate } from './state.js';
 import { STEPS } from './tour.js';
 import { FILE_KIND } from './meshes.js';
+import { LINKS, migrate, presetAt, readVersion } from './link-format.js';
 
 /** Longer hashes are ignored whole: no scene needs more, and parsing one costs time. */
 export const MAX_HASH_LENGTH = 16384;
 
 /**
- * The hash for a state: the preset it started from, and only what differs from it, so a link is short
- * enough to read and paste into a slide. JSON punctuation that a URL fragment may hold ({ } [ ] : ,)
- * is left as it is; the rest is percent-encoded.
+ * The hash for a state: the link format, the preset it started from, and only what differs from that
+ * preset, so a link is short enough to read and paste into a slide. JSON punctuation that a URL
+ * fragment may hold ({ } [ ] : ,) is left as it is; the rest is percent-encoded.
  * @param {import('./state.js').State} state a valid state
  * @param {string} [base] the preset the state was made from (DEFAULT_PRESET if omitted)
+ * @param {import('./link-format.js').LinkTable} [table] the page's presets and format (tests make others)
  * @returns {string} the hash, without the leading '#'
  */
-export function encodeHash(state, base = DEFAULT_PRESET) {
-  const patch = diffState(presetState(base), withoutFile(state, base));
-  if (Object.keys(patch).length === 0) return `preset=${base}`;
+export function encodeHash(state, base = DEFAULT_PRESET, table = LINKS) {
+  const head = `v=${table.version}&preset=${base}`;
+  const patch = diffState(table.presetState(base), withoutFile(state, base, table));
+  if (Object.keys(patch).length === 0) return head;
   const json = encodeURIComponent(JSON.stringify(patch)).replace(/%(7B|7D|5B|5D|3A|2C)/g, (code) => decodeURIComponent(code));
-  return `preset=${base}&state=${json}`;
+  return `${head}&state=${json}`;
 }
 
 /**
@@ -33,9 +39,10 @@ export function encodeHash(state, base = DEFAULT_PRESET) {
  * linked with the base preset's mesh in its place.
  * @param {import('./state.js').State} state
  * @param {string} base
+ * @param {import('./link-format.js').LinkTable} table
  */
-function withoutFile(state, base) {
-  return state.mesh.kind === FILE_KIND ? { ...state, mesh: { ...state.mesh, kind: presetState(base).mesh.kind } } : state;
+function withoutFile(state, base, table) {
+  return state.mesh.kind === FILE_KIND ? { ...state, mesh: { ...state.mesh, kind: table.presetState(base).mesh.kind } } : state;
 }
 
 /**
@@ -43,7 +50,7 @@ function withoutFile(state, base) {
  * @param {string} base the preset the link names
  */
 export const fileNotInLink = (base) =>
-  `an opened file is not in the link; the link shows this scene with the '${base}' step's mesh (${presetState(base).mesh.kind})`;
+  `an opened file is not in the link; the link shows this scene with the '${base}' step's mesh (${LINKS.presetState(base).mesh.kind})`;
 
 /**
  * A `+` typed in a hash, read as a person means it: in an exponent (1e+3, 2.5E+2) it is a plus;
@@ -72,25 +79,27 @@ function parameters(text) {
 /**
  * Reads a state from a URL hash. Never throws; problems become messages and defaults.
  * @param {string} hash location.hash, with or without the leading '#'
+ * @param {import('./link-format.js').LinkTable} [table] the page's presets and format (tests make others)
  * @returns {{state: import('./state.js').State, messages: string[], preset: string|null, base: string}}
  *   preset: the preset shown unchanged (null for a changed or no preset); base: the preset the state
  *   was made from, for the next link
  */
-export function decodeHash(hash) {
+export function decodeHash(hash, table = LINKS) {
   const text = hash.startsWith('#') ? hash.slice(1) : hash;
   // The default preset, shown as itself: the bare URL opens the tour's first step with its caption.
-  const fallback = (messages) => ({ state: presetState(DEFAULT_PRESET), messages, preset: DEFAULT_PRESET, base: DEFAULT_PRESET });
+  const fallback = (messages) => ({ state: table.presetState(DEFAULT_PRESET), messages, preset: DEFAULT_PRESET, base: DEFAULT_PRESET });
   if (text.length === 0) return fallback([]);
   if (text.length > MAX_HASH_LENGTH) {
     return fallback([`URL: the hash is ${text.length} characters long, over the limit of ${MAX_HASH_LENGTH}; ignored it and loaded the '${DEFAULT_PRESET}' preset`]);
   }
 
-  const messages = [];
   const params = parameters(text);
   if (!params) return fallback(['URL: the hash could not be read; loaded the default scene']);
   const get = (name) => params.find(([key]) => key === name)?.[1] ?? null;
+  const { version, messages } = readVersion(params.filter(([key]) => key === 'v').map(([, value]) => value), table);
   for (const key of new Set(params.map(([k]) => k))) {
-    if (key !== 'preset' && key !== 'state' && key !== 'step') messages.push(`URL: unknown parameter '${key.slice(0, 40)}' ignored`);
+    if (!['preset', 'state', 'step', 'v'].includes(key)) messages.push(`URL: unknown parameter '${key.slice(0, 40)}' ignored`);
+    else if (key !== 'v' && params.filter(([k]) => k === key).length > 1) messages.push(`URL: ${key}: given more than once; used the first`);
   }
 
   let preset = get('preset');
@@ -102,23 +111,27 @@ export function decodeHash(hash) {
   } else if (step !== null) {
     messages.push('URL: step: ignored, since the link names a preset');
   }
-  if (preset !== null && !Object.hasOwn(PRESETS, preset)) {
+  if (preset !== null && !table.hasPreset(preset)) {
     messages.push(`URL: preset: unknown preset "${preset.slice(0, 40)}"; loaded '${DEFAULT_PRESET}' (presets: ${Object.keys(PRESETS).join(', ')})`);
     preset = null;
   }
   const base = preset ?? DEFAULT_PRESET;
-  const baseState = presetState(base);
 
   const json = get('state');
-  // Without a patch the state is the base preset itself, shown with its caption.
-  if (json === null) return { state: baseState, messages, preset: base, base };
+  // Without a patch the link is a preset's name: that point of the lecture as it is today, with its caption.
+  if (json === null) return { state: table.presetState(base), messages, preset: base, base };
+  // A patch is read against the preset as the link's format defined it, in today's shape.
+  const baseState = validate(presetAt(base, version, table)).state;
   let patch;
   try {
     patch = JSON.parse(json);
   } catch {
     messages.push('URL: state: not valid JSON; ignored it');
-    return { state: baseState, messages, preset: base, base };
+    return { state: table.presetState(base), messages, preset: base, base }; // the preset's name alone
   }
+  const migrated = migrate(patch, version, table);
+  messages.push(...migrated.messages);
+  patch = migrated.raw;
   if (patch?.mesh?.kind === FILE_KIND) {
     patch = { ...patch, mesh: { ...patch.mesh, kind: baseState.mesh.kind } };
     messages.push(`URL: state.mesh.kind: ${fileNotInLink(base)}`);

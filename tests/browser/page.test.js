@@ -210,7 +210,7 @@ test('the controls drive the state: drag a slider, press keys, toggle a term, pi
   await page.select('#preset', 'ambient-only');
   await animationFrames(page, 2);
   assert.equal((await page.evaluate(() => window.demo.get())).terms.diffuse, false);
-  await page.waitForFunction(() => location.hash === '#preset=ambient-only');
+  await page.waitForFunction(() => location.hash === '#v=1&preset=ambient-only');
   assert.match(page.url(), /#preset=ambient-only$/);
   // The controls show the new state.
   assert.equal(await page.$eval('#term-diffuse', (el) => el.checked), false);

@@ -120,14 +120,14 @@ test('the URL is written after the input, once for a burst, short, and at once w
   page.flush();
   assert.deepEqual(page.log.hashes, [], 'no URL write in the input or its frame');
   assert.deepEqual(page.tick(), [URL_INTERVAL]);
-  assert.deepEqual(page.log.hashes, ['#preset=lecture&state={%22material%22:{%22shininess%22:59}}']);
+  assert.deepEqual(page.log.hashes, ['#v=1&preset=lecture&state={%22material%22:{%22shininess%22:59}}']);
   assert.deepEqual(page.tick(), [], 'nothing more to write');
   page.app.loadPreset('mirrored');
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#preset=mirrored');
+  assert.equal(page.log.hashes.at(-1), '#v=1&preset=mirrored');
   page.app.edit(['material', 'shininess'], 3);
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#preset=mirrored&state={%22material%22:{%22shininess%22:3}}');
+  assert.equal(page.log.hashes.at(-1), '#v=1&preset=mirrored&state={%22material%22:{%22shininess%22:3}}');
   assert.equal(decodeHash(page.log.hashes.at(-1)).state.material.shininess, 3);
   page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', null, 'mirrored'], 'a changed step');
@@ -198,7 +198,7 @@ test('a link opened just after a URL write of the older edit is loaded, and the 
   page.app.openHash('#preset=mirrored');
   assert.equal(page.app.state.mesh.kind, 'letter-f');
   page.tick();
-  assert.deepEqual(page.log.hashes, ['#preset=lecture&state={%22material%22:{%22shininess%22:5}}', '#preset=mirrored']);
+  assert.deepEqual(page.log.hashes, ['#v=1&preset=lecture&state={%22material%22:{%22shininess%22:5}}', '#v=1&preset=mirrored']);
 });
 
 test('undo and redo step through every kind of change, back to the exact states, and the URL follows', () => {
@@ -224,7 +224,7 @@ test('undo and redo step through every kind of change, back to the exact states,
   assert.equal(page.app.undo(), false, 'nothing left to undo');
   page.flush();
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#preset=lecture', 'the URL follows an undo');
+  assert.equal(page.log.hashes.at(-1), '#v=1&preset=lecture', 'the URL follows an undo');
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'controls').at(-1)[3], { undo: 0, redo: 5 }, 'the controls are told the counts');
   for (let i = 1; i < states.length; i++) {
     assert.equal(page.app.redo(), true);
@@ -233,7 +233,7 @@ test('undo and redo step through every kind of change, back to the exact states,
   assert.equal(page.app.redo(), false);
   page.app.undo();
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#preset=mirrored&state={%22lights%22:[{},{%22type%22:%22point%22}]}', 'undoing a link');
+  assert.equal(page.log.hashes.at(-1), '#v=1&preset=mirrored&state={%22lights%22:[{},{%22type%22:%22point%22}]}', 'undoing a link');
   assert.equal(page.app.state.lights.length, 2);
   page.app.edit(['material', 'shininess'], 20);
   assert.deepEqual(page.app.history, { undo: 5, redo: 0 }, 'a new change drops the redo steps');

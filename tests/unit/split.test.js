@@ -96,5 +96,5 @@ test('view.split takes its pairings, keeps the old value for anything else, and 
     const s = validate({ view: { split } }).state;
     assert.deepEqual(decodeHash(`#${encodeHash(s, 'lecture')}`).state, s, split);
   }
-  assert.equal(encodeHash(presetState('naive-normals'), 'naive-normals'), 'preset=naive-normals');
+  assert.equal(encodeHash(presetState('naive-normals'), 'naive-normals'), 'v=1&preset=naive-normals');
 });

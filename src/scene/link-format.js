@@ -1,0 +1,109 @@
+// Links that last: the version of the link format, the presets as older versions knew them, and the
+// migrations from each version to the next. A link written today opens the same scene next year.
+//
+// What a version fixes: the state's schema (its fields and defaults) and the presets' definitions a
+// link's patch is read against. Any change to either is a new version:
+//   - a schema change (a field renamed, moved or removed, a default changed) adds a migration to
+//     MIGRATIONS, from the previous version's plain JSON to the new one's (a small, tested function);
+//   - a retuned preset keeps its old definition in RETIRED_PRESETS under the version that had it (its
+//     full state, which tests/golden/presets.json holds for every version), and the migration is
+//     the identity if nothing else changed.
+// A link that is only a preset's name (#preset=mirrored) is not pinned: it means that point of the
+// lecture and shows its latest version. Everything here is data and pure functions; url.js reads and
+// writes links with them, and tests build retuned or migrated "page versions" from the same pieces.
+import { PRESETS, presetState } from './presets.js';
+
+/** The link format the page writes (v=1 in the hash). A link without v is format 1: every link before v existed. */
+export const LINK_VERSION = 1;
+
+/**
+ * A step from one version's plain JSON to the next: a state or a patch (the same shape, partial) in, the
+ * next version's shape out, with a message for each field that has no equivalent any more.
+ * @typedef {(raw: any) => {raw: any, messages: string[]}} Migration
+ *
+ * Everything that gives a link its meaning in one version of the page: tests make others (a retuned preset,
+ * a renamed field) to show that old links keep theirs.
+ * @typedef {object} LinkTable
+ * @property {number} version the format this page writes
+ * @property {(name: string) => import('./state.js').State} presetState today's definition of a preset
+ * @property {(name: string) => boolean} hasPreset
+ * @property {Record<number, Record<string, object>>} retired a preset's full state as format k had it,
+ *   for each preset changed after format k
+ * @property {Migration[]} migrations migrations[k - 1] turns format k into format k + 1
+ */
+
+/**
+ * Presets retuned since a format: RETIRED_PRESETS[k][name] is the full state the preset had in format k.
+ * None yet: format 1 is today's, and every preset is as format 1 had it (tests/golden/presets.json).
+ * @type {Record<number, Record<string, object>>}
+ */
+export const RETIRED_PRESETS = {};
+
+/** MIGRATIONS[k - 1]: format k → k + 1. None yet (one format). @type {Migration[]} */
+export const MIGRATIONS = [];
+
+/** The page's own table. @type {LinkTable} */
+export const LINKS = {
+  version: LINK_VERSION,
+  presetState,
+  hasPreset: (name) => Object.hasOwn(PRESETS, name),
+  retired: RETIRED_PRESETS,
+  migrations: MIGRATIONS,
+};
+
+/**
+ * Reads the v parameter: the format a link was written in.
+ * @param {string[]} values every value given for v (none: format 1)
+ * @param {LinkTable} table
+ * @returns {{version: number, messages: string[]}} the version to read the link as, and what to say
+ */
+export function readVersion(values, table = LINKS) {
+  if (values.length === 0) return { version: 1, messages: [] };
+  const messages = [];
+  if (values.length > 1) messages.push(`URL: v: given ${values.length} times (${values.map((v) => `"${v.slice(0, 10)}"`).join(', ')}); used the first`);
+  const text = values[0].trim();
+  if (!/^\d{1,9}$/.test(text) || Number(text) < 1) {
+    messages.push(`URL: v: "${text.slice(0, 20)}" is not a link format version (a whole number from 1); read the link as format ${table.version}`);
+    return { version: table.version, messages };
+  }
+  const version = Number(text);
+  if (version > table.version) {
+    messages.push(`URL: v: this link was made with a newer version of the page (link format ${version}; this page reads up to ${table.version}): it shows the closest scene it can`);
+    return { version: table.version, messages };
+  }
+  return { version, messages };
+}
+
+/**
+ * A format-`from` state or patch in today's shape.
+ * @param {any} raw plain JSON
+ * @param {number} from
+ * @param {LinkTable} table
+ * @returns {{raw: any, messages: string[]}}
+ */
+export function migrate(raw, from, table = LINKS) {
+  let current = raw;
+  const messages = [];
+  for (let k = from; k < table.version; k++) {
+    const step = table.migrations[k - 1](current);
+    current = step.raw;
+    messages.push(...step.messages.map((m) => `URL: ${m} (link format ${k + 1})`));
+  }
+  return { raw: current, messages };
+}
+
+/**
+ * The state a format-`version` link's patch is read against: the preset as that format had it, in
+ * today's shape (a preset unchanged since then is today's).
+ * @param {string} name a preset that exists
+ * @param {number} version
+ * @param {LinkTable} table
+ * @returns {object} a full state (plain JSON) to validate the patch over
+ */
+export function presetAt(name, version, table = LINKS) {
+  for (let k = version; k < table.version; k++) {
+    const old = table.retired[k]?.[name];
+    if (old) return migrate(structuredClone(old), k, table).raw;
+  }
+  return table.presetState(name);
+}
