@@ -77,7 +77,7 @@ test('Pause (the button) stops the frames and writes the angle to the link; K pl
   const angle = (await page.evaluate(() => window.demo.get())).transform.rotate[1];
   await page.evaluate(() => window.dispatchEvent(new Event('pagehide')));
   const link = decodeURIComponent(await page.evaluate(() => location.hash));
-  assert.match(link, new RegExp(`^#preset=${STEP}&state=`));
+  assert.match(link, new RegExp(`^#v=1&preset=${STEP}&state=`));
   assert.deepEqual(JSON.parse(link.split('&state=')[1]).transform.rotate, [ROTATE[0], angle, ROTATE[2]]);
   // K, with the focus on the page (not in a text field), plays again.
   await page.evaluate(() => /** @type {HTMLElement} */ (document.activeElement)?.blur());
