@@ -220,6 +220,8 @@ const app = createApp({
   startMessages,
   notices,
   overlay: (scene) => inspector.overlay(scene),
+  // The canvas' background follows the page's theme unless the scene fixes it (data-theme: src/ui/theme.js).
+  theme: () => (document.documentElement.dataset.theme === 'light' ? 'light' : 'dark'),
   // A step that plays by default stays still for a reader who asked for reduced motion (Play still works).
   autoplay: () => !window.matchMedia('(prefers-reduced-motion: reduce)').matches,
 });

@@ -10,7 +10,7 @@
 import { LIGHT_SCHEMA, defaults, diffState, patchAt, validate } from '../scene/state.js';
 import { PRESETS, presetState } from '../scene/presets.js';
 import { decodeHash, encodeHash } from '../scene/url.js';
-import { SceneBuilder } from '../scene/scene.js';
+import { SceneBuilder, themed } from '../scene/scene.js';
 import { emptyPicture } from '../scene/explain.js';
 import { splitLabels } from '../scene/split.js';
 import { FrameScheduler } from '../render/schedule.js';
@@ -58,6 +58,7 @@ import { ShaderError } from '../gl/program.js';
  * @property {(scene: Scene) => (import('../render/frame-renderer.js').InspectorOverlay|null)} [overlay] what the
  *   frame draws over the scene for the pixel inspector (its arrows), or null
  * @property {() => number} [now] the time in ms (performance.now by default): how far play turns the object
+ * @property {() => 'dark'|'light'} [theme] the page's theme, for a state whose background follows it ('dark' by default)
  * @property {() => boolean} [autoplay] whether a step that plays by default may start on its own (false when
  *   the reader asked for reduced motion); true by default
  */
@@ -109,6 +110,7 @@ export function createApp(options) {
   const requestFrame = options.requestFrame ?? ((callback) => requestAnimationFrame(callback));
   const now = options.now ?? (() => performance.now());
   const autoplay = options.autoplay ?? (() => true);
+  const theme = options.theme ?? (() => 'dark');
   const setTimer = options.setTimer ?? ((callback, ms) => setTimeout(callback, ms));
   const start = decodeHash(hash);
   // preset: the preset shown unchanged (its caption shows), or null; base: the preset the state was
@@ -152,7 +154,7 @@ export function createApp(options) {
     panelsAfterFrame = panels.request();
     if (broken || !graphics || graphics.isLost()) return;
     guarded(() => {
-      scene = builder.build(state, viewport());
+      scene = builder.build(themed(state, theme()), viewport());
       graphics.draw(scene, options.overlay?.(scene) ?? null);
     });
   }

@@ -17,7 +17,7 @@ import { createVertexArray, deleteVertexArray, drawVertexArray } from '../gl/ver
 import { createMesh } from '../scene/meshes.js';
 import { MeshCache } from './mesh-cache.js';
 import { handleSegments } from '../scene/light-handles.js';
-import { AXIS_TINTS, LINE_COLORS } from '../core/colors.js';
+import { AXIS_TINTS, AXIS_TINTS_ON_LIGHT, HANDLE_TINT_ON_LIGHT, LINE_COLORS, LINE_COLORS_ON_LIGHT, isLight } from '../core/colors.js';
 
 /** Attribute locations of shaders/lines.vert: position and normal as for the meshes, then the line's own. */
 export const LINE_ATTRIBUTES = { ...ATTRIBUTES, a_end: 2, a_color: 3 };
@@ -89,7 +89,7 @@ export class LineRenderer {
       this.begin(scene);
       const draw = (slot, object, normalMatrix) => this.draw(slot, this.normals.get(object.mesh), {
         u_projection: scene.projection, u_modelView: object.modelView, u_normalMatrix: normalMatrix,
-        u_length: length, u_color: LINE_COLORS[slot],
+        u_length: length, u_color: (isLight(scene.background) ? LINE_COLORS_ON_LIGHT : LINE_COLORS)[slot],
       });
       if (naive) {
         for (const o of list) draw('naive', o, o.naiveNormalMatrix ?? mat3.fromMat4(this.naiveMatrix, /** @type {import('gl-matrix').ReadonlyMat4} */ (o.modelView)));
@@ -113,7 +113,8 @@ export class LineRenderer {
     this.axes ??= createVertexArray(gl, state, [{ data: axisVertices(), layout: AXIS_LAYOUT }]);
     this.begin(scene);
     const draw = (slot, modelView, axisLength) => this.draw(slot, this.axes, {
-      u_projection: scene.projection, u_modelView: modelView, u_length: axisLength, u_color: AXIS_TINTS[slot],
+      u_projection: scene.projection, u_modelView: modelView, u_length: axisLength,
+      u_color: (isLight(scene.background) ? AXIS_TINTS_ON_LIGHT : AXIS_TINTS)[slot],
     });
     if (world) draw('world', world, length);
     if (object) draw('object', object, length);
@@ -141,7 +142,8 @@ export class LineRenderer {
     }
     this.begin(scene);
     state.set(gl.DEPTH_TEST, false);
-    this.draw('lights', this.handles, { u_projection: scene.projection, u_modelView: IDENTITY4, u_length: 1, u_color: WHITE });
+    const tint = isLight(scene.background) ? HANDLE_TINT_ON_LIGHT : WHITE;
+    this.draw('lights', this.handles, { u_projection: scene.projection, u_modelView: IDENTITY4, u_length: 1, u_color: tint });
   }
 
   /**

@@ -71,6 +71,22 @@ import { SIDES, SPLITS, halfStates, halfViewports } from './split.js';
  * specular-only), the error view's dark blue 0° and the blue material all stand out from it.
  */
 export const BACKGROUND = Object.freeze([0.4, 0.4, 0.4, 1]);
+/**
+ * The canvas' backgrounds, RGBA: the dark theme's grey (every dark-theme reference image has it) and the
+ * light theme's, light enough to sit on a white slide and dark enough that the lit object, the ambient-only
+ * disc and the error view's 0° colour keep their edges (the overlays use darker colours on it: core/colors.js).
+ */
+export const BACKGROUNDS = Object.freeze({ dark: BACKGROUND, light: Object.freeze([0.85, 0.85, 0.85, 1]) });
+
+/**
+ * The state with its background resolved: 'theme' becomes the page's theme.
+ * @param {State} state
+ * @param {'dark'|'light'} theme
+ * @returns {State}
+ */
+export function themed(state, theme) {
+  return state.background === 'theme' ? { ...state, background: theme } : state;
+}
 
 export const CAMERA = Object.freeze({
   fovy: Math.PI / 4,
@@ -256,7 +272,8 @@ export class SceneBuilder {
     return {
       viewport: [width, height],
       viewportOrigin: [origin[0], origin[1]],
-      background: BACKGROUND.slice(),
+      // 'theme' left unresolved (node, the reference renderer's own tests) is the dark theme's.
+      background: (BACKGROUNDS[state.background] ?? BACKGROUND).slice(),
       projection: this.projection,
       viewMatrix: asUploaded(view),
       objects,

@@ -52,6 +52,7 @@ export { MAX_LIGHTS };
  * @property {Terms} terms
  * @property {'blinn'|'phong'} specularModel
  * @property {'fragment'|'vertex'} shading
+ * @property {'theme'|'light'|'dark'} background the canvas' background: the page theme's, or a fixed one
  * @property {View} view
  */
 
@@ -111,6 +112,9 @@ export const SCHEMA = record({
   // 'blinn': max(ĥ·n̂, 0)^s, the lecture's half-angle form. 'phong': max(r̂·v̂, 0)^s, r̂ the reflected l̂.
   specularModel: oneOf(['blinn', 'phong'], 'blinn'),
   shading: oneOf(['fragment', 'vertex'], 'fragment'),
+  // The canvas' background: the page theme's (a dark grey in the dark theme, a light grey in the light
+  // one), or one of them whatever the theme (scene.js BACKGROUNDS).
+  background: oneOf(['theme', 'light', 'dark'], 'theme'),
   // Teaching views.
   view: record({
     // The matrix the normals are transformed with: 'correct' N = (M⁻¹)ᵀ, 'naive' M itself,

@@ -107,6 +107,8 @@ export const CONTROLS = [
     { id: 'term-specular', path: ['terms', 'specular'], symbol: 'I_s', label: 'specular', row: 'terms' },
     { slot: 'term-view' },
     { id: 'specular-model', path: ['specularModel'], label: 'specular', options: [['blinn', 'Blinn: (ĥ·n̂)^s, half-angle'], ['phong', 'Phong: (r̂·v̂)^s, reflection']] },
+    // The canvas' background is part of the scene (and so of its link): the theme's, or one of them.
+    { id: 'background', path: ['background'], label: 'background', options: [['theme', 'the page theme\'s'], ['light', 'light grey'], ['dark', 'dark grey']] },
   ]),
   ...group('normals', [
     { id: 'normal-matrix', path: ['view', 'normalMatrix'], label: 'normals transformed by', options: [['correct', 'N = (M⁻¹)ᵀ (correct)'], ['naive', 'M (naive)'], ['object', 'nothing (object space)']] },

@@ -38,6 +38,16 @@ for (const name of Object.keys(PRESETS)) {
   });
 }
 
+// The light theme's background: the pictures whose point rests on it, against the reference on it.
+for (const name of ['lecture', 'ambient-only', 'diffuse-only', 'normal-error']) {
+  test(`preset ${name} on the light background: the GPU matches the float64 reference`, async () => {
+    const state = { ...presetState(name), background: /** @type {const} */ ('light') };
+    const result = await measureState(large, `accuracy-light-${name}`, state);
+    assert.ok(result.ok, `${name}: ${describeResult(result)}`);
+    assert.deepEqual(large.errors, []);
+  });
+}
+
 // The letter F, the one mesh without a mirror symmetry, in every shading mode, plain and mirrored, lit
 // from the side by a point light so each face gets its own shade, and in the error view.
 const LETTER_STATES = {

@@ -7,6 +7,8 @@ import assert from 'node:assert/strict';
 import { existsSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { REFERENCE_DIR, compareWithReference, openPage, screenshotCanvas, startSession } from './harness.js';
+import { validate } from '../../src/scene/state.js';
+import { migrate } from '../../src/scene/link-format.js';
 
 const golden = JSON.parse(readFileSync(new URL('../golden/links.json', import.meta.url), 'utf8'));
 const drawn = golden.links.filter((link) => link.image);
@@ -28,7 +30,9 @@ test('every golden link shows its recorded scene and draws its recorded picture'
         }), link.hash);
       }
       await page.evaluate(() => window.demo.settled());
-      assert.deepEqual(await page.evaluate(() => window.demo.get()), link.state, link.name);
+      // The recorded state in today's shape (tests/unit/links.test.js says why).
+      const format = Number(new URLSearchParams(link.hash.slice(1)).get('v') ?? 1);
+      assert.deepEqual(await page.evaluate(() => window.demo.get()), validate(migrate(link.state, format).raw).state, link.name);
       const add = process.env.ADD_GOLDEN === '1' && !existsSync(path.join(REFERENCE_DIR, `${link.image}.png`));
       const result = compareWithReference(link.image, await screenshotCanvas(page), { update: add });
       if (!result.ok) failures.push(`${link.name} (${link.hash}): ${result.report}`);
