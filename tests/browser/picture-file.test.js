@@ -81,3 +81,15 @@ test('a PNG without the link, or a damaged one, gets a message and the scene sta
     await page.close();
   }
 });
+
+test('the saved PNG has the scene\'s background: the light theme\'s when the scene asks for it', async () => {
+  const { page } = await openPage(session.browser, `${session.url}?size=64#v=1&preset=lecture&state={"background":"light"}`);
+  try {
+    const { bytes } = await savedPicture(page);
+    const picture = PNG.sync.read(Buffer.from(bytes));
+    assert.deepEqual([...picture.data.subarray(0, 4)], [217, 217, 217, 255], 'a corner is the light background, 0.85');
+    assert.match(readTextChunk(bytes), /%22background%22:%22light%22/, 'and the link says so');
+  } finally {
+    await page.close();
+  }
+});
