@@ -2,7 +2,7 @@
 // sliders, a select or a checkbox, by the schema type at its path, with its range read from the
 // schema. Controls keep no state of their own: an input calls app.edit(path, value), which the page
 // validates like any other input, and sync() writes the current state back into every control.
-import { h, setHidden, symbol } from './dom.js';
+import { copyLink, h, setHidden, symbol } from './dom.js';
 import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, SKIP_LINKS, controlName, sliderValueText } from './control-table.js';
 import { LIGHT_SCHEMA, MAX_LIGHTS, SCHEMA, defaults, schemaAt } from '../scene/state.js';
 import { SECTIONS as TOUR } from '../scene/tour.js';
@@ -423,15 +423,3 @@ function skipLinks(sections) {
     'Skip to: ', ...SKIP_LINKS.flatMap((key, i) => (i ? [' · ', link(key)] : [link(key)])));
 }
 
-/**
- * @param {string} link
- * @param {HTMLElement} status
- */
-async function copyLink(link, status) {
-  try {
-    await navigator.clipboard.writeText(link);
-    status.textContent = 'Link copied.';
-  } catch {
-    status.textContent = 'Copy the address from the address bar (the clipboard is not available here).';
-  }
-}

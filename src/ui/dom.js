@@ -82,3 +82,17 @@ export function patchChildren(parent, nodes) {
   });
   for (const extra of old.slice(nodes.length)) parent.removeChild(extra);
 }
+
+/**
+ * Copies a link to the clipboard and says so in `status` (or where to copy it from instead).
+ * @param {string} link
+ * @param {HTMLElement} status
+ */
+export async function copyLink(link, status) {
+  try {
+    await navigator.clipboard.writeText(link);
+    status.textContent = 'Link copied.';
+  } catch {
+    status.textContent = 'Copy the address from the address bar (the clipboard is not available here).';
+  }
+}

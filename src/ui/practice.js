@@ -2,7 +2,7 @@
 // (src/practice/: the kinds, the parser, the score). One kind at a time, as tabs; the exercise's
 // link (#practice=<kind>&seed=<n>) is in the address bar, so an instructor can hand one to a class.
 // Everything is local: the score stays in this browser's session storage.
-import { h, setHidden } from './dom.js';
+import { copyLink, h, setHidden } from './dom.js';
 import { blockNode, createPictureQueue, lectureText } from './practice-blocks.js';
 import { createAnswerForm } from './practice-forms.js';
 import { practiceHash, readPracticeHash } from '../practice/link.js';
@@ -117,7 +117,7 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
       h('p', { class: 'practice-meta' }, `Practises: ${current.practises}. `,
         h('span', { class: 'practice-seed' }, `Exercise ${current.seed}. `),
         h('button', { type: 'button', onclick: () => show(kind.id, freshSeed()) }, 'New exercise'), ' ',
-        h('button', { type: 'button', onclick: () => copy(link(), copied) }, 'Copy link'), ' ', copied),
+        h('button', { type: 'button', onclick: () => copyLink(link(), copied) }, 'Copy link'), ' ', copied),
       h('div', { class: 'practice-prompt' }, ...current.prompt.map((block) => blockNode(block, pictures))),
       form.node, parts.feedback, parts.hintList, parts.solution);
   }
@@ -214,15 +214,5 @@ function safely(read) {
     return read();
   } catch {
     return undefined;
-  }
-}
-
-/** @param {string} text @param {HTMLElement} status */
-async function copy(text, status) {
-  try {
-    await navigator.clipboard.writeText(text);
-    status.textContent = 'Link copied.';
-  } catch {
-    status.textContent = 'Copy the address from the address bar (the clipboard is not available here).';
   }
 }
