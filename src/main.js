@@ -23,6 +23,7 @@ import './ui/embed.css';
 import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.js';
 import { isPracticeHash } from './practice/link.js';
 import './ui/practice.css';
+import { createThemeControl } from './ui/theme.js';
 
 const byId = (id) => document.getElementById(id);
 const canvas = /** @type {HTMLCanvasElement} */ (byId('view'));
@@ -192,6 +193,13 @@ function openPractice(hash, focus) {
 }
 // The scene's link is written before the Practice link is followed, so Explore comes back to it.
 practiceLink.addEventListener('click', () => { if (!practiceOn) app.flushUrl(); });
+
+// Theme (issue 17): the menu beside the links (index.html's inline script set the theme before the first
+// paint); a bad ?theme goes to the page's messages; a new theme is drawn again (the scene's background follows it).
+startMessages.push(...createThemeControl(byId('theme-switch'), {
+  root: document.documentElement, search: location.search, media: window.matchMedia('(prefers-color-scheme: light)'),
+  storage: (() => { try { return window.localStorage; } catch { return null; } })(), onChange: () => app.redraw(),
+}).messages);
 
 const app = createApp({
   view: {

@@ -1,5 +1,5 @@
 // Accessibility, as a keyboard or screen-reader user meets the page: axe-core's rules over the page
-// with every panel open in several setups, the sliders' names and values in the accessibility tree,
+// with every panel open in several setups, in the dark and the light theme, the sliders' names and values in the accessibility tree,
 // the skip links at the top of the controls, and every control reached and worked with the keyboard.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -62,16 +62,19 @@ const SETUPS = [
 const describeViolations = (violations) => violations.map((v) =>
   `${v.id} (${v.impact}): ${v.help}\n    ${v.nodes.map((n) => n.target.join(' ')).join('\n    ')}`).join('\n');
 
-for (const setup of SETUPS) {
-  test(`axe finds no accessibility violations: ${setup.name}`, async () => {
-    const { page, errors } = await openPage(session.browser, session.url + setup.hash);
+// Every setup in both themes (issue 17): the system's colour scheme picks the theme, and every rule,
+// colour-contrast included, holds in each.
+for (const scheme of /** @type {const} */ (['dark', 'light'])) for (const setup of SETUPS) {
+  test(`axe finds no accessibility violations in the ${scheme} theme: ${setup.name}`, async () => {
+    const { page, errors } = await openPage(session.browser, session.url + setup.hash, { scheme });
     try {
       await setup.prepare(page);
       await page.waitForSelector(setup.shows, { visible: true });
+      assert.equal(await page.evaluate(() => document.documentElement.dataset.theme), scheme, 'the theme scanned');
       const results = await new AxePuppeteer(page).analyze();
       assert.equal(results.violations.length, 0, `axe violations:\n${describeViolations(results.violations)}`);
-      assert.ok(results.passes.length > 0, 'axe ran its rules');
-      console.log(`${setup.name}: ${results.passes.length} rules pass`);
+      assert.ok(results.passes.some((rule) => rule.id === 'color-contrast'), 'axe checked the colours\' contrast');
+      console.log(`${scheme}, ${setup.name}: ${results.passes.length} rules pass`);
       assert.deepEqual(errors, []);
     } finally {
       await page.close();

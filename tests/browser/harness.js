@@ -133,17 +133,31 @@ export async function startSession() {
 }
 
 /**
+ * The media features a test page is opened with: reduced motion unless `motion`, and the colour scheme.
+ * @param {{motion?: boolean, scheme?: 'light'|'dark'}} [options]
+ * @returns {{name: string, value: string}[]}
+ */
+export const mediaFeatures = ({ motion = false, scheme = 'dark' } = {}) => [
+  { name: 'prefers-reduced-motion', value: motion ? 'no-preference' : 'reduce' },
+  { name: 'prefers-color-scheme', value: scheme },
+];
+
+/**
  * Opens the page and waits for its first frame. Collects console errors and page errors.
  * The page is told that the reader prefers reduced motion unless `motion` is set, so a step that
  * plays by default (Play) stays still and its picture can be compared; tests of Play ask for motion.
- * @param {import('puppeteer').Browser} browser
+ * It is told that the reader prefers a dark colour scheme unless `scheme` says 'light', so the page
+ * opens in its dark theme as every reference image was made (headless Chrome would say light);
+ * tests of the light theme ask for `scheme: 'light'`. (A later page.emulateMediaFeatures call replaces
+ * both: pass it mediaFeatures({...}).)
+ * @param {import('puppeteer').Browser|import('puppeteer').BrowserContext} browser
  * @param {string} url
- * @param {{wait?: boolean, motion?: boolean, before?: (page) => Promise<void>}} [options]
+ * @param {{wait?: boolean, motion?: boolean, scheme?: 'light'|'dark', before?: (page) => Promise<void>}} [options]
  */
-export async function openPage(browser, url, { wait = true, motion = false, before } = {}) {
+export async function openPage(browser, url, { wait = true, motion = false, scheme = 'dark', before } = {}) {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
-  if (!motion) await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
+  await page.emulateMediaFeatures(mediaFeatures({ motion, scheme }));
   const errors = [];
   page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
   page.on('pageerror', (error) => errors.push(String(error)));
