@@ -334,6 +334,16 @@ if (listenToHost(window, (data) => answerRequest(data, hostDoor), replyOrigin)) 
 
 attachPictureDrop(document, { open: (hash) => app.openHash(hash), report: (messages) => app.report(messages) });
 
+// Print (issue 17): the handout (src/print.css); the picture as an image, the matrices open, the scene's link.
+import './print.css';
+import { createPrintView } from './ui/print.js';
+createPrintView({
+  canvas,
+  describe: () => `The picture: ${byId('step-title').textContent}. ${byId('caption').textContent}`,
+  link: () => { app.flushUrl(); return location.href; },
+  open: [/** @type {HTMLDetailsElement} */ (byId('matrices-panel'))],
+});
+
 /** The automation hook for tests and benchmarks; see README.md. */
 window.demo = {
   ready: app.ready,
