@@ -62,7 +62,7 @@ const notesAfterPicture = (page) => page.evaluate(() =>
 
 const PRINTED = ['.print-picture', '#step-title', '#caption', '#equation .eq', '#matrices table.matrix', '.print-link'];
 const NOT_PRINTED = ['#controls', '.picture-tools', '#inspector-panel', '.tour-buttons', '#tour-previous', '#tour-next',
-  '#present', 'nav.view-switch', '#explore-link', '#practice-link', '#stack-panel'];
+  '#present', 'nav.view-switch', '#theme-switch', '#theme', '#explore-link', '#practice-link', '#stack-panel'];
 
 test('the printed page is a handout: the current picture, its caption, the equation and the matrices on white, no controls', async () => {
   const { page, errors } = await openChangedScene();

@@ -16,7 +16,8 @@ const SINGLE = 'phong-lighting.html';
 /**
  * Measured 599,666 bytes (KaTeX's 20 fonts as woff2 only, base64: 346 kB; JS 217 kB; CSS 35 kB), then 687,182
  * with Practice (issue 15: its five kinds' generators, checkers and the words of their messages and
- * solutions, 52 kB of minified JS, and its view, 11 kB); ~10% headroom.
+ * solutions, 52 kB of minified JS, and its view, 11 kB), then 693,760 with the light theme and the print
+ * stylesheet (issue 17); ~10% headroom over the Practice figure.
  */
 const MAX_BYTES = 756_000;
 

@@ -6,7 +6,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { AxePuppeteer } from '@axe-core/puppeteer';
-import { mediaFeatures, openPage, startSession } from './harness.js';
+import { mediaFeatures, openPage, screenshotCanvas, startSession } from './harness.js';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -233,3 +233,24 @@ for (const { name, target, shows } of MODES) {
     }
   });
 }
+
+test('the scene\'s background follows the theme unless the scene fixes it, in the GPU\'s pixels too', async () => {
+  const corner = async (page) => {
+    await page.evaluate(() => window.demo.settled());
+    const shot = await screenshotCanvas(page);
+    return [...shot.data.subarray(0, 3)];
+  };
+  const { page, errors } = await openPage(session.browser, `${session.url}?size=64#preset=lecture`, { scheme: 'light' });
+  try {
+    assert.deepEqual((await page.evaluate(() => window.demo.scene())).background, [0.85, 0.85, 0.85, 1]);
+    assert.deepEqual(await corner(page), [217, 217, 217], 'the light theme\'s background');
+    await pick(page, 'dark');
+    assert.deepEqual(await corner(page), [102, 102, 102], 'the dark theme\'s, when the reader picks dark');
+    await page.evaluate(() => window.demo.set({ background: 'light' }));
+    assert.deepEqual(await corner(page), [217, 217, 217], 'a scene that asks for the light one keeps it in the dark theme');
+    assert.match(await page.evaluate(() => { window.dispatchEvent(new Event('pagehide')); return location.hash; }), /%22background%22:%22light%22/);
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
