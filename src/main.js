@@ -344,8 +344,8 @@ if (listenToHost(window, (data) => answerRequest(data, hostDoor), replyOrigin)) 
 
 attachPictureDrop(document, { open: (hash) => app.openHash(hash), report: (messages) => app.report(messages) });
 
-// Print (issue 17): the handout (src/print.css); the picture as an image, the matrices open, the scene's link.
-import './print.css';
+// Print (issue 17): the handout (src/ui/print.css); the picture as an image, the matrices open, the scene's link.
+import './ui/print.css';
 import { createPrintView } from './ui/print.js';
 createPrintView({
   canvas,

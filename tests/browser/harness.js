@@ -143,6 +143,19 @@ export const mediaFeatures = ({ motion = false, scheme = 'dark' } = {}) => [
 ];
 
 /**
+ * Emulates a media type ('print', or null for the screen) keeping the media features openPage set:
+ * puppeteer's emulateMediaType and emulateMediaFeatures each send CDP's setEmulatedMedia with only their
+ * own half, and Chrome clears the other (a print emulated that way has the light scheme of headless
+ * Chrome, and the page's theme follows it). This sends both, on the page's own CDP session.
+ * @param {import('puppeteer').Page} page
+ * @param {string|null} type
+ * @param {{motion?: boolean, scheme?: 'light'|'dark'}} [options] as openPage's
+ */
+export async function emulateMedia(page, type, options) {
+  await /** @type {any} */ (page)._client().send('Emulation.setEmulatedMedia', { media: type ?? '', features: mediaFeatures(options) });
+}
+
+/**
  * Opens the page and waits for its first frame. Collects console errors and page errors.
  * The page is told that the reader prefers reduced motion unless `motion` is set, so a step that
  * plays by default (Play) stays still and its picture can be compared; tests of Play ask for motion.

@@ -7,7 +7,7 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
-import { PIXEL_BUDGET, THRESHOLD, openPage, readCanvasPixels, startSession } from './harness.js';
+import { PIXEL_BUDGET, THRESHOLD, emulateMedia, openPage, readCanvasPixels, startSession } from './harness.js';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -79,7 +79,7 @@ test('the printed page is a handout: the current picture, its caption, the equat
     });
     assert.match(matricesAtPrint, /S = diag\(2\.000, 0\.600, 1\.000\)/, 'the matrices show the scene being printed');
     const frame = await readCanvasPixels(page);
-    await page.emulateMediaType('print');
+    await emulateMedia(page, 'print');
 
     for (const [selector, visible] of await shown(page, PRINTED)) assert.ok(visible, `${selector} is printed`);
     for (const selector of NOT_PRINTED) {
@@ -127,14 +127,24 @@ test('the printed page is a handout: the current picture, its caption, the equat
 
     // After printing: the canvas again, the image and the link gone, the matrices closed as the reader left them.
     await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
-    await page.emulateMediaType(null);
+    await emulateMedia(page, null);
+    // The screen's layout comes back in the next rendering step, and with it any resize of the drawing
+    // buffer (a ResizeObserver callback, which asks for a frame): two animation frames, the buffer at the
+    // canvas' laid-out size, then the page settled.
+    await page.evaluate(() => new Promise((resolve) => { requestAnimationFrame(() => requestAnimationFrame(() => resolve())); }));
+    await page.waitForFunction(() => {
+      const c = /** @type {HTMLCanvasElement} */ (document.getElementById('view'));
+      return c.width === Math.max(1, Math.round(c.clientWidth * devicePixelRatio));
+    });
     await page.evaluate(() => window.demo.settled());
     assert.equal(await page.$$eval('.print-only', (els) => els.length), 0, 'the print view\'s elements are gone');
     assert.equal(await page.$eval('#matrices-panel', (el) => el.open), false, 'the matrices are closed again');
     const [[, canvasShown]] = await shown(page, ['#view']);
     assert.ok(canvasShown, 'the canvas is on the screen');
     assert.equal(await page.$eval('#view', (el) => getComputedStyle(el).visibility), 'visible');
-    assert.ok(differing(await readCanvasPixels(page), frame) <= budget, 'the canvas still shows the scene');
+    const after = await readCanvasPixels(page);
+    const afterwards = differing(after, frame);
+    assert.ok(afterwards <= budget, `the canvas still shows the scene: ${afterwards} pixels differ (budget ${budget})`);
     for (const [selector, visible] of await shown(page, ['#controls', '#inspector-panel', '#tour-next'])) assert.ok(visible, `${selector} is back`);
     assert.deepEqual(errors, []);
   } finally {
@@ -147,7 +157,7 @@ test('printed from presentation mode, the page is the same handout', async () =>
   try {
     assert.ok(await page.evaluate(() => document.documentElement.classList.contains('presenting')));
     await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
-    await page.emulateMediaType('print');
+    await emulateMedia(page, 'print');
     for (const [selector, visible] of await shown(page, [...PRINTED, 'header h1', '.equation h2'])) assert.ok(visible, `${selector} is printed`);
     for (const selector of [...NOT_PRINTED, '#step-values']) assert.equal(await (await page.$(selector)).boundingBox(), null, `${selector} is not printed`);
     assert.ok(await notesAfterPicture(page), 'the notes come after the picture, not beside it');
@@ -164,7 +174,7 @@ test('the normal-error view prints its colour legend, and an open matrix stack p
     await page.evaluate(() => window.demo.settled());
     await page.evaluate(() => { document.getElementById('stack-panel').open = true; });
     await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
-    await page.emulateMediaType('print');
+    await emulateMedia(page, 'print');
     for (const [selector, visible] of await shown(page, ['#legend .ramp', '#stack ol.stack', '.print-picture'])) {
       assert.ok(visible, `${selector} is printed`);
     }
@@ -210,7 +220,7 @@ test('Practice prints its exercise and pictures without the tabs, the buttons or
     try {
       await page.evaluate(() => window.demo.practice.ready());
       await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
-      await page.emulateMediaType('print');
+      await emulateMedia(page, 'print');
       for (const [selector, visible] of await shown(page, ['#practice-title', '.practice-exercise h3', '.practice-prompt'])) {
         assert.ok(visible, `${hash}: ${selector} is printed`);
       }
