@@ -23,7 +23,7 @@ import './ui/embed.css';
 import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.js';
 import { isPracticeHash } from './practice/link.js';
 import './ui/practice.css';
-import { createThemeControl } from './ui/theme.js';
+import { createThemeControl, currentTheme } from './ui/theme.js';
 
 const byId = (id) => document.getElementById(id);
 const canvas = /** @type {HTMLCanvasElement} */ (byId('view'));
@@ -229,7 +229,7 @@ const app = createApp({
   notices,
   overlay: (scene) => inspector.overlay(scene),
   // The canvas' background follows the page's theme unless the scene fixes it (data-theme: src/ui/theme.js).
-  theme: () => (document.documentElement.dataset.theme === 'light' ? 'light' : 'dark'),
+  theme: () => currentTheme(),
   // A step that plays by default stays still for a reader who asked for reduced motion (Play still works).
   autoplay: () => !window.matchMedia('(prefers-reduced-motion: reduce)').matches,
 });
