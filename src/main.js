@@ -354,10 +354,20 @@ createPrintView({
   open: [/** @type {HTMLDetailsElement} */ (byId('matrices-panel'))],
 });
 
+// Loaded: the first frame is drawn and the panels filled (or the page knows it cannot draw), and the fonts
+// their text asked for are in (a forced layout asks for them now; KaTeX's arrive after the equation is
+// built). Then the panels appear at once, laid out in their final fonts: nothing a reader sees moved.
+const filled = app.ready.catch(() => {}).then(() => {
+  void document.body.offsetHeight;
+  return document.fonts?.ready;
+}).catch(() => {}).then(() => { document.documentElement.classList.remove('filling'); });
+
 /** The automation hook for tests and benchmarks; see README.md. */
 window.demo = {
   ready: app.ready,
   firstFrame: app.firstFrame,
+  /** Resolves once the panels are filled and shown in their fonts: the page's layout after loading. */
+  filled,
   get: () => structuredClone(app.state),
   set: (patch) => app.set(patch),
   /** Starts or stops turning the object (toggles without an argument); playing() says whether it turns. */

@@ -176,7 +176,8 @@ export async function openPage(browser, url, { wait = true, motion = false, sche
   page.on('pageerror', (error) => errors.push(String(error)));
   if (before) await before(page);
   await page.goto(url, { waitUntil: 'load' });
-  if (wait) await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.ready));
+  // The first frame and the panels' pass, then the panels shown (they are invisible while the page loads).
+  if (wait) await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.ready.then(() => window.demo.filled)));
   return { page, errors };
 }
 

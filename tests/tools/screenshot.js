@@ -16,7 +16,7 @@ try {
     for (const [width, height] of sizes) {
       const before = (p) => p.setViewport({ width, height, deviceScaleFactor: 1 });
       const { page, errors } = await openPage(session.browser, session.url + target, { wait: false, before });
-      await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.ready));
+      await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.ready.then(() => window.demo.filled)));
       await page.waitForFunction(() => {
         const c = document.getElementById('view');
         return c.width === Math.round(c.clientWidth * devicePixelRatio);
