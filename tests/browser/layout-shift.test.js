@@ -35,7 +35,9 @@ function recordShifts() {
   });
   observer.observe({ type: 'layout-shift', buffered: true });
   window.__takeShifts = () => {
-    observer.takeRecords().forEach((entry) => window.__layoutShifts.push({ value: entry.value, at: Math.round(entry.startTime), moved: [] }));
+    for (const entry of observer.takeRecords()) {
+      window.__layoutShifts.push({ value: entry.value, at: Math.round(entry.startTime), moved: [] });
+    }
     return window.__layoutShifts;
   };
 }
