@@ -3,10 +3,10 @@
 // two pointers pinch to zoom; the wheel zooms; a press without a drag stays a click (the inspector's).
 // DOM-free: main.js passes the events in and does the pointer capture and preventDefault.
 import { DRAG_THRESHOLD, cameraKey, orbit, pinchZoom, wheelZoom, zoom } from './orbit.js';
-import { dragLight, handleAt, lightHandles } from '../scene/light-handles.js';
+import { GRAB_PIXELS, TOUCH_GRAB_PIXELS, dragLight, handleAt, lightHandles } from '../scene/light-handles.js';
 
 /**
- * @typedef {{pointerId: number, clientX: number, clientY: number}} PointerLike
+ * @typedef {{pointerId: number, clientX: number, clientY: number, pointerType?: string}} PointerLike
  *
  * @typedef {object} GestureHost
  * @property {() => import('../scene/state.js').State} getState
@@ -34,12 +34,12 @@ export function createGestures(host) {
   }
 
   /** A handle under the point, with what dragging it needs; null if the handles are hidden or none is near. */
-  function grabAt(x, y) {
+  function grabAt(x, y, reach) {
     const state = host.getState();
     const scene = host.getScene();
     if (!state.view.lights || !scene) return null;
     const { pixel, scale } = toBuffer(x, y);
-    const handle = handleAt(lightHandles(scene, state.lights), pixel, scale);
+    const handle = handleAt(lightHandles(scene, state.lights), pixel, scale, reach);
     if (!handle) return null;
     const offset = [handle.pixel[0] - pixel[0], handle.pixel[1] - pixel[1]];
     return { scene, handle, position: state.lights[handle.index].position.slice(), offset };
@@ -57,7 +57,7 @@ export function createGestures(host) {
       const camera = { ...host.getState().camera };
       if (pointers.size === 1) {
         swallowClick = false;
-        const grab = grabAt(event.clientX, event.clientY);
+        const grab = grabAt(event.clientX, event.clientY, event.pointerType === 'touch' ? TOUCH_GRAB_PIXELS : GRAB_PIXELS);
         gesture = { mode: grab ? 'light' : 'press', x: event.clientX, y: event.clientY, camera, grab };
         if (grab) swallowClick = true;
       } else if (pointers.size === 2) {

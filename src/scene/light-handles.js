@@ -12,6 +12,8 @@ const ARROW_START = 1;
 export const HANDLE_PIXELS = 8;
 /** A pointerdown this close to a handle (in CSS px) grabs it instead of orbiting. */
 export const GRAB_PIXELS = 10;
+/** A finger's: it covers the handle it means, so it grabs from farther (a 44 px circle, as WCAG's enhanced target size). */
+export const TOUCH_GRAB_PIXELS = 22;
 const DISC_SEGMENTS = 12;
 
 /**
@@ -122,15 +124,16 @@ export function handleSegments(scene, handles) {
 }
 
 /**
- * The handle within GRAB_PIXELS of a pixel, nearest first; null if none.
+ * The handle within `reach` CSS pixels of a pixel, nearest first; null if none.
  * @param {Handle[]} handles
  * @param {[number, number]} pixel drawing-buffer pixels
  * @param {number} pixelsPerCss drawing-buffer pixels per CSS pixel
+ * @param {number} reach GRAB_PIXELS for a mouse or a pen, TOUCH_GRAB_PIXELS for a finger
  * @returns {Handle|null}
  */
-export function handleAt(handles, [x, y], pixelsPerCss = 1) {
+export function handleAt(handles, [x, y], pixelsPerCss = 1, reach = GRAB_PIXELS) {
   let best = null;
-  let bestDistance = GRAB_PIXELS * pixelsPerCss;
+  let bestDistance = reach * pixelsPerCss;
   for (const handle of handles) {
     if (!handle.pixel) continue;
     const d = Math.hypot(handle.pixel[0] - x, handle.pixel[1] - y);

@@ -135,6 +135,28 @@ test('touch: one finger orbits, a tap inspects, two fingers pinch the distance',
   await assertMatchesReference('camera-pinch');
 });
 
+test('a finger grabs a light\'s handle from farther than a mouse: 15 px off the point light, one finger moves it, not the camera', async () => {
+  await page.evaluate((s) => window.demo.set(s), LIGHTS);
+  const [, lamp] = await handles();
+  const start = [lamp.pixel[0] + 15, lamp.pixel[1]];
+  await touch('touchStart', [start]);
+  await touch('touchMove', [[start[0] + 10, start[1] - 5]]);
+  await touch('touchMove', [[start[0] + 20, start[1] - 10]]);
+  await touch('touchEnd', []);
+  await settled();
+  const perPixel = (2 * 2.5 * Math.tan(Math.PI / 8)) / SIZE;
+  const [, point] = (await state()).lights;
+  const expected = [-0.6 + 20 * perPixel, -0.5 + 10 * perPixel, 1.5];
+  point.position.forEach((v, i) => assert.ok(Math.abs(v - expected[i]) < 1e-4, `${point.position} against ${expected}`));
+  assert.deepEqual((await state()).camera, LIGHTS.camera, 'the finger on the handle does not orbit');
+  // The same press with a mouse is too far from the handle: it orbits.
+  await page.evaluate((s) => window.demo.set(s), LIGHTS);
+  await drag(start, [start[0] + 20, start[1] - 10]);
+  assert.notDeepEqual((await state()).camera, LIGHTS.camera, 'a mouse 15 px away orbits');
+  assert.deepEqual((await state()).lights[1].position, LIGHTS.lights[1].position);
+  assert.deepEqual(target.errors, []);
+});
+
 test('keys on the focused canvas: D and W orbit, + and − zoom, 0 resets; the arrows still move the inspected pixel', async () => {
   await page.focus('#view');
   await page.keyboard.press('d');

@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { HANDLE_RADIUS, dragLight, eyeToPixel, handleAt, handleSegments, lightHandles } from '../../src/scene/light-handles.js';
+import { HANDLE_RADIUS, TOUCH_GRAB_PIXELS, dragLight, eyeToPixel, handleAt, handleSegments, lightHandles } from '../../src/scene/light-handles.js';
 import { buildScene } from '../../src/scene/scene.js';
 import { validate } from '../../src/scene/state.js';
 
@@ -58,6 +58,8 @@ test('a press within GRAB_PIXELS of a handle grabs it, the nearest first', () =>
   assert.equal(handleAt(handles, [x + 6, y + 6])?.index, 2);
   assert.equal(handleAt(handles, [x + 12, y]), null);
   assert.equal(handleAt(handles, [x + 12, y], 2)?.index, 2, 'the distance is in CSS pixels');
+  assert.equal(handleAt(handles, [x + 20, y], 1, TOUCH_GRAB_PIXELS)?.index, 2, 'a finger grabs from farther');
+  assert.equal(handleAt(handles, [x + 23, y], 1, TOUCH_GRAB_PIXELS), null);
 });
 
 test('the arrow ends at its handle and the disc is round about its light', () => {
