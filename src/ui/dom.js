@@ -25,6 +25,21 @@ export function h(tag, attributes = {}, ...children) {
   return el;
 }
 
+/**
+ * A matrix's rows as a table's head and body, with a header for each row and column that a screen reader
+ * announces ("row 2, column 3") and nobody sees (the bracketed numbers stay a matrix on screen).
+ * @param {(Node|string)[][]} rows the cells, row by row
+ * @returns {[HTMLTableSectionElement, HTMLTableSectionElement]}
+ */
+export function matrixSections(rows) {
+  const header = (scope, text) => h('th', { scope, class: 'sr-header' }, h('span', { class: 'sr-only' }, text));
+  const columns = rows[0]?.length ?? 0;
+  return [
+    h('thead', {}, h('tr', {}, h('td', { class: 'sr-header' }), ...Array.from({ length: columns }, (_, c) => header('col', `column ${c + 1}`)))),
+    h('tbody', {}, ...rows.map((row, r) => h('tr', {}, header('row', `row ${r + 1}`), ...row.map((cell) => h('td', {}, cell))))),
+  ];
+}
+
 /** el.hidden = hidden, only if that changes it: setting an attribute to its own value is still a DOM mutation. */
 export function setHidden(el, hidden) {
   if (el.hidden !== hidden) el.hidden = hidden;

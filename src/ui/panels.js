@@ -2,7 +2,7 @@
 // M = R1·S·R2 from the sliders, or the SVD, with N = R1·S⁻¹·R2 or, for a singular M, the cofactor N),
 // the matrix-stack operations that drew the frame, and the legend of the normal-error view. Each is
 // rebuilt from the scene the renderer drew, as text only.
-import { h, symbol } from './dom.js';
+import { h, matrixSections, symbol } from './dom.js';
 import { describeTransform } from '../math/decompose.js';
 import { NORMAL_ERROR_MAX_DEGREES, NORMAL_ERROR_RAMP, normalErrorColor } from '../lighting/normal-error.js';
 
@@ -25,8 +25,7 @@ export function matrixTable(m, n, label) {
   const largest = Math.max(...Array.from(m, Math.abs));
   const cell = (x) => formatNumber(Math.abs(x) <= 1e-6 * largest ? 0 : x);
   return h('table', { class: 'matrix', 'aria-label': label },
-    h('tbody', {}, ...Array.from({ length: n }, (_, r) =>
-      h('tr', {}, ...Array.from({ length: n }, (_, c) => h('td', {}, cell(m[c * n + r])))))));
+    ...matrixSections(Array.from({ length: n }, (_, r) => Array.from({ length: n }, (_, c) => cell(m[c * n + r])))));
 }
 
 /**

@@ -1,7 +1,7 @@
 // The practice view's blocks (src/practice/exercise.js): text, matrices, vectors and pictures, drawn
 // from an exercise's plain data. Pictures are drawn by the float64 reference renderer, one per task
 // after the text is on screen, so a new exercise shows its words at once.
-import { h } from './dom.js';
+import { h, matrixSections } from './dom.js';
 import { renderPicture } from '../practice/pictures.js';
 
 /**
@@ -39,7 +39,7 @@ export function matrixFigure(name, rows) {
   return h('figure', { class: 'practice-matrix' },
     h('figcaption', {}, label(name)),
     h('table', { class: 'matrix', 'aria-label': `${name}, ${rows.length} by ${rows[0]?.length ?? 0}` },
-      h('tbody', {}, ...rows.map((row) => h('tr', {}, ...row.map((cell) => h('td', {}, cell)))))));
+      ...matrixSections(rows)));
 }
 
 /**

@@ -2,7 +2,7 @@
 // channels, a choice of pictures, or a point in a picture. Each is a native form: Enter in a field or
 // the Check button submits; the point is set with a click or, from the keyboard, with the arrow keys
 // (Shift: 10 pixels) and Enter. What was typed reaches the checker as text (src/practice/parse.js reads it).
-import { h } from './dom.js';
+import { h, matrixSections } from './dom.js';
 import { pictureCanvas } from './practice-blocks.js';
 import { NUMBER_FORMS } from '../practice/parse.js';
 
@@ -55,7 +55,7 @@ export function createAnswerForm(form, { submit, pictures, id, buttons = [] }) {
     first = () => cells[0][0];
     body = [
       h('table', { class: 'matrix matrix-input', 'aria-label': form.label },
-        h('tbody', {}, ...cells.map((row) => h('tr', {}, ...row.map((cell) => h('td', {}, cell)))))),
+        ...matrixSections(cells)),
       h('p', { class: 'hint' }, `Each cell: ${NUMBER_FORMS}. Pasting ${n * n} numbers into the first cell fills the grid.`),
     ];
     if (form.shortcuts?.length) {

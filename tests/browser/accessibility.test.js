@@ -58,6 +58,9 @@ const SETUPS = [
   { name: 'presentation mode', hash: '?present#preset=non-uniform-scale', shows: '#step-values dt', prepare: (page) => page.evaluate(() => window.demo.settled()) },
 ];
 
+const TARGET_SIZE = 'target-size';
+const TD_HEADERS = 'td-has-header';
+
 /** One line per violation: its rule, what it asks, and the elements that break it. */
 const describeViolations = (violations) => violations.map((v) =>
   `${v.id} (${v.impact}): ${v.help}\n    ${v.nodes.map((n) => n.target.join(' ')).join('\n    ')}`).join('\n');
@@ -71,8 +74,16 @@ for (const scheme of /** @type {const} */ (['dark', 'light'])) for (const setup 
       await setup.prepare(page);
       await page.waitForSelector(setup.shows, { visible: true });
       assert.equal(await page.evaluate(() => document.documentElement.dataset.theme), scheme, 'the theme scanned');
-      const results = await new AxePuppeteer(page).analyze();
+      // Every default rule, and two that axe leaves off by default (issue 18; Lighthouse runs both): WCAG 2.2's
+      // target size, and a header for every cell of a data table larger than 3×3 (the 4×4 matrices).
+      const rules = { [TARGET_SIZE]: { enabled: true }, [TD_HEADERS]: { enabled: true } };
+      const results = await new AxePuppeteer(page).options({ rules }).analyze();
       assert.equal(results.violations.length, 0, `axe violations:\n${describeViolations(results.violations)}`);
+      const ran = (id) => [...results.passes, ...results.incomplete, ...results.inapplicable].some((rule) => rule.id === id);
+      assert.ok(ran(TARGET_SIZE) && ran(TD_HEADERS), 'axe ran the target-size and td-has-header rules');
+      if (setup.name.startsWith('the default page')) {
+        assert.ok(results.passes.some((rule) => rule.id === TD_HEADERS), 'the 4×4 matrices were checked for headers');
+      }
       assert.ok(results.passes.some((rule) => rule.id === 'color-contrast'), 'axe checked the colours\' contrast');
       console.log(`${scheme}, ${setup.name}: ${results.passes.length} rules pass`);
       assert.deepEqual(errors, []);

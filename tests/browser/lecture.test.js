@@ -203,7 +203,7 @@ test('the matrix-stack scene lists push, pop and both draws, each with the MV it
   assert.deepEqual(scene.objects.map((o) => o.name), ['base', 'arm']);
   const items = await page().$$eval('#stack li', (lis) => lis.map((li) => ({
     text: li.querySelector('code').textContent,
-    cells: Array.from(li.querySelectorAll('td'), (td) => Number(td.textContent)),
+    cells: Array.from(li.querySelectorAll('tbody td'), (td) => Number(td.textContent)),
   })));
   const texts = items.map((i) => i.text);
   assert.equal(texts.filter((t) => t === 'push').length, 2);

@@ -32,7 +32,7 @@ const loadPreset = async (name) => {
 /** Each matrix table of the matrices panel by its label, as rows of numbers. */
 const tables = () => page.$$eval('#matrices table.matrix', (els) => Object.fromEntries(els.map((el) => [
   el.getAttribute('aria-label'),
-  Array.from(el.querySelectorAll('tr'), (tr) => Array.from(tr.querySelectorAll('td'), (td) => Number(td.textContent))),
+  Array.from(el.querySelectorAll('tbody tr'), (tr) => Array.from(tr.querySelectorAll('td'), (td) => Number(td.textContent))),
 ])));
 /** A column-major 3×3 as rows. */
 const rows = (m) => [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[3 * c + r]));

@@ -1,0 +1,165 @@
+// `npm run audit`: Lighthouse (pinned, a devDependency: see README "Audit") on the built site, in its mobile
+// and desktop profiles, and a table of the scores and figures issue 18 set targets for.
+//   node tests/tools/audit.js [--runs N] [--no-build] [--json out.json] [--keep dir]
+// The site is built (npm run build) and served from dist/ on loopback with gzip, as any web host serves it.
+// Lighthouse's throttling is simulated (its default): the figures are those of its model phone and
+// desktop on this machine's Chromium with software WebGL, so they move from run to run and machine to
+// machine; the table gives each run and the median.
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { createServer } from 'node:http';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+import lighthouse from 'lighthouse';
+import desktopConfig from 'lighthouse/core/config/desktop-config.js';
+import * as chromeLauncher from 'chrome-launcher';
+import { findBrowser } from '../browser/harness.js';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const DIST = path.join(ROOT, 'dist');
+const args = process.argv.slice(2);
+const option = (name, fallback) => {
+  const i = args.indexOf(name);
+  return i >= 0 ? args[i + 1] : fallback;
+};
+const RUNS = Number(option('--runs', '3'));
+const KEEP = option('--keep', null);
+const JSON_OUT = option('--json', null);
+
+/** Issue 18's targets: a score is at least, a time or a shift at most. */
+const TARGETS = {
+  mobile: { performance: 90, accessibility: 100, cls: 0.1, tbt: 200 },
+  desktop: { performance: 98, accessibility: 100 },
+};
+
+if (!args.includes('--no-build')) execFileSync('npm', ['run', 'build'], { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
+if (!existsSync(path.join(DIST, 'index.html'))) throw new Error('dist/index.html is missing: run npm run build');
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml',
+  '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.png': 'image/png', '.json': 'application/json',
+};
+const COMPRESS = new Set(['.html', '.js', '.css', '.svg', '.json']);
+// dist/ as a web host serves it: gzip for text, and the hashed assets cached for a year.
+const server = createServer((request, response) => {
+  const { pathname } = new URL(request.url, 'http://localhost');
+  const file = path.resolve(DIST, `.${pathname.endsWith('/') ? `${pathname}index.html` : pathname}`);
+  if (!file.startsWith(DIST) || !existsSync(file)) return response.writeHead(404).end();
+  const ext = path.extname(file);
+  let body = readFileSync(file);
+  const headers = {
+    'content-type': TYPES[ext] ?? 'application/octet-stream',
+    'cache-control': pathname.startsWith('/assets/') ? 'public, max-age=31536000, immutable' : 'no-cache',
+  };
+  if (COMPRESS.has(ext) && /\bgzip\b/.test(request.headers['accept-encoding'] ?? '')) {
+    body = gzipSync(body);
+    headers['content-encoding'] = 'gzip';
+  }
+  response.writeHead(200, headers).end(body);
+});
+await new Promise((resolve) => { server.listen(0, '127.0.0.1', resolve); });
+const url = `http://127.0.0.1:${/** @type {import('node:net').AddressInfo} */ (server.address()).port}/`;
+
+const chrome = await chromeLauncher.launch({
+  chromePath: findBrowser(),
+  chromeFlags: [
+    '--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    '--disable-background-networking', '--disable-component-update', '--no-first-run', '--disable-sync',
+  ],
+});
+
+const ms = (audits, id) => audits[id]?.numericValue ?? NaN;
+/** The figures of one Lighthouse report. */
+function figures(lhr) {
+  const { audits, categories } = lhr;
+  const work = Object.fromEntries((audits['mainthread-work-breakdown']?.details?.items ?? [])
+    .map((item) => [item.group, item.duration]));
+  return {
+    performance: Math.round(categories.performance.score * 100),
+    accessibility: Math.round(categories.accessibility.score * 100),
+    fcp: ms(audits, 'first-contentful-paint'),
+    lcp: ms(audits, 'largest-contentful-paint'),
+    tbt: ms(audits, 'total-blocking-time'),
+    cls: ms(audits, 'cumulative-layout-shift'),
+    si: ms(audits, 'speed-index'),
+    mainThread: ms(audits, 'mainthread-work-breakdown'),
+    styleLayout: work.styleLayout ?? 0,
+    script: (work.scriptEvaluation ?? 0) + (work.scriptParseCompile ?? 0),
+    unusedJs: (audits['unused-javascript']?.details?.overallSavingsBytes ?? 0) / 1024,
+    transfer: (audits['total-byte-weight']?.numericValue ?? 0) / 1024,
+    failing: Object.values(audits)
+      .filter((a) => a.score !== null && a.score < 1 && lhr.categories.accessibility.auditRefs.some((r) => r.id === a.id && r.weight > 0))
+      .map((a) => a.id),
+    shifts: (audits['layout-shifts']?.details?.items ?? []).map((item) => ({
+      score: item.score, node: item.node?.snippet?.slice(0, 80) ?? item.node?.selector ?? '?',
+    })),
+  };
+}
+
+const results = { mobile: [], desktop: [] };
+try {
+  for (const profile of ['mobile', 'desktop']) {
+    for (let run = 0; run < RUNS; run += 1) {
+      const { lhr } = await lighthouse(url, {
+        port: chrome.port, output: 'json', logLevel: 'error', onlyCategories: ['performance', 'accessibility'],
+      }, profile === 'desktop' ? desktopConfig : undefined);
+      if (lhr.runtimeError) throw new Error(`Lighthouse: ${lhr.runtimeError.message}`);
+      results[profile].push(figures(lhr));
+      if (KEEP) {
+        mkdirSync(KEEP, { recursive: true });
+        writeFileSync(path.join(KEEP, `${profile}-${run + 1}.json`), JSON.stringify(lhr));
+      }
+      process.stderr.write(`${profile} run ${run + 1}/${RUNS} done\n`);
+    }
+  }
+} finally {
+  await chrome.kill();
+  server.close();
+}
+
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+};
+const ROWS = [
+  ['performance score', 'performance', (v) => v.toFixed(0), 'min'],
+  ['accessibility score', 'accessibility', (v) => v.toFixed(0), 'min'],
+  ['first contentful paint', 'fcp', (v) => `${(v / 1000).toFixed(2)} s`],
+  ['largest contentful paint', 'lcp', (v) => `${(v / 1000).toFixed(2)} s`],
+  ['speed index', 'si', (v) => `${(v / 1000).toFixed(2)} s`],
+  ['total blocking time', 'tbt', (v) => `${v.toFixed(0)} ms`, 'max'],
+  ['cumulative layout shift', 'cls', (v) => v.toFixed(3), 'max'],
+  ['main-thread work', 'mainThread', (v) => `${(v / 1000).toFixed(2)} s`],
+  ['  style and layout', 'styleLayout', (v) => `${v.toFixed(0)} ms`],
+  ['  script', 'script', (v) => `${v.toFixed(0)} ms`],
+  ['unused JavaScript', 'unusedJs', (v) => `${v.toFixed(0)} KiB`],
+  ['bytes transferred', 'transfer', (v) => `${v.toFixed(0)} KiB`],
+];
+const cell = (profile, key, format) => {
+  const values = results[profile].map((r) => r[key]);
+  return `${format(median(values))} (${values.map(format).join(', ')})`;
+};
+const verdict = (profile, key, kind) => {
+  const target = TARGETS[profile][key];
+  if (target === undefined || !kind) return '';
+  const value = median(results[profile].map((r) => r[key]));
+  const met = kind === 'min' ? value >= target : value <= target;
+  return ` ${met ? '✓' : '✗'} ${kind === 'min' ? '≥' : '≤'} ${target}`;
+};
+const lines = [
+  `Lighthouse ${JSON.parse(readFileSync(path.join(ROOT, 'node_modules/lighthouse/package.json'), 'utf8')).version} on ${url}, ` +
+  `${RUNS} run${RUNS > 1 ? 's' : ''} per profile: median (each run); ✓/✗ against issue 18's targets`,
+  '',
+  '| | mobile | desktop |',
+  '| --- | --- | --- |',
+  ...ROWS.map(([label, key, format, kind]) => `| ${label} | ${cell('mobile', key, format)}${verdict('mobile', key, kind)} | ` +
+    `${cell('desktop', key, format)}${verdict('desktop', key, kind)} |`),
+];
+const failing = [...new Set(Object.values(results).flat().flatMap((r) => r.failing))];
+lines.push('', `accessibility audits failing: ${failing.length ? failing.join(', ') : 'none'}`);
+const shifts = Object.values(results).flat().flatMap((r) => r.shifts);
+if (shifts.length) lines.push(`layout shifts seen: ${shifts.map((s) => `${s.score.toFixed(3)} ${s.node}`).join('; ')}`);
+console.log(lines.join('\n'));
+if (JSON_OUT) writeFileSync(JSON_OUT, JSON.stringify(results, null, 2));
