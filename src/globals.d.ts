@@ -3,6 +3,8 @@ interface Window {
   demo: {
     ready: Promise<void>;
     firstFrame: Promise<void>;
+    /** The panels filled and shown in their fonts: the page's layout after loading. */
+    filled: Promise<void>;
     get(): import('./scene/state.js').State;
     set(patch: unknown): Promise<{ messages: string[] }>;
     settled(): Promise<void>;

@@ -68,16 +68,25 @@ const play = createPlayButtons(() => app.play());
 // The controls and the equation and matrix panels are most of the page's DOM: they are built by the
 // first panel pass, after the first frame is drawn (pixels first; the layout keeps their columns' size).
 /**
- * A panel made on its first call.
+ * A panel made on its first call, or when build() is called (the start builds each in a frame of its own).
  * @template T
  * @param {() => T} make
  * @param {string} method the one method the app calls
- * @returns {T}
+ * @returns {T & {build: () => void}}
  */
 const lazy = (make, method) => {
   let panel = null;
-  return /** @type {T} */ (/** @type {unknown} */ ({ [method]: (...args) => (panel ??= make())[method](...args) }));
+  const build = () => (panel ??= make());
+  return /** @type {T & {build: () => void}} */ (/** @type {unknown} */ ({ [method]: (...args) => build()[method](...args), build }));
 };
+/** A task after the next frame is rendered (its style and layout done): a MessageChannel message sent in its animation frame. */
+const afterNextFrame = () => new Promise((resolve) => {
+  requestAnimationFrame(() => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => resolve(undefined);
+    channel.port2.postMessage(null);
+  });
+});
 // Save the picture with its link in the PNG (beside "Copy link"); a dropped picture opens its link like a pasted one.
 const savePictureButton = () => h('button', {
   type: 'button', id: 'save-picture', class: 'save-picture',
@@ -201,12 +210,47 @@ startMessages.push(...createThemeControl(byId('theme-switch'), {
   storage: (() => { try { return window.localStorage; } catch { return null; } })(), onChange: () => app.redraw(),
 }).messages);
 
+const equation = lazy(() => createEquation(byId('equation')), 'update');
+const matrices = lazy(() => createMatrixPanel(byId('matrices')), 'update');
+const stack = lazy(() => createStackPanel(byId('stack')), 'update');
+// After the first frame the panels are built one per frame, each laid out in its own frame, and then the
+// first panel pass fills them: a phone's main thread is never held for all of it at once, so a touch
+// during loading waits for one piece, not the whole page (Lighthouse's total blocking time). Later
+// panel passes run in the task after their frame.
+const firstBuilds = [() => controls.build(), () => equation.build(), () => { matrices.build(); stack.build(); }];
+const panelTask = new MessageChannel();
+const panelCallbacks = [];
+panelTask.port1.onmessage = () => panelCallbacks.shift()();
+const afterFrame = (callback) => {
+  const steps = firstBuilds.splice(0);
+  if (!steps.length) {
+    panelCallbacks.push(callback);
+    panelTask.port2.postMessage(null);
+    return;
+  }
+  // A build that throws is built again by the panel pass, whose failure the page reports.
+  steps.reduce((done, step) => done.then(() => { step(); return afterNextFrame(); }), afterNextFrame())
+    .catch(() => {}).then(callback);
+};
+
+// The first frame waits one frame more: the page's first paint (the title, the tour's box, the picture's
+// square) is not held back by the first draw, and the GPU compiles that draw's shaders meanwhile (app.js
+// prepares them). Every later frame is the next animation frame.
+let firstRequest = true;
+const requestFrame = (callback) => {
+  if (firstRequest) requestAnimationFrame(() => requestAnimationFrame(callback));
+  else requestAnimationFrame(callback);
+  firstRequest = false;
+};
+
 const app = createApp({
+  afterFrame,
+  requestFrame,
   view: {
     controls,
-    equation: lazy(() => createEquation(byId('equation')), 'update'),
-    matrices: lazy(() => createMatrixPanel(byId('matrices')), 'update'),
-    stack: lazy(() => createStackPanel(byId('stack')), 'update'),
+    equation,
+    matrices,
+    stack,
     inspector,
     tour,
     legend: (visible) => setHidden(legend, !visible),
@@ -354,13 +398,12 @@ createPrintView({
   open: [/** @type {HTMLDetailsElement} */ (byId('matrices-panel'))],
 });
 
-// Loaded: the first frame is drawn and the panels filled (or the page knows it cannot draw), and the fonts
-// their text asked for are in (a forced layout asks for them now; KaTeX's arrive after the equation is
-// built). Then the panels appear at once, laid out in their final fonts: nothing a reader sees moved.
-const filled = app.ready.catch(() => {}).then(() => {
-  void document.body.offsetHeight;
-  return document.fonts?.ready;
-}).catch(() => {}).then(() => { document.documentElement.classList.remove('filling'); });
+// Loaded: the first frame is drawn and the panels filled (or the page knows it cannot draw), then the next
+// frame has laid them out (which asks for the fonts their text needs: KaTeX's arrive after the equation is
+// built) and those fonts are in. Then the panels appear at once in their final fonts: nothing a reader
+// sees moved. Waiting for the frame rather than forcing a layout keeps that layout out of the panels' task.
+const filled = app.ready.catch(() => {}).then(afterNextFrame).then(() => document.fonts?.ready).catch(() => {})
+  .then(() => { document.documentElement.classList.remove('filling'); });
 
 /** The automation hook for tests and benchmarks; see README.md. */
 window.demo = {

@@ -24,6 +24,7 @@ import { ShaderError } from '../gl/program.js';
  * @typedef {object} Graphics
  * @property {(scene: Scene, overlay?: import('../render/frame-renderer.js').InspectorOverlay|null) => void} draw
  * @property {() => boolean} isLost whether its WebGL context is lost (drawing would do nothing)
+ * @property {(scene: Scene) => void} [prepare] starts compiling what drawing the scene needs, without waiting
  * @property {{frames: number, compiles: number, meshBuilds: number}} stats
  *
  * The page around the app: every panel is only told what to show.
@@ -341,6 +342,12 @@ export function createApp(options) {
   // builds the controls and most panels on their first call), and the panel pass after it shows them.
   // Without WebGL2 there is no frame: the panels show the state now, under the fatal box.
   if (broken) refresh(pending.messages);
+  // The first frame's shaders compile on the GPU from now, while the page goes on to its first paint.
+  // (A failure shows when the frame draws: that is where the fatal box is shown.)
+  if (!broken && graphics.prepare) {
+    // A builder of its own: the counted work (builder.stats) stays the frames' own.
+    try { graphics.prepare(new SceneBuilder().build(themed(state, theme()), viewport())); } catch { /* the frame reports it */ }
+  }
   const firstFrame = broken ? Promise.reject(new Error('no WebGL2')) : frames.request();
   const ready = firstFrame.then(() => panelsAfterFrame);
   firstFrame.catch(() => {});

@@ -43,16 +43,75 @@ export function addLineNumbers(source) {
   return lines.map((line, i) => `${String(i + 1).padStart(width)}: ${line}`).join('\n');
 }
 
-function compile(gl, name, type, source) {
-  const shader = gl.createShader(type);
-  gl.shaderSource(shader, source);
-  gl.compileShader(shader);
-  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS) && !gl.isContextLost()) {
-    const log = gl.getShaderInfoLog(shader) || '(the compiler gave no log)';
-    gl.deleteShader(shader);
-    throw new ShaderError(`The shader ${name} failed to compile.`, `${log.trim()}\n\n${addLineNumbers(source)}`);
+/**
+ * @typedef {object} StartedProgram a program whose compile and link the GPU may still be running
+ * @property {WebGLProgram} program
+ * @property {WebGLShader} vs
+ * @property {WebGLShader} fs
+ * @property {{name: string, vertex: string, vertexName: string, fragment: string, fragmentName: string}} sources
+ */
+
+/**
+ * Sends a program's compile and link to the GPU and asks nothing back: a status query waits for the
+ * compiler, so finishProgram asks later (three.js's habit too), and the GPU compiles while the page
+ * goes on (its first paint, say).
+ * @param {WebGL2RenderingContext} gl
+ * @param {{name: string, vertex: string, vertexName: string, fragment: string, fragmentName: string}} sources
+ *   final GLSL sources; the names are shown in errors
+ * @param {Record<string, number>} attributeLocations bound before linking, so every variant shares one VAO layout
+ * @returns {StartedProgram}
+ */
+export function startProgram(gl, sources, attributeLocations) {
+  const shader = (type, source) => {
+    const s = gl.createShader(type);
+    gl.shaderSource(s, source);
+    gl.compileShader(s);
+    return s;
+  };
+  const vs = shader(gl.VERTEX_SHADER, sources.vertex);
+  const fs = shader(gl.FRAGMENT_SHADER, sources.fragment);
+  const program = gl.createProgram();
+  gl.attachShader(program, vs);
+  gl.attachShader(program, fs);
+  for (const [attribute, location] of Object.entries(attributeLocations)) {
+    gl.bindAttribLocation(program, location, attribute);
   }
-  return shader;
+  gl.linkProgram(program);
+  return { program, vs, fs, sources };
+}
+
+/**
+ * Waits for a started program and checks it: a shader that failed to compile, or else the link,
+ * throws a ShaderError with the log and numbered source (as ogl's addLineNumbers shows it).
+ * @param {WebGL2RenderingContext} gl
+ * @param {StartedProgram} started
+ * @returns {{program: WebGLProgram, uniforms: Map<string, {location: WebGLUniformLocation, type: number, size: number}>}}
+ */
+export function finishProgram(gl, { program, vs, fs, sources }) {
+  const { name, vertex, fragment, vertexName, fragmentName } = sources;
+  const linked = gl.getProgramParameter(program, gl.LINK_STATUS) || gl.isContextLost();
+  let error = null;
+  if (!linked) {
+    // The link fails when a shader did not compile: name that shader, as a compile error.
+    for (const [shader, shaderName, source] of [[vs, vertexName, vertex], [fs, fragmentName, fragment]]) {
+      if (!error && !gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
+        const log = gl.getShaderInfoLog(shader) || '(the compiler gave no log)';
+        error = new ShaderError(`The shader ${shaderName} failed to compile.`, `${log.trim()}\n\n${addLineNumbers(source)}`);
+      }
+    }
+    if (!error) {
+      const log = gl.getProgramInfoLog(program) || '(the linker gave no log)';
+      error = new ShaderError(`The program ${name} failed to link.`,
+        `${log.trim()}\n\n${vertexName}:\n${addLineNumbers(vertex)}\n\n${fragmentName}:\n${addLineNumbers(fragment)}`);
+    }
+  }
+  gl.deleteShader(vs);
+  gl.deleteShader(fs);
+  if (error) {
+    gl.deleteProgram(program);
+    throw error;
+  }
+  return { program, uniforms: introspectUniforms(gl, program) };
 }
 
 /**
@@ -63,31 +122,8 @@ function compile(gl, name, type, source) {
  * @param {Record<string, number>} attributeLocations bound before linking, so every variant shares one VAO layout
  * @returns {{program: WebGLProgram, uniforms: Map<string, {location: WebGLUniformLocation, type: number, size: number}>}}
  */
-export function createProgram(gl, { name, vertex, fragment, vertexName, fragmentName }, attributeLocations) {
-  const vs = compile(gl, vertexName, gl.VERTEX_SHADER, vertex);
-  let fs;
-  try {
-    fs = compile(gl, fragmentName, gl.FRAGMENT_SHADER, fragment);
-  } catch (error) {
-    gl.deleteShader(vs);
-    throw error;
-  }
-  const program = gl.createProgram();
-  gl.attachShader(program, vs);
-  gl.attachShader(program, fs);
-  for (const [attribute, location] of Object.entries(attributeLocations)) {
-    gl.bindAttribLocation(program, location, attribute);
-  }
-  gl.linkProgram(program);
-  gl.deleteShader(vs);
-  gl.deleteShader(fs);
-  if (!gl.getProgramParameter(program, gl.LINK_STATUS) && !gl.isContextLost()) {
-    const log = gl.getProgramInfoLog(program) || '(the linker gave no log)';
-    gl.deleteProgram(program);
-    throw new ShaderError(`The program ${name} failed to link.`,
-      `${log.trim()}\n\n${vertexName}:\n${addLineNumbers(vertex)}\n\n${fragmentName}:\n${addLineNumbers(fragment)}`);
-  }
-  return { program, uniforms: introspectUniforms(gl, program) };
+export function createProgram(gl, sources, attributeLocations) {
+  return finishProgram(gl, startProgram(gl, sources, attributeLocations));
 }
 
 /** Every active uniform, once, by its name without a trailing `[0]`. */
@@ -126,6 +162,8 @@ export class ProgramCache {
     this.onCompile = onCompile;
     /** @type {Map<string, {program: WebGLProgram, uniforms: Uniforms}>} */
     this.entries = new Map();
+    /** @type {Map<string, StartedProgram>} compiles sent by prepare() that no frame has used yet */
+    this.started = new Map();
   }
 
   /**
@@ -137,19 +175,36 @@ export class ProgramCache {
   get(key, defines) {
     let entry = this.entries.get(key);
     if (!entry) {
-      const { name, vertex, fragment, vertexName, fragmentName, chunks = {} } = this.shaders;
-      const { program, uniforms } = createProgram(this.gl, {
-        name: `${name} (${key})`,
-        vertexName,
-        fragmentName,
-        vertex: buildSource(vertex, defines, chunks),
-        fragment: buildSource(fragment, defines, chunks),
-      }, this.attributeLocations);
-      this.onCompile();
+      const started = this.started.get(key) ?? this.start(key, defines);
+      this.started.delete(key);
+      const { program, uniforms } = finishProgram(this.gl, started);
       entry = { program, uniforms: new Uniforms(this.gl, uniforms) };
       this.entries.set(key, entry);
     }
     return entry;
+  }
+
+  /**
+   * Starts compiling a variant that a frame will soon need, without waiting for it: get() finishes it
+   * (and reports its errors). Nothing happens for a variant already compiled or started.
+   * @param {string} key
+   * @param {string[]} defines
+   */
+  prepare(key, defines) {
+    if (!this.entries.has(key) && !this.started.has(key)) this.started.set(key, this.start(key, defines));
+  }
+
+  /** @returns {StartedProgram} */
+  start(key, defines) {
+    const { name, vertex, fragment, vertexName, fragmentName, chunks = {} } = this.shaders;
+    this.onCompile();
+    return startProgram(this.gl, {
+      name: `${name} (${key})`,
+      vertexName,
+      fragmentName,
+      vertex: buildSource(vertex, defines, chunks),
+      fragment: buildSource(fragment, defines, chunks),
+    }, this.attributeLocations);
   }
 
   /**
@@ -161,6 +216,11 @@ export class ProgramCache {
       state.forget(program);
       this.gl.deleteProgram(program);
     }
+    for (const { program, vs, fs } of this.started.values()) {
+      for (const shader of [vs, fs]) this.gl.deleteShader(shader);
+      this.gl.deleteProgram(program);
+    }
     this.entries.clear();
+    this.started.clear();
   }
 }

@@ -45,6 +45,14 @@ export class FrameRenderer {
     return this.gl.isContextLost();
   }
 
+  /**
+   * Starts compiling the Phong variants a scene's views need (renderer.js prepare), without waiting.
+   * @param {import('../scene/scene.js').Scene} scene
+   */
+  prepare(scene) {
+    for (const view of scene.halves ? scene.halves.map((half) => half.scene) : [scene]) this.renderer.prepare(view);
+  }
+
   /** @returns {RendererStats} */
   get stats() {
     return this.renderer.stats;

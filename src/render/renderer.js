@@ -40,6 +40,16 @@ export class Renderer {
   }
 
   /**
+   * Starts compiling the scene's Phong variant, without waiting for the compiler: draw() then finds it
+   * compiled (or waits only for what is left). The first frame's variant compiles during the first paint.
+   * @param {import('../scene/scene.js').Scene} scene
+   */
+  prepare(scene) {
+    const { key, defines } = variantOf(scene);
+    this.programs.prepare(key, defines);
+  }
+
+  /**
    * Clears the scene's viewport and draws its objects.
    * @param {import('../scene/scene.js').Scene} scene
    * @param {boolean} [scissor] the viewport is part of the drawing buffer (a half of the split view):
