@@ -76,6 +76,10 @@ for (const [width, height] of WIDE) {
       const widths = await page.evaluate(() => [document.documentElement.scrollWidth,
         ...['.notes', '.controls', '.stage'].map((s) => { const el = document.querySelector(s); return el.scrollWidth - el.clientWidth; })]);
       assert.deepEqual(widths, [Math.min(widths[0], width), 0, 0, 0], `page width, and each column's overflow: ${widths}`);
+      // Nor does anything make the page taller than the window (the columns scroll, not the page): a
+      // screen reader's hidden text placed by the page, not its column, once did.
+      const pageHeight = await page.evaluate(() => document.documentElement.scrollHeight);
+      assert.ok(pageHeight <= height, `the page is ${pageHeight}px high in a ${height}px window`);
       assert.deepEqual(errors, []);
     } finally {
       await page.close();
