@@ -233,6 +233,19 @@ const afterFrame = (callback) => {
     .catch(() => {}).then(callback);
 };
 
+// The drawing buffer at the canvas' laid-out size before the app starts: the first frame's shaders and the
+// background it clears to at once (app.js prepare) are for that buffer; a ResizeObserver keeps it so.
+const resizeCanvas = () => {
+  const ratio = window.devicePixelRatio || 1;
+  const width = Math.max(1, Math.round(canvas.clientWidth * ratio));
+  const height = Math.max(1, Math.round(canvas.clientHeight * ratio));
+  if (canvas.width === width && canvas.height === height) return false;
+  canvas.width = width;
+  canvas.height = height;
+  return true;
+};
+if (!fixedSize) resizeCanvas();
+
 // The first frame waits one frame more: the page's first paint (the title, the tour's box, the picture's
 // square) is not held back by the first draw, and the GPU compiles that draw's shaders meanwhile (app.js
 // prepares them). Every later frame is the next animation frame.
@@ -361,19 +374,7 @@ window.addEventListener('pagehide', () => app.flushUrl());
 document.addEventListener('visibilitychange', () => { if (document.hidden) app.flushUrl(); });
 
 // The drawing buffer follows the canvas' laid-out size (unless ?size fixes it).
-if (!fixedSize) {
-  const resize = () => {
-    const ratio = window.devicePixelRatio || 1;
-    const width = Math.max(1, Math.round(canvas.clientWidth * ratio));
-    const height = Math.max(1, Math.round(canvas.clientHeight * ratio));
-    if (canvas.width === width && canvas.height === height) return false;
-    canvas.width = width;
-    canvas.height = height;
-    return true;
-  };
-  resize();
-  new ResizeObserver(() => { if (resize()) app.resized(); }).observe(canvas);
-}
+if (!fixedSize) new ResizeObserver(() => { if (resizeCanvas()) app.resized(); }).observe(canvas);
 
 // The host page of an iframe drives the scene with postMessage (src/app/embed-messages.js has the
 // protocol): the same patches as window.demo.set, through validate(); the page says when it is ready.

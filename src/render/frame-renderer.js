@@ -46,11 +46,16 @@ export class FrameRenderer {
   }
 
   /**
-   * Starts compiling the Phong variants a scene's views need (renderer.js prepare), without waiting.
+   * Before the first frame: starts compiling the Phong variants a scene's views need (renderer.js
+   * prepare), without waiting, and clears the canvas to the scene's background, so the paint before the
+   * first frame shows that colour (a new WebGL canvas is black) where the picture will be.
    * @param {import('../scene/scene.js').Scene} scene
    */
   prepare(scene) {
     for (const view of scene.halves ? scene.halves.map((half) => half.scene) : [scene]) this.renderer.prepare(view);
+    const { gl } = this;
+    gl.clearColor(scene.background[0], scene.background[1], scene.background[2], scene.background[3]);
+    gl.clear(gl.COLOR_BUFFER_BIT);
   }
 
   /** @returns {RendererStats} */

@@ -76,3 +76,36 @@ for (const { width, height, cpu, target } of CASES) {
     }
   });
 }
+
+test('before the first frame the canvas already shows the scene\'s background, not a new WebGL canvas\' black', async () => {
+  const { page, errors } = await openPage(session.browser, session.url, {
+    wait: false,
+    before: (p) => p.evaluateOnNewDocument(() => {
+      // When main.js publishes window.demo (the end of its first task, before any animation frame):
+      // the frames drawn so far and the pixel at the canvas' centre.
+      let demo;
+      Object.defineProperty(window, 'demo', {
+        configurable: true,
+        get: () => demo,
+        set(value) {
+          demo = value;
+          const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('view'));
+          const gl = canvas.getContext('webgl2');
+          const pixel = new Uint8Array(4);
+          gl.readPixels(canvas.width >> 1, canvas.height >> 1, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+          window.__beforeFirstFrame = { frames: value.stats().frames, pixel: Array.from(pixel) };
+        },
+      });
+    }),
+  });
+  try {
+    await page.waitForFunction(() => window.__beforeFirstFrame);
+    const { frames, pixel } = await page.evaluate(() => window.__beforeFirstFrame);
+    assert.equal(frames, 0, 'no frame drawn yet');
+    const expected = Math.round((await page.evaluate(() => window.demo.firstFrame.then(() => window.demo.scene().background[0]))) * 255);
+    assert.deepEqual(pixel, [expected, expected, expected, 255], 'the background\'s grey');
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
