@@ -5,6 +5,7 @@ import { historyKey, inspectorMove, pageKey, parseSizeQuery, pixelAt } from './a
 import { createGestures } from './app/gestures.js';
 import { presetState } from './scene/presets.js';
 import { FrameRenderer } from './render/frame-renderer.js';
+import { nextTask } from './render/schedule.js';
 import { LINE_SHADERS, PHONG_SHADERS } from './render/shaders.js';
 import { createControls } from './ui/controls.js';
 import { h, setHidden } from './ui/dom.js';
@@ -79,13 +80,11 @@ const lazy = (make, method) => {
   const build = () => (panel ??= make());
   return /** @type {T & {build: () => void}} */ (/** @type {unknown} */ ({ [method]: (...args) => build()[method](...args), build }));
 };
-/** A task after the next frame is rendered (its style and layout done): a MessageChannel message sent in its animation frame. */
+/** A task after the current one (render/schedule.js). */
+const inNextTask = nextTask();
+/** A task after the next frame is rendered (its style and layout done): posted in its animation frame. */
 const afterNextFrame = () => new Promise((resolve) => {
-  requestAnimationFrame(() => {
-    const channel = new MessageChannel();
-    channel.port1.onmessage = () => resolve(undefined);
-    channel.port2.postMessage(null);
-  });
+  requestAnimationFrame(() => inNextTask(() => resolve(undefined)));
 });
 // Save the picture with its link in the PNG (beside "Copy link"); a dropped picture opens its link like a pasted one.
 const savePictureButton = () => h('button', {
@@ -218,14 +217,10 @@ const stack = lazy(() => createStackPanel(byId('stack')), 'update');
 // during loading waits for one piece, not the whole page (Lighthouse's total blocking time). Later
 // panel passes run in the task after their frame.
 const firstBuilds = [() => controls.build(), () => equation.build(), () => { matrices.build(); stack.build(); }];
-const panelTask = new MessageChannel();
-const panelCallbacks = [];
-panelTask.port1.onmessage = () => panelCallbacks.shift()();
 const afterFrame = (callback) => {
   const steps = firstBuilds.splice(0);
   if (!steps.length) {
-    panelCallbacks.push(callback);
-    panelTask.port2.postMessage(null);
+    inNextTask(callback);
     return;
   }
   // A build that throws is built again by the panel pass, whose failure the page reports.

@@ -13,7 +13,7 @@ import { decodeHash, encodeHash } from '../scene/url.js';
 import { SceneBuilder, themed } from '../scene/scene.js';
 import { emptyPicture } from '../scene/explain.js';
 import { splitLabels } from '../scene/split.js';
-import { FrameScheduler } from '../render/schedule.js';
+import { FrameScheduler, nextTask } from '../render/schedule.js';
 import { ShaderError } from '../gl/program.js';
 
 /**
@@ -85,14 +85,6 @@ export function turned(state, degrees) {
   const [x, y, z] = state.transform.rotate;
   const turnedY = ((((y + degrees + 180) % 360) + 360) % 360) - 180;
   return { ...state, transform: { ...state.transform, rotate: [x, turnedY, z] } };
-}
-
-/** A task after the current one, through a MessageChannel (setTimeout(0) is clamped to 4 ms when nested). */
-function nextTask() {
-  const channel = new MessageChannel();
-  const queue = [];
-  channel.port1.onmessage = () => queue.shift()();
-  return (callback) => { queue.push(callback); channel.port2.postMessage(null); };
 }
 
 export const CONTEXT_LOST = 'The WebGL context was lost; the picture comes back when the browser restores it.';

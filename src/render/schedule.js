@@ -37,3 +37,14 @@ export class FrameScheduler {
     }
   }
 }
+
+/**
+ * A task after the current one, through a MessageChannel (setTimeout(0) is clamped to 4 ms when nested).
+ * @returns {(callback: () => void) => void} posts callback to run in its own task, in the order posted
+ */
+export function nextTask() {
+  const channel = new MessageChannel();
+  const queue = [];
+  channel.port1.onmessage = () => queue.shift()();
+  return (callback) => { queue.push(callback); channel.port2.postMessage(null); };
+}

@@ -44,7 +44,7 @@ export function createEquation(container) {
   const conditional = [];
 
   const mark = (wrapper, term, offText) => {
-    const off = h('span', { class: offText === 'off' ? 'eq-badge' : 'eq-sr', hidden: true }, offText);
+    const off = h('span', { class: offText === 'off' ? 'eq-badge' : 'sr-only', hidden: true }, offText);
     wrapper.append(off);
     marked[term].push({ wrapper, off });
     return wrapper;

@@ -19,8 +19,8 @@ export const UPDATE = process.env.UPDATE_REFERENCES === '1';
 export const THRESHOLD = 0.01;
 export const PIXEL_BUDGET = 0.001;
 
-// Deterministic software WebGL (SwiftShader) in headless Chromium.
-const LAUNCH_ARGS = [
+// Deterministic software WebGL (SwiftShader) in headless Chromium (also the audit's: tests/tools/audit.js).
+export const LAUNCH_ARGS = [
   '--use-angle=swiftshader',
   '--enable-unsafe-swiftshader',
   '--force-color-profile=srgb',
@@ -176,9 +176,18 @@ export async function openPage(browser, url, { wait = true, motion = false, sche
   page.on('pageerror', (error) => errors.push(String(error)));
   if (before) await before(page);
   await page.goto(url, { waitUntil: 'load' });
-  // The first frame and the panels' pass, then the panels shown (they are invisible while the page loads).
-  if (wait) await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.ready.then(() => window.demo.filled)));
+  if (wait) await loaded(page);
   return { page, errors };
+}
+
+/**
+ * Waits for a page just navigated to: the first frame and the panels' pass (demo.ready, which rejects without
+ * WebGL2), then the panels shown (demo.filled: they are invisible while the page loads).
+ * @param {import('puppeteer').Page} page
+ */
+export async function loaded(page) {
+  await page.waitForFunction(() => window.demo);
+  await page.evaluate(() => window.demo.ready.then(() => window.demo.filled));
 }
 
 /** The canvas as a decoded PNG, through the browser's own screenshot path. */

@@ -6,7 +6,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { AxePuppeteer } from '@axe-core/puppeteer';
-import { mediaFeatures, openPage, screenshotCanvas, startSession } from './harness.js';
+import { loaded, mediaFeatures, openPage, screenshotCanvas, startSession } from './harness.js';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -118,13 +118,13 @@ test('the menu overrides the system, survives a reload, and System follows the s
     assert.ok(await frames(page) > drawn, 'the picture is drawn again in the new theme');
     // A reload keeps it, before the first paint as on a first visit; the URL still wins over it.
     await page.reload({ waitUntil: 'load' });
-    await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.ready.then(() => window.demo.filled)));
+    await loaded(page);
     assert.deepEqual(await shown(page), expected('light', 'light', 'light'), 'after a reload');
     await page.goto(`${session.url}?theme=dark#preset=lecture`, { waitUntil: 'load' });
-    await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.ready.then(() => window.demo.filled)));
+    await loaded(page);
     assert.deepEqual(await shown(page), expected('dark', 'dark', 'light'), '?theme=dark over the stored light');
     await page.goto(`${session.url}#preset=lecture`, { waitUntil: 'load' });
-    await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.ready.then(() => window.demo.filled)));
+    await loaded(page);
     // A chosen theme ignores the system's changes.
     await systemScheme(page, 'light');
     await systemScheme(page, 'dark');

@@ -14,7 +14,7 @@ import { gzipSync } from 'node:zlib';
 import lighthouse from 'lighthouse';
 import desktopConfig from 'lighthouse/core/config/desktop-config.js';
 import * as chromeLauncher from 'chrome-launcher';
-import { findBrowser } from '../browser/harness.js';
+import { LAUNCH_ARGS, findBrowser } from '../browser/harness.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const DIST = path.join(ROOT, 'dist');
@@ -63,10 +63,7 @@ const url = `http://127.0.0.1:${/** @type {import('node:net').AddressInfo} */ (s
 
 const chrome = await chromeLauncher.launch({
   chromePath: findBrowser(),
-  chromeFlags: [
-    '--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-    '--disable-background-networking', '--disable-component-update', '--no-first-run', '--disable-sync',
-  ],
+  chromeFlags: ['--headless=new', '--disable-sync', ...LAUNCH_ARGS],
 });
 
 const ms = (audits, id) => audits[id]?.numericValue ?? NaN;

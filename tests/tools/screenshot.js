@@ -5,7 +5,7 @@
 // and for the page to settle, never for time.
 import path from 'node:path';
 import { mkdirSync } from 'node:fs';
-import { openPage, startSession } from '../browser/harness.js';
+import { loaded, openPage, startSession } from '../browser/harness.js';
 
 const [outDir = 'screenshots', ...targets] = process.argv.slice(2);
 const sizes = (process.env.SIZES ?? '1280x800,375x667,1920x1080').split(',').map((s) => s.split('x').map(Number));
@@ -16,7 +16,7 @@ try {
     for (const [width, height] of sizes) {
       const before = (p) => p.setViewport({ width, height, deviceScaleFactor: 1 });
       const { page, errors } = await openPage(session.browser, session.url + target, { wait: false, before });
-      await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.ready.then(() => window.demo.filled)));
+      await loaded(page);
       await page.waitForFunction(() => {
         const c = document.getElementById('view');
         return c.width === Math.round(c.clientWidth * devicePixelRatio);

@@ -9,7 +9,7 @@ import { readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchBrowser, serveFolder, mediaFeatures } from '../browser/harness.js';
+import { launchBrowser, loaded, mediaFeatures, serveFolder } from '../browser/harness.js';
 
 const cold = process.argv.includes('--cold');
 const [width = '375', height = '667', target = ''] = process.argv.slice(2).filter((arg) => arg !== '--cold');
@@ -23,7 +23,7 @@ try {
   await page.emulateMediaFeatures(mediaFeatures());
   const load = async () => {
     await page.goto(`${site.origin}/${target}`, { waitUntil: 'load' });
-    await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.filled));
+    await loaded(page);
   };
   if (!cold) await load();
   await page.tracing.start({ path: file, categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'loading', 'gpu'] });
