@@ -231,6 +231,29 @@ test('presentation mode: P enters it, the picture fills the height, the step, ca
   }
 });
 
+for (const [width, height] of [[375, 667], [768, 1024], [1080, 1920]]) {
+  test(`presentation mode in a tall window (${width}×${height}): the picture on top, as wide as the window or 62% of its height, then the words`, async () => {
+    const { page } = await openAt(width, height, '?present#preset=non-uniform-scale');
+    try {
+      const { boxes } = await measure(page, ['#view', '#caption']);
+      const [left, top, right, bottom] = boxes['#view'];
+      // The stage's room: the layout's width inside its padding, at most 62vh.
+      const room = await page.evaluate(() => {
+        const layout = document.querySelector('main.layout');
+        const style = getComputedStyle(layout);
+        return layout.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
+      });
+      const side = Math.min(room, height * 0.62);
+      assert.ok(side >= width * 0.6, `the stage has ${side}px`);
+      assert.ok(right - left >= side - 2 && bottom - top >= side - 2, `the picture is ${right - left}×${bottom - top}, not about ${side}`);
+      assert.ok(inView(boxes['#view'], width, height), `the picture at ${boxes['#view']}`);
+      assert.ok(boxes['#caption'][1] >= bottom, 'the caption under the picture');
+    } finally {
+      await page.close();
+    }
+  });
+}
+
 test('?present opens in presentation mode; at 200% zoom nothing is cut off: the words scroll in their column', async () => {
   // Browser zoom at 200% on a 1920×1080 screen is a 960×540 window at a device pixel ratio of 2.
   const { page } = await openAt(960, 540, '?present#preset=rotate-scale-rotate', { deviceScaleFactor: 2 });
