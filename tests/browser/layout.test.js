@@ -278,3 +278,100 @@ test('?present opens in presentation mode; at 200% zoom nothing is cut off: the 
     await page.close();
   }
 });
+
+/**
+ * Where the overlays sit against the canvas: each split label's box, the divider's x, and after a click
+ * at (fx, fy) of the canvas' box the marker's centre and the pixel the inspector took.
+ */
+async function overlays(page, [fx, fy]) {
+  const box = await (await page.$('#view')).boundingBox();
+  const at = [box.x + box.width * fx, box.y + box.height * fy];
+  await page.mouse.click(...at);
+  await page.waitForFunction(() => window.demo.inspected());
+  await page.evaluate(() => window.demo.settled());
+  return page.evaluate(([cx, cy]) => {
+    const rect = (el) => { const r = el.getBoundingClientRect(); return { left: r.left, top: r.top, right: r.right, bottom: r.bottom }; };
+    const canvas = document.getElementById('view');
+    const group = document.querySelector('.split-labels');
+    const divider = group && !group.hidden
+      ? group.getBoundingClientRect().left + parseFloat(getComputedStyle(group, '::before').left) : null;
+    const marker = rect(document.getElementById('marker'));
+    // The fatal box, shown for a moment: it covers the picture and nothing else.
+    const fatal = document.getElementById('fatal');
+    fatal.hidden = false;
+    const fatalBox = rect(fatal);
+    fatal.hidden = true;
+    const c = rect(canvas);
+    return {
+      canvas: c, buffer: [canvas.width, canvas.height], divider, fatal: fatalBox,
+      labels: group && !group.hidden ? [rect(document.getElementById('split-left')), rect(document.getElementById('split-right'))] : null,
+      marker: [(marker.left + marker.right) / 2, (marker.top + marker.bottom) / 2],
+      pixel: window.demo.inspected().pixel,
+      expected: [Math.floor(((cx - c.left) / (c.right - c.left)) * canvas.width),
+        Math.floor(((cy - c.top) / (c.bottom - c.top)) * canvas.height)],
+      click: [cx, cy],
+    };
+  }, at);
+}
+
+/** The overlays belong to the picture: labels in their halves, the divider at its centre, the marker on the click. */
+function assertOnPicture(o, what, { split = true } = {}) {
+  const { canvas: c } = o;
+  const centre = (c.left + c.right) / 2;
+  if (split) {
+    assert.ok(o.labels, `${what}: the split labels show`);
+    const [left, right] = o.labels;
+    const inside = (r, from, to) => r.left >= from - 0.5 && r.right <= to + 0.5
+      && r.top >= c.top - 0.5 && r.bottom <= c.bottom + 0.5;
+    assert.ok(inside(left, c.left, centre), `${what}: the left label at ${JSON.stringify(left)} is not in the left half of ${JSON.stringify(c)}`);
+    assert.ok(inside(right, centre, c.right), `${what}: the right label at ${JSON.stringify(right)} is not in the right half of ${JSON.stringify(c)}`);
+    assert.ok(Math.abs(o.divider - centre) <= 1, `${what}: the divider at x = ${o.divider}, the picture's centre at ${centre}`);
+  }
+  // The marker's box is 15 px around the pixel's centre: within a pixel of the click (and of half a buffer pixel).
+  const slack = 1 + (c.right - c.left) / o.buffer[0] / 2;
+  assert.ok(Math.abs(o.marker[0] - o.click[0]) <= slack && Math.abs(o.marker[1] - o.click[1]) <= slack,
+    `${what}: the marker at ${o.marker}, the click at ${o.click}`);
+  assert.deepEqual(o.pixel, o.expected, `${what}: the inspector took the pixel under the click`);
+  const f = o.fatal;
+  assert.ok([f.left - c.left, f.top - c.top, f.right - c.right, f.bottom - c.bottom].every((d) => Math.abs(d) <= 1),
+    `${what}: the fatal box at ${JSON.stringify(f)} over the picture at ${JSON.stringify(c)}`);
+}
+
+for (const [width, height] of [[1920, 1080], [1366, 768], [1024, 768], [768, 1024]]) {
+  test(`presentation mode at ${width}×${height}: the split view's labels, divider and the inspector's marker sit on the picture`, async () => {
+    const { page } = await openAt(width, height, '?present#preset=naive-normals');
+    try {
+      for (const preset of ['naive-normals', 'per-vertex']) {
+        if (preset !== 'naive-normals') {
+          await page.evaluate((name) => { location.hash = `#preset=${name}`; }, preset);
+          await page.waitForFunction((name) => window.demo.scene()?.halves && location.hash.includes(name), {}, preset);
+          await drawnAtSize(page);
+        }
+        for (const at of [[0.3, 0.5], [0.72, 0.35]]) assertOnPicture(await overlays(page, at), `${preset} at ${at}`);
+      }
+    } finally {
+      await page.close();
+    }
+  });
+}
+
+for (const [what, width, height, target] of [
+  ['embed mode', 800, 450, '?embed#preset=naive-normals'],
+  ['a phone, scrolled', 375, 667, '#preset=naive-normals'],
+  ['?size=300', 1280, 800, '?size=300#preset=naive-normals'],
+  ['?size=300 presenting', 1280, 800, '?size=300&present#preset=naive-normals'],
+  ['the normal layout', 1280, 800, '#preset=naive-normals'],
+]) {
+  test(`${what} (${width}×${height}): the split view's labels, divider and the inspector's marker sit on the picture`, async () => {
+    const { page } = await openAt(width, height, target);
+    try {
+      if (what.includes('scrolled')) {
+        await page.evaluate(() => window.scrollTo(0, 600));
+        await page.waitForFunction(() => window.scrollY > 0);
+      }
+      for (const at of [[0.3, 0.5], [0.72, 0.35]]) assertOnPicture(await overlays(page, at), `${what} at ${at}`);
+    } finally {
+      await page.close();
+    }
+  });
+}
