@@ -58,6 +58,7 @@ const inspector = createInspector(byId('inspector'), {
   subpixelBits: () => /** @type {FrameRenderer} */ (app.graphics).subpixelBits,
   marker: byId('marker'),
   redraw: () => app.redraw(),
+  equation: byId('pixel-equation'),
 });
 // The OBJ file door: a button in the controls, and files dropped on the page.
 const meshFile = createMeshFile({ update: (patch) => app.update(patch), notify: (messages) => app.notify(messages) });

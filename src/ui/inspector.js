@@ -15,6 +15,7 @@ import { to8bit } from '../reference/rasterizer.js';
 import { PixelLocator } from '../reference/locator.js';
 import { explainShading } from '../lighting/equation.js';
 import { angleDegrees } from '../lighting/normal-error.js';
+import { pixelEquationLines } from './pixel-equation.js';
 
 const fmt = (x) => (Math.abs(x) < 5e-5 ? 0 : x).toFixed(4);
 const vec = (v) => `(${Array.from(v, fmt).join(', ')})`;
@@ -42,6 +43,8 @@ const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
  * @param {HTMLElement} page.marker an element placed over the inspected pixel
  * @param {() => void} [page.redraw] asks for a frame (the arrows follow the pixel); without it, the
  *   panel shows a new pixel at once
+ * @param {HTMLElement} [page.equation] where the pixel's equation with its numbers put in goes
+ *   (presentation mode's view of a click, src/ui/pixel-equation.js)
  * @returns {{select(x: number, y: number): void, clear(): void, move(dx: number, dy: number): void,
  *   update(scene: import('../scene/scene.js').Scene): void, result: () => Inspection|null,
  *   overlay(scene: import('../scene/scene.js').Scene): {probe: [number, number],
@@ -49,7 +52,7 @@ const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
  *   stats: () => PixelLocator['stats']}} overlay: the frame's part (render/frame-renderer.js'
  *   InspectorOverlay); stats: the locator's counters (geometries built, grids, lookups, triangles visited)
  */
-export function createInspector(root, { readPixel, subpixelBits, marker, redraw }) {
+export function createInspector(root, { readPixel, subpixelBits, marker, redraw, equation }) {
   let pixel = null; // [x, y]
   let scene = null;
   /** @type {Inspection|null} */
@@ -62,17 +65,37 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
   const hint = h('p', { class: 'hint' }, 'Click a pixel of the picture (or focus it and use the arrow keys) to see the equation there.');
   const body = h('div', { class: 'inspector-body', 'aria-live': 'polite' });
   root.replaceChildren(hint, body);
+  const equationHint = () => [h('p', { class: 'hint' }, 'Click a pixel of the picture to see the equation there, with its numbers.')];
+  /** Presentation mode's lines: the hint, a sentence (the background, the error view) or the equation. */
+  const present = (nodes) => {
+    // The hint has done its work once a pixel is chosen: its line goes to the readout.
+    if (hint.hidden !== Boolean(pixel)) hint.hidden = Boolean(pixel);
+    details?.classList.toggle('has-pixel', Boolean(pixel));
+    if (!equation) return;
+    equation.classList.toggle('has-pixel', Boolean(pixel));
+    patchChildren(equation, nodes);
+  };
   // A collapsed inspector does nothing: it catches up when it is opened.
   const details = root.closest('details');
   let stale = false;
   const refresh = () => {
-    if (details && !details.open) { stale = true; return; }
+    // (Presentation mode shows the equation's lines instead of the box, whether the box is open or not.)
+    if (details && !details.open && !equation?.checkVisibility()) { stale = true; return; }
     stale = false;
     show();
   };
   details?.addEventListener('toggle', () => { if (stale) refresh(); });
+  present(equationHint());
   // A new pixel: shown at once, and its arrows need a frame, after which update() shows it again.
   const moved = () => { refresh(); redraw?.(); };
+  /** In the one-column layout the readout sits under the sticky picture: a click brings it into sight. */
+  const revealReadout = () => {
+    const box = marker.parentElement;
+    if (!details || !box || getComputedStyle(box).position !== 'sticky') return;
+    const top = details.getBoundingClientRect().top;
+    const under = box.getBoundingClientRect().bottom;
+    if (top < under || top > window.innerHeight - 48) window.scrollBy(0, top - under - 8);
+  };
 
   /** The surface point under the pixel in `at` and, in a lit view, the equation there, looked up once. */
   function lookup(at) {
@@ -92,7 +115,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
   }
 
   function show() {
-    if (!pixel || !scene) { body.replaceChildren(); marker.hidden = true; result = null; return; }
+    if (!pixel || !scene) { body.replaceChildren(); marker.hidden = true; result = null; present(equationHint()); return; }
     const { x, y, hit, explained: e, half } = lookup(scene);
     const where = half ? `, ${half.side} half (${half.label})` : '';
     const [width, height] = scene.viewport;
@@ -102,7 +125,9 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
     const gpu = readPixel(x, y);
     if (!hit) {
       result = { pixel: [x, y], gpu, reference: scene.background.map(to8bit), hit: null, half };
-      patchChildren(body, [h('p', {}, `Pixel (${x}, ${y})${where}: the background. The GPU wrote ${rgb8(gpu)}.`)]);
+      const text = `Pixel (${x}, ${y})${where}: the background. The GPU wrote ${rgb8(gpu)}.`;
+      patchChildren(body, [h('p', {}, text)]);
+      present([h('p', { class: 'pe-head' }, text)]);
       return;
     }
     const lines = [];
@@ -112,6 +137,12 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
       h('span', { class: difference <= 1 ? 'ok' : 'warning' }, `(${difference <= 1 ? 'within' : 'off by more than'} 1 level)`), '.'));
     result = { pixel: [x, y], gpu, reference: hit.rgba8, hit, half };
     explainHit(looked.view, hit, e, lines);
+    if (e) {
+      present(pixelEquationLines({ pixel: [x, y], name: hit.name, where, explained: e, scene: looked.view,
+        gpu: rgb8(gpu), reference: rgb8(hit.rgba8), to8: (c) => rgb8(Array.from(c, to8bit)) }));
+    } else {
+      present([h('p', { class: 'pe-head' }, `Pixel (${x}, ${y})${where}, ${hit.name}: the angle between M·n and N·n is ${result.angle.toFixed(1)}°.`)]);
+    }
   }
 
   /** The equation's numbers at the hit, from the view (the scene, or the half) the pixel is in. */
@@ -130,24 +161,27 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
     result.explained = e;
     const blinn = scene.specularModel !== 'phong';
     const [a, b] = blinn ? ['ĥ', 'n̂'] : ['r̂', 'v̂'];
-    lines.push(table([
-      ['p_eye', vec(e.p)],
-      ['n̂', `${vec(e.n)} (normals by ${{ correct: 'N', naive: 'M', object: 'nothing' }[scene.view.normalMatrix]})`],
-      ['v̂ = normalize(−p_eye)', vec(e.v)],
-    ]));
-    // Focusable, so the keyboard can scroll it where it is wider than the panel.
-    lines.push(h('table', { class: 'lights-table', tabIndex: 0, 'aria-label': 'each light\'s vectors and terms' },
-      h('thead', {}, h('tr', {}, ...['light', 'l̂_i', 'l̂·n̂', `${a}_i`, `${a}·${b}`, `(${a}·${b})^s`, 'l_a·m_a', 'diffuse', 'specular'].map((t) => h('th', {}, t)))),
-      h('tbody', {}, ...e.lights.map((l, i) => h('tr', {},
-        h('td', {}, String(i + 1)), h('td', {}, vec(l.l)), h('td', {}, fmt(l.ln)), h('td', {}, vec(l.specularVector)),
-        h('td', { class: 'specular-dot' }, fmt(l.specularDot)), h('td', {}, fmt(l.specular)), h('td', {}, vec(l.ambient)), h('td', {}, vec(l.diffuseTerm)), h('td', {}, vec(l.specularTerm)))))));
     const on = (key) => (scene.terms[key] ? '' : ' (off)');
     lines.push(table([
       [`I_a = g_a + Σ l_a·m_a${on('ambient')}`, vec(e.terms.ambient)],
       [`I_d${on('diffuse')}`, vec(e.terms.diffuse)],
       [`I_s${on('specular')}`, vec(e.terms.specular)],
-      ['I = clamp(sum of the terms that are on)', `${vec(e.color)} → ${rgb8(e.color.map(to8bit))}`],
+      ['I = clamp(the terms on)', `${vec(e.color)} → ${rgb8(e.color.map(to8bit))}`],
+    ], 'values inspector-result'));
+    lines.push(table([
+      ['p_eye', vec(e.p)],
+      ['n̂', `${vec(e.n)} (normals by ${{ correct: 'N', naive: 'M', object: 'nothing' }[scene.view.normalMatrix]})`],
+      ['v̂ = normalize(−p_eye)', vec(e.v)],
     ]));
+    // Each light's numbers in two tables (its vectors and factors, then its terms), so that they fit the
+    // box instead of scrolling out of it; focusable, so the keyboard can scroll one that still does not.
+    const lightRows = (cells) => e.lights.map((l, i) => h('tr', {}, h('td', {}, String(i + 1)), ...cells(l).map(([value, cls]) => h('td', cls ? { class: cls } : {}, value))));
+    const lightsTable = (label, heads, cells) => h('table', { class: 'lights-table', tabIndex: 0, 'aria-label': label },
+      h('thead', {}, h('tr', {}, ...['light', ...heads].map((t) => h('th', {}, t)))), h('tbody', {}, ...lightRows(cells)));
+    lines.push(lightsTable('each light\'s vectors and factors', ['l̂_i', 'l̂·n̂', `${a}_i`, `${a}·${b}`, `(${a}·${b})^s`],
+      (l) => [[vec(l.l)], [fmt(l.ln)], [vec(l.specularVector)], [fmt(l.specularDot), 'specular-dot'], [fmt(l.specular)]]));
+    lines.push(lightsTable('each light\'s terms', ['l_a·m_a', 'diffuse', 'specular'],
+      (l) => [[vec(l.ambient)], [vec(l.diffuseTerm)], [vec(l.specularTerm)]]));
     lines.push(arrowKey(a, arrowColors(scene)), specularPlot(scene.material.shininess, e.lights.map((l) => l.specularDot), scene.specularModel ?? 'blinn'));
     if (scene.shading === 'vertex') {
       lines.push(h('p', { class: 'note' }, `Per-vertex shading: the GPU interpolated the colour from the vertices, ${rgb8(hit.rgba8)} by the reference; the equation at this pixel itself gives ${rgb8(e.color.map(to8bit))}.`));
@@ -156,7 +190,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
   }
 
   return {
-    select(x, y) { pixel = [x, y]; moved(); },
+    select(x, y) { pixel = [x, y]; moved(); revealReadout(); },
     /** No pixel selected: the panel shows its hint only, and the next frame draws no arrows. */
     clear() {
       if (!pixel) return;
@@ -210,6 +244,6 @@ function arrowKey(a, colors) {
     h('span', { class: 'swatch', style: `background: ${css(colors[key])}`, 'aria-hidden': 'true' }), `${name} `]));
 }
 
-function table(rows) {
-  return h('table', { class: 'values' }, h('tbody', {}, ...rows.map(([k, v]) => h('tr', {}, h('th', { scope: 'row' }, k), h('td', {}, v)))));
+function table(rows, cls = 'values') {
+  return h('table', { class: cls }, h('tbody', {}, ...rows.map(([k, v]) => h('tr', {}, h('th', { scope: 'row' }, k), h('td', {}, v)))));
 }

@@ -95,3 +95,99 @@ for (const s of [1, 64, 2048]) {
     assert.ok(Math.abs(cy - (top + (1 - factor(degrees)) * height)) < 0.05, 'the point on the curve');
   });
 }
+
+/** Opens a page of its own at a window size, clicks the canvas at (fx, fy) of its box and waits for the readout. */
+async function openAndClick(width, height, target, [fx, fy]) {
+  const before = (p) => p.setViewport({ width, height, deviceScaleFactor: 1 });
+  const { page: own } = await openPage(session.browser, session.url + target, { before });
+  await own.waitForFunction(() => document.getElementById('view').width === Math.round(document.getElementById('view').clientWidth * devicePixelRatio));
+  await own.evaluate(() => window.demo.settled());
+  const box = await (await own.$('#view')).boundingBox();
+  await own.mouse.click(box.x + box.width * fx, box.y + box.height * fy);
+  await own.waitForFunction(() => window.demo.inspected()?.hit);
+  await own.evaluate(() => window.demo.settled());
+  return own;
+}
+
+for (const [width, height] of [[1280, 800], [1920, 1080]]) {
+  test(`${width}×${height}: the result (GPU against float64, I_a, I_d, I_s, I) shows without scrolling, each light's numbers fit their box`, async () => {
+    const own = await openAndClick(width, height, '#preset=two-lights', [0.35, 0.4]);
+    try {
+      const shown = await own.evaluate(() => {
+        const box = (el) => { const r = el.getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; };
+        const scroller = document.getElementById('inspector-panel');
+        const s = scroller.getBoundingClientRect();
+        // The scroll box's client rectangle: inside its borders, without its scroll bar.
+        const client = [s.left + scroller.clientLeft, s.top + scroller.clientTop,
+          s.left + scroller.clientLeft + scroller.clientWidth, s.top + scroller.clientTop + scroller.clientHeight];
+        const rows = [document.querySelector('#inspector .inspector-colour'), ...document.querySelectorAll('#inspector .inspector-result tr')];
+        return {
+          client, scrollTop: scroller.scrollTop,
+          rows: rows.map((el) => [el.textContent.slice(0, 60), box(el)]),
+          tables: Array.from(document.querySelectorAll('#inspector .lights-table'), (t) => [t.scrollWidth, t.clientWidth]),
+        };
+      });
+      assert.equal(shown.scrollTop, 0);
+      assert.equal(shown.rows.length, 5, 'the colours and four rows: I_a, I_d, I_s, I');
+      assert.match(shown.rows.map(([t]) => t).join(' | '), /GPU wrote.*I_a.*I_d.*I_s.*I = /);
+      const [cl, ct, cr, cb] = shown.client;
+      for (const [text, [l, t, r, b]] of shown.rows) {
+        assert.ok(l >= cl - 0.5 && t >= ct - 0.5 && r <= cr + 0.5 && b <= cb + 0.5, `"${text}" at ${[l, t, r, b]} is clipped by its box ${shown.client}`);
+        assert.ok(l >= 0 && t >= 0 && r <= width && b <= height, `"${text}" at ${[l, t, r, b]} is outside the window`);
+      }
+      assert.equal(shown.tables.length, 2);
+      for (const [scrollWidth, clientWidth] of shown.tables) assert.ok(scrollWidth <= clientWidth, `a light table is ${scrollWidth}px wide in ${clientWidth}px`);
+    } finally {
+      await own.close();
+    }
+  });
+}
+
+/** The numbers of a text, in order. */
+const numbers = (text) => Array.from(text.matchAll(/-?\d+(?:\.\d+)?/g), (m) => Number(m[0]));
+/** A colour as the readout shows it (one number when its channels agree), to compare with an RGB. */
+const closeTo = (shown, expected, what) => {
+  const want = new Set(expected).size === 1 ? [expected[0]] : expected;
+  assert.equal(shown.length, want.length, `${what}: ${shown} against ${expected}`);
+  shown.forEach((x, i) => assert.ok(Math.abs(x - want[i]) <= 0.005 + 1e-9, `${what}: shows ${x}, the float64 value is ${want[i]}`));
+};
+
+for (const [width, height, preset] of [[1920, 1080, 'two-lights'], [1024, 768, 'lecture']]) {
+  test(`presentation mode at ${width}×${height} (${preset}): a click shows the equation with the pixel's float64 numbers put in`, async () => {
+    const own = await openAndClick(width, height, `?present#preset=${preset}`, [0.4, 0.4]);
+    try {
+      const { explained } = await own.evaluate(() => window.demo.inspected());
+      const lines = await own.$$eval('#pixel-equation .pe-line', (els) => els.map((el) => ({
+        term: el.dataset.term, light: el.dataset.light, expr: el.querySelector('.pe-expr').textContent,
+        box: (({ left, top, right, bottom }) => [left, top, right, bottom])(el.getBoundingClientRect()),
+      })));
+      const one = (term, light) => lines.find((l) => l.term === term && l.light === light);
+      // After the last "=" (and before an arrow) the term's value; a vector is in parentheses.
+      const value = (expr) => numbers(expr.split(' = ').at(-1).split('→')[0]);
+      const fontSize = await own.$eval('#pixel-equation .pe-line', (el) => parseFloat(getComputedStyle(el).fontSize));
+      assert.ok(fontSize >= 18, `the equation's type is ${fontSize}px`);
+      explained.lights.forEach((l, i) => {
+        const diffuse = one('diffuse', String(i));
+        assert.ok(diffuse, `light ${i + 1}'s diffuse line`);
+        assert.ok(Math.abs(numbers(diffuse.expr)[0] - l.ln) <= 0.005, `l̂·n̂ shown in ${diffuse.expr}, ${l.ln} in float64`);
+        closeTo(value(diffuse.expr), l.diffuseTerm, `light ${i + 1}'s I_d`);
+        const specular = one('specular', String(i));
+        if (l.ln > 0) assert.ok(Math.abs(numbers(specular.expr)[0] - l.specularDot) <= 0.005, `ĥ·n̂ in ${specular.expr}, ${l.specularDot}`);
+        closeTo(value(specular.expr), l.specularTerm, `light ${i + 1}'s I_s`);
+      });
+      closeTo(value(one('ambient', undefined).expr), explained.terms.ambient, 'I_a');
+      if (explained.lights.length > 1) {
+        closeTo(value(one('diffuse', undefined).expr), explained.terms.diffuse, 'the sum I_d');
+        closeTo(value(one('specular', undefined).expr), explained.terms.specular, 'the sum I_s');
+      }
+      const total = one('total', undefined);
+      closeTo(value(total.expr), explained.color, 'I');
+      assert.match(total.expr, new RegExp(`→ \\(${explained.color.map((c) => Math.round(Math.min(1, Math.max(0, c)) * 255)).join(', ')}\\)`));
+      if (width === 1920) {
+        for (const { term, box: [l, t, r, b] } of lines) assert.ok(l >= 0 && t >= 0 && r <= width && b <= height, `the ${term} line at ${[l, t, r, b]}`);
+      }
+    } finally {
+      await own.close();
+    }
+  });
+}

@@ -289,7 +289,9 @@ async function overlays(page, [fx, fy]) {
   await page.mouse.click(...at);
   await page.waitForFunction(() => window.demo.inspected());
   await page.evaluate(() => window.demo.settled());
-  return page.evaluate(([cx, cy]) => {
+  // Where the click was within the canvas: the page may scroll after it (a phone brings the readout into
+  // sight), and the canvas with it.
+  return page.evaluate(([dx, dy]) => {
     const rect = (el) => { const r = el.getBoundingClientRect(); return { left: r.left, top: r.top, right: r.right, bottom: r.bottom }; };
     const canvas = document.getElementById('view');
     const group = document.querySelector('.split-labels');
@@ -302,6 +304,7 @@ async function overlays(page, [fx, fy]) {
     const fatalBox = rect(fatal);
     fatal.hidden = true;
     const c = rect(canvas);
+    const [cx, cy] = [c.left + dx, c.top + dy];
     return {
       canvas: c, buffer: [canvas.width, canvas.height], divider, fatal: fatalBox,
       labels: group && !group.hidden ? [rect(document.getElementById('split-left')), rect(document.getElementById('split-right'))] : null,
@@ -311,7 +314,7 @@ async function overlays(page, [fx, fy]) {
         Math.floor(((cy - c.top) / (c.bottom - c.top)) * canvas.height)],
       click: [cx, cy],
     };
-  }, at);
+  }, [at[0] - box.x, at[1] - box.y]);
 }
 
 /** The overlays belong to the picture: labels in their halves, the divider at its centre, the marker on the click. */
@@ -375,3 +378,19 @@ for (const [what, width, height, target] of [
     }
   });
 }
+
+test('375×667: a tap on the picture, with the page scrolled down, shows the readout right under the picture', async () => {
+  const { page } = await openAt(375, 667, '#preset=two-lights');
+  try {
+    await page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
+    await page.waitForFunction(() => window.scrollY > 0);
+    await clickObject(page);
+    const { boxes } = await measure(page, ['#view', '#inspector .inspector-colour', '#inspector .inspector-result']);
+    const picture = boxes['#view'];
+    for (const s of ['#inspector .inspector-colour', '#inspector .inspector-result']) {
+      assert.ok(inView(boxes[s], 375, 667) && boxes[s][1] >= picture[3], `${s} at ${boxes[s]}, the picture at ${picture}`);
+    }
+  } finally {
+    await page.close();
+  }
+});
