@@ -4,6 +4,7 @@ import { createApp } from './app/app.js';
 import { historyKey, inspectorMove, pageKey, parseSizeQuery, pixelAt } from './app/input.js';
 import { createGestures } from './app/gestures.js';
 import { presetState } from './scene/presets.js';
+import { stepOf } from './scene/tour.js';
 import { FrameRenderer } from './render/frame-renderer.js';
 import { nextTask } from './render/schedule.js';
 import { LINE_SHADERS, PHONG_SHADERS } from './render/shaders.js';
@@ -15,6 +16,7 @@ import { createInspector } from './ui/inspector.js';
 import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.js';
 import { createPresentation } from './ui/presentation.js';
 import { createSplitLabels } from './ui/split-labels.js';
+import { createStepPanel } from './ui/step-panel.js';
 import { createTour } from './ui/tour.js';
 import { createPlayButtons } from './ui/play-button.js';
 import { createMeshFile } from './ui/mesh-file.js';
@@ -252,6 +254,14 @@ const requestFrame = (callback) => {
   firstRequest = false;
 };
 
+// The panel that carries the step's point: shown beside the picture when presenting, opened and
+// scrolled into view in its column otherwise, once the panels show the step's scene.
+const stepPanel = createStepPanel(document.documentElement, {
+  matrices: /** @type {HTMLDetailsElement} */ (byId('matrices-panel')),
+  stack: /** @type {HTMLDetailsElement} */ (byId('stack-panel')),
+  inspector: /** @type {HTMLDetailsElement} */ (byId('inspector-panel')),
+});
+
 const app = createApp({
   afterFrame,
   requestFrame,
@@ -259,9 +269,12 @@ const app = createApp({
     controls,
     equation,
     matrices,
-    stack,
+    stack: { update: (scene) => { stack.update(scene); stepPanel.reveal(); } },
     inspector,
-    tour,
+    tour: {
+      ...tour,
+      update: (state, preset, base) => { tour.update(state, preset, base); stepPanel.step(Math.max(0, stepOf(base))); },
+    },
     legend: (visible) => setHidden(legend, !visible),
     splitLabels: createSplitLabels(/** @type {HTMLElement} */ (canvas.parentElement)),
     openStack: () => { /** @type {HTMLDetailsElement} */ (byId('stack-panel')).open = true; },

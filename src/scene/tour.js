@@ -3,14 +3,17 @@
 // (#preset=diffuse-only), which survives a reordering of the tour; #step=3 opens a step by number.
 // The preset menu follows the same order and groups.
 /**
- * One step: the preset it loads, a short title, and the values that matter for it (state paths that
- * presentation mode shows in large type beside the picture).
- * @typedef {{preset: string, title: string, values: string[]}} TourStep
+ * One step: the preset it loads, a short title, the values that matter for it (state paths that
+ * presentation mode shows in large type beside the picture), and the panel that carries the step's
+ * point when its caption points at one (presentation mode shows it beside the picture; the normal
+ * layout opens it and scrolls it into view).
+ * @typedef {'matrices'|'stack'|'inspector'} StepPanel
+ * @typedef {{preset: string, title: string, values: string[], panel?: StepPanel}} TourStep
  * @typedef {{title: string, steps: TourStep[]}} TourSection
  */
 
-/** @type {(preset: string, title: string, values?: string[]) => TourStep} */
-const step = (preset, title, values = []) => ({ preset, title, values });
+/** @type {(preset: string, title: string, values?: string[], panel?: StepPanel) => TourStep} */
+const step = (preset, title, values = [], panel = undefined) => (panel ? { preset, title, values, panel } : { preset, title, values });
 
 /** @type {TourSection[]} */
 export const SECTIONS = [
@@ -33,14 +36,14 @@ export const SECTIONS = [
     step('non-uniform-scale', 'A non-uniform scale needs N', ['transform.scale', 'transform.rotate']),
     step('naive-normals', 'The naive M against N', ['transform.scale', 'view.normalMatrix']),
     step('normal-error', 'How wrong M is, pixel by pixel', ['transform.scale', 'view.output']),
-    step('rotate-scale-rotate', 'M = R1·S·R2, N = R1·S⁻¹·R2', ['transform.preRotate', 'transform.scale', 'transform.rotate']),
+    step('rotate-scale-rotate', 'M = R1·S·R2, N = R1·S⁻¹·R2', ['transform.preRotate', 'transform.scale', 'transform.rotate'], 'matrices'),
     step('mirrored', 'A mirror: det M < 0', ['transform.scale']),
     step('flattened', 'Flattened: M has no inverse', ['transform.scale']),
   ] },
   { title: 'Where the lighting happens', steps: [
-    step('eye-coordinates', 'Eye coordinates', ['camera.yaw', 'camera.pitch']),
+    step('eye-coordinates', 'Eye coordinates', ['camera.yaw', 'camera.pitch'], 'inspector'),
     step('object-space-normals', 'Normals left in object space', ['view.normalMatrix']),
-    step('matrix-stack', 'The matrix stack', ['arm.base', 'arm.elbow']),
+    step('matrix-stack', 'The matrix stack', ['arm.base', 'arm.elbow'], 'stack'),
   ] },
   { title: 'Shading', steps: [
     step('per-vertex', 'Per vertex against per fragment', ['shading', 'mesh.segments']),

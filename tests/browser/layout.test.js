@@ -6,6 +6,7 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { openPage, startSession } from './harness.js';
 import { STEPS } from '../../src/scene/tour.js';
+import { PRESETS } from '../../src/scene/presets.js';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -389,6 +390,80 @@ test('375×667: a tap on the picture, with the page scrolled down, shows the rea
     const picture = boxes['#view'];
     for (const s of ['#inspector .inspector-colour', '#inspector .inspector-result']) {
       assert.ok(inView(boxes[s], 375, 667) && boxes[s][1] >= picture[3], `${s} at ${boxes[s]}, the picture at ${picture}`);
+    }
+  } finally {
+    await page.close();
+  }
+});
+
+// The panel that carries a step's point: named by the step, shown beside the picture when presenting,
+// opened and scrolled into view in its column otherwise.
+const PANEL_SHOWN = { matrices: '#matrices-panel', stack: '#stack-panel', inspector: '#pixel-equation' };
+const PANEL_STEPS = STEPS.map((s, i) => ({ ...s, number: i + 1 })).filter((s) => s.panel);
+
+test('each step whose caption points at a panel names that panel', () => {
+  const MENTIONS = [[/matrices panel/, 'matrices'], [/stack listing/, 'stack'], [/pixel inspector/, 'inspector']];
+  for (const s of STEPS) {
+    const named = MENTIONS.filter(([words]) => words.test(PRESETS[s.preset].caption)).map(([, panel]) => panel);
+    assert.deepEqual(s.panel ? [s.panel] : [], named, `${s.preset}: panel ${s.panel}, its caption points at ${named}`);
+  }
+  assert.deepEqual(PANEL_STEPS.map((s) => s.panel).sort(), ['inspector', 'matrices', 'stack']);
+});
+
+/** Goes to a step by its preset and waits until the tour shows it and the panels are filled. */
+async function goToStep(page, { preset, number }, how = 'hash') {
+  if (how === 'next') await page.click('#tour-next');
+  else await page.evaluate((name) => { location.hash = `#preset=${name}`; }, preset);
+  await page.waitForFunction((n) => document.getElementById('step-counter').textContent.startsWith(`Step ${n} `), {}, number);
+  await drawnAtSize(page);
+}
+
+for (const [width, height] of [[1920, 1080], [1366, 768], [1024, 768]]) {
+  test(`presentation mode at ${width}×${height}: a step's panel shows beside the picture, inside the window`, async () => {
+    const { page } = await openAt(width, height, '?present#preset=lecture');
+    try {
+      for (const s of PANEL_STEPS) {
+        await goToStep(page, s);
+        const shown = await page.evaluate((selector) => {
+          const r = document.querySelector(selector).getBoundingClientRect();
+          const view = document.getElementById('view').getBoundingClientRect();
+          return { box: [r.left, r.top, r.right, r.bottom].map(Math.round), view: [view.left, view.right],
+            page: [document.documentElement.scrollWidth, document.documentElement.scrollHeight, window.scrollY] };
+        }, PANEL_SHOWN[s.panel]);
+        assert.ok(inView(shown.box, width, height), `${s.preset}: ${PANEL_SHOWN[s.panel]} at ${shown.box}`);
+        assert.ok(shown.box[2] <= shown.view[0] || shown.box[0] >= shown.view[1], `${s.preset}: beside the picture at ${shown.view}`);
+        assert.deepEqual(shown.page, [width, height, 0], `${s.preset}: the page does not scroll`);
+      }
+    } finally {
+      await page.close();
+    }
+  });
+}
+
+test('1920×1080: entering a step opens its panel and scrolls it into view in its column; the picture stays put', async () => {
+  const { page } = await openAt(1920, 1080, '#preset=lecture');
+  try {
+    for (const s of PANEL_STEPS) {
+      await goToStep(page, STEPS[s.number - 2] && { preset: STEPS[s.number - 2].preset, number: s.number - 1 });
+      const picture = (await measure(page, ['#view'])).boxes['#view'];
+      await goToStep(page, s, 'next');
+      const id = { matrices: 'matrices-panel', stack: 'stack-panel', inspector: 'inspector-panel' }[s.panel];
+      const shown = await page.evaluate((panelId) => {
+        const panel = /** @type {HTMLDetailsElement} */ (document.getElementById(panelId));
+        // Its scrolling column: the panel itself (the inspector's box) or the column around it.
+        let scroller = panel;
+        while (!/(auto|scroll)/.test(getComputedStyle(scroller).overflowY)) scroller = scroller.parentElement;
+        const c = scroller.getBoundingClientRect();
+        const top = panel.getBoundingClientRect().top;
+        return { open: panel.open, top, client: [c.top + scroller.clientTop, c.top + scroller.clientTop + scroller.clientHeight],
+          page: [window.scrollY, document.documentElement.scrollTop, document.body.scrollTop] };
+      }, id);
+      assert.ok(shown.open, `${s.preset}: ${id} is open`);
+      const [from, to] = shown.client;
+      // Its top, and its heading's line under it, in the column's visible box.
+      assert.ok(shown.top >= from - 1 && shown.top + 40 <= to, `${s.preset}: ${id}'s top at ${shown.top}, its column shows ${shown.client}`);
+      assert.deepEqual(shown.page, [0, 0, 0], `${s.preset}: the page has not scrolled`);
+      assert.deepEqual((await measure(page, ['#view'])).boxes['#view'], picture, `${s.preset}: the picture stays put`);
     }
   } finally {
     await page.close();
