@@ -12,11 +12,11 @@ const vector = (v) => `(${Array.from(v, num).join(', ')})`;
 /**
  * One line: the symbol, then the substituted expression (data-term, data-light name it for tests and styles).
  * @param {string|(string|Node)[]} symbol
- * @param {string} expression
+ * @param {string|(string|Node)[]} expression
  * @param {Record<string, string>} [data]
  */
 const line = (symbol, expression, data = {}) => h('p', { class: 'pe-line', ...data },
-  h('span', { class: 'pe-symbol' }, ...[symbol].flat()), ' = ', h('span', { class: 'pe-expr' }, expression));
+  h('span', { class: 'pe-symbol' }, ...[symbol].flat()), ' = ', h('span', { class: 'pe-expr' }, ...[expression].flat()));
 
 /**
  * The lines for a lit pixel.
@@ -25,7 +25,7 @@ const line = (symbol, expression, data = {}) => h('p', { class: 'pe-line', ...da
  * @param {string} shown.name the object's name
  * @param {string} shown.where e.g. ", left half (N)"
  * @param {ReturnType<typeof import('../lighting/equation.js').explainShading>} shown.explained
- * @param {import('../lighting/equation.js').LightingInputs} shown.scene
+ * @param {import('../lighting/equation.js').LightingInputs & {shading?: string}} shown.scene
  *   the view the pixel is in (the scene, or the split view's half)
  * @param {string} shown.gpu the GPU's 8-bit colour, as text
  * @param {string} shown.reference the float64 reference's 8-bit colour, as text
@@ -52,13 +52,16 @@ export function pixelEquationLines({ pixel, name, where, explained: e, scene, gp
   e.lights.forEach((l, i) => {
     // The [l̂·n̂ > 0] gate: a light behind the surface adds no highlight.
     const expression = l.ln > 0
-      ? `max(${num(l.specularDot)}, 0)^${num(material.shininess)}·${colour(lights[i].specular)}·${colour(material.specular)} = ${colour(l.specularTerm)}`
+      ? [`max(${num(l.specularDot)}, 0)`, h('sup', {}, num(material.shininess)),
+        `·${colour(lights[i].specular)}·${colour(material.specular)} = ${colour(l.specularTerm)}`]
       : `0 (l̂·n̂ = ${num(l.ln)} ≤ 0: the light is behind the surface)`;
     lines.push(line([...I('s', i), many ? '' : off('specular')], expression, { 'data-term': 'specular', 'data-light': String(i), title: phong ? 'max(r̂·v̂, 0)^s' : 'max(ĥ·n̂, 0)^s' }));
   });
   if (many) lines.push(line([...I('s'), off('specular')], `${e.lights.map((l) => colour(l.specularTerm)).join(' + ')} = ${colour(e.terms.specular)}`, { 'data-term': 'specular' }));
   const on = ['ambient', 'diffuse', 'specular'].filter((key) => terms[key]);
   lines.push(line('I', `clamp(${on.map((key) => colour(e.terms[key])).join(' + ') || '0'}) = ${colour(e.color)} → ${to8(e.color)}`, { 'data-term': 'total' }));
-  lines.push(h('p', { class: 'pe-gpu' }, `The GPU wrote ${gpu}; the float64 reference gives ${reference}.`));
+  // Per vertex the GPU's colour is interpolated from the vertices', not the equation at this pixel.
+  const interpolated = scene.shading === 'vertex' ? ' (per vertex: both interpolated from the vertices\' colours)' : '';
+  lines.push(h('p', { class: 'pe-gpu' }, `The GPU wrote ${gpu}; the float64 reference gives ${reference}${interpolated}.`));
   return lines;
 }
