@@ -17,6 +17,8 @@ const HIDDEN = {
   behind: ({ is }) => `Nothing to see: ${is} behind the camera (or nearer than its near plane, ${CAMERA.near} in front of the eye). Move it back in front with translate T toward 0: the camera looks at the origin from ${CAMERA.distance} away.`,
   inside: ({ is }) => `Nothing to see: ${is} around the camera. Only a surface's outside is drawn (its inside faces turn away from the eye and are culled). Move it away with translate T, or shrink it with scale S.`,
   outside: ({ is }) => `Nothing to see: ${is} outside the view (the camera sees ${Math.round(CAMERA.fovy * 180 / Math.PI)}° around the origin). Bring it back toward the centre with translate T, or turn the camera.`,
+  'edge-on': ({ what }) => `Nothing to see: a scale of 0 flattens ${what} into a plane (M has rank 2), and the eye lies in that plane, so the flat shape is seen edge-on, a line with no width. Turn it (rotate R, e.g. y = 30°), orbit the camera (yaw°, pitch°), or make the scale S that is 0 non-zero.`,
+  tiny: ({ is }) => `Almost nothing to see: ${is} smaller than one pixel of the picture (too small or too far away). Make scale S larger, or bring the camera nearer (distance).`,
 };
 
 /**
@@ -54,7 +56,36 @@ function hidden(scene, object) {
   const beyond = (plane) => box.every(({ clip }) => plane(clip) > 0);
   const planes = [(c) => c[0] - c[3], (c) => -c[0] - c[3], (c) => c[1] - c[3], (c) => -c[1] - c[3], (c) => c[2] - c[3]];
   if (planes.some(beyond)) return 'outside';
-  return eyeInside(object) ? 'inside' : null;
+  if (eyeInside(object)) return 'inside';
+  if (edgeOn(mv)) return 'edge-on';
+  return box.every(({ clip }) => clip[3] > 0) && pixelSpan(scene, box) < 1 ? 'tiny' : null;
+}
+
+/**
+ * Whether one scale of 0 has flattened the object into a plane that holds the eye: every point of it
+ * then projects onto one line of the picture, which covers no pixels. (A plane the eye is off, however
+ * steeply seen, still shows as a thin shape.)
+ * @param {ArrayLike<number>} mv
+ */
+function edgeOn(mv) {
+  const c = [0, 4, 8].map((i) => [mv[i], mv[i + 1], mv[i + 2]]);
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const lengths = c.map((v) => Math.hypot(...v));
+  const det = dot(c[2], cross(c[0], c[1]));
+  if (Math.abs(det) > 1e-6 * lengths[0] * lengths[1] * lengths[2]) return false; // M is invertible: a solid
+  // The plane's normal: the longest cross product of two columns (rank 2, so one is not zero).
+  const n = [cross(c[0], c[1]), cross(c[1], c[2]), cross(c[2], c[0])].reduce((a, b) => (Math.hypot(...b) > Math.hypot(...a) ? b : a));
+  const t = [mv[12], mv[13], mv[14]]; // the object's origin in eye space, a point of the plane
+  return Math.abs(dot(n, t)) <= 1e-5 * Math.hypot(...n) * Math.max(1, Math.hypot(...t));
+}
+
+/** The larger side, in pixels, of the picture's box around the projected corners (all in front of the eye). */
+function pixelSpan(scene, box) {
+  const [width, height] = scene.viewport;
+  const xs = box.map(({ clip }) => (clip[0] / clip[3]) * width / 2);
+  const ys = box.map(({ clip }) => (clip[1] / clip[3]) * height / 2);
+  return Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys));
 }
 
 const inverse = new Float64Array(16);
@@ -73,27 +104,70 @@ function eyeInside({ mesh, modelView }) {
     : eye.every((v) => Math.abs(v) < CUBE_HALF_SIZE);
 }
 
-const lit = (a, b) => a.some((v, i) => v * b[i] > 0);
+/**
+ * Below this in every channel (of 1, what the canvas shows: the equation's clamped I, written as it is) a
+ * pixel looks black: 0.03 is 8 of 255.
+ */
+export const NEAR_BLACK = 0.03;
+
+const round = (v) => String(Math.round(v * 1000) / 1000);
+const rgb = (v) => (v.every((c) => c === v[0]) ? round(v[0]) : `(${v.map(round).join(', ')})`);
 
 /**
- * Why every lit pixel is black: no term of I = I_a + I_d + I_s can add light. Null where one can.
- * Only colours count here; a light that happens to face away is a picture worth seeing.
+ * The brightest colour any pixel of the lit object can have, per channel: each term at its largest
+ * (every l̂·n̂ and ĥ·n̂ = 1), summed and clamped as the shader does. Geometry can only make pixels darker.
+ * @param {Scene} scene
+ * @returns {{total: number[], global: number[], lights: number[]}} global: g_a·m_a;
+ *   lights: what the lights add through the terms that are on
+ */
+export function brightest({ terms, lights, material, globalAmbient }) {
+  const channel = (c) => {
+    const global = terms.ambient ? globalAmbient[c] * material.ambient[c] : 0;
+    let fromLights = 0;
+    for (const l of lights) {
+      if (terms.ambient) fromLights += l.ambient[c] * material.ambient[c];
+      if (terms.diffuse) fromLights += l.diffuse[c] * material.diffuse[c];
+      if (terms.specular) fromLights += l.specular[c] * material.specular[c];
+    }
+    return [global, fromLights];
+  };
+  const parts = [0, 1, 2].map(channel);
+  const global = parts.map(([g]) => g);
+  const fromLights = parts.map(([, l]) => l);
+  return { total: parts.map(([g, l]) => Math.min(1, g + l)), global, lights: fromLights };
+}
+
+/**
+ * Why every lit pixel is black, or so dark it looks black: no term of I = I_a + I_d + I_s can add
+ * more than NEAR_BLACK. Null where one can. Only colours count here; a light that happens to face
+ * away is a picture worth seeing.
  * @param {Scene} scene
  * @returns {string|null}
  */
-function black({ terms, lights, material, globalAmbient }) {
-  const ambient = terms.ambient && (globalAmbient.some((v) => v > 0) || lights.some((l) => lit(l.ambient, material.ambient)));
-  const diffuse = terms.diffuse && lights.some((l) => lit(l.diffuse, material.diffuse));
-  const specular = terms.specular && lights.some((l) => lit(l.specular, material.specular));
-  if (ambient || diffuse || specular) return null;
+function black(scene) {
+  const { terms, lights, globalAmbient, material } = scene;
+  const { total, global, lights: fromLights } = brightest(scene);
+  if (total.some((v) => v >= NEAR_BLACK)) return null;
   if (!terms.ambient && !terms.diffuse && !terms.specular) {
     return 'The object is black: all three terms of I = I_a + I_d + I_s are switched off. Switch a term on (the I_a, I_d, I_s boxes).';
   }
+  const noLight = lights.length === 0 ? 'no light is on' : null;
+  if (total.every((v) => v === 0)) {
+    const why = [
+      noLight ?? 'each light\'s colours times the material\'s are 0 for the terms that are on',
+      terms.ambient ? 'the global ambient g_a is 0' : 'the ambient term is off',
+    ];
+    return `The object is black: no term of I = I_a + I_d + I_s adds any light (${why.join(', and ')}). Turn a light on (or raise its colours and the material's), or raise g_a with the ambient term on.`;
+  }
   const why = [
-    lights.length === 0 ? 'no light is on' : 'each light\'s colours times the material\'s are 0 for the terms that are on',
-    terms.ambient ? 'the global ambient g_a is 0' : 'the ambient term is off',
+    noLight ?? `the lights add at most ${rgb(fromLights)} (their colours times the material's, for the terms that are on)`,
+    terms.ambient ? `g_a·m_a is only ${rgb(global)} (g_a ${rgb(globalAmbient)}, m_a ${rgb(material.ambient)})` : 'the ambient term is off',
   ];
-  return `The object is black: no term of I = I_a + I_d + I_s adds any light (${why.join(', and ')}). Turn a light on (or raise its colours and the material's), or raise g_a with the ambient term on.`;
+  const ambient = terms.ambient ? 'raise g_a (global ambient) or m_a (ambient)' : 'switch the ambient term I_a on';
+  const fix = noLight
+    ? `Turn a light on (its "on" box under Lights), or ${ambient}`
+    : `Raise a light's l_d,i (diffuse) or the material's m_d (diffuse), or ${ambient}`;
+  return `The object is nearly black: no pixel can be brighter than ${rgb(total)} of 1 (I = I_a + I_d + I_s at its largest), since ${why.join(', and ')}. ${fix}.`;
 }
 
 /**
