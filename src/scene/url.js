@@ -60,20 +60,40 @@ export const fileNotInLink = (base) =>
 const plusAsMeant = (text) => text.replace(/\+/g, (plus, at) => (/[\d.][eE]$/.test(text.slice(0, at)) && /^\d/.test(text.slice(at + 1)) ? plus : ' '));
 
 /**
- * The parameters of a hash, each decoded with decodeURIComponent after plusAsMeant().
+ * One raw parameter decoded as far as it can be: every well-formed %-escape (each run of them that makes
+ * UTF-8), after plusAsMeant(); a broken one (a link cut inside "%2", "%E2%80" without its last byte, "%ZZ")
+ * is kept as typed and reported, so the other parameters of the link still count.
+ * @param {string} raw
+ * @returns {{text: string, broken: null|{escape: string, cut: boolean}}} cut: the broken escape ends the text
+ */
+function decodeLoosely(raw) {
+  const text = plusAsMeant(raw);
+  try {
+    return { text: decodeURIComponent(text), broken: null };
+  } catch { /* decoded piece by piece below */ }
+  let broken = null;
+  const decoded = text.replace(/(?:%[0-9A-Fa-f]{2})+|%/g, (run, at) => {
+    try {
+      if (run !== '%') return decodeURIComponent(run);
+    } catch { /* not UTF-8: kept as typed */ }
+    const cut = /^(?:%[0-9A-Fa-f]{2})*(?:%[0-9A-Fa-f]?)?$/.test(text.slice(at));
+    broken ??= { escape: cut ? text.slice(at) : text.slice(at, at + Math.max(run.length, 3)), cut };
+    return run;
+  });
+  return { text: decoded, broken };
+}
+
+/**
+ * The parameters of a hash, each decoded with decodeLoosely().
  * @param {string} text the hash without '#'
- * @returns {[string, string][]|null} null if a parameter is not valid percent-encoding
+ * @returns {{key: string, value: string, broken: null|{escape: string, cut: boolean}}[]} broken: the value's
  */
 function parameters(text) {
-  const decode = (raw) => decodeURIComponent(plusAsMeant(raw));
-  try {
-    return text.split('&').filter((part) => part.length > 0).map((part) => {
-      const at = part.indexOf('=');
-      return at < 0 ? [decode(part), ''] : [decode(part.slice(0, at)), decode(part.slice(at + 1))];
-    });
-  } catch {
-    return null;
-  }
+  return text.split('&').filter((part) => part.length > 0).map((part) => {
+    const at = part.indexOf('=');
+    const value = decodeLoosely(at < 0 ? '' : part.slice(at + 1));
+    return { key: decodeLoosely(at < 0 ? part : part.slice(0, at)).text, value: value.text, broken: value.broken };
+  });
 }
 
 /**
@@ -94,12 +114,11 @@ export function decodeHash(hash, table = LINKS) {
   }
 
   const params = parameters(text);
-  if (!params) return fallback(['URL: the hash could not be read; loaded the default scene']);
-  const get = (name) => params.find(([key]) => key === name)?.[1] ?? null;
-  const { version, messages } = readVersion(params.filter(([key]) => key === 'v').map(([, value]) => value), table);
-  for (const key of new Set(params.map(([k]) => k))) {
+  const get = (name) => params.find(({ key }) => key === name)?.value ?? null;
+  const { version, messages } = readVersion(params.filter(({ key }) => key === 'v').map(({ value }) => value), table);
+  for (const key of new Set(params.map((p) => p.key))) {
     if (!['preset', 'state', 'step', 'v'].includes(key)) messages.push(`URL: unknown parameter '${key.slice(0, 40)}' ignored`);
-    else if (key !== 'v' && params.filter(([k]) => k === key).length > 1) messages.push(`URL: ${key}: given more than once; used the first`);
+    else if (key !== 'v' && params.filter((p) => p.key === key).length > 1) messages.push(`URL: ${key}: given more than once; used the first`);
   }
 
   let preset = get('preset');
@@ -120,13 +139,21 @@ export function decodeHash(hash, table = LINKS) {
   const json = get('state');
   // Without a patch the link is a preset's name: that point of the lecture as it is today, with its caption.
   if (json === null) return { state: table.presetState(base), messages, preset: base, base };
+  // A link cut inside a %-escape (pasted from an e-mail that wrapped it) keeps what is readable: the preset.
+  const { broken } = params.find(({ key }) => key === 'state');
+  if (broken) {
+    messages.push(broken.cut
+      ? `URL: state: could not be read: the link was cut off inside it (it ends in "${broken.escape}"); showed the '${base}' step without it. Copy the whole link again to get the changed scene.`
+      : `URL: state: could not be read: "${broken.escape}" is not a %-escape; showed the '${base}' step without it`);
+    return { state: table.presetState(base), messages, preset: base, base };
+  }
   // A patch is read against the preset as the link's format defined it, in today's shape.
   const baseState = validate(presetAt(base, version, table)).state;
   let patch;
   try {
     patch = JSON.parse(json);
   } catch {
-    messages.push('URL: state: not valid JSON; ignored it');
+    messages.push(`URL: state: not valid JSON (was the link cut off?); showed the '${base}' step without it`);
     return { state: table.presetState(base), messages, preset: base, base }; // the preset's name alone
   }
   const migrated = migrate(patch, version, table);
@@ -138,5 +165,7 @@ export function decodeHash(hash, table = LINKS) {
   }
   const result = validate(patch, baseState);
   // A patched preset is a custom scene: `preset` is null so the page does not show the preset's caption.
-  return { state: result.state, messages: messages.concat(result.messages.map((m) => `URL: ${m}`)), preset: null, base };
+  // A patch that changes nothing (only ignored fields, or the preset's own values) leaves the step as it is.
+  const same = Object.keys(diffState(table.presetState(base), result.state)).length === 0;
+  return { state: result.state, messages: messages.concat(result.messages.map((m) => `URL: ${m}`)), preset: same ? base : null, base };
 }

@@ -109,6 +109,34 @@ test('diffState: only the fields that differ, vectors whole, lists entry by entr
   assert.deepEqual(diffState(base, fewer), { lights: [{}] });
 });
 
+test('a link cut inside a %-escape keeps its preset and says the state was cut off', () => {
+  for (const hash of ['#v=1&preset=two-lights&state={%22camera%2', '#v=1&preset=two-lights&state={%22camera%22:%7B%22yaw%', '#preset=two-lights&state={"camera":{"yaw":1},"a":"%E2%80']) {
+    const decoded = decodeHash(hash);
+    assert.deepEqual([decoded.state, decoded.preset, decoded.base], [presetState('two-lights'), 'two-lights', 'two-lights'], hash);
+    assert.equal(decoded.messages.length, 1, hash);
+    assert.match(decoded.messages[0], /^URL: state: could not be read: the link was cut off inside it \(it ends in "[%0-9A-F]+"\); showed the 'two-lights' step without it/, hash);
+  }
+  // A broken escape inside the state, not at its end, is damage rather than a cut: said as such.
+  const damaged = decodeHash('#preset=mirrored&state=%ZZ{}');
+  assert.deepEqual([damaged.preset, damaged.messages], ['mirrored', [`URL: state: could not be read: "%ZZ" is not a %-escape; showed the 'mirrored' step without it`]]);
+  // The other parameters are read even when one is broken: the step number, a known v.
+  const cutStep = decodeHash('#v=1&step=7&state=%7B%2');
+  assert.equal(cutStep.preset, STEPS[6].preset);
+  // A cut inside the JSON keeps the preset too.
+  const cutJson = decodeHash('#v=1&preset=two-lights&state={%22camera%22:{%22yaw');
+  assert.deepEqual([cutJson.preset, cutJson.messages], ['two-lights', [`URL: state: not valid JSON (was the link cut off?); showed the 'two-lights' step without it`]]);
+});
+
+test('a patch that changes nothing leaves the step unchanged: an ignored field says so, no "(changed)"', () => {
+  const unknown = decodeHash('#v=1&preset=two-lights&state={"colour":"red"}');
+  assert.deepEqual([unknown.state, unknown.preset, unknown.base], [presetState('two-lights'), 'two-lights', 'two-lights']);
+  assert.deepEqual(unknown.messages, ["URL: state: unknown field 'colour' ignored"]);
+  const own = decodeHash(`#preset=mirrored&state=${JSON.stringify({ transform: { scale: presetState('mirrored').transform.scale } })}`);
+  assert.deepEqual([own.preset, own.messages], ['mirrored', []], 'the preset\'s own values');
+  // One real change among ignored ones is a changed step.
+  assert.equal(decodeHash('#preset=mirrored&state={"colour":"red","shading":"vertex"}').preset, null);
+});
+
 test('a link typed or edited by hand reads as a person means it: 1e+3 is a number, %-escapes or not', () => {
   assert.equal(decodeHash('#state={"material":{"shininess":1e+3}}').state.material.shininess, 1000);
   assert.equal(decodeHash('#preset=lecture&state=%7B%22material%22%3A%7B%22shininess%22%3A1e%2B3%7D%7D').state.material.shininess, 1000);
