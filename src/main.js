@@ -98,7 +98,7 @@ const savePictureButton = () => h('button', {
 }, 'Save picture (PNG)');
 const controls = lazy(() => createControls(byId('controls'), {
   getState: () => app.state,
-  edit: (path, value) => app.edit(path, value),
+  edit: (path, value, words) => app.edit(path, value, words),
   update: (patch) => app.update(patch),
   loadPreset: (name) => app.loadPreset(name),
   link: () => { app.flushUrl(); return location.href; },

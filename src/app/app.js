@@ -271,10 +271,15 @@ export function createApp(options) {
    * Merges an untrusted patch over the state: the one door for every edit.
    * @param {unknown} patch
    * @param {string|null} source names the door in the messages ('control'), or null for none
+   * @param {string|null} [group] edits of one group join one undo step
+   * @param {import('../scene/state.js').Wording & {messages?: string[]}} [words] the control's words for
+   *   the places it sets, and what it found before the state did (a typed intensity out of range)
    */
-  function change(patch, source, group = null) {
-    const result = validate(patch, state);
-    const messages = source ? from(source, result.messages) : result.messages;
+  function change(patch, source, group = null, words = {}) {
+    const result = validate(patch, state, words);
+    // A control's own words need no door's name; a message that names a state path keeps it.
+    const named = source && words.name ? result.messages.map((m) => (m.startsWith('state') ? `${source}: ${m}` : m)) : null;
+    const messages = [...(words.messages ?? []), ...(named ?? (source ? from(source, result.messages) : result.messages))];
     return apply(result.state, null, messages, group).then(() => ({ messages: result.messages }));
   }
 
@@ -363,7 +368,7 @@ export function createApp(options) {
      * Sets one value from a control, as the URL would: validated, clamped, named in a message. Edits of
      * one path join one undo step until endEdit().
      */
-    edit: (path, value) => change(patchAt(state, path, value), 'control', JSON.stringify(path)),
+    edit: (path, value, words = {}) => change(patchAt(state, path, value), 'control', JSON.stringify(path), words),
     /** A control's gesture ended (a slider let go, a key pressed): its next edit starts a new undo step. */
     endEdit: () => { openGroup = null; },
     /** Undoes the latest change (any door: a control, set(), a preset, a link); false if there is none. */

@@ -4,6 +4,14 @@
 // DOM-free: main.js passes the events in and does the pointer capture and preventDefault.
 import { DRAG_THRESHOLD, cameraKey, orbit, pinchZoom, wheelZoom, zoom } from './orbit.js';
 import { GRAB_PIXELS, TOUCH_GRAB_PIXELS, dragLight, handleAt, lightHandles } from '../scene/light-handles.js';
+import { roundAt } from '../ui/control-table.js';
+
+/**
+ * A camera patch at the precision of the camera's controls (whole degrees, the distance to 0.01): what
+ * a drag writes is what the sliders show and the link holds.
+ * @param {{yaw?: number, pitch?: number, distance?: number}} camera
+ */
+const cameraAsShown = (camera) => Object.fromEntries(Object.entries(camera).map(([key, v]) => [key, roundAt(['camera', key], v)]));
 
 /**
  * @typedef {{pointerId: number, clientX: number, clientY: number, pointerType?: string}} PointerLike
@@ -24,6 +32,8 @@ export function createGestures(host) {
   /** @type {null|{mode: 'press'|'orbit'|'light'|'pinch'|'done', x: number, y: number, camera: object, grab?: object}} */
   let gesture = null;
   let swallowClick = false;
+  /** @type {null|{exact: number, shown: number}} the wheel's last distance, and the rounded one it wrote */
+  let wheeled = null;
 
   /** A client point in drawing-buffer pixels (continuous), and buffer pixels per CSS pixel. */
   function toBuffer(x, y) {
@@ -78,14 +88,15 @@ export function createGestures(host) {
         gesture.mode = 'orbit';
         swallowClick = true;
       }
-      if (gesture.mode === 'orbit') host.update({ camera: orbit(gesture.camera, dx, dy) });
+      if (gesture.mode === 'orbit') host.update({ camera: cameraAsShown(orbit(gesture.camera, dx, dy)) });
       else if (gesture.mode === 'pinch' && pointers.size === 2) {
-        host.update({ camera: { distance: pinchZoom(gesture.camera.distance, gesture.x, span()) } });
+        host.update({ camera: cameraAsShown({ distance: pinchZoom(gesture.camera.distance, gesture.x, span()) }) });
       } else if (gesture.mode === 'light') {
         const { scene, handle, position, offset } = gesture.grab;
         const { pixel } = toBuffer(event.clientX, event.clientY);
         const moved = dragLight(scene, handle, [pixel[0] + offset[0], pixel[1] + offset[1]], position);
-        const lights = host.getState().lights.map((light, i) => (i === handle.index ? { position: moved } : {}));
+        // At the position sliders' precision: the state, the link and the sliders say the same numbers.
+        const lights = host.getState().lights.map((light, i) => (i === handle.index ? { position: roundAt(['lights', i, 'position'], moved) } : {}));
         host.update({ lights });
       }
     },
@@ -113,7 +124,13 @@ export function createGestures(host) {
     },
     /** @param {{deltaY: number, deltaMode?: number}} event */
     wheel(event) {
-      host.update({ camera: { distance: wheelZoom(host.getState().camera.distance, event) } });
+      // A trackpad sends deltas too small to move a rounded distance: the wheel goes on from its own
+      // unrounded distance while the state still shows the one it wrote.
+      const { distance } = host.getState().camera;
+      const from = wheeled && wheeled.shown === distance ? wheeled.exact : distance;
+      const exact = wheelZoom(from, event);
+      wheeled = { exact, shown: roundAt(['camera', 'distance'], exact) };
+      host.update({ camera: { distance: wheeled.shown } });
     },
     /**
      * A key on the focused canvas. @returns {boolean} whether it was a camera key
@@ -123,8 +140,8 @@ export function createGestures(host) {
       const action = cameraKey(event);
       if (!action) return false;
       const { camera } = host.getState();
-      if ('orbit' in action) host.update({ camera: orbit(camera, ...action.orbit) });
-      else if ('zoom' in action) host.update({ camera: { distance: zoom(camera.distance, action.zoom) } });
+      if ('orbit' in action) host.update({ camera: cameraAsShown(orbit(camera, ...action.orbit)) });
+      else if ('zoom' in action) host.update({ camera: cameraAsShown({ distance: zoom(camera.distance, action.zoom) }) });
       else host.resetView();
       return true;
     },

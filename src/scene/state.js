@@ -228,18 +228,28 @@ function diffBelow(schema, base, value) {
 const MAX_MESSAGES = 20;
 
 /**
+ * How one door names the places it reports on. Without it, a message names the field's path in the state
+ * (`state.globalAmbient[0]: -5 is outside 0 to 1; clamped to 0`), what a link's or a script's writer sees.
+ * With it, a place the function names is said in the lecture's words of the control that set it
+ * (`g_a (global ambient), red: −5 is outside 0…1; set to 0`); other places keep their path.
+ * @typedef {object} Wording
+ * @property {(path: (string|number)[]) => (string|undefined)} [name] the words for a place in the state
+ */
+
+/**
  * Merges `patch` over `base` and validates the result. Never throws: every field that is missing
  * keeps its base value; every invalid one keeps its base value too (numbers out of range are
  * clamped instead) and adds a message that names the field.
  * @param {unknown} patch untrusted input (parsed URL JSON, a window.demo.set argument)
  * @param {State} [base] a valid state, DEFAULT_STATE if omitted
+ * @param {Wording} [wording] how the messages name the fields (their paths if omitted)
  * @returns {{state: State, messages: string[]}}
  */
-export function validate(patch, base = DEFAULT_STATE) {
+export function validate(patch, base = DEFAULT_STATE, wording = {}) {
   const messages = [];
   let dropped = 0;
   const report = (text) => (messages.length < MAX_MESSAGES ? messages.push(text) : dropped++);
-  const state = check(SCHEMA, patch, base, 'state', report);
+  const state = check(SCHEMA, patch, base, { up: null, key: null, text: 'state', name: wording.name }, report);
   if (state.mesh.kind === FILE_KIND && !hasFileMesh()) {
     const kept = base.mesh.kind === FILE_KIND ? DEFAULT_STATE.mesh.kind : base.mesh.kind;
     report(`state.mesh.kind: no OBJ file is open (open one with the file button or drop it on the page); kept ${kept}`);
@@ -249,15 +259,32 @@ export function validate(patch, base = DEFAULT_STATE) {
   return { state, messages };
 }
 
-function check(schema, value, base, path, report) {
+/**
+ * A place in the state as check() walks it: the place above and its key here (the keys are only
+ * gathered for a message), its path as text, and the door's wording.
+ * @typedef {{up: Place|null, key: string|number|null, text: string, name?: Wording['name']}} Place
+ */
+
+/** @param {Place} at @param {string|number} key @returns {Place} */
+const below = (at, key) => ({ up: at, key, text: typeof key === 'number' ? `${at.text}[${key}]` : `${at.text}.${key}`, name: at.name });
+
+/** @param {Place} at @returns {(string|number)[]} */
+function keysOf(at) {
+  const keys = [];
+  for (let p = at; p && p.key !== null; p = p.up) keys.unshift(p.key);
+  return keys;
+}
+
+function check(schema, value, base, at, report) {
+  const path = at.text;
   switch (schema.type) {
-    case 'number': return checkNumber(schema, value, base, path, report);
+    case 'number': return checkNumber(schema, value, base, at, report);
     case 'vector': {
       if (!Array.isArray(value) || value.length !== base.length) {
         report(`${path}: expected ${base.length} numbers, got ${describe(value)}; kept ${describe(base)}`);
         return base.slice();
       }
-      return value.map((v, i) => checkNumber(schema, v, base[i], `${path}[${i}]`, report));
+      return value.map((v, i) => checkNumber(schema, v, base[i], below(at, i), report));
     }
     case 'enum':
       if (schema.values.includes(value)) return value;
@@ -278,7 +305,7 @@ function check(schema, value, base, path, report) {
       const out = {};
       for (const [key, field] of Object.entries(schema.fields)) {
         out[key] = Object.hasOwn(value, key)
-          ? check(field, value[key], base[key], `${path}.${key}`, report)
+          ? check(field, value[key], base[key], below(at, key), report)
           : copy(field, base[key]);
       }
       return out;
@@ -295,7 +322,7 @@ function check(schema, value, base, path, report) {
       // visits a list's holes too (map skips them and would keep them: new Array(2) from demo.set or a
       // structured clone), so a hole is checked as undefined and named like any bad entry.
       return Array.from(value.slice(0, schema.maxLength), (v, i) =>
-        check(schema.item, v, base[i] ?? defaults(schema.item), `${path}[${i}]`, report));
+        check(schema.item, v, base[i] ?? defaults(schema.item), below(at, i), report));
     }
     default:
       throw new Error(`unknown schema type ${schema.type}`);
@@ -316,19 +343,57 @@ function copy(schema, value) {
   }
 }
 
-function checkNumber(schema, value, base, path, report) {
+/** A number as a person reads it: a real minus sign. */
+const spoken = (v) => (v < 0 ? `−${-v}` : String(v));
+
+/**
+ * One number checked against its schema: non-numbers keep `base`, numbers out of range are clamped,
+ * a fraction where a whole number belongs is rounded, each with a message.
+ * @param {{min: number, max: number, integer?: boolean}} schema
+ * @param {unknown} value
+ * @param {number} base
+ * @param {Place} at
+ * @param {(text: string) => void} report
+ * @returns {number}
+ */
+function checkNumber(schema, value, base, at, report) {
+  // The control's words, looked up only for a message.
+  const nameOf = () => at.name?.(keysOf(at));
   if (typeof value !== 'number' || !Number.isFinite(value)) {
-    report(`${path}: expected a number from ${schema.min} to ${schema.max}, got ${describe(value)}; kept ${base}`);
+    const name = nameOf();
+    if (name === undefined) report(`${at.text}: expected a number from ${schema.min} to ${schema.max}, got ${describe(value)}; kept ${base}`);
+    else report(`${name}: ${describe(value)} is not a number from ${spoken(schema.min)} to ${spoken(schema.max)}; kept ${spoken(base)}${typeof value === 'string' ? '. Type digits, with a dot for decimals (1.5).' : ''}`);
     return base;
   }
   let v = schema.integer ? Math.round(value) : value;
   if (v < schema.min || v > schema.max) {
     v = Math.min(schema.max, Math.max(schema.min, v));
-    report(`${path}: ${value} is outside ${schema.min} to ${schema.max}; clamped to ${v}`);
+    const name = nameOf();
+    report(name === undefined
+      ? `${at.text}: ${value} is outside ${schema.min} to ${schema.max}; clamped to ${v}`
+      : `${name}: ${spoken(value)} is outside ${spoken(schema.min)}…${spoken(schema.max)}; set to ${spoken(v)}`);
   } else if (v !== value) {
-    report(`${path}: expected a whole number, got ${value}; rounded to ${v}`);
+    const name = nameOf();
+    report(name === undefined
+      ? `${at.text}: expected a whole number, got ${value}; rounded to ${v}`
+      : `${name}: ${spoken(value)} is not a whole number; rounded to ${spoken(v)}`);
   }
   return v;
+}
+
+/**
+ * One typed number for a value that is not a field of the state (a colour's intensity), checked as
+ * validate() checks a field, in the same words.
+ * @param {{min: number, max: number, integer?: boolean}} schema its range
+ * @param {unknown} value
+ * @param {number} base the value kept for a non-number
+ * @param {string} name the control's words
+ * @returns {{value: number, messages: string[]}}
+ */
+export function checkTyped(schema, value, base, name) {
+  const messages = [];
+  const checked = checkNumber(schema, value, base, { up: null, key: null, text: name, name: () => name }, (text) => messages.push(text));
+  return { value: checked, messages };
 }
 
 function isPlainObject(value) {

@@ -163,3 +163,92 @@ export const LIGHT_CONTROLS = group('lights', [
   color('diffuse', ['diffuse'], 'l_{d,i}', 'diffuse'),
   color('specular', ['specular'], 'l_{s,i}', 'specular'),
 ]);
+
+/**
+ * The entry that sets the value at a state path, with the light's number and the vector's component
+ * the path names; null where no control sets it.
+ * @param {(string|number)[]} path e.g. ['globalAmbient', 0], ['lights', 1, 'position'], ['camera', 'yaw']
+ * @returns {{entry: ControlEntry, n?: number, component?: number}|null}
+ */
+export function entryAt(path) {
+  const [entries, rest, n] = path[0] === 'lights' && typeof path[1] === 'number'
+    ? [LIGHT_CONTROLS, path.slice(2), path[1] + 1] : [CONTROLS, path, undefined];
+  const same = (a, b) => a.length === b.length && a.every((k, i) => k === b[i]);
+  for (const entry of entries) {
+    if (!entry.path) continue;
+    if (same(entry.path, rest)) return { entry, n };
+    if (entry.components && typeof rest.at(-1) === 'number' && same(entry.path, rest.slice(0, -1))) return { entry, n, component: /** @type {number} */ (rest.at(-1)) };
+  }
+  return null;
+}
+
+/**
+ * The control at a state path in the lecture's words, for its messages: the symbol, the label in
+ * parentheses, and the component: 'g_a (global ambient), red', 'light 2 l_d,2 (diffuse), blue',
+ * 'scale S, x', 's (shininess)'. `part` names a part of a colour control instead of a component
+ * ('intensity'). Undefined where no control sets the path.
+ * @param {(string|number)[]} path
+ * @param {string} [part]
+ * @returns {string|undefined}
+ */
+export function controlLabel(path, part) {
+  const found = entryAt(path);
+  if (!found) return undefined;
+  const { entry, n, component } = found;
+  const words = entry.label.replace(/\s*\(.*\)$/, '').replace(/:$/, '');
+  const head = entry.symbol ? `${symbolText(entry.symbol, n)} (${words})` : words;
+  const name = n ? `light ${n} ${head}` : head;
+  const after = part ?? (component === undefined ? undefined : SPOKEN_COMPONENTS[entry.components][component]);
+  return after === undefined ? name : `${name}, ${after}`;
+}
+
+/**
+ * The decimals a control shows and keeps: its digits, or as many as its step has. What a control, a
+ * drag or a typed number writes is rounded to them, so the state, the link and the slider agree.
+ * @param {ControlEntry} entry
+ * @returns {number}
+ */
+export function precision(entry) {
+  return entry.digits ?? (String(entry.step ?? 1).split('.')[1] ?? '').length;
+}
+
+/**
+ * A number to `decimals` places (a huge one, which the rounding would overflow, as it is).
+ * @param {number} value
+ * @param {number} decimals
+ */
+export function roundTo(value, decimals) {
+  const factor = 10 ** decimals;
+  const rounded = Math.round(value * factor) / factor;
+  return Number.isFinite(rounded) ? rounded : value;
+}
+
+/**
+ * A value for a state path at the precision of the control that shows it: a number, or each number
+ * of a vector. Values no control shows, and non-numbers, are returned as they are.
+ * @template T
+ * @param {(string|number)[]} path
+ * @param {T} value
+ * @returns {T}
+ */
+export function roundAt(path, value) {
+  const found = entryAt(path);
+  if (!found || found.entry.step === undefined) return value;
+  const decimals = precision(found.entry);
+  const one = (v) => (typeof v === 'number' && Number.isFinite(v) ? roundTo(v, decimals) : v);
+  return /** @type {T} */ (Array.isArray(value) ? value.map(one) : one(value));
+}
+
+/**
+ * A typed number as a person means it: a decimal comma is a decimal point ('1,5' is 1.5) and a
+ * typographic minus a minus. Text that is still no number is returned trimmed, for validate() to name.
+ * @param {string} text
+ * @returns {number|string}
+ */
+export function readNumber(text) {
+  const trimmed = text.trim();
+  const plain = trimmed.replace(/^[\u2212\u2013]/, '-');
+  const pointed = /^[+-]?(\d+,\d*|,\d+)$/.test(plain) ? plain.replace(',', '.') : plain;
+  const n = Number(pointed);
+  return pointed !== '' && !Number.isNaN(n) ? n : trimmed;
+}

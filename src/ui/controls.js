@@ -3,14 +3,17 @@
 // schema. Controls keep no state of their own: an input calls app.edit(path, value), which the page
 // validates like any other input, and sync() writes the current state back into every control.
 import { copyLink, h, setHidden, symbol } from './dom.js';
-import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, SKIP_LINKS, controlName, sliderValueText } from './control-table.js';
-import { LIGHT_SCHEMA, MAX_LIGHTS, SCHEMA, defaults, schemaAt } from '../scene/state.js';
+import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, SKIP_LINKS, controlLabel, controlName, precision, readNumber, roundTo, sliderValueText } from './control-table.js';
+import { LIGHT_SCHEMA, MAX_LIGHTS, SCHEMA, checkTyped, defaults, schemaAt } from '../scene/state.js';
 import { SECTIONS as TOUR } from '../scene/tour.js';
 import { LINE_COLORS } from '../core/colors.js';
 import { fromHex, fromHue, hueOf, intensityOf, toHex } from './color-intensity.js';
 import './controls.css';
 
 const read = (state, path) => path.reduce((o, k) => o[k], state);
+
+/** A control's messages name it in the lecture's words ('g_a (global ambient), red: …'), not by its state path. */
+const WORDS = { name: (path) => controlLabel(path) };
 
 /** A slider's scale: `toUi` maps a value to the slider's position, `fromUi` back, `format` shows a value. */
 const SCALES = {
@@ -55,7 +58,9 @@ const fragment = (...nodes) => {
  * @param {HTMLElement} root the panel element
  * @param {object} app
  * @param {() => import('../scene/state.js').State} app.getState the current state (the controls may show an older one)
- * @param {(path: (string|number)[], value: unknown) => void} app.edit sets the value at a state path
+ * @param {(path: (string|number)[], value: unknown, words?: {name?: (path: (string|number)[]) => (string|undefined),
+ *   messages?: string[]}) => void} app.edit sets the value at a state path; words: how its messages name the
+ *   control, and problems found before the state's (a typed intensity)
  * @param {(patch: object) => void} app.update merges a partial state
  * @param {(name: string) => void} app.loadPreset
  * @param {() => string} app.link the exact link to the current scene (written to the URL first)
@@ -77,8 +82,8 @@ export function createControls(root, app) {
    * field beside a slider, its spoken value, a colour's swatch and picker change with the thumb, and
    * the panel pass after the frame finds the controls already right (no second frame to composite).
    */
-  function edit(path, value) {
-    const done = app.edit(path, value);
+  function edit(path, value, words = WORDS) {
+    const done = app.edit(path, value, words);
     const state = app.getState();
     for (const s of syncs) s(state);
     for (const s of lightSyncs) s(state);
@@ -117,6 +122,7 @@ export function createControls(root, app) {
       value: (state) => read(state, path),
       format: (v) => scale.format(v, entry.digits),
       step: entry.scale === 'log' ? 1 : entry.step,
+      decimals: precision(entry),
       // A typed value goes to validate() as typed: a number, or the text itself, which it names.
       edit: (typed) => edit(path, typed),
     });
@@ -142,9 +148,10 @@ export function createControls(root, app) {
   /**
    * The number field beside a slider: shows the value, takes a typed one on Enter or leaving the
    * field (a bad one gets validate()'s message, and the field shows the value kept), and steps by
-   * `step` with the up and down arrows. While it is being typed in, sync() leaves it alone.
+   * `step` with the up and down arrows. While it is being typed in, sync() leaves it alone. A typed
+   * number is read with a decimal comma as a point and kept to the `decimals` the field shows.
    */
-  function valueField(id, name, { value, format, step, edit }) {
+  function valueField(id, name, { value, format, step, decimals: kept, edit }) {
     const field = h('input', { type: 'text', inputmode: 'decimal', id, class: 'value', 'aria-label': `${name}, value`, autocomplete: 'off', spellcheck: false });
     let typing = false;
     const decimals = (String(step).split('.')[1] ?? '').length;
@@ -152,9 +159,8 @@ export function createControls(root, app) {
     field.addEventListener('blur', () => { typing = false; });
     field.addEventListener('change', () => {
       typing = false;
-      const text = field.value.trim();
-      const n = Number(text);
-      edit(text !== '' && !Number.isNaN(n) ? n : text);
+      const typed = readNumber(field.value);
+      edit(typeof typed === 'number' ? roundTo(typed, kept) : typed);
       app.endEdit();
       // A kept value: the state did not change, so put the shown value back here.
       field.value = format(value(app.getState()));
@@ -184,9 +190,9 @@ export function createControls(root, app) {
     syncs.push((state) => paint(sample, read(state, path)));
     let kept = null; // {hue, rgb}: the hue behind the colour last written here
     const hueNow = (rgb) => (kept && kept.rgb.every((c, k) => c === rgb[k]) ? kept.hue : hueOf(rgb));
-    const write = (hue, intensity) => {
+    const write = (hue, intensity, words = WORDS) => {
       kept = { hue, rgb: fromHue(hue, intensity) };
-      return edit(path, kept.rgb);
+      return edit(path, kept.rgb, words);
     };
     const name = text.name();
     const picker = h('input', { type: 'color', id: `${id}-picker`, 'aria-label': `${name}, colour` });
@@ -203,9 +209,13 @@ export function createControls(root, app) {
     const intensityName = `${name}, intensity`;
     const setIntensity = (value) => {
       const rgb = read(app.getState(), path);
-      // Not a number: validate() names the text in each component it would have set.
-      if (typeof value !== 'number' || !Number.isFinite(value)) return edit(path, rgb.map(() => value));
-      return write(hueNow(rgb), value);
+      // The intensity is checked as one number in its own words: out of range, one message (not one
+      // per channel the hue spreads it to); not a number, the colour stays with one message.
+      const now = intensityOf(rgb);
+      const typed = checkTyped(schemaAt([0], schema), value, now, controlLabel(path, 'intensity'));
+      const words = { ...WORDS, messages: typed.messages };
+      if (typed.value === now) return edit(path, rgb, words);
+      return write(hueNow(rgb), typed.value, words);
     };
     const format = (v) => v.toFixed(entry.digits);
     const intensity = h('input', { type: 'range', id: intensityId, min: 0, max: 1, step: entry.step, 'aria-label': intensityName });
@@ -222,7 +232,7 @@ export function createControls(root, app) {
       }
     });
     const field = valueField(`${intensityId}-value`, intensityName, {
-      value: (state) => intensityOf(read(state, path)), format, step: entry.step, edit: setIntensity,
+      value: (state) => intensityOf(read(state, path)), format, step: entry.step, decimals: precision(entry), edit: setIntensity,
     });
     return h('fieldset', { class: 'vector color' },
       h('legend', {}, text.label(), sample, resetButton(name, path)),

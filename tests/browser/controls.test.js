@@ -59,20 +59,38 @@ test('the colour picker sets the hue at the colour\'s intensity; the intensity s
   assert.deepEqual(await page.evaluate(() => window.demo.messages()), []);
 }));
 
-test('a number field takes a typed value through validate(): "abc" and "1e309" keep the old value, "-5" is clamped, each with its message', () => withPage('', async (page) => {
+test('a number field takes a typed value through validate(): "abc" and "1e309" keep the old value, "-5" is clamped, each with one message in the control\'s words', () => withPage('', async (page) => {
   const messages = () => page.evaluate(() => window.demo.messages());
   await type(page, 'shininess-value', 'abc');
-  assert.deepEqual(await messages(), ['control: state.material.shininess: expected a number from 1 to 2048, got "abc"; kept 64']);
+  assert.deepEqual(await messages(), ['s (shininess): "abc" is not a number from 1 to 2048; kept 64. Type digits, with a dot for decimals (1.5).']);
   assert.equal((await state(page)).material.shininess, 64);
   assert.equal(await page.$eval('#shininess-value', (el) => el.value), '64.00', 'the field shows the value kept');
   await type(page, 'shininess-value', '1e309');
-  assert.deepEqual(await messages(), ['control: state.material.shininess: expected a number from 1 to 2048, got Infinity; kept 64']);
+  assert.deepEqual(await messages(), ['s (shininess): Infinity is not a number from 1 to 2048; kept 64']);
   assert.equal((await state(page)).material.shininess, 64);
   // Out of range: validate() clamps, as it does for a link or a slider.
   await openRgb(page, 'material-ambient-0');
   await type(page, 'material-ambient-0-value', '-5');
-  assert.deepEqual(await messages(), ['control: state.material.ambient[0]: -5 is outside 0 to 1; clamped to 0']);
+  assert.deepEqual(await messages(), ['m_a (ambient), red: −5 is outside 0…1; set to 0']);
   assert.equal((await state(page)).material.ambient[0], 0);
+  // g_a's red field and its intensity field: one message each, with the symbol, not one per channel.
+  await openRgb(page, 'global-ambient-0');
+  await type(page, 'global-ambient-0-value', '-5');
+  assert.deepEqual(await messages(), ['g_a (global ambient), red: −5 is outside 0…1; set to 0']);
+  assert.deepEqual((await state(page)).globalAmbient, [0, 0.05, 0.05]);
+  await type(page, 'global-ambient-intensity-value', '-5');
+  assert.deepEqual(await messages(), ['g_a (global ambient), intensity: −5 is outside 0…1; set to 0']);
+  assert.deepEqual((await state(page)).globalAmbient, [0, 0, 0]);
+  // A decimal comma is a decimal point; where the text still is no number, the message says to use a dot.
+  await type(page, 'light-0-position-1-value', '1,5');
+  assert.equal((await state(page)).lights[0].position[1], 1.5);
+  assert.equal(await page.$eval('#light-0-position-1-value', (el) => el.value), '1.50');
+  assert.deepEqual(await messages(), []);
+  await type(page, 'light-0-position-1-value', '1.000,5');
+  assert.deepEqual(await messages(), ['light 1 position, y: "1.000,5" is not a number from −20 to 20; kept 1.5. Type digits, with a dot for decimals (1.5).']);
+  // A typed number is kept to the decimals the field shows, so the link and the field agree.
+  await type(page, 'light-0-position-1-value', '-0.19403555987205384');
+  assert.equal((await state(page)).lights[0].position[1], -0.19);
   // A good value applies; the shininess field is s itself, the slider log2 s.
   await type(page, 'shininess-value', '128');
   assert.equal((await state(page)).material.shininess, 128);

@@ -217,7 +217,7 @@ test('the controls drive the state: drag a slider, press keys, toggle a term, pi
   assert.equal(await page.$eval('#segments', (el) => el.value), '64');
 }));
 
-test('a control that gives an invalid value is clamped with the URL\'s message, prefixed "control: "', async () => {
+test('a control that gives an invalid value is clamped as the URL\'s is, and says so in the control\'s own words', async () => {
   // Through the URL: the messages validate() gives for these values.
   const tooBig = { mesh: { segments: 600 }, material: { shininess: 4096 }, lights: [{ position: [25, 1, 1] }] };
   const fromUrl = await withPage(at(stateHash(tooBig)), (page) => page.evaluate(() => window.demo.messages()));
@@ -227,11 +227,14 @@ test('a control that gives an invalid value is clamped with the URL\'s message, 
   // Through the controls: each slider's max raised in the page, an out-of-range value, an input event.
   await withPage(at(), async (page, errors) => {
     const cases = [
-      { id: '#segments', schemaMax: '512', max: '600', value: '600', field: 'mesh.segments', clamped: (s) => s.mesh.segments, limit: 512 },
-      { id: '#shininess', schemaMax: '11', max: '12', value: '12', field: 'material.shininess', clamped: (s) => s.material.shininess, limit: 2048 }, // log2: 2^12 = 4096
-      { id: '#light-0-position-0', schemaMax: '5', max: '30', value: '25', field: 'lights[0].position[0]', clamped: (s) => s.lights[0].position[0], limit: 20 },
+      { id: '#segments', schemaMax: '512', max: '600', value: '600', field: 'mesh.segments', clamped: (s) => s.mesh.segments, limit: 512,
+        words: 'segments: 600 is outside 3…512; set to 512' },
+      { id: '#shininess', schemaMax: '11', max: '12', value: '12', field: 'material.shininess', clamped: (s) => s.material.shininess, limit: 2048, // log2: 2^12 = 4096
+        words: 's (shininess): 4096 is outside 1…2048; set to 2048' },
+      { id: '#light-0-position-0', schemaMax: '5', max: '30', value: '25', field: 'lights[0].position[0]', clamped: (s) => s.lights[0].position[0], limit: 20,
+        words: 'light 1 position, x: 25 is outside −20…20; set to 20' },
     ];
-    for (const { id, schemaMax, max, value, field, clamped, limit } of cases) {
+    for (const { id, schemaMax, max, value, field, clamped, limit, words } of cases) {
       assert.equal(await page.$eval(id, (el) => el.max), schemaMax, `${id} ends at the schema's limit (a light's position at its reach, 5)`);
       const messages = await page.$eval(id, (el, max, value) => {
         el.max = max;
@@ -239,8 +242,9 @@ test('a control that gives an invalid value is clamped with the URL\'s message, 
         el.dispatchEvent(new Event('input', { bubbles: true }));
         return window.demo.settled().then(() => window.demo.messages()); // shown after the frame
       }, max, value);
-      assert.ok(urlMessage(field), `the URL named ${field}`);
-      assert.deepEqual(messages, [`control: ${urlMessage(field)}`], id);
+      // The URL names the field's path for a link's writer; the control says the same numbers in its words.
+      assert.match(urlMessage(field), new RegExp(`is outside .*; clamped to ${limit}$`), `the URL named ${field}`);
+      assert.deepEqual(messages, [words], id);
       assert.equal(clamped(await page.evaluate(() => window.demo.get())), limit, `${id} is clamped to the schema's limit`);
     }
     await animationFrames(page, 2);

@@ -1,5 +1,5 @@
-// The page under a hostile browser: a lost and restored WebGL context, window and canvas resizes, and a
-// GPU that reports no highp float in fragment shaders.
+// The page under a hostile browser: a lost and restored WebGL context, window and canvas resizes, a
+// GPU that reports no highp float in fragment shaders, and links damaged on their way (cut, or padded).
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { openPage, screenshotCanvas, startSession } from './harness.js';
@@ -98,4 +98,30 @@ test('a GPU without highp fragment floats gets a message on the page instead of 
   } finally {
     await page.close();
   }
+});
+
+test('a link cut inside a %-escape, as pasted from an e-mail, opens its step and says the state was cut off', async () => {
+  const open = async (hash) => {
+    const { page, errors } = await openPage(session.browser, `${session.url}?size=128${hash}`);
+    try {
+      return {
+        counter: await page.$eval('#step-counter', (el) => el.textContent),
+        caption: await page.$eval('#caption', (el) => el.textContent),
+        messages: await page.evaluate(() => window.demo.messages()),
+        errors,
+      };
+    } finally {
+      await page.close();
+    }
+  };
+  const cut = await open('#v=1&preset=two-lights&state={%22camera%2');
+  assert.equal(cut.counter, 'Step 7 of 21', 'the readable preset is kept, unchanged');
+  assert.equal(cut.messages.length, 1, JSON.stringify(cut.messages));
+  assert.match(cut.messages[0], /^URL: state: could not be read: the link was cut off inside it .*'two-lights' step/);
+  assert.deepEqual(cut.errors, []);
+  // A field this page does not know changes nothing: the step is not "(changed)", and the message says so.
+  const unknown = await open('#v=1&preset=two-lights&state={%22colour%22:%22red%22}');
+  assert.equal(unknown.counter, 'Step 7 of 21');
+  assert.doesNotMatch(unknown.caption, /You changed this step/);
+  assert.deepEqual(unknown.messages, ["URL: state: unknown field 'colour' ignored"]);
 });

@@ -1,7 +1,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, SKIP_LINKS, controlName, sliderValueText } from '../../src/ui/control-table.js';
-import { LIGHT_SCHEMA, SCHEMA, schemaAt } from '../../src/scene/state.js';
+import { LIGHT_SCHEMA, SCHEMA, schemaAt, validate } from '../../src/scene/state.js';
+import { createGestures } from '../../src/app/gestures.js';
+import { lightHandles } from '../../src/scene/light-handles.js';
+import { buildScene } from '../../src/scene/scene.js';
+import { decodeHash, encodeHash } from '../../src/scene/url.js';
 
 const LEAF_TYPES = ['number', 'vector', 'enum', 'boolean'];
 const key = (path) => path.join('.');
@@ -109,4 +113,82 @@ test('the skip links go to sections that exist, once each', () => {
   for (const key of SKIP_LINKS) assert.ok(Object.hasOwn(SECTIONS, key), `${key} is not a section`);
   assert.equal(new Set(SKIP_LINKS).size, SKIP_LINKS.length);
   assert.ok(SKIP_LINKS.includes('material') && SKIP_LINKS.includes('lights'));
+});
+
+test('controlLabel says a state path in the lecture\'s words: symbol, label, component, light', async () => {
+  const { controlLabel } = await import('../../src/ui/control-table.js');
+  assert.equal(controlLabel(['globalAmbient', 0]), 'g_a (global ambient), red');
+  assert.equal(controlLabel(['globalAmbient'], 'intensity'), 'g_a (global ambient), intensity');
+  assert.equal(controlLabel(['lights', 1, 'diffuse', 2]), 'light 2 l_d,2 (diffuse), blue');
+  assert.equal(controlLabel(['lights', 0, 'position', 1]), 'light 1 position, y');
+  assert.equal(controlLabel(['transform', 'scale', 0]), 'scale S, x');
+  assert.equal(controlLabel(['material', 'shininess']), 's (shininess)');
+  assert.equal(controlLabel(['mesh', 'nothing']), undefined);
+});
+
+test('a typed number reads a decimal comma as a point; text that is no number stays text', async () => {
+  const { readNumber } = await import('../../src/ui/control-table.js');
+  const cases = { '1,5': 1.5, ' ,25 ': 0.25, '-1,5': -1.5, '1.5': 1.5, '−5': -5, '12': 12, '1e309': Infinity, '1,5,3': '1,5,3', '1.000,5': '1.000,5', abc: 'abc', '': '' };
+  for (const [text, value] of Object.entries(cases)) assert.equal(readNumber(text), value, JSON.stringify(text));
+  assert.ok(Object.is(readNumber('-0'), -0));
+});
+
+test('each control keeps numbers at the precision it shows: its digits, or its step\'s decimals', async () => {
+  const { precision, roundAt, roundTo } = await import('../../src/ui/control-table.js');
+  assert.equal(precision(byId(CONTROLS, 'camera-yaw')), 0, 'whole degrees: step 1');
+  assert.equal(precision(byId(CONTROLS, 'camera-distance')), 2);
+  assert.equal(precision(byId(LIGHT_CONTROLS, 'position')), 2);
+  assert.deepEqual(roundAt(['lights', 3, 'position'], [-0.19403555987205384, 1.006, 12]), [-0.19, 1.01, 12]);
+  assert.equal(roundAt(['camera', 'yaw'], -20.5), -20);
+  assert.equal(roundAt(['globalAmbient', 1], 0.123456), 0.12);
+  assert.equal(roundAt(['view', 'normals'], true), true, 'a checkbox has no precision');
+  assert.equal(roundTo(1e308, 2), 1e308, 'too large to round: as it is');
+});
+
+/** The canvas' gestures over a state, as the page drives them: every update validated like the app's. */
+function gesturesOver(patch) {
+  const page = { state: validate(patch).state };
+  const host = {
+    getState: () => page.state,
+    getScene: () => buildScene(page.state, [400, 400]),
+    update: (p) => { page.state = validate(p, page.state).state; },
+    resetView: () => {},
+    rect: () => ({ left: 0, top: 0, width: 400, height: 400 }),
+    size: () => /** @type {[number, number]} */ ([400, 400]),
+  };
+  return { page, gestures: createGestures(host) };
+}
+
+/** The link the page writes for a state, and what it opens. */
+const linked = (state) => {
+  const hash = encodeHash(state, 'lecture');
+  return { hash, opened: decodeHash(`#${hash}`).state };
+};
+
+test('a light handle\'s drag writes the position sliders\' numbers: the state, the link and the sliders agree exactly', () => {
+  const { page, gestures } = gesturesOver({ view: { lights: true } });
+  const [handle] = lightHandles(buildScene(page.state, [400, 400]), page.state.lights);
+  gestures.down({ pointerId: 1, clientX: handle.pixel[0], clientY: handle.pixel[1], pointerType: 'mouse' });
+  gestures.move({ pointerId: 1, clientX: handle.pixel[0] + 37.3, clientY: handle.pixel[1] - 11.7 });
+  gestures.up({ pointerId: 1, clientX: handle.pixel[0] + 37.3, clientY: handle.pixel[1] - 11.7 });
+  const { position } = page.state.lights[0];
+  assert.notDeepEqual(position, [1, 1, 1], 'the light moved');
+  for (const v of position) assert.equal(Number(v.toFixed(2)), v, `${v} is what its slider shows`);
+  const { hash, opened } = linked(page.state);
+  assert.deepEqual(opened, page.state);
+  assert.doesNotMatch(decodeURIComponent(hash), /\d\.\d{3}/, hash);
+});
+
+test('an orbit writes whole degrees and the wheel hundredths, as the camera sliders show; a trackpad\'s small steps still zoom', () => {
+  const { page, gestures } = gesturesOver({ camera: { distance: 1.5 } });
+  gestures.down({ pointerId: 1, clientX: 100, clientY: 100 });
+  gestures.move({ pointerId: 1, clientX: 107.4, clientY: 90.6 });
+  const { yaw, pitch } = page.state.camera;
+  assert.ok(yaw !== 0 && Number.isInteger(yaw) && Number.isInteger(pitch), JSON.stringify(page.state.camera));
+  gestures.up({ pointerId: 1, clientX: 107.4, clientY: 90.6 });
+  for (let i = 0; i < 40; i++) gestures.wheel({ deltaY: 1 });
+  const { distance } = page.state.camera;
+  assert.ok(distance > 1.55, `40 one-pixel wheel steps move the eye out from 1.5: ${distance}`);
+  assert.equal(Number(distance.toFixed(2)), distance);
+  assert.deepEqual(linked(page.state).opened, page.state);
 });

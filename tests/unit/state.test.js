@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { DEFAULT_STATE, LIGHT_SCHEMA, MAX_LIGHTS, patchAt, schemaAt, validate } from '../../src/scene/state.js';
+import { DEFAULT_STATE, LIGHT_SCHEMA, MAX_LIGHTS, checkTyped, patchAt, schemaAt, validate } from '../../src/scene/state.js';
 
 test('the defaults are valid and validate an empty patch to themselves', () => {
   const { state, messages } = validate({});
@@ -135,4 +135,22 @@ test('a list with holes (new Array(2), from demo.set or a structured clone) gets
   assert.equal(validate(state).messages.length, 0, 'the result is a valid state');
   assert.equal(messages.length, 2, messages.join('; '));
   assert.match(messages[0], /lights\[0\]/);
+});
+
+test('a control\'s door words its messages as the lecture does, one per typed value; the path doors keep the path', async () => {
+  const { controlLabel } = await import('../../src/ui/control-table.js');
+  const words = { name: (path) => controlLabel(path) };
+  const typed = (path, value) => validate(patchAt(DEFAULT_STATE, path, value), DEFAULT_STATE, words).messages;
+  assert.deepEqual(typed(['globalAmbient', 0], -5), ['g_a (global ambient), red: −5 is outside 0…1; set to 0']);
+  assert.deepEqual(typed(['transform', 'scale', 2], 9), ['scale S, z: 9 is outside −4…4; set to 4']);
+  assert.deepEqual(typed(['material', 'shininess'], 'abc'), ['s (shininess): "abc" is not a number from 1 to 2048; kept 64. Type digits, with a dot for decimals (1.5).']);
+  assert.deepEqual(typed(['material', 'shininess'], Infinity), ['s (shininess): Infinity is not a number from 1 to 2048; kept 64']);
+  assert.deepEqual(typed(['mesh', 'segments'], 12.5), ['segments: 12.5 is not a whole number; rounded to 13']);
+  // The same value from a link or demo.set names the field's path, for the link's writer.
+  assert.deepEqual(validate({ globalAmbient: [-5, 0.05, 0.05] }).messages, ['state.globalAmbient[0]: -5 is outside 0 to 1; clamped to 0']);
+  // A colour's intensity is one number: out of range, one message, not one per channel.
+  assert.deepEqual(checkTyped({ min: 0, max: 1 }, -5, 0.7, 'g_a (global ambient), intensity'),
+    { value: 0, messages: ['g_a (global ambient), intensity: −5 is outside 0…1; set to 0'] });
+  assert.deepEqual(checkTyped({ min: 0, max: 1 }, '1,5,3', 0.7, 'm_d (diffuse), intensity'),
+    { value: 0.7, messages: ['m_d (diffuse), intensity: "1,5,3" is not a number from 0 to 1; kept 0.7. Type digits, with a dot for decimals (1.5).'] });
 });
