@@ -50,8 +50,20 @@ export const SECTIONS = [
 /** Every step in order. */
 export const STEPS = SECTIONS.flatMap((section) => section.steps);
 
-/** The one line under the first step that says how to use the page. */
+/** The one line under the first step that says how to use the page, with a keyboard and a mouse. */
 export const HINT = 'Step through the lecture with Next (→ or Page Down); drag the sliders; click the picture to inspect a pixel; P presents.';
+
+/** The same on a touch screen, where there are no keys to press: taps, drags and pinches. */
+export const TOUCH_HINT = 'Step through the lecture with Next; drag the sliders; tap the picture to inspect a pixel, drag on it to turn the view, pinch to zoom; Present shows the picture large.';
+
+/** Where the hint speaks of touch: a coarse pointer (a finger) or a phone-narrow screen. */
+export const TOUCH_MEDIA = '(pointer: coarse), (max-width: 600px)';
+
+/**
+ * The hint for the device the page is on.
+ * @param {boolean} touch whether TOUCH_MEDIA matches
+ */
+export const hintFor = (touch) => (touch ? TOUCH_HINT : HINT);
 
 /**
  * The index (0-based) of the step that shows a preset, or -1.

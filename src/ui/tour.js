@@ -4,7 +4,7 @@
 import { h, setHidden, setText, symbol } from './dom.js';
 import { CONTROLS } from './control-table.js';
 import { PRESETS } from '../scene/presets.js';
-import { HINT, SECTIONS, STEPS, stepOf } from '../scene/tour.js';
+import { SECTIONS, STEPS, TOUCH_MEDIA, hintFor, stepOf } from '../scene/tour.js';
 
 /** The section title of each step. */
 const SECTION_OF = SECTIONS.flatMap((section) => section.steps.map(() => section.title));
@@ -44,7 +44,10 @@ export function createTour(root, actions) {
   const section = h('span', { class: 'tour-section' });
   const title = h('h2', { id: 'step-title' });
   const caption = h('p', { id: 'caption', class: 'caption' });
-  const hint = h('p', { id: 'tour-hint', class: 'hint' }, HINT);
+  // The hint fits the device: keys on a desktop, taps on a phone; it follows a change (a tablet's keyboard).
+  const touch = window.matchMedia(TOUCH_MEDIA);
+  const hint = h('p', { id: 'tour-hint', class: 'hint' }, hintFor(touch.matches));
+  touch.addEventListener('change', () => setText(hint, hintFor(touch.matches)));
   const values = h('dl', { id: 'step-values', class: 'step-values' });
   const previous = h('button', { type: 'button', id: 'tour-previous', 'aria-keyshortcuts': 'ArrowLeft PageUp', onclick: () => go(-1) }, '← Previous');
   const next = h('button', { type: 'button', id: 'tour-next', 'aria-keyshortcuts': 'ArrowRight PageDown', onclick: () => go(1) }, 'Next →');

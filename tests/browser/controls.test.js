@@ -188,3 +188,29 @@ test('undo and redo go back through 10 mixed changes exactly and forward again, 
   await press('ArrowRight');
   await page.waitForFunction(() => document.getElementById('step-counter').textContent.startsWith('Step 17 '));
 }));
+
+test('the tour\'s hint fits the device: keys on a desktop, taps and no key names on a phone (375×667, touch, a coarse pointer)', async () => {
+  const hintOf = async (options) => {
+    const { page, errors } = await openPage(session.browser, `${session.url}?size=256`, options);
+    try {
+      const shown = await page.evaluate(() => ({
+        hint: document.getElementById('tour-hint').textContent,
+        hidden: document.getElementById('tour-hint').hidden,
+        coarse: window.matchMedia('(pointer: coarse)').matches,
+      }));
+      assert.deepEqual(errors, []);
+      return shown;
+    } finally {
+      await page.close();
+    }
+  };
+  const desktop = await hintOf({});
+  assert.equal(desktop.coarse, false);
+  assert.match(desktop.hint, /→ or Page Down.*click the picture.*P presents/);
+  const PHONE = { width: 375, height: 667, deviceScaleFactor: 2, hasTouch: true, isMobile: true };
+  const phone = await hintOf({ before: (p) => p.setViewport(PHONE) });
+  assert.equal(phone.coarse, true, 'the emulated phone has a coarse pointer');
+  assert.equal(phone.hidden, false);
+  assert.match(phone.hint, /tap the picture/);
+  assert.doesNotMatch(phone.hint, /→|←|Page ?(Down|Up)|\bP\b|\bkeys?\b|click|Enter|Esc/i);
+});
