@@ -87,7 +87,7 @@ test('the wheel moves the eye out and in, within 1.5 to 20, and the picture foll
   await page.mouse.wheel({ deltaY: WHEEL_PIXELS_PER_DOUBLING / 2 });
   await page.waitForFunction(() => window.demo.get().camera.distance !== 4);
   await settled();
-  assert.equal((await state()).camera.distance, 4 * Math.SQRT2);
+  assert.equal((await state()).camera.distance, 5.66, '4·√2, at the distance slider\'s 0.01');
   await assertMatchesReference('camera-wheel');
   for (let i = 0; i < 6; i++) await page.mouse.wheel({ deltaY: 1e7 });
   await page.waitForFunction(() => window.demo.get().camera.distance === 20);
@@ -147,7 +147,8 @@ test('a finger grabs a light\'s handle from farther than a mouse: 15 px off the 
   const perPixel = (2 * 2.5 * Math.tan(Math.PI / 8)) / SIZE;
   const [, point] = (await state()).lights;
   const expected = [-0.6 + 20 * perPixel, -0.5 + 10 * perPixel, 1.5];
-  point.position.forEach((v, i) => assert.ok(Math.abs(v - expected[i]) < 1e-4, `${point.position} against ${expected}`));
+  // Kept at the position sliders' 0.01 (each expected value is more than 0.002 from a rounding boundary).
+  assert.deepEqual(point.position, expected.map((v) => Number(v.toFixed(2))), `${point.position} against ${expected}`);
   assert.deepEqual((await state()).camera, LIGHTS.camera, 'the finger on the handle does not orbit');
   // The same press with a mouse is too far from the handle: it orbits.
   await page.evaluate((s) => window.demo.set(s), LIGHTS);
@@ -245,7 +246,8 @@ test('dragging the directional handle turns the light toward the drag; the point
   const perPixel = (2 * 2.5 * Math.tan(Math.PI / 8)) / SIZE;
   const [, point] = (await state()).lights;
   const expected = [-0.6 + 20 * perPixel, -0.5 + 10 * perPixel, 1.5];
-  point.position.forEach((v, i) => assert.ok(Math.abs(v - expected[i]) < 1e-4, `${point.position} against ${expected}`));
+  // Kept at the position sliders' 0.01 (each expected value is more than 0.002 from a rounding boundary).
+  assert.deepEqual(point.position, expected.map((v) => Number(v.toFixed(2))), `${point.position} against ${expected}`);
   assert.equal(await page.$eval('#light-1-position-2-value', (f) => f.value), '1.50');
   assert.deepEqual(target.errors, []);
 });
