@@ -120,7 +120,7 @@ const rgb = (v) => (v.every((c) => c === v[0]) ? round(v[0]) : `(${v.map(round).
  * @returns {{total: number[], global: number[], lights: number[]}} global: g_a·m_a;
  *   lights: what the lights add through the terms that are on
  */
-export function brightest({ terms, lights, material, globalAmbient }) {
+function brightest({ terms, lights, material, globalAmbient }) {
   const channel = (c) => {
     const global = terms.ambient ? globalAmbient[c] * material.ambient[c] : 0;
     let fromLights = 0;
