@@ -180,7 +180,9 @@ export function createApp(options) {
     urlTimer = null;
     if (!urlDue) return;
     urlDue = false;
-    writeHash(`#${encodeHash(state, base)}`);
+    // While the object turns the link is the turn's start: the turn is written when it is committed.
+    const shown = play ? play.start : { state, base };
+    writeHash(`#${encodeHash(shown.state, shown.base)}`);
   }
 
   /** The panels that follow the state (not the drawn scene), and the messages. */
@@ -232,6 +234,8 @@ export function createApp(options) {
 
   function startPlay() {
     if (play || broken) return;
+    // A link still due (the step just loaded) is written now, before the first turn: none while it turns.
+    writeUrl();
     play = { start: { state, preset, base }, last: null };
     view.playing(true);
     redraw();

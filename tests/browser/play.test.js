@@ -136,3 +136,31 @@ test('in a step that does not play, the tour\'s box shows Play only while the ob
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the step that plays writes no turned state while it turns, reached by Next from the step before or directly; Pause writes it', async () => {
+  for (const reach of ['by Next', 'directly']) {
+    const first = reach === 'by Next' ? 'eye-coordinates' : STEP;
+    const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${first}`, { motion: true });
+    await page.evaluate(() => window.demo.settled());
+    // Every URL write from here on (history.replaceState calls), in order.
+    await page.evaluate(() => {
+      window.__writes = [];
+      const replace = history.replaceState;
+      history.replaceState = function (...args) { window.__writes.push(String(args[2])); return replace.apply(this, args); };
+    });
+    if (reach === 'by Next') await page.click('#tour-next');
+    await page.waitForFunction(() => window.demo.playing());
+    // Half a second of play at least (15° at 30° a second), well past the URL's write interval.
+    await page.waitForFunction((y) => window.demo.get().transform.rotate[1] - y >= 15, {}, ROTATE[1]);
+    const writes = await page.evaluate(() => window.__writes.map((w) => new URL(w, location.href).hash));
+    assert.deepEqual(writes, reach === 'by Next' ? [`#v=1&preset=${STEP}`] : [], `${reach}: only the step's own link, before it turns`);
+    await page.click('#tour-play');
+    await page.evaluate(() => window.demo.settled());
+    const angle = (await page.evaluate(() => window.demo.get())).transform.rotate[1];
+    await page.waitForFunction(() => location.hash.includes('&state='));
+    const link = decodeURIComponent(await page.evaluate(() => location.hash));
+    assert.equal(JSON.parse(link.split('&state=')[1]).transform.rotate[1], angle, `${reach}: Pause writes the angle`);
+    assert.deepEqual(errors, []);
+    await page.close();
+  }
+});

@@ -399,3 +399,24 @@ test('another step stops play, a step that plays starts it, and with reduced mot
   still.app.play();
   assert.equal(still.app.playing, false, 'play() toggles');
 });
+
+test('a step that plays writes its own link before it turns and nothing while it turns, however it was reached', async () => {
+  for (const reach of ['by the tour', 'directly']) {
+    const page = fakePage({ hash: reach === 'directly' ? '#preset=object-space-normals' : '#preset=eye-coordinates' });
+    page.flush();
+    await page.app.ready;
+    if (reach === 'by the tour') page.app.loadPreset('object-space-normals');
+    const written = page.log.hashes.length;
+    for (let i = 0; i < 5; i++) {
+      frames(page, 10);
+      page.tick(); // the URL timers set so far run between the frames
+    }
+    assert.ok(page.app.state.transform.rotate[1] !== ROTATE[1], 'it turned');
+    const expected = reach === 'directly' ? [] : ['#v=1&preset=object-space-normals'];
+    assert.deepEqual(page.log.hashes, expected, `${reach}: the step's link, never a turned state`);
+    assert.equal(page.log.hashes.length, written, `${reach}: no write while it turns`);
+    page.app.play(false);
+    page.tick();
+    assert.equal(decodeHash(page.log.hashes.at(-1)).state.transform.rotate[1], page.app.state.transform.rotate[1], `${reach}: Pause writes the angle`);
+  }
+});
