@@ -121,6 +121,7 @@ const controls = lazy(() => createControls(byId('controls'), {
 
 const tour = createTour(byId('tour'), {
   loadPreset: (name) => app.loadPreset(name),
+  update: (patch) => app.update(patch),
   present: () => presentation.toggle(true),
   playButton: play.button('tour-play'),
   playing: () => play.on,
@@ -313,14 +314,24 @@ canvas.addEventListener('keydown', (event) => { if (gestures.key(event)) event.p
 canvas.addEventListener('click', (event) => {
   if (app.scene && gestures.clickInspects()) inspectAt(event);
 });
+// How the focus reached the focused element, and whether a pointer was used since: a slider dragged with a
+// mouse keeps the focus, as does one tabbed into before a finger orbits the picture, and the clicker's
+// PageDown that follows is the tour's; a slider reached by Tab, and only used by keys since, keeps it.
+let pointing = false;
+/** @type {'keyboard'|'pointer'} */
+let focusedBy = 'keyboard';
+document.addEventListener('pointerdown', () => { pointing = true; focusedBy = 'pointer'; }, true);
+document.addEventListener('keydown', () => { pointing = false; }, true);
+document.addEventListener('focusin', () => { focusedBy = pointing ? 'pointer' : 'keyboard'; });
 // The tour's keys and presentation mode's, wherever the focus is unless the focused element uses the key.
 document.addEventListener('keydown', (event) => {
   if (event.defaultPrevented || practiceOn) return;
-  const action = pageKey(event, /** @type {HTMLElement|null} */ (document.activeElement));
+  const action = pageKey(event, /** @type {HTMLElement|null} */ (document.activeElement), focusedBy);
   if (!action || (action === 'leave' && !presentation.on)) return;
   event.preventDefault();
   if (action === 'next') tour.go(1);
   else if (action === 'previous') tour.go(-1);
+  else if (action === 'reset') tour.reset();
   else if (action === 'present') { if (!embed.on) presentation.toggle(true); }
   else if (action === 'play') app.play();
   else presentation.leave();

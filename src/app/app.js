@@ -8,7 +8,7 @@
 // state and scene, once however many inputs came. The URL is written off that path too: at most
 // every URL_INTERVAL ms, and at once when a link is asked for or the page is hidden.
 import { LIGHT_SCHEMA, defaults, diffState, patchAt, validate } from '../scene/state.js';
-import { PRESETS, presetState } from '../scene/presets.js';
+import { PRESETS, presetState, stepStates } from '../scene/presets.js';
 import { decodeHash, encodeHash } from '../scene/url.js';
 import { SceneBuilder, themed } from '../scene/scene.js';
 import { emptyPicture } from '../scene/explain.js';
@@ -94,6 +94,21 @@ export const NO_WEBGL2 = [
   'Use a current Chrome, Edge, Firefox or Safari, and check that hardware acceleration (or WebGL) is not turned off in its settings.',
 ];
 
+/** @type {Map<string, State[]>} each step's own states (stepStates), built once */
+const ownStates = new Map();
+
+/**
+ * The step a state shows as it is (its preset's state, or one its caption's actions lead to), or null.
+ * An edit that comes back to one (a view reset after an orbit) shows the step unchanged again.
+ * @param {State} state
+ * @param {string} name the preset the state was made from
+ * @returns {string|null}
+ */
+function named(state, name) {
+  if (!ownStates.has(name)) ownStates.set(name, stepStates(name));
+  return ownStates.get(name).some((own) => Object.keys(diffState(own, state)).length === 0) ? name : null;
+}
+
 /** The source a message names, so the same problem reads the same from every door. */
 const from = (source, messages) => messages.map((m) => `${source}: ${m}`);
 
@@ -109,6 +124,7 @@ export function createApp(options) {
   // preset: the preset shown unchanged (its caption shows), or null; base: the preset the state was
   // made from, which the link names.
   let { state, preset, base } = start;
+  preset ??= named(state, base); // a link to one of the step's own states shows the step
   /** @type {Scene|null} */
   let scene = null;
   let shownScene = null; // state.scene when the panels were last refreshed
@@ -261,6 +277,7 @@ export function createApp(options) {
    * @param {string[]} messages
    */
   function apply(next, presetName, messages, group = null) {
+    presetName ??= named(next, base);
     remember(next, presetName ?? null, presetName ?? base, group);
     state = next;
     preset = presetName;
@@ -420,6 +437,7 @@ export function createApp(options) {
       const decoded = decodeHash(nextHash);
       remember(decoded.state, decoded.preset, decoded.base, null);
       ({ state, preset, base } = decoded);
+      preset ??= named(state, base);
       pending = { messages: decoded.messages, due: true };
       // A write of the previous state may be due, or may just have replaced the new link: the URL
       // follows the state just loaded.

@@ -53,29 +53,37 @@ export function inspectorMove({ key, shiftKey }) {
   }
 }
 
+/** Inputs where the browser's own undo edits the text, and where a typed key is the field's. */
+const TEXT_INPUTS = new Set(['text', 'number', 'search', 'email', 'url', 'tel', 'password']);
+
 /** Elements whose own arrow keys move something: a slider, a menu, the inspected pixel. */
 const OWN_ARROWS = new Set(['INPUT', 'SELECT', 'CANVAS']);
 
 /**
  * A page-wide key: the tour's next and previous step (the arrows, and PageUp/PageDown, which
- * presentation clickers send), P to present, K to play or pause (as video players do), Escape to
- * leave. The arrows are left to a focused slider,
- * menu or canvas; PageUp/PageDown to a slider or menu; every key to a text field; and any key with
- * Ctrl, Alt or Meta to the browser.
+ * presentation clickers send), R to reset the step, P to present, K to play or pause (as video players
+ * do), Escape to leave. The arrows are left to a focused slider, menu or canvas; PageUp/PageDown to a
+ * slider or menu the keyboard reached (Tab), but not to one a pointer left the focus on (a dragged
+ * slider still has it when the clicker is pressed), and to a text field however it was reached; every
+ * key to a textarea; and any key with Ctrl, Alt or Meta to the browser.
  * @param {{key: string, ctrlKey?: boolean, altKey?: boolean, metaKey?: boolean}} event
- * @param {{tagName: string, isContentEditable?: boolean}|null} target the focused element
- * @returns {'next'|'previous'|'present'|'play'|'leave'|null}
+ * @param {{tagName: string, type?: string, isContentEditable?: boolean}|null} target the focused element
+ * @param {'keyboard'|'pointer'} [focusedBy] how the focus reached `target`
+ * @returns {'next'|'previous'|'reset'|'present'|'play'|'leave'|null}
  */
-export function pageKey({ key, ctrlKey, altKey, metaKey }, target) {
+export function pageKey({ key, ctrlKey, altKey, metaKey }, target, focusedBy = 'keyboard') {
   if (ctrlKey || altKey || metaKey) return null;
   const tag = target?.tagName ?? '';
   if (tag === 'TEXTAREA' || target?.isContentEditable) return null;
   const control = tag === 'INPUT' || tag === 'SELECT';
+  const pages = control && (focusedBy === 'keyboard' || TEXT_INPUTS.has(target.type ?? ''));
   switch (key) {
-    case 'PageDown': return control ? null : 'next';
-    case 'PageUp': return control ? null : 'previous';
+    case 'PageDown': return pages ? null : 'next';
+    case 'PageUp': return pages ? null : 'previous';
     case 'ArrowRight': return OWN_ARROWS.has(tag) ? null : 'next';
     case 'ArrowLeft': return OWN_ARROWS.has(tag) ? null : 'previous';
+    case 'r':
+    case 'R': return control ? null : 'reset';
     case 'p':
     case 'P': return control ? null : 'present';
     case 'k':
@@ -84,9 +92,6 @@ export function pageKey({ key, ctrlKey, altKey, metaKey }, target) {
     default: return null;
   }
 }
-
-/** Inputs where the browser's own undo edits the text. */
-const TEXT_INPUTS = new Set(['text', 'number', 'search', 'email', 'url', 'tel', 'password']);
 
 /**
  * The page's undo and redo keys: Ctrl+Z (Cmd+Z) undoes, Ctrl+Shift+Z and Ctrl+Y redo; none while the

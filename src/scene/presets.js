@@ -1,9 +1,19 @@
 // Named scenes an instructor can link to (#preset=name). Each is a patch over the default state
-// with a one-sentence caption that says what it shows.
+// with a one-sentence caption that says what it shows. What a caption asks the reader to do is one of
+// its actions: a button beside the caption whose state is part of the step, not a change of it.
 import { DEFAULT_STATE, validate } from './state.js';
+
+/**
+ * A caption's action: the button's label, its label once the action is shown (it goes back), and the
+ * patch over the preset it applies.
+ * @typedef {{label: string, back: string, patch: object}} StepAction
+ *
+ * @typedef {{caption: string, patch: object, actions?: StepAction[], play?: boolean}} Preset
+ */
 
 const white = (k) => [k, k, k];
 
+/** @type {Record<string, Preset>} */
 export const PRESETS = {
   lecture: {
     caption: 'The lecture\'s equation on a sphere: ambient, diffuse and a Blinn-Phong highlight from one directional light.',
@@ -55,7 +65,9 @@ export const PRESETS = {
 const STRETCH = { rotate: [0, 0, 30], scale: [1.5, 0.6, 1] };
 // The similarities are lit with the naive M, which is right for them; the error view is one toggle away.
 const NAIVE = { normalMatrix: 'naive' };
-const ONE_TOGGLE = ' Switch "picture" to "normal error" in the controls: 0° (dark blue) everywhere.';
+const ONE_TOGGLE = ' Its normal error is 0° (dark blue) everywhere: show it with the button below.';
+/** @type {StepAction[]} */
+const SHOW_ERROR = [{ label: 'Show the normal error', back: 'Show the lit picture', patch: { view: { output: 'normal-error' } } }];
 Object.assign(PRESETS, {
   'diffuse-only': {
     caption: 'Only I_d = Σ max(l̂·n̂, 0)·l_d·m_d: the diffuse term alone, brightest where the surface faces the light and black where it turns away.',
@@ -76,14 +88,17 @@ Object.assign(PRESETS, {
   'translation-only': {
     caption: `Translation does not affect normals: the model transform here only moves the sphere, so even lit with the naive M (normals transformed by M) it is lit correctly.${ONE_TOGGLE}`,
     patch: { transform: { translate: [0.6, 0.3, -0.5] }, view: NAIVE },
+    actions: SHOW_ERROR,
   },
   'rotation-only': {
     caption: `Rotation turns normals with the surface: for a rotation R, (R⁻¹)ᵀ = R, so the torus lit with the naive M is lit correctly.${ONE_TOGGLE}`,
     patch: { mesh: { kind: 'torus' }, transform: { rotate: [-40, 30, 0] }, view: NAIVE },
+    actions: SHOW_ERROR,
   },
   'uniform-scale': {
     caption: `A uniform scale (0.6) only changes the length of M·n, which normalize() removes: the small sphere lit with the naive M is lit correctly.${ONE_TOGGLE}`,
     patch: { transform: { scale: [0.6, 0.6, 0.6] }, view: NAIVE },
+    actions: SHOW_ERROR,
   },
   'naive-normals': {
     caption: 'The same stretched sphere twice: on the left its normals are transformed by N = (M⁻¹)ᵀ, on the right by the naive M, where they tilt toward the stretch, so the shading and the highlight land in the wrong places.',
@@ -127,4 +142,14 @@ export function presetState(name) {
   const { state, messages } = validate(preset.patch, DEFAULT_STATE);
   if (messages.length) throw new Error(`preset '${name}' is invalid: ${messages.join('; ')}`);
   return state;
+}
+
+/**
+ * The states that show a step as it is: its preset's, and the one each of its caption's actions leads to.
+ * @param {string} name a key of PRESETS
+ * @returns {object[]} fresh, valid states, the preset's first
+ */
+export function stepStates(name) {
+  const state = presetState(name);
+  return [state, ...(PRESETS[name].actions ?? []).map((action) => validate(action.patch, state).state)];
 }

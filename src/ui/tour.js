@@ -1,10 +1,12 @@
 // The guided tour's box above the equation: which step of the lecture this is, its title and caption,
-// Previous/Next, and in presentation mode the values that matter for the step in large type.
+// Previous/Next, and in presentation mode the values that matter for the step in large type. An edit
+// never replaces the caption: the box says how the step was changed beside it, with "Reset this step".
 // The steps themselves are data (src/scene/tour.js); moving between them loads their presets.
 import { h, setHidden, setText, symbol } from './dom.js';
 import { CONTROLS } from './control-table.js';
 import { PRESETS } from '../scene/presets.js';
-import { HINT, SECTIONS, STEPS, stepOf } from '../scene/tour.js';
+import { HINT, SECTIONS, STEPS } from '../scene/tour.js';
+import { stepStatus } from './step-status.js';
 
 /** The section title of each step. */
 const SECTION_OF = SECTIONS.flatMap((section) => section.steps.map(() => section.title));
@@ -34,31 +36,38 @@ export function describeValue(state, path) {
 
 /**
  * @param {HTMLElement} root the <nav id="tour">
- * @param {{loadPreset(name: string): void, present(): void, playButton: HTMLButtonElement,
- *   playing(): boolean}} actions playButton: Play's button for the box (src/ui/play-button.js)
+ * @param {{loadPreset(name: string): void, update(patch: object): void, present(): void,
+ *   playButton: HTMLButtonElement, playing(): boolean}} actions update: an edit through the app (a caption's
+ *   action); playButton: Play's button for the box (src/ui/play-button.js)
  * @returns {{update(state: object, preset: string|null, base: string): void, go(delta: number): void,
- *   playing(on: boolean): void}}
+ *   reset(): void, playing(on: boolean): void}}
  */
 export function createTour(root, actions) {
   const counter = h('span', { id: 'step-counter' });
   const section = h('span', { class: 'tour-section' });
   const title = h('h2', { id: 'step-title' });
   const caption = h('p', { id: 'caption', class: 'caption' });
+  // What the caption asks the reader to do, as buttons; what was changed, beside the caption.
+  const captionActions = h('p', { id: 'caption-actions', class: 'caption-actions' });
+  const changes = h('p', { id: 'step-changes', class: 'step-changes', role: 'status' });
   const hint = h('p', { id: 'tour-hint', class: 'hint' }, HINT);
   const values = h('dl', { id: 'step-values', class: 'step-values' });
   const previous = h('button', { type: 'button', id: 'tour-previous', 'aria-keyshortcuts': 'ArrowLeft PageUp', onclick: () => go(-1) }, '← Previous');
   const next = h('button', { type: 'button', id: 'tour-next', 'aria-keyshortcuts': 'ArrowRight PageDown', onclick: () => go(1) }, 'Next →');
-  const reset = h('button', { type: 'button', id: 'tour-reset', onclick: () => actions.loadPreset(STEPS[current].preset) }, 'Reset this step');
+  const reset = h('button', { type: 'button', id: 'tour-reset', 'aria-keyshortcuts': 'R', onclick: () => resetStep() }, 'Reset this step (R)');
   const present = h('button', { type: 'button', id: 'present', 'aria-keyshortcuts': 'P', onclick: () => actions.present() }, 'Present (P)');
   // Play's button, in the box of a step that plays on its own or while the object turns.
   const play = actions.playButton;
   root.replaceChildren(
     h('p', { class: 'tour-head' }, counter, ' · ', section),
-    title, caption, hint, values,
+    title, caption, captionActions, changes, hint, values,
     h('div', { class: 'tour-buttons' }, previous, next, reset, present, play));
 
   let current = 0;
   let shownStep = ''; // the step and whether it was changed, as last shown
+  let shownChanges = ''; // the changes' text and the actions' labels, as last shown
+  /** @type {import('./step-status.js').ShownAction[]} the caption's actions as last shown */
+  let shownActions = [];
   /** @type {string[]|null} the values' texts as last shown, null when the list must be built */
   let shownValues = null;
 
@@ -67,6 +76,8 @@ export function createTour(root, actions) {
     const target = Math.min(STEPS.length - 1, Math.max(0, current + delta));
     if (target !== current || delta === 0) actions.loadPreset(STEPS[target].preset);
   }
+
+  const resetStep = () => actions.loadPreset(STEPS[current].preset);
 
   /** The step's texts and buttons: written only when the step, or whether it was changed, changes. */
   function showStep(at, changed) {
@@ -79,14 +90,27 @@ export function createTour(root, actions) {
     setText(counter, `Step ${at + 1} of ${STEPS.length}${changed ? ' (changed)' : ''}`);
     setText(section, SECTION_OF[at]);
     setText(title, step.title);
-    setText(caption, changed
-      ? 'You changed this step\'s scene. Copy the link to share it exactly, or reset the step to see what it shows.'
-      : PRESETS[step.preset].caption);
+    setText(caption, PRESETS[step.preset].caption);
     setHidden(hint, at !== 0);
     setHidden(play, !actions.playing() && !PRESETS[step.preset].play);
     setHidden(reset, !changed);
     if (previous.disabled !== (at === 0)) previous.disabled = at === 0;
     if (next.disabled !== (at === STEPS.length - 1)) next.disabled = at === STEPS.length - 1;
+  }
+
+  /** How the step was changed, and the caption's buttons: rebuilt only when their words change. */
+  function showChanges(status) {
+    const key = JSON.stringify([status.at, status.changes, status.actions.map((a) => a.label)]);
+    shownActions = status.actions;
+    if (key === shownChanges) return;
+    shownChanges = key;
+    setText(changes, status.changed ? `Changed: ${status.changes.join('; ')}.` : '');
+    setHidden(changes, !status.changed);
+    captionActions.replaceChildren(...status.actions.map((action, i) => h('button', {
+      type: 'button', class: 'caption-action', 'aria-pressed': String(action.on),
+      onclick: () => actions.update(shownActions[i].patch),
+    }, action.label)));
+    setHidden(captionActions, status.actions.length === 0);
   }
 
   /** The step's values (shown in presentation mode): the list built once per step, then only changed values written. */
@@ -103,14 +127,17 @@ export function createTour(root, actions) {
 
   return {
     go,
+    /** The current step's preset again, whole. */
+    reset: resetStep,
     /** Play started or stopped: the box shows its button while the object turns, or if the step plays. */
     playing(on) {
       setHidden(play, !on && !PRESETS[STEPS[current].preset].play);
     },
     update(state, preset, base) {
-      const at = Math.max(0, stepOf(base));
-      showStep(at, preset === null);
-      showValues(state, STEPS[at].values);
+      const status = stepStatus(state, preset, base);
+      showStep(status.at, status.changed);
+      showChanges(status);
+      showValues(state, STEPS[status.at].values);
     },
   };
 }

@@ -6,6 +6,7 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { openPage, startSession } from './harness.js';
 import { STEPS } from '../../src/scene/tour.js';
+import { PRESETS } from '../../src/scene/presets.js';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -181,7 +182,8 @@ test('a changed step says so and Reset brings the step back', async () => {
   try {
     await page.evaluate(() => window.demo.set({ material: { shininess: 8 } }));
     await page.waitForFunction(() => /\(changed\)/.test(document.getElementById('step-counter').textContent));
-    assert.match(await page.$eval('#caption', (el) => el.textContent), /You changed this step/);
+    assert.equal(await page.$eval('#caption', (el) => el.textContent), PRESETS.mirrored.caption, 'the caption stays');
+    assert.equal(await page.$eval('#step-changes', (el) => el.textContent), 'Changed: shininess 64 → 8.');
     await page.click('#tour-reset');
     await page.waitForFunction(() => !/\(changed\)/.test(document.getElementById('step-counter').textContent));
     assert.equal((await page.evaluate(() => window.demo.get())).material.shininess, 64);

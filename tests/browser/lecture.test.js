@@ -334,3 +334,90 @@ test('the equation is typeset (KaTeX output with MathML, no plain-text fallback)
   await page().click('#term-specular');
   await choose('#specular-model', 'blinn');
 });
+
+/** The tour's step number, from its counter. */
+const stepNumber = (p) => p.evaluate(() => Number(document.getElementById('step-counter').textContent.match(/^Step (\d+)/)[1]));
+/** Presses a key and waits for the tour to show step `n` (or for the key's frame, if it should not move). */
+async function pressFor(p, key, n) {
+  await p.keyboard.press(key);
+  await p.waitForFunction((want) => document.getElementById('step-counter').textContent.startsWith(`Step ${want} `), {}, n);
+  await p.evaluate(() => window.demo.settled());
+}
+
+test('a clicker after a slider dragged with the mouse: PageDown twice steps the tour, the slider keeps its value', async () => {
+  const { presetState } = await import('../../src/scene/presets.js');
+  const { STEPS } = await import('../../src/scene/tour.js');
+  const { page: p, errors } = await openPage(session.browser, `${session.url}#step=5`);
+  try {
+    await p.$eval('#shininess', (el) => el.scrollIntoView({ block: 'center' }));
+    const slider = await (await p.$('#shininess')).boundingBox();
+    const y = slider.y + slider.height / 2;
+    await p.mouse.move(slider.x + slider.width * 0.8, y);
+    await p.mouse.down();
+    await p.mouse.move(slider.x + slider.width * 0.6, y, { steps: 5 });
+    await p.mouse.up();
+    await p.evaluate(() => window.demo.settled());
+    assert.equal(await p.evaluate(() => document.activeElement.id), 'shininess', 'the dragged slider has the focus');
+    const dragged = (await p.evaluate(() => window.demo.get())).material.shininess;
+    assert.notEqual(dragged, presetState(STEPS[4].preset).material.shininess, 'the drag moved the slider');
+    await pressFor(p, 'PageDown', 6);
+    await pressFor(p, 'PageDown', 7);
+    assert.equal(await stepNumber(p), 7);
+    assert.deepEqual(await p.evaluate(() => window.demo.get()), presetState(STEPS[6].preset), 'step 7 as its preset has it: no key reached the slider');
+    assert.equal(await p.$eval('#step-counter', (el) => el.textContent.includes('(changed)')), false);
+    assert.deepEqual(errors, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('a clicker after a finger dragged the picture, a slider still focused from before: PageDown steps the tour', async () => {
+  const { page: p, errors } = await openPage(session.browser, `${session.url}#step=8`, {
+    before: (page) => page.setViewport({ width: 1280, height: 800, deviceScaleFactor: 1, hasTouch: true }),
+  });
+  try {
+    const state = () => p.evaluate(() => window.demo.get());
+    await p.focus('#shininess'); // reached by the keyboard, say; a finger moves no focus
+    const view = await (await p.$('#view')).boundingBox();
+    const [x, y] = [view.x + view.width / 2, view.y + view.height / 2];
+    const yaw = (await state()).camera.yaw;
+    await p.touchscreen.touchStart(x, y);
+    for (let i = 1; i <= 4; i++) await p.touchscreen.touchMove(x + 20 * i, y);
+    await p.touchscreen.touchEnd();
+    await p.evaluate(() => window.demo.settled());
+    assert.notEqual((await state()).camera.yaw, yaw, 'the finger orbited');
+    assert.match(await p.$eval('#step-changes', (el) => el.textContent), /camera moved/);
+    assert.equal(await p.evaluate(() => document.activeElement.id), 'shininess', 'the slider still has the focus');
+    const shininess = (await state()).material.shininess;
+    await pressFor(p, 'PageDown', 9);
+    assert.equal((await state()).material.shininess, shininess, 'the slider took no key');
+    assert.deepEqual(errors, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('a slider reached by Tab keeps its arrow keys and PageUp/PageDown', async () => {
+  const { page: p, errors } = await openPage(session.browser, `${session.url}#step=5`);
+  try {
+    await p.click('#tour-next'); // a pointer on a button, then the keyboard takes over
+    await p.waitForFunction(() => document.getElementById('step-counter').textContent.startsWith('Step 6 '));
+    await p.evaluate(() => window.demo.settled());
+    // Tab until the shininess slider has the focus, as a keyboard user would.
+    for (let i = 0; i < 200 && await p.evaluate(() => document.activeElement?.id) !== 'shininess'; i++) await p.keyboard.press('Tab');
+    assert.equal(await p.evaluate(() => document.activeElement.id), 'shininess');
+    const s = () => p.evaluate(() => window.demo.get().material.shininess);
+    const before = await s();
+    await p.keyboard.press('ArrowRight');
+    await p.evaluate(() => window.demo.settled());
+    const after = await s();
+    assert.ok(after > before, `ArrowRight moved the slider: ${before} → ${after}`);
+    await p.keyboard.press('PageDown');
+    await p.evaluate(() => window.demo.settled());
+    assert.notEqual(await s(), after, 'PageDown moved the slider');
+    assert.equal(await stepNumber(p), 6, 'and not the tour');
+    assert.deepEqual(errors, []);
+  } finally {
+    await p.close();
+  }
+});

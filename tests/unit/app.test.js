@@ -6,9 +6,11 @@ import { CONTEXT_LOST, HISTORY_LIMIT, NO_WEBGL2, PLAY_MAX_STEP, PLAY_SPEED, URL_
 import { presetState } from '../../src/scene/presets.js';
 import { ShaderError } from '../../src/gl/program.js';
 import { decodeHash } from '../../src/scene/url.js';
+import { stepStatus } from '../../src/ui/step-status.js';
+import { PRESETS } from '../../src/scene/presets.js';
 
 function fakePage({ hash = '', graphics = true, draw = () => {}, autoplay = true } = {}) {
-  const log = { calls: [], hashes: [], messages: [], fatal: null, drawn: [], created: [], playing: [] };
+  const log = { calls: [], hashes: [], messages: [], fatal: null, drawn: [], created: [], playing: [], tours: [] };
   const clock = { ms: 0 };
   const record = (name) => ({ [name === 'controls' ? 'sync' : 'update']: (...args) => log.calls.push([name, ...args]) });
   let lost = false;
@@ -22,7 +24,7 @@ function fakePage({ hash = '', graphics = true, draw = () => {}, autoplay = true
       matrices: record('matrices'),
       stack: record('stack'),
       inspector: record('inspector'),
-      tour: { update: (state, preset, base) => log.calls.push(['tour', preset, base]) },
+      tour: { update: (state, preset, base) => { log.calls.push(['tour', preset, base]); log.tours.push(stepStatus(state, preset, base)); } },
       legend: (visible) => log.calls.push(['legend', visible]),
       splitLabels: (labels) => log.calls.push(['splitLabels', labels]),
       openStack: () => log.calls.push(['openStack']),
@@ -419,4 +421,56 @@ test('a step that plays writes its own link before it turns and nothing while it
     page.tick();
     assert.equal(decodeHash(page.log.hashes.at(-1)).state.transform.rotate[1], page.app.state.transform.rotate[1], `${reach}: Pause writes the angle`);
   }
+});
+
+test('an orbit, a zoom or a slider keeps the step\'s caption and says how; a view reset makes the step unchanged again', () => {
+  const name = 'normals-are-directions';
+  const page = fakePage({ hash: `#preset=${name}` });
+  page.flush();
+  const shown = () => page.log.tours.at(-1);
+  const camera = presetState(name).camera;
+  for (const [patch, changes] of [
+    [{ camera: { yaw: camera.yaw + 40 } }, ['camera moved']],
+    [{ camera: { yaw: camera.yaw, distance: camera.distance + 2 } }, ['camera zoomed']],
+    [{ camera: { distance: camera.distance }, material: { shininess: 12 } }, ['shininess 64 → 12']],
+  ]) {
+    page.app.update(patch, 'canvas');
+    page.flush();
+    assert.equal(shown().caption, PRESETS[name].caption, 'the caption stays');
+    assert.equal(shown().changed, true);
+    assert.deepEqual(shown().changes, changes);
+  }
+  page.app.update({ material: { shininess: 64 } });
+  page.app.update({ camera: { yaw: camera.yaw + 10 } }, 'canvas');
+  page.flush();
+  assert.equal(shown().changed, true);
+  page.app.update({ camera }); // what a double-click on the picture does
+  page.flush();
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'the step is named again');
+  assert.equal(shown().changed, false);
+  page.app.flushUrl();
+  assert.equal(page.log.hashes.at(-1), `#v=1&preset=${name}`, 'and its link is the step\'s');
+});
+
+test('a caption\'s action is not a change of the step: the caption stays, and the link says what is shown', () => {
+  const name = 'uniform-scale';
+  const page = fakePage({ hash: `#preset=${name}` });
+  page.flush();
+  const [action] = page.log.tours.at(-1).actions;
+  assert.equal(action.label, 'Show the normal error');
+  page.app.update(action.patch);
+  page.flush();
+  const status = page.log.tours.at(-1);
+  assert.equal(page.app.state.view.output, 'normal-error');
+  assert.equal(status.changed, false);
+  assert.equal(status.caption, PRESETS[name].caption);
+  assert.equal(status.actions[0].label, 'Show the lit picture');
+  page.app.flushUrl();
+  assert.equal(decodeHash(page.log.hashes.at(-1)).state.view.output, 'normal-error', 'the link holds the error view');
+  page.app.update(status.actions[0].patch);
+  page.flush();
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'back at the preset');
+  const linked = fakePage({ hash: '#v=1&preset=uniform-scale&state={"view":{"output":"normal-error"}}' });
+  linked.flush();
+  assert.deepEqual(linked.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'its link opens the step, unchanged');
 });

@@ -48,3 +48,23 @@ test('Ctrl+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo, except in a text field, whose
   assert.equal(historyKey({ key: 'y', ctrlKey: true }, { tagName: 'TEXTAREA' }), null);
   assert.equal(pageKey({ key: 'z', ctrlKey: true }, null), null, 'not a tour key');
 });
+
+test('a clicker\'s PageUp/PageDown reach the tour from a slider or menu a pointer focused; one tabbed into keeps them', () => {
+  for (const target of [{ tagName: 'INPUT', type: 'range' }, on('SELECT'), { tagName: 'INPUT', type: 'checkbox' }]) {
+    assert.equal(pageKey({ key: 'PageDown' }, target, 'pointer'), 'next', target.tagName);
+    assert.equal(pageKey({ key: 'PageUp' }, target, 'pointer'), 'previous', target.tagName);
+    assert.equal(pageKey({ key: 'PageDown' }, target, 'keyboard'), null, `${target.tagName} reached by Tab`);
+    assert.equal(pageKey({ key: 'PageDown' }, target), null, 'by the keyboard unless told');
+    assert.equal(pageKey({ key: 'ArrowRight' }, target, 'pointer'), null, 'the arrows stay the control\'s');
+  }
+  assert.equal(pageKey({ key: 'PageDown' }, { tagName: 'INPUT', type: 'number' }, 'pointer'), null, 'a text field keeps its keys');
+});
+
+test('R resets the step, except where a typed r is the control\'s', () => {
+  for (const target of [null, on('BODY'), on('BUTTON'), on('CANVAS')]) {
+    assert.equal(pageKey({ key: 'r' }, target), 'reset');
+    assert.equal(pageKey({ key: 'R' }, target), 'reset');
+  }
+  for (const tag of ['INPUT', 'SELECT', 'TEXTAREA']) assert.equal(pageKey({ key: 'r' }, on(tag), 'pointer'), null, tag);
+  assert.equal(pageKey({ key: 'r', ctrlKey: true }, null), null, 'Ctrl+R reloads');
+});
