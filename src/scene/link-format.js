@@ -13,8 +13,12 @@
 // writes links with them, and tests build retuned or migrated "page versions" from the same pieces.
 import { PRESETS, presetState } from './presets.js';
 
-/** The link format the page writes (v=1 in the hash). A link without v is format 1: every link before v existed. */
-export const LINK_VERSION = 1;
+/**
+ * The link format the page writes (v=2 in the hash). A link without v is format 1: every link before v
+ * existed. Format 2 retuned two presets (phong-specular and object-space-normals became split views); the
+ * schema did not change.
+ */
+export const LINK_VERSION = 2;
 
 /**
  * A step from one version's plain JSON to the next: a state or a patch (the same shape, partial) in, the
@@ -33,14 +37,48 @@ export const LINK_VERSION = 1;
  */
 
 /**
- * Presets retuned since a format: RETIRED_PRESETS[k][name] is the full state the preset had in format k.
- * None yet: format 1 is today's, and every preset is as format 1 had it (tests/golden/presets.json).
+ * Presets retuned since a format: RETIRED_PRESETS[k][name] is the full state the preset had in format k
+ * (tests/golden/presets.json holds every format's). Written out whole, so a later default cannot move them.
  * @type {Record<number, Record<string, object>>}
  */
-export const RETIRED_PRESETS = {};
+export const RETIRED_PRESETS = {
+  1: {
+    'phong-specular': {
+      mesh: { kind: 'sphere', segments: 64 },
+      transform: { translate: [0, 0, 0], rotate: [0, 0, 0], scale: [1, 1, 1], preRotate: [0, 0, 0] },
+      scene: 'single',
+      arm: { base: 30, elbow: 40 },
+      camera: { yaw: 0, pitch: 0, distance: 4 },
+      globalAmbient: [0.05, 0.05, 0.05],
+      material: { ambient: [0.2, 0.35, 0.7], diffuse: [0.2, 0.35, 0.7], specular: [0.8, 0.8, 0.8], shininess: 64 },
+      lights: [{ enabled: true, type: 'directional', position: [1, 1, 1], ambient: [0.2, 0.2, 0.2], diffuse: [0.8, 0.8, 0.8], specular: [1, 1, 1] }],
+      terms: { ambient: true, diffuse: true, specular: true },
+      specularModel: 'phong',
+      shading: 'fragment',
+      view: { normalMatrix: 'correct', output: 'shaded', normals: false, axes: false, lights: false, split: 'none' },
+    },
+    'object-space-normals': {
+      mesh: { kind: 'torus', segments: 64 },
+      transform: { translate: [0, 0, 0], rotate: [-60, 0, 40], scale: [1, 1, 1], preRotate: [0, 0, 0] },
+      scene: 'single',
+      arm: { base: 30, elbow: 40 },
+      camera: { yaw: 0, pitch: 0, distance: 4 },
+      globalAmbient: [0.05, 0.05, 0.05],
+      material: { ambient: [0.2, 0.35, 0.7], diffuse: [0.2, 0.35, 0.7], specular: [0.8, 0.8, 0.8], shininess: 64 },
+      lights: [{ enabled: true, type: 'directional', position: [1, 1, 1], ambient: [0.2, 0.2, 0.2], diffuse: [0.8, 0.8, 0.8], specular: [1, 1, 1] }],
+      terms: { ambient: true, diffuse: true, specular: true },
+      specularModel: 'blinn',
+      shading: 'fragment',
+      view: { normalMatrix: 'object', output: 'shaded', normals: false, axes: false, lights: false, split: 'none' },
+    },
+  },
+};
 
-/** MIGRATIONS[k - 1]: format k → k + 1. None yet (one format). @type {Migration[]} */
-export const MIGRATIONS = [];
+/**
+ * MIGRATIONS[k - 1]: format k → k + 1. Format 2 only retuned presets: its states are format 1's.
+ * @type {Migration[]}
+ */
+export const MIGRATIONS = [(raw) => ({ raw, messages: [] })];
 
 /** The page's own table. @type {LinkTable} */
 export const LINKS = {

@@ -78,8 +78,8 @@ Object.assign(PRESETS, {
     patch: { terms: { ambient: false, diffuse: false } },
   },
   'phong-specular': {
-    caption: 'The Phong specular model, max(r̂·v̂, 0)^s with r̂ the reflection of l̂: for the same s its highlight is smaller than Blinn\'s (ĥ·n̂)^s.',
-    patch: { specularModel: 'phong' },
+    caption: 'Blinn\'s (ĥ·n̂)^s (left) beside the Phong model (right), max(r̂·v̂, 0)^s with r̂ the reflection of l̂: for the same s, Phong\'s highlight is smaller.',
+    patch: { specularModel: 'phong', view: { split: 'specular' } },
   },
   'normals-are-directions': {
     caption: 'A normal is a direction, not a point: transformed by M (orange) the normals lean with the stretch; transformed by N = (M⁻¹)ᵀ (cyan) they stay perpendicular to the surface.',
@@ -109,8 +109,16 @@ Object.assign(PRESETS, {
     patch: { transform: STRETCH, view: { normalMatrix: 'naive', output: 'normal-error' } },
   },
   'object-space-normals': {
-    caption: 'Normals left in object space: the torus turns but its lighting does not, because untransformed normals ignore every rotation.',
-    patch: { mesh: { kind: 'torus' }, transform: { rotate: [-60, 0, 40] }, view: { normalMatrix: 'object' } },
+    caption: 'Normals left in object space (right) beside N (left): as the torus turns, N keeps the highlight toward the light, while untransformed normals ignore every rotation, so on the right each point keeps its shade and the light turns with the torus as if painted on.',
+    patch: {
+      mesh: { kind: 'torus' },
+      transform: { rotate: [-60, 0, 40] },
+      camera: { distance: 3.2 },
+      // A light material, lit from the upper left: the highlight and the shading show how they move.
+      material: { ambient: [0.25, 0.22, 0.15], diffuse: [0.85, 0.7, 0.4], specular: white(1), shininess: 32 },
+      lights: [{ position: [-1, 2, 1.5] }],
+      view: { normalMatrix: 'object', split: 'object-space' },
+    },
     // The caption is about motion: the step turns the torus on its own (Play), unless the reader asked
     // for reduced motion.
     play: true,
@@ -120,7 +128,7 @@ Object.assign(PRESETS, {
     patch: { mesh: { kind: 'cube' }, transform: { preRotate: [0, 0, 40], scale: [1, 0.45, 0.7], rotate: [20, -30, -20] }, view: { normals: true } },
   },
   'eye-coordinates': {
-    caption: 'Lighting happens in eye coordinates: the camera has orbited 50°, the light stays put in the world (the dimmer axes are the world\'s, the brighter ones the torus\'s), and p_eye, n̂, l̂ and v̂ in the pixel inspector are eye-space vectors (the eye axes, lower left).',
+    caption: 'Lighting happens in eye coordinates: the camera has orbited 50°, the light stays put in the world (the world\'s axes are drawn beside the torus\'s own), and p_eye, n̂, l̂ and v̂ in the pixel inspector are eye-space vectors (the eye axes, lower left).',
     patch: { camera: { yaw: 50, pitch: 20 }, mesh: { kind: 'torus' }, transform: { rotate: [-30, 0, 20] }, view: { axes: true } },
   },
   'matrix-stack': {

@@ -30,6 +30,12 @@ export const SPLITS = {
     { label: 'lit', apply: (s) => { s.view.output = 'shaded'; } },
     { label: 'normal error θ', apply: (s) => { s.view.output = 'normal-error'; } },
   ],
+  // Normals that turn with the object against normals that do not: as it turns, the highlight stays
+  // toward the light on the left and rides with the surface on the right.
+  'object-space': [
+    { label: 'N = (M⁻¹)ᵀ', apply: (s) => { s.view.normalMatrix = 'correct'; } },
+    { label: 'object space (no N)', apply: (s) => { s.view.normalMatrix = 'object'; } },
+  ],
 };
 
 /** view.split's values: 'none' and the pairings. */

@@ -1,7 +1,7 @@
 // The URL hash holds the scene, so a link restores it exactly:
-//   #v=1&preset=<name>              a named preset, as it is today (the point of the lecture)
-//   #v=1&preset=<name>&state=<JSON> what differs from that preset as link format 1 defined it (what the
-//                                   page writes): the same scene for as long as the page reads format 1
+//   #v=2&preset=<name>              a named preset, as it is today (the point of the lecture)
+//   #v=2&preset=<name>&state=<JSON> what differs from that preset as link format 2 defined it (what the
+//                                   page writes): the same scene for as long as the page reads format 2
 //   #state=<JSON>                   a patch over the default preset (older, full links read the same)
 //   #step=<n>                       the guided tour's step n (src/scene/tour.js), read but never written:
 //                                   the page writes the step's preset name, which outlives a reordering

@@ -113,7 +113,7 @@ export const CONTROLS = [
   ...group('normals', [
     { id: 'normal-matrix', path: ['view', 'normalMatrix'], label: 'normals transformed by', options: [['correct', 'N = (M⁻¹)ᵀ (correct)'], ['naive', 'M (naive)'], ['object', 'nothing (object space)']] },
     { id: 'output', path: ['view', 'output'], label: 'picture', options: [['shaded', 'lit'], ['normal-error', 'normal error (degrees)']] },
-    { id: 'split', path: ['view', 'split'], label: 'split view', options: [['none', 'off: one picture'], ['normal-matrix', 'N | M (naive)'], ['shading', 'per fragment | per vertex'], ['specular', 'Blinn | Phong'], ['output', 'lit | normal error']] },
+    { id: 'split', path: ['view', 'split'], label: 'split view', options: [['none', 'off: one picture'], ['normal-matrix', 'N | M (naive)'], ['shading', 'per fragment | per vertex'], ['specular', 'Blinn | Phong'], ['output', 'lit | normal error'], ['object-space', 'N | object space']] },
     { id: 'show-normals', path: ['view', 'normals'], label: 'normal vectors:', row: 'normals' },
     { slot: 'normals-key', row: 'normals' },
     { id: 'show-axes', path: ['view', 'axes'], label: 'axes:', row: 'axes' },

@@ -164,7 +164,7 @@ test('the tour: next and previous by button, by the arrow keys and by PageUp/Pag
     await page.click('#tour-next'); // step 3, unchanged
     await page.waitForFunction(() => document.getElementById('step-counter').textContent === 'Step 3 of 21');
     await page.evaluate(() => window.dispatchEvent(new Event('pagehide')));
-    await page.waitForFunction((name) => location.hash === `#v=1&preset=${name}`, {}, STEPS[2].preset);
+    await page.waitForFunction((name) => location.hash === `#v=2&preset=${name}`, {}, STEPS[2].preset);
     await page.reload({ waitUntil: 'load' });
     await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.settled()));
     assert.equal(await step(), 3, 'a reload restores the step');

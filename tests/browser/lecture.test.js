@@ -421,3 +421,55 @@ test('a slider reached by Tab keeps its arrow keys and PageUp/PageDown', async (
     await p.close();
   }
 });
+
+test('step 6 shows Blinn beside Phong: two split labels, and its caption says which is which', async () => {
+  const { page: p, errors } = await openPage(session.browser, `${session.url}#step=5`);
+  try {
+    await p.click('#tour-next');
+    await p.waitForFunction(() => document.getElementById('step-counter').textContent.startsWith('Step 6 '));
+    await p.evaluate(() => window.demo.settled());
+    const labels = await p.$$eval('.split-label', (els) => els.filter((el) => el.checkVisibility()).map((el) => el.textContent));
+    assert.deepEqual(labels, ['Blinn (ĥ·n̂)^s', 'Phong (r̂·v̂)^s']);
+    assert.match(await p.$eval('#caption', (el) => el.textContent), /Blinn.*\(left\).*Phong.*\(right\)/);
+    assert.equal((await p.evaluate(() => window.demo.scene())).halves.length, 2);
+    assert.deepEqual(errors, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('presentation mode: an orbit and a zoom keep the caption and list the change, R resets; a view reset is no change', async () => {
+  const { PRESETS, presetState } = await import('../../src/scene/presets.js');
+  const { page: p, errors } = await openPage(session.browser, `${session.url}?present#step=8`);
+  try {
+    const name = 'normals-are-directions';
+    const view = await (await p.$('#view')).boundingBox();
+    const [x, y] = [view.x + view.width / 2, view.y + view.height / 2];
+    await p.mouse.move(x, y);
+    await p.mouse.down();
+    await p.mouse.move(x + 80, y, { steps: 4 });
+    await p.mouse.up();
+    await p.mouse.wheel({ deltaY: 200 });
+    await p.waitForFunction(() => /zoomed|moved/.test(document.getElementById('step-changes').textContent));
+    await p.evaluate(() => window.demo.settled());
+    assert.equal(await p.$eval('#caption', (el) => el.textContent), PRESETS[name].caption, 'the caption stays');
+    assert.equal(await p.$eval('#step-changes', (el) => el.textContent), 'Changed: camera moved.');
+    assert.equal(await p.$eval('#tour-reset', (el) => el.checkVisibility()), true, 'Reset this step, in presentation mode');
+    await p.keyboard.press('r');
+    await p.waitForFunction(() => !document.getElementById('step-counter').textContent.includes('(changed)'));
+    assert.deepEqual(await p.evaluate(() => window.demo.get()), presetState(name));
+    assert.equal(await p.$eval('#step-changes', (el) => el.checkVisibility()), false);
+    // An orbit, then a double-click: the camera is the step's again, and so is the step.
+    await p.mouse.move(x, y);
+    await p.mouse.down();
+    await p.mouse.move(x - 60, y, { steps: 4 });
+    await p.mouse.up();
+    await p.waitForFunction(() => document.getElementById('step-counter').textContent.includes('(changed)'));
+    await p.mouse.click(x, y, { count: 2 });
+    await p.waitForFunction(() => !document.getElementById('step-counter').textContent.includes('(changed)'));
+    assert.equal(await p.$eval('#caption', (el) => el.textContent), PRESETS[name].caption);
+    assert.deepEqual(errors, []);
+  } finally {
+    await p.close();
+  }
+});

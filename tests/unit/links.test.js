@@ -76,7 +76,8 @@ test('a retuned preset: links written before keep their scene; links written aft
   const edit = { camera: { yaw: 20 } };
 
   const before = validate(edit, presetState('mirrored')).state;
-  const oldLink = `#${encodeHash(before, 'mirrored')}`; // written by today's page
+  // Written by a format-1 page whose mirrored is today's.
+  const oldLink = `#${encodeHash(before, 'mirrored', pageVersion({ version: 1, migrations: [] }))}`;
   assert.match(oldLink, /^#v=1&preset=mirrored&state=/);
   const reopened = decodeHash(oldLink, next);
   assert.deepEqual(reopened.messages, []);
@@ -153,7 +154,13 @@ test('format 1 under format 3: the migrations run in order, each once', () => {
 });
 
 /** The page's real migrations, each with examples: a schema step without a test here goes red. */
-const MIGRATION_EXAMPLES = {};
+const MIGRATION_EXAMPLES = {
+  // Format 2 retuned presets only: a format-1 patch is a format-2 patch.
+  1: [
+    { before: { material: { shininess: 9 }, view: { split: 'specular' } }, after: { material: { shininess: 9 }, view: { split: 'specular' } } },
+    { before: {}, after: {} },
+  ],
+};
 
 test('every real schema step has its migration and its examples', () => {
   assert.equal(MIGRATIONS.length, LINK_VERSION - 1, 'one migration per step between link formats');
@@ -168,7 +175,7 @@ test('every real schema step has its migration and its examples', () => {
 
 test('a link from a newer page, or with a v that is no version, gets a message and the closest scene', () => {
   const newer = decodeHash(`#v=999&preset=mirrored&${new URLSearchParams({ state: JSON.stringify({ material: { shininess: 9 }, glow: 1 }) })}`);
-  assert.match(newer.messages[0], /this link was made with a newer version of the page \(link format 999; this page reads up to 1\)/);
+  assert.match(newer.messages[0], /this link was made with a newer version of the page \(link format 999; this page reads up to 2\)/);
   assert.match(newer.messages.join('\n'), /unknown field 'glow' ignored/);
   assert.equal(newer.state.material.shininess, 9, 'what this page knows of it');
   assert.equal(newer.state.mesh.kind, 'letter-f');
@@ -198,5 +205,17 @@ test('every link the page writes names its format, and reads back exactly', () =
     const hash = encodeHash(state, base);
     assert.ok(hash.startsWith(`v=${LINK_VERSION}&preset=${base}`), hash.slice(0, 40));
     assert.deepEqual(decodeHash(`#${hash}`).state, JSON.parse(JSON.stringify(state))); // JSON has no −0
+  }
+});
+
+test('format 2 retuned phong-specular and object-space-normals: their format-1 links keep the single picture', () => {
+  for (const name of ['phong-specular', 'object-space-normals']) {
+    const old = decodeHash(`#v=1&preset=${name}&state={"camera":{"yaw":20}}`);
+    assert.deepEqual(old.messages, [], name);
+    assert.equal(old.state.view.split, 'none', `${name}: a format-1 link opens the scene it was written for`);
+    assert.equal(decodeHash(`#preset=${name}&state={"camera":{"yaw":20}}`).state.view.split, 'none', `${name}, unversioned`);
+    const today = decodeHash(`#v=2&preset=${name}&state={"camera":{"yaw":20}}`);
+    assert.notEqual(today.state.view.split, 'none', `${name}: a format-2 link is today's split view`);
+    assert.notEqual(decodeHash(`#preset=${name}`).state.view.split, 'none', `${name} by its name: the step today`);
   }
 });

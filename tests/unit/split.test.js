@@ -15,6 +15,7 @@ const PAIRINGS = {
   shading: [{ shading: 'fragment' }, { shading: 'vertex' }, 'per fragment', 'per vertex (Gouraud)'],
   specular: [{ specularModel: 'blinn' }, { specularModel: 'phong' }, 'Blinn (ĥ·n̂)^s', 'Phong (r̂·v̂)^s'],
   output: [{ view: { output: 'shaded' } }, { view: { output: 'normal-error' } }, 'lit', 'normal error θ'],
+  'object-space': [{ view: { normalMatrix: 'correct' } }, { view: { normalMatrix: 'object' } }, 'N = (M⁻¹)ᵀ', 'object space (no N)'],
 };
 // A stretched sphere lit with the naive M, per vertex, Phong, in the error view: each pairing changes one of these.
 const BASE = { transform: { scale: [1.5, 0.6, 1] }, view: { normalMatrix: 'naive', output: 'normal-error' }, shading: 'vertex', specularModel: 'phong' };
@@ -24,13 +25,15 @@ const state = (patch) => {
   return s;
 };
 
-test('the split view is off by default: no halves, and every preset but two keeps one picture', () => {
+test('the split view is off by default: no halves, and every preset but four keeps one picture', () => {
   assert.equal(validate({}).state.view.split, 'none');
   assert.equal(buildScene(validate({}).state, [512, 512]).halves, null);
   const split = Object.keys(PRESETS).filter((name) => presetState(name).view.split !== 'none');
-  assert.deepEqual(split.sort(), ['naive-normals', 'per-vertex']);
+  assert.deepEqual(split.sort(), ['naive-normals', 'object-space-normals', 'per-vertex', 'phong-specular']);
   assert.equal(presetState('naive-normals').view.split, 'normal-matrix');
   assert.equal(presetState('per-vertex').view.split, 'shading');
+  assert.equal(presetState('phong-specular').view.split, 'specular', 'Blinn beside Phong');
+  assert.equal(presetState('object-space-normals').view.split, 'object-space', 'N beside object-space normals');
 });
 
 for (const [split, [left, right, leftLabel, rightLabel]] of Object.entries(PAIRINGS)) {
@@ -88,13 +91,13 @@ test('the reference renderer draws a split scene as its two halves side by side'
 });
 
 test('view.split takes its pairings, keeps the old value for anything else, and round-trips through the link', () => {
-  assert.deepEqual(SPLIT_KINDS, ['none', 'normal-matrix', 'shading', 'specular', 'output']);
+  assert.deepEqual(SPLIT_KINDS, ['none', 'normal-matrix', 'shading', 'specular', 'output', 'object-space']);
   const { state: bad, messages } = validate({ view: { split: 'halves' } });
   assert.equal(bad.view.split, 'none');
-  assert.match(messages[0], /state\.view\.split: expected one of none, normal-matrix, shading, specular, output/);
+  assert.match(messages[0], /state\.view\.split: expected one of none, normal-matrix, shading, specular, output, object-space/);
   for (const split of SPLIT_KINDS) {
     const s = validate({ view: { split } }).state;
     assert.deepEqual(decodeHash(`#${encodeHash(s, 'lecture')}`).state, s, split);
   }
-  assert.equal(encodeHash(presetState('naive-normals'), 'naive-normals'), 'v=1&preset=naive-normals');
+  assert.equal(encodeHash(presetState('naive-normals'), 'naive-normals'), 'v=2&preset=naive-normals');
 });

@@ -76,9 +76,9 @@ test('the encoded hash of the lecture preset is short enough to share', () => {
 });
 
 test('a link holds only what differs from its preset: an unchanged preset is just #preset=<name>', () => {
-  for (const name of Object.keys(PRESETS)) assert.equal(encodeHash(presetState(name), name), `v=1&preset=${name}`);
+  for (const name of Object.keys(PRESETS)) assert.equal(encodeHash(presetState(name), name), `v=2&preset=${name}`);
   const state = validate({ material: { shininess: 10 } }).state;
-  assert.equal(encodeHash(state), 'v=1&preset=lecture&state={%22material%22:{%22shininess%22:10}}');
+  assert.equal(encodeHash(state), 'v=2&preset=lecture&state={%22material%22:{%22shininess%22:10}}');
   const decoded = decodeHash(`#${encodeHash(state)}`);
   assert.deepEqual(decoded.state, state);
   assert.equal(decoded.base, 'lecture');
