@@ -109,7 +109,7 @@ Object.assign(PRESETS, {
     patch: { transform: STRETCH, view: { normalMatrix: 'naive', output: 'normal-error' } },
   },
   'object-space-normals': {
-    caption: 'Normals left in object space (right) beside N (left): as the torus turns, N keeps the highlight toward the light, while untransformed normals ignore every rotation, so on the right each point keeps its shade and the light turns with the torus as if painted on.',
+    caption: 'Normals left in object space (right) beside N (left): as the torus turns, N keeps the highlight toward the light, while untransformed normals ignore every rotation, so on the right each point keeps its shade and the shading turns with the torus as if painted on.',
     patch: {
       mesh: { kind: 'torus' },
       transform: { rotate: [-60, 0, 40] },
