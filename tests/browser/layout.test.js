@@ -164,7 +164,7 @@ test('the tour: next and previous by button, by the arrow keys and by PageUp/Pag
     await page.click('#tour-next'); // step 3, unchanged
     await page.waitForFunction(() => document.getElementById('step-counter').textContent === 'Step 3 of 21');
     await page.evaluate(() => window.dispatchEvent(new Event('pagehide')));
-    await page.waitForFunction((name) => location.hash === `#v=1&preset=${name}`, {}, STEPS[2].preset);
+    await page.waitForFunction((name) => location.hash === `#v=2&preset=${name}`, {}, STEPS[2].preset);
     await page.reload({ waitUntil: 'load' });
     await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.settled()));
     assert.equal(await step(), 3, 'a reload restores the step');
@@ -182,7 +182,8 @@ test('a changed step says so and Reset brings the step back', async () => {
   try {
     await page.evaluate(() => window.demo.set({ material: { shininess: 8 } }));
     await page.waitForFunction(() => /\(changed\)/.test(document.getElementById('step-counter').textContent));
-    assert.match(await page.$eval('#caption', (el) => el.textContent), /You changed this step/);
+    assert.equal(await page.$eval('#caption', (el) => el.textContent), PRESETS.mirrored.caption, 'the caption stays');
+    assert.equal(await page.$eval('#step-changes', (el) => el.textContent), 'Changed: shininess 64 → 8.');
     await page.click('#tour-reset');
     await page.waitForFunction(() => !/\(changed\)/.test(document.getElementById('step-counter').textContent));
     assert.equal((await page.evaluate(() => window.demo.get())).material.shininess, 64);

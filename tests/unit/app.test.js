@@ -6,9 +6,11 @@ import { CONTEXT_LOST, HISTORY_LIMIT, NO_WEBGL2, PLAY_MAX_STEP, PLAY_SPEED, URL_
 import { presetState } from '../../src/scene/presets.js';
 import { ShaderError } from '../../src/gl/program.js';
 import { decodeHash } from '../../src/scene/url.js';
+import { stepStatus } from '../../src/ui/step-status.js';
+import { PRESETS } from '../../src/scene/presets.js';
 
 function fakePage({ hash = '', graphics = true, draw = () => {}, autoplay = true } = {}) {
-  const log = { calls: [], hashes: [], messages: [], fatal: null, drawn: [], created: [], playing: [] };
+  const log = { calls: [], hashes: [], messages: [], fatal: null, drawn: [], created: [], playing: [], tours: [] };
   const clock = { ms: 0 };
   const record = (name) => ({ [name === 'controls' ? 'sync' : 'update']: (...args) => log.calls.push([name, ...args]) });
   let lost = false;
@@ -22,7 +24,7 @@ function fakePage({ hash = '', graphics = true, draw = () => {}, autoplay = true
       matrices: record('matrices'),
       stack: record('stack'),
       inspector: record('inspector'),
-      tour: { update: (state, preset, base) => log.calls.push(['tour', preset, base]) },
+      tour: { update: (state, preset, base) => { log.calls.push(['tour', preset, base]); log.tours.push(stepStatus(state, preset, base)); } },
       legend: (visible) => log.calls.push(['legend', visible]),
       splitLabels: (labels) => log.calls.push(['splitLabels', labels]),
       openStack: () => log.calls.push(['openStack']),
@@ -120,14 +122,14 @@ test('the URL is written after the input, once for a burst, short, and at once w
   page.flush();
   assert.deepEqual(page.log.hashes, [], 'no URL write in the input or its frame');
   assert.deepEqual(page.tick(), [URL_INTERVAL]);
-  assert.deepEqual(page.log.hashes, ['#v=1&preset=lecture&state={%22material%22:{%22shininess%22:59}}']);
+  assert.deepEqual(page.log.hashes, ['#v=2&preset=lecture&state={%22material%22:{%22shininess%22:59}}']);
   assert.deepEqual(page.tick(), [], 'nothing more to write');
   page.app.loadPreset('mirrored');
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#v=1&preset=mirrored');
+  assert.equal(page.log.hashes.at(-1), '#v=2&preset=mirrored');
   page.app.edit(['material', 'shininess'], 3);
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#v=1&preset=mirrored&state={%22material%22:{%22shininess%22:3}}');
+  assert.equal(page.log.hashes.at(-1), '#v=2&preset=mirrored&state={%22material%22:{%22shininess%22:3}}');
   assert.equal(decodeHash(page.log.hashes.at(-1)).state.material.shininess, 3);
   page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', null, 'mirrored'], 'a changed step');
@@ -198,7 +200,7 @@ test('a link opened just after a URL write of the older edit is loaded, and the 
   page.app.openHash('#preset=mirrored');
   assert.equal(page.app.state.mesh.kind, 'letter-f');
   page.tick();
-  assert.deepEqual(page.log.hashes, ['#v=1&preset=lecture&state={%22material%22:{%22shininess%22:5}}', '#v=1&preset=mirrored']);
+  assert.deepEqual(page.log.hashes, ['#v=2&preset=lecture&state={%22material%22:{%22shininess%22:5}}', '#v=2&preset=mirrored']);
 });
 
 test('undo and redo step through every kind of change, back to the exact states, and the URL follows', () => {
@@ -224,7 +226,7 @@ test('undo and redo step through every kind of change, back to the exact states,
   assert.equal(page.app.undo(), false, 'nothing left to undo');
   page.flush();
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#v=1&preset=lecture', 'the URL follows an undo');
+  assert.equal(page.log.hashes.at(-1), '#v=2&preset=lecture', 'the URL follows an undo');
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'controls').at(-1)[3], { undo: 0, redo: 5 }, 'the controls are told the counts');
   for (let i = 1; i < states.length; i++) {
     assert.equal(page.app.redo(), true);
@@ -233,7 +235,7 @@ test('undo and redo step through every kind of change, back to the exact states,
   assert.equal(page.app.redo(), false);
   page.app.undo();
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#v=1&preset=mirrored&state={%22lights%22:[{},{%22type%22:%22point%22}]}', 'undoing a link');
+  assert.equal(page.log.hashes.at(-1), '#v=2&preset=mirrored&state={%22lights%22:[{},{%22type%22:%22point%22}]}', 'undoing a link');
   assert.equal(page.app.state.lights.length, 2);
   page.app.edit(['material', 'shininess'], 20);
   assert.deepEqual(page.app.history, { undo: 5, redo: 0 }, 'a new change drops the redo steps');
@@ -398,4 +400,77 @@ test('another step stops play, a step that plays starts it, and with reduced mot
   assert.deepEqual(frames(still, 3), [1, 1, 1]);
   still.app.play();
   assert.equal(still.app.playing, false, 'play() toggles');
+});
+
+test('a step that plays writes its own link before it turns and nothing while it turns, however it was reached', async () => {
+  for (const reach of ['by the tour', 'directly']) {
+    const page = fakePage({ hash: reach === 'directly' ? '#preset=object-space-normals' : '#preset=eye-coordinates' });
+    page.flush();
+    await page.app.ready;
+    if (reach === 'by the tour') page.app.loadPreset('object-space-normals');
+    const written = page.log.hashes.length;
+    for (let i = 0; i < 5; i++) {
+      frames(page, 10);
+      page.tick(); // the URL timers set so far run between the frames
+    }
+    assert.ok(page.app.state.transform.rotate[1] !== ROTATE[1], 'it turned');
+    const expected = reach === 'directly' ? [] : ['#v=2&preset=object-space-normals'];
+    assert.deepEqual(page.log.hashes, expected, `${reach}: the step's link, never a turned state`);
+    assert.equal(page.log.hashes.length, written, `${reach}: no write while it turns`);
+    page.app.play(false);
+    page.tick();
+    assert.equal(decodeHash(page.log.hashes.at(-1)).state.transform.rotate[1], page.app.state.transform.rotate[1], `${reach}: Pause writes the angle`);
+  }
+});
+
+test('an orbit, a zoom or a slider keeps the step\'s caption and says how; a view reset makes the step unchanged again', () => {
+  const name = 'normals-are-directions';
+  const page = fakePage({ hash: `#preset=${name}` });
+  page.flush();
+  const shown = () => page.log.tours.at(-1);
+  const camera = presetState(name).camera;
+  for (const [patch, changes] of [
+    [{ camera: { yaw: camera.yaw + 40 } }, ['camera moved']],
+    [{ camera: { yaw: camera.yaw, distance: camera.distance + 2 } }, ['camera zoomed']],
+    [{ camera: { distance: camera.distance }, material: { shininess: 12 } }, ['shininess 64 → 12']],
+  ]) {
+    page.app.update(patch, 'canvas');
+    page.flush();
+    assert.equal(shown().caption, PRESETS[name].caption, 'the caption stays');
+    assert.equal(shown().changed, true);
+    assert.deepEqual(shown().changes, changes);
+  }
+  page.app.update({ material: { shininess: 64 } });
+  page.app.update({ camera: { yaw: camera.yaw + 10 } }, 'canvas');
+  page.flush();
+  assert.equal(shown().changed, true);
+  page.app.update({ camera }); // what a double-click on the picture does
+  page.flush();
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'the step is named again');
+  assert.equal(shown().changed, false);
+  page.app.flushUrl();
+  assert.equal(page.log.hashes.at(-1), `#v=2&preset=${name}`, 'and its link is the step\'s');
+});
+
+test('a caption\'s action is not a change of the step: the caption stays, and the link says what is shown', () => {
+  const name = 'uniform-scale';
+  const page = fakePage({ hash: `#preset=${name}` });
+  page.flush();
+  const [action] = page.log.tours.at(-1).actions;
+  assert.equal(action.label, 'Show the normal error');
+  page.app.update(action.patch);
+  page.flush();
+  const status = page.log.tours.at(-1);
+  assert.equal(page.app.state.view.output, 'normal-error');
+  assert.equal(status.changed, false);
+  assert.equal(status.caption, PRESETS[name].caption);
+  assert.equal(status.actions[0].label, 'Show the lit picture');
+  page.app.flushUrl();
+  assert.equal(decodeHash(page.log.hashes.at(-1)).state.view.output, 'normal-error', 'the link holds the error view');
+  page.app.update(status.actions[0].patch);
+  page.flush();
+  assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'back at the preset');
+  const linked = fakePage({ hash: '#v=2&preset=uniform-scale&state={"view":{"output":"normal-error"}}' });
+  linked.flush();
+  assert.deepEqual(linked.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'its link opens the step, unchanged');
 });
