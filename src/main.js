@@ -268,7 +268,10 @@ const app = createApp({
     playing: (on) => { play.playing(on); tour.playing(on); },
     fatal: (title, details) => showFatal(byId('fatal'), title, details),
   },
-  createGraphics: gl ? (stats) => new FrameRenderer(gl, { phong: PHONG_SHADERS, lines: LINE_SHADERS }, stats) : null,
+  createGraphics: gl ? (stats) => new FrameRenderer(gl, { phong: PHONG_SHADERS, lines: LINE_SHADERS }, stats, {
+    // ?size=N draws N buffer pixels in N CSS pixels, whatever the screen.
+    pixelRatio: () => (fixedSize ? 1 : window.devicePixelRatio || 1),
+  }) : null,
   viewport: () => [canvas.width, canvas.height],
   // While Practice is open the address bar holds the exercise's link, not the scene's.
   // While Practice is open the address bar holds the exercise's link: the scene's goes to Explore's link.

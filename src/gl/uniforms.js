@@ -49,6 +49,7 @@ function uploader(gl, type) {
     case gl.FLOAT: return (l, v) => gl.uniform1f(l, v);
     case gl.INT:
     case gl.BOOL: return (l, v) => gl.uniform1i(l, v);
+    case gl.FLOAT_VEC2: return (l, v) => gl.uniform2fv(l, v);
     case gl.FLOAT_VEC3: return (l, v) => gl.uniform3fv(l, v);
     case gl.FLOAT_VEC4: return (l, v) => gl.uniform4fv(l, v);
     case gl.FLOAT_MAT3: return (l, v) => gl.uniformMatrix3fv(l, false, v);

@@ -25,12 +25,15 @@ export class FrameRenderer {
    * @param {WebGL2RenderingContext} gl
    * @param {FrameShaders} shaders
    * @param {RendererStats} [stats] counters to continue (after a context restore)
+   * @param {{pixelRatio?: () => number}} [options] pixelRatio: drawing-buffer pixels per CSS pixel
    */
-  constructor(gl, shaders, stats) {
+  constructor(gl, shaders, stats, { pixelRatio = () => 1 } = {}) {
     this.gl = gl;
     this.state = new GLState(gl);
     this.renderer = new Renderer(gl, shaders.phong, { state: this.state, stats });
     this.lines = new LineRenderer(gl, shaders.lines, { state: this.state });
+    /** The canvas' drawing-buffer pixels per CSS pixel now: the overlays' widths are CSS pixels. */
+    this.pixelRatio = pixelRatio;
     /** The GPU snaps vertex positions to 2^-subpixelBits of a pixel; the reference renderer does too. */
     this.subpixelBits = gl.getParameter(gl.SUBPIXEL_BITS);
     this.pixel = new Uint8Array(4);
@@ -69,13 +72,14 @@ export class FrameRenderer {
    * @param {InspectorOverlay|null} [inspector] a selected pixel's arrows, drawn last
    */
   draw(scene, inspector = null) {
+    this.lines.setPixelRatio(this.pixelRatio());
     if (scene.halves) for (const half of scene.halves) this.drawView(half.scene, true);
     else this.drawView(scene);
     this.probe = null;
     if (inspector) {
       const [x, y] = inspector.probe;
       this.probe = { x, y, rgba: this.readPixel(x, y) };
-      this.arrows ??= new InspectorArrows(this.gl, this.state);
+      this.arrows ??= new InspectorArrows(this.lines);
       this.arrows.draw(this.lines, scene, inspector.arrows);
     }
     this.lines.endFrame();

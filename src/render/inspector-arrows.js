@@ -1,12 +1,12 @@
 // The pixel inspector's vectors drawn on the canvas: n̂, v̂ and each light's l̂ and ĥ (or r̂) as short
 // arrows from the inspected surface point, in eye space (the float64 equation's own vectors), through
-// the line overlays' AXES program with an identity model-view. Drawn last and over everything, so an
+// the line overlays' AXES program with an identity model-view, as wide as the other overlays. Drawn last and over everything, so an
 // arrow that points into the surface (a light behind it) still shows. One buffer, sized for the most
 // lights, rewritten only when the arrows change.
 import { mat4 } from 'gl-matrix';
 import { MAX_LIGHTS } from '../core/limits.js';
-import { createVertexArray, deleteVertexArray } from '../gl/vertex-array.js';
-import { LINE_ATTRIBUTES } from './lines.js';
+import { deleteVertexArray } from '../gl/vertex-array.js';
+import { SEGMENT_LAYOUT } from './lines.js';
 
 /**
  * @typedef {object} Arrow
@@ -21,10 +21,8 @@ export const ARROW_LENGTH = 0.6;
 const HEAD_LENGTH = 0.25;
 const HEAD_WIDTH = 0.1;
 
-const { a_position, a_normal, a_end, a_color } = LINE_ATTRIBUTES;
-/** @type {[number, number][]} as the axes: base, direction, end, colour */
-const LAYOUT = [[a_position, 3], [a_normal, 3], [a_end, 1], [a_color, 3]];
-const FLOATS_PER_SEGMENT = 20;
+/** As the axes: base xyz, tip − base xyz, colour rgb. */
+const FLOATS_PER_SEGMENT = 9;
 const MAX_ARROWS = 2 + 2 * MAX_LIGHTS;
 const IDENTITY = mat4.create();
 
@@ -33,18 +31,15 @@ const IDENTITY = mat4.create();
  * @param {Float32Array} out FLOATS_PER_SEGMENT floats per segment
  * @param {Arrow[]} arrows
  * @param {number} [length] eye-space length
- * @returns {number} the vertices written
+ * @returns {number} the segments written
  */
 export function arrowVertices(out, arrows, length = ARROW_LENGTH) {
   let k = 0;
   const segment = (p, q, color) => {
-    for (const end of [0, 1]) {
-      out.set(p, k);
-      out[k + 3] = q[0] - p[0]; out[k + 4] = q[1] - p[1]; out[k + 5] = q[2] - p[2];
-      out[k + 6] = end;
-      out.set(color, k + 7);
-      k += 10;
-    }
+    out.set(p, k);
+    out[k + 3] = q[0] - p[0]; out[k + 4] = q[1] - p[1]; out[k + 5] = q[2] - p[2];
+    out.set(color, k + 6);
+    k += FLOATS_PER_SEGMENT;
   };
   for (const { origin: o, direction: d, color } of arrows) {
     if (d[0] === 0 && d[1] === 0 && d[2] === 0) continue;
@@ -59,21 +54,18 @@ export function arrowVertices(out, arrows, length = ARROW_LENGTH) {
       segment(tip, [0, 1, 2].map((c) => tip[c] - HEAD_LENGTH * length * d[c] + side * HEAD_WIDTH * length * w[c] / wl), color);
     }
   }
-  return k / 10;
+  return k / FLOATS_PER_SEGMENT;
 }
 
 const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 
 export class InspectorArrows {
-  /**
-   * @param {WebGL2RenderingContext} gl
-   * @param {import('../gl/gl-state.js').GLState} state
-   */
-  constructor(gl, state) {
-    this.gl = gl;
-    this.state = state;
+  /** @param {import('./lines.js').LineRenderer} lines the overlay pass, whose corner strip and program draw them */
+  constructor(lines) {
+    this.gl = lines.gl;
+    this.state = lines.state;
     this.data = new Float32Array(MAX_ARROWS * 3 * FLOATS_PER_SEGMENT);
-    this.lines = createVertexArray(gl, state, [{ data: this.data, layout: LAYOUT }]);
+    this.lines = lines.segmentArray(this.data, SEGMENT_LAYOUT, this.gl.DYNAMIC_DRAW);
     /** @type {Arrow[]|null} the arrows in the buffer */
     this.shown = null;
     this.count = 0;
@@ -91,7 +83,7 @@ export class InspectorArrows {
       this.shown = arrows;
       this.count = arrowVertices(this.data, arrows.slice(0, MAX_ARROWS));
       gl.bindBuffer(gl.ARRAY_BUFFER, this.lines.buffers[0]);
-      gl.bufferSubData(gl.ARRAY_BUFFER, 0, this.data, 0, this.count * 10);
+      gl.bufferSubData(gl.ARRAY_BUFFER, 0, this.data, 0, this.count * FLOATS_PER_SEGMENT);
     }
     if (!this.count) return;
     lines.begin(scene);

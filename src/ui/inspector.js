@@ -9,7 +9,7 @@
 // a plot of the specular factor against the angle (src/ui/specular-plot.js).
 import { h, patchChildren } from './dom.js';
 import { specularPlot } from './specular-plot.js';
-import { ARROW_COLORS, ARROW_COLORS_ON_LIGHT, isLight } from '../core/colors.js';
+import { ARROW_COLORS, ARROW_COLORS_ON_LIGHT, isLight, lightColor } from '../core/colors.js';
 import { halfAt } from '../scene/split.js';
 import { to8bit } from '../reference/rasterizer.js';
 import { PixelLocator } from '../reference/locator.js';
@@ -87,7 +87,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
     const half = inHalf ? { side: inHalf.half.side, label: inHalf.half.label, pixel: [inHalf.x, y] } : null;
     const hit = (half ? halfLocators[half.side] : locator).locate(view, half ? half.pixel[0] : x, y, { subpixelBits: subpixelBits() });
     const explained = hit && view.view.output !== 'normal-error' ? explainShading(hit.positionEye, hit.normalEye, view) : null;
-    looked = { scene: at, x, y, hit, explained, arrows: explained && !half && arrowsOf(explained, arrowColors(at)), view, half };
+    looked = { scene: at, x, y, hit, explained, arrows: explained && !half && arrowsOf(explained, at), view, half };
     return looked;
   }
 
@@ -148,7 +148,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
       [`I_s${on('specular')}`, vec(e.terms.specular)],
       ['I = clamp(sum of the terms that are on)', `${vec(e.color)} → ${rgb8(e.color.map(to8bit))}`],
     ]));
-    lines.push(arrowKey(a, arrowColors(scene)), specularPlot(scene.material.shininess, e.lights.map((l) => l.specularDot), scene.specularModel ?? 'blinn'));
+    lines.push(arrowKey(a, scene), specularPlot(scene.material.shininess, e.lights.map((l) => l.specularDot), scene.specularModel ?? 'blinn'));
     if (scene.shading === 'vertex') {
       lines.push(h('p', { class: 'note' }, `Per-vertex shading: the GPU interpolated the colour from the vertices, ${rgb8(hit.rgba8)} by the reference; the equation at this pixel itself gives ${rgb8(e.color.map(to8bit))}.`));
     }
@@ -196,18 +196,25 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw 
 /** The arrows' colours on a scene's background: darker ones on the light theme's. */
 const arrowColors = (scene) => (isLight(scene.background) ? ARROW_COLORS_ON_LIGHT : ARROW_COLORS);
 
-/** The arrows for explained vectors: n̂ and v̂, then each light's l̂ and ĥ (or r̂), from p_eye. */
-function arrowsOf({ p, n, v, lights }, colors) {
-  const arrow = (direction, key) => ({ origin: p, direction, color: colors[key] });
-  return [arrow(n, 'n'), arrow(v, 'v'), ...lights.flatMap((l) => [arrow(l.l, 'l'), arrow(l.specularVector, 'h')])];
+/** Each light's l̂ colour: its own (its handle's), as the scene's lights are packed. */
+const lightArrowColors = (scene) => scene.lights.map((light) => lightColor(light.diffuse, scene.background));
+
+/** The arrows for explained vectors: n̂ and v̂, then each light's l̂ (in the light's colour) and ĥ (or r̂), from p_eye. */
+function arrowsOf({ p, n, v, lights }, scene) {
+  const colors = arrowColors(scene);
+  const own = lightArrowColors(scene);
+  const arrow = (direction, color) => ({ origin: p, direction, color });
+  return [arrow(n, colors.n), arrow(v, colors.v),
+    ...lights.flatMap((l, i) => [arrow(l.l, own[i] ?? colors.l), arrow(l.specularVector, colors.h)])];
 }
 
 /** The arrows' colours, for the key under the table. */
-function arrowKey(a, colors) {
+function arrowKey(a, scene) {
+  const colors = arrowColors(scene);
   const css = (c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
-  const entries = [['n', 'n̂'], ['v', 'v̂'], ['l', 'l̂_i'], ['h', `${a}_i`]];
-  return h('p', { class: 'arrow-key' }, 'Arrows on the picture: ', ...entries.flatMap(([key, name]) => [
-    h('span', { class: 'swatch', style: `background: ${css(colors[key])}`, 'aria-hidden': 'true' }), `${name} `]));
+  const entries = [[colors.n, 'n̂'], [colors.v, 'v̂'], ...lightArrowColors(scene).map((c, i) => [c, `l̂_${i + 1}`]), [colors.h, `${a}_i`]];
+  return h('p', { class: 'arrow-key' }, 'Arrows on the picture: ', ...entries.flatMap(([color, name]) => [
+    h('span', { class: 'swatch', style: `background: ${css(color)}`, 'aria-hidden': 'true' }), `${name} `]));
 }
 
 function table(rows) {

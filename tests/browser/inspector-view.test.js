@@ -3,7 +3,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { openPage, readCanvasPixels, startSession } from './harness.js';
-import { ARROW_COLORS } from '../../src/core/colors.js';
+import { ARROW_COLORS, lightColor } from '../../src/core/colors.js';
 
 const SIZE = 512;
 const PIXEL = [317, 194]; // on the sphere, up and right of the centre, where the arrows lean outward
@@ -21,13 +21,18 @@ async function clickPixel([x, y]) {
   await page.evaluate(() => window.demo.settled());
 }
 
-/** Pixels of each arrow colour (exactly, in 8 bits): in the whole canvas, and within `radius` of `center`. */
+/**
+ * Pixels of each arrow colour (exactly, in 8 bits): in the whole canvas, and within `radius` of `center`.
+ * l is the first light's l̂, in that light's colour; l2 the second's, if there is one.
+ */
 async function arrowPixels(center = [0, 0], radius = 0) {
   const png = await readCanvasPixels(page);
-  const zero = () => Object.fromEntries(Object.keys(ARROW_COLORS).map((k) => [k, 0]));
+  const { lights, background } = await page.evaluate(() => window.demo.scene());
+  const colors = { ...ARROW_COLORS, ...Object.fromEntries(lights.map((l, i) => [i ? `l${i + 1}` : 'l', lightColor(l.diffuse, background)])) };
+  const zero = () => Object.fromEntries(Object.keys(colors).map((k) => [k, 0]));
   const all = zero();
   const near = zero();
-  const targets = Object.entries(ARROW_COLORS).map(([k, c]) => [k, c.map((x) => Math.round(x * 255))]);
+  const targets = Object.entries(colors).map(([k, c]) => [k, c.map((x) => Math.round(x * 255))]);
   for (let y = 0; y < SIZE; y++) {
     for (let x = 0; x < SIZE; x++) {
       const i = 4 * (y * SIZE + x);
@@ -42,6 +47,8 @@ async function arrowPixels(center = [0, 0], radius = 0) {
 }
 
 test('no arrows without a selected pixel; with one, v̂, l̂ and ĥ are drawn from it in their colours', async () => {
+  // A warm light: a white one's l̂ is white, the colour of the highlight.
+  await page.evaluate(() => window.demo.set({ lights: [{ diffuse: [1, 0.6, 0.4] }] }));
   const { all: none } = await arrowPixels();
   assert.deepEqual({ v: none.v, l: none.l, h: none.h }, { v: 0, l: 0, h: 0 }, 'no arrow colours before a pixel is selected');
   await clickPixel(PIXEL);
@@ -95,3 +102,25 @@ for (const s of [1, 64, 2048]) {
     assert.ok(Math.abs(cy - (top + (1 - factor(degrees)) * height)) < 0.05, 'the point on the curve');
   });
 }
+
+test('with two lights each l̂ arrow is drawn in its own light\'s colour, and the key under the table shows both', async () => {
+  // A warm and a cool directional light, both up and in front, so both arrows leave the surface.
+  await page.evaluate(() => window.demo.set({
+    lights: [{ type: 'directional', position: [1, 1, 2], diffuse: [0.9, 0.45, 0.2] }, { enabled: true, type: 'directional', position: [-1, 1, 2], diffuse: [0.2, 0.45, 0.9] }],
+  }));
+  await clickPixel(PIXEL);
+  const { near, all } = await arrowPixels(PIXEL, 100);
+  for (const key of ['l', 'l2']) {
+    assert.ok(near[key] >= 5, `${key}: ${near[key]} pixels of its light's colour near the selected pixel`);
+    assert.equal(all[key], near[key], `${key}: every pixel of its colour is near the selected pixel`);
+  }
+  const key = await page.$eval('#inspector .arrow-key', (p) => ({
+    text: p.textContent, swatches: Array.from(p.querySelectorAll('.swatch'), (s) => getComputedStyle(s).backgroundColor),
+  }));
+  assert.match(key.text, /l̂_1 .*l̂_2 /);
+  const { lights, background } = await page.evaluate(() => window.demo.scene());
+  for (const light of lights) {
+    const [r, g, b] = lightColor(light.diffuse, background).map((x) => Math.round(x * 255));
+    assert.ok(key.swatches.includes(`rgb(${r}, ${g}, ${b})`), `a swatch of rgb(${r}, ${g}, ${b}) in ${key.swatches}`);
+  }
+});
