@@ -15,6 +15,7 @@ import { createInspector } from './ui/inspector.js';
 import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.js';
 import { createPresentation } from './ui/presentation.js';
 import { createSplitLabels } from './ui/split-labels.js';
+import { createOverlayKey } from './ui/overlay-key.js';
 import { createTour } from './ui/tour.js';
 import { createPlayButtons } from './ui/play-button.js';
 import { createMeshFile } from './ui/mesh-file.js';
@@ -251,6 +252,7 @@ const requestFrame = (callback) => {
   firstRequest = false;
 };
 
+const overlayKey = createOverlayKey(/** @type {HTMLElement} */ (canvas.parentElement));
 const app = createApp({
   afterFrame,
   requestFrame,
@@ -282,7 +284,12 @@ const app = createApp({
   hash: sceneHash,
   startMessages,
   notices,
-  overlay: (scene) => inspector.overlay(scene),
+  // Each frame's key on the picture and axis letters follow what that frame draws, arrows included.
+  overlay: (scene) => {
+    const drawn = inspector.overlay(scene);
+    overlayKey.update(scene, drawn?.arrows);
+    return drawn;
+  },
   // The canvas' background follows the page's theme unless the scene fixes it (data-theme: src/ui/theme.js).
   theme: () => currentTheme(),
   // A step that plays by default stays still for a reader who asked for reduced motion (Play still works).

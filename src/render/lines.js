@@ -11,7 +11,7 @@
 // GLState shared with the main renderer, so nothing is saved, read back or restored here.
 // The lights' handles (src/scene/light-handles.js) are eye-space segments in the axes' layout, drawn
 // over everything in each light's colour (lightColor); their buffer is rebuilt only when they move.
-import { mat3, mat4 } from 'gl-matrix';
+import { mat3 } from 'gl-matrix';
 import { ProgramCache } from '../gl/program.js';
 import { GLState } from '../gl/gl-state.js';
 import { ATTRIBUTES } from '../gl/mesh-buffers.js';
@@ -19,6 +19,7 @@ import { deleteVertexArray } from '../gl/vertex-array.js';
 import { createMesh } from '../scene/meshes.js';
 import { MeshCache } from './mesh-cache.js';
 import { handleSegments } from '../scene/light-handles.js';
+import { DEFAULT_AXIS_LENGTH, eyeGizmo } from '../scene/axes.js';
 import { AXIS_TINTS, AXIS_TINTS_ON_LIGHT, LINE_COLORS, LINE_COLORS_ON_LIGHT, isLight, lightColor } from '../core/colors.js';
 
 /** Attribute locations of shaders/lines.vert: position and normal as for the meshes, then the line's own. */
@@ -49,8 +50,6 @@ export function overlayLineWidth([width, height], pixelRatio) {
 
 /** Normal length in eye space: 0.15 × the meshes' size (the sphere has radius 1). */
 export const DEFAULT_NORMAL_LENGTH = 0.15;
-/** Axis length in the axes' own space (object or world units). */
-export const DEFAULT_AXIS_LENGTH = 1.5;
 
 const { a_position, a_normal, a_corner, a_color } = LINE_ATTRIBUTES;
 /** @type {[number, number][]} Per-segment float layouts, [location, components]: normal lines, and segments with their colour. */
@@ -313,25 +312,4 @@ function axisVertices() {
     data.push(0, 0, 0, ...direction, ...color);
   });
   return new Float32Array(data);
-}
-
-/**
- * The eye-space gizmo: a translation to a point a fixed number of pixels from the lower-left corner,
- * 1 unit in front of the eye, so its axes are screen-aligned. Assumes a symmetric perspective
- * projection (mat4.perspective), where x_ndc = P[0]·x / depth and y_ndc = P[5]·y / depth.
- * @param {mat4} out the gizmo's model-view matrix
- * @param {ArrayLike<number>} projection
- * @param {[number, number]} viewport in pixels
- * @returns {number} the axis length in eye units that gives 8% of the smaller side (16 to 40 pixels)
- */
-export function eyeGizmo(out, projection, [width, height]) {
-  const lengthPixels = Math.min(40, Math.max(16, 0.08 * Math.min(width, height)));
-  const marginPixels = 1.75 * lengthPixels;
-  const depth = 1;
-  mat4.fromTranslation(out, [
-    (-1 + (2 * marginPixels) / width) * depth / projection[0],
-    (-1 + (2 * marginPixels) / height) * depth / projection[5],
-    -depth,
-  ]);
-  return ((2 * lengthPixels) / height) * depth / projection[5];
 }

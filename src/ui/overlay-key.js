@@ -1,0 +1,53 @@
+// The key on the picture: which colour is which line (src/scene/overlay-key.js says what a frame
+// draws), in the picture's lower-right corner, and each axis' letter at its tip, moved every frame so
+// it follows an orbit. Real text in the canvas' positioned box, placed in fractions of the picture, so
+// it is crisp at any size, follows any resize and is read by screen readers like the page's other text.
+import { h, setHidden } from './dom.js';
+import { axisLabels, keyEntries } from '../scene/overlay-key.js';
+import './overlay-key.css';
+
+const css = (c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
+
+/**
+ * @param {HTMLElement} box the canvas' positioned box
+ * @returns {{update: (scene: import('../scene/scene.js').Scene, arrows?: import('../render/inspector-arrows.js').Arrow[]|null) => void}}
+ *   update: called with each frame's scene and the inspector's arrows drawn in it
+ */
+export function createOverlayKey(box) {
+  const key = h('div', { class: 'overlay-key', id: 'overlay-key', role: 'group', 'aria-label': 'Key to the lines on the picture' });
+  const list = h('ul', {});
+  key.append(list);
+  const letters = h('div', { class: 'axis-labels', 'aria-label': 'the axes\' letters', role: 'group' });
+  key.hidden = letters.hidden = true;
+  box.insertBefore(letters, box.querySelector('.fatal'));
+  box.insertBefore(key, box.querySelector('.fatal'));
+  let shownKey = '';
+  /** @type {HTMLElement[]} */
+  const pool = [];
+  return {
+    update(scene, arrows = null) {
+      const entries = keyEntries(scene, arrows);
+      const signature = JSON.stringify(entries);
+      if (signature !== shownKey) {
+        shownKey = signature;
+        list.replaceChildren(...entries.map(({ id, swatches, text, dashed }) => h('li', { 'data-key': id },
+          ...swatches.map(({ color }) => h('span', {
+            class: dashed ? 'key-line dashed' : 'key-line', style: `--line: ${css(color)}`, 'aria-hidden': 'true',
+          })), ` ${text}`)));
+        setHidden(key, entries.length === 0);
+      }
+      const labels = axisLabels(scene);
+      while (pool.length < labels.length) pool.push(letters.appendChild(h('span', { class: 'axis-label' })));
+      labels.forEach(({ text, set, left, top, color }, i) => {
+        const el = pool[i];
+        if (el.textContent !== text) el.textContent = text;
+        el.dataset.set = set;
+        const style = `left: ${(left * 100).toFixed(2)}%; top: ${(top * 100).toFixed(2)}%; color: ${css(color)}`;
+        if (el.getAttribute('style') !== style) el.setAttribute('style', style);
+        el.hidden = false;
+      });
+      for (let i = labels.length; i < pool.length; i++) pool[i].hidden = true;
+      setHidden(letters, labels.length === 0);
+    },
+  };
+}
