@@ -34,7 +34,7 @@ const views = (scene) => (scene.halves ? scene.halves.map((half) => half.scene) 
  * The key's entries for a frame: exactly the overlays it draws (frame-renderer.js drawView and the
  * inspector's arrows), in the colours it draws them in on the scene's background.
  * @param {import('./scene.js').Scene} scene
- * @param {import('../render/inspector-arrows.js').Arrow[]|null} [arrows] the inspector's, if drawn
+ * @param {{origin: number[], direction: number[]}[]|null} [arrows] the inspector's, if drawn
  * @param {'blinn'|'phong'} [specularModel] names ĥ or r̂
  * @returns {KeyEntry[]}
  */

@@ -10,7 +10,7 @@ const css = (c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
 
 /**
  * @param {HTMLElement} box the canvas' positioned box
- * @returns {{update: (scene: import('../scene/scene.js').Scene, arrows?: import('../render/inspector-arrows.js').Arrow[]|null) => void}}
+ * @returns {{update: (scene: import('../scene/scene.js').Scene, arrows?: {origin: number[], direction: number[]}[]|null) => void}}
  *   update: called with each frame's scene and the inspector's arrows drawn in it
  */
 export function createOverlayKey(box) {

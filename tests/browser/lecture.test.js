@@ -287,18 +287,18 @@ test('the normals and axes toggles draw the overlays on the page, and switching 
   await loadPreset('non-uniform-scale');
   const plain = await readCanvasPixels(page());
   await page().click('#show-normals');
-  await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
+  await page().evaluate(() => window.demo.settled());
   const withNormals = await readCanvasPixels(page());
   assert.equal(count(plain, LINE_COLORS.correct) + count(plain, LINE_COLORS.naive), 0);
   assert.ok(count(withNormals, LINE_COLORS.correct) > 100 && count(withNormals, LINE_COLORS.naive) > 100, 'both sets of normals show');
   await page().click('#show-normals');
   await page().click('#show-axes');
-  await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
+  await page().evaluate(() => window.demo.settled());
   const withAxes = await readCanvasPixels(page());
   assert.equal(count(withAxes, LINE_COLORS.correct), 0, 'the normals are gone');
   assert.ok(count(withAxes, LINE_COLORS.axes[0]) > 20, 'a red x axis shows');
   await page().click('#show-axes');
-  await page().evaluate(() => new Promise((r) => { requestAnimationFrame(() => requestAnimationFrame(r)); }));
+  await page().evaluate(() => window.demo.settled());
   assert.equal(differingPixels(plain, await readCanvasPixels(page())), 0, 'all overlays off: the plain picture again');
 });
 
