@@ -24,7 +24,7 @@ export const LINE_COLORS_ON_LIGHT = Object.freeze({
   naive: [0.78, 0.26, 0], // M·n: dark orange
 });
 /** The axes' tints on light: darker, and the world's still dimmer than the object's. */
-export const AXIS_TINTS_ON_LIGHT = Object.freeze({ object: [0.5, 0.5, 0.5], world: [0.3, 0.3, 0.3], eye: [0.5, 0.5, 0.5] });
+export const AXIS_TINTS_ON_LIGHT = Object.freeze({ object: [0.5, 0.5, 0.5], world: [0.38, 0.38, 0.38], eye: [0.5, 0.5, 0.5] });
 
 /**
  * Whether a background is light (the overlays take their darker colours on it).

@@ -10,11 +10,13 @@ import { DEFAULT_AXIS_LENGTH, eyeGizmo } from './axes.js';
 import { eyeToPixel } from './light-handles.js';
 
 /**
- * One line of the key: a name, what it is, and its colours (one swatch each), dashed for the world's axes.
+ * One line of the key: its colours (one swatch each, followed by its name where `named`), then what
+ * they are; dashed for the world's axes.
  * @typedef {object} KeyEntry
  * @property {string} id normals-correct, normals-naive, axes-object, axes-world, axes-eye, light-<i>, arrows
  * @property {{name: string, color: number[]}[]} swatches RGB in [0, 1]
  * @property {string} text after the swatches
+ * @property {boolean} [named] each swatch is followed by its name (x, y, z; n̂, v̂, …)
  * @property {boolean} [dashed]
  *
  * One axis letter: x, y, z for the object's axes, X, Y, Z for the world's, and the eye gizmo's.
@@ -51,9 +53,9 @@ export function keyEntries(scene, arrows = null, specularModel = scene.specularM
   }
   if (shown('axes')) {
     const axes = (names, t) => LINE_COLORS.axes.map((c, i) => ({ name: names[i], color: tint(c, t) }));
-    entries.push({ id: 'axes-object', swatches: axes('xyz', tints.object), text: 'x y z: the object\'s axes' });
-    entries.push({ id: 'axes-world', swatches: axes('XYZ', tints.world), text: 'X Y Z: the world\'s axes (dashed)', dashed: true });
-    entries.push({ id: 'axes-eye', swatches: axes('xyz', tints.eye), text: 'eye axes (lower left)' });
+    entries.push({ id: 'axes-object', swatches: axes('xyz', tints.object), named: true, text: 'the object\'s axes' });
+    entries.push({ id: 'axes-world', swatches: axes('XYZ', tints.world), named: true, dashed: true, text: 'the world\'s axes (dashed)' });
+    entries.push({ id: 'axes-eye', swatches: axes('xyz', tints.eye), named: true, text: 'eye axes (lower left)' });
   }
   const handles = views(scene).find((view) => view.view.lights && view.lights.length > 0);
   if (handles) {
@@ -69,12 +71,16 @@ export function keyEntries(scene, arrows = null, specularModel = scene.specularM
     entries.push({
       id: 'arrows',
       swatches: [{ name: 'n̂', color: colors.n }, { name: 'v̂', color: colors.v },
-        ...scene.lights.map((l, i) => ({ name: `l̂${i + 1}`, color: lightColor(l.diffuse, scene.background) })), { name: a, color: colors.h }],
-      text: `arrows: n̂, v̂, each light's l̂ (its colour), ${a}`,
+        ...scene.lights.map((l, i) => ({ name: `l̂${subscript(i + 1)}`, color: lightColor(l.diffuse, scene.background) })),
+        { name: a, color: colors.h }],
+      named: true,
+      text: 'the pixel\'s vectors',
     });
   }
   return entries;
 }
+
+const subscript = (n) => String(n).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)]);
 
 const gizmo = new Float32Array(16);
 const [EDGE_MIN, EDGE_MAX] = [0.02, 0.98];

@@ -105,7 +105,7 @@ Object.assign(PRESETS, {
     patch: { mesh: { kind: 'cube' }, transform: { preRotate: [0, 0, 40], scale: [1, 0.45, 0.7], rotate: [20, -30, -20] }, view: { normals: true } },
   },
   'eye-coordinates': {
-    caption: 'Lighting happens in eye coordinates: the camera has orbited 50°, the light stays put in the world (the dashed X, Y, Z axes are the world\'s, the solid x, y, z the torus\'), and p_eye, n̂, l̂ and v̂ in the pixel inspector are eye-space vectors (the eye axes, lower left).',
+    caption: 'Lighting happens in eye coordinates: the camera has orbited 50°, the light stays put in the world (the dashed X, Y, Z axes are the world\'s, the solid x, y, z the torus\'s), and p_eye, n̂, l̂ and v̂ in the pixel inspector are eye-space vectors (the eye axes, lower left).',
     patch: { camera: { yaw: 50, pitch: 20 }, mesh: { kind: 'torus' }, transform: { rotate: [-30, 0, 20] }, view: { axes: true } },
   },
   'matrix-stack': {

@@ -30,10 +30,10 @@ export function createOverlayKey(box) {
       const signature = JSON.stringify(entries);
       if (signature !== shownKey) {
         shownKey = signature;
-        list.replaceChildren(...entries.map(({ id, swatches, text, dashed }) => h('li', { 'data-key': id },
-          ...swatches.map(({ color }) => h('span', {
+        list.replaceChildren(...entries.map(({ id, swatches, text, named, dashed }) => h('li', { 'data-key': id },
+          ...swatches.flatMap(({ name, color }) => [h('span', {
             class: dashed ? 'key-line dashed' : 'key-line', style: `--line: ${css(color)}`, 'aria-hidden': 'true',
-          })), ` ${text}`)));
+          }), named ? `${name} ` : '']), `${named ? '' : ' '}${text}`)));
         setHidden(key, entries.length === 0);
       }
       const labels = axisLabels(scene);

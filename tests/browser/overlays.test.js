@@ -127,8 +127,8 @@ test('the key on the picture names exactly the overlays the frame draws, in thei
       await set({ view: { normals: false, axes: true } });
       const axes = await shownKey(page);
       assert.deepEqual(axes.map((e) => e.id), ['axes-object', 'axes-world', 'axes-eye']);
-      assert.match(axes[0].text, /x y z: the object's/);
-      assert.match(axes[1].text, /X Y Z: the world's axes \(dashed\)/);
+      assert.match(axes[0].text, /^x y z the object's axes$/);
+      assert.match(axes[1].text, /^X Y Z the world's axes \(dashed\)$/);
       const [warm, cool] = [[0.9, 0.45, 0.2], [0.2, 0.45, 0.9]];
       await set({ view: { axes: false, lights: true }, lights: [{ diffuse: warm }, { enabled: true, diffuse: cool }] });
       const lights = await shownKey(page);
@@ -152,7 +152,7 @@ test('a selected pixel\'s arrows join the key while they are drawn', async () =>
     await page.evaluate(() => window.demo.settled());
     const key = await shownKey(page);
     assert.deepEqual(key.map((e) => e.id), ['arrows']);
-    assert.match(key[0].text, /n̂, v̂, each light's l̂/);
+    assert.match(key[0].text, /^n̂ v̂ l̂₁ ĥ the pixel's vectors$/);
   } finally {
     await page.close();
   }
