@@ -285,6 +285,10 @@ test('the normals and axes toggles draw the overlays on the page, and switching 
     return n;
   };
   await loadPreset('non-uniform-scale');
+  // Let go of a pixel an earlier test inspected: its n̂ arrow is drawn in N·n's colour.
+  await page().focus('#view');
+  await page().keyboard.press('Escape');
+  await page().evaluate(() => window.demo.settled());
   const plain = await readCanvasPixels(page());
   await page().click('#show-normals');
   await page().evaluate(() => window.demo.settled());
