@@ -6,6 +6,8 @@ import { h, setHidden } from './dom.js';
 import { axisLabels, keyEntries } from '../scene/overlay-key.js';
 import './overlay-key.css';
 
+/** CSS px: the narrowest picture the key is shown on. */
+const MIN_KEY_PICTURE = 280;
 const css = (c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
 
 /**
@@ -21,6 +23,9 @@ export function createOverlayKey(box) {
   key.hidden = letters.hidden = true;
   box.insertBefore(letters, box.querySelector('.fatal'));
   box.insertBefore(key, box.querySelector('.fatal'));
+  // On a picture too small to spare its corner (an embed, ?size=160) the key would cover it: it hides
+  // there (the controls' legends still say the colours), and the letters stay.
+  new ResizeObserver(([entry]) => key.classList.toggle('too-small', entry.contentRect.width < MIN_KEY_PICTURE)).observe(box);
   let shownKey = '';
   /** @type {HTMLElement[]} */
   const pool = [];
