@@ -17,6 +17,7 @@ import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.j
 import { createPresentation } from './ui/presentation.js';
 import { createSplitLabels } from './ui/split-labels.js';
 import { createStepPanel } from './ui/step-panel.js';
+import { createOverlayKey } from './ui/overlay-key.js';
 import { createTour } from './ui/tour.js';
 import { createPlayButtons } from './ui/play-button.js';
 import { createMeshFile } from './ui/mesh-file.js';
@@ -263,6 +264,7 @@ const stepPanel = createStepPanel(document.documentElement, {
   inspector: /** @type {HTMLDetailsElement} */ (byId('inspector-panel')),
 });
 
+const overlayKey = createOverlayKey(/** @type {HTMLElement} */ (canvas.parentElement));
 const app = createApp({
   afterFrame,
   requestFrame,
@@ -283,7 +285,10 @@ const app = createApp({
     playing: (on) => { play.playing(on); tour.playing(on); },
     fatal: (title, details) => showFatal(byId('fatal'), title, details),
   },
-  createGraphics: gl ? (stats) => new FrameRenderer(gl, { phong: PHONG_SHADERS, lines: LINE_SHADERS }, stats) : null,
+  createGraphics: gl ? (stats) => new FrameRenderer(gl, { phong: PHONG_SHADERS, lines: LINE_SHADERS }, stats, {
+    // ?size=N draws N buffer pixels in N CSS pixels, whatever the screen.
+    pixelRatio: () => (fixedSize ? 1 : window.devicePixelRatio || 1),
+  }) : null,
   viewport: () => [canvas.width, canvas.height],
   // While Practice is open the address bar holds the exercise's link, not the scene's.
   // While Practice is open the address bar holds the exercise's link: the scene's goes to Explore's link.
@@ -294,7 +299,12 @@ const app = createApp({
   hash: sceneHash,
   startMessages,
   notices,
-  overlay: (scene) => inspector.overlay(scene),
+  // Each frame's key on the picture and axis letters follow what that frame draws, arrows included.
+  overlay: (scene) => {
+    const drawn = inspector.overlay(scene);
+    overlayKey.update(scene, drawn?.arrows);
+    return drawn;
+  },
   // The canvas' background follows the page's theme unless the scene fixes it (data-theme: src/ui/theme.js).
   theme: () => currentTheme(),
   // A step that plays by default stays still for a reader who asked for reduced motion (Play still works).
