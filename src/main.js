@@ -256,13 +256,13 @@ const requestFrame = (callback) => {
   firstRequest = false;
 };
 
-// The panel that carries the step's point: shown beside the picture when presenting, opened and
-// scrolled into view in its column otherwise, once the panels show the step's scene.
+// The panel that carries the step's point: shown beside the picture when presenting, opened under the
+// tour's box otherwise, with the caption kept in sight once the panels show the step's scene.
 const stepPanel = createStepPanel(document.documentElement, {
   matrices: /** @type {HTMLDetailsElement} */ (byId('matrices-panel')),
   stack: /** @type {HTMLDetailsElement} */ (byId('stack-panel')),
   inspector: /** @type {HTMLDetailsElement} */ (byId('inspector-panel')),
-});
+}, { tour: byId('tour'), after: messageBox });
 
 const overlayKey = createOverlayKey(/** @type {HTMLElement} */ (canvas.parentElement));
 const app = createApp({

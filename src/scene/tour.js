@@ -6,7 +6,7 @@
  * One step: the preset it loads, a short title, the values that matter for it (state paths that
  * presentation mode shows in large type beside the picture), and the panel that carries the step's
  * point when its caption points at one (presentation mode shows it beside the picture; the normal
- * layout opens it and scrolls it into view).
+ * layout opens it under the tour's box).
  * @typedef {'matrices'|'stack'|'inspector'} StepPanel
  * @typedef {{preset: string, title: string, values: string[], panel?: StepPanel}} TourStep
  * @typedef {{title: string, steps: TourStep[]}} TourSection
