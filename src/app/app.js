@@ -299,8 +299,8 @@ export function createApp(options) {
   function change(patch, source, group = null, words = {}) {
     const result = validate(patch, state, words);
     // A control's own words need no door's name; a message that names a state path keeps it.
-    const named = source && words.name ? result.messages.map((m) => (m.startsWith('state') ? `${source}: ${m}` : m)) : null;
-    const messages = [...(words.messages ?? []), ...(named ?? (source ? from(source, result.messages) : result.messages))];
+    const worded = source && words.name ? result.messages.map((m) => (m.startsWith('state') ? `${source}: ${m}` : m)) : null;
+    const messages = [...(words.messages ?? []), ...(worded ?? (source ? from(source, result.messages) : result.messages))];
     return apply(result.state, null, messages, group).then(() => ({ messages: result.messages }));
   }
 

@@ -46,12 +46,12 @@ export function createOverlayKey(box) {
       labels.forEach(({ text, set, left, top, color }, i) => {
         const el = pool[i];
         if (el.textContent !== text) el.textContent = text;
-        el.dataset.set = set;
+        if (el.dataset.set !== set) el.dataset.set = set;
         const style = `left: ${(left * 100).toFixed(2)}%; top: ${(top * 100).toFixed(2)}%; color: ${css(color)}`;
         if (el.getAttribute('style') !== style) el.setAttribute('style', style);
-        el.hidden = false;
+        if (el.hidden) el.hidden = false;
       });
-      for (let i = labels.length; i < pool.length; i++) pool[i].hidden = true;
+      for (let i = labels.length; i < pool.length; i++) if (!pool[i].hidden) pool[i].hidden = true;
       setHidden(letters, labels.length === 0);
     },
   };
