@@ -267,7 +267,7 @@ test('the URL is written off the input path: not in the input\'s frame, once for
   });
   assert.equal(burst, 1, 'one URL write for 50 inputs');
 
-  const context = session.browser.defaultBrowserContext();
+  const context = session.browser;
   await context.overridePermissions(session.url.replace(/\/$/, ''), ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
   await page.bringToFront();
   const copied = await page.evaluate(async () => {

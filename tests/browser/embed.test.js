@@ -460,7 +460,7 @@ test('postMessage: a 1 MB payload is refused above the limit; malformed requests
 });
 
 test('the Embed button copies an iframe snippet of the current scene (after a URL flush) that opens it in embed mode', async () => {
-  const context = session.browser.defaultBrowserContext();
+  const context = session.browser;
   await context.overridePermissions(session.url.replace(/\/$/, ''), ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
   const { page, errors } = await openPage(session.browser, `${session.url}?size=256#preset=two-lights`);
   try {

@@ -12,8 +12,9 @@ import { describeResult, measureState, openTarget } from './oracle.js';
 let session;
 let target;
 before(async () => {
-  session = await startSession();
-  target = await openTarget(session.browser, session.url, 256);
+  // The probe imports the shader source and the renderer's modules into the page: the sources, not the build.
+  session = await startSession({ source: 'the probe imports src/ modules and shaders/lighting.glsl into the page' });
+  target = await openTarget(session.browser, session.sourceUrl, 256);
   await installProbe(target.page);
 });
 after(async () => { await session?.close(); });

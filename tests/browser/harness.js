@@ -1,19 +1,27 @@
-// Shared set-up for the browser tests: finds a Chromium, starts the page on a Vite dev server at a
-// free loopback port, and compares canvas screenshots with the committed reference images.
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+// Shared set-up for the browser tests. One test run (tests/run.js, `npm test`) builds the site once, serves
+// dist/ once from a plain file server (the artefact students get), starts one pinned Chromium, and hands
+// them to every test file through PHONG_TEST_RUN; each file gets a browser context of its own on that
+// browser, so files run side by side without sharing storage or permissions. A file run on its own
+// (`node --test tests/browser/x.test.js`) starts all of that for itself. It also compares canvas
+// screenshots with the committed reference images.
+import { createWriteStream, existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { createServer as createHttpServer } from 'node:http';
-import { createServer as createNetServer } from 'node:net';
+import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import puppeteer from 'puppeteer';
-import { createServer } from 'vite';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
+import { canRunPinned, pinnedBrowser, recordedBrowser, BROWSER_FILE } from './pinned-browser.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const REFERENCE_DIR = path.join(ROOT, 'tests/reference');
 export const OUTPUT_DIR = path.join(ROOT, 'test-output');
 export const UPDATE = process.env.UPDATE_REFERENCES === '1';
+const FIXTURES = path.join(ROOT, 'tests/browser/fixtures');
+
+/** The sub-path the built site is also served under, as a course site would (relative URLs must hold). */
+export const SUB_PATH = '/course/phong/';
 
 /** pixelmatch's per-pixel colour threshold, and the share of pixels allowed to differ. */
 export const THRESHOLD = 0.01;
@@ -31,69 +39,71 @@ export const LAUNCH_ARGS = [
   '--no-sandbox', // the test machines run as root, where Chromium's sandbox cannot start
 ];
 
-const SYSTEM_BROWSERS = [
-  '/usr/bin/chromium',
-  '/usr/bin/chromium-browser',
-  '/usr/bin/google-chrome',
-  '/usr/bin/google-chrome-stable',
-  '/Applications/Google Chrome.app/Contents/MacOS/Google Chrome',
-  '/Applications/Chromium.app/Contents/MacOS/Chromium',
-];
-
 /**
- * PUPPETEER_EXECUTABLE_PATH if set, else a browser that puppeteer installed, else a system
- * Chromium or Chrome. Throws one message that says how to get one.
- * @returns {string}
+ * The browser the tests use: PUPPETEER_EXECUTABLE_PATH if set (a local Chrome where the pinned binary
+ * cannot run: macOS, Windows, Linux on ARM), else the pinned Chromium from npm (tests/browser/pinned-browser.js).
+ * @returns {Promise<{executablePath: string, env: Record<string, string>, pinned: boolean}>}
  */
-export function findBrowser() {
+export async function findBrowser() {
   const fromEnv = process.env.PUPPETEER_EXECUTABLE_PATH;
   if (fromEnv) {
     if (!existsSync(fromEnv)) throw new Error(`PUPPETEER_EXECUTABLE_PATH is ${fromEnv}, which does not exist`);
-    return fromEnv;
+    return { executablePath: fromEnv, env: {}, pinned: false };
   }
-  let installed = null;
-  try {
-    installed = puppeteer.executablePath();
-  } catch {
-    // no browser in puppeteer's cache
-  }
-  const found = [installed, ...SYSTEM_BROWSERS].find((p) => p && existsSync(p));
-  if (found) return found;
-  throw new Error('No Chromium or Chrome found for the browser tests. On Debian or Ubuntu: ' +
-    '`sudo apt-get install -y chromium`; elsewhere `npx puppeteer browsers install chrome`; ' +
-    'or set PUPPETEER_EXECUTABLE_PATH to a Chrome or Chromium binary.');
+  if (canRunPinned()) return { ...(await pinnedBrowser()), pinned: true };
+  throw new Error(`The pinned Chromium (@sparticuz/chromium) runs on Linux x86-64 only; this is ${process.platform} ${process.arch}. ` +
+    'Set PUPPETEER_EXECUTABLE_PATH to a local Chrome or Chromium (docs/testing.md says what may differ).');
 }
-
-export async function freePort() {
-  return new Promise((resolve, reject) => {
-    const server = createNetServer();
-    server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      server.close(() => resolve(port));
-    });
-  });
-}
-
-/** A headless Chromium with deterministic software WebGL. */
-export function launchBrowser() {
-  return puppeteer.launch({ executablePath: findBrowser(), headless: true, args: LAUNCH_ARGS });
-}
-
-const CONTENT_TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
 
 /**
- * A plain file server on a free loopback port for a built folder, as a course site that serves plain
- * files would: `prefix` + a path inside `dir` (the prefix itself is index.html); anything else is 404.
- * @param {string} dir
- * @param {string} [prefix] the sub-path the site is served under, with both slashes
+ * A headless Chromium with deterministic software WebGL.
+ * @param {{log?: string}} [options] `log`: a file that receives everything the browser writes to stderr
+ */
+export async function launchBrowser({ log } = {}) {
+  const { executablePath, env, pinned } = await findBrowser();
+  // The pinned binary is Chromium's headless shell, which takes the old headless switch.
+  const browser = await puppeteer.launch({ executablePath, headless: pinned ? 'shell' : true, args: LAUNCH_ARGS, env: { ...process.env, ...env } });
+  if (log) {
+    mkdirSync(path.dirname(log), { recursive: true });
+    browser.process()?.stderr?.pipe(createWriteStream(log));
+  }
+  return browser;
+}
+
+/**
+ * Says how this browser differs from the one the reference images were made with, or null when it is the same.
+ * @param {string} version what `browser.version()` gave
+ * @returns {string|null}
+ */
+export function browserMismatch(version) {
+  const recorded = recordedBrowser();
+  if (version === recorded) return null;
+  return `The reference images were made with ${recorded} (${path.relative(ROOT, BROWSER_FILE)}), but this run uses ${version}. ` +
+    'Another version\'s SwiftShader may round some pixels differently, so picture tests may fail for that reason alone. ' +
+    'Use the pinned browser (`npm ci`, and leave PUPPETEER_EXECUTABLE_PATH unset, on Linux x86-64); ' +
+    'or set ANY_BROWSER=1 to run anyway; or, to move the references to this browser on purpose, `npm run test:update` ' +
+    '(it rewrites the images and that file: look at every image it changes).';
+}
+
+const CONTENT_TYPES = {
+  '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.json': 'application/json',
+  '.png': 'image/png', '.svg': 'image/svg+xml', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf',
+};
+
+/**
+ * A plain file server on a free loopback port, as a course site that serves plain files would. Each mount is
+ * a URL prefix (with both slashes) and a folder; the prefix itself is the folder's index.html, the longest
+ * prefix wins, and anything else is 404.
+ * @param {Record<string, string>} mounts prefix → folder
  * @returns {Promise<{origin: string, close: () => Promise<void>}>}
  */
-export async function serveFolder(dir, prefix = '/') {
+export async function serveFolders(mounts) {
+  const prefixes = Object.keys(mounts).sort((a, b) => b.length - a.length);
   const server = createHttpServer((request, response) => {
-    const { pathname } = new URL(request.url, 'http://localhost');
-    const relative = pathname.startsWith(prefix) ? pathname.slice(prefix.length) || 'index.html' : null;
-    const file = relative && path.resolve(dir, relative);
+    const { pathname } = new URL(request.url ?? '/', 'http://localhost');
+    const prefix = prefixes.find((p) => pathname.startsWith(p));
+    const dir = prefix && path.resolve(mounts[prefix]);
+    const file = dir && path.resolve(dir, decodeURIComponent(pathname.slice(prefix.length)) || 'index.html');
     if (!file || !file.startsWith(dir)) return response.writeHead(404).end();
     try {
       response.writeHead(200, { 'content-type': CONTENT_TYPES[path.extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
@@ -101,33 +111,112 @@ export async function serveFolder(dir, prefix = '/') {
       response.writeHead(404).end();
     }
   });
-  await new Promise((resolve) => { server.listen(0, '127.0.0.1', resolve); });
+  await new Promise((resolve) => { server.listen(0, '127.0.0.1', () => resolve(undefined)); });
   return {
     origin: `http://127.0.0.1:${/** @type {import('node:net').AddressInfo} */ (server.address()).port}`,
-    close: () => new Promise((resolve) => { server.close(() => resolve()); }),
+    close: () => new Promise((resolve) => { server.closeAllConnections(); server.close(() => resolve()); }),
   };
 }
 
 /**
- * Starts a Vite dev server and a headless Chromium.
- * @returns {Promise<{url: string, browser: import('puppeteer').Browser, close: () => Promise<void>}>}
+ * One built folder under one prefix (see serveFolders).
+ * @param {string} dir
+ * @param {string} [prefix]
  */
-export async function startSession() {
-  const port = await freePort();
+export const serveFolder = (dir, prefix = '/') => serveFolders({ [prefix]: dir });
+
+/**
+ * `npm run build` into `dist`: the multi-file site, then the single file beside it.
+ * @param {string} dist
+ */
+export async function buildSite(dist) {
+  const { build } = await import('vite');
+  await build({ root: ROOT, logLevel: 'error', build: { outDir: dist, emptyOutDir: true } });
+  await build({ root: ROOT, configFile: path.join(ROOT, 'vite.single.config.js'), logLevel: 'error', build: { outDir: dist, emptyOutDir: false } });
+}
+
+/** A Vite dev server on a free loopback port, serving the sources as they are. */
+async function startDevServer() {
+  const { createServer } = await import('vite');
   const server = await createServer({
     root: ROOT,
     configFile: path.join(ROOT, 'vite.config.js'),
     logLevel: 'error',
-    server: { host: '127.0.0.1', port, strictPort: true, hmr: false },
+    server: { host: '127.0.0.1', port: 0, hmr: false },
   });
   await server.listen();
-  const browser = await launchBrowser();
+  const address = /** @type {import('node:net').AddressInfo} */ (server.httpServer?.address());
+  return { url: `http://127.0.0.1:${address.port}/`, close: () => server.close() };
+}
+
+/**
+ * What one test run shares: the built site in `dist` served at / and at SUB_PATH (and the test fixtures at
+ * /tests/browser/fixtures/), a Vite dev server of the sources when `source` is set, and one browser.
+ * @param {{dist?: string, source?: boolean, log?: string}} [options] `dist`: build into this folder (default: a new
+ *   temporary one, removed at close); `log`: the browser's stderr goes to this file
+ */
+export async function startRun({ dist, source = false, log } = {}) {
+  const own = !dist;
+  const out = dist ?? mkdtempSync(path.join(tmpdir(), 'phong-dist-'));
+  await buildSite(out);
+  const site = await serveFolders({ '/': out, [SUB_PATH]: out, '/tests/browser/fixtures/': FIXTURES });
+  const dev = source ? await startDevServer() : null;
+  const browser = await launchBrowser({ log });
   return {
-    url: `http://127.0.0.1:${port}/`,
     browser,
+    description: { ws: browser.wsEndpoint(), origin: site.origin, sourceUrl: dev?.url ?? null, dist: out },
     async close() {
       await browser.close();
-      await server.close();
+      await dev?.close();
+      await site.close();
+      if (own) rmSync(out, { recursive: true, force: true });
+    },
+  };
+}
+
+/**
+ * @typedef {object} Session what a test file works with
+ * @property {string} url the built page (dist/index.html), at the server's root
+ * @property {string} origin the file server's origin (dist/ at /, and at SUB_PATH)
+ * @property {string} dist the built folder
+ * @property {string|null} sourceUrl the dev server's page, when the file asked for `source`
+ * @property {import('puppeteer').BrowserContext} browser this file's own browser context
+ * @property {() => Promise<import('puppeteer').BrowserContext>} newContext another context, for a fresh profile
+ * @property {() => Promise<void>} close
+ */
+
+/**
+ * The test file's session: a browser context of its own on the run's browser, with the run's built page.
+ * A file that needs the sources as they are (to import a module into the page, or to intercept a shader file,
+ * which the build inlines) passes `source` with its reason, and gets `sourceUrl` from a Vite dev server.
+ * @param {{source?: string}} [options]
+ * @returns {Promise<Session>}
+ */
+export async function startSession({ source } = {}) {
+  const shared = process.env.PHONG_TEST_RUN;
+  const run = shared ? null : await startRun({ source: Boolean(source) });
+  const { ws, origin, sourceUrl, dist } = run ? run.description : JSON.parse(/** @type {string} */ (shared));
+  const browser = run ? run.browser : await puppeteer.connect({ browserWSEndpoint: ws, defaultViewport: { width: 800, height: 600 } });
+  if (run) {
+    const mismatch = browserMismatch(await browser.version());
+    if (mismatch && !UPDATE) console.warn(`Warning: ${mismatch}`);
+  }
+  const contexts = [await browser.createBrowserContext()];
+  return {
+    url: `${origin}/`,
+    origin,
+    dist,
+    sourceUrl: source ? sourceUrl : null,
+    browser: contexts[0],
+    async newContext() {
+      const context = await browser.createBrowserContext();
+      contexts.push(context);
+      return context;
+    },
+    async close() {
+      for (const context of contexts) await context.close().catch(() => {});
+      if (run) await run.close();
+      else await browser.disconnect();
     },
   };
 }

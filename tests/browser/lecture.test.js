@@ -222,7 +222,7 @@ test('the matrix-stack scene lists push, pop and both draws, each with the MV it
 });
 
 test('"Copy link" copies the address, and that link restores the scene exactly', async () => {
-  const context = session.browser.defaultBrowserContext();
+  const context = session.browser;
   await context.overridePermissions(session.url.replace(/\/$/, ''), ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
   await loadPreset('eye-coordinates');
   await page().evaluate(() => window.demo.set({ camera: { yaw: 33 } }));

@@ -18,8 +18,8 @@ let session;
 let page;
 let errors;
 before(async () => {
-  session = await startSession();
-  ({ page, errors } = await openPage(session.browser, `${session.url}?size=${SIZE}`));
+  session = await startSession({ source: 'installLines imports src/ modules and the line shaders into the page' });
+  ({ page, errors } = await openPage(session.browser, `${session.sourceUrl}?size=${SIZE}`));
   await installLines(page, SIZE);
 });
 after(async () => { await session?.close(); });

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { openPage, readCanvasPixels, screenshotCanvas, startSession } from './harness.js';
 
 let session;
-before(async () => { session = await startSession(); });
+before(async () => { session = await startSession({ source: 'the shader-error test swaps shaders/phong.frag, which the build inlines' }); });
 after(async () => { await session?.close(); });
 
 const at = (hash = '') => `${session.url}?size=512${hash}`;
@@ -124,7 +124,7 @@ test('window.demo.set() with NaN, Infinity and wrong types keeps a finite scene 
   assert.deepEqual(await page.evaluate(() => window.demo.messages()), messages, 'shown on the page too');
 }));
 
-test('a shader that fails to compile shows its name and the log with line numbers', () => withPage(at(), async (page) => {
+test('a shader that fails to compile shows its name and the log with line numbers', () => withPage(`${session.sourceUrl}?size=512`, async (page) => {
   await page.waitForSelector('#fatal:not([hidden])');
   const text = await page.$eval('#fatal', (el) => el.textContent);
   assert.match(text, /The shader shaders\/phong\.frag failed to compile/);

@@ -88,14 +88,27 @@ test('Pause (the button) stops the frames and writes the angle to the link; K pl
   await page.close();
 });
 
-test('a hidden tab draws nothing while playing; it turns again when shown', async () => {
+/**
+ * Minimizes or restores the page's window: what a reader does to hide it. (Chromium's headless shell gives
+ * each page a window of its own, so a page brought to the front hides no other; minimizing hides it.)
+ * @param {import('puppeteer').Page} page
+ * @param {'minimized'|'normal'} windowState
+ */
+async function setWindow(page, windowState) {
+  const cdp = await page.createCDPSession();
+  const { windowId } = await cdp.send('Browser.getWindowForTarget');
+  await cdp.send('Browser.setWindowBounds', { windowId, bounds: { windowState } });
+  await cdp.detach();
+}
+
+test('a hidden page draws nothing while playing; it turns again when shown', async () => {
   const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${STEP}`, { motion: true });
   await page.waitForFunction(() => window.demo.playing());
   const other = await session.browser.newPage();
-  await other.bringToFront();
+  await setWindow(page, 'minimized');
   await page.waitForFunction(() => document.visibilityState === 'hidden');
   const hidden = await page.evaluate(() => window.demo.stats().frames);
-  // Twenty animation frames of the visible tab go by.
+  // Twenty animation frames of a visible page go by.
   await other.evaluate(() => new Promise((resolve) => {
     let n = 0;
     const step = () => { if (++n >= 20) resolve(); else requestAnimationFrame(step); };
@@ -104,7 +117,7 @@ test('a hidden tab draws nothing while playing; it turns again when shown', asyn
   assert.equal(await page.evaluate(() => window.demo.stats().frames), hidden, 'no frame drawn while hidden');
   assert.equal(await page.evaluate(() => window.demo.playing()), true, 'still playing');
   await other.close();
-  await page.bringToFront();
+  await setWindow(page, 'normal');
   await page.waitForFunction(() => document.visibilityState === 'visible');
   assert.deepEqual(deltas((await countFrames(page, 5)).seen), Array(5).fill(1), 'turning again');
   assert.deepEqual(errors, []);

@@ -1,45 +1,35 @@
 // `npm run build`'s single file, dist/phong-lighting.html: the whole page in one HTML file that works
 // opened from disk (file://) and from a plain file server, and requests nothing but itself. And the
 // multi-file build's index.html, which Chrome leaves blank from disk, says so and names the single file.
-// Both builds go into one temporary folder, as `npm run build` puts them into dist/.
+// Both builds are in the run's one folder, as `npm run build` puts them into dist/.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, statSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
-import { build } from 'vite';
-import { compareWithReference, launchBrowser, openPage, screenshotCanvas, serveFolder } from './harness.js';
+import { pathToFileURL } from 'node:url';
+import { compareWithReference, openPage, screenshotCanvas, startSession } from './harness.js';
 
-const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const SINGLE = 'phong-lighting.html';
 /**
  * Measured 599,666 bytes (KaTeX's 20 fonts as woff2 only, base64: 346 kB; JS 217 kB; CSS 35 kB), then 687,182
- * with Practice (issue 15: its five kinds' generators, checkers and the words of their messages and
- * solutions, 52 kB of minified JS, and its view, 11 kB), then 693,760 with the light theme and the print
- * stylesheet (issue 17); ~10% headroom over the Practice figure.
+ * with Practice (its five kinds' generators, checkers and the words of their messages and solutions, 52 kB of
+ * minified JS, and its view, 11 kB), then 693,760 with the light theme and the print stylesheet; ~10% headroom
+ * over the Practice figure.
  */
 const MAX_BYTES = 756_000;
 
+/** The run's build (dist/ under `npm test`), served at the root of a plain file server. */
+let session;
 let outDir;
-/** @type {(() => Promise<void>)|undefined} */
-let stopServer;
 let origin;
 let browser;
 
 before(async () => {
-  outDir = mkdtempSync(path.join(tmpdir(), 'phong-single-'));
-  await build({ root: ROOT, logLevel: 'error', build: { outDir, emptyOutDir: true } });
-  await build({ root: ROOT, configFile: path.join(ROOT, 'vite.single.config.js'), logLevel: 'error', build: { outDir } });
-  ({ origin, close: stopServer } = await serveFolder(outDir));
-  browser = await launchBrowser();
+  session = await startSession();
+  ({ dist: outDir, origin, browser } = session);
 });
 
-after(async () => {
-  await browser?.close();
-  await stopServer?.();
-  if (outDir) rmSync(outDir, { recursive: true, force: true });
-});
+after(async () => { await session?.close(); });
 
 const withoutHash = (url) => url.replace(/#.*$/, '');
 

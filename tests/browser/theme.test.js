@@ -22,7 +22,7 @@ const KEY = 'phong-theme';
  * @param {{scheme?: 'light'|'dark', before?: (page) => Promise<void>}} [options]
  */
 async function open(target, options = {}) {
-  const context = await session.browser.createBrowserContext();
+  const context = await session.newContext();
   const opened = await openPage(context, session.url + target, options);
   return { ...opened, close: () => context.close() };
 }

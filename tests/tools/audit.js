@@ -61,9 +61,11 @@ const server = createServer((request, response) => {
 await new Promise((resolve) => { server.listen(0, '127.0.0.1', resolve); });
 const url = `http://127.0.0.1:${/** @type {import('node:net').AddressInfo} */ (server.address()).port}/`;
 
+const browser = await findBrowser();
 const chrome = await chromeLauncher.launch({
-  chromePath: findBrowser(),
-  chromeFlags: ['--headless=new', '--disable-sync', ...LAUNCH_ARGS],
+  chromePath: browser.executablePath,
+  envVars: { ...process.env, ...browser.env },
+  chromeFlags: [browser.pinned ? '--headless' : '--headless=new', '--disable-sync', ...LAUNCH_ARGS],
 });
 
 const ms = (audits, id) => audits[id]?.numericValue ?? NaN;
