@@ -50,13 +50,22 @@ export const ARROW_COLORS_ON_LIGHT = Object.freeze({
   h: [0.42, 0.2, 0.85],
 });
 
-/** WCAG's relative luminance of an sRGB colour in [0, 1]. */
+/**
+ * WCAG's relative luminance of an sRGB colour in [0, 1].
+ * @param {ArrayLike<number>} rgb
+ * @returns {number}
+ */
 export function luminance(rgb) {
   const [r, g, b] = [0, 1, 2].map((i) => (rgb[i] <= 0.04045 ? rgb[i] / 12.92 : ((rgb[i] + 0.055) / 1.055) ** 2.4));
   return 0.2126 * r + 0.7152 * g + 0.0722 * b;
 }
 
-/** WCAG's contrast ratio of two colours, 1 to 21. */
+/**
+ * WCAG's contrast ratio of two colours, 1 to 21.
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ * @returns {number}
+ */
 export function contrast(a, b) {
   const [hi, lo] = [luminance(a), luminance(b)].sort((x, y) => y - x);
   return (hi + 0.05) / (lo + 0.05);

@@ -81,7 +81,8 @@ export function chunk(type, data) {
  * @returns {Uint8Array}
  */
 export function addTextChunk(png, text, keyword = LINK_KEYWORD) {
-  const end = readChunks(png).at(-1).start;
+  const chunks = readChunks(png); // never empty: it ends with IEND or throws
+  const end = chunks[chunks.length - 1].start;
   const encoder = new TextEncoder();
   // keyword \0, compression flag 0, method 0, language "" \0, translated keyword "" \0, text
   const data = new Uint8Array([...encoder.encode(keyword), 0, 0, 0, 0, 0, ...encoder.encode(text)]);
