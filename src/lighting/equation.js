@@ -135,6 +135,7 @@ export function lightingTerms(out, positionEye, normalEye, scene) {
 export function explainShading(positionEye, normalEye, scene) {
   const { p, n, v } = surfaceVectors(positionEye, normalEye);
   const { material } = scene;
+  /** @type {(k: number, a: ArrayLike<number>, b: ArrayLike<number>) => number[]} */
   const times = (k, a, b) => [0, 1, 2].map((c) => k * a[c] * b[c]);
   const lights = scene.lights.map((light) => {
     const k = lightFactors(light, p, n, v, material.shininess, scene.specularModel);

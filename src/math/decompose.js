@@ -23,10 +23,16 @@ const PAIRS = [[0, 1], [0, 2], [1, 2]];
 const { dot } = vec3;
 /**
  * a × b as a new array (gl-matrix's vec3.cross writes into an out argument).
+ * @param {import('gl-matrix').ReadonlyVec3} a
+ * @param {import('gl-matrix').ReadonlyVec3} b
  * @returns {number[]}
  */
 const cross = (a, b) => /** @type {number[]} */ (vec3.cross([0, 0, 0], a, b));
-/** Math.hypot scales internally, so lengths of 1e-200 or 1e200 neither underflow nor overflow. */
+/**
+ * Math.hypot scales internally, so lengths of 1e-200 or 1e200 neither underflow nor overflow.
+ * @param {ArrayLike<number>} a
+ * @returns {number}
+ */
 const norm = (a) => Math.hypot(a[0], a[1], a[2]);
 
 /**
@@ -146,12 +152,14 @@ export function alignedSvd(M, svd) {
     if (mat3.determinant(/** @type {Mat3} */ (/** @type {unknown} */ (M))) < 0) {
       // The smallest length; of lengths equal but for rounding, the last one.
       const min = Math.min(...lengths);
-      const smallest = [0, 1, 2].filter((i) => lengths[i] <= min * (1 + 1e-9)).at(-1);
+      // Never undefined: the minimum itself passes the filter.
+      const smallest = /** @type {number} */ ([0, 1, 2].filter((i) => lengths[i] <= min * (1 + 1e-9)).at(-1));
       S[smallest] = -S[smallest];
     }
     return { R1: columns.flatMap((col, c) => col.map((x) => x / S[c])), S, R2: [1, 0, 0, 0, 1, 0, 0, 0, 1] };
   }
   const { R1, S, R2 } = svd;
+  /** @type {(Q: number[]) => number} */
   const closeness = (Q) => Q.reduce((sum, q, i) => sum + q * R2[i], 0); // trace(Qᵀ·R2)
   const best = AXIS_ROTATIONS.reduce((a, b) => (closeness(b.matrix) > closeness(a.matrix) + 1e-12 ? b : a));
   const Q = best.matrix;
@@ -162,7 +170,13 @@ export function alignedSvd(M, svd) {
   };
 }
 
-/** R1·diag(d)·R2 as a new matrix. */
+/**
+ * R1·diag(d)·R2 as a new matrix.
+ * @param {import('gl-matrix').ReadonlyMat3} R1
+ * @param {number[]} d
+ * @param {import('gl-matrix').ReadonlyMat3} R2
+ * @returns {Mat3}
+ */
 const sandwich = (R1, d, R2) => mat3.multiply(new Float64Array(9),
   mat3.multiply(new Float64Array(9), R1, new Float64Array([d[0], 0, 0, 0, d[1], 0, 0, 0, d[2]])), R2);
 
@@ -175,7 +189,7 @@ const sandwich = (R1, d, R2) => mat3.multiply(new Float64Array(9),
  * cof(M) = R1·cof(S)·R2; its own rank-≤-1 cut (largest cofactor ≤ 1e-14·max|M|², so σ2 ≤ 3e-14·σ1)
  * lies inside this one: whatever it replaces by the identity is singular here too.
  * @param {import('gl-matrix').ReadonlyMat4} mv 16 numbers, column-major mat4
- * @param {{R1: ArrayLike<number>, S: number[], R2: ArrayLike<number>}|null} [built] M = R1·S·R2 as the
+ * @param {{R1: import('gl-matrix').ReadonlyMat3, S: number[], R2: import('gl-matrix').ReadonlyMat3}|null} [built] M = R1·S·R2 as the
  *   page built it (the sliders' factors), or null: then the factors are alignedSvd()'s
  * @returns {{M: Float64Array, det: number, inverse: Mat3|null, normalMatrix: Mat3|null,
  *   condition: number, svd: {R1: Mat3, S: number[], R2: Mat3},
@@ -202,7 +216,8 @@ export function describeTransform(mv, built = null) {
   if (!singular) {
     // M⁻¹ = (M/k)⁻¹/k: gl-matrix's 1/det would overflow or underflow long before M⁻¹ does.
     const k = Math.max(...Array.from(M, Math.abs));
-    inverse = mat3.invert(new Float64Array(9), M.map((x) => x / k));
+    // invert() is null only at det 0, which `singular` has already ruled out.
+    inverse = /** @type {Mat3} */ (mat3.invert(new Float64Array(9), M.map((x) => x / k)));
     mat3.multiplyScalar(inverse, inverse, 1 / k);
     normal = mat3.transpose(new Float64Array(9), inverse);
     normalFromFactors = sandwich(factors.R1, [1 / s1, 1 / s2, 1 / s3], factors.R2);
