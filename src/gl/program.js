@@ -36,7 +36,11 @@ export function buildSource(source, defines = [], chunks = {}) {
   return unrollLoops([lines[0], ...defines.map((d) => `#define ${d}`), body].join('\n'), defines);
 }
 
-/** The source with each line numbered, as compiler logs count them (from 1). */
+/**
+ * The source with each line numbered, as compiler logs count them (from 1).
+ * @param {string} source
+ * @returns {string}
+ */
 export function addLineNumbers(source) {
   const lines = source.split('\n');
   const width = String(lines.length).length;
@@ -44,6 +48,9 @@ export function addLineNumbers(source) {
 }
 
 /**
+ * One active uniform of a linked program, as introspection found it.
+ * @typedef {{location: WebGLUniformLocation|null, type: number, size: number}} UniformInfo location null for a member of a uniform block
+ *
  * @typedef {object} StartedProgram a program whose compile and link the GPU may still be running
  * @property {WebGLProgram} program
  * @property {WebGLShader} vs
@@ -62,15 +69,17 @@ export function addLineNumbers(source) {
  * @returns {StartedProgram}
  */
 export function startProgram(gl, sources, attributeLocations) {
+  /** @type {(type: number, source: string) => WebGLShader} */
   const shader = (type, source) => {
-    const s = gl.createShader(type);
+    // Null only on a lost context, where the calls below are no-ops and finishProgram sees the loss.
+    const s = /** @type {WebGLShader} */ (gl.createShader(type));
     gl.shaderSource(s, source);
     gl.compileShader(s);
     return s;
   };
   const vs = shader(gl.VERTEX_SHADER, sources.vertex);
   const fs = shader(gl.FRAGMENT_SHADER, sources.fragment);
-  const program = gl.createProgram();
+  const program = /** @type {WebGLProgram} */ (gl.createProgram()); // null only on a lost context, as above
   gl.attachShader(program, vs);
   gl.attachShader(program, fs);
   for (const [attribute, location] of Object.entries(attributeLocations)) {
@@ -85,7 +94,7 @@ export function startProgram(gl, sources, attributeLocations) {
  * throws a ShaderError with the log and numbered source (as ogl's addLineNumbers shows it).
  * @param {WebGL2RenderingContext} gl
  * @param {StartedProgram} started
- * @returns {{program: WebGLProgram, uniforms: Map<string, {location: WebGLUniformLocation, type: number, size: number}>}}
+ * @returns {{program: WebGLProgram, uniforms: Map<string, UniformInfo>}}
  */
 export function finishProgram(gl, { program, vs, fs, sources }) {
   const { name, vertex, fragment, vertexName, fragmentName } = sources;
@@ -93,7 +102,9 @@ export function finishProgram(gl, { program, vs, fs, sources }) {
   let error = null;
   if (!linked) {
     // The link fails when a shader did not compile: name that shader, as a compile error.
-    for (const [shader, shaderName, source] of [[vs, vertexName, vertex], [fs, fragmentName, fragment]]) {
+    /** @type {[WebGLShader, string, string][]} */
+    const shaders = [[vs, vertexName, vertex], [fs, fragmentName, fragment]];
+    for (const [shader, shaderName, source] of shaders) {
       if (!error && !gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
         const log = gl.getShaderInfoLog(shader) || '(the compiler gave no log)';
         error = new ShaderError(`The shader ${shaderName} failed to compile.`, `${log.trim()}\n\n${addLineNumbers(source)}`);
@@ -120,18 +131,25 @@ export function finishProgram(gl, { program, vs, fs, sources }) {
  * @param {{name: string, vertex: string, vertexName: string, fragment: string, fragmentName: string}} sources
  *   final GLSL sources; the names are shown in errors
  * @param {Record<string, number>} attributeLocations bound before linking, so every variant shares one VAO layout
- * @returns {{program: WebGLProgram, uniforms: Map<string, {location: WebGLUniformLocation, type: number, size: number}>}}
+ * @returns {{program: WebGLProgram, uniforms: Map<string, UniformInfo>}}
  */
 export function createProgram(gl, sources, attributeLocations) {
   return finishProgram(gl, startProgram(gl, sources, attributeLocations));
 }
 
-/** Every active uniform, once, by its name without a trailing `[0]`. */
+/**
+ * Every active uniform, once, by its name without a trailing `[0]`.
+ * @param {WebGL2RenderingContext} gl
+ * @param {WebGLProgram} program linked
+ * @returns {Map<string, UniformInfo>}
+ */
 function introspectUniforms(gl, program) {
+  /** @type {Map<string, UniformInfo>} */
   const uniforms = new Map();
   const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS);
   for (let i = 0; i < count; i++) {
-    const info = gl.getActiveUniform(program, i);
+    // Never null for an index below ACTIVE_UNIFORMS.
+    const info = /** @type {WebGLActiveInfo} */ (gl.getActiveUniform(program, i));
     const name = info.name.replace(/\[0\]$/, '');
     uniforms.set(name, { location: gl.getUniformLocation(program, info.name), type: info.type, size: info.size });
   }
@@ -194,7 +212,11 @@ export class ProgramCache {
     if (!this.entries.has(key) && !this.started.has(key)) this.started.set(key, this.start(key, defines));
   }
 
-  /** @returns {StartedProgram} */
+  /**
+   * @param {string} key
+   * @param {string[]} defines
+   * @returns {StartedProgram}
+   */
   start(key, defines) {
     const { name, vertex, fragment, vertexName, fragmentName, chunks = {} } = this.shaders;
     this.onCompile();

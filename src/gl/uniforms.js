@@ -4,10 +4,11 @@
 export class Uniforms {
   /**
    * @param {WebGL2RenderingContext} gl
-   * @param {Map<string, {location: WebGLUniformLocation, type: number, size: number}>} info from createProgram
+   * @param {Map<string, import('./program.js').UniformInfo>} info from createProgram
    */
   constructor(gl, info) {
     this.gl = gl;
+    /** @type {Map<string, {location: WebGLUniformLocation|null, upload: Upload, last: number|Float32Array|null}>} */
     this.entries = new Map();
     for (const [name, { location, type }] of info) {
       const upload = uploader(gl, type);
@@ -29,14 +30,20 @@ export class Uniforms {
       if (entry.last === value) return;
       entry.last = value;
     } else {
-      if (entry.last && sameValues(entry.last, value)) return;
-      if (!entry.last || entry.last.length !== value.length) entry.last = new Float32Array(value.length);
-      entry.last.set(value);
+      let last = entry.last;
+      if (last instanceof Float32Array && sameValues(last, value)) return;
+      if (!(last instanceof Float32Array) || last.length !== value.length) entry.last = last = new Float32Array(value.length);
+      last.set(value);
     }
     entry.upload(entry.location, value);
   }
 }
 
+/**
+ * @param {Float32Array} a the last value sent
+ * @param {ArrayLike<number>} b
+ * @returns {boolean}
+ */
 function sameValues(a, b) {
   if (a.length !== b.length) return false;
   // Compare as float32, the precision the GPU receives.
@@ -44,16 +51,27 @@ function sameValues(a, b) {
   return true;
 }
 
+/**
+ * Sends one uniform's value. The caller passes a number to a scalar and a list to a vector or matrix
+ * (the shaders' own types); WebGL takes any list of numbers, although its types name only two.
+ * @typedef {(location: WebGLUniformLocation|null, value: number|ArrayLike<number>) => void} Upload
+ */
+
+/**
+ * @param {WebGL2RenderingContext} gl
+ * @param {number} type a uniform's type from getActiveUniform
+ * @returns {Upload|null} null for a type this page does not send
+ */
 function uploader(gl, type) {
   switch (type) {
-    case gl.FLOAT: return (l, v) => gl.uniform1f(l, v);
+    case gl.FLOAT: return (l, v) => gl.uniform1f(l, /** @type {number} */ (v));
     case gl.INT:
-    case gl.BOOL: return (l, v) => gl.uniform1i(l, v);
-    case gl.FLOAT_VEC2: return (l, v) => gl.uniform2fv(l, v);
-    case gl.FLOAT_VEC3: return (l, v) => gl.uniform3fv(l, v);
-    case gl.FLOAT_VEC4: return (l, v) => gl.uniform4fv(l, v);
-    case gl.FLOAT_MAT3: return (l, v) => gl.uniformMatrix3fv(l, false, v);
-    case gl.FLOAT_MAT4: return (l, v) => gl.uniformMatrix4fv(l, false, v);
+    case gl.BOOL: return (l, v) => gl.uniform1i(l, /** @type {number} */ (v));
+    case gl.FLOAT_VEC2: return (l, v) => gl.uniform2fv(l, /** @type {Float32List} */ (v));
+    case gl.FLOAT_VEC3: return (l, v) => gl.uniform3fv(l, /** @type {Float32List} */ (v));
+    case gl.FLOAT_VEC4: return (l, v) => gl.uniform4fv(l, /** @type {Float32List} */ (v));
+    case gl.FLOAT_MAT3: return (l, v) => gl.uniformMatrix3fv(l, false, /** @type {Float32List} */ (v));
+    case gl.FLOAT_MAT4: return (l, v) => gl.uniformMatrix4fv(l, false, /** @type {Float32List} */ (v));
     default: return null;
   }
 }

@@ -23,9 +23,9 @@ const INTEGER = /^\d+$/;
  * number. BOUND is an integer literal or a macro: its value from `defines`, else from a
  * `#define NAME value` line in the source. Anything it cannot read throws an Error naming the line.
  *
- * @param {String} source GLSL
- * @param {String[]} defines macros as buildSource takes them: `'NAME'` or `'NAME value'`
- * @returns {String} the source with every such block expanded
+ * @param {string} source GLSL
+ * @param {string[]} defines macros as buildSource takes them: `'NAME'` or `'NAME value'`
+ * @returns {string} the source with every such block expanded
  */
 export function unrollLoops(source, defines = []) {
   const lines = source.split('\n');
@@ -41,8 +41,9 @@ export function unrollLoops(source, defines = []) {
     if (pragma[1] !== 'unroll_loop_start') throw new Error(`${where}: unknown #pragma ${pragma[1]}`);
     const end = lines.findIndex((line, k) => k > i && PRAGMA.test(line));
     if (end < 0) throw new Error(`${where}: #pragma unroll_loop_start without a #pragma unroll_loop_end`);
-    if (lines[end].match(PRAGMA)[1] !== 'unroll_loop_end') {
-      throw new Error(`line ${end + 1}: #pragma ${lines[end].match(PRAGMA)[1]} inside the loop started at ${where}`);
+    const endPragma = /** @type {RegExpMatchArray} */ (lines[end].match(PRAGMA)); // findIndex tested it
+    if (endPragma[1] !== 'unroll_loop_end') {
+      throw new Error(`line ${end + 1}: #pragma ${endPragma[1]} inside the loop started at ${where}`);
     }
     out.push(...expand(lines, i, end, source, defines));
     i = end;
@@ -50,8 +51,24 @@ export function unrollLoops(source, defines = []) {
   return out.join('\n');
 }
 
-/** The lines of the block from the start pragma at `start` to the end pragma at `end`, expanded. */
+/**
+ * The length of a line's leading spaces and tabs.
+ * @param {string} line
+ * @returns {number}
+ */
+const indentOf = (line) => /** @type {RegExpMatchArray} */ (line.match(/^[ \t]*/))[0].length; // matches every string
+
+/**
+ * The lines of the block from the start pragma at `start` to the end pragma at `end`, expanded.
+ * @param {string[]} lines the whole source's
+ * @param {number} start
+ * @param {number} end
+ * @param {string} source
+ * @param {string[]} defines
+ * @returns {string[]}
+ */
 function expand(lines, start, end, source, defines) {
+  /** @param {number} k */
   const notBlank = (k) => lines[k].trim() !== '';
   let open = start + 1;
   while (open < end && !notBlank(open)) open++;
@@ -74,22 +91,31 @@ function expand(lines, start, end, source, defines) {
   const count = boundValue(bound, source, defines, open + 1);
   // One indentation level less: the body stands where the loop stood (preprocessor lines stay put).
   const indented = body.filter((line) => line.trim() !== '' && !line.trim().startsWith('#'));
-  const strip = Math.max(0, Math.min(...indented.map((line) => line.match(/^[ \t]*/)[0].length)) - indent.length);
-  const dedented = body.map((line) => line.slice(Math.min(strip, line.match(/^[ \t]*/)[0].length)));
+  const strip = Math.max(0, Math.min(...indented.map(indentOf)) - indent.length);
+  const dedented = body.map((line) => line.slice(Math.min(strip, indentOf(line))));
   const word = new RegExp(`(?<![\\w.])${variable}(?!\\w)`, 'g');
   return Array.from({ length: count }, (_, k) => dedented.map((line) => line.replace(word, String(k)))).flat();
 }
 
-/** The loop bound as a number: an integer literal, or a macro from `defines` or a `#define` in the source. */
+/**
+ * The loop bound as a number: an integer literal, or a macro from `defines` or a `#define` in the source.
+ * @param {string} bound the loop's bound as written
+ * @param {string} source
+ * @param {string[]} defines
+ * @param {number} lineNumber the loop's line, for messages
+ * @returns {number}
+ */
 function boundValue(bound, source, defines, lineNumber) {
+  /** @type {(m: RegExpMatchArray|null) => m is RegExpMatchArray} */
+  const namesBound = (m) => m !== null && m[1] === bound;
   let value = bound;
   if (!INTEGER.test(bound)) {
-    const fromDefines = defines.map((d) => d.trim().match(/^(\w+)(?:\s+(.*))?$/)).filter((m) => m && m[1] === bound);
+    const fromDefines = defines.map((d) => d.trim().match(/^(\w+)(?:\s+(.*))?$/)).filter(namesBound);
     if (fromDefines.length > 0) {
-      value = (fromDefines.at(-1)[2] ?? '').trim();
+      value = (fromDefines[fromDefines.length - 1][2] ?? '').trim();
     } else {
       const fromSource = [...new Set(source.split('\n').map((line) => line.match(DEFINE))
-        .filter((m) => m && m[1] === bound).map((m) => m[2] ?? ''))];
+        .filter(namesBound).map((m) => m[2] ?? ''))];
       if (fromSource.length === 0) throw new Error(`line ${lineNumber}: the loop bound ${bound} is not defined`);
       if (fromSource.length > 1) {
         throw new Error(`line ${lineNumber}: the loop bound ${bound} is #defined with several values (${fromSource.join(', ')}); pass it in the defines`);
