@@ -35,6 +35,7 @@ const IDENTITY = mat4.create();
  */
 export function arrowVertices(out, arrows, length = ARROW_LENGTH) {
   let k = 0;
+  /** @type {(p: ArrayLike<number>, q: ArrayLike<number>, color: ArrayLike<number>) => void} */
   const segment = (p, q, color) => {
     out.set(p, k);
     out[k + 3] = q[0] - p[0]; out[k + 4] = q[1] - p[1]; out[k + 5] = q[2] - p[2];
@@ -57,6 +58,7 @@ export function arrowVertices(out, arrows, length = ARROW_LENGTH) {
   return k / FLOATS_PER_SEGMENT;
 }
 
+/** @type {(a: ArrayLike<number>, b: ArrayLike<number>) => number[]} */
 const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 
 export class InspectorArrows {

@@ -163,6 +163,7 @@ export class LineRenderer {
     const list = Array.isArray(objects) ? objects : [objects];
     if (naive || correct) {
       this.begin(scene);
+      /** @type {(slot: 'correct'|'naive', object: LineObject, normalMatrix: ArrayLike<number>) => void} */
       const draw = (slot, object, normalMatrix) => this.draw(slot, this.normals.get(object.mesh), {
         u_projection: scene.projection, u_modelView: object.modelView, u_normalMatrix: normalMatrix,
         u_length: length, u_color: (isLight(scene.background) ? LINE_COLORS_ON_LIGHT : LINE_COLORS)[slot],
@@ -186,9 +187,10 @@ export class LineRenderer {
   drawAxes(scene, { object = null, world = null, eye = false, length = DEFAULT_AXIS_LENGTH } = {}) {
     if (!object && !world && !eye) return;
     const { gl, state } = this;
-    this.axes ??= this.segmentArray(axisVertices(), SEGMENT_LAYOUT);
+    const axes = (this.axes ??= this.segmentArray(axisVertices(), SEGMENT_LAYOUT));
     this.begin(scene);
-    const draw = (slot, modelView, axisLength) => this.draw(slot, this.axes, {
+    /** @type {(slot: 'object'|'world'|'eye', modelView: ArrayLike<number>, axisLength: number) => void} */
+    const draw = (slot, modelView, axisLength) => this.draw(slot, axes, {
       u_projection: scene.projection, u_modelView: modelView, u_length: axisLength,
       u_color: (isLight(scene.background) ? AXIS_TINTS_ON_LIGHT : AXIS_TINTS)[slot],
       u_dash: slot === 'world' ? DASH_WIDTHS * this.lineWidth : 0,
@@ -294,6 +296,7 @@ export function normalLineVertices({ positions, normals }) {
  * @returns {Float32Array<ArrayBuffer>}
  */
 function segmentVertices(segments, background) {
+  /** @type {number[]} */
   const data = [];
   for (const { from, to, color } of segments) {
     data.push(...from, to[0] - from[0], to[1] - from[1], to[2] - from[2], ...lightColor(color, background));
@@ -301,10 +304,12 @@ function segmentVertices(segments, background) {
   return new Float32Array(data);
 }
 
+/** @type {(a: Float32Array, b: Float32Array) => boolean} */
 const sameNumbers = (a, b) => a.length === b.length && a.every((v, i) => v === b[i]);
 
 /** Three axes from the origin, as [origin xyz, direction xyz, colour rgb] per segment. */
 function axisVertices() {
+  /** @type {number[]} */
   const data = [];
   LINE_COLORS.axes.forEach((color, axis) => {
     const direction = [0, 0, 0];

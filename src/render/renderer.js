@@ -117,7 +117,8 @@ export function writeLightPosition(out, offset, positionEye) {
  *   u_diffuseProduct[i]  l_d,i · m_d
  *   u_specularProduct[i] l_s,i · m_s
  *   u_shininess          s
- * @param {{lights: object[], globalAmbient: number[], material: object}} scene scene.lights are the enabled lights
+ * @param {Pick<import('../lighting/equation.js').LightingInputs, 'lights'|'globalAmbient'|'material'>} scene
+ *   scene.lights are the enabled lights
  * @param {ReturnType<typeof lightingArrays>} [arrays] where to write (from lightingArrays(); reused each frame)
  * @returns {Array<[string, number|Float32Array]>} name and value of each uniform; arrays are views of `arrays`
  */

@@ -26,8 +26,9 @@ export class FrameScheduler {
     return this.pending.promise;
   }
 
+  /** Draws the scheduled frame; only the frame request() asked for calls it, so one is pending. */
   run() {
-    const { resolve, reject } = this.pending;
+    const { resolve, reject } = /** @type {NonNullable<FrameScheduler['pending']>} */ (this.pending);
     this.pending = null;
     try {
       this.drawFrame();
@@ -44,7 +45,8 @@ export class FrameScheduler {
  */
 export function nextTask() {
   const channel = new MessageChannel();
+  /** @type {(() => void)[]} */
   const queue = [];
-  channel.port1.onmessage = () => queue.shift()();
+  channel.port1.onmessage = () => /** @type {() => void} */ (queue.shift())(); // one message per callback pushed
   return (callback) => { queue.push(callback); channel.port2.postMessage(null); };
 }
