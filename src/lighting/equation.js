@@ -152,12 +152,13 @@ export function explainShading(positionEye, normalEye, scene) {
 
 /**
  * I = clamp(I_a + I_d + I_s, 0, 1), with the terms that are switched off left out.
- * @param {number[]|Float64Array} out RGB
+ * @template {number[]|Float64Array} T
+ * @param {T} out RGB
  * @param {ArrayLike<number>} positionEye
  * @param {ArrayLike<number>} normalEye
  * @param {LightingInputs} scene
  * @param {{ambient: number[], diffuse: number[], specular: number[]}} [scratch] reused term arrays
- * @returns out
+ * @returns {T} out
  */
 export function shade(out, positionEye, normalEye, scene, scratch = newTerms()) {
   const t = lightingTerms(scratch, positionEye, normalEye, scene);

@@ -32,9 +32,10 @@ export function angleDegrees(a, b) {
 
 /**
  * The ramp's colour for an angle, linear between stops.
- * @param {number[]|Float64Array} out RGB
+ * @template {number[]|Float64Array} T
+ * @param {T} out RGB
  * @param {number} degrees
- * @returns out
+ * @returns {T} out
  */
 export function normalErrorColor(out, degrees) {
   const last = NORMAL_ERROR_RAMP.length - 1;

@@ -18,6 +18,7 @@ export function renderAnalyticSphere(scene) {
   const normalMatrix = inverse && mat3.transpose(new Float64Array(9), mat3.fromMat4(new Float64Array(9), inverse));
   if (!inverse || !normalMatrix) throw new Error('renderAnalyticSphere(): the model-view matrix is singular');
   const inverseProjection = mat4.invert(new Float64Array(16), Float64Array.from(scene.projection));
+  if (!inverseProjection) throw new Error('renderAnalyticSphere(): the projection matrix is singular');
 
   const rgba = new Uint8ClampedArray(width * height * 4);
   const bg = scene.background.map(to8bit);
@@ -70,6 +71,13 @@ export function renderAnalyticSphere(scene) {
 
 const { dot } = vec3;
 
+/**
+ * The point of the near plane at NDC (x, y), in eye space.
+ * @param {ArrayLike<number>} inverseProjection P⁻¹, 4×4 column-major
+ * @param {number} x
+ * @param {number} y
+ * @returns {number[]}
+ */
 function unproject(inverseProjection, x, y) {
   const m = inverseProjection;
   const z = -1; // the near plane in NDC

@@ -23,6 +23,15 @@ import { meshKey } from '../scene/meshes.js';
 /**
  * @typedef {import('../scene/scene.js').Scene} Scene
  * @typedef {import('../scene/meshes.js').Mesh} Mesh
+ * @typedef {import('./pipeline.js').Draw} Draw
+ * @typedef {import('./pipeline.js').Frame} Frame
+ *
+ * Called for a triangle to test at the pixel: its draw's index, its three vertices (a cut corner's
+ * number is past the mesh's vertices) and its global triangle id.
+ * @typedef {(d: number, v0: number, v1: number, v2: number, id: number) => void} TriangleTest
+ *
+ * One draw of a Geometry: what transform() makes of it, with what matches() compares.
+ * @typedef {{meshRef: Mesh|string, modelView: number[], firstTriangle: number} & ReturnType<typeof transform>} GeometryDraw
  */
 
 /**
@@ -118,6 +127,7 @@ export class PixelLocator {
   /**
    * The fragment rules for one triangle of draw d at the sample: it becomes the winner if it is not
    * culled, its pixel box holds the pixel, it covers the sample point and it is nearer than the winner.
+   * @type {TriangleTest}
    */
   test(d, v0, v1, v2, id) {
     const { tri, w } = this;
@@ -163,6 +173,7 @@ export class PixelLocator {
     const attr = new Float64Array(VARYINGS);
     interpolate(attr, tri, this.best);
     const color = fragmentShader(scene, attr)([0, 0, 0]);
+    /** @param {number} from */
     const slot = (from) => Array.from(attr.subarray(from, from + 3));
     return {
       object: winner.draw,
@@ -183,16 +194,18 @@ export class PixelLocator {
  */
 class Pool {
   constructor() {
+    /** @type {Map<string, Float64Array|Int32Array|Uint32Array>} */
     this.arrays = new Map();
   }
 
   /**
    * `length` elements of a Type array, left as the last build wrote them: a view of the buffer last
    * taken under this name when it is long enough (and not more than 4 times too long), else a new one.
-   * @param {string} name
-   * @param {Float64ArrayConstructor|Int32ArrayConstructor|Uint32ArrayConstructor} Type
+   * @template {Float64ArrayConstructor|Int32ArrayConstructor|Uint32ArrayConstructor} C
+   * @param {string} name always taken with the same Type
+   * @param {C} Type
    * @param {number} length
-   * @returns {any}
+   * @returns {InstanceType<C>}
    */
   take(name, Type, length) {
     let array = this.arrays.get(name);
@@ -200,7 +213,8 @@ class Pool {
       array = new Type(Math.ceil(1.25 * length));
       this.arrays.set(name, array);
     }
-    return array.subarray(0, length);
+    // A name's array is of the Type it is taken with, so its view is too.
+    return /** @type {InstanceType<C>} */ (array.subarray(0, length));
   }
 }
 
@@ -219,6 +233,7 @@ class Geometry {
     this.subpixelBits = subpixelBits;
     this.frame = frameOf(scene, subpixelBits, [0, 0]);
     this.projection = Array.from(scene.projection);
+    /** @type {GeometryDraw[]} */
     this.draws = drawCalls(scene, meshOverride).map((draw, d) => ({
       meshRef: d === 0 && meshOverride ? meshOverride : meshKey(draw.mesh),
       modelView: Array.from(draw.modelView),
@@ -250,6 +265,10 @@ class Geometry {
   /**
    * Without a grid: calls test(d, v0, v1, v2, id) in draw order for every assembled triangle whose
    * pixel box may hold pixel (px, py) (window y up). Returns how many triangles it looked at.
+   * @param {number} px
+   * @param {number} py
+   * @param {TriangleTest} test
+   * @returns {number}
    */
   scan(px, py, test) {
     let looked = 0;
@@ -263,6 +282,10 @@ class Geometry {
   /**
    * With the grid: calls test(d, v0, v1, v2, id) in draw order for the triangles of the cell of pixel
    * (px, py) whose box holds it. Returns how many triangles the cell lists.
+   * @param {number} px
+   * @param {number} py
+   * @param {TriangleTest} test
+   * @returns {number}
    */
   cell(px, py, test) {
     const { entries, shift, columns, start, items } = /** @type {NonNullable<Geometry['grid']>} */ (this.grid);
@@ -349,7 +372,9 @@ function countCells(entries, count, shift, columns, start) {
  * The position half of the vertex stage and the viewport transform for every vertex of one draw, with
  * room after them for the corners that the near plane cuts (two per cut triangle).
  * @param {Scene} scene
+ * @param {Draw} draw
  * @param {number} d the draw's index
+ * @param {Frame} frame
  * @param {Pool} pool
  */
 function transform(scene, draw, d, frame, pool) {
@@ -357,7 +382,10 @@ function transform(scene, draw, d, frame, pool) {
   const { indices } = mesh;
   const vertexCount = mesh.positions.length / 3;
   const shader = vertexShader(scene, draw, mesh);
-  const vertices = { clip: pool.take(`clip ${d}`, Float64Array, 4 * vertexCount), window: null };
+  // window is filled below, once clip has room for the cut corners; no varyings are kept here, since
+  // a lookup computes only the winner's (shade()).
+  /** @type {import('./pipeline.js').Vertices} */
+  const vertices = { clip: pool.take(`clip ${d}`, Float64Array, 4 * vertexCount), window: new Float64Array(0), varyings: new Float64Array(0) };
   let behind = 0;
   for (let i = 0; i < vertexCount; i++) {
     shader.position(vertices.clip, 4 * i, i);
@@ -388,6 +416,11 @@ function transform(scene, draw, d, frame, pool) {
  * its edge (cutFrom, cutTo, cutAlong). Given a pixel (px, py), the uncut triangles whose pixel box
  * cannot hold it are skipped before their set-up: floor(min x) <= px <= ceil(max x) is min x < px + 1
  * and max x > px − 1 (a NaN corner fails, as its set-up would cull it), and the same for y.
+ * @param {GeometryDraw} draw
+ * @param {Frame} frame
+ * @param {(v0: number, v1: number, v2: number, id: number) => void} piece
+ * @param {number} [px] NaN or omitted: every triangle
+ * @param {number} [py]
  */
 function assemble(draw, frame, piece, px = NaN, py = NaN) {
   const { mesh: { indices }, vertexCount, vertices, cutFrom, cutTo, cutAlong } = draw;
@@ -420,7 +453,12 @@ function assemble(draw, frame, piece, px = NaN, py = NaN) {
   }
 }
 
-/** Whether two arrays hold the same numbers, compared with Object.is. */
+/**
+ * Whether two arrays hold the same numbers, compared with Object.is.
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ * @returns {boolean}
+ */
 function sameNumbers(a, b) {
   if (a.length !== b.length) return false;
   for (let i = 0; i < a.length; i++) if (!Object.is(a[i], b[i])) return false;

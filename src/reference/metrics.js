@@ -107,6 +107,9 @@ export function compareImages(a, b, mask) {
 /**
  * An error heatmap: black where equal, blue at 1 level, red to yellow from 2 levels up; band pixels
  * that are within 1 level are dark grey, so the band's outline shows.
+ * @param {ArrayLike<number>} a RGBA
+ * @param {ArrayLike<number>} b RGBA, as long as a
+ * @param {ArrayLike<number>|null} [band] per pixel, non-zero in the band
  * @returns {Uint8ClampedArray} RGBA
  */
 export function errorHeatmap(a, b, band) {

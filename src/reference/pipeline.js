@@ -14,9 +14,23 @@ import { angleDegrees, normalErrorColor } from '../lighting/normal-error.js';
  * @typedef {import('../scene/scene.js').Scene} Scene
  * @typedef {import('../scene/scene.js').SceneObject} SceneObject
  * @typedef {import('../scene/meshes.js').Mesh} Mesh
+ *
+ * One draw call: a scene object with its built mesh, its place in scene.objects and the global id of
+ * its first triangle.
+ * @typedef {SceneObject & {index: number, mesh: Mesh, firstTriangle: number}} Draw
+ *
+ * The viewport and the rasterizer's rules for one pass (frameOf()).
+ * @typedef {{width: number, height: number, snap: (x: number) => number, ox: number, oy: number}} Frame
+ *
+ * Writes a fragment's RGB colour to out and returns out (fragmentShader()).
+ * @typedef {(out: number[]) => number[]} FragmentColor
  */
 
-/** GL's conversion of a colour in [0, 1] to an 8-bit normalized integer. */
+/**
+ * GL's conversion of a colour in [0, 1] to an 8-bit normalized integer.
+ * @param {number} c
+ * @returns {number}
+ */
 export function to8bit(c) {
   return Math.round(Math.min(1, Math.max(0, c)) * 255);
 }
@@ -28,6 +42,7 @@ export function to8bit(c) {
  * first one's) and the global id of its first triangle.
  * @param {Scene} scene
  * @param {Mesh} [meshOverride]
+ * @returns {Draw[]}
  */
 export function drawCalls(scene, meshOverride) {
   let firstTriangle = 0;
@@ -43,9 +58,15 @@ export function drawCalls(scene, meshOverride) {
  * Meshes are pure functions of kind and segments and are never modified here, so the last few built
  * are kept: a click on the inspector should not rebuild a 256-segment sphere.
  */
+/** @type {Map<string, Mesh>} */
 const meshCache = new Map();
 const MESH_CACHE_SIZE = 4;
 
+/**
+ * The mesh of a kind and segment count, built once for the last few asked for.
+ * @param {import('../scene/meshes.js').MeshRef} ref
+ * @returns {Mesh}
+ */
 export function meshOf({ kind, segments }) {
   const key = meshKey({ kind, segments });
   let mesh = meshCache.get(key);
@@ -53,7 +74,8 @@ export function meshOf({ kind, segments }) {
     meshCache.delete(key); // re-inserted below as the most recently used
   } else {
     mesh = createMesh(kind, segments);
-    if (meshCache.size >= MESH_CACHE_SIZE) meshCache.delete(meshCache.keys().next().value);
+    // The oldest key: the cache is full, so there is one.
+    if (meshCache.size >= MESH_CACHE_SIZE) meshCache.delete(/** @type {string} */ (meshCache.keys().next().value));
   }
   meshCache.set(key, mesh);
   return mesh;
@@ -79,6 +101,7 @@ function outputOf(scene) {
 
 /** Vertices as flat arrays: clip position (4), window position x, y, z, 1/w (4) and varyings per vertex. */
 export class Vertices {
+  /** @param {number} count */
   constructor(count) {
     this.clip = new Float64Array(4 * count);
     this.window = new Float64Array(4 * count);
@@ -86,15 +109,19 @@ export class Vertices {
   }
 }
 
-/** The viewport size, the sub-pixel snapping and the sample point's offset from the pixel centre. */
 /**
+ * The viewport size, the sub-pixel snapping and the sample point's offset from the pixel centre.
  * @param {Scene} scene
  * @param {number|undefined} subpixelBits
  * @param {number[]} sampleOffset
+ * @returns {Frame}
  */
 export function frameOf(scene, subpixelBits, [ox, oy]) {
   const [width, height] = scene.viewport;
-  const snap = subpixelBits === undefined ? (x) => x : ((k) => (x) => Math.round(x * k) / k)(2 ** subpixelBits);
+  /** @type {(k: number) => (x: number) => number} */
+  const snapTo = (k) => (x) => Math.round(x * k) / k;
+  /** @type {(x: number) => number} */
+  const snap = subpixelBits === undefined ? (x) => x : snapTo(2 ** subpixelBits);
   return { width, height, snap, ox, oy };
 }
 
@@ -112,7 +139,7 @@ export function vertexShader(scene, { modelView: MV, normalMatrix: N, correctNor
   const gouraud = outputOf(scene) === 'vertex';
   const terms = newTerms();
   const eye = [0, 0, 0, 0], point = [0, 0, 0], normal = [0, 0, 0], color = [0, 0, 0];
-  /** eye = MV · p of vertex i. */
+  /** eye = MV · p of vertex i. @param {number} i */
   const toEye = (i) => {
     const x = positions[3 * i], y = positions[3 * i + 1], z = positions[3 * i + 2];
     eye[0] = MV[0] * x + MV[4] * y + MV[8] * z + MV[12];
@@ -153,6 +180,9 @@ export function vertexShader(scene, { modelView: MV, normalMatrix: N, correctNor
 /**
  * Vertex shader and viewport transform, for every vertex of one draw's mesh.
  * @param {Scene} scene
+ * @param {Draw} draw
+ * @param {Frame} frame
+ * @returns {Vertices}
  */
 export function vertexStage(scene, draw, frame) {
   const count = draw.mesh.positions.length / 3;
@@ -166,7 +196,12 @@ export function vertexStage(scene, draw, frame) {
   return out;
 }
 
-/** Perspective division and viewport transform of vertex i, snapped to the sub-pixel grid. */
+/**
+ * Perspective division and viewport transform of vertex i, snapped to the sub-pixel grid.
+ * @param {Vertices} vertices
+ * @param {number} i
+ * @param {Pick<Frame, 'width'|'height'|'snap'>} frame
+ */
 export function toWindow(vertices, i, { width, height, snap }) {
   const { clip, window } = vertices;
   const w = clip[4 * i + 3];
@@ -178,7 +213,12 @@ export function toWindow(vertices, i, { width, height, snap }) {
 
 // ---- Primitive assembly and triangle set-up ------------------------------------------------------
 
-/** Whether vertex i is on the kept side of the near plane z = -w (GL clip space). */
+/**
+ * Whether vertex i is on the kept side of the near plane z = -w (GL clip space).
+ * @param {Vertices} vertices
+ * @param {number} i
+ * @returns {boolean}
+ */
 export function inFront(vertices, i) {
   return vertices.clip[4 * i + 2] + vertices.clip[4 * i + 3] >= 0;
 }
@@ -186,6 +226,10 @@ export function inFront(vertices, i) {
 /**
  * Calls visit(tri, id) for every window-space triangle of the draw that is not culled: a mesh
  * triangle, or a piece of one cut by the near plane. `tri` is reused from call to call.
+ * @param {Pick<Draw, 'mesh'|'firstTriangle'|'frontFace'>} draw
+ * @param {Vertices} vertices vertexStage()'s for the draw
+ * @param {Frame} frame
+ * @param {(tri: Triangle, id: number) => void} visit
  */
 export function forEachTriangle(draw, vertices, frame, visit) {
   const { indices } = draw.mesh;
@@ -232,13 +276,27 @@ export function clipNear(clip, i0, i1, i2, corner) {
   return n;
 }
 
-/** out[k] = from[a]: clip position and varyings. */
+/**
+ * out[k] = from[a]: clip position and varyings.
+ * @param {Vertices} out
+ * @param {number} k
+ * @param {Vertices} from
+ * @param {number} a
+ */
 function copyVertex(out, k, from, a) {
   out.clip.set(from.clip.subarray(4 * a, 4 * a + 4), 4 * k);
   out.varyings.set(from.varyings.subarray(VARYINGS * a, VARYINGS * (a + 1)), VARYINGS * k);
 }
 
-/** out[k] = from[a] + s·(from[b] − from[a]): clip position and varyings. */
+/**
+ * out[k] = from[a] + s·(from[b] − from[a]): clip position and varyings.
+ * @param {Vertices} out
+ * @param {number} k
+ * @param {Vertices} from
+ * @param {number} a
+ * @param {number} b
+ * @param {number} s
+ */
 function lerpVertex(out, k, from, a, b, s) {
   lerp(out.clip, 4 * k, from.clip, 4 * a, 4 * b, s, 4);
   lerp(out.varyings, VARYINGS * k, from.varyings, VARYINGS * a, VARYINGS * b, s, VARYINGS);
@@ -258,13 +316,16 @@ export function lerp(out, at, from, a, b, s, n) {
   for (let c = 0; c < n; c++) out[at + c] = from[a + c] + s * (from[b + c] - from[a + c]);
 }
 
+/** What a Triangle indexes until setUp() gives it its vertices' varyings. */
+const NO_VARYINGS = new Float64Array(0);
+
 /** A window-space triangle ready to sample: its corners, signed area, fill-rule owners and pixel box. */
 export class Triangle {
   constructor() {
     this.x0 = 0; this.y0 = 0; this.z0 = 0; this.q0 = 0; this.a0 = 0;
     this.x1 = 0; this.y1 = 0; this.z1 = 0; this.q1 = 0; this.a1 = 0;
     this.x2 = 0; this.y2 = 0; this.z2 = 0; this.q2 = 0; this.a2 = 0;
-    this.varyings = null; // the Float64Array that a0, a1, a2 index (the corners' first varying)
+    this.varyings = NO_VARYINGS; // the Float64Array that a0, a1, a2 index (the corners' first varying)
     this.area = 0;
     this.own0 = false; this.own1 = false; this.own2 = false;
     this.minX = 0; this.maxX = 0; this.minY = 0; this.maxY = 0;
@@ -274,6 +335,14 @@ export class Triangle {
 /**
  * Sets tri up from vertices i0, i1, i2. Returns false if it is culled (its winding is not frontFace's:
  * +1 counter-clockwise, -1 clockwise, window y up) or has no area.
+ * @param {Triangle} tri overwritten
+ * @param {Vertices} vertices
+ * @param {number} i0
+ * @param {number} i1
+ * @param {number} i2
+ * @param {number} frontFace +1 or -1
+ * @param {Pick<Frame, 'width'|'height'>} frame
+ * @returns {boolean}
  */
 export function setUp(tri, vertices, i0, i1, i2, frontFace, { width, height }) {
   const win = vertices.window;
@@ -306,6 +375,9 @@ export function setUp(tri, vertices, i0, i1, i2, frontFace, { width, height }) {
  * Direct3D's, and SwiftShader's, which the tests measured: a horizontal silhouette lying exactly on a
  * row of pixel centres went the other way with the y-up variant): left edges (going down) own their
  * centres, and of horizontal edges the ones at the bottom in window coordinates (going right).
+ * @param {number} dx
+ * @param {number} dy
+ * @returns {boolean}
  */
 function owns(dx, dy) {
   return dy < 0 || (dy === 0 && dx > 0);
@@ -316,6 +388,11 @@ function owns(dx, dy) {
 /**
  * Whether the triangle covers the sample point (cx, cy) (window y up) under the fill rule. Writes its
  * barycentric weights to w: each edge function is twice the area of the sub-triangle opposite a corner.
+ * @param {Triangle} tri
+ * @param {number} cx
+ * @param {number} cy
+ * @param {number[]|Float64Array} w three weights, overwritten
+ * @returns {boolean}
  */
 export function covers(tri, cx, cy, w) {
   const { x0, y0, x1, y1, x2, y2, area } = tri;
@@ -328,17 +405,32 @@ export function covers(tri, cx, cy, w) {
   return true;
 }
 
-/** Window depth at the sample: linear in window space. */
+/**
+ * Window depth at the sample: linear in window space.
+ * @param {Triangle} tri
+ * @param {ArrayLike<number>} w covers()' weights
+ * @returns {number}
+ */
 export function depthAt(tri, w) {
   return w[0] * tri.z0 + w[1] * tri.z1 + w[2] * tri.z2;
 }
 
-/** The depth test, LESS against a buffer cleared to 1; depths below the near plane's 0 fail. */
+/**
+ * The depth test, LESS against a buffer cleared to 1; depths below the near plane's 0 fail.
+ * @param {number} z
+ * @param {number} stored
+ * @returns {boolean}
+ */
 export function nearer(z, stored) {
   return z >= 0 && z < stored;
 }
 
-/** Perspective-correct varyings at the sample: weights divided by w, renormalized. */
+/**
+ * Perspective-correct varyings at the sample: weights divided by w, renormalized.
+ * @param {Float64Array} out VARYINGS numbers
+ * @param {Triangle} tri
+ * @param {ArrayLike<number>} w covers()' weights
+ */
 export function interpolate(out, tri, w) {
   const q0 = w[0] * tri.q0, q1 = w[1] * tri.q1, q2 = w[2] * tri.q2;
   const sum = q0 + q1 + q2;
@@ -353,6 +445,7 @@ export function interpolate(out, tri, w) {
  * varyings are in attr (interpolated there) to out and returns out.
  * @param {Scene} scene
  * @param {Float64Array} attr
+ * @returns {FragmentColor}
  */
 export function fragmentShader(scene, attr) {
   const position = attr.subarray(POSITION, POSITION + 3);

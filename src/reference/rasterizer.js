@@ -120,7 +120,7 @@ function renderHalves(scene, options) {
   };
   let firstTriangle = 0, firstCorner = 0;
   const corners = [];
-  for (const { origin, scene: view } of scene.halves) {
+  for (const { origin, scene: view } of scene.halves ?? []) {
     const half = renderReference(view, options);
     for (let row = 0; row < height; row++) {
       // Rows from the top in both images; the halves are the full height.
@@ -182,16 +182,22 @@ export function continuous(corners, s, t) {
  */
 export function weldedVertices(mesh) {
   const { positions, normals } = mesh;
+  /** @type {Map<string, number>} */
   const ids = new Map();
   return Uint32Array.from({ length: positions.length / 3 }, (_, i) => {
     let key = '';
     for (let k = 0; k < 3; k++) key += `${Math.round(positions[3 * i + k] * 1e5)},${Math.round(normals[3 * i + k] * 1e5)};`;
-    if (!ids.has(key)) ids.set(key, ids.size);
-    return ids.get(key);
+    let id = ids.get(key);
+    if (id === undefined) ids.set(key, id = ids.size);
+    return id;
   });
 }
 
-/** ReferenceImage.corners for all the draws: each object's welded ids, offset past the previous objects'. */
+/**
+ * ReferenceImage.corners for all the draws: each object's welded ids, offset past the previous objects'.
+ * @param {import('./pipeline.js').Draw[]} draws
+ * @returns {Uint32Array}
+ */
 function globalCorners(draws) {
   const corners = new Uint32Array(draws.reduce((n, d) => n + d.mesh.indices.length, 0));
   let at = 0, firstCorner = 0;
