@@ -5,7 +5,7 @@
 import { mat3, mat4, vec4 } from 'gl-matrix';
 import { MatrixStack } from '../math/matrix-stack.js';
 import { isSimilarity, normalMatrix, orientation, similarityNormalMatrix } from '../math/normal-matrix.js';
-import { SIDES, SPLITS, halfStates, halfViewports } from './split.js';
+import { SIDES, halfStates, halfViewports, pairingOf } from './split.js';
 
 /**
  * @typedef {import('./state.js').State} State
@@ -302,7 +302,7 @@ export class SceneBuilder {
    * @returns {SceneHalf[]|null}
    */
   halves(state, viewport) {
-    const pairing = SPLITS[state.view.split];
+    const pairing = pairingOf(state.view.split);
     if (!pairing) return null;
     this.halfBuilders ??= SIDES.map(() => new SceneBuilder(this.stats));
     const states = halfStates(state);

@@ -12,7 +12,16 @@
  * @property {(state: State) => void} apply sets the half's setting on a copy of the state
  */
 
-/** @type {Record<string, [HalfSetting, HalfSetting]>} view.split -> [left, right] */
+/**
+ * view.split's values: 'none' and the pairings, in the split menu's order. Listed here rather than read
+ * off SPLITS, because State (through SCHEMA) is typed from this list and SPLITS' halves take a State;
+ * SPLITS' type then makes tsc hold the two to the same pairings.
+ */
+export const SPLIT_KINDS = /** @type {const} */ (['none', 'normal-matrix', 'shading', 'specular', 'output', 'object-space']);
+
+/** @typedef {Exclude<typeof SPLIT_KINDS[number], 'none'>} Pairing a split that is on */
+
+/** @type {Readonly<Record<Pairing, [HalfSetting, HalfSetting]>>} view.split -> [left, right] */
 export const SPLITS = {
   'normal-matrix': [
     { label: 'N = (M⁻¹)ᵀ', apply: (s) => { s.view.normalMatrix = 'correct'; } },
@@ -38,11 +47,17 @@ export const SPLITS = {
   ],
 };
 
-/** view.split's values: 'none' and the pairings. */
-export const SPLIT_KINDS = ['none', ...Object.keys(SPLITS)];
-
 /** The halves' sides, left to right. */
 export const SIDES = /** @type {const} */ (['left', 'right']);
+
+/**
+ * The halves of a view.split value, left then right, or null for 'none'.
+ * @param {State['view']['split']} split
+ * @returns {[HalfSetting, HalfSetting]|null}
+ */
+export function pairingOf(split) {
+  return split === 'none' ? null : SPLITS[split];
+}
 
 /**
  * The two labels of the state's split, left then right, or null when the view is not split.
@@ -50,7 +65,7 @@ export const SIDES = /** @type {const} */ (['left', 'right']);
  * @returns {[string, string]|null}
  */
 export function splitLabels(state) {
-  const pairing = SPLITS[state.view.split];
+  const pairing = pairingOf(state.view.split);
   return pairing ? [pairing[0].label, pairing[1].label] : null;
 }
 
@@ -60,7 +75,7 @@ export function splitLabels(state) {
  * @returns {[State, State]} left, right
  */
 export function halfStates(state) {
-  return /** @type {[State, State]} */ (SPLITS[state.view.split].map(({ apply }) => {
+  return /** @type {[State, State]} */ (SPLITS[/** @type {Pairing} */ (state.view.split)].map(({ apply }) => {
     const half = structuredClone(state);
     half.view.split = 'none';
     apply(half);

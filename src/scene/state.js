@@ -11,58 +11,73 @@ export { MAX_LIGHTS };
 /**
  * @typedef {[number, number, number]} Vec3 three numbers: a point, a direction, degrees or an RGB colour in [0, 1]
  *
- * One light: `position` is a world-space point, or for a directional light the direction *toward* it.
- * @typedef {object} Light
- * @property {boolean} enabled
- * @property {'directional'|'point'} type
- * @property {Vec3} position
- * @property {Vec3} ambient l_a,i
- * @property {Vec3} diffuse l_d,i
- * @property {Vec3} specular l_s,i
- *
- * @typedef {object} Material
- * @property {Vec3} ambient m_a
- * @property {Vec3} diffuse m_d
- * @property {Vec3} specular m_s
- * @property {number} shininess s, 1 to 2048
- *
- * @typedef {object} Terms which terms of I = I_a + I_d + I_s are on
- * @property {boolean} ambient
- * @property {boolean} diffuse
- * @property {boolean} specular
- *
- * @typedef {object} View the teaching views
- * @property {'correct'|'naive'|'object'} normalMatrix N = (M⁻¹)ᵀ, M itself, or no transform
- * @property {'shaded'|'normal-error'} output
- * @property {boolean} normals the per-vertex normals as lines
- * @property {boolean} axes object, world and eye axes
- * @property {boolean} lights each light's handle: an arrow toward a directional light, a disc at a point light
- * @property {'none'|'normal-matrix'|'shading'|'specular'|'output'} split the split view's pairing (split.js), or none
- *
- * The whole page state, as SCHEMA describes it (README.md shows it with its ranges).
- * @typedef {object} State
- * @property {{kind: string, segments: number}} mesh
- * @property {{translate: Vec3, rotate: Vec3, scale: Vec3, preRotate: Vec3}} transform MV = V·T·Rx·Ry·Rz·S·R₂
- * @property {'single'|'arm'} scene
- * @property {{base: number, elbow: number}} arm degrees
- * @property {{yaw: number, pitch: number, distance: number}} camera yaw and pitch in degrees; distance from the origin
- * @property {Vec3} globalAmbient g_a
- * @property {Material} material
- * @property {Light[]} lights at most MAX_LIGHTS
- * @property {Terms} terms
- * @property {'blinn'|'phong'} specularModel
- * @property {'fragment'|'vertex'} shading
- * @property {'theme'|'light'|'dark'} background the canvas' background: the page theme's, or a fixed one
- * @property {View} view
+ * The nodes SCHEMA is built of (the helpers below make them).
+ * @typedef {{type: 'number', min: number, max: number, default: number, integer: boolean}} NumberSchema
+ * @typedef {{type: 'vector', min: number, max: number, default: Vec3}} VectorSchema
+ * @typedef {{type: 'enum', values: readonly string[], default: string}} EnumSchema
+ * @typedef {{type: 'boolean', default: boolean}} BooleanSchema
+ * @typedef {{type: 'object', fields: Record<string, Schema>}} ObjectSchema
+ * @typedef {{type: 'array', item: Schema, maxLength: number, default: unknown[]}} ArraySchema
+ * @typedef {NumberSchema|VectorSchema|EnumSchema|BooleanSchema|ObjectSchema|ArraySchema} Schema
  */
 
+/**
+ * The value a schema node describes, read off the node's own type: State is ValueOf<typeof SCHEMA>,
+ * so a field added to, renamed in or removed from SCHEMA changes State with it, and every use of the
+ * old shape fails to type-check.
+ * @template S
+ * @typedef {S extends {type: 'number'} ? number
+ *   : S extends {type: 'vector'} ? Vec3
+ *   : S extends {type: 'enum', values: readonly (infer V)[]} ? V
+ *   : S extends {type: 'boolean'} ? boolean
+ *   : S extends {type: 'array', item: infer I} ? ValueOf<I>[]
+ *   : S extends {type: 'object', fields: infer F} ? {[K in keyof F]: ValueOf<F[K]>}
+ *   : never} ValueOf
+ */
+
+/**
+ * The whole page state, as SCHEMA describes it (README.md shows it with its ranges; SCHEMA's comments
+ * say what each field is in the lecture's symbols).
+ * @typedef {ValueOf<typeof SCHEMA>} State
+ * @typedef {ValueOf<typeof LIGHT_SCHEMA>} Light one light (LIGHT_SCHEMA)
+ * @typedef {State['material']} Material m_a, m_d, m_s and the shininess s
+ * @typedef {State['terms']} Terms which terms of I = I_a + I_d + I_s are on
+ * @typedef {State['view']} View the teaching views
+ */
+
+/**
+ * A value somewhere in a state, as the walkers below (defaults, copy, check, …) meet it beside its
+ * schema node: its shape is the node's, which tsc cannot follow through a walk over the schema made at
+ * run time, so it is `any` here and the exported functions give their results State's types.
+ * @typedef {any} Walked
+ */
+
+/** @type {(min: number, max: number, value: number, integer?: boolean) => NumberSchema} */
 const number = (min, max, value, integer = false) => ({ type: 'number', min, max, default: value, integer });
+/** @type {(min: number, max: number, value: Vec3) => VectorSchema} */
 const vector = (min, max, value) => ({ type: 'vector', min, max, default: value });
+/** @param {Vec3} value an RGB colour in [0, 1] */
 const color = (value) => vector(0, 1, value);
-const oneOf = (values, value) => ({ type: 'enum', values, default: value });
-const flag = (value) => ({ type: 'boolean', default: value });
-const record = (fields) => ({ type: 'object', fields });
-const list = (item, maxLength, value) => ({ type: 'array', item, maxLength, default: value });
+/**
+ * @template {string} V
+ * @param {readonly V[]} values
+ * @param {NoInfer<V>} value
+ */
+const oneOf = (values, value) => ({ type: /** @type {const} */ ('enum'), values, default: value });
+/** @param {boolean} value */
+const flag = (value) => ({ type: /** @type {const} */ ('boolean'), default: value });
+/**
+ * @template F
+ * @param {F} fields
+ */
+const record = (fields) => ({ type: /** @type {const} */ ('object'), fields });
+/**
+ * @template I
+ * @param {I} item
+ * @param {number} maxLength
+ * @param {NoInfer<ValueOf<I>>[]} value
+ */
+const list = (item, maxLength, value) => ({ type: /** @type {const} */ ('array'), item, maxLength, default: value });
 
 /** One light: `position` is a world-space point, or for a directional light the direction *toward* it. */
 export const LIGHT_SCHEMA = record({
@@ -130,25 +145,40 @@ export const SCHEMA = record({
   }),
 });
 
-/** The schema's defaults as a fresh state object. */
-export function defaults(schema = SCHEMA) {
+/**
+ * A schema's defaults as a fresh value: SCHEMA's are a fresh state object.
+ * @template {Schema} S
+ * @param {S} schema
+ * @returns {ValueOf<S>}
+ */
+export function defaults(schema) {
+  return defaultsBelow(schema);
+}
+
+/**
+ * @param {Schema} schema
+ * @returns {Walked}
+ */
+function defaultsBelow(schema) {
   if (schema.type === 'object') {
-    return Object.fromEntries(Object.entries(schema.fields).map(([k, s]) => [k, defaults(s)]));
+    return Object.fromEntries(Object.entries(schema.fields).map(([k, s]) => [k, defaultsBelow(s)]));
   }
   return structuredClone(schema.default);
 }
 
 /** @type {Readonly<State>} */
-export const DEFAULT_STATE = Object.freeze(/** @type {State} */ (defaults()));
+export const DEFAULT_STATE = Object.freeze(defaults(SCHEMA));
 
 /**
  * The schema of the value at `path`: a field, a list entry, or a vector's component (a number schema
  * with the vector's range). Undefined when the state has no such place.
  * @param {(string|number)[]} path keys and indices, e.g. ['lights', 0, 'position', 2]
- * @param {object} [schema] where the path starts, SCHEMA if omitted (LIGHT_SCHEMA for one light)
- * @returns {object|undefined}
+ * @param {Schema} [start] where the path starts, SCHEMA if omitted (LIGHT_SCHEMA for one light)
+ * @returns {Schema|undefined}
  */
-export function schemaAt(path, schema = SCHEMA) {
+export function schemaAt(path, start = SCHEMA) {
+  /** @type {Schema|undefined} */
+  let schema = start;
   for (const key of path) {
     if (schema?.type === 'object' && Object.hasOwn(schema.fields, key)) schema = schema.fields[key];
     else if (schema?.type === 'array' && isIndex(key, schema.maxLength)) schema = schema.item;
@@ -163,7 +193,7 @@ export function schemaAt(path, schema = SCHEMA) {
  * validate() takes a vector whole and a list entry by entry, with the patch's length as the list's,
  * so a vector component sends the whole vector and a list entry sends every current entry ({} for
  * the others). The value itself is not checked here: that is validate()'s job.
- * @param {object} state the valid state the patch will be merged over
+ * @param {State} state the valid state the patch will be merged over
  * @param {(string|number)[]} path e.g. ['lights', 2, 'enabled'] or ['transform', 'scale', 0]
  * @param {unknown} value
  * @returns {object} the patch
@@ -173,6 +203,13 @@ export function patchAt(state, path, value) {
   return patchBelow(SCHEMA, state, path, value);
 }
 
+/**
+ * @param {Schema} schema
+ * @param {Walked} current
+ * @param {(string|number)[]} path
+ * @param {unknown} value
+ * @returns {Walked}
+ */
 function patchBelow(schema, current, path, value) {
   if (path.length === 0) return value;
   const [key, ...rest] = path;
@@ -180,14 +217,15 @@ function patchBelow(schema, current, path, value) {
     case 'object': return { [key]: patchBelow(schema.fields[key], current[key], rest, value) };
     case 'array':
       // Entries past the end (this one, and any between) start from the item's defaults, as in validate().
-      return Array.from({ length: Math.max(current.length, key + 1) }, (_, i) =>
-        (i === key ? patchBelow(schema.item, current[i] ?? defaults(schema.item), rest, value) : {}));
-    case 'vector': return current.map((v, i) => (i === key ? value : v));
+      return Array.from({ length: Math.max(current.length, /** @type {number} */ (key) + 1) }, (_, i) =>
+        (i === key ? patchBelow(schema.item, current[i] ?? defaultsBelow(schema.item), rest, value) : {}));
+    case 'vector': return current.map((/** @type {number} */ v, /** @type {number} */ i) => (i === key ? value : v));
     default: throw new RangeError(`unexpected schema type ${schema.type}`);
   }
 }
 
-const isIndex = (key, length) => Number.isInteger(key) && key >= 0 && key < length;
+/** @type {(key: string|number, length: number) => key is number} */
+const isIndex = (key, length) => typeof key === 'number' && Number.isInteger(key) && key >= 0 && key < length;
 
 /**
  * The smallest patch that validate(patch, base) turns into `state`: only the fields that differ (a
@@ -201,10 +239,17 @@ export function diffState(base, state) {
   return /** @type {Partial<State>} */ (diffBelow(SCHEMA, base, state) ?? {});
 }
 
-/** The patch for one field, or undefined where the two values are the same. */
+/**
+ * The patch for one field, or undefined where the two values are the same.
+ * @param {Schema} schema
+ * @param {Walked} base
+ * @param {Walked} value
+ * @returns {Walked}
+ */
 function diffBelow(schema, base, value) {
   switch (schema.type) {
     case 'object': {
+      /** @type {Record<string, unknown>|undefined} */
       let out;
       for (const key in schema.fields) {
         const patch = diffBelow(schema.fields[key], base[key], value[key]);
@@ -213,12 +258,14 @@ function diffBelow(schema, base, value) {
       return out;
     }
     case 'array': {
-      const entries = value.map((v, i) => diffBelow(schema.item, base[i] ?? defaults(schema.item), v) ?? {});
+      /** @type {object[]} */
+      const entries = value.map((/** @type {Walked} */ v, /** @type {number} */ i) =>
+        diffBelow(schema.item, base[i] ?? defaultsBelow(schema.item), v) ?? {});
       const same = value.length === base.length && entries.every((e) => Object.keys(e).length === 0);
       return same ? undefined : entries;
     }
     case 'vector':
-      return value.every((v, i) => Object.is(v, base[i])) ? undefined : value.slice();
+      return value.every((/** @type {number} */ v, /** @type {number} */ i) => Object.is(v, base[i])) ? undefined : value.slice();
     default:
       return Object.is(value, base) ? undefined : value;
   }
@@ -246,8 +293,10 @@ const MAX_MESSAGES = 20;
  * @returns {{state: State, messages: string[]}}
  */
 export function validate(patch, base = DEFAULT_STATE, wording = {}) {
+  /** @type {string[]} */
   const messages = [];
   let dropped = 0;
+  /** @param {string} text */
   const report = (text) => (messages.length < MAX_MESSAGES ? messages.push(text) : dropped++);
   const state = check(SCHEMA, patch, base, { up: null, key: null, text: 'state', name: wording.name }, report);
   if (state.mesh.kind === FILE_KIND && !hasFileMesh()) {
@@ -271,10 +320,19 @@ const below = (at, key) => ({ up: at, key, text: typeof key === 'number' ? `${at
 /** @param {Place} at @returns {(string|number)[]} */
 function keysOf(at) {
   const keys = [];
-  for (let p = at; p && p.key !== null; p = p.up) keys.unshift(p.key);
+  for (let p = /** @type {Place|null} */ (at); p && p.key !== null; p = p.up) keys.unshift(p.key);
   return keys;
 }
 
+/**
+ * One value checked against its schema node and merged over `base`, as validate() describes.
+ * @param {Schema} schema
+ * @param {unknown} value untrusted
+ * @param {Walked} base the valid value at this place
+ * @param {Place} at
+ * @param {(text: string) => void} report
+ * @returns {Walked} a fresh valid value
+ */
 function check(schema, value, base, at, report) {
   const path = at.text;
   switch (schema.type) {
@@ -287,7 +345,8 @@ function check(schema, value, base, at, report) {
       return value.map((v, i) => checkNumber(schema, v, base[i], below(at, i), report));
     }
     case 'enum':
-      if (schema.values.includes(value)) return value;
+      // includes() compares with ===, so any value may be asked about.
+      if (schema.values.includes(/** @type {string} */ (value))) return value;
       report(`${path}: expected one of ${schema.values.join(', ')}, got ${describe(value)}; kept ${base}`);
       return base;
     case 'boolean':
@@ -302,6 +361,7 @@ function check(schema, value, base, at, report) {
       for (const key of Object.keys(value)) {
         if (!Object.hasOwn(schema.fields, key)) report(`${path}: unknown field '${clip(key)}' ignored`);
       }
+      /** @type {Record<string, unknown>} */
       const out = {};
       for (const [key, field] of Object.entries(schema.fields)) {
         out[key] = Object.hasOwn(value, key)
@@ -322,28 +382,34 @@ function check(schema, value, base, at, report) {
       // visits a list's holes too (map skips them and would keep them: new Array(2) from demo.set or a
       // structured clone), so a hole is checked as undefined and named like any bad entry.
       return Array.from(value.slice(0, schema.maxLength), (v, i) =>
-        check(schema.item, v, base[i] ?? defaults(schema.item), below(at, i), report));
+        check(schema.item, v, base[i] ?? defaultsBelow(schema.item), below(at, i), report));
     }
-    default:
-      throw new Error(`unknown schema type ${schema.type}`);
+    default: // unreachable while SCHEMA is built of the helpers above
+      throw new Error(`unknown schema type ${/** @type {{type: string}} */ (schema).type}`);
   }
 }
 
-/** A deep copy of a valid value, led by its schema (structuredClone is several times slower here). */
+/**
+ * A deep copy of a valid value, led by its schema (structuredClone is several times slower here).
+ * @param {Schema} schema
+ * @param {Walked} value
+ * @returns {Walked}
+ */
 function copy(schema, value) {
   switch (schema.type) {
     case 'vector': return value.slice();
     case 'object': {
+      /** @type {Record<string, unknown>} */
       const out = {};
       for (const key in schema.fields) out[key] = copy(schema.fields[key], value[key]);
       return out;
     }
-    case 'array': return value.map((v) => copy(schema.item, v));
+    case 'array': return value.map((/** @type {Walked} */ v) => copy(schema.item, v));
     default: return value; // numbers, enums and booleans are immutable
   }
 }
 
-/** A number as a person reads it: a real minus sign. */
+/** A number as a person reads it: a real minus sign. @param {number} v */
 const spoken = (v) => (v < 0 ? `−${-v}` : String(v));
 
 /**
@@ -391,16 +457,25 @@ function checkNumber(schema, value, base, at, report) {
  * @returns {{value: number, messages: string[]}}
  */
 export function checkTyped(schema, value, base, name) {
+  /** @type {string[]} */
   const messages = [];
   const checked = checkNumber(schema, value, base, { up: null, key: null, text: name, name: () => name }, (text) => messages.push(text));
   return { value: checked, messages };
 }
 
+/**
+ * @param {unknown} value
+ * @returns {value is Record<string, unknown>}
+ */
 function isPlainObject(value) {
   return typeof value === 'object' && value !== null && !Array.isArray(value);
 }
 
-/** A short, inert description of an untrusted value for a message (shown as text, never as HTML). */
+/**
+ * A short, inert description of an untrusted value for a message (shown as text, never as HTML).
+ * @param {unknown} value
+ * @returns {string}
+ */
 function describe(value) {
   if (typeof value === 'number' || typeof value === 'boolean' || value == null) return String(value);
   if (typeof value === 'string') return `"${clip(value)}"`;
@@ -409,6 +484,11 @@ function describe(value) {
   return typeof value === 'object' ? 'an object' : `a ${typeof value}`;
 }
 
+/**
+ * @param {string} text
+ * @param {number} [max]
+ * @returns {string}
+ */
 function clip(text, max = 40) {
   return text.length > max ? `${text.slice(0, max)}…` : text;
 }

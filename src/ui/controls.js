@@ -212,7 +212,7 @@ export function createControls(root, app) {
       // The intensity is checked as one number in its own words: out of range, one message (not one
       // per channel the hue spreads it to); not a number, the colour stays with one message.
       const now = intensityOf(rgb);
-      const typed = checkTyped(schemaAt([0], schema), value, now, controlLabel(path, 'intensity'));
+      const typed = checkTyped(/** @type {import('../scene/state.js').NumberSchema} */ (schemaAt([0], schema)), value, now, controlLabel(path, 'intensity'));
       const words = { ...WORDS, messages: typed.messages };
       if (typed.value === now) return edit(path, rgb, words);
       return write(hueNow(rgb), typed.value, words);
