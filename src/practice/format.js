@@ -13,6 +13,7 @@ export function exact(x) {
   const sign = x < 0 ? MINUS : '';
   const a = Math.abs(x);
   if (a < EPSILON) return '0';
+  /** @type {(value: number, root: number) => string|null} */
   const fraction = (value, root) => {
     for (let q = 1; q <= 16; q++) {
       const p = Math.round(value * q);

@@ -6,6 +6,7 @@
 import { vec3 } from 'gl-matrix';
 import { createRandom } from './random.js';
 import { decimal } from './format.js';
+import { guardedCheck } from './check.js';
 import { pictureScene } from './pictures.js';
 import { presetState } from '../scene/presets.js';
 import { validate } from '../scene/state.js';
@@ -107,9 +108,11 @@ function highlightMaximum(scene) {
   const { centre, radius, l } = sphereOf(scene);
   const toEye = unit(centre.map((x) => -x));
   // Two directions across â: x̂ and ŷ of the eye made perpendicular to â.
+  /** @param {number[]} axis */
   const across = (axis) => unit(axis.map((x, i) => x - dot(axis, toEye) * toEye[i]));
   const e1 = across(Math.abs(toEye[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]);
   const e2 = vec3.cross([0, 0, 0], toEye, e1);
+  /** @param {number} x @param {number} y */
   const at = (x, y) => {
     const n = unit([0, 1, 2].map((i) => toEye[i] + x * e1[i] + y * e2[i]));
     const p = n.map((c, i) => centre[i] + radius * c);
@@ -153,6 +156,7 @@ function discOf(scene) {
   return { x: middle.x, y: middle.y, r: scene.projection[5] * (radius / Math.sqrt(d * d - radius * radius)) * scene.viewport[1] / 2 };
 }
 
+/** @type {(a: {x: number, y: number}, b: {x: number, y: number}) => number} */
 const distance = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
 
 /**
@@ -202,8 +206,11 @@ function whichWay(from, to) {
   return words.join(' and ');
 }
 
+/** @param {number} x */
 const px = (x) => String(Math.round(x));
+/** @param {string} t */
 const text = (t) => ({ type: /** @type {const} */ ('text'), text: t });
+/** @param {number[]} v */
 const vectorText = (v) => `(${v.map((x) => decimal(x, 3)).join(', ')})`;
 
 /**
@@ -289,19 +296,8 @@ export function highlightFallback(seed) {
   return exercise;
 }
 
-/**
- * @param {Exercise} exercise
- * @param {Answer} answer
- * @returns {Verdict}
- */
-function check(exercise, answer) {
-  try {
-    return checkPoint(exercise.key, answer);
-  } catch {
-    // Never reached with an exercise from generate(); a damaged one gets a message, not an exception.
-    return { right: false, message: 'This click could not be checked.', errors: ['The exercise could not be read: open it again.'] };
-  }
-}
+/** What a damaged exercise's verdict says (never reached with an exercise from generate()). */
+const DAMAGED = { message: 'This click could not be checked.', error: 'The exercise could not be read: open it again.' };
 
 /**
  * @param {HighlightKey} key
@@ -342,5 +338,5 @@ export const highlightKind = {
   id: 'highlight',
   title: 'Predict the highlight',
   generate,
-  check,
+  check: guardedCheck(checkPoint, DAMAGED),
 };

@@ -4,6 +4,7 @@
 // coarsest that still passes.
 import { createRandom } from './random.js';
 import { exact } from './format.js';
+import { guardedCheck } from './check.js';
 import { cellName, clean, degreesName, diagonal, display, distance, identity, multiply, readCells, rotation, scaled, transpose, unreadable } from './matrix.js';
 
 /** @typedef {import('./matrix.js').Matrix} Matrix */
@@ -192,19 +193,8 @@ function rotationExercise(seed, axis, degrees, size) {
   };
 }
 
-/**
- * @param {import('./exercise.js').Exercise} exercise
- * @param {import('./exercise.js').Answer} answer
- * @returns {import('./exercise.js').Verdict}
- */
-function check(exercise, answer) {
-  try {
-    return judge(/** @type {InverseKey} */ (exercise.key), answer);
-  } catch {
-    // Only a broken exercise (a key rebuilt from bad JSON) gets here: the answer is not the student's fault.
-    return { right: false, message: 'This exercise could not be checked: its data are damaged. Draw a new one.', errors: ['The exercise\'s data are damaged.'] };
-  }
-}
+/** What a damaged exercise's verdict says: the answer is not the student's fault. */
+const DAMAGED = { message: 'This exercise could not be checked: its data are damaged. Draw a new one.', error: 'The exercise\'s data are damaged.' };
 
 /**
  * @param {InverseKey} key
@@ -336,4 +326,4 @@ function offEntries(typed, shown, key) {
 }
 
 /** @type {import('./exercise.js').ExerciseKind} */
-export const inverseKind = { id: 'inverse', title: 'Inverses', generate, check };
+export const inverseKind = { id: 'inverse', title: 'Inverses', generate, check: guardedCheck(judge, DAMAGED) };

@@ -1,5 +1,6 @@
-// The kinds of practice exercise, in the order of the Practice view's tabs (the order: the
-// normal matrix, its pictures, the lighting equation by hand, the highlight, the inverses).
+// The kinds of practice exercise, in the order of the Practice view's tabs: the normal matrix, its
+// pictures, the lighting equation by hand, the highlight, the inverses. Each kind's check() is its
+// judge behind the one guard of check.js.
 import { normalMatrixKind } from './normal-matrix.js';
 import { whichPictureKind } from './which-picture.js';
 import { lightPixelKind } from './light-pixel.js';

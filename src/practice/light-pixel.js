@@ -8,6 +8,7 @@ import { lightFactors, lightingTerms, newTerms, shade, surfaceVectors } from '..
 import { createRandom } from './random.js';
 import { parseNumbers } from './parse.js';
 import { decimal } from './format.js';
+import { guardedCheck } from './check.js';
 
 /**
  * @typedef {import('./exercise.js').Exercise} Exercise
@@ -73,9 +74,11 @@ const UNIT_VECTORS = (() => {
   return out;
 })();
 
-/** Whether x has at most `digits` decimals (up to float64 noise). */
+/** Whether x has at most `digits` decimals (up to float64 noise). @type {(x: number, digits: number) => boolean} */
 const terminates = (x, digits) => Math.abs(x * 10 ** digits - Math.round(x * 10 ** digits)) < 1e-7;
+/** @type {(a: number[], b: number[]) => boolean} */
 const same = (a, b) => a.every((x, i) => x === b[i]);
+/** @type {(a: number[], b: number[]) => number[]} */
 const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 
 /**
@@ -115,16 +118,18 @@ function allSettings() {
   settings = [];
   const count = UNIT_VECTORS.length;
   const halves = halfVectors();
+  // Asked only for pairs that halves.has(), so never undefined.
+  const halfOf = (/** @type {number} */ pair) => /** @type {number[]} */ (halves.get(pair));
   const indices = UNIT_VECTORS.map((_, i) => i);
   for (const n of UNIT_VECTORS.filter((u) => u[2] >= 0.6)) {
     for (const j of indices.filter((k) => UNIT_VECTORS[k][2] >= 0.36 && dot(UNIT_VECTORS[k], n) >= 0.36)) {
       const v = UNIT_VECTORS[j];
       // Hand-friendly: ĥ in four decimals (halves), and ĥ·n̂ too.
-      const friendly = indices.filter((i) => i !== j && halves.has(i * count + j) && terminates(dot(halves.get(i * count + j), n), 4));
+      const friendly = indices.filter((i) => i !== j && halves.has(i * count + j) && terminates(dot(halfOf(i * count + j), n), 4));
       const front = friendly.filter((i) => dot(UNIT_VECTORS[i], n) >= 0.28).map((i) => UNIT_VECTORS[i]);
       if (front.length === 0) continue;
       const behind = friendly.filter((i) => dot(UNIT_VECTORS[i], n) <= -0.1 && dot(UNIT_VECTORS[i], n) >= -0.8)
-        .map((i) => ({ l: UNIT_VECTORS[i], hn: dot(halves.get(i * count + j), n) }));
+        .map((i) => ({ l: UNIT_VECTORS[i], hn: dot(halfOf(i * count + j), n) }));
       settings.push({ n, v, front, behind });
     }
   }
@@ -142,6 +147,7 @@ const SECOND = ['none', 'front', 'behind', 'behind-gate', 'behind-gate', 'behind
  * @returns {Draw|null} null when the drawn kind of second light has no setting
  */
 function drawInputs(random) {
+  /** @type {(min: number, max: number) => RGB} */
   const tenth = (min, max) => /** @type {RGB} */ ([0, 1, 2].map(() => random.int(min, max) / 10));
   const second = random.pick(SECOND);
   const shininess = random.pick(second === 'behind-pow' ? [2, 4] : SHININESS);
@@ -154,7 +160,7 @@ function drawInputs(random) {
   const choices = allSettings().filter((c) => (second === 'front' ? c.front.length >= 2 : second === 'none' || c.behind.some(wanted[second])));
   if (choices.length === 0) return null;
   const { n, v, front, behind } = random.pick(choices);
-  const light = (l) => ({ l, ambient: tenth(1, 3), diffuse: tenth(4, 10), specular: tenth(4, 10) });
+  const light = (/** @type {number[]} */ l) => ({ l, ambient: tenth(1, 3), diffuse: tenth(4, 10), specular: tenth(4, 10) });
   const l1 = random.pick(front);
   const lights = [light(l1)];
   if (second === 'front') lights.push(light(random.pick(front.filter((u) => !same(u, l1)))));
@@ -359,8 +365,11 @@ const FALLBACK = {
   material: { ambient: [0.6, 0.6, 0.8], diffuse: [0.6, 0.1, 0.5], specular: [0.3, 0.3, 0.6], shininess: 2 },
 };
 
+/** @type {(label: string, values: number[], digits?: number) => import('./exercise.js').VectorBlock} */
 const vector = (label, values, digits = 2) => ({ type: /** @type {const} */ ('vector'), label, values: values.map((x) => decimal(x, digits)) });
+/** @param {string} t */
 const text = (t) => ({ type: /** @type {const} */ ('text'), text: t });
+/** @type {(values: number[], digits?: number) => string} */
 const list = (values, digits = 4) => `(${values.map((x) => decimal(x, digits)).join(', ')})`;
 
 /**
@@ -479,19 +488,8 @@ const shown = (rgb) => `I = ${list(rgb, 2)} on 0–1, ${list(rgb.map((x) => Math
 
 const TOLERANCE_TEXT = `each channel must be within ±${TOLERANCE[1]} of I (±${TOLERANCE[255]} on 0–255)`;
 
-/**
- * @param {Exercise} exercise
- * @param {Answer} answer
- * @returns {Verdict}
- */
-function check(exercise, answer) {
-  try {
-    return checkRgb(exercise.key, answer);
-  } catch {
-    // Never reached with an exercise from generate(); a damaged one gets a message, not an exception.
-    return { right: false, message: 'This answer could not be checked.', errors: ['The exercise could not be read: open it again.'] };
-  }
-}
+/** What a damaged exercise's verdict says (never reached with an exercise from generate()). */
+const DAMAGED = { message: 'This answer could not be checked.', error: 'The exercise could not be read: open it again.' };
 
 /**
  * @param {LightPixelKey} key
@@ -507,6 +505,7 @@ function checkRgb(key, answer) {
   if (answer.channels.length > 3) errors.push(`Type three channels, R, G and B, not ${answer.channels.length}.`);
   const parsed = parseNumbers([0, 1, 2].map((c) => answer.channels[c]), CHANNELS);
   if (parsed.errors) errors.push(...parsed.errors);
+  /** @type {1|255} checked on the next line */
   const scale = answer.scale;
   if (scale !== 1 && scale !== 255) errors.push('Choose the scale: 0–1 or 0–255.');
   if (errors.length > 0 || !parsed.values) return { right: false, message: `Fix the answer first: ${errors[0]}`, errors };
@@ -552,5 +551,5 @@ export const lightPixelKind = {
   id: 'light-pixel',
   title: 'Light a pixel by hand',
   generate,
-  check,
+  check: guardedCheck(checkRgb, DAMAGED),
 };

@@ -45,7 +45,7 @@ export function readPracticeHash(hash, kinds) {
   }
   let seed = null;
   if (params.has('seed')) {
-    const typed = params.get('seed').trim();
+    const typed = /** @type {string} */ (params.get('seed')).trim(); // has('seed') just said so
     if (/^\d{1,6}$/.test(typed) && Number(typed) >= 1 && Number(typed) <= SEED_MAX) seed = Number(typed);
     else messages.push(`practice link: seed "${typed.slice(0, 40)}" is not a whole number from 1 to ${SEED_MAX}; drew a new exercise`);
   }

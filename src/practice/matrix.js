@@ -121,7 +121,8 @@ export function readCells(cells, size) {
   if (parsed.errors) errors.unshift(...parsed.errors);
   if (errors.length > 0) return { errors };
   const rows = (/** @type {any[]} */ list) => Array.from({ length: size }, (_, r) => list.slice(r * size, r * size + size));
-  return { values: rows(parsed.values), texts: rows(texts.map((t) => t.trim())) };
+  // No errors, so parseNumbers() gave the values.
+  return { values: rows(/** @type {number[]} */ (parsed.values)), texts: rows(texts.map((t) => t.trim())) };
 }
 
 /**

@@ -4,6 +4,7 @@
 // the usual mistakes (M, M⁻¹, Mᵀ, the factors in the wrong order, normals turned inward, one sign).
 import { createRandom } from './random.js';
 import { decimal, exact } from './format.js';
+import { guardedCheck } from './check.js';
 import { cellName, degreesName, diagonal, display, identity, multiply, readCells, rotation, scaled, transpose, unreadable } from './matrix.js';
 
 /** @typedef {import('./inverse.js').Matrix} Matrix */
@@ -226,19 +227,8 @@ function build(seed, r1, S, r2) {
   };
 }
 
-/**
- * @param {import('./exercise.js').Exercise} exercise
- * @param {import('./exercise.js').Answer} answer
- * @returns {import('./exercise.js').Verdict}
- */
-function check(exercise, answer) {
-  try {
-    return judge(/** @type {NormalMatrixKey} */ (exercise.key), answer);
-  } catch {
-    // Only a broken exercise (a key rebuilt from bad JSON) gets here: the answer is not the student's fault.
-    return { right: false, message: 'This exercise could not be checked: its data are damaged. Draw a new one.', errors: ['The exercise\'s data are damaged.'] };
-  }
-}
+/** What a damaged exercise's verdict says: the answer is not the student's fault. */
+const DAMAGED = { message: 'This exercise could not be checked: its data are damaged. Draw a new one.', error: 'The exercise\'s data are damaged.' };
 
 /**
  * @param {NormalMatrixKey} key
@@ -249,7 +239,9 @@ function judge(key, answer) {
   const pick = `type the nine entries of N, or pick one of ${SHORTCUTS.map((s) => s.label).join(', ')}`;
   if (!answer || (answer.type !== 'matrix' && answer.type !== 'shortcut')) return unreadable([`This exercise takes a 3×3 matrix: ${pick}.`]);
   if (answer.type === 'shortcut') {
-    const named = { M: key.M, inverse: key.inverse, transpose: transpose(key.M), 'inverse-transpose': key.N }[answer.id];
+    /** @type {Record<string, Matrix|undefined>} */
+    const shortcuts = { M: key.M, inverse: key.inverse, transpose: transpose(key.M), 'inverse-transpose': key.N };
+    const named = shortcuts[answer.id];
     if (!named) return unreadable([`There is no choice "${String(answer.id).slice(0, 40)}": ${pick}.`]);
     return judgeShortcut(key, answer.id, named);
   }
@@ -382,4 +374,4 @@ function offEntries(typed, shown, key) {
 const capital = (text) => text.charAt(0).toUpperCase() + text.slice(1);
 
 /** @type {import('./exercise.js').ExerciseKind} */
-export const normalMatrixKind = { id: 'normal-matrix', title: 'Compute N', generate, check };
+export const normalMatrixKind = { id: 'normal-matrix', title: 'Compute N', generate, check: guardedCheck(judge, DAMAGED) };

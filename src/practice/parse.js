@@ -56,6 +56,7 @@ export function parseNumber(text, what = 'the answer') {
  * @returns {{values: number[], errors?: undefined}|{values?: undefined, errors: string[]}}
  */
 export function parseNumbers(texts, names) {
+  /** @type {string[]} */
   const errors = [];
   const values = texts.map((text, i) => {
     const result = parseNumber(text, names[i]);

@@ -25,6 +25,7 @@ export function createRandom(seed) {
     t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
     return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
   };
+  /** @type {(min: number, max: number) => number} */
   const int = (min, max) => min + Math.floor(next() * (max - min + 1));
   return {
     next,

@@ -83,6 +83,6 @@ export function readScore(text) {
  */
 export function scoreText({ tried, right, firstTry }) {
   if (tried === 0) return 'No exercise tried yet in this session.';
-  const exercises = (n) => `${n} exercise${n === 1 ? '' : 's'}`;
+  const exercises = (/** @type {number} */ n) => `${n} exercise${n === 1 ? '' : 's'}`;
   return `This session: ${right} of ${exercises(tried)} right, ${firstTry} on the first try.`;
 }

@@ -6,6 +6,7 @@
 import { mat3 } from 'gl-matrix';
 import { createRandom } from './random.js';
 import { decimal, exact } from './format.js';
+import { guardedCheck } from './check.js';
 import { pictureScene, renderPicture } from './pictures.js';
 import { presetState } from '../scene/presets.js';
 import { validate } from '../scene/state.js';
@@ -20,6 +21,9 @@ import { validate } from '../scene/state.js';
  * @typedef {import('../scene/state.js').State} State
  * @typedef {[number, number, number]} Vec3
  *
+ * What the checker needs: the right option, and each option's normals and explanation.
+ * @typedef {{right: string, normals: Record<string, Normals>, explanations: Record<string, string>}} WhichPictureKey
+ *
  * One drawn scene, before it is checked.
  * @typedef {object} Draw
  * @property {'stretch'|'turn'|'mirror'} point what the scene shows: a non-uniform scale, a turn, a mirror
@@ -28,7 +32,7 @@ import { validate } from '../scene/state.js';
  * @property {Vec3} rotate
  * @property {Vec3} light the direction toward the directional light (world = eye: the camera does not turn)
  * @property {number} distance the camera's
- * @property {Normals[]} wrong the wrong pictures' normals, one or two
+ * @property {Exclude<Normals, 'correct'>[]} wrong the wrong pictures' normals, one or two
  */
 
 /** The picture's width and height: big enough to see a highlight, small enough for three side by side. */
@@ -56,6 +60,7 @@ const FALLBACK = /** @type {Draw} */ ({
   light: [-2, 1, 2], distance: 4, wrong: ['naive', 'object'],
 });
 
+/** @type {Record<string, string>} */
 const MESH_NAMES = { sphere: 'sphere', torus: 'torus', teapot: 'teapot', 'letter-f': 'letter F' };
 
 /**
@@ -157,7 +162,7 @@ function wellPosed(state, normals) {
   if (!numbers.every(Number.isFinite)) return false;
   const images = normals.map((n) => renderPicture(spec(state, n)));
   const { coverage, width, height } = images[0];
-  const at = (x, y) => coverage[y * width + x];
+  const at = (/** @type {number} */ x, /** @type {number} */ y) => coverage[y * width + x];
   // A crack between two triangles (the sphere's seam along a line of pixel centres) is not the scene.
   // The sphere is convex: it covers one run of pixels in each row and column, so a pixel left out
   // between two covered ones is a crack. (The other meshes have notches in their outlines, and the
@@ -190,11 +195,13 @@ function wellPosed(state, normals) {
  * @returns {{M: mat3, N: mat3, det: number}}
  */
 function matricesOf(state) {
-  const { factors } = pictureScene(spec(state, 'correct')).objects[0];
+  // A single-object scene, so its object carries the sliders' factors.
+  const factors = /** @type {import('../scene/scene.js').Factors} */ (pictureScene(spec(state, 'correct')).objects[0].factors);
   const S = mat3.fromValues(factors.S[0], 0, 0, 0, factors.S[1], 0, 0, 0, factors.S[2]);
   const R1S = mat3.multiply(mat3.create(), /** @type {mat3} */ (factors.R1), S);
   const M = mat3.multiply(mat3.create(), R1S, /** @type {mat3} */ (factors.R2));
-  const N = mat3.transpose(mat3.create(), mat3.invert(mat3.create(), M));
+  // Every draw scales by non-zero factors, so M is invertible.
+  const N = mat3.transpose(mat3.create(), /** @type {mat3} */ (mat3.invert(mat3.create(), M)));
   return { M, N, det: mat3.determinant(M) };
 }
 
@@ -224,7 +231,7 @@ function lightWords([x, y]) {
  * @param {Draw} draw
  */
 function transformWords(draw) {
-  const turns = (angles) => ['x', 'y', 'z'].map((axis, i) => [axis, angles[i]]).filter(([, a]) => a !== 0)
+  const turns = (/** @type {number[]} */ angles) => ['x', 'y', 'z'].map((axis, i) => /** @type {[string, number]} */ ([axis, angles[i]])).filter(([, a]) => a !== 0)
     .reverse().map(([axis, a]) => `${decimal(a)}° about ${axis}`);
   const parts = [];
   if (draw.scale.some((s) => s !== 1)) parts.push(`scaled by ${tuple(draw.scale)}`);
@@ -299,7 +306,8 @@ function exerciseOf(seed, random, draw, state) {
     [order[i], order[j]] = [order[j], order[i]];
   }
   const options = order.map((normals, i) => ({ id: LABELS[i].toLowerCase(), label: LABELS[i], picture: spec(state, normals) }));
-  const right = options.find((o) => o.picture.normals === 'correct');
+  // 'correct' is always one of the options (order starts from it).
+  const right = /** @type {typeof options[number]} */ (options.find((o) => o.picture.normals === 'correct'));
   const { M, N, det } = matricesOf(state);
   const mesh = MESH_NAMES[draw.mesh];
   const light = lightWords(draw.light);
@@ -323,7 +331,7 @@ function exerciseOf(seed, random, draw, state) {
     { type: 'text', text: `The normal-error views below colour each pixel by the angle between the normal the picture used and the correct one, N·n: dark blue is 0° (the correct normal), then purple (about 22°), pink (45°), orange (about 67°) and pale yellow at 90° or more.${draw.wrong.includes('unsigned') ? ' A normal turned inward is 180° off, so it is pale yellow too.' : ''}` },
     ...options.map((o) => /** @type {Block} */ ({
       type: 'picture',
-      label: o === right ? `${o.label}, the normal error: 0° everywhere (N itself)` : `${o.label}, the normal error (${NORMALS_NAMES[o.picture.normals]})`,
+      label: o === right ? `${o.label}, the normal error: 0° everywhere (N itself)` : `${o.label}, the normal error (${NORMALS_NAMES[/** @type {Exclude<Normals, 'correct'>} */ (o.picture.normals)]})`,
       picture: spec(state, o.picture.normals, 'normal-error'),
     })),
     { type: 'text', text: `M is the upper-left 3×3 of the model-view matrix (the camera does not turn here, so it is the model transform's). N = (M⁻¹)ᵀ:` },
@@ -341,17 +349,19 @@ function exerciseOf(seed, random, draw, state) {
     form: { type: 'choice', label: 'Which picture is lit correctly?', options },
     hints,
     solution,
-    key: {
+    key: /** @type {WhichPictureKey} */ ({
       right: right.id,
       normals: Object.fromEntries(options.map((o) => [o.id, o.picture.normals])),
       explanations: Object.fromEntries(options.map((o) => [o.id, explain(o.picture.normals, o.label, draw)])),
-    },
+    }),
   };
 }
 
+/** @type {Record<Exclude<Normals, 'correct'>, string>} */
 const NORMALS_NAMES = { naive: 'normals by M', object: 'normals left in object space', unsigned: 'N without the sign of det M' };
 
 /** What gives each wrong picture away, for the last hint. */
+/** @type {Record<Exclude<Normals, 'correct'>, string>} */
 const GIVEAWAYS = {
   naive: 'a picture whose highlight and edge between light and dark are dragged along the stretched axis has its normals transformed by M;',
   object: 'a picture whose bright side does not face the light has its normals left in object space;',
@@ -373,16 +383,20 @@ function matricesPoint(draw, det) {
   return parts.join(' ');
 }
 
+/** What a damaged exercise's verdict says: the answer is not the student's fault. */
+const DAMAGED = { message: 'This exercise could not be checked: its data are damaged. Draw a new one.', error: 'The exercise\'s data are damaged.' };
+
 /**
- * @param {Exercise} exercise
- * @param {Answer} answer
+ * @param {WhichPictureKey} key
+ * @param {any} answer
+ * @param {Exercise} exercise its form holds the pictures to choose from
  * @returns {Verdict}
  */
-function check(exercise, answer) {
+function judge(key, answer, exercise) {
   const form = /** @type {import('./exercise.js').ChoiceForm|undefined} */ (exercise?.form);
   const options = Array.isArray(form?.options) ? form.options : [];
   const labels = options.map((o) => o.label).join(', ').replace(/, ([^,]*)$/, ' or $1');
-  const malformed = (error) => ({ right: false, message: `Pick one of the pictures${labels ? `: ${labels}` : ''}.`, errors: [error] });
+  const malformed = (/** @type {string} */ error) => ({ right: false, message: `Pick one of the pictures${labels ? `: ${labels}` : ''}.`, errors: [error] });
   if (answer === null || typeof answer !== 'object' || Array.isArray(answer)) return malformed('The answer is not a choice of picture.');
   if (answer.type !== 'choice') return malformed(`This exercise is answered by choosing a picture, not by a ${typeof answer.type === 'string' ? answer.type : 'typed'} answer.`);
   const id = /** @type {{id?: unknown}} */ (answer).id;
@@ -390,10 +404,10 @@ function check(exercise, answer) {
   // The page sends an option's id; a label typed by hand ("B") names the same picture.
   const option = options.find((o) => o.id === id.trim().toLowerCase());
   if (!option) return malformed(`There is no picture '${id.length > 12 ? `${id.slice(0, 12)}…` : id}'.`);
-  const why = exercise.key?.explanations?.[option.id] ?? '';
-  if (option.id === exercise.key?.right) return { right: true, message: why };
+  const why = key?.explanations?.[option.id] ?? '';
+  if (option.id === key?.right) return { right: true, message: why };
   return { right: false, message: `Not ${option.label}: ${why}` };
 }
 
 /** @type {import('./exercise.js').ExerciseKind} */
-export const whichPictureKind = { id: 'which-picture', title: 'Which picture is right?', generate, check };
+export const whichPictureKind = { id: 'which-picture', title: 'Which picture is right?', generate, check: guardedCheck(judge, DAMAGED) };

@@ -11,6 +11,7 @@ import { DEFAULT_STATE, validate } from './state.js';
  * @typedef {{caption: string, patch: object, actions?: StepAction[], play?: boolean}} Preset
  */
 
+/** @type {(k: number) => import('./state.js').Vec3} */
 const white = (k) => [k, k, k];
 
 /** @type {Record<string, Preset>} */
@@ -142,7 +143,7 @@ export const DEFAULT_PRESET = 'lecture';
 /**
  * The full state of a preset.
  * @param {string} name a key of PRESETS
- * @returns {object} a fresh, valid state
+ * @returns {import('./state.js').State} a fresh, valid state
  */
 export function presetState(name) {
   const preset = PRESETS[name];
@@ -155,7 +156,7 @@ export function presetState(name) {
 /**
  * The states that show a step as it is: its preset's, and the one each of its caption's actions leads to.
  * @param {string} name a key of PRESETS
- * @returns {object[]} fresh, valid states, the preset's first
+ * @returns {import('./state.js').State[]} fresh, valid states, the preset's first
  */
 export function stepStates(name) {
   const state = presetState(name);
