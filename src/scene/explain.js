@@ -10,7 +10,10 @@ import { CAMERA } from './scene.js';
  * @typedef {import('./scene.js').SceneObject} SceneObject
  */
 
-/** The messages for why the objects cover no pixels, each given the subject ('the object', 'the object is'). */
+/**
+ * The messages for why the objects cover no pixels, each given the subject ('the object', 'the object is').
+ * @type {Record<'point'|'line'|'behind'|'inside'|'outside'|'edge-on'|'tiny', (subject: {what: string, is: string}) => string>}
+ */
 const HIDDEN = {
   point: ({ what }) => `Nothing to see: a scale of 0 on every axis squashes ${what} to a point (M = 0), which covers no pixels. Make at least two of scale S's x, y, z non-zero.`,
   line: ({ what }) => `Nothing to see: a scale of 0 on two axes squashes ${what} to a line (M has rank 1), which covers no pixels. Make at least two of scale S's x, y, z non-zero (one 0 is fine: a flat disc).`,
@@ -53,7 +56,8 @@ function hidden(scene, object) {
   if (rankAtMostOne(mv)) return [0, 1, 2, 4, 5, 6, 8, 9, 10].every((i) => mv[i] === 0) ? 'point' : 'line';
   const box = corners(scene, object);
   if (box.every(({ eye }) => eye[2] > -CAMERA.near)) return 'behind';
-  const beyond = (plane) => box.every(({ clip }) => plane(clip) > 0);
+  const beyond = (/** @type {(c: number[]) => number} */ plane) => box.every(({ clip }) => plane(clip) > 0);
+  /** @type {((c: number[]) => number)[]} */
   const planes = [(c) => c[0] - c[3], (c) => -c[0] - c[3], (c) => c[1] - c[3], (c) => -c[1] - c[3], (c) => c[2] - c[3]];
   if (planes.some(beyond)) return 'outside';
   if (eyeInside(object)) return 'inside';
@@ -69,7 +73,9 @@ function hidden(scene, object) {
  */
 function edgeOn(mv) {
   const c = [0, 4, 8].map((i) => [mv[i], mv[i + 1], mv[i + 2]]);
+  /** @type {(a: number[], b: number[]) => number[]} */
   const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  /** @type {(a: number[], b: number[]) => number} */
   const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   const lengths = c.map((v) => Math.hypot(...v));
   const det = dot(c[2], cross(c[0], c[1]));
@@ -80,7 +86,12 @@ function edgeOn(mv) {
   return Math.abs(dot(n, t)) <= 1e-5 * Math.hypot(...n) * Math.max(1, Math.hypot(...t));
 }
 
-/** The larger side, in pixels, of the picture's box around the projected corners (all in front of the eye). */
+/**
+ * The larger side, in pixels, of the picture's box around the projected corners (all in front of the eye).
+ * @param {Scene} scene
+ * @param {{clip: number[]}[]} box corners()
+ * @returns {number}
+ */
 function pixelSpan(scene, box) {
   const [width, height] = scene.viewport;
   const xs = box.map(({ clip }) => (clip[0] / clip[3]) * width / 2);
@@ -110,7 +121,9 @@ function eyeInside({ mesh, modelView }) {
  */
 export const NEAR_BLACK = 0.03;
 
+/** @param {number} v */
 const round = (v) => String(Math.round(v * 1000) / 1000);
+/** @param {number[]} v */
 const rgb = (v) => (v.every((c) => c === v[0]) ? round(v[0]) : `(${v.map(round).join(', ')})`);
 
 /**
@@ -121,7 +134,7 @@ const rgb = (v) => (v.every((c) => c === v[0]) ? round(v[0]) : `(${v.map(round).
  *   lights: what the lights add through the terms that are on
  */
 function brightest({ terms, lights, material, globalAmbient }) {
-  const channel = (c) => {
+  const channel = (/** @type {number} */ c) => {
     const global = terms.ambient ? globalAmbient[c] * material.ambient[c] : 0;
     let fromLights = 0;
     for (const l of lights) {

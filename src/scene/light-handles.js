@@ -26,27 +26,32 @@ const DISC_SEGMENTS = 12;
  * @property {number} index
  * @property {'directional'|'point'} type
  * @property {Vec3} eye
- * @property {[number, number]} pixel
+ * @property {[number, number]|null} pixel null when the handle is behind the eye
  * @property {number[]} color the light's diffuse colour l_d
  */
 
+/** @type {(a: ArrayLike<number>, b: ArrayLike<number>) => number} */
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+/** @type {(a: ArrayLike<number>) => number} */
 const norm = (a) => Math.hypot(a[0], a[1], a[2]);
-/** @returns {Vec3} */
+/** @type {(a: ArrayLike<number>, k: number) => Vec3} */
 const scaled = (a, k) => [a[0] * k, a[1] * k, a[2] * k];
-/** @returns {Vec3} */
+/** @type {(a: ArrayLike<number>, b: ArrayLike<number>) => Vec3} */
 const plus = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-/** @returns {Vec3} */
+/** @type {(a: ArrayLike<number>, b: ArrayLike<number>) => Vec3} */
 const minus = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 
-/** The world origin (the orbit's target, the objects' centre) in eye space: V's translation. */
+/** The world origin (the orbit's target, the objects' centre) in eye space: V's translation. @param {ArrayLike<number>} V */
 const originEye = (V) => /** @type {Vec3} */ ([V[12], V[13], V[14]]);
-/** An eye direction taken back to the world by the transpose of V's rotation (V is rigid). */
+/**
+ * An eye direction taken back to the world by the transpose of V's rotation (V is rigid).
+ * @type {(V: ArrayLike<number>, d: ArrayLike<number>) => Vec3}
+ */
 const toWorld = (V, d) => /** @type {Vec3} */ ([0, 1, 2].map((c) => V[4 * c] * d[0] + V[4 * c + 1] * d[1] + V[4 * c + 2] * d[2]));
 
 /**
  * An eye-space point's place in the drawing buffer, or null behind the eye.
- * @param {Scene} scene projection and viewport
+ * @param {Pick<Scene, 'projection'|'viewport'>} scene
  * @param {Vec3} p
  * @returns {[number, number]|null} x from the left, y from the top, in pixels (continuous)
  */
@@ -57,7 +62,12 @@ export function eyeToPixel({ projection: P, viewport: [width, height] }, p) {
   return [(x + 1) * width / 2, (1 - y) * height / 2];
 }
 
-/** The ray from the eye (the origin) through a pixel, in eye space: a direction with z = −1. */
+/**
+ * The ray from the eye (the origin) through a pixel, in eye space: a direction with z = −1.
+ * @param {Pick<Scene, 'projection'|'viewport'>} scene
+ * @param {[number, number]} pixel x from the left, y from the top
+ * @returns {Vec3}
+ */
 function rayThrough({ projection: P, viewport: [width, height] }, [px, py]) {
   const x = (2 * px) / width - 1;
   const y = 1 - (2 * py) / height;
@@ -83,7 +93,7 @@ export function lightHandles(scene, lights) {
   });
 }
 
-/** Eye-space units per drawing-buffer pixel at depth −z. */
+/** Eye-space units per drawing-buffer pixel at depth −z. @type {(scene: Scene, z: number) => number} */
 const unitsPerPixel = (scene, z) => (2 * -z) / (scene.viewport[1] * scene.projection[5]);
 
 /**
@@ -94,15 +104,17 @@ const unitsPerPixel = (scene, z) => (2 * -z) / (scene.viewport[1] * scene.projec
  * @returns {{from: Vec3, to: Vec3, color: number[]}[]}
  */
 export function handleSegments(scene, handles) {
+  /** @type {{from: Vec3, to: Vec3, color: number[]}[]} */
   const segments = [];
   for (const { type, eye, color } of handles) {
     if (eye[2] >= 0) continue; // behind the eye: nothing to draw
     const size = HANDLE_PIXELS * unitsPerPixel(scene, eye[2]);
+    /** @type {(from: Vec3, to: Vec3) => number} */
     const add = (from, to) => segments.push({ from, to, color });
     if (type === 'point') {
       for (let i = 0; i < DISC_SEGMENTS; i++) {
-        const angle = (j) => (2 * Math.PI * j) / DISC_SEGMENTS;
-        const at = (j) => plus(eye, [size * Math.cos(angle(j)), size * Math.sin(angle(j)), 0]);
+        const angle = (/** @type {number} */ j) => (2 * Math.PI * j) / DISC_SEGMENTS;
+        const at = (/** @type {number} */ j) => plus(eye, [size * Math.cos(angle(j)), size * Math.sin(angle(j)), 0]);
         add(at(i), at(i + 1));
       }
       add(plus(eye, [-size, 0, 0]), plus(eye, [size, 0, 0]));

@@ -98,16 +98,35 @@ export function createMesh(kind, segments) {
   }
 }
 
+/**
+ * @param {string} caller named in the error
+ * @returns {NonNullable<typeof opened>}
+ */
 function openedFile(caller) {
   if (!opened) throw new Error(`${caller}(): no OBJ file is open`);
   return opened;
 }
 
+/**
+ * @param {number} vertexCount
+ * @param {number[]} indices
+ * @returns {Uint16Array|Uint32Array} 16-bit while every index fits
+ */
 function indexArray(vertexCount, indices) {
   return vertexCount <= 65536 ? new Uint16Array(indices) : new Uint32Array(indices);
 }
 
-/** A grid of (rows + 1) × (cols + 1) vertices from a surface function, wound outward. */
+/**
+ * A grid of (rows + 1) × (cols + 1) vertices from a surface function, wound outward.
+ * @param {string} kind
+ * @param {number} segments
+ * @param {number} rows
+ * @param {number} cols
+ * @param {(u: number, v: number, p: number[], n: number[]) => void} surface writes the point and unit
+ *   normal at (u, v) in [0, 1]²
+ * @param {(row: number, half: 0|1) => boolean} skipTriangle true for a grid cell's degenerate half
+ * @returns {Mesh}
+ */
 function grid(kind, segments, rows, cols, surface, skipTriangle) {
   const count = (rows + 1) * (cols + 1);
   const positions = new Float32Array(count * 3);
@@ -122,6 +141,7 @@ function grid(kind, segments, rows, cols, surface, skipTriangle) {
       normals.set(n, k);
     }
   }
+  /** @type {number[]} */
   const indices = [];
   for (let i = 0; i < rows; i++) {
     for (let j = 0; j < cols; j++) {
@@ -147,9 +167,14 @@ export function sphereInnerRadius(segments) {
   return SPHERE_RADIUS * Math.cos(Math.hypot(Math.PI / rows, (2 * Math.PI) / segments) / 2) - 1e-6;
 }
 
+/** @param {number} segments */
 const sphereRows = (segments) => Math.max(2, Math.round(segments / 2));
 
-/** UV sphere: φ around the y axis (φ = 0 faces +z), θ from the north pole (+y) to the south pole. */
+/**
+ * UV sphere: φ around the y axis (φ = 0 faces +z), θ from the north pole (+y) to the south pole.
+ * @param {number} segments
+ * @returns {Mesh}
+ */
 function sphere(segments) {
   const cols = segments;
   const rows = sphereRows(segments);
@@ -165,7 +190,11 @@ function sphere(segments) {
   }, (row, half) => (row === 0 && half === 1) || (row === rows - 1 && half === 0));
 }
 
-/** Torus around the z axis, so its hole faces the default camera. */
+/**
+ * Torus around the z axis, so its hole faces the default camera.
+ * @param {number} segments
+ * @returns {Mesh}
+ */
 function torus(segments) {
   const rows = segments;
   const cols = Math.max(3, Math.round(segments / 2));
@@ -192,10 +221,15 @@ const CUBE_FACES = [
   [[0, 0, -1], [0, 1, 0], [1, 0, 0]],
 ];
 
-/** Cube with flat face normals: 4 vertices per face, so each face has its own normal. */
+/**
+ * Cube with flat face normals: 4 vertices per face, so each face has its own normal.
+ * @param {number} segments kept in the mesh, not used
+ * @returns {Mesh}
+ */
 function cube(segments) {
   const positions = new Float32Array(24 * 3);
   const normals = new Float32Array(24 * 3);
+  /** @type {number[]} */
   const indices = [];
   const h = CUBE_HALF_SIZE;
   CUBE_FACES.forEach(([n, u, v], f) => {
@@ -220,15 +254,21 @@ const LETTER_F_TRIANGLES = [[0, 1, 2], [0, 2, 5], [0, 5, 6], [0, 6, 9], [2, 3, 4
 /**
  * A block letter F extruded along z, with flat normals: its front (+z) and back faces, and one
  * rectangle per outline edge, each with its own four vertices and outward normal.
+ * @param {number} segments kept in the mesh, not used
+ * @returns {Mesh}
  */
 function letterF(segments) {
+  /** @type {number[]} */
   const positions = [];
+  /** @type {number[]} */
   const normals = [];
+  /** @type {number[]} */
   const indices = [];
   const u = LETTER_UNIT;
   const d = LETTER_HALF_DEPTH;
   /** @type {(q: number[], z: number) => number[]} */
   const at = (q, z) => [(q[0] - 1.5) * u, (q[1] - 2.5) * u, z];
+  /** @type {(p: number[], n: number[]) => number} */
   const vertex = (p, n) => { positions.push(...p); normals.push(...n); return positions.length / 3 - 1; };
   for (const [z, sign] of [[d, 1], [-d, -1]]) {
     const first = positions.length / 3;

@@ -50,10 +50,11 @@ export class ObjParser {
    */
   feed(text) {
     const lines = (this.rest + text).split('\n');
-    this.rest = lines.pop();
+    this.rest = /** @type {string} */ (lines.pop()); // split() gives at least one piece
     for (const line of lines) this.readLine(line);
   }
 
+  /** @param {string} raw one line, without its newline */
   readLine(raw) {
     this.line++;
     const line = raw.trim();
@@ -70,6 +71,11 @@ export class ObjParser {
     else if (keyword === 'f') this.readFace(parts);
   }
 
+  /**
+   * @param {string[]} parts the line's words, the keyword first
+   * @param {number[]} out where the three numbers go
+   * @param {string} keyword for messages
+   */
   readNumbers(parts, out, keyword) {
     if (parts.length < 4) throw new ObjError(`line ${this.line}: "${keyword}" needs three numbers`);
     for (let i = 1; i <= 3; i++) {
@@ -80,7 +86,11 @@ export class ObjParser {
     }
   }
 
-  /** One face corner "v", "v/vt", "v//vn" or "v/vt/vn": 0-based indices, normal -1 if none. */
+  /**
+   * One face corner "v", "v/vt", "v//vn" or "v/vt/vn": 0-based indices, normal -1 if none.
+   * @param {string} text
+   * @returns {[number, number]}
+   */
   corner(text) {
     const [v, , vn] = text.split('/');
     const position = this.index(v, this.positions.length / 3, 'vertex');
@@ -88,7 +98,13 @@ export class ObjParser {
     return [position, normal];
   }
 
-  /** An OBJ index (1-based, or negative counting back from the latest) as 0-based, checked against `count`. */
+  /**
+   * An OBJ index (1-based, or negative counting back from the latest) as 0-based, checked against `count`.
+   * @param {string} text
+   * @param {number} count how many there are so far
+   * @param {string} what 'vertex' or 'normal', for messages
+   * @returns {number}
+   */
   index(text, count, what) {
     const n = Number(text);
     if (!Number.isInteger(n) || n === 0) throw new ObjError(`line ${this.line}: "${text.slice(0, 20)}" is not a ${what} index`);
@@ -97,6 +113,7 @@ export class ObjParser {
     return i;
   }
 
+  /** @param {string[]} parts the line's words, 'f' first */
   readFace(parts) {
     if (parts.length < 4) throw new ObjError(`line ${this.line}: a face needs at least three corners`);
     const corners = parts.slice(1).map((c) => this.corner(c));
@@ -170,7 +187,11 @@ export class ObjParser {
   }
 }
 
-/** Centres the positions on their box and scales them so the farthest is at distance 1; returns the box's half-size. */
+/**
+ * Centres the positions on their box and scales them so the farthest is at distance 1; returns the box's half-size.
+ * @param {Float32Array|number[]} positions xyz per vertex, changed in place
+ * @returns {[number, number, number]}
+ */
 function fitToUnit(positions) {
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < positions.length; i++) {

@@ -29,7 +29,9 @@ import { eyeToPixel } from './light-handles.js';
  *   world's letters too: their case tells them apart)
  */
 
+/** @type {(c: readonly number[], t: readonly number[]) => number[]} */
 const tint = (c, t) => c.map((x, k) => x * t[k]);
+/** @type {(scene: import('./scene.js').Scene) => import('./scene.js').Scene[]} */
 const views = (scene) => (scene.halves ? scene.halves.map((half) => half.scene) : [scene]);
 
 /**
@@ -44,7 +46,7 @@ export function keyEntries(scene, arrows = null, specularModel = scene.specularM
   const light = isLight(scene.background);
   const lines = light ? LINE_COLORS_ON_LIGHT : LINE_COLORS;
   const tints = light ? AXIS_TINTS_ON_LIGHT : AXIS_TINTS;
-  const shown = (flag) => views(scene).some((view) => view.view[flag] && view.objects.length > 0);
+  const shown = (/** @type {'normals'|'axes'} */ flag) => views(scene).some((view) => view.view[flag] && view.objects.length > 0);
   /** @type {KeyEntry[]} */
   const entries = [];
   if (shown('normals')) {
@@ -52,6 +54,7 @@ export function keyEntries(scene, arrows = null, specularModel = scene.specularM
     entries.push({ id: 'normals-naive', swatches: [{ name: 'M·n', color: lines.naive }], text: 'M·n: normals by the naive M' });
   }
   if (shown('axes')) {
+    /** @type {(names: string, t: readonly number[]) => {name: string, color: number[]}[]} */
     const axes = (names, t) => LINE_COLORS.axes.map((c, i) => ({ name: names[i], color: tint(c, t) }));
     entries.push({ id: 'axes-object', swatches: axes('xyz', tints.object), named: true, text: 'the object\'s axes' });
     entries.push({ id: 'axes-world', swatches: axes('XYZ', tints.world), named: true, dashed: true, text: 'the world\'s axes (dashed)' });
@@ -80,6 +83,7 @@ export function keyEntries(scene, arrows = null, specularModel = scene.specularM
   return entries;
 }
 
+/** @param {number} n */
 const subscript = (n) => String(n).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)]);
 
 const gizmo = new Float32Array(16);
@@ -100,6 +104,7 @@ export function axisLabels(scene) {
   for (const view of views(scene)) {
     if (!view.view.axes || view.objects.length === 0) continue;
     const [x0] = view.viewportOrigin;
+    /** @type {(set: AxisLabel['set'], names: string, modelView: ArrayLike<number>, length: number) => void} */
     const place = (set, names, modelView, length) => {
       for (let axis = 0; axis < 3; axis++) {
         const end = /** @type {[number, number, number]} */ ([0, 0, 0]);
@@ -107,7 +112,7 @@ export function axisLabels(scene) {
         const pixel = eyeToPixel(view, eyeAt(modelView, end));
         if (!pixel || !pixel.every(Number.isFinite)) continue;
         // Kept inside the picture: a tip beyond its edge keeps its letter at the edge, toward the tip.
-        const inside = (v) => Math.min(EDGE_MAX, Math.max(EDGE_MIN, v));
+        const inside = (/** @type {number} */ v) => Math.min(EDGE_MAX, Math.max(EDGE_MIN, v));
         labels.push({
           text: names[axis],
           set,
@@ -127,10 +132,12 @@ export function axisLabels(scene) {
 
 /**
  * A point under a 4×4 column-major matrix, in eye space.
+ * @param {ArrayLike<number>} m
+ * @param {[number, number, number]} point
  * @returns {[number, number, number]}
  */
 function eyeAt(m, [x, y, z]) {
-  const at = (r) => m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r];
+  const at = (/** @type {number} */ r) => m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r];
   return [at(0), at(1), at(2)];
 }
 

@@ -98,6 +98,7 @@ export const CAMERA = Object.freeze({
 });
 
 /** Numbers as uploaded (float32-rounded), as a plain array; -0 becomes 0 so JSON round-trips exactly. */
+/** @type {(values: ArrayLike<number>) => number[]} */
 const asUploaded = (values) => Array.from(Float32Array.from(values), (v) => v + 0);
 
 /** @type {(v: import('./state.js').Vec3) => import('./state.js').Vec3} */
@@ -133,7 +134,9 @@ export function viewMatrix(out, camera = { yaw: 0, pitch: 0 }) {
   return mat4.lookAt(out, cameraEye(camera), CAMERA.target, CAMERA.up);
 }
 
+/** @param {number} v */
 const f = (v) => String(Math.round(v * 1000) / 1000);
+/** @param {number[]} v */
 const triple = (v) => v.map(f).join(', ');
 
 /**
@@ -173,16 +176,19 @@ export function sliderFactors(view, transform) {
 export function placeObjects(ms, view, state) {
   /** @type {StackOperation[]} */
   const operations = [];
+  /** @type {{name: string, mesh: MeshRef, modelView: Float32Array, factors: Factors|null}[]} */
   const objects = [];
-  const note = (text) => operations.push({ text, depth: ms.depth, matrix: asUploaded(ms.current()) });
+  const note = (/** @type {string} */ text) => operations.push({ text, depth: ms.depth, matrix: asUploaded(ms.current()) });
   // Each operation and its label from the same numbers.
+  /** @type {(degrees: number, axis: import('gl-matrix').ReadonlyVec3, name: string) => void} */
   const rotate = (degrees, axis, name) => {
     if (degrees !== 0) { ms.rotate(degrees * DEG, axis); note(`rotate(${f(degrees)}°, ${name})`); }
   };
-  const translate = (v) => { ms.translate(v); note(`translate(${triple(v)})`); };
-  const scale = (v) => { ms.scale(v); note(`scale(${triple(v)})`); };
+  const translate = (/** @type {number[]} */ v) => { ms.translate(v); note(`translate(${triple(v)})`); };
+  const scale = (/** @type {number[]} */ v) => { ms.scale(v); note(`scale(${triple(v)})`); };
   const push = () => { ms.push(); note('push'); };
   const pop = () => { ms.pop(); note('pop'); };
+  /** @type {(name: string, mesh: MeshRef) => void} */
   const draw = (name, mesh) => {
     // The GPU draws with the float32 MV, so N is derived from exactly those numbers.
     objects.push({ name, mesh: { kind: mesh.kind, segments: mesh.segments }, modelView: Float32Array.from(ms.current()), factors: null });
@@ -227,10 +233,14 @@ export class SceneBuilder {
   /** @param {{projections: number, modelViews: number, similarities: number}} [stats] counters to share */
   constructor(stats = { projections: 0, modelViews: 0, similarities: 0 }) {
     this.stack = new MatrixStack();
+    /** @type {[number, number]|null} the viewport the projection was made for */
     this.viewport = null;
+    /** @type {string|null} what the placement was made from */
     this.placementKey = null;
-    this.projection = null;
-    this.placement = null; // {view, objects, operations}
+    /** @type {number[]} P for this.viewport, float32-rounded (made on the first build) */
+    this.projection = [];
+    /** @type {ReturnType<SceneBuilder['place']>|null} */
+    this.placement = null;
     this.stats = stats;
     /** @type {SceneBuilder[]|null} the split view's halves' builders, made when first split */
     this.halfBuilders = null;
@@ -257,7 +267,8 @@ export class SceneBuilder {
       this.placementKey = key;
       this.placement = this.place(state);
     }
-    const { view, objects, operations } = this.placement;
+    // Made above on the first build, and kept while the key stays the same.
+    const { view, objects, operations } = /** @type {ReturnType<SceneBuilder['place']>} */ (this.placement);
     const lights = state.lights.filter((l) => l.enabled).map((l) => {
       const w = l.type === 'point' ? 1 : 0;
       const eye = vec4.transformMat4(new Float64Array(4), [...l.position, w], view);
@@ -273,7 +284,7 @@ export class SceneBuilder {
       viewport: [width, height],
       viewportOrigin: [origin[0], origin[1]],
       // 'theme' left unresolved (node, the reference renderer's own tests) is the dark theme's.
-      background: (BACKGROUNDS[state.background] ?? BACKGROUND).slice(),
+      background: (/** @type {Record<string, readonly number[]|undefined>} */ (BACKGROUNDS)[state.background] ?? BACKGROUND).slice(),
       projection: this.projection,
       viewMatrix: asUploaded(view),
       objects,
@@ -304,13 +315,13 @@ export class SceneBuilder {
   halves(state, viewport) {
     const pairing = pairingOf(state.view.split);
     if (!pairing) return null;
-    this.halfBuilders ??= SIDES.map(() => new SceneBuilder(this.stats));
+    const builders = (this.halfBuilders ??= SIDES.map(() => new SceneBuilder(this.stats)));
     const states = halfStates(state);
     return halfViewports(viewport).map(({ origin, size }, i) => ({
       side: SIDES[i],
       label: pairing[i].label,
       origin,
-      scene: this.halfBuilders[i].build(states[i], size, origin),
+      scene: builders[i].build(states[i], size, origin),
     }));
   }
 

@@ -18,14 +18,26 @@ const POLE_PATCHES = new Set([20, 21, 22, 23, 28, 29, 30, 31]);
  */
 export const teapotSteps = (segments) => Math.max(2, Math.ceil(segments / 8));
 
-/** The cubic Bernstein basis at t into b, its derivative into d. */
+/**
+ * The cubic Bernstein basis at t into b, its derivative into d.
+ * @param {number} t
+ * @param {number[]} b
+ * @param {number[]} d
+ */
 function bernstein(t, b, d) {
   const s = 1 - t;
   b[0] = s * s * s; b[1] = 3 * t * s * s; b[2] = 3 * t * t * s; b[3] = t * t * t;
   d[0] = -3 * s * s; d[1] = 3 * s * (s - 2 * t); d[2] = 3 * t * (2 * s - t); d[3] = 3 * t * t;
 }
 
-/** A control point of `patch`, turned y up: (x, y, z) of the data is (x, z, −y) here, a rotation. */
+/**
+ * A control point of `patch`, turned y up: (x, y, z) of the data is (x, z, −y) here, a rotation.
+ * @param {number} patch
+ * @param {number} r its row, 0 to 3
+ * @param {number} c its column, 0 to 3
+ * @param {number[]} out
+ * @returns {number[]} out
+ */
 function controlPoint(patch, r, c, out) {
   const k = 3 * TEAPOT_PATCHES[16 * patch + 4 * r + c];
   out[0] = TEAPOT_POINTS[k]; out[1] = TEAPOT_POINTS[k + 2]; out[2] = -TEAPOT_POINTS[k + 1];
@@ -36,6 +48,12 @@ const bu = [0, 0, 0, 0], du = [0, 0, 0, 0], bv = [0, 0, 0, 0], dv = [0, 0, 0, 0]
 
 /**
  * The patch at (u, v): its point into p and ∂P/∂u, ∂P/∂v into pu, pv (u runs down the rows, v along them).
+ * @param {number} patch
+ * @param {number} u
+ * @param {number} v
+ * @param {number[]} p
+ * @param {number[]} pu
+ * @param {number[]} pv
  */
 function evaluate(patch, u, v, p, pu, pv) {
   bernstein(u, bu, du);
@@ -52,7 +70,14 @@ function evaluate(patch, u, v, p, pu, pv) {
 
 const pu = [0, 0, 0], pv = [0, 0, 0], scratch = [0, 0, 0];
 
-/** The mixed derivative ∂²P/∂u∂v of the patch at (u, v) into out. */
+/**
+ * The mixed derivative ∂²P/∂u∂v of the patch at (u, v) into out.
+ * @param {number} patch
+ * @param {number} u
+ * @param {number} v
+ * @param {number[]} out
+ * @returns {number[]} out
+ */
 function mixed(patch, u, v, out) {
   bernstein(u, bu, du);
   bernstein(v, bv, dv);
@@ -69,6 +94,11 @@ function mixed(patch, u, v, out) {
 /**
  * The unit outward normal of the patch at (u, v). At a pole (u = 0 on a lid or bottom patch) ∂P/∂v
  * vanishes; near it ∂P/∂v ≈ u·∂²P/∂u∂v, so the normal there is the limit ∂P/∂u × ∂²P/∂u∂v.
+ * @param {number} patch
+ * @param {number} u
+ * @param {number} v
+ * @param {number[]} n
+ * @returns {number[]} n
  */
 function normalAt(patch, u, v, n) {
   evaluate(patch, u, v, scratch, pu, pv);
@@ -80,6 +110,12 @@ function normalAt(patch, u, v, n) {
   return n;
 }
 
+/**
+ * @param {number[]} out a × b
+ * @param {number[]} a
+ * @param {number[]} b
+ * @returns {number[]} out
+ */
 function cross(out, a, b) {
   out[0] = a[1] * b[2] - a[2] * b[1];
   out[1] = a[2] * b[0] - a[0] * b[2];
@@ -87,12 +123,18 @@ function cross(out, a, b) {
   return out;
 }
 
-/** The fit: the centre of the surface's box (from a fine grid) and the scale that puts it within 1. */
+/**
+ * The fit: the centre of the surface's box (from a fine grid) and the scale that puts it within 1.
+ * @typedef {{centre: number[], scale: number, extent: [number, number, number]}} TeapotFit
+ */
+/** @type {TeapotFit|null} computed once, on the first teapot */
 let fit = null;
+/** @returns {TeapotFit} */
 function teapotFit() {
   if (fit) return fit;
   const steps = 48;
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  /** @type {number[]} */
   const points = [];
   const p = [0, 0, 0];
   for (let patch = 0; patch < 32; patch++) {

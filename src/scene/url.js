@@ -107,6 +107,7 @@ function parameters(text) {
 export function decodeHash(hash, table = LINKS) {
   const text = hash.startsWith('#') ? hash.slice(1) : hash;
   // The default preset, shown as itself: the bare URL opens the tour's first step with its caption.
+  /** @param {string[]} messages */
   const fallback = (messages) => ({ state: table.presetState(DEFAULT_PRESET), messages, preset: DEFAULT_PRESET, base: DEFAULT_PRESET });
   if (text.length === 0) return fallback([]);
   if (text.length > MAX_HASH_LENGTH) {
@@ -114,7 +115,7 @@ export function decodeHash(hash, table = LINKS) {
   }
 
   const params = parameters(text);
-  const get = (name) => params.find(({ key }) => key === name)?.value ?? null;
+  const get = (/** @type {string} */ name) => params.find(({ key }) => key === name)?.value ?? null;
   const { version, messages } = readVersion(params.filter(({ key }) => key === 'v').map(({ value }) => value), table);
   for (const key of new Set(params.map((p) => p.key))) {
     if (!['preset', 'state', 'step', 'v'].includes(key)) messages.push(`URL: unknown parameter '${key.slice(0, 40)}' ignored`);
@@ -140,7 +141,9 @@ export function decodeHash(hash, table = LINKS) {
   // Without a patch the link is a preset's name: that point of the lecture as it is today, with its caption.
   if (json === null) return { state: table.presetState(base), messages, preset: base, base };
   // A link cut inside a %-escape (pasted from an e-mail that wrapped it) keeps what is readable: the preset.
-  const { broken } = params.find(({ key }) => key === 'state');
+  // get('state') found it, so find() does too.
+  const { broken } = /** @type {typeof params[number]} */ (
+    params.find(({ key }) => key === 'state'));
   if (broken) {
     messages.push(broken.cut
       ? `URL: state: could not be read: the link was cut off inside it (it ends in "${broken.escape}"); showed the '${base}' step without it. Copy the whole link again to get the changed scene.`
