@@ -135,6 +135,7 @@ export function lightingTerms(out, positionEye, normalEye, scene) {
 export function explainShading(positionEye, normalEye, scene) {
   const { p, n, v } = surfaceVectors(positionEye, normalEye);
   const { material } = scene;
+  /** @type {(k: number, a: ArrayLike<number>, b: ArrayLike<number>) => number[]} */
   const times = (k, a, b) => [0, 1, 2].map((c) => k * a[c] * b[c]);
   const lights = scene.lights.map((light) => {
     const k = lightFactors(light, p, n, v, material.shininess, scene.specularModel);
@@ -151,12 +152,13 @@ export function explainShading(positionEye, normalEye, scene) {
 
 /**
  * I = clamp(I_a + I_d + I_s, 0, 1), with the terms that are switched off left out.
- * @param {number[]|Float64Array} out RGB
+ * @template {number[]|Float64Array} T
+ * @param {T} out RGB
  * @param {ArrayLike<number>} positionEye
  * @param {ArrayLike<number>} normalEye
  * @param {LightingInputs} scene
  * @param {{ambient: number[], diffuse: number[], specular: number[]}} [scratch] reused term arrays
- * @returns out
+ * @returns {T} out
  */
 export function shade(out, positionEye, normalEye, scene, scratch = newTerms()) {
   const t = lightingTerms(scratch, positionEye, normalEye, scene);
