@@ -64,7 +64,7 @@ const inspector = createInspector(byId('inspector'), {
   equation: byId('pixel-equation'),
 });
 // The OBJ file door: a button in the controls, and files dropped on the page.
-const meshFile = createMeshFile({ update: (patch) => app.update(patch), notify: (messages) => app.notify(messages) });
+const meshFile = createMeshFile({ update: (patch) => app.change(patch, { from: 'control' }), notify: (messages) => app.notify(messages) });
 document.addEventListener('dragover', (event) => event.preventDefault());
 document.addEventListener('drop', (event) => meshFile.drop(event));
 
@@ -102,8 +102,8 @@ const savePictureButton = () => h('button', {
 }, 'Save picture (PNG)');
 const controls = lazy(() => createControls(byId('controls'), {
   getState: () => app.state,
-  edit: (path, value, words) => app.edit(path, value, words),
-  update: (patch) => app.update(patch),
+  edit: (path, value, words) => app.change(value, { from: 'control', at: path, group: JSON.stringify(path), words }),
+  update: (patch) => app.change(patch, { from: 'control' }),
   loadPreset: (name) => app.loadPreset(name),
   link: () => { app.flushUrl(); return location.href; },
   resetView: () => resetView(),
@@ -125,7 +125,7 @@ const controls = lazy(() => createControls(byId('controls'), {
 
 const tour = createTour(byId('tour'), {
   loadPreset: (name) => app.loadPreset(name),
-  update: (patch) => app.update(patch),
+  update: (patch) => app.change(patch, { from: 'control' }),
   present: () => presentation.toggle(true),
   playButton: play.button('tour-play'),
   playing: () => play.on,
@@ -313,12 +313,12 @@ const app = createApp({
 
 // Orbit, zoom and the lights' handles on the canvas (src/app/gestures.js); double-click, 0 or Home, or
 // the Reset view button put the camera back where the step's preset has it.
-const resetView = () => app.update({ camera: presetState(app.base).camera });
+const resetView = () => app.change({ camera: presetState(app.base).camera }, { from: 'control' });
 const gestures = createGestures({
   getState: () => app.state,
   getScene: () => app.scene,
   // One gesture (a drag, a pinch, a burst of wheel turns) is one undo step; letting go ends it.
-  update: (patch) => app.update(patch, 'canvas'),
+  update: (patch) => app.change(patch, { from: 'control', group: 'canvas' }),
   resetView,
   rect: () => canvas.getBoundingClientRect(),
   size: () => [canvas.width, canvas.height],
@@ -404,12 +404,12 @@ window.addEventListener('pagehide', () => app.flushUrl());
 document.addEventListener('visibilitychange', () => { if (document.hidden) app.flushUrl(); });
 
 // The drawing buffer follows the canvas' laid-out size (unless ?size fixes it).
-if (!fixedSize) new ResizeObserver(() => { if (resizeCanvas()) app.resized(); }).observe(canvas);
+if (!fixedSize) new ResizeObserver(() => { if (resizeCanvas()) app.redraw(); }).observe(canvas);
 
 // The host page of an iframe drives the scene with postMessage (src/app/embed-messages.js has the
 // protocol): the same patches as window.demo.set, through validate(); the page says when it is ready.
 const hostDoor = {
-  set: (patch) => app.set(patch),
+  set: (patch) => app.change(patch),
   get: () => app.state,
   preset: (name) => app.loadPreset(name),
 };
@@ -443,7 +443,7 @@ window.demo = {
   /** Resolves once the panels are filled and shown in their fonts: the page's layout after loading. */
   filled,
   get: () => structuredClone(app.state),
-  set: (patch) => app.set(patch),
+  set: (patch) => app.change(patch),
   /** Starts or stops turning the object (toggles without an argument); playing() says whether it turns. */
   play: (on) => app.play(on),
   playing: () => app.playing,

@@ -9,6 +9,9 @@ import { decodeHash } from '../../src/scene/url.js';
 import { stepStatus } from '../../src/ui/step-status.js';
 import { PRESETS } from '../../src/scene/presets.js';
 
+/** A control's one value, as main.js wires the controls: its path is its undo group. */
+const edit = (page, path, value) => page.app.change(value, { from: 'control', at: path, group: JSON.stringify(path) });
+
 function fakePage({ hash = '', graphics = true, draw = () => {}, autoplay = true } = {}) {
   const log = { calls: [], hashes: [], messages: [], fatal: null, drawn: [], created: [], playing: [], tours: [] };
   const clock = { ms: 0 };
@@ -87,7 +90,7 @@ test('the first frame draws the linked scene at the canvas size before any panel
 test('a control\'s out-of-range value is clamped and named like the URL\'s, with "control:" for "URL:"', async () => {
   const page = fakePage();
   page.flush();
-  const done = page.app.edit(['material', 'shininess'], 5000);
+  const done = edit(page, ['material', 'shininess'], 5000);
   assert.equal(page.app.state.material.shininess, 2048);
   page.flush();
   const fromUrl = decodeHash(`#state=${encodeURIComponent(JSON.stringify({ material: { shininess: 5000 } }))}`).messages;
@@ -95,8 +98,8 @@ test('a control\'s out-of-range value is clamped and named like the URL\'s, with
   assert.deepEqual(page.log.messages.at(-1), fromUrl.map((m) => m.replace(/^URL: /, 'control: ')));
   assert.deepEqual(await done, { messages: ['state.material.shininess: 5000 is outside 1 to 2048; clamped to 2048'] });
   // A light's field among several lights keeps the others.
-  page.app.set({ lights: [{}, { type: 'point' }] });
-  page.app.edit(['lights', 1, 'position'], [1, 2, 99]);
+  page.app.change({ lights: [{}, { type: 'point' }] });
+  edit(page, ['lights', 1, 'position'], [1, 2, 99]);
   assert.equal(page.app.state.lights.length, 2);
   assert.deepEqual(page.app.state.lights[1].position, [1, 2, 20]);
   assert.equal(page.app.state.lights[1].type, 'point');
@@ -106,7 +109,7 @@ test('many edits before a frame draw one frame, then refresh each panel once, af
   const page = fakePage();
   page.flush();
   page.log.calls.length = 0;
-  for (let i = 0; i < 20; i++) page.app.edit(['material', 'shininess'], 10 + i);
+  for (let i = 0; i < 20; i++) edit(page, ['material', 'shininess'], 10 + i);
   assert.deepEqual(page.names(), [], 'an input does no panel work before its frame');
   assert.equal(page.flush(), 1);
   assert.equal(page.log.drawn.length, 2);
@@ -118,7 +121,7 @@ test('many edits before a frame draw one frame, then refresh each panel once, af
 test('the URL is written after the input, once for a burst, short, and at once when a link is asked for', () => {
   const page = fakePage();
   page.flush();
-  for (let i = 0; i < 50; i++) page.app.edit(['material', 'shininess'], 10 + i);
+  for (let i = 0; i < 50; i++) edit(page, ['material', 'shininess'], 10 + i);
   page.flush();
   assert.deepEqual(page.log.hashes, [], 'no URL write in the input or its frame');
   assert.deepEqual(page.tick(), [URL_INTERVAL]);
@@ -127,7 +130,7 @@ test('the URL is written after the input, once for a burst, short, and at once w
   page.app.loadPreset('mirrored');
   page.app.flushUrl();
   assert.equal(page.log.hashes.at(-1), '#v=2&preset=mirrored');
-  page.app.edit(['material', 'shininess'], 3);
+  edit(page, ['material', 'shininess'], 3);
   page.app.flushUrl();
   assert.equal(page.log.hashes.at(-1), '#v=2&preset=mirrored&state={%22material%22:{%22shininess%22:3}}');
   assert.equal(decodeHash(page.log.hashes.at(-1)).state.material.shininess, 3);
@@ -150,7 +153,7 @@ test('a lost context keeps the state, draws nothing and says so; the restore reb
   page.lose(true);
   page.app.contextLost();
   assert.deepEqual(page.log.messages.at(-1), [CONTEXT_LOST]);
-  page.app.set({ material: { shininess: 48 } });
+  page.app.change({ material: { shininess: 48 } });
   page.flush();
   assert.equal(page.log.drawn.length, 1, 'nothing drawn while lost');
   page.lose(false);
@@ -173,19 +176,19 @@ test('no WebGL2: the fatal message, and ready rejects; a shader error: its summa
   broken.flush();
   await assert.rejects(broken.app.ready, ShaderError);
   assert.deepEqual(broken.log.fatal, { title: 'The shader x failed to compile.', details: '1: log' });
-  broken.app.set({ material: { shininess: 3 } }).catch(() => {});
+  broken.app.change({ material: { shininess: 3 } }).catch(() => {});
   broken.flush();
   assert.equal(broken.log.drawn.length, 0);
 });
 
 test('the arm scene opens the stack listing once; the error view shows its legend', () => {
   const page = fakePage();
-  page.app.set({ scene: 'arm' });
+  page.app.change({ scene: 'arm' });
   page.flush();
-  page.app.set({ arm: { base: 10 } });
+  page.app.change({ arm: { base: 10 } });
   page.flush();
   assert.equal(page.names().filter((n) => n === 'openStack').length, 1);
-  page.app.set({ view: { output: 'normal-error' } });
+  page.app.change({ view: { output: 'normal-error' } });
   page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'legend').at(-1), ['legend', true]);
 });
@@ -193,7 +196,7 @@ test('the arm scene opens the stack listing once; the error view shows its legen
 test('a link opened just after a URL write of the older edit is loaded, and the URL is written again to follow it', () => {
   const page = fakePage();
   page.flush();
-  page.app.edit(['material', 'shininess'], 5);
+  edit(page, ['material', 'shininess'], 5);
   // The write of that edit lands between the new link's navigation and its hashchange event, so the
   // address bar shows the older state: main.js passes the event's own URL, and the app writes again.
   page.tick();
@@ -208,10 +211,10 @@ test('undo and redo step through every kind of change, back to the exact states,
   page.flush();
   const states = [page.app.state];
   const changes = [
-    () => page.app.edit(['material', 'shininess'], 10),
-    () => page.app.set({ terms: { specular: false } }),
+    () => edit(page, ['material', 'shininess'], 10),
+    () => page.app.change({ terms: { specular: false } }),
     () => page.app.loadPreset('mirrored'),
-    () => page.app.update({ lights: [{}, { type: 'point' }] }),
+    () => page.app.change({ lights: [{}, { type: 'point' }] }, { from: 'control' }),
     () => page.app.openHash('#preset=two-lights&state={"material":{"shininess":3}}'),
   ];
   for (const change of changes) {
@@ -237,21 +240,21 @@ test('undo and redo step through every kind of change, back to the exact states,
   page.app.flushUrl();
   assert.equal(page.log.hashes.at(-1), '#v=2&preset=mirrored&state={%22lights%22:[{},{%22type%22:%22point%22}]}', 'undoing a link');
   assert.equal(page.app.state.lights.length, 2);
-  page.app.edit(['material', 'shininess'], 20);
+  edit(page, ['material', 'shininess'], 20);
   assert.deepEqual(page.app.history, { undo: 5, redo: 0 }, 'a new change drops the redo steps');
 });
 
 test('a drag (many edits of one path) is one undo step until endEdit; another path, or nothing changed, is not', () => {
   const page = fakePage();
-  for (let i = 0; i < 30; i++) page.app.edit(['material', 'shininess'], 10 + i);
+  for (let i = 0; i < 30; i++) edit(page, ['material', 'shininess'], 10 + i);
   assert.deepEqual(page.app.history, { undo: 1, redo: 0 });
   page.app.endEdit();
-  page.app.edit(['material', 'shininess'], 50);
-  page.app.edit(['material', 'diffuse', 0], 0.5);
-  page.app.edit(['material', 'diffuse', 0], 0.6);
+  edit(page, ['material', 'shininess'], 50);
+  edit(page, ['material', 'diffuse', 0], 0.5);
+  edit(page, ['material', 'diffuse', 0], 0.6);
   assert.deepEqual(page.app.history, { undo: 3, redo: 0 });
-  page.app.set({});
-  page.app.edit(['material', 'diffuse', 0], 0.6);
+  page.app.change({});
+  edit(page, ['material', 'diffuse', 0], 0.6);
   assert.deepEqual(page.app.history, { undo: 3, redo: 0 }, 'a change that changes nothing is no step');
   page.app.undo();
   assert.equal(page.app.state.material.diffuse[0], 0.2);
@@ -263,12 +266,12 @@ test('a drag (many edits of one path) is one undo step until endEdit; another pa
 
 test('a canvas drag (many grouped updates) is one undo step until endEdit; ungrouped updates are one each', () => {
   const page = fakePage();
-  for (let i = 1; i <= 40; i++) page.app.update({ camera: { yaw: i } }, 'canvas');
+  for (let i = 1; i <= 40; i++) page.app.change({ camera: { yaw: i } }, { from: 'control', group: 'canvas' });
   assert.deepEqual(page.app.history, { undo: 1, redo: 0 });
   page.app.endEdit();
-  page.app.update({ camera: { yaw: 50 } }, 'canvas');
-  page.app.update({ camera: { pitch: 5 } });
-  page.app.update({ camera: { pitch: 6 } });
+  page.app.change({ camera: { yaw: 50 } }, { from: 'control', group: 'canvas' });
+  page.app.change({ camera: { pitch: 5 } }, { from: 'control' });
+  page.app.change({ camera: { pitch: 6 } }, { from: 'control' });
   assert.deepEqual(page.app.history, { undo: 4, redo: 0 });
   page.app.undo();
   page.app.undo();
@@ -280,7 +283,7 @@ test('a canvas drag (many grouped updates) is one undo step until endEdit; ungro
 
 test('the history keeps the latest HISTORY_LIMIT steps', () => {
   const page = fakePage();
-  for (let i = 0; i < HISTORY_LIMIT + 20; i++) page.app.set({ material: { shininess: 1 + i } });
+  for (let i = 0; i < HISTORY_LIMIT + 20; i++) page.app.change({ material: { shininess: 1 + i } });
   assert.deepEqual(page.app.history, { undo: HISTORY_LIMIT, redo: 0 });
   while (page.app.undo());
   assert.equal(page.app.state.material.shininess, 20, 'the oldest 20 steps are gone');
@@ -289,7 +292,7 @@ test('the history keeps the latest HISTORY_LIMIT steps', () => {
 test('reset sets one control back to the current step\'s preset, a light the preset lacks to the defaults', () => {
   const page = fakePage({ hash: '#preset=two-lights' });
   const preset = page.app.state;
-  page.app.set({ material: { shininess: 5, diffuse: [1, 0, 0] }, lights: [{}, { position: [3, 3, 3] }, { type: 'point' }] });
+  page.app.change({ material: { shininess: 5, diffuse: [1, 0, 0] }, lights: [{}, { position: [3, 3, 3] }, { type: 'point' }] });
   page.app.reset(['material', 'diffuse']);
   assert.deepEqual(page.app.state.material.diffuse, preset.material.diffuse);
   assert.equal(page.app.state.material.shininess, 5, 'the others stay');
@@ -363,7 +366,7 @@ test('an edit while playing: the turn so far is one undo step, the edit the next
   await page.app.ready;
   frames(page, 4);
   const angle = page.app.state.transform.rotate[1];
-  page.app.edit(['material', 'shininess'], 3);
+  edit(page, ['material', 'shininess'], 3);
   assert.deepEqual(page.app.history, { undo: 2, redo: 0 });
   assert.deepEqual(frames(page, 3), [1, 1, 1], 'still playing');
   assert.ok(page.app.state.transform.rotate[1] > angle);
@@ -434,17 +437,17 @@ test('an orbit, a zoom or a slider keeps the step\'s caption and says how; a vie
     [{ camera: { yaw: camera.yaw, distance: camera.distance + 2 } }, ['camera zoomed']],
     [{ camera: { distance: camera.distance }, material: { shininess: 12 } }, ['shininess 64 → 12']],
   ]) {
-    page.app.update(patch, 'canvas');
+    page.app.change(patch, { from: 'control', group: 'canvas' });
     page.flush();
     assert.equal(shown().caption, PRESETS[name].caption, 'the caption stays');
     assert.equal(shown().changed, true);
     assert.deepEqual(shown().changes, changes);
   }
-  page.app.update({ material: { shininess: 64 } });
-  page.app.update({ camera: { yaw: camera.yaw + 10 } }, 'canvas');
+  page.app.change({ material: { shininess: 64 } }, { from: 'control' });
+  page.app.change({ camera: { yaw: camera.yaw + 10 } }, { from: 'control', group: 'canvas' });
   page.flush();
   assert.equal(shown().changed, true);
-  page.app.update({ camera }); // what a double-click on the picture does
+  page.app.change({ camera }, { from: 'control' }); // what a double-click on the picture does
   page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'the step is named again');
   assert.equal(shown().changed, false);
@@ -458,7 +461,7 @@ test('a caption\'s action is not a change of the step: the caption stays, and th
   page.flush();
   const [action] = page.log.tours.at(-1).actions;
   assert.equal(action.label, 'Show the normal error');
-  page.app.update(action.patch);
+  page.app.change(action.patch, { from: 'control' });
   page.flush();
   const status = page.log.tours.at(-1);
   assert.equal(page.app.state.view.output, 'normal-error');
@@ -467,7 +470,7 @@ test('a caption\'s action is not a change of the step: the caption stays, and th
   assert.equal(status.actions[0].label, 'Show the lit picture');
   page.app.flushUrl();
   assert.equal(decodeHash(page.log.hashes.at(-1)).state.view.output, 'normal-error', 'the link holds the error view');
-  page.app.update(status.actions[0].patch);
+  page.app.change(status.actions[0].patch, { from: 'control' });
   page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'back at the preset');
   const linked = fakePage({ hash: '#v=2&preset=uniform-scale&state={"view":{"output":"normal-error"}}' });

@@ -1,0 +1,188 @@
+// The frame and the panel pass. Pixels first: a change only asks for a frame. The frame draws, and
+// only then, in a task after it (so the picture is on screen first), the panels catch up with the
+// latest scene, once however many changes came. A failure while drawing or filling a panel replaces
+// the picture with what went wrong, and nothing more is drawn.
+import { SceneBuilder, themed } from '../scene/scene.js';
+import { emptyPicture } from '../scene/explain.js';
+import { splitLabels } from '../scene/split.js';
+import { FrameScheduler } from '../render/schedule.js';
+import { ShaderError } from '../gl/program.js';
+
+/**
+ * @typedef {import('../scene/state.js').State} State
+ * @typedef {import('../scene/scene.js').Scene} Scene
+ * @typedef {import('./history.js').Snapshot} Snapshot
+ * @typedef {import('../render/frame-renderer.js').InspectorOverlay} InspectorOverlay
+ *
+ * What draws a scene: a FrameRenderer on the page, a fake in tests.
+ * @typedef {object} Graphics
+ * @property {(scene: Scene, overlay?: InspectorOverlay|null) => void} draw
+ * @property {() => boolean} isLost whether its WebGL context is lost (drawing would do nothing)
+ * @property {(scene: Scene) => void} [prepare] starts compiling what drawing the scene needs, without waiting
+ * @property {{frames: number, compiles: number, meshBuilds: number}} stats
+ *
+ * The page around the app: every panel is only told what to show.
+ * @typedef {object} View
+ * @property {{sync(state: State, preset: string|null, history: {undo: number, redo: number}): void}} controls the
+ *   state, the preset shown unchanged, and how many undo and redo steps there are
+ * @property {{update(state: State): void}} equation
+ * @property {{update(scene: Scene): void}} matrices
+ * @property {{update(scene: Scene): void}} stack
+ * @property {{update(scene: Scene): void}} inspector
+ * @property {{update(state: State, preset: string|null, base: string): void}} tour the tour's step, title
+ *   and caption: the step of `base`, changed unless `preset` names it
+ * @property {(visible: boolean) => void} legend shows the normal-error legend
+ * @property {(labels: [string, string]|null) => void} splitLabels labels the split view's halves, or hides the labels
+ * @property {() => void} openStack opens the matrix-stack listing
+ * @property {(messages: string[]) => void} messages the notices and the latest change's problems
+ * @property {(on: boolean) => void} playing shows whether the object is turning (the Play button)
+ * @property {(title: string, details?: string) => void} fatal replaces the picture with an error
+ *
+ * @typedef {object} FramePassOptions
+ * @property {View} view
+ * @property {((stats?: Graphics['stats']) => Graphics)|null} createGraphics null: no WebGL2
+ * @property {() => [number, number]} viewport the drawing buffer's size now
+ * @property {() => Snapshot} shown the scene to draw and show now
+ * @property {() => {undo: number, redo: number}} history how many undo and redo steps there are
+ * @property {() => boolean} beforeDraw runs first in each frame (play turns the object); true asks for the next frame
+ * @property {(callback: () => void) => unknown} requestFrame
+ * @property {(callback: () => void) => unknown} afterFrame runs callback in a task after the frame
+ * @property {string[]} messages the first frame's problems
+ * @property {string[]} notices standing warnings about this browser (the list is the pass's to change)
+ * @property {(scene: Scene) => (InspectorOverlay|null)} [overlay] what the frame draws over the scene for
+ *   the pixel inspector (its arrows), or null
+ * @property {() => 'dark'|'light'} theme the page's theme, for a state whose background follows it
+ */
+
+/** @param {FramePassOptions} options */
+export function createFramePass(options) {
+  const { view, createGraphics, viewport, shown, notices, theme } = options;
+  const builder = new SceneBuilder();
+  let graphics = createGraphics ? createGraphics() : null;
+  /** @type {Scene|null} the scene of the latest frame */
+  let scene = null;
+  /** @type {Scene|null} the scene the scene panels (matrices, stack, inspector) show */
+  let panelScene = null;
+  /** @type {string|null} state.scene when the panels were last refreshed */
+  let shownScene = null;
+  let broken = false; // a fatal error is on screen: draw nothing more
+  /** The latest change's messages, and whether the state panels have yet to show that change. */
+  let pending = { messages: options.messages, due: true };
+  /** @type {Promise<void>} the panel pass the latest frame scheduled */
+  let panelsAfterFrame = Promise.resolve();
+
+  /** Runs one step of a frame; a failure replaces the picture with what went wrong. @param {() => void} step */
+  const guarded = (step) => {
+    try {
+      step();
+    } catch (error) {
+      broken = true;
+      const { message } = /** @type {Error} */ (error);
+      if (error instanceof ShaderError) view.fatal(error.summary, error.details);
+      else view.fatal(`Drawing failed: ${message}`);
+      throw error;
+    }
+  };
+
+  /** The notices, the latest change's problems, and why the drawn picture shows nothing, if it does not. */
+  const showMessages = () => {
+    view.messages([...notices, ...pending.messages, ...(scene ? emptyPicture(scene) : [])]);
+  };
+
+  /** The panels that follow the state (not the drawn scene), and the messages. @param {string[]} messages */
+  const refresh = (messages) => {
+    pending = { messages, due: false };
+    const { state, preset, base } = shown();
+    view.controls.sync(state, preset, options.history());
+    view.equation.update(state);
+    // The arm scene is about the stack: open its listing when the scene appears.
+    if (state.scene === 'arm' && shownScene !== 'arm') view.openStack();
+    shownScene = state.scene;
+    view.legend(state.view.output === 'normal-error');
+    view.splitLabels(splitLabels(state));
+    view.tour.update(state, preset, base);
+    showMessages();
+  };
+
+  /** After the frame: the panels catch up with the latest state and the latest drawn scene. */
+  const updatePanels = () => {
+    if (pending.due) refresh(pending.messages);
+    if (broken || scene === panelScene) return;
+    const drawn = /** @type {Scene} */ (scene);
+    panelScene = drawn;
+    showMessages();
+    guarded(() => {
+      view.matrices.update(drawn);
+      view.stack.update(drawn);
+      view.inspector.update(drawn);
+    });
+  };
+  const panels = new FrameScheduler(updatePanels, options.afterFrame);
+
+  // A frame: play's turn first, then the picture; the panel pass follows it.
+  const frames = new FrameScheduler(() => {
+    if (options.beforeDraw()) frames.request(); // playing draws at the display's rate
+    panelsAfterFrame = panels.request();
+    const gpu = graphics;
+    if (broken || !gpu || gpu.isLost()) return;
+    guarded(() => {
+      const drawn = builder.build(themed(shown().state, theme()), viewport());
+      scene = drawn;
+      gpu.draw(drawn, options.overlay?.(drawn) ?? null);
+    });
+  }, options.requestFrame);
+
+  /** Schedules the frame for a change and resolves once it is drawn and the panels show it. */
+  const redraw = () => frames.request().then(() => panelsAfterFrame);
+
+  return {
+    redraw,
+    /**
+     * The scene changed: its panels follow after the next frame.
+     * @param {string[]} [messages] the change's problems (the latest change's stay if omitted)
+     */
+    due(messages = pending.messages) { pending = { messages, due: true }; },
+    /** Messages about no change of the scene, shown now and until the next change. @param {string[]} messages */
+    notify(messages) {
+      pending = { messages, due: pending.due };
+      showMessages();
+    },
+    /** The state panels and the messages, now. @param {string[]} messages */
+    refresh,
+    /**
+     * The first frame: asked for now, with its shaders compiling on the GPU meanwhile. Without WebGL2
+     * there is no frame: the fatal box says so and the panels show the state now, under it.
+     * @param {[string, string]} noGraphics the fatal box's title and details
+     * @returns {Promise<void>} resolves once the first frame is drawn; rejects when it cannot be
+     */
+    start(noGraphics) {
+      if (!graphics) {
+        broken = true;
+        view.fatal(...noGraphics);
+        refresh(pending.messages);
+        return Promise.reject(new Error('no WebGL2'));
+      }
+      if (graphics.prepare) {
+        // A builder of its own: the counted work (builder.stats) stays the frames' own.
+        // A failure shows when the frame draws: that is where the fatal box is shown.
+        try { graphics.prepare(new SceneBuilder().build(themed(shown().state, theme()), viewport())); } catch { /* the frame reports it */ }
+      }
+      return frames.request();
+    },
+    /** @returns {Promise<void>} resolves once every change so far is drawn and shown in the panels */
+    settled: () => (frames.pending ? frames.pending.promise.then(() => panelsAfterFrame) : panelsAfterFrame),
+    /** @returns {Promise<void>} the panel pass the latest frame scheduled */
+    get panelsAfterFrame() { return panelsAfterFrame; },
+    /** @returns {boolean} whether a fatal error is on screen (nothing more is drawn) */
+    get broken() { return broken; },
+    /** @returns {Scene|null} */
+    get scene() { return scene; },
+    /** @returns {Graphics|null} */
+    get graphics() { return graphics; },
+    stats: () => ({ ...graphics?.stats, ...builder.stats }),
+    /** Every GL resource is gone with the old context: build them again, keeping the counters. */
+    rebuildGraphics() {
+      if (createGraphics) graphics = createGraphics(graphics?.stats);
+    },
+  };
+}
