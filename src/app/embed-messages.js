@@ -40,6 +40,7 @@ export const MAX_REQUEST_SIZE = 65536;
 export const MAX_ID_LENGTH = 64;
 
 /** The fields each request type may have. */
+/** @type {Record<string, string[]>} */
 const FIELDS = {
   'phong:set': ['type', 'id', 'patch'],
   'phong:get': ['type', 'id'],
@@ -56,17 +57,22 @@ const FIELDS = {
  * @typedef {{type: string, id: string|number|null, messages: string[], state?: object}} Reply
  */
 
-/** A plain object: what JSON or a structured clone of one makes (not a list, a Map, a Date, …). */
+/**
+ * A plain object: what JSON or a structured clone of one makes (not a list, a Map, a Date, …).
+ * @param {unknown} value @returns {boolean}
+ */
 export function isPlainObject(value) {
   if (typeof value !== 'object' || value === null || Array.isArray(value)) return false;
   const proto = Object.getPrototypeOf(value);
   return proto === Object.prototype || proto === null;
 }
 
+/** @param {string} text @param {number} [max] */
 const clip = (text, max = 40) => (text.length > max ? `${text.slice(0, max)}…` : text);
+/** @param {string} path @param {string} key */
 const keyPath = (path, key) => (/^[A-Za-z_$][\w$]*$/.test(key) ? `${path}.${key}` : `${path}[${JSON.stringify(clip(key))}]`);
 
-/** What kind of value this is, in a message: never the value itself beyond a clipped string. */
+/** What kind of value this is, in a message: never the value itself beyond a clipped string. @param {unknown} value */
 function kind(value) {
   if (value === null || value === undefined || typeof value === 'number' || typeof value === 'boolean') return String(value);
   if (typeof value === 'string') return `a string ("${clip(value)}")`;
@@ -91,7 +97,7 @@ export function checkPlainData(value, limit = MAX_REQUEST_SIZE, name = 'request'
   /** @type {[unknown, string][]} */
   const stack = [[value, name]];
   while (stack.length > 0) {
-    const [v, path] = stack.pop();
+    const [v, path] = /** @type {[unknown, string]} */ (stack.pop());
     size += 1;
     if (typeof v === 'string') size += v.length;
     if (size > limit) return tooLarge();
@@ -111,7 +117,7 @@ export function checkPlainData(value, limit = MAX_REQUEST_SIZE, name = 'request'
       if (!Object.hasOwn(v, key)) continue;
       size += key.length;
       if (size + stack.length > limit) return tooLarge();
-      stack.push([v[key], keyPath(path, key)]);
+      stack.push([/** @type {Record<string, unknown>} */ (v)[key], keyPath(path, key)]);
     }
   }
   return null;
@@ -119,7 +125,7 @@ export function checkPlainData(value, limit = MAX_REQUEST_SIZE, name = 'request'
 
 /** The target origin for a reply to a message from `origin`: an opaque origin ('null': a file:// page,
  * a sandboxed frame) can only be named '*'; the reply still goes only to the window that asked. */
-export const replyOrigin = (origin) => (origin === 'null' || !origin ? '*' : origin);
+export const replyOrigin = (/** @type {string} */ origin) => (origin === 'null' || !origin ? '*' : origin);
 
 /** The ready message, posted to window.parent once the first frame is drawn. */
 export const readyMessage = () => ({ type: 'phong:ready', protocol: PROTOCOL_VERSION });
@@ -147,7 +153,7 @@ export function readRequest(data) {
   const idOk = rawId === null || (typeof rawId === 'number' && Number.isFinite(rawId)) ||
     (typeof rawId === 'string' && rawId.length <= MAX_ID_LENGTH);
   const id = idOk ? /** @type {string|number|null} */ (rawId) : null;
-  const refuse = (...messages) => /** @type {Request} */ ({ kind: 'error', id, messages });
+  const refuse = (/** @type {string[]} */ ...messages) => /** @type {Request} */ ({ kind: 'error', id, messages });
   // Size first: nothing below reads more than a few fields of a request that passed it.
   const problem = checkPlainData(data);
   if (problem) return refuse(problem);
@@ -180,7 +186,7 @@ export function answerRequest(data, door) {
   const request = readRequest(data);
   if (request.kind === 'ignore') return null;
   const { id } = request;
-  const failed = (error) => ({ type: 'phong:error', id, messages: [`request: the page could not carry it out (${error?.message ?? error})`] });
+  const failed = (/** @type {Error|undefined} */ error) => ({ type: 'phong:error', id, messages: [`request: the page could not carry it out (${error?.message ?? error})`] });
   switch (request.kind) {
     case 'error': return Promise.resolve({ type: 'phong:error', id, messages: request.messages });
     case 'get': return Promise.resolve({ type: 'phong:state', id, state: door.get(), messages: request.messages });

@@ -29,13 +29,21 @@ const cameraAsShown = (camera) => Object.fromEntries(Object.entries(camera).map(
 export function createGestures(host) {
   /** @type {Map<number, {x: number, y: number}>} */
   const pointers = new Map();
-  /** @type {null|{mode: 'press'|'orbit'|'light'|'pinch'|'done', x: number, y: number, camera: object, grab?: object}} */
+  /**
+   * @typedef {{scene: import('../scene/scene.js').Scene, handle: import('../scene/light-handles.js').Handle,
+   *   position: import('../scene/state.js').Vec3, offset: number[]}} Grab a light's handle being dragged
+   * @type {null|{mode: 'press'|'orbit'|'light'|'pinch'|'done', x: number, y: number,
+   *   camera: import('../scene/state.js').State['camera'], grab?: Grab|null}}
+   */
   let gesture = null;
   let swallowClick = false;
   /** @type {null|{exact: number, shown: number}} the wheel's last distance, and the rounded one it wrote */
   let wheeled = null;
 
-  /** A client point in drawing-buffer pixels (continuous), and buffer pixels per CSS pixel. */
+  /**
+   * A client point in drawing-buffer pixels (continuous), and buffer pixels per CSS pixel.
+   * @param {number} x @param {number} y
+   */
   function toBuffer(x, y) {
     const rect = host.rect();
     const [width, height] = host.size();
@@ -43,7 +51,10 @@ export function createGestures(host) {
       scale: width / (rect.width || 1) };
   }
 
-  /** A handle under the point, with what dragging it needs; null if the handles are hidden or none is near. */
+  /**
+   * A handle under the point, with what dragging it needs; null if the handles are hidden or none is near.
+   * @param {number} x @param {number} y @param {number} reach @returns {Grab|null}
+   */
   function grabAt(x, y, reach) {
     const state = host.getState();
     const scene = host.getScene();
@@ -52,7 +63,8 @@ export function createGestures(host) {
     const handle = handleAt(lightHandles(scene, state.lights), pixel, scale, reach);
     if (!handle) return null;
     const offset = [handle.pixel[0] - pixel[0], handle.pixel[1] - pixel[1]];
-    return { scene, handle, position: state.lights[handle.index].position.slice(), offset };
+    const position = /** @type {import('../scene/state.js').Vec3} */ (state.lights[handle.index].position.slice());
+    return { scene, handle, position, offset };
   }
 
   const span = () => {
@@ -91,7 +103,7 @@ export function createGestures(host) {
       if (gesture.mode === 'orbit') host.update({ camera: cameraAsShown(orbit(gesture.camera, dx, dy)) });
       else if (gesture.mode === 'pinch' && pointers.size === 2) {
         host.update({ camera: cameraAsShown({ distance: pinchZoom(gesture.camera.distance, gesture.x, span()) }) });
-      } else if (gesture.mode === 'light') {
+      } else if (gesture.mode === 'light' && gesture.grab) {
         const { scene, handle, position, offset } = gesture.grab;
         const { pixel } = toBuffer(event.clientX, event.clientY);
         const moved = dragLight(scene, handle, [pixel[0] + offset[0], pixel[1] + offset[1]], position);

@@ -12,7 +12,7 @@ export const SIZE_RANGE = Object.freeze([16, 4096]);
 export function parseSizeQuery(search) {
   const query = new URLSearchParams(search);
   if (!query.has('size')) return { size: null, messages: [] };
-  const text = query.get('size');
+  const text = query.get('size') ?? '';
   const n = /^\d{1,4}$/.test(text) ? Number(text) : NaN;
   if (n >= SIZE_RANGE[0] && n <= SIZE_RANGE[1]) return { size: n, messages: [] };
   return {
@@ -76,7 +76,7 @@ export function pageKey({ key, ctrlKey, altKey, metaKey }, target, focusedBy = '
   const tag = target?.tagName ?? '';
   if (tag === 'TEXTAREA' || target?.isContentEditable) return null;
   const control = tag === 'INPUT' || tag === 'SELECT';
-  const pages = control && (focusedBy === 'keyboard' || TEXT_INPUTS.has(target.type ?? ''));
+  const pages = control && (focusedBy === 'keyboard' || TEXT_INPUTS.has(target?.type ?? ''));
   switch (key) {
     case 'PageDown': return pages ? null : 'next';
     case 'PageUp': return pages ? null : 'previous';
@@ -103,7 +103,7 @@ export function pageKey({ key, ctrlKey, altKey, metaKey }, target, focusedBy = '
 export function historyKey({ key, ctrlKey, metaKey, shiftKey, altKey }, target) {
   if (!(ctrlKey || metaKey) || altKey) return null;
   const tag = target?.tagName ?? '';
-  if (tag === 'TEXTAREA' || target?.isContentEditable || (tag === 'INPUT' && TEXT_INPUTS.has(target.type))) return null;
+  if (tag === 'TEXTAREA' || target?.isContentEditable || (tag === 'INPUT' && TEXT_INPUTS.has(target?.type ?? ''))) return null;
   const letter = key.toLowerCase();
   if (letter === 'z') return shiftKey ? 'redo' : 'undo';
   return letter === 'y' && !shiftKey ? 'redo' : null;

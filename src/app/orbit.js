@@ -15,11 +15,12 @@ export const MAX_WHEEL_PIXELS = 500;
 export const KEY_DEGREES = 5;
 export const KEY_ZOOM = 1.25;
 
-const range = (key) => /** @type {{min: number, max: number}} */ (schemaAt(['camera', key]));
+const range = (/** @type {string} */ key) => /** @type {{min: number, max: number}} */ (schemaAt(['camera', key]));
+/** @param {number} v @param {{min: number, max: number}} range */
 const clamp = (v, { min, max }) => Math.min(max, Math.max(min, v));
-const finite = (v) => (Number.isFinite(v) ? v : 0);
+const finite = (/** @type {number} */ v) => (Number.isFinite(v) ? v : 0);
 
-/** Wraps degrees into [-180, 180]. */
+/** Wraps degrees into [-180, 180]. @param {number} degrees @returns {number} */
 function wrapDegrees(degrees) {
   const wrapped = ((((degrees + 180) % 360) + 360) % 360) - 180;
   return wrapped === -180 && degrees > 0 ? 180 : wrapped;
