@@ -1,4 +1,4 @@
-// The page's automation hook (src/main.js; README.md describes each member).
+// The page's automation hook (src/main.js; docs/maintaining.md describes each member).
 interface Window {
   demo: {
     ready: Promise<void>;

@@ -61,7 +61,7 @@ export const PRESETS = {
   },
 };
 
-// The lecture's points, one preset each (README.md lists them with their links).
+// The lecture's points, one preset each (docs/links.md lists them with their links).
 const STRETCH = { rotate: [0, 0, 30], scale: [1.5, 0.6, 1] };
 // The similarities are lit with the naive M, which is right for them; the error view is one toggle away.
 const NAIVE = { normalMatrix: 'naive' };

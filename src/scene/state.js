@@ -39,7 +39,7 @@ export { MAX_LIGHTS };
  * @property {boolean} lights each light's handle: an arrow toward a directional light, a disc at a point light
  * @property {'none'|'normal-matrix'|'shading'|'specular'|'output'} split the split view's pairing (split.js), or none
  *
- * The whole page state, as SCHEMA describes it (README.md shows it with its ranges).
+ * The whole page state, as SCHEMA describes it (docs/links.md shows it with its ranges).
  * @typedef {object} State
  * @property {{kind: string, segments: number}} mesh
  * @property {{translate: Vec3, rotate: Vec3, scale: Vec3, preRotate: Vec3}} transform MV = V·T·Rx·Ry·Rz·S·R₂
