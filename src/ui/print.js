@@ -1,4 +1,4 @@
-// The printed handout (issue 17; src/ui/print.css lays it out): before the browser prints, the picture is
+// The printed handout (src/ui/print.css lays it out): before the browser prints, the picture is
 // put in as an <img> of the canvas, since a WebGL canvas may print blank or stale in some browsers; the
 // panels the handout needs are opened and the scene's link is written under the picture. After printing
 // the page is as it was. Chrome's page.pdf() fires the same events as a print.

@@ -1,4 +1,4 @@
-// The page's light and dark themes (issue 17). The theme is <html data-theme="light|dark">, set before
+// The page's light and dark themes. The theme is <html data-theme="light|dark">, set before
 // the first paint by the inline script in index.html's <head>: ?theme=light|dark wins, then the reader's
 // choice (localStorage 'phong-theme'), then the system's prefers-color-scheme; the colours are CSS
 // variables (src/style.css). This module is the live part: the control beside the title, the URL's

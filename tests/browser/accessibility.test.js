@@ -65,7 +65,7 @@ const TD_HEADERS = 'td-has-header';
 const describeViolations = (violations) => violations.map((v) =>
   `${v.id} (${v.impact}): ${v.help}\n    ${v.nodes.map((n) => n.target.join(' ')).join('\n    ')}`).join('\n');
 
-// Every setup in both themes (issue 17): the system's colour scheme picks the theme, and every rule,
+// Every setup in both themes: the system's colour scheme picks the theme, and every rule,
 // colour-contrast included, holds in each.
 for (const scheme of /** @type {const} */ (['dark', 'light'])) for (const setup of SETUPS) {
   test(`axe finds no accessibility violations in the ${scheme} theme: ${setup.name}`, async () => {
@@ -74,7 +74,7 @@ for (const scheme of /** @type {const} */ (['dark', 'light'])) for (const setup 
       await setup.prepare(page);
       await page.waitForSelector(setup.shows, { visible: true });
       assert.equal(await page.evaluate(() => document.documentElement.dataset.theme), scheme, 'the theme scanned');
-      // Every default rule, and two that axe leaves off by default (issue 18; Lighthouse runs both): WCAG 2.2's
+      // Every default rule, and two that axe leaves off by default (Lighthouse runs both): WCAG 2.2's
       // target size, and a header for every cell of a data table larger than 3×3 (the 4×4 matrices).
       const rules = { [TARGET_SIZE]: { enabled: true }, [TD_HEADERS]: { enabled: true } };
       const results = await new AxePuppeteer(page).options({ rules }).analyze();

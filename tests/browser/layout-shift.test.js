@@ -1,4 +1,4 @@
-// Issue 18: the page does not jump while it loads. Every `layout-shift` performance entry from the
+// The page does not jump while it loads. Every `layout-shift` performance entry from the
 // navigation until the first frame is drawn and the panels are filled and shown (window.demo.filled),
 // at a phone's size (with the CPU slowed 4×, as Lighthouse's phone) and a laptop's, sums to at most 0.1
 // (Lighthouse's "good"). Waits for states: the page's promise, then one rendered frame after it, so a

@@ -1,4 +1,4 @@
-// The printed handout (issue 17): with print media, after the page's beforeprint, the picture (as an
+// The printed handout: with print media, after the page's beforeprint, the picture (as an
 // image of the current frame), the step's caption, the equation and the matrices are on the paper, in
 // black on white whatever the theme; the controls, the picture's tools, the inspector, the tour's buttons
 // and the Explore/Practice links are not. afterprint gives the page back as it was; Chrome's own print

@@ -1,4 +1,4 @@
-// The light and the dark theme (issue 17): the system's colour scheme picks one before the first paint,
+// The light and the dark theme: the system's colour scheme picks one before the first paint,
 // ?theme=light|dark and the Theme menu beside the title override it, the menu's choice survives a
 // reload (localStorage) and System follows the system's setting live; embed and presentation mode in
 // the light theme pass axe. Each test runs in a browser context of its own, so no stored choice leaks

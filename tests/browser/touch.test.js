@@ -1,4 +1,4 @@
-// Issue 18: a phone's controls are big enough to touch. At 375×667 every input, button, select and
+// A phone's controls are big enough to touch. At 375×667 every input, button, select and
 // summary the reader can see (every <details> opened) is at least 24×24 CSS px, or has the spacing WCAG
 // 2.2's target size (minimum) allows: a 24 px circle on its centre meets no other target, nor another
 // small target's circle. With a finger as the pointer (touch emulated: `pointer: coarse`), a slider's

@@ -1,5 +1,5 @@
-// `npm run audit`: Lighthouse (pinned, a devDependency: see README "Audit") on the built site, in its mobile
-// and desktop profiles, and a table of the scores and figures issue 18 set targets for.
+// `npm run audit`: Lighthouse (pinned, a devDependency: see docs/speed.md, "The audit") on the built site, in its mobile
+// and desktop profiles, and a table of the scores and figures, each against its target (TARGETS below).
 //   node tests/tools/audit.js [--runs N] [--no-build] [--json out.json] [--keep dir]
 // The site is built (npm run build) and served from dist/ on loopback with gzip, as any web host serves it.
 // Lighthouse's throttling is simulated (its default): the figures are those of its model phone and
@@ -27,7 +27,7 @@ const RUNS = Number(option('--runs', '3'));
 const KEEP = option('--keep', null);
 const JSON_OUT = option('--json', null);
 
-/** Issue 18's targets: a score is at least, a time or a shift at most. */
+/** The targets a phone and a desktop are held to (docs/speed.md): a score is at least, a time or a shift at most. */
 const TARGETS = {
   mobile: { performance: 90, accessibility: 100, cls: 0.1, tbt: 200 },
   desktop: { performance: 98, accessibility: 100 },
@@ -147,7 +147,7 @@ const verdict = (profile, key, kind) => {
 };
 const lines = [
   `Lighthouse ${JSON.parse(readFileSync(path.join(ROOT, 'node_modules/lighthouse/package.json'), 'utf8')).version} on ${url}, ` +
-  `${RUNS} run${RUNS > 1 ? 's' : ''} per profile: median (each run); ✓/✗ against issue 18's targets`,
+  `${RUNS} run${RUNS > 1 ? 's' : ''} per profile: median (each run); ✓/✗ against the targets`,
   '',
   '| | mobile | desktop |',
   '| --- | --- | --- |',

@@ -2,7 +2,7 @@
 // (after a warm-up load, so the GPU process is already running: a cold one adds 100–600 ms of context
 // creation to the module's task here), with the largest events inside it, and the first contentful paint:
 //   npm run build && node tests/tools/startup-tasks.js [width height] [hash] [--cold]
-// --cold traces the browser's first load instead (a new GPU process: the figures in issue 18's note).
+// --cold traces the browser's first load instead (a new GPU process, as a student's first visit has).
 // For reading where start-up time goes (the WebGL context, the first frame's shader waits, the builds and
 // their layouts); times are this machine's, unthrottled, and move from run to run: compare runs side by side.
 import { readFileSync, rmSync } from 'node:fs';
