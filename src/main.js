@@ -356,7 +356,7 @@ createPrintView({
 // Loaded: the panels appear at once in their final fonts (src/app/startup.js).
 const filled = startup.filled(app.ready, () => document.fonts?.ready).then(() => { root.classList.remove('filling'); });
 
-/** The automation hook for tests and benchmarks; see README.md. Its set() is the app's change(). */
+/** The automation hook for tests and benchmarks; see docs/maintaining.md. Its set() is the app's change(). */
 window.demo = {
   ready: app.ready,
   firstFrame: app.firstFrame,

@@ -9,9 +9,9 @@ permissions:
 jobs:
   test:
     runs-on: ubuntu-latest
-    # The reference images (tests/reference/*.png) were made with Debian 12's chromium package and its
-    # SwiftShader, and another Chromium may round a few pixels differently; so the tests run on Debian 12
-    # with Node 20, where .ci/run installs that chromium with apt-get (the job runs as root in the container).
+    # The browser is pinned in package-lock.json (@sparticuz/chromium, tests/browser/pinned-browser.js), so
+    # nothing comes from the image's package manager; the job runs in the Debian 12 image with Node 20 that
+    # the project's own machines match (as root, as .ci/run expects).
     container:
       image: node:20-bookworm
       # Docker's default /dev/shm is 64 MB, which headless Chromium can run out of.
@@ -24,7 +24,7 @@ jobs:
           path: ~/.npm
           key: npm-node20-bookworm-${{ hashFiles('package-lock.json') }}
           restore-keys: npm-node20-bookworm-
-      # Installs Debian's chromium when missing, then `npm ci` and `npm test`.
+      # `npm ci` and `npm test`.
       - run: .ci/run
       - uses: actions/upload-artifact@v4
         if: failure()

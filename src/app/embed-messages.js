@@ -12,7 +12,7 @@
 // Replies (page → host), each with `messages`, a list of plain strings (never HTML):
 //   { type: 'phong:result', id, messages }  the request was carried out; messages name every field that
 //                                           was clamped, ignored or kept (validate()'s words), [] if none
-//   { type: 'phong:state', id, state, messages }  the state (plain JSON, README's shape)
+//   { type: 'phong:state', id, state, messages }  the state (plain JSON, the shape docs/links.md shows)
 //   { type: 'phong:error', id, messages }   the request was refused whole; the state is unchanged
 // And once, when the first frame is drawn: { type: 'phong:ready', protocol: 1 } to window.parent.
 //

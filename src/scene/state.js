@@ -36,7 +36,7 @@ export { MAX_LIGHTS };
  */
 
 /**
- * The whole page state, as SCHEMA describes it (README.md shows it with its ranges; SCHEMA's comments
+ * The whole page state, as SCHEMA describes it (docs/links.md shows it with its ranges; SCHEMA's comments
  * say what each field is in the lecture's symbols).
  * @typedef {ValueOf<typeof SCHEMA>} State
  * @typedef {ValueOf<typeof LIGHT_SCHEMA>} Light one light (LIGHT_SCHEMA)

@@ -1,5 +1,5 @@
 // The GitHub workflows, which cannot run here: their structure is checked instead. test.yml runs
-// .ci/run in a Debian 12 container (the Chromium the reference images were made with), caches npm and
+// .ci/run in a Debian 12 container (the Node 20 image the project's machines match), caches npm and
 // keeps test-output/ when it fails; pages.yml deploys dist/ to GitHub Pages only after those tests pass.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
