@@ -31,6 +31,12 @@ export default [
     },
   },
   {
+    // The wiring reads top to bottom: nothing in the shell or the app is used above its declaration, not
+    // even inside a closure that runs later (an order that works by accident breaks when code moves).
+    files: ['src/main.js', 'src/app/**/*.js'],
+    rules: { 'no-use-before-define': ['error', { functions: true, classes: true, variables: true }] },
+  },
+  {
     files: ['tests/**/*.js', '*.config.js', '**/*.cjs'],
     languageOptions: { globals: { ...globals.node, ...globals.browser } },
   },
