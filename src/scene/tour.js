@@ -16,7 +16,7 @@
 const step = (preset, title, values = [], panel = undefined) => (panel ? { preset, title, values, panel } : { preset, title, values });
 
 /** @type {TourSection[]} */
-export const SECTIONS = [
+export const TOUR_SECTIONS = [
   { title: 'The lighting equation', steps: [
     step('lecture', 'The three terms: ambient, diffuse, specular', ['material.shininess']),
     step('ambient-only', 'Ambient alone', ['globalAmbient']),
@@ -51,7 +51,7 @@ export const SECTIONS = [
 ];
 
 /** Every step in order. */
-export const STEPS = SECTIONS.flatMap((section) => section.steps);
+export const STEPS = TOUR_SECTIONS.flatMap((section) => section.steps);
 
 /** The one line under the first step that says how to use the page, with a keyboard and a mouse. */
 export const HINT = 'Step through the lecture with Next (→ or Page Down); drag the sliders; click the picture to inspect a pixel; P presents.';

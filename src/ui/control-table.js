@@ -9,7 +9,7 @@
 
 /**
  * @typedef {object} ControlEntry
- * @property {string} group the section it sits in, a key of SECTIONS
+ * @property {string} group the section it sits in, a key of PANEL_SECTIONS
  * @property {(string|number)[]} [path] the state path it sets; in LIGHT_CONTROLS, relative to one light
  * @property {string} [id] the element's id (vector components: id-0, id-1, id-2; lights: light-<i>-id)
  * @property {string} [label] the words, after the symbol if there is one
@@ -31,7 +31,7 @@
  */
 
 /** The panel's sections in order: key -> title. */
-export const SECTIONS = {
+export const PANEL_SECTIONS = {
   scene: 'Scene',
   object: 'Object',
   normals: 'Normals and axes',

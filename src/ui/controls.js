@@ -3,9 +3,9 @@
 // schema. Controls keep no state of their own: an input calls app.edit(path, value), which the page
 // validates like any other input, and sync() writes the current state back into every control.
 import { copyLink, h, setHidden, symbol } from './dom.js';
-import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, SKIP_LINKS, controlLabel, controlName, precision, readNumber, roundTo, sliderValueText } from './control-table.js';
+import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, PANEL_SECTIONS, SKIP_LINKS, controlLabel, controlName, precision, readNumber, roundTo, sliderValueText } from './control-table.js';
 import { LIGHT_SCHEMA, MAX_LIGHTS, SCHEMA, checkTyped, defaults, schemaAt } from '../scene/state.js';
-import { SECTIONS as TOUR } from '../scene/tour.js';
+import { TOUR_SECTIONS } from '../scene/tour.js';
 import { LINE_COLORS } from '../core/colors.js';
 import { fromHex, fromHue, hueOf, intensityOf, toHex } from './color-intensity.js';
 import './controls.css';
@@ -317,7 +317,7 @@ export function createControls(root, app) {
   // The presets in the tour's order and groups, each named by its step.
   let number = 0;
   const presetSelect = h('select', { id: 'preset' },
-    ...TOUR.map((section) => h('optgroup', { label: section.title },
+    ...TOUR_SECTIONS.map((section) => h('optgroup', { label: section.title },
       ...section.steps.map((s) => h('option', { value: s.preset }, `${++number}. ${s.title}`)))),
     h('option', { value: '', disabled: true }, 'changed (copy the link to keep it)'));
   presetSelect.addEventListener('change', () => app.loadPreset(presetSelect.value));
@@ -390,7 +390,7 @@ export function createControls(root, app) {
   }
 
   const top = { id: '', path: [], schema: SCHEMA };
-  const sections = Object.fromEntries(Object.entries(SECTIONS).map(([key, title]) => [key,
+  const sections = Object.fromEntries(Object.entries(PANEL_SECTIONS).map(([key, title]) => [key,
     h('details', { class: 'section', id: `section-${key}`, open: true }, h('summary', {}, title),
       ...layout(CONTROLS.filter((entry) => entry.group === key), top))]));
   // The panel's background is on a box inside the column, not on the scrolling column itself: Chrome

@@ -5,11 +5,11 @@
 import { h, setHidden, setText, symbol } from './dom.js';
 import { CONTROLS } from './control-table.js';
 import { PRESETS } from '../scene/presets.js';
-import { SECTIONS, STEPS, TOUCH_MEDIA, hintFor } from '../scene/tour.js';
+import { STEPS, TOUCH_MEDIA, TOUR_SECTIONS, hintFor } from '../scene/tour.js';
 import { stepStatus } from './step-status.js';
 
 /** The section title of each step. */
-const SECTION_OF = SECTIONS.flatMap((section) => section.steps.map(() => section.title));
+const SECTION_OF = TOUR_SECTIONS.flatMap((section) => section.steps.map(() => section.title));
 
 /** A number as the sliders show it: at most 2 decimals, no trailing zeros. */
 const short = (x) => String(Math.round(x * 100) / 100);

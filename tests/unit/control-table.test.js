@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, SECTIONS, SKIP_LINKS, controlName, sliderValueText } from '../../src/ui/control-table.js';
+import { COMPONENTS, CONTROLS, LIGHT_CONTROLS, PANEL_SECTIONS, SKIP_LINKS, controlName, sliderValueText } from '../../src/ui/control-table.js';
 import { LIGHT_SCHEMA, SCHEMA, schemaAt, validate } from '../../src/scene/state.js';
 import { createGestures } from '../../src/app/gestures.js';
 import { lightHandles } from '../../src/scene/light-handles.js';
@@ -50,7 +50,7 @@ test('each entry has what its kind of control needs', () => {
   for (const [name, table, schema] of tables) {
     for (const entry of table) {
       const where = `${name}: ${entry.id ?? entry.slot}`;
-      assert.ok(Object.hasOwn(SECTIONS, entry.group), `${where}: unknown section ${entry.group}`);
+      assert.ok(Object.hasOwn(PANEL_SECTIONS, entry.group), `${where}: unknown section ${entry.group}`);
       if (entry.slot) {
         assert.equal(entry.path, undefined, `${where}: a slot sets no path itself`);
         continue;
@@ -110,7 +110,7 @@ test('a slider\'s value text is the number shown, with the symbol of a one-numbe
 });
 
 test('the skip links go to sections that exist, once each', () => {
-  for (const key of SKIP_LINKS) assert.ok(Object.hasOwn(SECTIONS, key), `${key} is not a section`);
+  for (const key of SKIP_LINKS) assert.ok(Object.hasOwn(PANEL_SECTIONS, key), `${key} is not a section`);
   assert.equal(new Set(SKIP_LINKS).size, SKIP_LINKS.length);
   assert.ok(SKIP_LINKS.includes('material') && SKIP_LINKS.includes('lights'));
 });

@@ -1,7 +1,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { DEFAULT_PRESET, PRESETS, presetState } from '../../src/scene/presets.js';
-import { SECTIONS, STEPS, stepOf } from '../../src/scene/tour.js';
+import { STEPS, TOUR_SECTIONS, stepOf } from '../../src/scene/tour.js';
 import { schemaAt, validate } from '../../src/scene/state.js';
 import { describeChanges, stepStatus } from '../../src/ui/step-status.js';
 
@@ -19,7 +19,7 @@ test('the tour follows the lecture: terms, lights, normals under each transform,
     'non-uniform-scale', 'naive-normals', 'rotate-scale-rotate', 'mirrored', 'flattened', 'eye-coordinates', 'matrix-stack', 'per-vertex'];
   const at = order.map(stepOf);
   assert.deepEqual([...at].sort((a, b) => a - b), at, `steps ${at}`);
-  assert.ok(SECTIONS.every((s) => s.title && s.steps.length > 0));
+  assert.ok(TOUR_SECTIONS.every((s) => s.title && s.steps.length > 0));
 });
 
 test('each step has a title, and the values it presents are state paths', () => {
