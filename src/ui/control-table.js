@@ -1,6 +1,6 @@
 // The control panel as data: one entry per control, in the panel's order, saying what a person sees
 // (label, the lecture's symbol, scale, step, digits, section) and which state path it sets. No range
-// is written here: the builder (controls.js) reads min, max and whole-number-ness from the state's
+// is written here: the builder (control-builder.js) reads min, max and whole-number-ness from the state's
 // schema at the entry's path, so each range lives in one place. DOM-free, so node can check the
 // table against the schema (tests/unit/control-table.test.js).
 //
@@ -201,6 +201,12 @@ export function controlLabel(path, part) {
   const after = part ?? (component === undefined ? undefined : SPOKEN_COMPONENTS[entry.components][component]);
   return after === undefined ? name : `${name}, ${after}`;
 }
+
+/**
+ * How a control's messages name it: in the lecture's words ('g_a (global ambient), red: …'), not by
+ * its state path (validate()'s Wording).
+ */
+export const CONTROL_WORDS = { name: (/** @type {(string|number)[]} */ path) => controlLabel(path) };
 
 /**
  * The decimals a control shows and keeps: its digits, or as many as its step has. What a control, a
