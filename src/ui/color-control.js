@@ -10,7 +10,7 @@ import { fromHex, fromHue, hueOf, intensityOf, toHex } from './color-intensity.j
 import { paint, swatch } from './swatch.js';
 import { valueAt } from './state-path.js';
 
-/** @typedef {import('./control-builder.js').Made} Made */
+/** @typedef {import('./control-builder.js').Target} Target */
 /** @typedef {import('./control-builder.js').EditWords} EditWords */
 /** @typedef {import('./control-table.js').ControlEntry} ControlEntry */
 /** @typedef {import('../scene/state.js').State} State */
@@ -20,19 +20,19 @@ import { valueAt } from './state-path.js';
  * @typedef {object} ColorKit
  * @property {import('./control-builder.js').BuilderApp} app
  * @property {(path: (string|number)[], value: unknown, words?: EditWords) => unknown} edit sets a value and syncs every control
- * @property {(entry: ControlEntry, made: Made, label: Node|string, name: string) => HTMLElement} slider
+ * @property {(entry: ControlEntry, target: Target, label: Node|string, name: string) => HTMLElement} slider
  * @property {(id: string, name: string, how: {value: (state: State) => number, format: (v: number) => string,
- *   step: number, decimals: number, edit: (typed: number|string) => unknown}, watch: Made['watch']) => HTMLInputElement} valueField
+ *   step: number, decimals: number, edit: (typed: number|string) => unknown}, watch: Target['watch']) => HTMLInputElement} valueField
  * @property {(name: string, path: (string|number)[]) => HTMLButtonElement} resetButton
  */
 
 /**
  * @param {ColorKit} kit
- * @returns {(entry: ControlEntry, made: Made) => HTMLFieldSetElement}
+ * @returns {(entry: ControlEntry, target: Target) => HTMLFieldSetElement}
  */
 export function createColorControl({ app, edit, slider, valueField, resetButton }) {
-  return function color(entry, made) {
-    const { id, path, schema, text, watch } = made;
+  return function color(entry, target) {
+    const { id, path, schema, text, watch } = target;
     const rgbAt = (/** @type {State} */ state) => /** @type {number[]} */ (valueAt(state, path));
     const sample = swatch();
     watch((state) => paint(sample, rgbAt(state)));

@@ -42,10 +42,10 @@ import { valueAt } from './state-path.js';
  */
 
 /**
- * Where entries are made: `id` prefixes the element ids, `path` the state paths, `schema` is where the
- * entries' paths start, `n` is a light's number (the i in l_{d,i}) and `i` its index; `syncs` collects
- * the syncs of what is made there.
- * @typedef {object} Place
+ * Where a table's entries are made (the state's top, or one light): `id` prefixes the element ids,
+ * `path` the state paths, `schema` is where the entries' paths start, `n` is a light's number (the i
+ * in l_{d,i}) and `i` its index; `syncs` collects the syncs of what is made there.
+ * @typedef {object} Scope
  * @property {string} id
  * @property {StatePath} path
  * @property {object} schema
@@ -56,7 +56,7 @@ import { valueAt } from './state-path.js';
 
 /**
  * A widget for an entry with a `slot`: an array of inline nodes that go in a row, or one block node.
- * @typedef {(place: Place) => Node|Node[]} SlotMaker
+ * @typedef {(scope: Scope) => Node|Node[]} SlotMaker
  */
 
 /**
@@ -71,7 +71,7 @@ import { valueAt } from './state-path.js';
 /**
  * What a maker is given for one entry: its element id, its full state path, its schema, its words,
  * and where its syncs go.
- * @typedef {object} Made
+ * @typedef {object} Target
  * @property {string} id
  * @property {StatePath} path
  * @property {FieldSchema} schema
@@ -105,7 +105,7 @@ const SCALES = {
  * @param {BuilderApp} app
  */
 export function createControlBuilder(app) {
-  /** @type {Sync[][]} every place's syncs: the fixed ones first, then each scope() */
+  /** @type {Sync[][]} every scope's syncs: the fixed ones first, then each syncGroup() */
   const lists = [[]];
   const [fixed] = lists;
   const syncAll = (/** @type {State} */ state) => {
@@ -214,7 +214,7 @@ export function createControlBuilder(app) {
    * slider moves, before the frame. A slider with a reach covers ±reach, the useful region; its field
    * takes the schema's whole range.
    * @param {ControlEntry} entry
-   * @param {Made} made
+   * @param {Target} target
    * @param {Node|string} label
    * @param {string} name the accessible name
    */
@@ -249,27 +249,27 @@ export function createControlBuilder(app) {
 
   /**
    * @param {ControlEntry} entry
-   * @param {Made} made
+   * @param {Target} target
    */
-  function vector(entry, made) {
-    if (entry.components === 'rgb') return color(entry, made);
-    const { path, text } = made;
+  function vector(entry, target) {
+    if (entry.components === 'rgb') return color(entry, target);
+    const { path, text } = target;
     return h('fieldset', { class: 'vector' },
       h('legend', {}, text.label(), resetButton(text.name(), path)),
-      ...COMPONENTS[entry.components ?? 'xyz'].map((name, k) => slider(entry, component(made, k), name, text.name(k))));
+      ...COMPONENTS[entry.components ?? 'xyz'].map((name, k) => slider(entry, component(target, k), name, text.name(k))));
   }
 
   /**
    * A vector's component k as an entry of its own: id-k at path.k, a number with the vector's range.
-   * @param {Made} made
+   * @param {Target} target
    * @param {number} k
-   * @returns {Made}
+   * @returns {Target}
    */
   const component = ({ id, path, schema, text, watch }, k) => ({ id: `${id}-${k}`, path: [...path, k], schema, text, watch });
 
   /**
    * @param {ControlEntry} entry
-   * @param {Made} made
+   * @param {Target} target
    * @returns {Node[]}
    */
   function select(entry, { id, path, schema, text, watch }) {
@@ -280,24 +280,24 @@ export function createControlBuilder(app) {
 
   /**
    * @param {ControlEntry} entry
-   * @param {Made} made
+   * @param {Target} target
    * @returns {Node[]}
    */
   const checkbox = (entry, { id, path, text, watch }) =>
     [h('label', { class: 'toggle' }, bind(h('input', { type: 'checkbox', id, 'aria-label': text.lightName() }), path, watch), text.symbol(), ` ${entry.label}`)];
 
-  /** @type {Record<string, (entry: ControlEntry, made: Made) => Node|Node[]>} one maker per schema type */
+  /** @type {Record<string, (entry: ControlEntry, target: Target) => Node|Node[]>} one maker per schema type */
   const MAKERS = {
-    number: (entry, made) => slider(entry, made, made.text.label(), made.text.name()),
+    number: (entry, target) => slider(entry, target, target.text.label(), target.text.name()),
     vector,
     enum: select,
     boolean: checkbox,
   };
 
   /**
-   * Makes one entry at a place.
+   * Makes one entry in a scope.
    * @param {ControlEntry} entry
-   * @param {Place} at
+   * @param {Scope} at
    * @param {Record<string, SlotMaker>} slots
    * @returns {Node|Node[]}
    */
@@ -327,7 +327,7 @@ export function createControlBuilder(app) {
   /**
    * Makes the entries and lays them out: inline ones in rows, consecutive entries of one box in its div.
    * @param {ControlEntry[]} entries
-   * @param {Place} at
+   * @param {Scope} at
    * @param {Record<string, SlotMaker>} slots the widgets for the entries' slots
    * @returns {Node[]}
    */
@@ -366,14 +366,14 @@ export function createControlBuilder(app) {
   }
 
   return {
-    /** The place at the state's top, whose syncs are the builder's fixed ones. @type {(schema: object) => Place} */
+    /** The scope at the state's top, whose syncs are the builder's fixed ones. @type {(schema: object) => Scope} */
     top: (schema) => ({ id: '', path: [], schema, syncs: fixed }),
     /**
      * A list of syncs that sync() and every edit run, which its owner may empty and refill (a light
      * list rebuilt when it changes length).
      * @returns {Sync[]}
      */
-    scope() {
+    syncGroup() {
       /** @type {Sync[]} */
       const list = [];
       lists.push(list);

@@ -24,7 +24,7 @@
  * @property {[string, string][]} [options] enums: [value, label] in the schema's order; absent, the values are the labels
  * @property {string} [row] inline controls (selects, checkboxes, inline slots) with the same row share one
  *   `div.row <row>`; without one, each has its own row
- * @property {{id: string, shown: (state: object) => boolean}} [box] consecutive entries with the same box
+ * @property {{id: string, shown: (state: import('../scene/state.js').State) => boolean}} [box] consecutive entries with the same box
  *   sit in one div with that id, hidden unless shown(state)
  * @property {string} [slot] not a state control: a widget the builder makes under this name (the preset
  *   menu, the term-view shortcut, colour keys, the lights list, a light's Remove button)
@@ -49,7 +49,11 @@ export const SKIP_LINKS = ['material', 'lights', 'transform', 'camera'];
 export const COMPONENTS = { xyz: ['x', 'y', 'z'], rgb: ['R', 'G', 'B'] };
 const SPOKEN_COMPONENTS = { xyz: ['x', 'y', 'z'], rgb: ['red', 'green', 'blue'] };
 
-/** A lecture symbol as plain text, with the light's number for i: 'l_{d,i}' for light 1 is 'l_d,1'. */
+/**
+ * A lecture symbol as plain text, with the light's number for i: 'l_{d,i}' for light 1 is 'l_d,1'.
+ * @param {string} symbol
+ * @param {number} [n] the light's number
+ */
 const symbolText = (symbol, n) => (n ? symbol.replace(',i}', `,${n}}`) : symbol).replace(/[{}]/g, '');
 
 /**
@@ -61,9 +65,9 @@ const symbolText = (symbol, n) => (n ? symbol.replace(',i}', `,${n}}`) : symbol)
  * @returns {string}
  */
 export function controlName(entry, { n, component } = {}) {
-  const words = [n ? `light ${n}` : '', entry.symbol ? symbolText(entry.symbol, n) : '', entry.label.replace(/\s*\(.*\)$/, '')];
+  const words = [n ? `light ${n}` : '', entry.symbol ? symbolText(entry.symbol, n) : '', (entry.label ?? '').replace(/\s*\(.*\)$/, '')];
   const name = words.filter(Boolean).join(' ');
-  return component === undefined ? name : `${name}, ${SPOKEN_COMPONENTS[entry.components][component]}`;
+  return component === undefined ? name : `${name}, ${SPOKEN_COMPONENTS[entry.components ?? 'xyz'][component]}`;
 }
 
 /**
@@ -79,13 +83,25 @@ export function sliderValueText(entry, shown) {
   return entry.symbol && !entry.components ? `${entry.symbol} = ${value}` : value;
 }
 
+/** @type {ControlEntry['box']} */
 const ARM_ONLY = { id: 'arm-controls', shown: (state) => state.scene === 'arm' };
 
-/** The entries of one section, in order. @returns {ControlEntry[]} */
+/** @typedef {Omit<ControlEntry, 'group'>} SectionEntry an entry before group() names its section */
+
+/**
+ * The entries of one section, in order.
+ * @param {string} key a key of PANEL_SECTIONS
+ * @param {SectionEntry[]} entries
+ * @returns {ControlEntry[]}
+ */
 const group = (key, entries) => entries.map((entry) => ({ group: key, ...entry }));
+/** @type {SectionEntry} */
 const position = { scale: 'linear', step: 0.01, digits: 2, components: 'xyz' };
+/** @type {SectionEntry} */
 const angles = { scale: 'linear', step: 1, digits: 0, components: 'xyz', unit: 'degrees' };
+/** @type {SectionEntry} */
 const degrees = { scale: 'linear', step: 1, unit: 'degrees' };
+/** @type {(id: string, path: string[], symbol: string, label: string) => SectionEntry} */
 const color = (id, path, symbol, label) => ({ id, path, symbol, label, scale: 'linear', step: 0.01, digits: 2, components: 'rgb' });
 
 /** @type {ControlEntry[]} every control of the panel except those of one light, in the panel's order */
@@ -173,6 +189,7 @@ export const LIGHT_CONTROLS = group('lights', [
 export function entryAt(path) {
   const [entries, rest, n] = path[0] === 'lights' && typeof path[1] === 'number'
     ? [LIGHT_CONTROLS, path.slice(2), path[1] + 1] : [CONTROLS, path, undefined];
+  /** @type {(a: (string|number)[], b: (string|number)[]) => boolean} */
   const same = (a, b) => a.length === b.length && a.every((k, i) => k === b[i]);
   for (const entry of entries) {
     if (!entry.path) continue;
@@ -195,10 +212,10 @@ export function controlLabel(path, part) {
   const found = entryAt(path);
   if (!found) return undefined;
   const { entry, n, component } = found;
-  const words = entry.label.replace(/\s*\(.*\)$/, '').replace(/:$/, '');
+  const words = (entry.label ?? '').replace(/\s*\(.*\)$/, '').replace(/:$/, '');
   const head = entry.symbol ? `${symbolText(entry.symbol, n)} (${words})` : words;
   const name = n ? `light ${n} ${head}` : head;
-  const after = part ?? (component === undefined ? undefined : SPOKEN_COMPONENTS[entry.components][component]);
+  const after = part ?? (component === undefined ? undefined : SPOKEN_COMPONENTS[entry.components ?? 'xyz'][component]);
   return after === undefined ? name : `${name}, ${after}`;
 }
 
@@ -241,7 +258,7 @@ export function roundAt(path, value) {
   const found = entryAt(path);
   if (!found || found.entry.step === undefined) return value;
   const decimals = precision(found.entry);
-  const one = (v) => (typeof v === 'number' && Number.isFinite(v) ? roundTo(v, decimals) : v);
+  const one = (/** @type {unknown} */ v) => (typeof v === 'number' && Number.isFinite(v) ? roundTo(v, decimals) : v);
   return /** @type {T} */ (Array.isArray(value) ? value.map(one) : one(value));
 }
 

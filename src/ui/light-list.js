@@ -1,6 +1,6 @@
 // The lights' section: one collapsible block per light, made from LIGHT_CONTROLS by the control
 // builder, with "Add a light" under them and a Remove button in each. The blocks are rebuilt when the
-// number of lights changes; their syncs live in a scope of the builder that the rebuild refills.
+// number of lights changes; their syncs are a sync group of the builder that the rebuild refills.
 import { h } from './dom.js';
 import { LIGHT_CONTROLS } from './control-table.js';
 import { LIGHT_SCHEMA, MAX_LIGHTS, defaults } from '../scene/state.js';
@@ -23,7 +23,7 @@ export function createLightList(app, builder) {
       if (lights.length < MAX_LIGHTS) app.update({ lights: [...lights, /** @type {Light} */ (defaults(LIGHT_SCHEMA))] });
     },
   }, 'Add a light');
-  const syncs = builder.scope();
+  const syncs = builder.syncGroup();
 
   /**
    * A light's Remove button. The list without light i: the others are sent whole, since validate()
