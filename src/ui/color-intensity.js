@@ -4,7 +4,7 @@
 
 /** Written components are rounded to this many decimals: far below 1/255, and a step up then down returns exactly. */
 const DECIMALS = 4;
-const round = (x) => Math.round(x * 10 ** DECIMALS) / 10 ** DECIMALS;
+const round = (/** @type {number} */ x) => Math.round(x * 10 ** DECIMALS) / 10 ** DECIMALS;
 
 /**
  * The intensity of a colour: its largest component.

@@ -32,7 +32,7 @@ export function h(tag, attributes = {}, ...children) {
  * @returns {[HTMLTableSectionElement, HTMLTableSectionElement]}
  */
 export function matrixSections(rows) {
-  const header = (scope, text) => h('th', { scope, class: 'sr-header' }, h('span', { class: 'sr-only' }, text));
+  const header = (/** @type {'row'|'col'} */ scope, /** @type {string} */ text) => h('th', { scope, class: 'sr-header' }, h('span', { class: 'sr-only' }, text));
   const columns = rows[0]?.length ?? 0;
   return [
     h('thead', {}, h('tr', {}, h('td', { class: 'sr-header' }), ...Array.from({ length: columns }, (_, c) => header('col', `column ${c + 1}`)))),
@@ -40,12 +40,20 @@ export function matrixSections(rows) {
   ];
 }
 
-/** el.hidden = hidden, only if that changes it: setting an attribute to its own value is still a DOM mutation. */
+/**
+ * el.hidden = hidden, only if that changes it: setting an attribute to its own value is still a DOM mutation.
+ * @param {{hidden: boolean}} el an HTML element
+ * @param {boolean} hidden
+ */
 export function setHidden(el, hidden) {
   if (el.hidden !== hidden) el.hidden = hidden;
 }
 
-/** el.textContent = text, only if that changes it (a new text node means layout, paint and a composite). */
+/**
+ * el.textContent = text, only if that changes it (a new text node means layout, paint and a composite).
+ * @param {Node} el
+ * @param {string} text
+ */
 export function setText(el, text) {
   if (el.textContent !== text) el.textContent = text;
 }
@@ -67,9 +75,13 @@ export function symbol(text) {
   return fragment;
 }
 
-/** Whether `a` can be patched into `b`: both text, or elements of one tag in one namespace. */
-const sameKind = (a, b) => a.nodeType === b.nodeType &&
-  (a.nodeType === Node.TEXT_NODE || (a.nodeName === b.nodeName && a.namespaceURI === b.namespaceURI));
+/**
+ * Whether `a` can be patched into `b`: both text, or elements of one tag in one namespace.
+ * @param {Node} a
+ * @param {Node} b
+ */
+const sameKind = (a, b) => a.nodeType === b.nodeType && (a.nodeType === Node.TEXT_NODE ||
+  (a.nodeName === b.nodeName && /** @type {Element} */ (a).namespaceURI === /** @type {Element} */ (b).namespaceURI));
 
 /**
  * Makes `parent`'s children look like `nodes` and touches only what differs: an old child of the new

@@ -21,7 +21,7 @@ export const SNIPPET_SIZE = [640, 360];
 export function readEmbedQuery(search) {
   const query = new URLSearchParams(search);
   if (!query.has('embed')) return { on: false, panel: null, messages: [] };
-  const value = query.get('embed');
+  const value = query.get('embed') ?? '';
   if (value === '') return { on: true, panel: null, messages: [] };
   if (EMBED_PANELS.includes(value)) return { on: true, panel: value, messages: [] };
   return {
@@ -32,7 +32,7 @@ export function readEmbedQuery(search) {
 }
 
 /** A query's text, with the page's bare flags (?present, ?embed) written without '='. */
-const queryText = (query) => query.toString().replace(/(^|&)(present|embed)=(?=&|$)/g, '$1$2');
+const queryText = (/** @type {URLSearchParams} */ query) => query.toString().replace(/(^|&)(present|embed)=(?=&|$)/g, '$1$2');
 
 /**
  * The same scene on the full page: the URL without `embed` (other parameters and the hash kept).
@@ -59,7 +59,7 @@ export function embedUrl(href, panel = null) {
 }
 
 /** Text for an HTML attribute in double quotes. */
-const attribute = (text) => text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+const attribute = (/** @type {string} */ text) => text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 
 /**
  * The iframe's title for a step: what a screen reader announces for the frame.

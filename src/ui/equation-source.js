@@ -2,14 +2,17 @@
 // data, so the build typesets it ahead of time (the typeset-equation plugin in vite.config.js) and the
 // page ships KaTeX's output, not KaTeX.
 
+/** @typedef {'ambient'|'diffuse'|'specular'} Term a term of I = I_a + I_d + I_s, a key of State['terms'] */
+
+/** @type {Term[]} */
 export const TERMS = ['ambient', 'diffuse', 'specular'];
-const normalize = (x) => `{\\operatorname{normalize}(${x})}`; // braces: no line break inside
+const normalize = (/** @type {string} */ x) => `{\\operatorname{normalize}(${x})}`; // braces: no line break inside
 const pEye = '\\mathbf{p}_{\\text{eye}}';
 
 /**
  * One piece of the equation: a formula (KaTeX source and the plain text shown if KaTeX throws), or
  * words between formulas, which wrap like text (`*x*` is a symbol).
- * @typedef {{tex?: string, text?: string, words?: string, term?: string}} Piece
+ * @typedef {{tex?: string, text?: string, words?: string, term?: Term}} Piece
  *
  * What the page draws, as far as the equation's text depends on it.
  * @typedef {{specularModel: 'blinn'|'phong', normalMatrix: 'correct'|'naive'|'object',
@@ -19,7 +22,7 @@ const pEye = '\\mathbf{p}_{\\text{eye}}';
  * belongs to the lighting equation (dimmed in the error view, which evaluates none of it); `when`,
  * the modes it is shown in (every key it names must match; none: always); `badge`, a word shown on it;
  * `warn`, a choice the page makes wrong on purpose.
- * @typedef {{formulas: Piece[], term?: string, lighting?: boolean, when?: Partial<Mode>, badge?: string,
+ * @typedef {{formulas: Piece[], term?: Term, lighting?: boolean, when?: Partial<Mode>, badge?: string,
  *   warn?: boolean}} Line
  */
 /** @type {(tex: string, text: string) => Piece} */
@@ -28,6 +31,7 @@ const f = (tex, text) => ({ tex, text });
 const words = (text) => ({ words: text });
 
 // The top line, in pieces so that each term has its own wrapper.
+/** @type {Piece[]} */
 export const TOTAL = [
   f('I = \\operatorname{clamp}(', 'I = clamp('),
   { term: 'ambient', ...f('I_a', 'I_a') },
@@ -114,7 +118,7 @@ export function modeOf(state) {
  * @param {Mode} mode
  */
 export function shows(line, mode) {
-  return Object.entries(line.when ?? {}).every(([key, value]) => mode[key] === value);
+  return Object.entries(line.when ?? {}).every(([key, value]) => mode[/** @type {keyof Mode} */ (key)] === value);
 }
 
 /** Every KaTeX source of the equation, in order. */

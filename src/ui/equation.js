@@ -21,28 +21,35 @@ function piece({ tex, text, words }) {
     return h('span', { class: 'eq-words' }, ...parts.map((part, i) => (i % 2 ? h('var', {}, part) : part)));
   }
   const el = h('span', { class: 'eq-math' });
-  const html = typeset[tex];
+  const html = tex === undefined ? null : typeset[tex];
   if (html) {
     el.innerHTML = html; // KaTeX's output for our own source, made at build time: no input reaches it
   } else {
     el.className = 'eq-math eq-fallback';
-    el.textContent = text;
+    el.textContent = text ?? '';
   }
   return el;
 }
 
+/** @typedef {import('./equation-source.js').Term} Term */
+/**
+ * What the equation shows of the state: the terms that are on and the mode (equation-source.js modeOf).
+ * @typedef {Parameters<typeof modeOf>[0] & {terms: Record<Term, boolean>}} EquationState
+ */
+/** @typedef {Partial<Record<Term, boolean>> & {idle?: boolean, mode?: string}} Shown what the equation shows */
+
 /**
  * Renders the lighting equation into `container` (emptied first).
  * @param {HTMLElement} container
- * @returns {{update: (state: Parameters<typeof modeOf>[0] & {terms: {ambient: boolean, diffuse: boolean,
- *   specular: boolean}}) => void}}
+ * @returns {{update: (state: EquationState) => void}}
  */
 export function createEquation(container) {
-  /** Wrappers to mark on or off, each with the "off" text it shows or hides, by term. */
-  const marked = Object.fromEntries(TERMS.map((t) => [t, []]));
-  /** The lines shown only in some modes. */
+  /** @type {Record<Term, {wrapper: HTMLElement, off: HTMLElement}[]>} wrappers to mark, with the "off" text each shows or hides */
+  const marked = { ambient: [], diffuse: [], specular: [] };
+  /** @type {{line: import('./equation-source.js').Line, el: HTMLElement}[]} the lines shown only in some modes */
   const conditional = [];
 
+  /** @type {(wrapper: HTMLElement, term: Term, offText: string) => HTMLElement} */
   const mark = (wrapper, term, offText) => {
     const off = h('span', { class: offText === 'off' ? 'eq-badge' : 'sr-only', hidden: true }, offText);
     wrapper.append(off);
@@ -69,20 +76,23 @@ export function createEquation(container) {
   container.replaceChildren(h('div', { class: 'eq' }, ...lines.slice(0, first), lighting,
     ...lines.filter((_, i) => i > first && !LINES[i].lighting)));
 
-  /** @type {{ambient?: boolean, diffuse?: boolean, specular?: boolean, idle?: boolean, mode?: string}} */
+  /** @type {Shown} */
   let shown = {};
   const equation = {
     /**
      * Marks each term on or off (and none highlighted in the error view) and shows the lines of the
      * page's mode: the specular model, the normal used, per fragment or per vertex, the error view.
      * Touches only what changed.
+     * @param {EquationState} state
      */
     update(state) {
       const mode = modeOf(state);
-      /** @type {{ambient?: boolean, diffuse?: boolean, specular?: boolean, idle?: boolean, mode?: string}} */
-      const next = Object.fromEntries(TERMS.map((t) => [t, Boolean(state.terms?.[t])]));
-      next.idle = mode.output === 'normal-error';
-      next.mode = JSON.stringify(mode);
+      /** @type {Required<Shown>} */
+      const next = {
+        ...(/** @type {Record<Term, boolean>} */ (Object.fromEntries(TERMS.map((t) => [t, Boolean(state.terms?.[t])])))),
+        idle: mode.output === 'normal-error',
+        mode: JSON.stringify(mode),
+      };
       for (const term of TERMS) {
         if (shown[term] === next[term] && shown.idle === next.idle) continue;
         for (const { wrapper, off } of marked[term]) {

@@ -17,9 +17,14 @@ import { explainShading } from '../lighting/equation.js';
 import { angleDegrees } from '../lighting/normal-error.js';
 import { pixelEquationLines } from './pixel-equation.js';
 
-const fmt = (x) => (Math.abs(x) < 5e-5 ? 0 : x).toFixed(4);
-const vec = (v) => `(${Array.from(v, fmt).join(', ')})`;
-const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
+/** @typedef {import('../scene/scene.js').Scene} Scene */
+/** @typedef {import('../reference/locator.js').PixelInspection} PixelInspection */
+/** @typedef {ReturnType<typeof explainShading>} Explained */
+/** @typedef {{origin: number[], direction: number[], color: readonly number[]}} Arrow */
+
+const fmt = (/** @type {number} */ x) => (Math.abs(x) < 5e-5 ? 0 : x).toFixed(4);
+const vec = (/** @type {ArrayLike<number>} */ v) => `(${Array.from(v, fmt).join(', ')})`;
+const rgb8 = (/** @type {number[]|Float64Array} */ c) => `(${c.slice(0, 3).join(', ')})`;
 
 /**
  * What the inspector shows about the selected pixel (window.demo.inspected()).
@@ -30,9 +35,24 @@ const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
  * @property {import('../reference/locator.js').PixelInspection|null} hit null on the background
  * @property {ReturnType<typeof explainShading>} [explained] the equation's numbers (lit views)
  * @property {number} [angle] degrees between the used and the correct normal (the error view)
- * @property {{side: 'left'|'right', label: string, pixel: number[]}|null} half the split view's half the
- *   pixel is in, its label and the pixel within it; null when the view is not split
+ * @property {Half|null} half the split view's half the pixel is in, its label and the pixel within it;
+ *   null when the view is not split
+ */
 
+/** @typedef {{side: 'left'|'right', label: string, pixel: number[]}} Half */
+
+/**
+ * One lookup of a pixel: the scene it was made in, the pixel, the surface point under it and, in a lit
+ * view, the equation there and the arrows it draws; `view` is the scene or the split view's half.
+ * @typedef {object} Lookup
+ * @property {Scene} scene
+ * @property {number} x
+ * @property {number} y
+ * @property {PixelInspection|null} hit
+ * @property {Explained|null} explained
+ * @property {Arrow[]|null|false} arrows
+ * @property {Scene} view
+ * @property {Half|null} half
  */
 
 /**
@@ -53,21 +73,23 @@ const rgb8 = (c) => `(${c.slice(0, 3).join(', ')})`;
  *   InspectorOverlay); stats: the locator's counters (geometries built, grids, lookups, triangles visited)
  */
 export function createInspector(root, { readPixel, subpixelBits, marker, redraw, equation }) {
-  let pixel = null; // [x, y]
+  /** @type {[number, number]|null} */
+  let pixel = null;
+  /** @type {Scene|null} */
   let scene = null;
   /** @type {Inspection|null} */
   let result = null;
   const locator = new PixelLocator();
   // One more for each half of the split view, so that moving between the halves rebuilds no geometry.
   const halfLocators = { left: new PixelLocator(), right: new PixelLocator() };
-  /** The latest lookup, which the panel after a frame shares with that frame's arrows. */
-  let looked = { scene: null, x: -1, y: -1, hit: null, explained: null, arrows: null, view: null, half: null };
+  /** @type {Lookup|null} the latest lookup, which the panel after a frame shares with that frame's arrows */
+  let looked = null;
   const hint = h('p', { class: 'hint' }, 'Click a pixel of the picture (or focus it and use the arrow keys) to see the equation there.');
   const body = h('div', { class: 'inspector-body', 'aria-live': 'polite' });
   root.replaceChildren(hint, body);
   const equationHint = () => [h('p', { class: 'hint' }, 'Click a pixel of the picture to see the equation there, with its numbers.')];
   /** Presentation mode's lines: the hint, a sentence (the background, the error view) or the equation. */
-  const present = (nodes) => {
+  const present = (/** @type {Node[]} */ nodes) => {
     // The hint has done its work once a pixel is chosen: its line goes to the readout.
     if (hint.hidden !== Boolean(pixel)) hint.hidden = Boolean(pixel);
     details?.classList.toggle('has-pixel', Boolean(pixel));
@@ -97,16 +119,23 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
     if (top < under || top > window.innerHeight - 48) window.scrollBy(0, top - under - 8);
   };
 
-  /** The surface point under the pixel in `at` and, in a lit view, the equation there, looked up once. */
-  function lookup(at) {
+  /**
+   * The surface point under a pixel in `at` and, in a lit view, the equation there, looked up once.
+   * The pixel is kept inside the viewport (and the selected one moved there).
+   * @param {Scene} at
+   * @param {[number, number]} selected
+   * @returns {Lookup}
+   */
+  function lookup(at, selected) {
     const [width, height] = at.viewport;
-    pixel = [Math.min(Math.max(pixel[0], 0), width - 1), Math.min(Math.max(pixel[1], 0), height - 1)];
+    pixel = [Math.min(Math.max(selected[0], 0), width - 1), Math.min(Math.max(selected[1], 0), height - 1)];
     const [x, y] = pixel;
-    if (looked.scene === at && looked.x === x && looked.y === y) return looked;
+    if (looked && looked.scene === at && looked.x === x && looked.y === y) return looked;
     // In the split view the half under the pixel is a single view of its own: inspect it there. Its
     // arrows are not drawn (the overlay pass draws in the whole canvas' view).
     const inHalf = at.halves ? halfAt(at.halves, x) : null;
     const view = inHalf ? inHalf.half.scene : at;
+    /** @type {Half|null} */
     const half = inHalf ? { side: inHalf.half.side, label: inHalf.half.label, pixel: [inHalf.x, y] } : null;
     const hit = (half ? halfLocators[half.side] : locator).locate(view, half ? half.pixel[0] : x, y, { subpixelBits: subpixelBits() });
     const explained = hit && view.view.output !== 'normal-error' ? explainShading(hit.positionEye, hit.normalEye, view) : null;
@@ -116,7 +145,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
 
   function show() {
     if (!pixel || !scene) { body.replaceChildren(); marker.hidden = true; result = null; present(equationHint()); return; }
-    const { x, y, hit, explained: e, half } = lookup(scene);
+    const { x, y, hit, explained: e, half, view } = lookup(scene, pixel);
     const where = half ? `, ${half.side} half (${half.label})` : '';
     const [width, height] = scene.viewport;
     marker.hidden = false;
@@ -135,21 +164,30 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
     lines.push(h('p', { class: 'inspector-colour' },
       `Pixel (${x}, ${y})${where}, ${hit.name}: the GPU wrote ${rgb8(gpu)}; the float64 reference gives ${rgb8(hit.rgba8)} `,
       h('span', { class: difference <= 1 ? 'ok' : 'warning' }, `(${difference <= 1 ? 'within' : 'off by more than'} 1 level)`), '.'));
-    result = { pixel: [x, y], gpu, reference: hit.rgba8, hit, half };
-    explainHit(looked.view, hit, e, lines);
+    /** @type {Inspection} */
+    const shown = { pixel: [x, y], gpu, reference: hit.rgba8, hit, half };
+    result = shown;
+    explainHit(view, hit, e, lines, shown);
     if (e) {
-      present(pixelEquationLines({ pixel: [x, y], name: hit.name, where, explained: e, scene: looked.view,
+      present(pixelEquationLines({ pixel: [x, y], name: hit.name, where, explained: e, scene: view,
         gpu: rgb8(gpu), reference: rgb8(hit.rgba8), to8: (c) => rgb8(Array.from(c, to8bit)) }));
     } else {
-      present([h('p', { class: 'pe-head' }, `Pixel (${x}, ${y})${where}, ${hit.name}: the angle between M·n and N·n is ${result.angle.toFixed(1)}°.`)]);
+      present([h('p', { class: 'pe-head' }, `Pixel (${x}, ${y})${where}, ${hit.name}: the angle between M·n and N·n is ${shown.angle?.toFixed(1)}°.`)]);
     }
   }
 
-  /** The equation's numbers at the hit, from the view (the scene, or the half) the pixel is in. */
-  function explainHit(scene, hit, e, lines) {
-    if (scene.view.output === 'normal-error') {
+  /**
+   * The equation's numbers at the hit, from the view (the scene, or the half) the pixel is in.
+   * @param {Scene} scene
+   * @param {PixelInspection} hit
+   * @param {Explained|null} e the equation there (null in the error view)
+   * @param {Node[]} lines the panel's lines so far
+   * @param {Inspection} shown the inspection, which takes the angle or the equation's numbers
+   */
+  function explainHit(scene, hit, e, lines, shown) {
+    if (scene.view.output === 'normal-error' || !e) {
       const angle = angleDegrees(hit.normalEye, hit.correctNormalEye);
-      result.angle = angle;
+      shown.angle = angle;
       lines.push(table([
         ['normal used (not normalized)', vec(hit.normalEye)],
         ['correct N·n', vec(hit.correctNormalEye)],
@@ -158,10 +196,10 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
       patchChildren(body, lines);
       return;
     }
-    result.explained = e;
+    shown.explained = e;
     const blinn = scene.specularModel !== 'phong';
     const [a, b] = blinn ? ['ĥ', 'n̂'] : ['r̂', 'v̂'];
-    const on = (key) => (scene.terms[key] ? '' : ' (off)');
+    const on = (/** @type {keyof Scene['terms']} */ key) => (scene.terms[key] ? '' : ' (off)');
     lines.push(table([
       [`I_a = g_a + Σ l_a·m_a${on('ambient')}`, vec(e.terms.ambient)],
       [`I_d${on('diffuse')}`, vec(e.terms.diffuse)],
@@ -175,7 +213,9 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
     ]));
     // Each light's numbers in two tables (its vectors and factors, then its terms), so that they fit the
     // box instead of scrolling out of it; focusable, so the keyboard can scroll one that still does not.
-    const lightRows = (cells) => e.lights.map((l, i) => h('tr', {}, h('td', {}, String(i + 1)), ...cells(l).map(([value, cls]) => h('td', cls ? { class: cls } : {}, value))));
+    /** @typedef {(light: Explained['lights'][number]) => [string, string?][]} Cells a light's cells: text and class */
+    const lightRows = (/** @type {Cells} */ cells) => e.lights.map((l, i) => h('tr', {}, h('td', {}, String(i + 1)), ...cells(l).map(([value, cls]) => h('td', cls ? { class: cls } : {}, value))));
+    /** @type {(label: string, heads: string[], cells: Cells) => HTMLTableElement} */
     const lightsTable = (label, heads, cells) => h('table', { class: 'lights-table', tabIndex: 0, 'aria-label': label },
       h('thead', {}, h('tr', {}, ...['light', ...heads].map((t) => h('th', {}, t)))), h('tbody', {}, ...lightRows(cells)));
     lines.push(lightsTable('each light\'s vectors and factors', ['l̂_i', 'l̂·n̂', `${a}_i`, `${a}·${b}`, `(${a}·${b})^s`],
@@ -195,7 +235,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
     clear() {
       if (!pixel) return;
       pixel = null;
-      looked = { scene: null, x: -1, y: -1, hit: null, explained: null, arrows: null, view: null, half: null };
+      looked = null;
       moved();
     },
     move(dx, dy) {
@@ -206,7 +246,9 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
     update(next) {
       // A resized canvas keeps the inspected spot: the pixel scales with the drawing buffer.
       if (pixel && scene && (next.viewport[0] !== scene.viewport[0] || next.viewport[1] !== scene.viewport[1])) {
-        pixel = pixel.map((p, i) => Math.floor(((p + 0.5) / scene.viewport[i]) * next.viewport[i]));
+        const [from, to] = [scene.viewport, next.viewport];
+        const scaled = (/** @type {number} */ p, /** @type {0|1} */ i) => Math.floor(((p + 0.5) / from[i]) * to[i]);
+        pixel = [scaled(pixel[0], 0), scaled(pixel[1], 1)];
         redraw?.(); // the frame drew the arrows at the old pixel
       }
       scene = next;
@@ -216,41 +258,57 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
     /** The frame's part: the selected pixel and its arrows, or null (no pixel, the background, the error view). */
     overlay(at) {
       if (!pixel) return null;
-      const { x, y, arrows } = lookup(at);
+      const { x, y, arrows } = lookup(at, pixel);
       return arrows ? { probe: [x, y], arrows } : null;
     },
     stats: () => {
       const all = [locator, halfLocators.left, halfLocators.right].map((l) => l.stats);
-      const sum = (key) => all.reduce((n, s) => n + s[key], 0);
-      return /** @type {PixelLocator['stats']} */ (Object.fromEntries(Object.keys(locator.stats).map((k) => [k, sum(k)])));
+      const keys = /** @type {(keyof PixelLocator['stats'])[]} */ (Object.keys(locator.stats));
+      const sum = (/** @type {keyof PixelLocator['stats']} */ key) => all.reduce((n, s) => n + s[key], 0);
+      return /** @type {PixelLocator['stats']} */ (Object.fromEntries(keys.map((k) => [k, sum(k)])));
     },
   };
 }
 
 /** The arrows' colours on a scene's background: darker ones on the light theme's. */
-const arrowColors = (scene) => (isLight(scene.background) ? ARROW_COLORS_ON_LIGHT : ARROW_COLORS);
+const arrowColors = (/** @type {Scene} */ scene) => (isLight(scene.background) ? ARROW_COLORS_ON_LIGHT : ARROW_COLORS);
 
 /** Each light's l̂ colour: its own (its handle's), as the scene's lights are packed. */
-const lightArrowColors = (scene) => scene.lights.map((light) => lightColor(light.diffuse, scene.background));
+const lightArrowColors = (/** @type {Scene} */ scene) => scene.lights.map((light) => lightColor(light.diffuse, scene.background));
 
-/** The arrows for explained vectors: n̂ and v̂, then each light's l̂ (in the light's colour) and ĥ (or r̂), from p_eye. */
+/**
+ * The arrows for explained vectors: n̂ and v̂, then each light's l̂ (in the light's colour) and ĥ (or r̂), from p_eye.
+ * @param {Explained} explained
+ * @param {Scene} scene
+ * @returns {Arrow[]}
+ */
 function arrowsOf({ p, n, v, lights }, scene) {
   const colors = arrowColors(scene);
   const own = lightArrowColors(scene);
+  /** @type {(direction: number[], color: readonly number[]) => Arrow} */
   const arrow = (direction, color) => ({ origin: p, direction, color });
   return [arrow(n, colors.n), arrow(v, colors.v),
     ...lights.flatMap((l, i) => [arrow(l.l, own[i] ?? colors.l), arrow(l.specularVector, colors.h)])];
 }
 
-/** The arrows' colours, for the key under the table. */
+/**
+ * The arrows' colours, for the key under the table.
+ * @param {string} a the specular vector's letter (ĥ or r̂)
+ * @param {Scene} scene
+ */
 function arrowKey(a, scene) {
   const colors = arrowColors(scene);
-  const css = (c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
-  const entries = [[colors.n, 'n̂'], [colors.v, 'v̂'], ...lightArrowColors(scene).map((c, i) => [c, `l̂_${i + 1}`]), [colors.h, `${a}_i`]];
+  const css = (/** @type {readonly number[]} */ c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
+  /** @type {[readonly number[], string][]} */
+  const entries = [[colors.n, 'n̂'], [colors.v, 'v̂'], ...lightArrowColors(scene).map((c, i) => /** @type {[readonly number[], string]} */ ([c, `l̂_${i + 1}`])), [colors.h, `${a}_i`]];
   return h('p', { class: 'arrow-key' }, 'Arrows on the picture: ', ...entries.flatMap(([color, name]) => [
     h('span', { class: 'swatch', style: `background: ${css(color)}`, 'aria-hidden': 'true' }), `${name} `]));
 }
 
+/**
+ * @param {[string, string][]} rows header and value
+ * @param {string} [cls]
+ */
 function table(rows, cls = 'values') {
   return h('table', { class: cls }, h('tbody', {}, ...rows.map(([k, v]) => h('tr', {}, h('th', { scope: 'row' }, k), h('td', {}, v)))));
 }
