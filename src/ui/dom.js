@@ -26,6 +26,34 @@ export function h(tag, attributes = {}, ...children) {
 }
 
 /**
+ * The element with an id the page's markup must hold, as the type it must be; a clear error naming the
+ * id when it is missing or of another kind (an edited index.html), not a null that fails later.
+ * @template {HTMLElement} T
+ * @param {string} id
+ * @param {new () => T} type e.g. HTMLCanvasElement
+ * @returns {T}
+ */
+export function byId(id, type) {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`the page has no element #${id}`);
+  if (!(el instanceof type)) throw new Error(`#${id} is a <${el.localName}>, not the ${type.name} the page needs`);
+  return el;
+}
+
+/**
+ * A value the page's structure guarantees (an element's parent, a canvas' 2D context): a clear error
+ * naming it when it is missing.
+ * @template T
+ * @param {T|null|undefined} value
+ * @param {string} what what is missing, in words
+ * @returns {T}
+ */
+export function needed(value, what) {
+  if (value == null) throw new Error(`${what} is missing`);
+  return value;
+}
+
+/**
  * A matrix's rows as a table's head and body, with a header for each row and column that a screen reader
  * announces ("row 2, column 3") and nobody sees (the bracketed numbers stay a matrix on screen).
  * @param {(Node|string)[][]} rows the cells, row by row

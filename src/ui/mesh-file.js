@@ -13,6 +13,7 @@ export const MAX_FILE_BYTES = 64 * 1024 * 1024;
 
 export const NOT_IN_LINK = 'an opened file is not in the link; the link shows the scene with the step\'s own mesh';
 
+/** @returns {Promise<void>} */
 const nextFrame = () => new Promise((resolve) => { requestAnimationFrame(() => resolve()); });
 
 /**
@@ -24,13 +25,14 @@ const nextFrame = () => new Promise((resolve) => { requestAnimationFrame(() => r
 export function createMeshFile(app) {
   const input = /** @type {HTMLInputElement} */ (h('input', { type: 'file', id: 'mesh-file', accept: '.obj,text/plain', hidden: true, 'aria-label': 'OBJ file to open' }));
   input.addEventListener('change', () => {
-    if (input.files.length > 0) open(input.files[0]);
+    const [file] = input.files ?? [];
+    if (file) open(file);
     input.value = ''; // the same file again is a new change
   });
   const button = h('button', { type: 'button', onclick: () => input.click() }, 'Open an OBJ file…');
   let latest = 0;
 
-  /** Reads, parses and opens one file; only the latest of overlapping loads is opened. */
+  /** Reads, parses and opens one file; only the latest of overlapping loads is opened. @param {File} file */
   async function open(file) {
     const load = ++latest;
     const name = file.name.slice(0, 60);

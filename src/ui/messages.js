@@ -20,6 +20,6 @@ export function showMessages(box, messages) {
  * @param {string} [details] preformatted text (a shader log with line numbers)
  */
 export function showFatal(box, title, details) {
-  box.replaceChildren(h('strong', {}, title), details ? h('pre', {}, details) : null);
+  box.replaceChildren(h('strong', {}, title), ...(details ? [h('pre', {}, details)] : []));
   box.hidden = false;
 }

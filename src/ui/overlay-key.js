@@ -8,7 +8,7 @@ import './overlay-key.css';
 
 /** CSS px: the narrowest picture the key is shown on. */
 const MIN_KEY_PICTURE = 280;
-const css = (c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
+const css = (/** @type {readonly number[]} */ c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
 
 /**
  * @param {HTMLElement} box the canvas' positioned box

@@ -8,7 +8,7 @@ import { LINK_KEYWORD, PngError, addTextChunk, readTextChunk } from '../core/png
 const SOURCE = 'picture';
 
 /** Whether a file is one this module reads (a PNG by type or name). */
-export const isPicture = (file) => file.type === 'image/png' || /\.png$/i.test(file.name);
+export const isPicture = (/** @type {File} */ file) => file.type === 'image/png' || /\.png$/i.test(file.name);
 
 /**
  * The scene link's hash in a PNG's bytes, or the message that says why there is none.
@@ -53,7 +53,7 @@ export async function savePicture(canvas, link, filename) {
  * @param {{open(hash: string): void, report(messages: string[]): void}} app
  */
 export function attachPictureDrop(target, app) {
-  const picture = (event) => {
+  const picture = (/** @type {Event} */ event) => {
     const file = /** @type {DragEvent} */ (event).dataTransfer?.files?.[0];
     return file && isPicture(file) ? file : null;
   };

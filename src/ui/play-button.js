@@ -11,7 +11,7 @@ export function createPlayButtons(toggle) {
   /** @type {HTMLButtonElement[]} */
   const buttons = [];
   let on = false;
-  const show = (button) => {
+  const show = (/** @type {HTMLButtonElement} */ button) => {
     button.setAttribute('aria-pressed', String(on));
     button.textContent = on ? '❚❚ Pause' : '▶ Play';
   };

@@ -1,7 +1,7 @@
 // The practice view's blocks (src/practice/exercise.js): text, matrices, vectors and pictures, drawn
 // from an exercise's plain data. Pictures are drawn by the float64 reference renderer, one per task
 // after the text is on screen, so a new exercise shows its words at once.
-import { h, matrixSections } from './dom.js';
+import { h, matrixSections, needed } from './dom.js';
 import { renderPicture } from '../practice/pictures.js';
 
 /**
@@ -74,7 +74,7 @@ export function createPictureQueue() {
           if (drawn.size > 24) drawn.clear();
           drawn.set(key, pixels);
         }
-        const context = canvas.getContext('2d');
+        const context = needed(canvas.getContext('2d'), 'a 2D context for a Practice picture');
         context.putImageData(pixels, 0, 0);
         drawMarks(context, [...(spec.marks ?? []), ...marks], spec.size);
         canvas.dataset.drawn = 'true';

@@ -19,6 +19,10 @@ export function createPresentation({ root, button, location, history }) {
   const query = () => new URLSearchParams(location.search);
   let on = false;
 
+  /**
+   * @param {boolean} value presenting or not
+   * @param {{fullscreen?: boolean, focus?: boolean}} [how]
+   */
   function set(value, { fullscreen = false, focus = true } = {}) {
     if (value === on) return;
     on = value;

@@ -2,7 +2,7 @@
 // put in as an <img> of the canvas, since a WebGL canvas may print blank or stale in some browsers; the
 // panels the handout needs are opened and the scene's link is written under the picture. After printing
 // the page is as it was. Chrome's page.pdf() fires the same events as a print.
-import { h } from './dom.js';
+import { h, needed } from './dom.js';
 
 /**
  * @param {object} options
@@ -35,7 +35,7 @@ export function createPrintView({ canvas, describe, link, open = [], win = windo
     canvas.style.width = `${width}px`;
     canvas.style.height = `${height}px`;
     canvas.after(picture);
-    canvas.parentElement.after(address);
+    needed(canvas.parentElement, 'the picture\'s box').after(address);
     const wasOpen = open.map((details) => details.open);
     for (const details of open) {
       if (details.open) continue;
@@ -51,7 +51,8 @@ export function createPrintView({ canvas, describe, link, open = [], win = windo
     if (!printed) return;
     printed.picture.remove();
     printed.address.remove();
-    open.forEach((details, i) => { details.open = printed.wasOpen[i]; });
+    const { wasOpen } = printed;
+    open.forEach((details, i) => { details.open = wasOpen[i]; });
     [canvas.style.width, canvas.style.height] = printed.size;
     printed = null;
   }

@@ -9,9 +9,9 @@ const VIEW = [0, 0, PLOT_AREA.left + PLOT_AREA.width + 12, PLOT_AREA.top + PLOT_
 /** Samples of the curve, closer together near 0°, where a large s puts all of its peak. */
 const SAMPLES = 240;
 
-const round = (x) => Math.round(x * 1000) / 1000;
-const x = (degrees) => round(PLOT_AREA.left + (degrees / 90) * PLOT_AREA.width);
-const y = (value) => round(PLOT_AREA.top + (1 - value) * PLOT_AREA.height);
+const round = (/** @type {number} */ x) => Math.round(x * 1000) / 1000;
+const x = (/** @type {number} */ degrees) => round(PLOT_AREA.left + (degrees / 90) * PLOT_AREA.width);
+const y = (/** @type {number} */ value) => round(PLOT_AREA.top + (1 - value) * PLOT_AREA.height);
 
 /**
  * The specular factor at an angle.
@@ -34,6 +34,13 @@ export function curvePath(shininess) {
   return `M${points.join('L')}`;
 }
 
+/**
+ * An SVG element with attributes and children.
+ * @param {string} tag
+ * @param {Record<string, string|number>} attributes
+ * @param {...(Node|string)} children
+ * @returns {SVGElement}
+ */
 function svg(tag, attributes, ...children) {
   const el = document.createElementNS(SVG, tag);
   for (const [key, value] of Object.entries(attributes)) el.setAttribute(key, String(value));
@@ -52,6 +59,7 @@ export function specularPlot(shininess, dots, model) {
   const { left, top, width, height } = PLOT_AREA;
   const bottom = top + height;
   const label = `max(${a}·${b}, 0)^s against the angle between ${a} and ${b}, for s = ${shininess}`;
+  /** @type {(tx: number, ty: number, anchor: string, content: string) => SVGElement} */
   const text = (tx, ty, anchor, content) => svg('text', { x: tx, y: ty, 'text-anchor': anchor }, content);
   const points = dots.map((dot, i) => {
     const clamped = Math.min(Math.max(dot, -1), 1);
@@ -59,7 +67,7 @@ export function specularPlot(shininess, dots, model) {
     return svg('circle', { class: 'plot-point', cx: x(degrees), cy: y(Math.max(clamped, 0) ** shininess), r: 3, 'data-dot': dot },
       svg('title', {}, `light ${i + 1}: ${a}·${b} = ${dot.toFixed(4)}, θ = ${degrees.toFixed(2)}°`));
   });
-  return svg('svg', {
+  return /** @type {SVGSVGElement} */ (svg('svg', {
     class: 'specular-plot', viewBox: VIEW.join(' '), role: 'img', 'aria-label': label,
     'data-plot': [left, top, width, height].join(' '), 'data-shininess': shininess,
   },
@@ -69,5 +77,5 @@ export function specularPlot(shininess, dots, model) {
   ...points,
   text(left - 4, top + 4, 'end', '1'), text(left - 4, bottom, 'end', '0'),
   text(left, bottom + 13, 'middle', '0°'), text(left + width / 2, bottom + 13, 'middle', '45°'), text(left + width, bottom + 13, 'middle', '90°'),
-  text(left + width / 2, bottom + 28, 'middle', `angle between ${a} and ${b}; curve (${a}·${b})^s, s = ${shininess}`));
+  text(left + width / 2, bottom + 28, 'middle', `angle between ${a} and ${b}; curve (${a}·${b})^s, s = ${shininess}`)));
 }

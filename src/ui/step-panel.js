@@ -59,9 +59,15 @@ export function createStepPanel(root, panels, { tour, after }) {
   };
 }
 
-/** The element itself or its nearest ancestor that scrolls its content, short of the page. */
+/**
+ * The element itself or its nearest ancestor that scrolls its content, short of the page.
+ * @param {HTMLElement} element
+ * @returns {HTMLElement|null}
+ */
 function scrollerOf(element) {
-  for (let el = element; el && el !== document.body && el !== document.documentElement; el = el.parentElement) {
+  /** @type {HTMLElement|null} */
+  let el = element;
+  for (; el && el !== document.body && el !== document.documentElement; el = el.parentElement) {
     if (/(auto|scroll)/.test(getComputedStyle(el).overflowY)) return el;
   }
   return null;

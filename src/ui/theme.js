@@ -12,7 +12,7 @@ import { h } from './dom.js';
 export const THEME_KEY = 'phong-theme';
 /** @type {readonly Theme[]} */
 export const THEMES = Object.freeze(['light', 'dark']);
-const isTheme = (value) => THEMES.includes(value);
+const isTheme = (/** @type {unknown} */ value) => THEMES.includes(/** @type {Theme} */ (value));
 
 /**
  * The URL's theme: ?theme=light or ?theme=dark, or nothing (the page's own choice) with a message
@@ -24,7 +24,7 @@ const isTheme = (value) => THEMES.includes(value);
 export function readThemeQuery(search, shown) {
   const query = new URLSearchParams(search);
   if (!query.has('theme')) return { theme: null, messages: [] };
-  const value = query.get('theme');
+  const value = query.get('theme') ?? '';
   if (isTheme(value)) return { theme: /** @type {Theme} */ (value), messages: [] };
   return { theme: null, messages: [`URL: theme: "${value.slice(0, 20)}" is not light or dark; showing the ${shown} theme`] };
 }
@@ -49,8 +49,12 @@ export function currentTheme(root = document.documentElement) {
   return root.dataset.theme === 'light' ? 'light' : 'dark';
 }
 
-/** localStorage's value, or null where it is refused (a sandboxed frame, a browser setting). */
+/**
+ * localStorage's value, or null where it is refused (a sandboxed frame, a browser setting).
+ * @param {Storage|null|undefined} storage
+ */
 const read = (storage) => { try { return storage?.getItem(THEME_KEY) ?? null; } catch { return null; } };
+/** @type {(storage: Storage|null|undefined, choice: string) => void} */
 const write = (storage, choice) => {
   try {
     if (choice === 'system') storage?.removeItem(THEME_KEY);
