@@ -2,11 +2,17 @@
 // M = R1·S·R2 from the sliders, or the SVD, with N = R1·S⁻¹·R2 or, for a singular M, the cofactor N),
 // the matrix-stack operations that drew the frame, and the legend of the normal-error view. Each is
 // rebuilt from the scene the renderer drew, as text only.
-import { h, matrixSections, symbol } from './dom.js';
+import { h, matrixSections, needed, symbol } from './dom.js';
 import { describeTransform } from '../math/decompose.js';
 import { NORMAL_ERROR_MAX_DEGREES, NORMAL_ERROR_RAMP, normalErrorColor } from '../lighting/normal-error.js';
 
-/** A number for a matrix cell: 3 decimals, or scientific notation when that would hide it. */
+/** @typedef {import('../scene/scene.js').Scene} Scene */
+/** @typedef {NonNullable<ReturnType<typeof describeTransform>>} Described what the matrices panel shows of an MV */
+
+/**
+ * A number for a matrix cell: 3 decimals, or scientific notation when that would hide it.
+ * @param {number} x
+ */
 export function formatNumber(x) {
   if (!Number.isFinite(x)) return String(x);
   const a = Math.abs(x);
@@ -23,7 +29,7 @@ export function formatNumber(x) {
 export function matrixTable(m, n, label) {
   // float32 rounding leaves entries like 2e-8 where the exact matrix has 0: show those as 0.
   const largest = Math.max(...Array.from(m, Math.abs));
-  const cell = (x) => formatNumber(Math.abs(x) <= 1e-6 * largest ? 0 : x);
+  const cell = (/** @type {number} */ x) => formatNumber(Math.abs(x) <= 1e-6 * largest ? 0 : x);
   return h('table', { class: 'matrix', 'aria-label': label },
     ...matrixSections(Array.from({ length: n }, (_, r) => Array.from({ length: n }, (_, c) => cell(m[c * n + r])))));
 }
@@ -39,7 +45,9 @@ export function matrixTable(m, n, label) {
  */
 export function lazyPanel(root, key, render) {
   const details = root.closest('details');
+  /** @type {T|null} */
   let latest = null;
+  /** @type {string|null} */
   let shownKey = null;
   const run = () => {
     if (latest === null || (details && !details.open)) return;
@@ -55,6 +63,7 @@ export function lazyPanel(root, key, render) {
   };
 }
 
+/** @type {(title: (Node|string)[], content: Node) => HTMLElement} */
 const figure = (title, content) => h('figure', { class: 'matrix-figure' }, h('figcaption', {}, ...title), content);
 
 /** @param {HTMLElement} root */
@@ -68,13 +77,14 @@ export function createMatrixPanel(root) {
   /** @param {import('../scene/scene.js').Scene} scene */
   function render(scene) {
     const { objects } = scene;
+    /** @type {(o: import('../scene/scene.js').SceneObject, i: number) => boolean} */
     const listed = (o, i) => picker.options[i].value === String(i) && picker.options[i].text === o.name;
     if (picker.options.length !== objects.length || !objects.every(listed)) {
       picker.replaceChildren(...objects.map((o, i) => h('option', { value: String(i) }, o.name)));
     }
     chosen = Math.min(chosen, objects.length - 1);
     picker.value = String(chosen);
-    picker.parentElement.hidden = objects.length < 2;
+    needed(picker.parentElement, 'the object picker\'s row').hidden = objects.length < 2;
     const object = objects[chosen];
     const d = describeTransform(object.modelView, object.factors);
     if (!d) {
@@ -90,23 +100,23 @@ export function createMatrixPanel(root) {
         'det M = ', h('span', { id: 'det-m' }, formatNumber(d.det)),
         ', condition number κ = σ_max/σ_min = ', h('span', { id: 'condition' }, Number.isFinite(d.condition) ? formatNumber(d.condition) : '∞')),
       d.singular ? null : h('div', { class: 'matrix-row' },
-        figure(['M⁻¹'], matrixTable(d.inverse, 3, 'inverse of M')),
-        figure(['N = (M⁻¹)ᵀ'], matrixTable(d.normalMatrix, 3, 'normal matrix'))),
+        figure(['M⁻¹'], matrixTable(needed(d.inverse, 'M⁻¹ of an invertible M'), 3, 'inverse of M')),
+        figure(['N = (M⁻¹)ᵀ'], matrixTable(needed(d.normalMatrix, 'N of an invertible M'), 3, 'normal matrix'))),
       ...factorsPart(d),
       ...(d.singular ? singularPart(d, object.correctNormalMatrix) : derivationPart(d)),
       ...notes(d, scene.view.normalMatrix),
-    ].filter(Boolean));
+    ].filter((node) => node !== null));
   }
   // What the panel shows depends on the objects' names, MVs and factors and on the normal-matrix mode only.
-  const panel = lazyPanel(root, (scene) => JSON.stringify([chosen, scene.view.normalMatrix,
+  const panel = lazyPanel(root, (/** @type {Scene} */ scene) => JSON.stringify([chosen, scene.view.normalMatrix,
     scene.objects.map((o) => [o.name, o.modelView, o.factors])]), render);
   return { update: panel.update };
 }
 
-const diagonal = (s) => [s[0], 0, 0, 0, s[1], 0, 0, 0, s[2]];
-const diagText = (s) => `diag(${s.map(formatNumber).join(', ')})`;
+const diagonal = (/** @type {number[]} */ s) => [s[0], 0, 0, 0, s[1], 0, 0, 0, s[2]];
+const diagText = (/** @type {number[]} */ s) => `diag(${s.map(formatNumber).join(', ')})`;
 
-/** M = R1·S·R2: where the factors come from, and the three tables. */
+/** M = R1·S·R2: where the factors come from, and the three tables. @param {Described} d */
 function factorsPart(d) {
   const { R1, S, R2, source } = d.factors;
   const where = source === 'sliders'
@@ -123,7 +133,7 @@ function factorsPart(d) {
   ];
 }
 
-/** The lecture's derivation of N from the factors, with the inverse's order right. */
+/** The lecture's derivation of N from the factors, with the inverse's order right. @param {Described} d */
 function derivationPart(d) {
   return [
     h('div', { class: 'derivation', id: 'derivation' },
@@ -133,11 +143,15 @@ function derivationPart(d) {
       h('p', { class: 'figures' }, 'N = (M⁻¹)ᵀ = (R1ᵀ)ᵀ · (S⁻¹)ᵀ · (R2ᵀ)ᵀ = R1 · S⁻¹ · R2 (the transpose reverses the order again; S⁻¹ is diagonal, its own transpose)'),
       h('p', { class: 'hint' }, 'The lecture\'s slide writes M⁻¹ = R1⁻¹S⁻¹R2⁻¹: the order is R2⁻¹S⁻¹R1⁻¹. Its final N = R1S⁻¹R2 is right.')),
     h('p', { class: 'figures' }, `N = R1 · S⁻¹ · R2 with S⁻¹ = ${diagText(d.factors.S.map((s) => 1 / s))}: the same rotations, the scale inverted, and the same N as (M⁻¹)ᵀ above:`),
-    figure(['R1 · S⁻¹ · R2'], matrixTable(d.normalFromFactors, 3, 'R1 times S inverse times R2')),
+    figure(['R1 · S⁻¹ · R2'], matrixTable(needed(d.normalFromFactors, 'R1·S⁻¹·R2 of an invertible M'), 3, 'R1 times S inverse times R2')),
   ];
 }
 
-/** A singular M: no M⁻¹, but the cofactor N the renderer uses, and why it still works. */
+/**
+ * A singular M: no M⁻¹, but the cofactor N the renderer uses, and why it still works.
+ * @param {Described} d
+ * @param {ArrayLike<number>} uploaded the normal matrix the renderer uses
+ */
 function singularPart(d, uploaded) {
   const nonzero = [0, 1, 2].filter((i) => d.cofactorS[i] !== 0);
   const rankTwo = nonzero.length > 0;
@@ -151,6 +165,10 @@ function singularPart(d, uploaded) {
   ];
 }
 
+/**
+ * @param {Described} d
+ * @param {Scene['view']['normalMatrix']} mode
+ */
 function notes(d, mode) {
   const out = [];
   if (d.similarity && !d.singular) out.push(h('p', { class: 'note', id: 'similarity-note' }, 'A similarity (rotation, translation, uniform scale): N equals M up to a scale factor, so after normalizing, the naive M gives the same normals. The page takes this fast path.'));
@@ -160,9 +178,12 @@ function notes(d, mode) {
   return out;
 }
 
-/** The matrix-stack operations of the frame, each with the matrix it left on top of the stack. */
+/**
+ * The matrix-stack operations of the frame, each with the matrix it left on top of the stack.
+ * @param {HTMLElement} root
+ */
 export function createStackPanel(root) {
-  return lazyPanel(root, (scene) => JSON.stringify(scene.operations), (scene) => {
+  return lazyPanel(root, (/** @type {Scene} */ scene) => JSON.stringify(scene.operations), (scene) => {
       root.replaceChildren(
         h('p', { class: 'hint' }, 'Each operation, indented by the stack depth, with the matrix it leaves on top of the stack (the MV a draw uses):'),
         h('ol', { class: 'stack' }, ...scene.operations.map((op) =>
@@ -172,7 +193,10 @@ export function createStackPanel(root) {
   });
 }
 
-/** The colour ramp of the normal-error view, 0° to 90°. */
+/**
+ * The colour ramp of the normal-error view, 0° to 90°.
+ * @param {HTMLElement} root
+ */
 export function createLegend(root) {
   const stops = NORMAL_ERROR_RAMP.map((_, i) => {
     const degrees = (i / (NORMAL_ERROR_RAMP.length - 1)) * NORMAL_ERROR_MAX_DEGREES;
