@@ -2,12 +2,15 @@
 // ("I_d = max(0.79, 0)·0.8·0.3 = 0.19"): presentation mode's view of a click, in type read from the
 // back of a hall. Its numbers are the inspector's own float64 evaluation (src/lighting/equation.js).
 import { h } from './dom.js';
+import { TERMS } from './equation-source.js';
+
+/** @typedef {import('./equation-source.js').Term} Term */
 
 /** A number as the hall reads it: 2 decimals, no trailing zeros, no −0. */
-const num = (x) => String(Math.round(x * 100) / 100 + 0);
+const num = (/** @type {number} */ x) => String(Math.round(x * 100) / 100 + 0);
 /** A colour: one number when its channels agree, else (r, g, b). */
 const colour = (/** @type {ArrayLike<number>} */ c) => (c[0] === c[1] && c[1] === c[2] ? num(c[0]) : `(${Array.from({ length: 3 }, (_, i) => num(c[i])).join(', ')})`);
-const vector = (v) => `(${Array.from(v, num).join(', ')})`;
+const vector = (/** @type {ArrayLike<number>} */ v) => `(${Array.from(v, num).join(', ')})`;
 
 /**
  * One line: the symbol, then the substituted expression (data-term, data-light name it for tests and styles).
@@ -36,8 +39,8 @@ export function pixelEquationLines({ pixel, name, where, explained: e, scene, gp
   const { material, lights, terms } = scene;
   const many = lights.length > 1;
   /** I with its term's letter (and the light's number) as a subscript, as the lecture writes it. */
-  const I = (term, i = -1) => ['I', h('sub', {}, i >= 0 && many ? `${term},${i + 1}` : term)];
-  const off = (key) => (terms[key] ? '' : ' (off)');
+  const I = (/** @type {string} */ term, i = -1) => ['I', h('sub', {}, i >= 0 && many ? `${term},${i + 1}` : term)];
+  const off = (/** @type {Term} */ key) => (terms[key] ? '' : ' (off)');
   const phong = scene.specularModel === 'phong';
   const lines = [h('p', { class: 'pe-head' }, `Pixel (${pixel[0]}, ${pixel[1]})${where}, ${name}`)];
   lines.push(h('p', { class: 'pe-vectors' }, `p_eye = ${vector(e.p)}, n̂ = ${vector(e.n)}, v̂ = ${vector(e.v)}`,
@@ -58,7 +61,7 @@ export function pixelEquationLines({ pixel, name, where, explained: e, scene, gp
     lines.push(line([...I('s', i), many ? '' : off('specular')], expression, { 'data-term': 'specular', 'data-light': String(i), title: phong ? 'max(r̂·v̂, 0)^s' : 'max(ĥ·n̂, 0)^s' }));
   });
   if (many) lines.push(line([...I('s'), off('specular')], `${e.lights.map((l) => colour(l.specularTerm)).join(' + ')} = ${colour(e.terms.specular)}`, { 'data-term': 'specular' }));
-  const on = ['ambient', 'diffuse', 'specular'].filter((key) => terms[key]);
+  const on = TERMS.filter((key) => terms[key]);
   lines.push(line('I', `clamp(${on.map((key) => colour(e.terms[key])).join(' + ') || '0'}) = ${colour(e.color)} → ${to8(e.color)}`, { 'data-term': 'total' }));
   // Per vertex the GPU's colour is interpolated from the vertices', not the equation at this pixel.
   const interpolated = scene.shading === 'vertex' ? ' (per vertex: both interpolated from the vertices\' colours)' : '';

@@ -7,6 +7,7 @@ import { CONTROLS, LIGHT_CONTROLS } from './control-table.js';
 import { PRESETS, stepStates } from '../scene/presets.js';
 import { diffState, validate } from '../scene/state.js';
 import { STEPS, stepOf } from '../scene/tour.js';
+import { valueAt } from './state-path.js';
 
 /**
  * @typedef {import('../scene/state.js').State} State
@@ -22,18 +23,26 @@ import { STEPS, stepOf } from '../scene/tour.js';
  * @property {boolean} changed
  * @property {string[]} changes how, in words; empty when unchanged
  * @property {ShownAction[]} actions the caption's buttons
+ *
+ * @typedef {import('./control-table.js').ControlEntry} ControlEntry
+ * @typedef {(string|number)[]} Path
  */
 
 /** The most changes listed; the rest are counted. */
 export const MAX_CHANGES = 3;
 
 /** A number as the sliders show it: at most 2 decimals, no trailing zeros. */
-const short = (x) => String(Math.round(x * 100) / 100);
+const short = (/** @type {number} */ x) => String(Math.round(x * 100) / 100);
 
 /** A control's words, without the explanation in parentheses or a trailing colon. */
-const words = (entry, fallback) => (entry?.label ?? fallback).replace(/\s*\(.*\)$/, '').replace(/:$/, '');
+const words = (/** @type {ControlEntry|undefined} */ entry, /** @type {string} */ fallback) => (entry?.label ?? fallback).replace(/\s*\(.*\)$/, '').replace(/:$/, '');
 
-/** A value as the controls show it: an option's label, (x, y, z) for a vector, on/off for a switch. */
+/**
+ * A value as the controls show it: an option's label, (x, y, z) for a vector, on/off for a switch.
+ * @param {ControlEntry|undefined} entry
+ * @param {unknown} value
+ * @returns {string}
+ */
 function shown(entry, value) {
   if (Array.isArray(value)) return `(${value.map(short).join(', ')})`;
   if (typeof value === 'number') return short(value);
@@ -41,7 +50,12 @@ function shown(entry, value) {
   return entry?.options?.find(([v]) => v === value)?.[1].replace(/\s*\(.*\)$/, '') ?? String(value);
 }
 
-/** The leaves of a diffState patch: [path, value] with vectors whole. */
+/**
+ * The leaves of a diffState patch: [path, value] with vectors whole.
+ * @param {unknown} patch
+ * @param {Path} [path]
+ * @returns {[Path, unknown][]}
+ */
 function leaves(patch, path = []) {
   if (Array.isArray(patch) && !patch.every((v) => typeof v === 'number')) {
     return patch.flatMap((entry, i) => leaves(entry, [...path, i]));
@@ -51,8 +65,6 @@ function leaves(patch, path = []) {
   }
   return [[path, patch]];
 }
-
-const at = (object, path) => path.reduce((v, k) => v?.[k], object);
 
 /**
  * How `state` differs from `from`, in words: the camera as one change ("camera moved", "camera
@@ -68,14 +80,14 @@ export function describeChanges(from, state) {
   if (camera) out.push('yaw' in camera || 'pitch' in camera ? 'camera moved' : 'camera zoomed');
   for (const [path, value] of leaves(rest)) {
     const entry = CONTROLS.find((e) => e.path?.join('.') === path.join('.'));
-    out.push(`${words(entry, String(path.at(-1)))} ${shown(entry, at(from, path))} → ${shown(entry, value)}`);
+    out.push(`${words(entry, String(path.at(-1)))} ${shown(entry, valueAt(from, path))} → ${shown(entry, value)}`);
   }
   if (lights) {
     state.lights.forEach((light, i) => {
       if (i >= from.lights.length) { out.push(`light ${i + 1} added`); return; }
       for (const [path, value] of leaves(lights[i] ?? {})) {
         const entry = LIGHT_CONTROLS.find((e) => e.path?.join('.') === path.join('.'));
-        out.push(`light ${i + 1} ${words(entry, String(path.at(-1)))} ${shown(entry, at(from.lights[i], path))} → ${shown(entry, value)}`);
+        out.push(`light ${i + 1} ${words(entry, String(path.at(-1)))} ${shown(entry, valueAt(from.lights[i], path))} → ${shown(entry, value)}`);
       }
     });
     for (let i = state.lights.length; i < from.lights.length; i++) out.push(`light ${i + 1} removed`);
@@ -85,18 +97,24 @@ export function describeChanges(from, state) {
 }
 
 /** The changes' count that decides which of a step's states a scene is closest to. */
-const distance = (from, state) => leaves(diffState(from, state)).length;
+const distance = (/** @type {State} */ from, /** @type {State} */ state) => leaves(diffState(from, state)).length;
 
 /** @type {Map<string, {preset: State, alternatives: State[]}>} */
 const shownStates = new Map();
 
-/** The step's preset and the states its actions lead to, built once a preset. */
+/**
+ * The step's preset and the states its actions lead to, built once a preset.
+ * @param {string} name
+ * @returns {{preset: State, alternatives: State[]}}
+ */
 function statesOf(name) {
-  if (!shownStates.has(name)) {
-    const [preset, ...alternatives] = stepStates(name);
-    shownStates.set(name, { preset, alternatives });
+  let states = shownStates.get(name);
+  if (!states) {
+    const [preset, ...alternatives] = /** @type {State[]} */ (stepStates(name));
+    states = { preset, alternatives };
+    shownStates.set(name, states);
   }
-  return shownStates.get(name);
+  return states;
 }
 
 /**

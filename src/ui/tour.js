@@ -7,28 +7,31 @@ import { CONTROLS } from './control-table.js';
 import { PRESETS } from '../scene/presets.js';
 import { STEPS, TOUCH_MEDIA, TOUR_SECTIONS, hintFor } from '../scene/tour.js';
 import { stepStatus } from './step-status.js';
+import { valueAt } from './state-path.js';
+
+/** @typedef {import('../scene/state.js').State} State */
 
 /** The section title of each step. */
 const SECTION_OF = TOUR_SECTIONS.flatMap((section) => section.steps.map(() => section.title));
 
 /** A number as the sliders show it: at most 2 decimals, no trailing zeros. */
-const short = (x) => String(Math.round(x * 100) / 100);
+const short = (/** @type {number} */ x) => String(Math.round(x * 100) / 100);
 
 /**
  * What presentation mode shows for one state path: the control's symbol and words, and its value as
  * the controls show it (an option's label for a choice, (x, y, z) for a vector).
- * @param {object} state
+ * @param {State} state
  * @param {string} path e.g. 'material.shininess'
  * @returns {{label: (string|DocumentFragment)[], value: string}}
  */
 export function describeValue(state, path) {
   const keys = path.split('.');
-  const value = keys.reduce((v, k) => v?.[k], state);
+  const value = valueAt(state, keys);
   const entry = CONTROLS.find((e) => e.path?.join('.') === path);
-  const words = (entry?.label ?? keys.at(-1)).replace(/\s*\(.*\)$/, '');
+  const words = (entry?.label ?? keys.at(-1) ?? '').replace(/\s*\(.*\)$/, '');
   const label = entry?.symbol ? [symbol(entry.symbol), ` ${words}`] : [words];
   let text;
-  if (Array.isArray(value)) text = `(${value.map(short).join(', ')})`;
+  if (Array.isArray(value)) text = `(${value.map((v) => short(v)).join(', ')})`;
   else if (typeof value === 'number') text = short(value);
   else text = entry?.options?.find(([v]) => v === value)?.[1] ?? String(value);
   return { label, value: text };
@@ -39,7 +42,7 @@ export function describeValue(state, path) {
  * @param {{loadPreset(name: string): void, update(patch: object): void, present(): void,
  *   playButton: HTMLButtonElement, playing(): boolean}} actions update: an edit through the app (a caption's
  *   action); playButton: Play's button for the box (src/ui/play-button.js)
- * @returns {{update(state: object, preset: string|null, base: string): void, go(delta: number): void,
+ * @returns {{update(state: State, preset: string|null, base: string): void, go(delta: number): void,
  *   reset(): void, playing(on: boolean): void}}
  */
 export function createTour(root, actions) {
@@ -74,7 +77,7 @@ export function createTour(root, actions) {
   /** @type {string[]|null} the values' texts as last shown, null when the list must be built */
   let shownValues = null;
 
-  /** Moves `delta` steps from the current one (the step the scene was made from), within the tour. */
+  /** Moves `delta` steps from the current one (the step the scene was made from), within the tour. @param {number} delta */
   function go(delta) {
     const target = Math.min(STEPS.length - 1, Math.max(0, current + delta));
     if (target !== current || delta === 0) actions.loadPreset(STEPS[target].preset);
@@ -82,7 +85,11 @@ export function createTour(root, actions) {
 
   const resetStep = () => actions.loadPreset(STEPS[current].preset);
 
-  /** The step's texts and buttons: written only when the step, or whether it was changed, changes. */
+  /**
+   * The step's texts and buttons: written only when the step, or whether it was changed, changes.
+   * @param {number} at the step (0-based)
+   * @param {boolean} changed
+   */
   function showStep(at, changed) {
     const key = `${at} ${changed}`;
     if (key === shownStep) return;
@@ -101,7 +108,10 @@ export function createTour(root, actions) {
     if (next.disabled !== (at === STEPS.length - 1)) next.disabled = at === STEPS.length - 1;
   }
 
-  /** How the step was changed, and the caption's buttons: rebuilt only when their words change. */
+  /**
+   * How the step was changed, and the caption's buttons: rebuilt only when their words change.
+   * @param {import('./step-status.js').StepStatus} status
+   */
   function showChanges(status) {
     const key = JSON.stringify([status.at, status.changes, status.actions.map((a) => a.label)]);
     shownActions = status.actions;
@@ -116,14 +126,19 @@ export function createTour(root, actions) {
     setHidden(captionActions, status.actions.length === 0);
   }
 
-  /** The step's values (shown in presentation mode): the list built once per step, then only changed values written. */
+  /**
+   * The step's values (shown in presentation mode): the list built once per step, then only changed values written.
+   * @param {State} state
+   * @param {string[]} paths
+   */
   function showValues(state, paths) {
     const described = paths.map((path) => describeValue(state, path));
     if (!shownValues) {
       values.replaceChildren(...described.flatMap(({ label, value }) => [h('dt', {}, ...label), h('dd', {}, value)]));
     } else {
       const dds = values.querySelectorAll('dd');
-      described.forEach(({ value }, i) => { if (shownValues[i] !== value) dds[i].textContent = value; });
+      const was = shownValues;
+      described.forEach(({ value }, i) => { if (was[i] !== value) dds[i].textContent = value; });
     }
     shownValues = described.map(({ value }) => value);
   }
