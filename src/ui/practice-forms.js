@@ -19,7 +19,7 @@ import { NUMBER_FORMS } from '../practice/parse.js';
  */
 
 /** Splits pasted text into numbers' texts: spaces, commas between numbers, semicolons, brackets and newlines separate. */
-const pastedCells = (text) => text.replace(/[[\]()]/g, ' ').split(/[\s;]+|,(?=\s|$)|,\s*/).filter((part) => part !== '');
+const pastedCells = (/** @type {string} */ text) => text.replace(/[[\]()]/g, ' ').split(/[\s;]+|,(?=\s|$)|,\s*/).filter((part) => part !== '');
 
 /**
  * @param {Form} form
@@ -49,7 +49,7 @@ export function createAnswerForm(form, { submit, pictures, id, buttons = [] }) {
       const parts = pastedCells(event.clipboardData?.getData('text') ?? '');
       if (parts.length < 2 || parts.length > all.length - at) return;
       event.preventDefault();
-      parts.forEach((part, k) => { all[at + k].value = part; });
+      parts.forEach((/** @type {string} */ part, /** @type {number} */ k) => { all[at + k].value = part; });
     }));
     read = () => ({ type: 'matrix', cells: cells.map((row) => row.map((cell) => cell.value)) });
     first = () => cells[0][0];
@@ -96,6 +96,7 @@ export function createAnswerForm(form, { submit, pictures, id, buttons = [] }) {
     canvas.setAttribute('aria-keyshortcuts', 'ArrowUp ArrowDown ArrowLeft ArrowRight Enter');
     const show = () => {
       pictures.draw(canvas, form.picture, marks());
+      if (!point) return;
       where.textContent = `Your point: x ${point.x}, y ${point.y} (of ${size} × ${size} pixels, from the top left). Enter or Check to answer.`;
     };
     marks = () => (point ? [{ ...point, label: 'your answer', kind: 'answer' }] : []);
@@ -126,7 +127,7 @@ export function createAnswerForm(form, { submit, pictures, id, buttons = [] }) {
     body = [h('div', { class: 'practice-point' }, canvas), where];
   }
 
-  const node = h('form', { class: 'practice-form', 'aria-label': form.label, onsubmit: (event) => { event.preventDefault(); submit(read()); } },
+  const node = h('form', { class: 'practice-form', 'aria-label': form.label, onsubmit: (/** @type {SubmitEvent} */ event) => { event.preventDefault(); submit(read()); } },
     h('p', { class: 'practice-form-label' }, form.label), ...body, h('p', { class: 'practice-buttons' }, check, ...buttons));
   return { node, focus: () => first()?.focus(), marks: () => marks() };
 }

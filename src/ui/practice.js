@@ -2,7 +2,7 @@
 // (src/practice/: the kinds, the parser, the score). One kind at a time, as tabs; the exercise's
 // link (#practice=<kind>&seed=<n>) is in the address bar, so an instructor can hand one to a class.
 // Everything is local: the score stays in this browser's session storage.
-import { copyLink, h, setHidden } from './dom.js';
+import { copyLink, h, needed, setHidden } from './dom.js';
 import { blockNode, createPictureQueue, lectureText } from './practice-blocks.js';
 import { createAnswerForm } from './practice-forms.js';
 import { practiceHash, readPracticeHash } from '../practice/link.js';
@@ -64,7 +64,7 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
       h('p', { class: 'hint' }, 'Exercises drawn from the lecture and checked by this page. Each has a link of its own: copy it to hand the same exercise to someone else. Your score stays in this browser.')),
     tablist, messages, panel, scoreLine);
 
-  const saveScore = (next) => {
+  const saveScore = (/** @type {typeof score} */ next) => {
     score = next;
     safely(() => storage?.setItem(SCORE_KEY, JSON.stringify(score)));
     scoreLine.textContent = scoreText(summary(score));
@@ -95,10 +95,16 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
   }
 
   const heading = () => /** @type {HTMLElement|null} */ (panel.querySelector('h3'));
-  /** The parts of the exercise that change after it is drawn (what was typed is never redrawn). */
+  /**
+   * @typedef {{hintButton: HTMLButtonElement, showButton: HTMLButtonElement, feedback: HTMLElement,
+   *   hintList: HTMLElement, solution: HTMLElement}} Parts
+   */
+  /** @type {Parts|null} the parts of the exercise that change after it is drawn (what was typed is never redrawn) */
   let parts = null;
+  /** The drawn exercise's parts: everything below but render() runs once an exercise is drawn. */
+  const drawn = () => needed(parts, 'the exercise\'s parts (drawn by render())');
 
-  const hintLabel = (current) => (hints >= current.hints.length ? 'No more hints' : `Hint (${current.hints.length - hints} left)`);
+  const hintLabel = (/** @type {Exercise} */ current) => (hints >= current.hints.length ? 'No more hints' : `Hint (${current.hints.length - hints} left)`);
 
   function render() {
     const current = /** @type {Exercise} */ (exercise);
@@ -126,18 +132,21 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
   function finish() {
     const current = /** @type {Exercise} */ (exercise);
     finished = true;
-    parts.solution.replaceChildren(h('h4', { tabIndex: -1 }, 'The answer, step by step'),
-      ...current.solution.map((block) => blockNode(block, pictures, form.marks())));
-    setHidden(parts.solution, false);
-    parts.showButton.disabled = true;
+    const { solution, showButton } = drawn();
+    const answerForm = needed(form, 'the exercise\'s answer form');
+    solution.replaceChildren(h('h4', { tabIndex: -1 }, 'The answer, step by step'),
+      ...current.solution.map((block) => blockNode(block, pictures, answerForm.marks())));
+    setHidden(solution, false);
+    showButton.disabled = true;
   }
 
   /** The answer without a right answer first: the exercise counts as tried, not right. */
   function showAnswer() {
     if (finished) return;
-    saveScore(recordShown(score, exerciseId(exercise.kind, exercise.seed)));
+    const current = /** @type {Exercise} */ (exercise);
+    saveScore(recordShown(score, exerciseId(current.kind, current.seed)));
     finish();
-    /** @type {HTMLElement} */ (parts.solution.firstChild).focus();
+    /** @type {HTMLElement} */ (drawn().solution.firstChild).focus();
   }
 
   /** The next hint, read out: the focus goes to it (the list is not a live region, so it is not read twice). */
@@ -146,9 +155,10 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
     if (hints >= current.hints.length) return;
     hints += 1;
     const item = h('li', { tabIndex: -1 }, lectureText(current.hints[hints - 1]));
-    parts.hintList.append(item);
-    parts.hintButton.textContent = hintLabel(current);
-    parts.hintButton.disabled = hints >= current.hints.length;
+    const { hintList, hintButton } = drawn();
+    hintList.append(item);
+    hintButton.textContent = hintLabel(current);
+    hintButton.disabled = hints >= current.hints.length;
     item.focus();
   }
 
@@ -161,12 +171,13 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
       verdict = kind.check(current, given);
     } catch (error) {
       // The kinds never throw (their tests say so); if one did, the student still gets words, not a stack.
-      verdict = { right: false, message: 'The page could not check this answer.', errors: [String(error?.message ?? error)] };
+      verdict = { right: false, message: 'The page could not check this answer.', errors: [String(/** @type {{message?: unknown}|null} */ (error)?.message ?? error)] };
     }
     if (!verdict.errors?.length) saveScore(recordCheck(score, exerciseId(current.kind, current.seed), verdict.right));
     const outcome = verdict.errors?.length ? 'unread' : verdict.right ? 'right' : 'wrong';
-    parts.feedback.className = `practice-feedback ${outcome}`;
-    parts.feedback.replaceChildren(...verdictNodes(verdict));
+    const { feedback } = drawn();
+    feedback.className = `practice-feedback ${outcome}`;
+    feedback.replaceChildren(...verdictNodes(verdict));
     // The focus stays where it was (a cell, Check): the feedback is a live region and is read out.
     if (verdict.right && !finished) finish();
   }
