@@ -61,7 +61,8 @@ export function createGestures(host) {
     if (!state.view.lights || !scene) return null;
     const { pixel, scale } = toBuffer(x, y);
     const handle = handleAt(lightHandles(scene, state.lights), pixel, scale, reach);
-    if (!handle) return null;
+    // handleAt() passes over handles off the picture, so the one it finds has a pixel.
+    if (!handle?.pixel) return null;
     const offset = [handle.pixel[0] - pixel[0], handle.pixel[1] - pixel[1]];
     const position = /** @type {import('../scene/state.js').Vec3} */ (state.lights[handle.index].position.slice());
     return { scene, handle, position, offset };

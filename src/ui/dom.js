@@ -26,13 +26,41 @@ export function h(tag, attributes = {}, ...children) {
 }
 
 /**
+ * The element with an id the page's markup must hold, as the type it must be; a clear error naming the
+ * id when it is missing or of another kind (an edited index.html), not a null that fails later.
+ * @template {HTMLElement} T
+ * @param {string} id
+ * @param {new () => T} type e.g. HTMLCanvasElement
+ * @returns {T}
+ */
+export function byId(id, type) {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`the page has no element #${id}`);
+  if (!(el instanceof type)) throw new Error(`#${id} is a <${el.localName}>, not the ${type.name} the page needs`);
+  return el;
+}
+
+/**
+ * A value the page's structure guarantees (an element's parent, a canvas' 2D context): a clear error
+ * naming it when it is missing.
+ * @template T
+ * @param {T|null|undefined} value
+ * @param {string} what what is missing, in words
+ * @returns {T}
+ */
+export function needed(value, what) {
+  if (value == null) throw new Error(`${what} is missing`);
+  return value;
+}
+
+/**
  * A matrix's rows as a table's head and body, with a header for each row and column that a screen reader
  * announces ("row 2, column 3") and nobody sees (the bracketed numbers stay a matrix on screen).
  * @param {(Node|string)[][]} rows the cells, row by row
  * @returns {[HTMLTableSectionElement, HTMLTableSectionElement]}
  */
 export function matrixSections(rows) {
-  const header = (scope, text) => h('th', { scope, class: 'sr-header' }, h('span', { class: 'sr-only' }, text));
+  const header = (/** @type {'row'|'col'} */ scope, /** @type {string} */ text) => h('th', { scope, class: 'sr-header' }, h('span', { class: 'sr-only' }, text));
   const columns = rows[0]?.length ?? 0;
   return [
     h('thead', {}, h('tr', {}, h('td', { class: 'sr-header' }), ...Array.from({ length: columns }, (_, c) => header('col', `column ${c + 1}`)))),
@@ -40,12 +68,20 @@ export function matrixSections(rows) {
   ];
 }
 
-/** el.hidden = hidden, only if that changes it: setting an attribute to its own value is still a DOM mutation. */
+/**
+ * el.hidden = hidden, only if that changes it: setting an attribute to its own value is still a DOM mutation.
+ * @param {{hidden: boolean}} el an HTML element
+ * @param {boolean} hidden
+ */
 export function setHidden(el, hidden) {
   if (el.hidden !== hidden) el.hidden = hidden;
 }
 
-/** el.textContent = text, only if that changes it (a new text node means layout, paint and a composite). */
+/**
+ * el.textContent = text, only if that changes it (a new text node means layout, paint and a composite).
+ * @param {Node} el
+ * @param {string} text
+ */
 export function setText(el, text) {
   if (el.textContent !== text) el.textContent = text;
 }
@@ -67,9 +103,13 @@ export function symbol(text) {
   return fragment;
 }
 
-/** Whether `a` can be patched into `b`: both text, or elements of one tag in one namespace. */
-const sameKind = (a, b) => a.nodeType === b.nodeType &&
-  (a.nodeType === Node.TEXT_NODE || (a.nodeName === b.nodeName && a.namespaceURI === b.namespaceURI));
+/**
+ * Whether `a` can be patched into `b`: both text, or elements of one tag in one namespace.
+ * @param {Node} a
+ * @param {Node} b
+ */
+const sameKind = (a, b) => a.nodeType === b.nodeType && (a.nodeType === Node.TEXT_NODE ||
+  (a.nodeName === b.nodeName && /** @type {Element} */ (a).namespaceURI === /** @type {Element} */ (b).namespaceURI));
 
 /**
  * Makes `parent`'s children look like `nodes` and touches only what differs: an old child of the new
