@@ -4,14 +4,18 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createStartup, lazy } from '../../src/app/startup.js';
 
-function fakePage() {
+/**
+ * @param {(log: string[]) => (() => unknown)[]} [makeBuilds] the staged builds, given the log
+ */
+function fakePage(makeBuilds = (log) => ['controls', 'equation', 'matrices'].map((name) => () => log.push(`build ${name}`))) {
+  /** @type {string[]} */
   const log = [];
   const frames = [];
   const tasks = [];
   const startup = createStartup({
     requestAnimationFrame: (callback) => frames.push(callback),
     nextTask: (callback) => tasks.push(callback),
-    builds: ['controls', 'equation', 'matrices'].map((name) => () => log.push(`build ${name}`)),
+    builds: makeBuilds(log),
   });
   const settle = () => new Promise((resolve) => { setImmediate(resolve); });
   return {
@@ -54,22 +58,13 @@ test('after the first frame each piece is built in a frame of its own, then the 
 });
 
 test('a build that throws still leaves the first panel pass to run (it builds the piece again)', async () => {
-  const log = [];
-  const frames = [];
-  const tasks = [];
-  const startup = createStartup({
-    requestAnimationFrame: (callback) => frames.push(callback),
-    nextTask: (callback) => tasks.push(callback),
-    builds: [() => { throw new Error('no room'); }, () => log.push('never')],
-  });
-  startup.afterFrame(() => log.push('panel pass'));
+  const page = fakePage((log) => [() => { throw new Error('no room'); }, () => log.push('never')]);
+  page.startup.afterFrame(() => page.log.push('panel pass'));
   for (let i = 0; i < 3; i++) {
-    frames.splice(0).forEach((f) => f());
-    await new Promise((resolve) => { setImmediate(resolve); });
-    tasks.splice(0).forEach((t) => t());
-    await new Promise((resolve) => { setImmediate(resolve); });
+    await page.frame();
+    await page.task();
   }
-  assert.deepEqual(log, ['panel pass']);
+  assert.deepEqual(page.log.filter((entry) => entry !== 'frame'), ['panel pass']);
 });
 
 test('filled waits for ready, then a frame, then the fonts, and comes even when the page cannot draw', async () => {
