@@ -29,28 +29,43 @@ const concurrency = Number(process.env.TEST_CONCURRENCY) || Math.max(2, availabl
 
 const needsBrowser = files.some((f) => !path.resolve(ROOT, f).startsWith(path.join(ROOT, 'tests/unit')));
 const BROWSER_LOG = path.join(ROOT, 'test-output/browser.log');
-const run = needsBrowser ? await startRun({ dist: path.join(ROOT, 'dist'), source: true, log: BROWSER_LOG }) : null;
+
+/**
+ * Stops the run before anything is built when the browser is not the one the references were made with
+ * (unless ANY_BROWSER=1); under UPDATE_REFERENCES=1 records this browser as theirs instead.
+ * @param {import('puppeteer').Browser} browser
+ */
+async function checkBrowser(browser) {
+  const version = await browser.version();
+  const mismatch = browserMismatch(version);
+  if (mismatch && process.env.UPDATE_REFERENCES === '1') {
+    writeFileSync(BROWSER_FILE, `${version}\n`);
+    console.log(`${path.relative(ROOT, BROWSER_FILE)} now says ${version}: the references written now are this browser's.`);
+  } else if (mismatch && process.env.ANY_BROWSER !== '1') {
+    throw new Error(mismatch);
+  } else if (mismatch) {
+    console.warn(`Warning (ANY_BROWSER=1): ${mismatch}`);
+  }
+  console.log(`Browser ${version}; ${concurrency} files at a time`);
+}
+
+let run = null;
+if (needsBrowser) {
+  try {
+    run = await startRun({ dist: path.join(ROOT, 'dist'), source: true, log: BROWSER_LOG, checkBrowser });
+  } catch (error) {
+    console.error(error instanceof Error ? error.message : error);
+    process.exit(1);
+  }
+}
 let closing = false;
 run?.browser.on('disconnected', () => {
   if (!closing) console.error(`The shared browser exited during the run; what it wrote is in ${path.relative(ROOT, BROWSER_LOG)}`);
 });
 
-/** Checks the browser, then runs the tests; returns the runner's exit code. */
+/** Runs the tests; returns the runner's exit code. */
 async function main() {
-  if (run) {
-    const version = await run.browser.version();
-    const mismatch = browserMismatch(version);
-    if (mismatch && process.env.UPDATE_REFERENCES === '1') {
-      writeFileSync(BROWSER_FILE, `${version}\n`);
-      console.log(`${path.relative(ROOT, BROWSER_FILE)} now says ${version}: the references written now are this browser's.`);
-    } else if (mismatch && process.env.ANY_BROWSER !== '1') {
-      console.error(mismatch);
-      return 1;
-    } else if (mismatch) {
-      console.warn(`Warning (ANY_BROWSER=1): ${mismatch}`);
-    }
-    console.log(`Browser ${version}; site built into dist/ and served at ${run.description.origin}/; ${concurrency} files at a time`);
-  }
+  if (run) console.log(`The site is built into dist/ and served at ${run.description.origin}/`);
   const child = spawn(process.execPath, ['--test', `--test-concurrency=${concurrency}`, ...options, ...files], {
     cwd: ROOT,
     stdio: 'inherit',

@@ -152,16 +152,25 @@ async function startDevServer() {
 /**
  * What one test run shares: the built site in `dist` served at / and at SUB_PATH (and the test fixtures at
  * /tests/browser/fixtures/), a Vite dev server of the sources when `source` is set, and one browser.
- * @param {{dist?: string, source?: boolean, log?: string}} [options] `dist`: build into this folder (default: a new
- *   temporary one, removed at close); `log`: the browser's stderr goes to this file
+ * The browser is started first and handed to `checkBrowser`, so a run under the wrong browser stops before
+ * it builds anything (the check throws; the browser is closed).
+ * @param {{dist?: string, source?: boolean, log?: string,
+ *   checkBrowser?: (browser: import('puppeteer').Browser) => Promise<void>}} [options] `dist`: build into this
+ *   folder (default: a new temporary one, removed at close); `log`: the browser's stderr goes to this file
  */
-export async function startRun({ dist, source = false, log } = {}) {
+export async function startRun({ dist, source = false, log, checkBrowser } = {}) {
+  const browser = await launchBrowser({ log });
+  try {
+    await checkBrowser?.(browser);
+  } catch (error) {
+    await browser.close();
+    throw error;
+  }
   const own = !dist;
   const out = dist ?? mkdtempSync(path.join(tmpdir(), 'phong-dist-'));
   await buildSite(out);
   const site = await serveFolders({ '/': out, [SUB_PATH]: out, '/tests/browser/fixtures/': FIXTURES });
   const dev = source ? await startDevServer() : null;
-  const browser = await launchBrowser({ log });
   return {
     browser,
     description: { ws: browser.wsEndpoint(), origin: site.origin, sourceUrl: dev?.url ?? null, dist: out },
@@ -194,13 +203,15 @@ export async function startRun({ dist, source = false, log } = {}) {
  */
 export async function startSession({ source } = {}) {
   const shared = process.env.PHONG_TEST_RUN;
-  const run = shared ? null : await startRun({ source: Boolean(source) });
+  const run = shared ? null : await startRun({
+    source: Boolean(source),
+    checkBrowser: async (browser) => {
+      const mismatch = browserMismatch(await browser.version());
+      if (mismatch && !UPDATE) console.warn(`Warning: ${mismatch}`);
+    },
+  });
   const { ws, origin, sourceUrl, dist } = run ? run.description : JSON.parse(/** @type {string} */ (shared));
   const browser = run ? run.browser : await puppeteer.connect({ browserWSEndpoint: ws, defaultViewport: { width: 800, height: 600 } });
-  if (run) {
-    const mismatch = browserMismatch(await browser.version());
-    if (mismatch && !UPDATE) console.warn(`Warning: ${mismatch}`);
-  }
   const contexts = [await browser.createBrowserContext()];
   return {
     url: `${origin}/`,
