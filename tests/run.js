@@ -9,7 +9,7 @@
 //   node tests/run.js [files or folders…] [--node-test-options…]
 //   e.g. node tests/run.js tests/browser/lecture.test.js --test-name-pattern=presentation
 //
-// TEST_CONCURRENCY sets how many files run at once (default: the machine's cores, at least 2).
+// TEST_CONCURRENCY sets how many files run at once (default: two per core).
 // ANY_BROWSER=1 runs under a browser other than the recorded one; UPDATE_REFERENCES=1 (npm run
 // test:update) rewrites the reference images, and tests/reference/BROWSER with this browser's version.
 import { spawn } from 'node:child_process';
@@ -25,7 +25,9 @@ const args = process.argv.slice(2);
 const options = args.filter((a) => a.startsWith('--'));
 const targets = args.filter((a) => !a.startsWith('--'));
 const files = targets.length > 0 ? targets : ['tests/unit/', 'tests/browser/'];
-const concurrency = Number(process.env.TEST_CONCURRENCY) || Math.max(2, availableParallelism());
+// Two files per core: a browser test file waits for the browser about half the time (on 2 cores, 4 files
+// at a time ran the suite in 5:49, 2 in 12:58 and 6 in 6:39).
+const concurrency = Number(process.env.TEST_CONCURRENCY) || 2 * availableParallelism();
 
 const needsBrowser = files.some((f) => !path.resolve(ROOT, f).startsWith(path.join(ROOT, 'tests/unit')));
 const BROWSER_LOG = path.join(ROOT, 'test-output/browser.log');
