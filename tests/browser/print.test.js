@@ -34,6 +34,9 @@ async function openChangedScene() {
 const shown = (page, selectors) => Promise.all(selectors.map(async (selector) => {
   const element = await page.$(selector);
   assert.ok(element, `${selector} is on the page`);
+  // An image has its size once decoded (the print picture is a data: URL set at beforeprint); a busy
+  // machine may measure it before that. decode() rejects for an image that cannot be drawn.
+  await element.evaluate((el) => (el instanceof HTMLImageElement ? el.decode() : undefined));
   const box = await element.boundingBox();
   return [selector, Boolean(box && box.width > 0 && box.height > 0)];
 }));
