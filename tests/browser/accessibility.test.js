@@ -3,7 +3,7 @@
 // the skip links at the top of the controls, and every control reached and worked with the keyboard.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { AxePuppeteer } from '@axe-core/puppeteer';
+import { axeScan } from './axe.js';
 import { openPage, startSession } from './harness.js';
 
 let session;
@@ -77,7 +77,7 @@ for (const scheme of /** @type {const} */ (['dark', 'light'])) for (const setup 
       // Every default rule, and two that axe leaves off by default (Lighthouse runs both): WCAG 2.2's
       // target size, and a header for every cell of a data table larger than 3×3 (the 4×4 matrices).
       const rules = { [TARGET_SIZE]: { enabled: true }, [TD_HEADERS]: { enabled: true } };
-      const results = await new AxePuppeteer(page).options({ rules }).analyze();
+      const results = await axeScan(page, { rules });
       assert.equal(results.violations.length, 0, `axe violations:\n${describeViolations(results.violations)}`);
       const ran = (id) => [...results.passes, ...results.incomplete, ...results.inapplicable].some((rule) => rule.id === id);
       assert.ok(ran(TARGET_SIZE) && ran(TD_HEADERS), 'axe ran the target-size and td-has-header rules');

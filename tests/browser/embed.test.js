@@ -6,7 +6,7 @@
 // the same scene. Every wait is for a state (a frame's ready message, a reply, a drawn frame).
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { AxePuppeteer } from '@axe-core/puppeteer';
+import { axeScan } from './axe.js';
 import { openPage, readCanvasPixels, startSession } from './harness.js';
 import { compareImage, describeResult } from './oracle.js';
 import { validate } from '../../src/scene/state.js';
@@ -208,7 +208,7 @@ test('axe finds no accessibility violations in embed mode, with each panel, at 3
         await page.waitForFunction(() => window.demo.inspected()?.hit);
         await page.evaluate(() => window.demo.settled());
       }
-      const results = await new AxePuppeteer(page).analyze();
+      const results = await axeScan(page);
       const found = results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
       assert.deepEqual(found, [], `${width}×${height} ${target}`);
       assert.deepEqual(errors, []);

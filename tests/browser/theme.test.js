@@ -5,7 +5,7 @@
 // from one test to the next. Every wait is for a state, never for time.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { AxePuppeteer } from '@axe-core/puppeteer';
+import { axeScan } from './axe.js';
 import { loaded, mediaFeatures, openPage, screenshotCanvas, startSession } from './harness.js';
 
 let session;
@@ -222,7 +222,7 @@ for (const { name, target, shows } of MODES) {
         menu: document.getElementById('theme').checkVisibility(),
       }));
       assert.deepEqual(seen, { theme: 'light', page: BACKGROUND.light, tour: 'rgb(255, 255, 255)', menu: false });
-      const results = await new AxePuppeteer(page).analyze();
+      const results = await axeScan(page);
       const described = results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
       assert.deepEqual(described, [], 'axe violations');
       assert.ok(results.passes.some((rule) => rule.id === 'color-contrast'), 'axe checked the colours\' contrast');
