@@ -7,18 +7,22 @@
 //     MIGRATIONS, from the previous version's plain JSON to the new one's (a small, tested function);
 //   - a retuned preset keeps its old definition in RETIRED_PRESETS under the version that had it (its
 //     full state, which tests/golden/presets.json holds for every version), and the migration is
-//     the identity if nothing else changed.
+//     the identity if nothing else changed;
+//   - a tour with steps added, removed or moved keeps its old numbering in TOUR_NUMBERINGS under the
+//     first format that had it, so #step=<n> keeps opening the step it opened when the link was written.
 // A link that is only a preset's name (#preset=mirrored) is not pinned: it means that point of the
 // lecture and shows its latest version. Everything here is data and pure functions; url.js reads and
 // writes links with them, and tests build retuned or migrated "page versions" from the same pieces.
 import { PRESETS, presetState } from './presets.js';
+import { STEPS } from './tour.js';
 
 /**
- * The link format the page writes (v=2 in the hash). A link without v is format 1: every link before v
+ * The link format the page writes (v=3 in the hash). A link without v is format 1: every link before v
  * existed. Format 2 retuned two presets (phong-specular and object-space-normals became split views); the
- * schema did not change.
+ * schema did not change. Format 3 numbered the tour anew (two steps added: the tangent argument and the
+ * staged derivation); its presets and schema are format 2's.
  */
-export const LINK_VERSION = 2;
+export const LINK_VERSION = 3;
 
 /**
  * A step from one version's plain JSON to the next: a state or a patch (the same shape, partial) in, the
@@ -34,6 +38,9 @@ export const LINK_VERSION = 2;
  * @property {Record<number, Record<string, object>>} retired a preset's full state as format k had it,
  *   for each preset changed after format k
  * @property {Migration[]} migrations migrations[k - 1] turns format k into format k + 1
+ * @property {Record<number, readonly string[]>} numberings the tour's steps (their presets, in order) from
+ *   each format that numbered them anew up to the next: #step=<n> in a format-k link is the n-th of the
+ *   numbering of the greatest format up to k that has one
  */
 
 /**
@@ -75,10 +82,24 @@ export const RETIRED_PRESETS = {
 };
 
 /**
- * MIGRATIONS[k - 1]: format k → k + 1. Format 2 only retuned presets: its states are format 1's.
+ * MIGRATIONS[k - 1]: format k → k + 1. Format 2 only retuned presets and format 3 only renumbered the
+ * tour: their states are format 1's.
  * @type {Migration[]}
  */
-export const MIGRATIONS = [(raw) => ({ raw, messages: [] })];
+export const MIGRATIONS = [(raw) => ({ raw, messages: [] }), (raw) => ({ raw, messages: [] })];
+
+/**
+ * The tour's numbering from each format that changed it. Format 1's (also format 2's) is written out
+ * whole: a step added today cannot move it. The latest is the tour itself.
+ * @type {Record<number, readonly string[]>}
+ */
+export const TOUR_NUMBERINGS = {
+  1: Object.freeze(['lecture', 'ambient-only', 'diffuse-only', 'specular-only', 'high-shininess', 'phong-specular',
+    'two-lights', 'normals-are-directions', 'translation-only', 'rotation-only', 'uniform-scale', 'non-uniform-scale',
+    'naive-normals', 'normal-error', 'rotate-scale-rotate', 'mirrored', 'flattened', 'eye-coordinates',
+    'object-space-normals', 'matrix-stack', 'per-vertex']),
+  3: Object.freeze(STEPS.map((s) => s.preset)),
+};
 
 /** The page's own table. @type {LinkTable} */
 export const LINKS = {
@@ -87,7 +108,19 @@ export const LINKS = {
   hasPreset: (name) => Object.hasOwn(PRESETS, name),
   retired: RETIRED_PRESETS,
   migrations: MIGRATIONS,
+  numberings: TOUR_NUMBERINGS,
 };
+
+/**
+ * The tour as a format-`version` link numbers it: its steps' presets, in order.
+ * @param {number} version
+ * @param {LinkTable} [table]
+ * @returns {readonly string[]}
+ */
+export function numberingAt(version, table = LINKS) {
+  const from = Math.max(...Object.keys(table.numberings).map(Number).filter((k) => k <= version));
+  return table.numberings[from];
+}
 
 /**
  * Reads the v parameter: the format a link was written in.

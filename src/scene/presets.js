@@ -128,6 +128,14 @@ Object.assign(PRESETS, {
     caption: 'M = R1·S·R2 on a cube: turned 40° about z, scaled (1, 0.45, 0.7), then turned again. The matrices panel decomposes M and shows N = R1·S⁻¹·R2, the same rotations with the scale inverted.',
     patch: { mesh: { kind: 'cube' }, transform: { preRotate: [0, 0, 40], scale: [1, 0.45, 0.7], rotate: [20, -30, -20] }, view: { normals: true } },
   },
+  'tangent-argument': {
+    caption: 'Why N works: a normal n is perpendicular to every tangent t of the surface (nᵀt = 0). M carries the tangents onto the stretched surface; N·n stays perpendicular to every M·t, since (N·n)ᵀ(M·t) = nᵀ·NᵀM·t = nᵀt = 0 exactly when NᵀM = I, N = (M⁻¹)ᵀ. M·n does not: click a point to see the numbers.',
+    patch: { transform: STRETCH },
+  },
+  'derivation-stages': {
+    caption: 'M = R1·S·R2 applied one factor at a time: R2 turns the cube and its normals, S stretches the surface, R1 turns it again. The normals go through R2, S⁻¹ and R1: the inverse scale keeps them perpendicular to the stretched faces.',
+    patch: { mesh: { kind: 'cube' }, transform: { preRotate: [0, 0, 40], scale: [1, 0.45, 0.7], rotate: [20, -30, -20] }, view: { normals: true } },
+  },
   'eye-coordinates': {
     caption: 'Lighting happens in eye coordinates: the camera has orbited 50°, the light stays put in the world (the dashed X, Y, Z axes are the world\'s, the solid x, y, z the torus\'s), and p_eye, n̂, l̂ and v̂ in the pixel inspector are eye-space vectors (the eye axes, lower left).',
     patch: { camera: { yaw: 50, pitch: 20 }, mesh: { kind: 'torus' }, transform: { rotate: [-30, 0, 20] }, view: { axes: true } },

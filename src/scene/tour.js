@@ -1,19 +1,26 @@
 // The guided tour: every preset once, in the lecture's order (../shared/LECTURE.md), grouped in the
 // lecture's sections. A step is its preset, so a link names the step by the preset's name
-// (#preset=diffuse-only), which survives a reordering of the tour; #step=3 opens a step by number.
+// (#preset=diffuse-only), which survives a reordering of the tour; #step=3 opens a step by number, in
+// the numbering of the link's format (src/scene/link-format.js keeps each format's).
 // The preset menu follows the same order and groups.
 /**
  * One step: the preset it loads, a short title, the values that matter for it (state paths that
  * presentation mode shows in large type beside the picture), and the panel that carries the step's
  * point when its caption points at one (presentation mode shows it beside the picture; the normal
  * layout opens it under the tour's box).
+ * A step may also have work of its own in the tour's box (src/ui/step-activity.js), which Next and
+ * Previous go through before they leave the step: 'stages' applies M one factor at a time; 'predict'
+ * asks for a prediction before it shows the picture.
  * @typedef {'matrices'|'stack'|'inspector'} StepPanel
- * @typedef {{preset: string, title: string, values: string[], panel?: StepPanel}} TourStep
+ * @typedef {'stages'|'predict'} StepActivity
+ * @typedef {{preset: string, title: string, values: string[], panel?: StepPanel, activity?: StepActivity}} TourStep
  * @typedef {{title: string, steps: TourStep[]}} TourSection
  */
 
 /** @type {(preset: string, title: string, values?: string[], panel?: StepPanel) => TourStep} */
 const step = (preset, title, values = [], panel = undefined) => (panel ? { preset, title, values, panel } : { preset, title, values });
+/** @type {(activity: StepActivity, s: TourStep) => TourStep} */
+const withActivity = (activity, s) => ({ ...s, activity });
 
 /** @type {TourSection[]} */
 export const TOUR_SECTIONS = [
@@ -22,7 +29,7 @@ export const TOUR_SECTIONS = [
     step('ambient-only', 'Ambient alone', ['globalAmbient']),
     step('diffuse-only', 'Diffuse alone'),
     step('specular-only', 'Specular alone', ['material.shininess']),
-    step('high-shininess', 'The shininess exponent s', ['material.shininess']),
+    withActivity('predict', step('high-shininess', 'The shininess exponent s', ['material.shininess'])),
     step('phong-specular', 'Phong against Blinn-Phong', ['specularModel', 'material.shininess']),
   ] },
   { title: 'Many lights', steps: [
@@ -34,10 +41,12 @@ export const TOUR_SECTIONS = [
     step('rotation-only', 'Rotation turns them with the surface', ['transform.rotate', 'view.normalMatrix']),
     step('uniform-scale', 'A uniform scale only changes their length', ['transform.scale', 'view.normalMatrix']),
     step('non-uniform-scale', 'A non-uniform scale needs N', ['transform.scale', 'transform.rotate']),
-    step('naive-normals', 'The naive M against N', ['transform.scale', 'view.normalMatrix']),
+    step('tangent-argument', 'Why N: normals stay perpendicular to tangents', ['transform.scale'], 'inspector'),
+    withActivity('predict', step('naive-normals', 'The naive M against N', ['transform.scale', 'view.normalMatrix'])),
     step('normal-error', 'How wrong M is, pixel by pixel', ['transform.scale', 'view.output']),
     step('rotate-scale-rotate', 'M = R1·S·R2, N = R1·S⁻¹·R2', ['transform.preRotate', 'transform.scale', 'transform.rotate'], 'matrices'),
-    step('mirrored', 'A mirror: det M < 0', ['transform.scale']),
+    withActivity('stages', step('derivation-stages', 'One factor at a time: R2, then S, then R1', ['transform.preRotate', 'transform.scale', 'transform.rotate'], 'matrices')),
+    withActivity('predict', step('mirrored', 'A mirror: det M < 0', ['transform.scale'])),
     step('flattened', 'Flattened: M has no inverse', ['transform.scale']),
   ] },
   { title: 'Where the lighting happens', steps: [
@@ -46,7 +55,7 @@ export const TOUR_SECTIONS = [
     step('matrix-stack', 'The matrix stack', ['arm.base', 'arm.elbow'], 'stack'),
   ] },
   { title: 'Shading', steps: [
-    step('per-vertex', 'Per vertex against per fragment', ['shading', 'mesh.segments']),
+    withActivity('predict', step('per-vertex', 'Per vertex against per fragment', ['shading', 'mesh.segments'])),
   ] },
 ];
 

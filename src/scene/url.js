@@ -3,16 +3,16 @@
 //   #v=2&preset=<name>&state=<JSON> what differs from that preset as link format 2 defined it (what the
 //                                   page writes): the same scene for as long as the page reads format 2
 //   #state=<JSON>                   a patch over the default preset (older, full links read the same)
-//   #step=<n>                       the guided tour's step n (src/scene/tour.js), read but never written:
-//                                   the page writes the step's preset name, which outlives a reordering
+//   #step=<n>                       the guided tour's step n, read but never written: the page writes the
+//   #v=3&step=<n>                   step's preset name, which outlives a reordering. n counts in the tour
+//                                   of the link's format (without v, format 1's 21 steps; link-format.js)
 // v is the link format (src/scene/link-format.js: its presets and migrations); a link without one is
 // format 1, as every link written before v existed. Everything read from the hash goes through
 // validate(); nothing is inserted as HTML or evaluated.
 import { DEFAULT_PRESET, PRESETS } from './presets.js';
 import { diffState, validate } from './state.js';
-import { STEPS } from './tour.js';
 import { FILE_KIND } from './meshes.js';
-import { LINKS, migrate, presetAt, readVersion } from './link-format.js';
+import { LINKS, migrate, numberingAt, presetAt, readVersion } from './link-format.js';
 
 /** Longer hashes are ignored whole: no scene needs more, and parsing one costs time. */
 export const MAX_HASH_LENGTH = 16384;
@@ -126,8 +126,9 @@ export function decodeHash(hash, table = LINKS) {
   const step = get('step');
   if (step !== null && preset === null) {
     const n = /^\d{1,3}$/.test(step.trim()) ? Number(step) : NaN;
-    if (n >= 1 && n <= STEPS.length) preset = STEPS[n - 1].preset;
-    else messages.push(`URL: step: "${step.slice(0, 40)}" is not a step of the tour (1 to ${STEPS.length}); loaded step 1`);
+    const steps = numberingAt(version, table);
+    if (n >= 1 && n <= steps.length) preset = steps[n - 1];
+    else messages.push(`URL: step: "${step.slice(0, 40)}" is not a step of the tour (1 to ${steps.length}); loaded step 1${version < table.version ? ` (a link without v=${table.version} counts the steps as link format ${version} did)` : ''}`);
   } else if (step !== null) {
     messages.push('URL: step: ignored, since the link names a preset');
   }

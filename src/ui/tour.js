@@ -1,12 +1,15 @@
 // The guided tour's box above the equation: which step of the lecture this is, its title and caption,
 // Previous/Next, and in presentation mode the values that matter for the step in large type. An edit
 // never replaces the caption: the box says how the step was changed beside it, with "Reset this step".
-// The steps themselves are data (src/scene/tour.js); moving between them loads their presets.
+// The steps themselves are data (src/scene/tour.js); moving between them loads their presets. A step
+// with work of its own (src/ui/step-activity.js) holds it in the box, under the caption's buttons, and
+// takes Next and Previous first.
 import { h, setHidden, setText, symbol } from './dom.js';
 import { CONTROLS } from './control-table.js';
 import { PRESETS } from '../scene/presets.js';
 import { STEPS, TOUCH_MEDIA, TOUR_SECTIONS, hintFor } from '../scene/tour.js';
 import { stepStatus } from './step-status.js';
+import { createStepActivities } from './step-activity.js';
 import { valueAt } from './state-path.js';
 
 /** @typedef {import('../scene/state.js').State} State */
@@ -40,8 +43,10 @@ export function describeValue(state, path) {
 /**
  * @param {HTMLElement} root the <nav id="tour">
  * @param {{loadPreset(name: string): void, update(patch: object): void, present(): void,
- *   playButton: HTMLButtonElement, playing(): boolean}} actions update: an edit through the app (a caption's
- *   action); playButton: Play's button for the box (src/ui/play-button.js)
+ *   playButton: HTMLButtonElement, playing(): boolean,
+ *   activities?: Parameters<typeof createStepActivities>[1]}} actions update: an edit through the app (a
+ *   caption's action); playButton: Play's button for the box (src/ui/play-button.js); activities: the
+ *   steps' activities by name
  * @returns {{update(state: State, preset: string|null, base: string): void, go(delta: number): void,
  *   reset(): void, playing(on: boolean): void}}
  */
@@ -53,6 +58,8 @@ export function createTour(root, actions) {
   // What the caption asks the reader to do, as buttons; what was changed, beside the caption.
   const captionActions = h('p', { id: 'caption-actions', class: 'caption-actions' });
   const changes = h('p', { id: 'step-changes', class: 'step-changes', role: 'status' });
+  const activityBox = h('div', { id: 'step-activity', class: 'step-activity', hidden: true });
+  const activities = createStepActivities(activityBox, actions.activities ?? {});
   // The hint fits the device: keys on a desktop, taps on a phone; it follows a change (a tablet's keyboard).
   const touch = window.matchMedia(TOUCH_MEDIA);
   const hint = h('p', { id: 'tour-hint', class: 'hint' }, hintFor(touch.matches));
@@ -66,7 +73,7 @@ export function createTour(root, actions) {
   const play = actions.playButton;
   root.replaceChildren(
     h('p', { class: 'tour-head' }, counter, ' · ', section),
-    title, caption, captionActions, changes, hint, values,
+    title, caption, captionActions, activityBox, changes, hint, values,
     h('div', { class: 'tour-buttons' }, previous, next, reset, present, play));
 
   let current = 0;
@@ -77,13 +84,21 @@ export function createTour(root, actions) {
   /** @type {string[]|null} the values' texts as last shown, null when the list must be built */
   let shownValues = null;
 
-  /** Moves `delta` steps from the current one (the step the scene was made from), within the tour. @param {number} delta */
+  /**
+   * Moves `delta` steps from the current one (the step the scene was made from), within the tour; a
+   * step's activity takes a press of Next or Previous first.
+   * @param {number} delta
+   */
   function go(delta) {
+    if (delta !== 0 && activities.beat(delta)) return;
     const target = Math.min(STEPS.length - 1, Math.max(0, current + delta));
     if (target !== current || delta === 0) actions.loadPreset(STEPS[target].preset);
   }
 
-  const resetStep = () => actions.loadPreset(STEPS[current].preset);
+  const resetStep = () => {
+    actions.loadPreset(STEPS[current].preset);
+    activities.restart();
+  };
 
   /**
    * The step's texts and buttons: written only when the step, or whether it was changed, changes.
@@ -154,6 +169,7 @@ export function createTour(root, actions) {
     update(state, preset, base) {
       const status = stepStatus(state, preset, base);
       showStep(status.at, status.changed);
+      activities.step(status.at);
       showChanges(status);
       showValues(state, STEPS[status.at].values);
     },

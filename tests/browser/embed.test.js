@@ -300,7 +300,7 @@ test('postMessage: a valid patch changes the scene, drawn before the reply, whic
     a.dispatchEvent(new PointerEvent('pointerenter'));
     return a.href;
   });
-  assert.ok(link.endsWith('#v=2&preset=two-lights') && !link.includes('embed'), link);
+  assert.ok(link.endsWith('#v=3&preset=two-lights') && !link.includes('embed'), link);
   assert.deepEqual(host.errors, []);
 });
 

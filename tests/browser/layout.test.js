@@ -162,14 +162,14 @@ test('the tour: next and previous by button, by the arrow keys and by PageUp/Pag
     assert.notEqual(await page.evaluate(() => window.demo.get().material.shininess), s);
     // The step's preset is in the URL (the page writes it a few times a second; ask for it now).
     await page.click('#tour-next'); // step 3, unchanged
-    await page.waitForFunction(() => document.getElementById('step-counter').textContent === 'Step 3 of 21');
+    await page.waitForFunction(() => document.getElementById('step-counter').textContent === 'Step 3 of 23');
     await page.evaluate(() => window.dispatchEvent(new Event('pagehide')));
-    await page.waitForFunction((name) => location.hash === `#v=2&preset=${name}`, {}, STEPS[2].preset);
+    await page.waitForFunction((name) => location.hash === `#v=3&preset=${name}`, {}, STEPS[2].preset);
     await page.reload({ waitUntil: 'load' });
     await page.waitForFunction(() => window.demo).then(() => page.evaluate(() => window.demo.settled()));
     assert.equal(await step(), 3, 'a reload restores the step');
     // #step=n opens a step by number; the last step has no Next.
-    await page.evaluate((n) => { location.hash = `#step=${n}`; }, STEPS.length);
+    await page.evaluate((n) => { location.hash = `#v=3&step=${n}`; }, STEPS.length);
     await page.waitForFunction((n) => document.getElementById('step-counter').textContent === `Step ${n} of ${n}`, {}, STEPS.length);
     assert.equal(await page.$eval('#tour-next', (b) => b.disabled), true);
   } finally {

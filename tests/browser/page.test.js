@@ -167,7 +167,7 @@ test('a link restores the exact scene: same state, same picture', async () => {
     await page.waitForFunction(() => location.hash.includes('state=')); // the URL is written a few times a second
     return { href: page.url(), state: await page.evaluate(() => window.demo.get()), shot: await screenshotCanvas(page) };
   });
-  assert.match(href, /#v=2&preset=two-lights&state=/, 'the preset and what differs from it');
+  assert.match(href, /#v=3&preset=two-lights&state=/, 'the preset and what differs from it');
   await withPage(href, async (page) => {
     assert.deepEqual(await page.evaluate(() => window.demo.get()), state);
     assert.deepEqual(await page.evaluate(() => window.demo.messages()), []);
@@ -205,13 +205,13 @@ test('the controls drive the state: drag a slider, press keys, toggle a term, pi
   await animationFrames(page, 2);
   assert.equal((await page.evaluate(() => window.demo.scene())).terms.specular, false);
   await page.waitForFunction(() => location.hash.includes('specular'));
-  assert.match(page.url(), /#v=2&preset=lecture&state=/, 'the URL follows the state');
+  assert.match(page.url(), /#v=3&preset=lecture&state=/, 'the URL follows the state');
 
   await page.select('#preset', 'ambient-only');
   await animationFrames(page, 2);
   assert.equal((await page.evaluate(() => window.demo.get())).terms.diffuse, false);
-  await page.waitForFunction(() => location.hash === '#v=2&preset=ambient-only');
-  assert.match(page.url(), /#v=2&preset=ambient-only$/);
+  await page.waitForFunction(() => location.hash === '#v=3&preset=ambient-only');
+  assert.match(page.url(), /#v=3&preset=ambient-only$/);
   // The controls show the new state.
   assert.equal(await page.$eval('#term-diffuse', (el) => el.checked), false);
   assert.equal(await page.$eval('#segments', (el) => el.value), '64');

@@ -77,7 +77,7 @@ test('Pause (the button) stops the frames and writes the angle to the link; K pl
   const angle = (await page.evaluate(() => window.demo.get())).transform.rotate[1];
   await page.evaluate(() => window.dispatchEvent(new Event('pagehide')));
   const link = decodeURIComponent(await page.evaluate(() => location.hash));
-  assert.match(link, new RegExp(`^#v=2&preset=${STEP}&state=`));
+  assert.match(link, new RegExp(`^#v=3&preset=${STEP}&state=`));
   assert.deepEqual(JSON.parse(link.split('&state=')[1]).transform.rotate, [ROTATE[0], angle, ROTATE[2]]);
   // K, with the focus on the page (not in a text field), plays again.
   await page.evaluate(() => /** @type {HTMLElement} */ (document.activeElement)?.blur());
@@ -166,7 +166,7 @@ test('the step that plays writes no turned state while it turns, reached by Next
     // Half a second of play at least (15° at 30° a second), well past the URL's write interval.
     await page.waitForFunction((y) => window.demo.get().transform.rotate[1] - y >= 15, {}, ROTATE[1]);
     const writes = await page.evaluate(() => window.__writes.map((w) => new URL(w, location.href).hash));
-    assert.deepEqual(writes, reach === 'by Next' ? [`#v=2&preset=${STEP}`] : [], `${reach}: only the step's own link, before it turns`);
+    assert.deepEqual(writes, reach === 'by Next' ? [`#v=3&preset=${STEP}`] : [], `${reach}: only the step's own link, before it turns`);
     await page.click('#tour-play');
     await page.evaluate(() => window.demo.settled());
     const angle = (await page.evaluate(() => window.demo.get())).transform.rotate[1];

@@ -250,7 +250,7 @@ test('Explore goes back to the scene as it was, and Back returns to the exercise
     await page.click('#explore-link');
     await page.waitForFunction(() => !window.demo.practice.on());
     await page.evaluate(() => window.demo.settled());
-    assert.equal(await page.evaluate(() => location.hash), '#v=2&preset=mirrored&state={%22material%22:{%22shininess%22:9}}');
+    assert.equal(await page.evaluate(() => location.hash), '#v=3&preset=mirrored&state={%22material%22:{%22shininess%22:9}}');
     assert.deepEqual(await page.evaluate(() => window.demo.get()), state);
     assert.equal(await page.$eval('main.layout', (m) => m.hidden), false);
     assert.equal(await page.$eval('#practice', (m) => m.hidden), true);
@@ -274,7 +274,7 @@ test('Explore goes back to the scene as it was, and Back returns to the exercise
     await page.waitForFunction(() => !window.demo.practice.on());
     // Back to the scene: its state as it was left, and the address says so.
     assert.equal(await page.evaluate(() => window.demo.get().material.shininess), 10);
-    assert.equal(await page.evaluate(() => location.hash), '#v=2&preset=mirrored&state={%22material%22:{%22shininess%22:10}}');
+    assert.equal(await page.evaluate(() => location.hash), '#v=3&preset=mirrored&state={%22material%22:{%22shininess%22:10}}');
     // Back in Explore, the tour's keys work again.
     await page.focus('#view');
     await page.keyboard.press('PageDown');

@@ -115,13 +115,13 @@ test('a link cut inside a %-escape, as pasted from an e-mail, opens its step and
     }
   };
   const cut = await open('#v=1&preset=two-lights&state={%22camera%2');
-  assert.equal(cut.counter, 'Step 7 of 21', 'the readable preset is kept, unchanged');
+  assert.equal(cut.counter, 'Step 7 of 23', 'the readable preset is kept, unchanged');
   assert.equal(cut.messages.length, 1, JSON.stringify(cut.messages));
   assert.match(cut.messages[0], /^URL: state: could not be read: the link was cut off inside it .*'two-lights' step/);
   assert.deepEqual(cut.errors, []);
   // A field this page does not know changes nothing: the step is not "(changed)", and the message says so.
   const unknown = await open('#v=1&preset=two-lights&state={%22colour%22:%22red%22}');
-  assert.equal(unknown.counter, 'Step 7 of 21');
+  assert.equal(unknown.counter, 'Step 7 of 23');
   assert.doesNotMatch(unknown.caption, /You changed this step/);
   assert.deepEqual(unknown.messages, ["URL: state: unknown field 'colour' ignored"]);
 });

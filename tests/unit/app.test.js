@@ -125,14 +125,14 @@ test('the URL is written after the input, once for a burst, short, and at once w
   page.flush();
   assert.deepEqual(page.log.hashes, [], 'no URL write in the input or its frame');
   assert.deepEqual(page.tick(), [URL_INTERVAL]);
-  assert.deepEqual(page.log.hashes, ['#v=2&preset=lecture&state={%22material%22:{%22shininess%22:59}}']);
+  assert.deepEqual(page.log.hashes, ['#v=3&preset=lecture&state={%22material%22:{%22shininess%22:59}}']);
   assert.deepEqual(page.tick(), [], 'nothing more to write');
   page.app.loadPreset('mirrored');
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#v=2&preset=mirrored');
+  assert.equal(page.log.hashes.at(-1), '#v=3&preset=mirrored');
   edit(page, ['material', 'shininess'], 3);
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#v=2&preset=mirrored&state={%22material%22:{%22shininess%22:3}}');
+  assert.equal(page.log.hashes.at(-1), '#v=3&preset=mirrored&state={%22material%22:{%22shininess%22:3}}');
   assert.equal(decodeHash(page.log.hashes.at(-1)).state.material.shininess, 3);
   page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', null, 'mirrored'], 'a changed step');
@@ -203,7 +203,7 @@ test('a link opened just after a URL write of the older edit is loaded, and the 
   page.app.openHash('#preset=mirrored');
   assert.equal(page.app.state.mesh.kind, 'letter-f');
   page.tick();
-  assert.deepEqual(page.log.hashes, ['#v=2&preset=lecture&state={%22material%22:{%22shininess%22:5}}', '#v=2&preset=mirrored']);
+  assert.deepEqual(page.log.hashes, ['#v=3&preset=lecture&state={%22material%22:{%22shininess%22:5}}', '#v=3&preset=mirrored']);
 });
 
 test('undo and redo step through every kind of change, back to the exact states, and the URL follows', () => {
@@ -229,7 +229,7 @@ test('undo and redo step through every kind of change, back to the exact states,
   assert.equal(page.app.undo(), false, 'nothing left to undo');
   page.flush();
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#v=2&preset=lecture', 'the URL follows an undo');
+  assert.equal(page.log.hashes.at(-1), '#v=3&preset=lecture', 'the URL follows an undo');
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'controls').at(-1)[3], { undo: 0, redo: 5 }, 'the controls are told the counts');
   for (let i = 1; i < states.length; i++) {
     assert.equal(page.app.redo(), true);
@@ -238,7 +238,7 @@ test('undo and redo step through every kind of change, back to the exact states,
   assert.equal(page.app.redo(), false);
   page.app.undo();
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), '#v=2&preset=mirrored&state={%22lights%22:[{},{%22type%22:%22point%22}]}', 'undoing a link');
+  assert.equal(page.log.hashes.at(-1), '#v=3&preset=mirrored&state={%22lights%22:[{},{%22type%22:%22point%22}]}', 'undoing a link');
   assert.equal(page.app.state.lights.length, 2);
   edit(page, ['material', 'shininess'], 20);
   assert.deepEqual(page.app.history, { undo: 5, redo: 0 }, 'a new change drops the redo steps');
@@ -417,7 +417,7 @@ test('a step that plays writes its own link before it turns and nothing while it
       page.tick(); // the URL timers set so far run between the frames
     }
     assert.ok(page.app.state.transform.rotate[1] !== ROTATE[1], 'it turned');
-    const expected = reach === 'directly' ? [] : ['#v=2&preset=object-space-normals'];
+    const expected = reach === 'directly' ? [] : ['#v=3&preset=object-space-normals'];
     assert.deepEqual(page.log.hashes, expected, `${reach}: the step's link, never a turned state`);
     assert.equal(page.log.hashes.length, written, `${reach}: no write while it turns`);
     page.app.play(false);
@@ -452,7 +452,7 @@ test('an orbit, a zoom or a slider keeps the step\'s caption and says how; a vie
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'the step is named again');
   assert.equal(shown().changed, false);
   page.app.flushUrl();
-  assert.equal(page.log.hashes.at(-1), `#v=2&preset=${name}`, 'and its link is the step\'s');
+  assert.equal(page.log.hashes.at(-1), `#v=3&preset=${name}`, 'and its link is the step\'s');
 });
 
 test('a caption\'s action is not a change of the step: the caption stays, and the link says what is shown', () => {
@@ -473,7 +473,7 @@ test('a caption\'s action is not a change of the step: the caption stays, and th
   page.app.change(status.actions[0].patch, { from: 'control' });
   page.flush();
   assert.deepEqual(page.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'back at the preset');
-  const linked = fakePage({ hash: '#v=2&preset=uniform-scale&state={"view":{"output":"normal-error"}}' });
+  const linked = fakePage({ hash: '#v=3&preset=uniform-scale&state={"view":{"output":"normal-error"}}' });
   linked.flush();
   assert.deepEqual(linked.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'its link opens the step, unchanged');
 });

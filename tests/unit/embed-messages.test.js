@@ -299,7 +299,7 @@ test('?embed: on, with at most one panel; an unknown value is a message and no p
 test('the full page\'s URL drops only embed; the embed\'s URL drops size and present; both keep the hash', () => {
   // A hash as the page writes it (src/scene/url.js): JSON with its quotes percent-encoded.
   const hash = `#${encodeHash(validate({ material: { shininess: 10 } }, presetState('lecture')).state, 'lecture')}`;
-  assert.equal(hash, '#v=2&preset=lecture&state={%22material%22:{%22shininess%22:10}}');
+  assert.equal(hash, '#v=3&preset=lecture&state={%22material%22:{%22shininess%22:10}}');
   assert.equal(fullPageUrl(`http://h.test/sub/?embed=inspector${hash}`), `http://h.test/sub/${hash}`);
   assert.equal(fullPageUrl(`http://h.test/?size=256&embed&present${hash}`), `http://h.test/?size=256&present${hash}`);
   assert.equal(fullPageUrl('http://h.test/index.html?embed'), 'http://h.test/index.html');
@@ -310,7 +310,7 @@ test('the full page\'s URL drops only embed; the embed\'s URL drops size and pre
 test('the Embed snippet is one iframe of 640×360 with the embed URL, a title, lazy loading and no border', () => {
   const href = `http://h.test/sub/?present#${encodeHash(validate({ camera: { yaw: 30 } }, presetState('two-lights')).state, 'two-lights')}`;
   const snippet = embedSnippet(href, embedTitle('two-lights'));
-  assert.equal(snippet, '<iframe src="http://h.test/sub/?embed#v=2&amp;preset=two-lights&amp;state={%22camera%22:{%22yaw%22:30}}" ' +
+  assert.equal(snippet, '<iframe src="http://h.test/sub/?embed#v=3&amp;preset=two-lights&amp;state={%22camera%22:{%22yaw%22:30}}" ' +
     'width="640" height="360" title="Phong lighting and the normal matrix: The sum over lights" loading="lazy" style="border:0"></iframe>');
   const src = /src="([^"]*)"/.exec(snippet)[1].replace(/&amp;/g, '&');
   assert.equal(src, embedUrl(href));

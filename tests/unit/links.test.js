@@ -26,6 +26,10 @@ test('every golden link decodes to its recorded state, preset and base, with no 
       const name = new URLSearchParams(link.hash.slice(1)).get('preset');
       assert.deepEqual(decoded.state, presetState(name), link.name);
       assert.equal(decoded.preset, name, link.name);
+    } else if (link.follows === 'step') {
+      // A step's number opens the step it opened when the link was written (recorded as its preset), as it is today.
+      assert.deepEqual(decoded.state, presetState(link.preset), link.name);
+      assert.equal(decoded.preset, link.preset, link.name);
     } else {
       // A recorded state in today's shape: a field added since, whose default keeps the old meaning (the
       // canvas' background, which follows the page's theme), takes its default; no recorded field changes.
@@ -40,8 +44,14 @@ test('the golden links hold one link per preset as written today, unversioned li
   const hashes = golden.links.map((l) => l.hash);
   for (const name of Object.keys(PRESETS)) {
     assert.ok(hashes.includes(`#preset=${name}`), `${name} by its name`);
-    assert.ok(hashes.some((h) => h.startsWith(`#v=1&preset=${name}&state=`)), `${name} changed, in the short form (what differs from it)`);
+    // In the first format that had the preset (format 1 for every preset format 1 knew).
+    const since = Math.min(...Object.keys(goldenPresets.versions).map(Number).filter((k) => name in goldenPresets.versions[k]));
+    assert.ok(hashes.some((h) => h.startsWith(`#v=${since}&preset=${name}&state=`)), `${name} changed, in the short form (what differs from it)`);
   }
+  // Every step of the tour as format 1 numbered it, without v, and today's numbering under v=3.
+  const steps = golden.links.filter((l) => l.follows === 'step').map((l) => l.hash);
+  for (let n = 1; n <= 21; n++) assert.ok(steps.includes(`#step=${n}`), `#step=${n}`);
+  for (let n = 1; n <= 23; n++) assert.ok(steps.includes(`#v=3&step=${n}`), `#v=3&step=${n}`);
   assert.ok(hashes.filter((h) => !h.includes('v=')).length >= 24, 'links from before v');
   assert.ok(hashes.some((h) => h.startsWith('#state=')), 'a patch over the default preset');
   assert.ok(golden.links.filter((l) => l.image).every((l) => /^golden-links\/\d\d-[\w-]+$/.test(l.image)), 'each changed link has its picture');
@@ -160,6 +170,11 @@ const MIGRATION_EXAMPLES = {
     { before: { material: { shininess: 9 }, view: { split: 'specular' } }, after: { material: { shininess: 9 }, view: { split: 'specular' } } },
     { before: {}, after: {} },
   ],
+  // Format 3 renumbered the tour only: a format-2 patch is a format-3 patch.
+  2: [
+    { before: { camera: { yaw: 20 }, lights: [{}, { type: 'point' }] }, after: { camera: { yaw: 20 }, lights: [{}, { type: 'point' }] } },
+    { before: {}, after: {} },
+  ],
 };
 
 test('every real schema step has its migration and its examples', () => {
@@ -175,7 +190,7 @@ test('every real schema step has its migration and its examples', () => {
 
 test('a link from a newer page, or with a v that is no version, gets a message and the closest scene', () => {
   const newer = decodeHash(`#v=999&preset=mirrored&${new URLSearchParams({ state: JSON.stringify({ material: { shininess: 9 }, glow: 1 }) })}`);
-  assert.match(newer.messages[0], /this link was made with a newer version of the page \(link format 999; this page reads up to 2\)/);
+  assert.match(newer.messages[0], /this link was made with a newer version of the page \(link format 999; this page reads up to 3\)/);
   assert.match(newer.messages.join('\n'), /unknown field 'glow' ignored/);
   assert.equal(newer.state.material.shininess, 9, 'what this page knows of it');
   assert.equal(newer.state.mesh.kind, 'letter-f');

@@ -107,7 +107,7 @@ test('the opened file is the mesh kind \'file\': valid while open, never in a li
   assert.deepEqual(messages, []);
   // The link holds the rest of the scene and the preset's own mesh.
   const hash = encodeHash(state, 'lecture');
-  assert.equal(decodeURIComponent(hash), 'v=2&preset=lecture&state={"material":{"shininess":10}}');
+  assert.equal(decodeURIComponent(hash), 'v=3&preset=lecture&state={"material":{"shininess":10}}');
   const typed = decodeHash('#preset=mirrored&state={"mesh":{"kind":"file"}}');
   assert.equal(typed.state.mesh.kind, 'letter-f');
   assert.match(typed.messages.join(), /an opened file is not in the link/);

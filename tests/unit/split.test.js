@@ -99,5 +99,5 @@ test('view.split takes its pairings, keeps the old value for anything else, and 
     const s = validate({ view: { split } }).state;
     assert.deepEqual(decodeHash(`#${encodeHash(s, 'lecture')}`).state, s, split);
   }
-  assert.equal(encodeHash(presetState('naive-normals'), 'naive-normals'), 'v=2&preset=naive-normals');
+  assert.equal(encodeHash(presetState('naive-normals'), 'naive-normals'), 'v=3&preset=naive-normals');
 });

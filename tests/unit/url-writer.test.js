@@ -23,7 +23,7 @@ test('a burst of changes is one timer and one write, of the scene shown when it 
   assert.deepEqual(page.written, [], 'nothing written on the change itself');
   page.show({ state: presetState('mirrored'), preset: 'mirrored', base: 'mirrored' });
   assert.deepEqual(page.tick(), [URL_INTERVAL]);
-  assert.deepEqual(page.written, ['#v=2&preset=mirrored']);
+  assert.deepEqual(page.written, ['#v=3&preset=mirrored']);
   assert.deepEqual(page.tick(), [], 'no timer left');
 });
 
@@ -33,9 +33,9 @@ test('flush writes at once what is due and nothing when nothing is; the timer th
   assert.deepEqual(page.written, [], 'nothing due');
   page.url.later();
   page.url.flush();
-  assert.deepEqual(page.written, ['#v=2&preset=lecture']);
+  assert.deepEqual(page.written, ['#v=3&preset=lecture']);
   page.tick();
-  assert.deepEqual(page.written, ['#v=2&preset=lecture'], 'the pending timer finds nothing due');
+  assert.deepEqual(page.written, ['#v=3&preset=lecture'], 'the pending timer finds nothing due');
   page.url.later();
   assert.equal(page.timers.length, 1, 'a new change after the flush sets a new timer');
 });

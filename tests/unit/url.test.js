@@ -3,6 +3,7 @@ import assert from 'node:assert/strict';
 import { PRESETS, presetState } from '../../src/scene/presets.js';
 import { decodeHash, encodeHash, MAX_HASH_LENGTH } from '../../src/scene/url.js';
 import { STEPS } from '../../src/scene/tour.js';
+import { LINK_VERSION } from '../../src/scene/link-format.js';
 import { DEFAULT_STATE, diffState, validate } from '../../src/scene/state.js';
 import { randomState } from '../support/random-state.js';
 import { random } from '../support/random.js';
@@ -43,8 +44,13 @@ test('an empty hash is the lecture preset, shown as itself (the tour\'s first st
 
 test('#step=n opens the tour\'s step n; a bad step says so and opens step 1', () => {
   for (const [i, { preset }] of STEPS.entries()) {
-    assert.deepEqual(decodeHash(`#step=${i + 1}`), { state: presetState(preset), messages: [], preset, base: preset });
+    assert.deepEqual(decodeHash(`#v=${LINK_VERSION}&step=${i + 1}`), { state: presetState(preset), messages: [], preset, base: preset });
   }
+  // Without v, a link counts the steps as format 1 did: the tour before the tangent argument and the
+  // staged derivation were added (tests/golden/links.json holds every such link).
+  assert.equal(decodeHash('#step=13').preset, 'naive-normals');
+  assert.equal(decodeHash(`#v=${LINK_VERSION}&step=13`).preset, 'tangent-argument');
+  assert.match(decodeHash('#step=22').messages.join('\n'), /\(1 to 21\); loaded step 1 \(a link without v=3 counts the steps as link format 1 did\)/);
   for (const bad of ['0', String(STEPS.length + 1), 'two', '1e1', '-3', '']) {
     const { preset, messages } = decodeHash(`#step=${bad}`);
     assert.equal(preset, STEPS[0].preset, bad);
@@ -76,9 +82,9 @@ test('the encoded hash of the lecture preset is short enough to share', () => {
 });
 
 test('a link holds only what differs from its preset: an unchanged preset is just #preset=<name>', () => {
-  for (const name of Object.keys(PRESETS)) assert.equal(encodeHash(presetState(name), name), `v=2&preset=${name}`);
+  for (const name of Object.keys(PRESETS)) assert.equal(encodeHash(presetState(name), name), `v=3&preset=${name}`);
   const state = validate({ material: { shininess: 10 } }).state;
-  assert.equal(encodeHash(state), 'v=2&preset=lecture&state={%22material%22:{%22shininess%22:10}}');
+  assert.equal(encodeHash(state), 'v=3&preset=lecture&state={%22material%22:{%22shininess%22:10}}');
   const decoded = decodeHash(`#${encodeHash(state)}`);
   assert.deepEqual(decoded.state, state);
   assert.equal(decoded.base, 'lecture');

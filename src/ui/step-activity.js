@@ -1,0 +1,60 @@
+// A tour step's own work, in the tour's box (src/scene/tour.js' `activity`): the stages of a derivation
+// stepped through one factor at a time, a prediction asked before the picture is shown. Next and
+// Previous (their buttons, the arrow keys, a clicker's Page Down and Page Up) go to the step's activity
+// first, as a slide's builds take the clicker's presses before the next slide: a press the activity
+// uses (a stage, a reveal) stays on the step. Entering a step, or resetting it, starts its activity
+// afresh; an edit of the step's scene does not.
+import { setHidden } from './dom.js';
+import { STEPS } from '../scene/tour.js';
+
+/**
+ * One kind of activity, made once by main.js and entered for each step that names it.
+ * @typedef {object} Activity
+ * @property {(step: import('../scene/tour.js').TourStep, box: HTMLElement) => void} enter the tour shows
+ *   the step from its start: build the activity into `box` (empty and shown)
+ * @property {(delta: number) => boolean} beat Next (1) or Previous (−1) was pressed: true if the activity
+ *   used the press (the tour then stays on the step)
+ * @property {() => void} leave the tour left the step: undo whatever the activity holds outside its box
+ */
+
+/**
+ * @param {HTMLElement} box the element in the tour's box that holds the current step's activity
+ * @param {Partial<Record<import('../scene/tour.js').StepActivity, Activity>>} kinds
+ */
+export function createStepActivities(box, kinds) {
+  /** @type {Activity|null} */
+  let current = null;
+  let shown = -1;
+
+  /** @param {number} at */
+  const enter = (at) => {
+    current?.leave();
+    box.replaceChildren();
+    const name = STEPS[at]?.activity;
+    current = (name && kinds[name]) || null;
+    setHidden(box, !current);
+    shown = at;
+    current?.enter(STEPS[at], box);
+  };
+
+  return {
+    /**
+     * The tour shows step `at` (0-based): a step entered anew starts its activity.
+     * @param {number} at
+     */
+    step(at) {
+      if (at !== shown) enter(at);
+    },
+    /** The current step was reset (its preset loaded again): its activity starts again too. */
+    restart() {
+      if (shown >= 0) enter(shown);
+    },
+    /**
+     * Next or Previous: whether the step's activity used it.
+     * @param {number} delta 1 or −1
+     */
+    beat(delta) {
+      return current?.beat(delta) ?? false;
+    },
+  };
+}
