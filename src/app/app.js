@@ -106,6 +106,8 @@ export function createApp(options) {
   /** @type {Snapshot} the scene shown: replaced whole by every change, never mutated */
   let current = withName({ state: start.state, preset: start.preset, base: start.base });
   const history = createHistory();
+  /** @type {((state: State) => State)|null} a step's view of the state (setLook), or none */
+  let look = null;
   const play = createPlay(options.now ?? (() => performance.now()));
   // While the object turns the link is the turn's start: the turn is written when it is committed.
   const url = createUrlWriter({
@@ -134,6 +136,7 @@ export function createApp(options) {
     notices,
     overlay: options.overlay,
     theme: options.theme ?? (() => 'dark'),
+    look: (state) => (look ? look(state) : state),
   });
 
   /** The turn so far becomes one undo step and the scene a changed one; playing goes on from here. */
@@ -293,6 +296,16 @@ export function createApp(options) {
     report: (/** @type {string[]} */ messages) => pass.refresh(messages),
     /** Draws again with the same state (the canvas changed size, the inspected pixel moved). */
     redraw: () => pass.redraw(),
+    /**
+     * What the picture draws of the state from now on: a step's own view of it (a stage of the derivation,
+     * the picture before a prediction is revealed). Not an edit: no undo step, no link, the step unchanged.
+     * @param {((state: State) => State)|null} next a pure function of the state, or null for the state itself
+     * @returns {Promise<void>} resolves once it is drawn
+     */
+    setLook(next) {
+      look = next;
+      return pass.redraw();
+    },
     stats: () => pass.stats(),
     contextLost() {
       if (!notices.includes(CONTEXT_LOST)) notices.push(CONTEXT_LOST);

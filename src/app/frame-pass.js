@@ -52,11 +52,14 @@ import { ShaderError } from '../gl/program.js';
  * @property {(scene: Scene) => (InspectorOverlay|null)} [overlay] what the frame draws over the scene for
  *   the pixel inspector (its arrows), or null
  * @property {() => 'dark'|'light'} theme the page's theme, for a state whose background follows it
+ * @property {(state: State) => State} [look] what the picture draws of the state: a step's view of it (a
+ *   stage of a derivation), never an edit; the state itself by default
  */
 
 /** @param {FramePassOptions} options */
 export function createFramePass(options) {
   const { view, createGraphics, viewport, shown, notices, theme } = options;
+  const look = options.look ?? ((state) => state);
   const builder = new SceneBuilder();
   let graphics = createGraphics ? createGraphics() : null;
   /** @type {Scene|null} the scene of the latest frame */
@@ -126,7 +129,7 @@ export function createFramePass(options) {
     const gpu = graphics;
     if (broken || !gpu || gpu.isLost()) return;
     guarded(() => {
-      const drawn = builder.build(themed(shown().state, theme()), viewport());
+      const drawn = builder.build(themed(look(shown().state), theme()), viewport());
       scene = drawn;
       gpu.draw(drawn, options.overlay?.(drawn) ?? null);
     });
@@ -165,7 +168,9 @@ export function createFramePass(options) {
       if (graphics.prepare) {
         // A builder of its own: the counted work (builder.stats) stays the frames' own.
         // A failure shows when the frame draws: that is where the fatal box is shown.
-        try { graphics.prepare(new SceneBuilder().build(themed(shown().state, theme()), viewport())); } catch { /* the frame reports it */ }
+        try {
+          graphics.prepare(new SceneBuilder().build(themed(look(shown().state), theme()), viewport()));
+        } catch { /* the frame reports it */ }
       }
       return frames.request();
     },
