@@ -108,6 +108,10 @@ export function createApp(options) {
   const history = createHistory();
   /** @type {((state: State) => State)|null} a step's view of the state (setLook), or none */
   let look = null;
+  // A step sets its look from the panel pass (its tour box is filled there), after the frame that pass
+  // follows: settled and ready wait for the frame that draws it too, so "drawn" means the look's picture.
+  /** @type {Promise<void>} the latest setLook's frame and the panels after it */
+  let lookDrawn = Promise.resolve();
   const play = createPlay(options.now ?? (() => performance.now()));
   // While the object turns the link is the turn's start: the turn is written when it is committed.
   const url = createUrlWriter({
@@ -233,7 +237,7 @@ export function createApp(options) {
   };
 
   const firstFrame = pass.start(NO_WEBGL2);
-  const ready = firstFrame.then(() => pass.panelsAfterFrame);
+  const ready = firstFrame.then(() => pass.panelsAfterFrame).then(() => lookDrawn);
   firstFrame.catch(() => {});
   ready.catch(() => {}); // the fatal box already says what went wrong
   // A step that plays starts after its first frame, which is its preset exactly.
@@ -289,7 +293,7 @@ export function createApp(options) {
       return drawn;
     },
     /** Resolves once every change so far is drawn and shown in the panels. */
-    settled: () => pass.settled(),
+    settled: () => pass.settled().then(() => lookDrawn),
     /** Writes the URL now if a change is not in it yet (a link is asked for, the page is hidden). */
     flushUrl: () => url.flush(),
     /** Shows messages about an input that changed nothing (a dropped picture without a link). */
@@ -304,7 +308,8 @@ export function createApp(options) {
      */
     setLook(next) {
       look = next;
-      return pass.redraw();
+      lookDrawn = pass.redraw();
+      return lookDrawn;
     },
     stats: () => pass.stats(),
     contextLost() {

@@ -12,7 +12,7 @@ import { PRESETS } from '../../src/scene/presets.js';
 /** A control's one value, as main.js wires the controls: its path is its undo group. */
 const edit = (page, path, value) => page.app.change(value, { from: 'control', at: path, group: JSON.stringify(path) });
 
-function fakePage({ hash = '', graphics = true, draw = () => {}, autoplay = true } = {}) {
+function fakePage({ hash = '', graphics = true, draw = () => {}, autoplay = true, tour = () => {} } = {}) {
   const log = { calls: [], hashes: [], messages: [], fatal: null, drawn: [], created: [], playing: [], tours: [] };
   const clock = { ms: 0 };
   const record = (name) => ({ [name === 'controls' ? 'sync' : 'update']: (...args) => log.calls.push([name, ...args]) });
@@ -27,7 +27,7 @@ function fakePage({ hash = '', graphics = true, draw = () => {}, autoplay = true
       matrices: record('matrices'),
       stack: record('stack'),
       inspector: record('inspector'),
-      tour: { update: (state, preset, base) => { log.calls.push(['tour', preset, base]); log.tours.push(stepStatus(state, preset, base)); } },
+      tour: { update: (state, preset, base) => { log.calls.push(['tour', preset, base]); log.tours.push(stepStatus(state, preset, base)); tour(); } },
       legend: (visible) => log.calls.push(['legend', visible]),
       splitLabels: (labels) => log.calls.push(['splitLabels', labels]),
       openStack: () => log.calls.push(['openStack']),
@@ -476,4 +476,41 @@ test('a caption\'s action is not a change of the step: the caption stays, and th
   const linked = fakePage({ hash: '#v=3&preset=uniform-scale&state={"view":{"output":"normal-error"}}' });
   linked.flush();
   assert.deepEqual(linked.log.calls.filter(([n]) => n === 'tour').at(-1), ['tour', name, name], 'its link opens the step, unchanged');
+});
+
+/** Lets every promise callback queued so far run (the fake frames and tasks run only when flushed). */
+const drain = () => new Promise((resolve) => { setImmediate(resolve); });
+
+test('a look a step sets from the panel pass is drawn before ready and settled resolve, and is no edit', async () => {
+  // The tour's box is filled in the panel pass, after the frame: a step entered there sets its look then.
+  const shininess = 7;
+  let looks = 0;
+  const page = fakePage({
+    hash: '#preset=derivation-stages',
+    tour: () => { if (looks++ === 0) page.app.setLook((s) => ({ ...s, material: { ...s.material, shininess } })); },
+  });
+  let ready = false;
+  page.app.ready.then(() => { ready = true; });
+  page.flush();
+  await drain();
+  assert.equal(page.log.drawn.length, 1, 'the step\'s first frame, then the panel pass that sets the look');
+  assert.equal(ready, false, 'ready waits for the look\'s frame');
+  page.flush();
+  await drain();
+  assert.equal(page.log.drawn.at(-1).material.shininess, shininess, 'the look is drawn');
+  assert.equal(ready, true);
+
+  // The same for settled(): an edit, whose panel pass sets a new look.
+  looks = 0;
+  let settled = false;
+  page.app.change({ material: { specular: [0.5, 0.5, 0.5] } });
+  page.app.settled().then(() => { settled = true; });
+  page.flush();
+  await drain();
+  assert.equal(settled, false, 'settled waits for the look\'s frame');
+  page.flush();
+  await drain();
+  assert.equal(settled, true);
+  assert.equal(page.app.state.material.shininess, presetState('derivation-stages').material.shininess, 'the state is not the look');
+  assert.deepEqual(page.app.history, { undo: 1, redo: 0 }, 'only the edit is an undo step');
 });
