@@ -1,0 +1,138 @@
+// The lecture's derivation of N in stages: M = R1·S·R2 applied to the object one factor at a time
+// (R2, then S·R2, then R1·S·R2 = M), the normals through N = R1·S⁻¹·R2 at the same stages (R2, S⁻¹·R2,
+// R1·S⁻¹·R2). The factors are the sliders' own, the ones the matrices panel shows for the single-object
+// scene (scene.js' sliderFactors: R2 = the preRotate sliders, S = the scale sliders, R1 = V·R with R the
+// rotate sliders), so a stage is a state whose later factors are the identity: the whole page then draws
+// it exactly as it draws any state (the picture, its normals overlay, the matrices panel, the reference
+// renderer), with N derived from that stage's M as always. The translation and the camera stay as they are.
+import { mat3 } from 'gl-matrix';
+import { sliderFactors } from './scene.js';
+
+/** @typedef {import('./state.js').State} State */
+
+/** The stages, in the lecture's order: the object as modelled, then one more factor each. */
+export const STAGE_COUNT = 4;
+/** The last stage: the whole M, the state itself. */
+export const FULL = STAGE_COUNT - 1;
+
+/** @type {[number, number, number]} */
+const NO_TURN = [0, 0, 0];
+/** @type {[number, number, number]} */
+const NO_SCALE = [1, 1, 1];
+/** The camera left out: the model's own factors (sliderFactors' R1 is then R, the rotate sliders). */
+const NO_VIEW = Object.freeze([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+
+/**
+ * A stage number as a whole stage: a non-integer or out-of-range k (a bad caller) is clamped, never NaN.
+ * @param {number} k
+ * @returns {number} 0 … FULL
+ */
+export function clampStage(k) {
+  return Number.isFinite(k) ? Math.min(FULL, Math.max(0, Math.round(k))) : 0;
+}
+
+/**
+ * The state drawn at stage k of M = R1·S·R2: 0 the object as modelled (no rotate, scale or preRotate),
+ * 1 after R2 (preRotate only), 2 after S·R2, 3 the state itself. Everything else (translation,
+ * camera, lights, views) is the state's.
+ * @param {State} state a valid state
+ * @param {number} k the stage, 0 … 3
+ * @returns {State} a valid state (the state itself at the last stage)
+ */
+export function stagedState(state, k) {
+  const stage = clampStage(k);
+  if (stage === FULL) return state;
+  const { transform } = state;
+  return {
+    ...state,
+    transform: {
+      ...transform,
+      rotate: [...NO_TURN],
+      scale: stage >= 2 ? [...transform.scale] : [...NO_SCALE],
+      preRotate: stage >= 1 ? [...transform.preRotate] : [...NO_TURN],
+    },
+  };
+}
+
+/**
+ * The model's 3×3 at stage k and the normals' matrix at the same stage, from the sliders' factors
+ * (float64, without the camera's V, which the scene puts in front of both): M_k = R·S·R₂ with the
+ * factors not yet applied the identity, and N_k the same product with S⁻¹ for S, or null when a scale
+ * is 0 (S⁻¹ does not exist; the page lights with the cofactor form, normal-matrix.js).
+ * @param {State['transform']} transform the state's transform
+ * @param {number} k the stage, 0 … 3
+ * @returns {{M: mat3, N: mat3|null}}
+ */
+export function stageMatrices(transform, k) {
+  const { transform: staged } = stagedState(/** @type {State} */ ({ transform }), k);
+  const { R1: R, S, R2 } = sliderFactors(NO_VIEW, staged);
+  /** @param {ArrayLike<number>} d @returns {mat3} R·diag(d)·R2 */
+  const sandwich = (d) => mat3.multiply(new Float64Array(9), R, mat3.multiply(new Float64Array(9), diagonal(d), R2));
+  return { M: sandwich(S), N: S.every((v) => v !== 0) ? sandwich(S.map((v) => 1 / v)) : null };
+}
+
+/** @param {ArrayLike<number>} d @returns {mat3} diag(d) */
+const diagonal = (d) => new Float64Array([d[0], 0, 0, 0, d[1], 0, 0, 0, d[2]]);
+
+/** A number as the stage's words show it: at most 2 decimals, a minus sign, no −0. @param {number} x */
+const short = (x) => String(Math.round(x * 100) / 100 + 0).replace('-', '−');
+
+/**
+ * A rotation of the sliders in words: Rx(a°)·Ry(b°)·Rz(c°) without the zero turns, or I.
+ * @param {ArrayLike<number>} degrees
+ */
+export function rotationText(degrees) {
+  const turns = ['x', 'y', 'z'].flatMap((axis, i) => (degrees[i] ? [`R${axis}(${short(degrees[i])}°)`] : []));
+  return turns.length ? turns.join('·') : 'I';
+}
+
+/** @param {ArrayLike<number>} s @returns {string} diag(…) */
+const diagText = (s) => `diag(${Array.from(s, short).join(', ')})`;
+
+/**
+ * What a stage shows, in words, with the step's own numbers: the button's label and its factor, and
+ * the sentence the tour's box reads out.
+ * @param {State} state the state (all its factors: the words name the ones still to come too)
+ * @param {number} k the stage, 0 … 3
+ * @returns {{label: string, factor: string, text: string}}
+ */
+export function describeStage(state, k) {
+  const stage = clampStage(k);
+  const { rotate, scale, preRotate } = state.transform;
+  const of = `Stage ${stage + 1} of ${STAGE_COUNT}`;
+  const zero = scale.some((v) => v === 0);
+  // The matrices panel's R1 is V·R, with the camera's turn V in front: the words say so once it turned.
+  const turned = state.camera.yaw !== 0 || state.camera.pitch !== 0;
+  const view = turned ? ' (the matrices panel shows it times the camera\'s turn V)' : '';
+  if (stage === 0) {
+    return {
+      label: 'Object',
+      factor: 'M = I',
+      text: `${of}: the object as modelled, M = I${view}; its normals are perpendicular to its faces (N = I).`,
+    };
+  }
+  if (stage === 1) {
+    return {
+      label: 'R2',
+      factor: rotationText(preRotate),
+      text: `${of}: M = R2 = ${rotationText(preRotate)}. A rotation turns the surface and its normals alike: N = R2, still perpendicular.`,
+    };
+  }
+  if (stage === 2) {
+    const mirror = !zero && scale.filter((v) => v < 0).length % 2 === 1;
+    const normals = zero
+      ? 'S has a 0, so S⁻¹ does not exist: the page turns the normals by the cofactor form cof(S)·R2 instead, which still gives the flattened surface its one normal.'
+      : `The normals go through S⁻¹ = ${diagText(scale.map((v) => 1 / v))}: N = S⁻¹·R2 keeps them perpendicular to the stretched surface, where M·n leans with the stretch.`;
+    return {
+      label: 'S·R2',
+      factor: `S = ${diagText(scale)}`,
+      text: `${of}: M = S·R2; S = ${diagText(scale)} ${mirror ? 'mirrors and scales' : 'scales'} the surface. ${normals}`,
+    };
+  }
+  const normals = zero ? 'the normals by R1·cof(S)·R2, the cofactor form' : 'the normals with it: N = R1·S⁻¹·R2, the same N as (M⁻¹)ᵀ';
+  return {
+    label: 'R1·S·R2',
+    factor: `R1 = ${rotationText(rotate)}`,
+    text: `${of}: M = R1·S·R2; R1 = ${rotationText(rotate)}${view} turns the stretched surface, and ${normals}.`,
+  };
+}
