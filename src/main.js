@@ -32,6 +32,7 @@ import { createPlayButtons } from './ui/play-button.js';
 import { createPresentation } from './ui/presentation.js';
 import { createPrintView } from './ui/print.js';
 import { createSplitLabels } from './ui/split-labels.js';
+import { createStagesActivity } from './ui/stages.js';
 import { createStepPanel } from './ui/step-panel.js';
 import { createThemeControl, currentTheme } from './ui/theme.js';
 import { createTour } from './ui/tour.js';
@@ -150,12 +151,17 @@ const controls = lazy(() => createControls(byId('controls'), {
 const equation = lazy(() => createEquation(byId('equation')), 'update');
 const matrices = lazy(() => createMatrixPanel(byId('matrices')), 'update');
 const stack = lazy(() => createStackPanel(byId('stack')), 'update');
+// The derivation's stages, a step's activity: what the picture draws at each is the app's look.
+const stages = createStagesActivity({
+  setLook: (look) => wired.app.setLook(look), base: () => wired.app.base, state: () => wired.app.state, panelNote: byId('matrices-stage'),
+});
 const tour = createTour(byId('tour'), {
   loadPreset: (name) => wired.app.loadPreset(name),
   update: (patch) => wired.app.change(patch, { from: 'control' }),
   present: () => wired.presentation.toggle(true),
   playButton: play.button('tour-play'),
   playing: () => play.on,
+  activities: { stages },
 });
 // Presentation mode's button is in the tour's box.
 wired.presentation = createPresentation({
@@ -243,7 +249,7 @@ wired.app = createApp({
     stack: { update: (scene) => { stack.update(scene); stepPanel.reveal(); } },
     inspector,
     tour: {
-      update: (state, preset, base) => { tour.update(state, preset, base); stepPanel.step(Math.max(0, stepOf(base))); },
+      update: (state, preset, base) => { tour.update(state, preset, base); stages.update(); stepPanel.step(Math.max(0, stepOf(base))); },
     },
     legend: (visible) => setHidden(legend, !visible),
     splitLabels,

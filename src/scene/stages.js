@@ -114,7 +114,7 @@ export function describeStage(state, k) {
   if (stage === 1) {
     return {
       label: 'R2',
-      factor: rotationText(preRotate),
+      factor: `R2 = ${rotationText(preRotate)}`,
       text: `${of}: M = R2 = ${rotationText(preRotate)}. A rotation turns the surface and its normals alike: N = R2, still perpendicular.`,
     };
   }

@@ -110,7 +110,7 @@ test('a stage\'s words carry the step\'s own factors, S⁻¹ where it exists and
   const words = [0, 1, 2, 3].map((k) => describeStage(state, k));
   assert.deepEqual(words.map((w) => w.label), ['Object', 'R2', 'S·R2', 'R1·S·R2']);
   words.forEach((w, k) => assert.match(w.text, new RegExp(`^Stage ${k + 1} of 4: `)));
-  assert.equal(words[1].factor, 'Rz(40°)');
+  assert.equal(words[1].factor, 'R2 = Rz(40°)');
   assert.equal(words[2].factor, 'S = diag(1, 0.45, 0.7)');
   // 1/0.45 = 2.222…, 1/0.7 = 1.428…
   assert.match(words[2].text, /S⁻¹ = diag\(1, 2\.22, 1\.43\)/);
@@ -123,5 +123,5 @@ test('a stage\'s words carry the step\'s own factors, S⁻¹ where it exists and
   assert.match(describeStage(flat, 3).text, /cofactor/);
   assert.match(describeStage(validate({ transform: { scale: [-1, 1, 1] } }).state, 2).text, /mirrors/);
   assert.match(describeStage(validate({ camera: { yaw: 30 } }).state, 3).text, /camera's turn V/);
-  assert.equal(describeStage(validate({}).state, 1).factor, 'I', 'no turn at all is the identity');
+  assert.equal(describeStage(validate({}).state, 1).factor, 'R2 = I', 'no turn at all is the identity');
 });
