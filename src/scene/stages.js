@@ -90,49 +90,33 @@ export function rotationText(degrees) {
 const diagText = (s) => `diag(${Array.from(s, short).join(', ')})`;
 
 /**
- * What a stage shows, in words, with the step's own numbers: the button's label and its factor, and
- * the sentence the tour's box reads out.
+ * What a stage shows, in words, with the step's own numbers: the button's label and the factor it adds,
+ * and the sentence the tour's box reads out: its head (the stage's M and N) and what the stage does.
  * @param {State} state the state (all its factors: the words name the ones still to come too)
  * @param {number} k the stage, 0 … 3
- * @returns {{label: string, factor: string, text: string}}
+ * @returns {{label: string, factor: string, head: string, more: string, text: string}} text = head + more
  */
 export function describeStage(state, k) {
   const stage = clampStage(k);
   const { rotate, scale, preRotate } = state.transform;
-  const of = `Stage ${stage + 1} of ${STAGE_COUNT}`;
   const zero = scale.some((v) => v === 0);
+  const inverse = zero ? 'cof(S)' : 'S⁻¹';
   // The matrices panel's R1 is V·R, with the camera's turn V in front: the words say so once it turned.
   const turned = state.camera.yaw !== 0 || state.camera.pitch !== 0;
   const view = turned ? ' (the matrices panel shows it times the camera\'s turn V)' : '';
-  if (stage === 0) {
-    return {
-      label: 'Object',
-      factor: 'M = I',
-      text: `${of}: the object as modelled, M = I${view}; its normals are perpendicular to its faces (N = I).`,
-    };
-  }
-  if (stage === 1) {
-    return {
-      label: 'R2',
-      factor: `R2 = ${rotationText(preRotate)}`,
-      text: `${of}: M = R2 = ${rotationText(preRotate)}. A rotation turns the surface and its normals alike: N = R2, still perpendicular.`,
-    };
-  }
-  if (stage === 2) {
-    const mirror = !zero && scale.filter((v) => v < 0).length % 2 === 1;
-    const normals = zero
-      ? 'S has a 0, so S⁻¹ does not exist: the page turns the normals by the cofactor form cof(S)·R2 instead, which still gives the flattened surface its one normal.'
-      : `The normals go through S⁻¹ = ${diagText(scale.map((v) => 1 / v))}: N = S⁻¹·R2 keeps them perpendicular to the stretched surface, where M·n leans with the stretch.`;
-    return {
-      label: 'S·R2',
-      factor: `S = ${diagText(scale)}`,
-      text: `${of}: M = S·R2; S = ${diagText(scale)} ${mirror ? 'mirrors and scales' : 'scales'} the surface. ${normals}`,
-    };
-  }
-  const normals = zero ? 'the normals by R1·cof(S)·R2, the cofactor form' : 'the normals with it: N = R1·S⁻¹·R2, the same N as (M⁻¹)ᵀ';
-  return {
-    label: 'R1·S·R2',
-    factor: `R1 = ${rotationText(rotate)}`,
-    text: `${of}: M = R1·S·R2; R1 = ${rotationText(rotate)}${view} turns the stretched surface, and ${normals}.`,
-  };
+  /** @type {[string, string, string, string][]} label, factor, M and N so far, what the stage does */
+  const stages = [
+    ['Object', 'M = I', 'M = I, N = I',
+      `The object as modelled${view}: its normals are perpendicular to its faces.`],
+    ['R2', `R2 = ${rotationText(preRotate)}`, 'M = R2, N = R2',
+      `R2 = ${rotationText(preRotate)} turns the surface and its normals alike (a rotation is its own N): still perpendicular.`],
+    ['S·R2', `S = ${diagText(scale)}`, `M = S·R2, N = ${inverse}·R2`, zero
+      ? `S = ${diagText(scale)} flattens the surface. S⁻¹ does not exist: the page turns the normals by the cofactor form cof(S) = ${diagText([scale[1] * scale[2], scale[2] * scale[0], scale[0] * scale[1]])} instead, which still gives the flat surface its one normal.`
+      : `S = ${diagText(scale)} ${scale.filter((v) => v < 0).length % 2 ? 'mirrors and scales' : 'scales'} the surface; the normals go through S⁻¹ = ${diagText(scale.map((v) => 1 / v))}, which keeps them perpendicular to it, where M·n leans with the stretch.`],
+    ['R1·S·R2', `R1 = ${rotationText(rotate)}`, `M = R1·S·R2, N = R1·${inverse}·R2`,
+      `R1 = ${rotationText(rotate)}${view} turns the stretched surface and its normals with it: ${zero ? 'the cofactor form' : 'the same N as (M⁻¹)ᵀ'}, in the matrices panel.`],
+  ];
+  const [label, factor, so, more] = stages[stage];
+  const head = `Stage ${stage + 1} of ${STAGE_COUNT}: ${so}.`;
+  return { label, factor, head, more, text: `${head} ${more}` };
 }

@@ -28,7 +28,10 @@ export function createStagesActivity(doors) {
   let preset = null;
   /** @type {HTMLButtonElement[]} */
   let stageButtons = [];
-  const text = h('p', { id: 'stage-text', class: 'stage-text', 'aria-live': 'polite' });
+  // The stage's M and N, then what it does: presenting, the head alone (the caption says the rest).
+  const head = h('strong', { class: 'stage-head' });
+  const more = h('span', { class: 'stage-more' });
+  const text = h('p', { id: 'stage-text', class: 'stage-text', 'aria-live': 'polite' }, head, ' ', more);
   const previous = h('button', { type: 'button', id: 'stage-previous', class: 'stage-step', onclick: () => go(stage - 1) }, '← Previous stage');
   const next = h('button', { type: 'button', id: 'stage-next', class: 'stage-step', onclick: () => go(stage + 1) }, 'Next stage →');
   /** @type {string} the words as last shown */
@@ -53,7 +56,8 @@ export function createStagesActivity(doors) {
       // A narrow button breaks a product of turns between its factors, never inside one.
       if (factor.textContent !== w.factor) factor.replaceChildren(...w.factor.split('·').flatMap((part, i) => (i ? ['·', h('wbr'), part] : [part])));
     });
-    setText(text, words[stage].text);
+    setText(head, words[stage].head);
+    setText(more, words[stage].more);
     previous.disabled = stage === 0;
     next.disabled = stage === FULL;
     if (doors.panelNote) {

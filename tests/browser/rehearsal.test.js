@@ -99,8 +99,31 @@ async function orbitAndZoom(page, canvas) {
   await page.evaluate(() => window.demo.settled());
 }
 
+/** A step's own work takes a clicker's presses before the tour moves on: the derivation's stages, four. */
+const MAX_PRESSES = 8;
+
 /**
- * Opens the page at a window size and gives the lecture: step 1, then PageDown to each next step, with
+ * Presses `key` until the tour shows step `n` (1-based), as an instructor clicks through a step's builds;
+ * each press is drawn before the next. Fails if the step is not reached within MAX_PRESSES.
+ * @param {import('puppeteer').Page} page
+ * @param {'PageDown'|'PageUp'} key
+ * @param {number} n
+ * @returns {Promise<number>} the presses it took
+ */
+async function pressUntilStep(page, key, n) {
+  for (let presses = 1; presses <= MAX_PRESSES; presses++) {
+    await page.keyboard.press(key);
+    await page.evaluate(() => window.demo.settled());
+    const shown = await page.$eval('#step-counter', (el) => el.textContent);
+    if (shown.startsWith(`Step ${n} of`)) return presses;
+  }
+  const shown = await page.$eval('#step-counter', (el) => el.textContent);
+  throw new Error(`${MAX_PRESSES} presses of ${key} did not reach step ${n}: the tour shows "${shown}"`);
+}
+
+/**
+ * Opens the page at a window size and gives the lecture: step 1, then PageDown to each next step (as many
+ * presses as the step's own work takes), with
  * `atEach` run once the step is shown. No console or page errors on the way.
  * @param {[number, number]} size
  * @param {string} query '?present' or ''
@@ -112,7 +135,12 @@ async function giveLecture([width, height], query, atEach) {
     before: (p) => p.setViewport({ width, height, deviceScaleFactor: 1 }),
   });
   for (let i = 0; i < STEPS.length; i++) {
-    if (i > 0) await page.keyboard.press('PageDown');
+    if (i > 0) {
+      const presses = await pressUntilStep(page, 'PageDown', i + 1);
+      // The step left: one press, or one per stage it built first (a prediction's own count is its own).
+      const builds = { stages: 3 }[STEPS[i - 1].activity ?? 'none'] ?? (STEPS[i - 1].activity ? null : 0);
+      if (builds !== null) assert.equal(presses, builds + 1, `${width}×${height}: presses to leave step ${i} (${STEPS[i - 1].preset})`);
+    }
     await atStep(page, i + 1);
     await atEach(page, STEPS[i], `${width}×${height} step ${i + 1} (${STEPS[i].preset})`);
   }
@@ -181,7 +209,7 @@ for (const [width, height] of [[1280, 800], [1920, 1080]]) {
       assert.equal(await element.evaluate((el) => el === document.activeElement), true, `${where}: the dragged slider has the focus`);
     });
     // PageUp goes back although the last step's dragged slider has the focus.
-    await page.keyboard.press('PageUp');
+    await pressUntilStep(page, 'PageUp', STEPS.length - 1);
     await atStep(page, STEPS.length - 1);
     await page.close();
   });

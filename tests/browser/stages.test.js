@@ -221,42 +221,50 @@ for (const scheme of /** @type {const} */ (['dark', 'light'])) {
   });
 }
 
-for (const [width, height, query] of [[375, 667, ''], [1920, 1080, '?present'], [1366, 768, '?present']]) {
-  test(`the stage buttons fit at ${width}×${height}${query}: side by side in the tour's box, none cut off`, async () => {
+for (const [width, height, query] of [[375, 667, ''], [1920, 1080, '?present'], [1366, 768, '?present'], [1024, 768, '?present']]) {
+  test(`at ${width}×${height}${query} the stage buttons fit side by side in the tour's box at every stage${query ? ', with the matrices panel in the window' : ''}`, async () => {
     const { page, errors } = await openPage(session.browser, `${session.url}${query}#preset=${STEP}`, {
       before: (p) => p.setViewport({ width, height, deviceScaleFactor: 1 }),
     });
     try {
-      await page.click('.stage-button[data-stage="3"]');
-      await atStage(page, 3);
-      const boxes = await page.evaluate(() => {
-        const rect = (el) => el.getBoundingClientRect().toJSON();
-        const visible = (el) => el.checkVisibility();
-        return {
-          tour: rect(document.getElementById('tour')),
-          buttons: Array.from(document.querySelectorAll('.stage-button, .stage-step'), (el) => ({
-            text: el.textContent, visible: visible(el), box: rect(el),
-            clipped: el.scrollWidth > el.clientWidth + 1 || el.scrollHeight > el.clientHeight + 1,
-          })),
-        };
-      });
-      const shown = boxes.buttons.filter((b) => b.visible);
-      assert.ok(shown.length >= 4, `${shown.length} buttons shown`);
-      for (const b of shown) {
-        assert.ok(b.box.left >= boxes.tour.left - 1 && b.box.right <= boxes.tour.right + 1, `"${b.text}" ${JSON.stringify(b.box)} inside the tour's box`);
-        assert.ok(b.box.right <= width && b.box.width >= 24 && b.box.height >= 24, `"${b.text}" in the window, big enough to touch`);
-        assert.equal(b.clipped, false, `"${b.text}" is not cut off`);
-      }
-      for (const [i, a] of shown.entries()) {
-        for (const b of shown.slice(i + 1)) {
-          const apart = a.box.right <= b.box.left + 0.5 || b.box.right <= a.box.left + 0.5 ||
-            a.box.bottom <= b.box.top + 0.5 || b.box.bottom <= a.box.top + 0.5;
-          assert.ok(apart, `"${a.text}" and "${b.text}" do not overlap`);
+      for (const k of [0, 1, 2, 3]) {
+        const where = `stage ${k}`;
+        await page.click(`.stage-button[data-stage="${k}"]`);
+        await atStage(page, k);
+        const boxes = await page.evaluate(() => {
+          const rect = (el) => el.getBoundingClientRect().toJSON();
+          return {
+            tour: rect(document.getElementById('tour')),
+            panel: rect(document.getElementById('matrices-panel')),
+            scrolled: [scrollX, scrollY],
+            buttons: Array.from(document.querySelectorAll('.stage-button, .stage-step'), (el) => ({
+              text: el.textContent, visible: el.checkVisibility(), box: rect(el),
+              clipped: el.scrollWidth > el.clientWidth + 1 || el.scrollHeight > el.clientHeight + 1,
+            })),
+          };
+        });
+        const shown = boxes.buttons.filter((b) => b.visible);
+        assert.ok(shown.length >= 4, `${where}: ${shown.length} buttons shown`);
+        for (const b of shown) {
+          assert.ok(b.box.left >= boxes.tour.left - 1 && b.box.right <= boxes.tour.right + 1, `${where}: "${b.text}" ${JSON.stringify(b.box)} inside the tour's box`);
+          assert.ok(b.box.right <= width && b.box.width >= 24 && b.box.height >= 24, `${where}: "${b.text}" in the window, big enough to touch`);
+          assert.equal(b.clipped, false, `${where}: "${b.text}" is not cut off`);
         }
-      }
-      if (query) {
-        const rows = new Set(shown.filter((b) => b.text.match(/^(Object|R2|S·R2|R1·S·R2)/)).map((b) => Math.round(b.box.top)));
-        assert.equal(rows.size, 1, 'presenting, the four stages are one row');
+        for (const [i, a] of shown.entries()) {
+          for (const b of shown.slice(i + 1)) {
+            const apart = a.box.right <= b.box.left + 0.5 || b.box.right <= a.box.left + 0.5 ||
+              a.box.bottom <= b.box.top + 0.5 || b.box.bottom <= a.box.top + 0.5;
+            assert.ok(apart, `${where}: "${a.text}" and "${b.text}" do not overlap`);
+          }
+        }
+        if (query) {
+          const rows = new Set(shown.filter((b) => b.text.match(/^(Object|R2|S·R2|R1·S·R2)/)).map((b) => Math.round(b.box.top)));
+          assert.equal(rows.size, 1, `${where}: presenting, the four stages are one row`);
+          // The step's panel beside the picture, whole, as tests/browser/rehearsal.test.js asks of every step.
+          const { panel } = boxes;
+          assert.ok(panel.top >= 0 && panel.bottom <= height + 1 && panel.right <= width + 1, `${where}: the matrices panel ${JSON.stringify(panel)} is in the window`);
+          assert.deepEqual(boxes.scrolled, [0, 0], `${where}: the page does not scroll`);
+        }
       }
       assert.deepEqual(errors, []);
     } finally {

@@ -110,6 +110,8 @@ test('a stage\'s words carry the step\'s own factors, S⁻¹ where it exists and
   const words = [0, 1, 2, 3].map((k) => describeStage(state, k));
   assert.deepEqual(words.map((w) => w.label), ['Object', 'R2', 'S·R2', 'R1·S·R2']);
   words.forEach((w, k) => assert.match(w.text, new RegExp(`^Stage ${k + 1} of 4: `)));
+  assert.deepEqual(words.map((w) => w.head), ['Stage 1 of 4: M = I, N = I.', 'Stage 2 of 4: M = R2, N = R2.',
+    'Stage 3 of 4: M = S·R2, N = S⁻¹·R2.', 'Stage 4 of 4: M = R1·S·R2, N = R1·S⁻¹·R2.'], 'each stage\'s M and N, in the lecture\'s order');
   assert.equal(words[1].factor, 'R2 = Rz(40°)');
   assert.equal(words[2].factor, 'S = diag(1, 0.45, 0.7)');
   // 1/0.45 = 2.222…, 1/0.7 = 1.428…
@@ -118,7 +120,8 @@ test('a stage\'s words carry the step\'s own factors, S⁻¹ where it exists and
   assert.doesNotMatch(words.map((w) => w.text).join(' '), /NaN|undefined|Infinity/);
 
   const flat = validate({ transform: { scale: [1, 1, 0] } }).state;
-  assert.match(describeStage(flat, 2).text, /S⁻¹ does not exist.*cofactor/);
+  assert.match(describeStage(flat, 2).text, /S⁻¹ does not exist.*cofactor form cof\(S\) = diag\(0, 0, 1\)/);
+  assert.equal(describeStage(flat, 3).head, 'Stage 4 of 4: M = R1·S·R2, N = R1·cof(S)·R2.');
   assert.doesNotMatch(describeStage(flat, 2).text, /diag\(1, 1, Infinity\)/);
   assert.match(describeStage(flat, 3).text, /cofactor/);
   assert.match(describeStage(validate({ transform: { scale: [-1, 1, 1] } }).state, 2).text, /mirrors/);
