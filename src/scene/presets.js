@@ -133,7 +133,7 @@ Object.assign(PRESETS, {
     patch: { transform: STRETCH },
   },
   'derivation-stages': {
-    caption: 'M = R1·S·R2 one factor at a time (Next adds one): S stretches the cube, and S⁻¹ in N = R1·S⁻¹·R2 keeps its normals perpendicular to the stretched faces.',
+    caption: 'M = R1·S·R2 one factor at a time (Next adds one), as the matrices panel shows it: S stretches the cube, and S⁻¹ in N = R1·S⁻¹·R2 keeps its normals perpendicular to the stretched faces.',
     patch: { mesh: { kind: 'cube' }, transform: { preRotate: [0, 0, 40], scale: [1, 0.45, 0.7], rotate: [20, -30, -20] }, view: { normals: true } },
   },
   'eye-coordinates': {
