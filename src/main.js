@@ -161,7 +161,8 @@ const tour = createTour(byId('tour'), {
   present: () => wired.presentation.toggle(true),
   playButton: play.button('tour-play'),
   playing: () => play.on,
-  activities: { stages },
+  // An embedded step has no tour box to build its stages with: it shows the step's whole M.
+  activities: embed.on ? {} : { stages },
 });
 // Presentation mode's button is in the tour's box.
 wired.presentation = createPresentation({

@@ -203,6 +203,20 @@ test('the stage buttons, Previous and Next stage; an edit keeps the stage and it
   }
 });
 
+test('embedded, where there is no tour box to build them with, the step shows its whole M', async () => {
+  const { page, errors } = await openPage(session.browser, `${session.url}?embed=matrices#preset=${STEP}`);
+  try {
+    await settled(page);
+    const scene = await page.evaluate(() => window.demo.scene());
+    assert.deepEqual(scene.objects[0].modelView, buildScene(presetState(STEP), scene.viewport).objects[0].modelView);
+    assert.equal(await page.$$eval('.stage-button', (els) => els.filter((el) => el.checkVisibility()).length), 0, 'no stage buttons');
+    assert.equal(await page.$eval('#matrices-stage', (el) => el.checkVisibility()), false, 'no stage note in the panel');
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
 for (const scheme of /** @type {const} */ (['dark', 'light'])) {
   test(`axe finds no violations at a middle stage, ${scheme} theme`, async () => {
     const { page, errors } = await openPage(session.browser, `${session.url}#preset=${STEP}`, { scheme });
