@@ -177,6 +177,13 @@ test('the stage buttons, Previous and Next stage; an edit keeps the stage and it
     assert.equal(await page.$eval('#matrices-stage', (el) => el.hidden), true, 'the last stage is the whole M: nothing to explain');
     await page.click('#stage-previous');
     await atStage(page, 2);
+    // The buttons by keyboard: Enter on the focused button, Space on a stage's own.
+    await page.focus('#stage-previous');
+    await page.keyboard.press('Enter');
+    await atStage(page, 1);
+    await page.focus('.stage-button[data-stage="2"]');
+    await page.keyboard.press('Space');
+    await atStage(page, 2);
     assert.match(await stageText(page), /S = diag\(1, 0\.45, 0\.7\)/);
 
     await page.evaluate(() => window.demo.set({ transform: { scale: [1, 0.5, 0.7] } }));
