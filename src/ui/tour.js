@@ -92,7 +92,12 @@ export function createTour(root, actions) {
   function go(delta) {
     if (delta !== 0 && activities.beat(delta)) return;
     const target = Math.min(STEPS.length - 1, Math.max(0, current + delta));
-    if (target !== current || delta === 0) actions.loadPreset(STEPS[target].preset);
+    if (target !== current || delta === 0) {
+      actions.loadPreset(STEPS[target].preset);
+      // Entered now, with the step's state current and before its frame: a look the activity sets (a
+      // stage, the picture before a prediction) is that frame's, with no frame of the whole step first.
+      activities.step(target);
+    }
   }
 
   const resetStep = () => {

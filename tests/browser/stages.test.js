@@ -156,6 +156,26 @@ test('Page Down builds the stages, then moves on; Page Up takes them back: never
   }
 });
 
+test('Next into the step draws its first stage in the step\'s first frame: no frame of the whole M before it', async () => {
+  const before = STEPS[AT - 2].preset;
+  const { page, errors } = await openPage(session.browser, `${session.url}#preset=${before}`);
+  try {
+    await settled(page);
+    // Every frame's M, as the frame drew it: the look must be in place before the step's first frame.
+    const frames = await page.evaluate(() => window.demo.stats().frames);
+    await page.click('#tour-next');
+    await atStep(page, AT);
+    await atStage(page, 0);
+    const drawn = (await page.evaluate(() => window.demo.stats().frames)) - frames;
+    const scene = await page.evaluate(() => window.demo.scene());
+    assert.deepEqual(scene.objects[0].modelView, buildScene(stageState(presetState(STEP), 0), scene.viewport).objects[0].modelView, 'stage 1 drawn');
+    assert.equal(drawn, 1, 'one frame: the step\'s first stage, with none of the whole M before it');
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
 test('the stage buttons, Previous and Next stage; an edit keeps the stage and its words follow; Reset starts again; the matrices panel says the stage', async () => {
   const { page, errors } = await openPage(session.browser, `${session.url}#preset=${STEP}`);
   try {
