@@ -51,6 +51,25 @@ export const ARROW_COLORS_ON_LIGHT = Object.freeze({
 });
 
 /**
+ * The tangent argument's lines at the inspected point (src/ui/inspector.js draws them instead of the
+ * pixel's arrows): the tangents M·t, and the three normals M·n, N·n and the transformed surface's own
+ * perpendicular. Each keeps 3:1 contrast on its theme's background; M·n is a lighter orange than the
+ * normals' lines because theirs has 2:1 on the dark grey, too little for the one line the step is about.
+ */
+export const TANGENT_COLORS = Object.freeze({
+  tangent: [1, 0.85, 0], // M·t₁, M·t₂: yellow
+  naive: [1, 0.68, 0.35], // M·n: light orange
+  correct: LINE_COLORS.correct, // N·n: the normals' green-cyan
+  perpendicular: [1, 1, 1], // (M·t₁)×(M·t₂): white
+});
+export const TANGENT_COLORS_ON_LIGHT = Object.freeze({
+  tangent: [0.6, 0.38, 0],
+  naive: LINE_COLORS_ON_LIGHT.naive,
+  correct: LINE_COLORS_ON_LIGHT.correct,
+  perpendicular: [0.12, 0.12, 0.12],
+});
+
+/**
  * WCAG's relative luminance of an sRGB colour in [0, 1].
  * @param {ArrayLike<number>} rgb
  * @returns {number}

@@ -43,6 +43,7 @@ import { meshKey } from '../scene/meshes.js';
  * @property {number[]} positionEye interpolated p_eye
  * @property {number[]} normalEye the interpolated normal the lighting uses (normalMatrix · n), not normalized
  * @property {number[]} correctNormalEye the interpolated correctNormalMatrix · n, not normalized
+ * @property {number[]} normalObject the interpolated object-space normal n (the mesh's), not normalized
  * @property {number[]} color RGB in [0, 1]: what the reference computes there (the lighting, the
  *   interpolated Gouraud colour, or the normal-error colour)
  * @property {number[]} rgba8 [r, g, b, 255], the pixel as renderReference draws it
@@ -67,6 +68,7 @@ const DRAW = 0, CORNERS = 1, ID = 4, MIN_X = 5, MAX_X = 6, MIN_Y = 7, MAX_Y = 8;
  */
 const MIN_SHIFT = 2, MAX_SHIFT = 6;
 const MAX_CELLS = 1 << 16;
+const IDENTITY3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 
 export class PixelLocator {
   constructor() {
@@ -87,6 +89,7 @@ export class PixelLocator {
     this.best = new Float64Array(3);
     this.corners = new Float64Array(3 * VARYINGS);
     this.ends = new Float64Array(2 * VARYINGS);
+    this.objectCorners = new Float64Array(3 * VARYINGS);
   }
 
   /**
@@ -155,26 +158,39 @@ export class PixelLocator {
     const draw = g.draws[winner.draw];
     const object = scene.objects[winner.draw];
     setUp(tri, draw.vertices, winner.v0, winner.v1, winner.v2, draw.frontFace, g.frame);
-    const shader = vertexShader(scene, object, draw.mesh);
-    corners.fill(0); // the Gouraud slots stay 0 unless the output is per-vertex, as in the pipeline
-    [winner.v0, winner.v1, winner.v2].forEach((v, c) => {
+    /**
+     * The winner's three corners' varyings by `shader` into `out`.
+     * @type {(shader: ReturnType<typeof vertexShader>, out: Float64Array) => void}
+     */
+    const cornersBy = (shader, out) => [winner.v0, winner.v1, winner.v2].forEach((v, c) => {
       if (v < draw.vertexCount) {
-        shader.varyings(corners, c * VARYINGS, v);
+        shader.varyings(out, c * VARYINGS, v);
         return;
       }
       const cut = v - draw.vertexCount;
       ends.fill(0);
       shader.varyings(ends, 0, draw.cutFrom[cut]);
       shader.varyings(ends, VARYINGS, draw.cutTo[cut]);
-      lerp(corners, c * VARYINGS, ends, 0, VARYINGS, draw.cutAlong[cut], VARYINGS);
+      lerp(out, c * VARYINGS, ends, 0, VARYINGS, draw.cutAlong[cut], VARYINGS);
     });
+    corners.fill(0); // the Gouraud slots stay 0 unless the output is per-vertex, as in the pipeline
+    cornersBy(vertexShader(scene, object, draw.mesh), corners);
     tri.varyings = corners;
     tri.a0 = 0; tri.a1 = VARYINGS; tri.a2 = 2 * VARYINGS;
     const attr = new Float64Array(VARYINGS);
     interpolate(attr, tri, this.best);
     const color = fragmentShader(scene, attr)([0, 0, 0]);
-    /** @param {number} from */
-    const slot = (from) => Array.from(attr.subarray(from, from + 3));
+    /** @type {(from: number, a?: Float64Array) => number[]} */
+    const slot = (from, a = attr) => Array.from(a.subarray(from, from + 3));
+    // The mesh's own normal at the sample (the vertex shader's input n, interpolated as the normals
+    // are): the identity as the normal matrix, and no per-vertex lighting to compute.
+    const objectCorners = this.objectCorners;
+    objectCorners.fill(0);
+    const passThrough = { modelView: object.modelView, normalMatrix: IDENTITY3, correctNormalMatrix: IDENTITY3 };
+    cornersBy(vertexShader({ ...scene, shading: 'fragment' }, passThrough, draw.mesh), objectCorners);
+    tri.varyings = objectCorners;
+    const objectAttr = new Float64Array(VARYINGS);
+    interpolate(objectAttr, tri, this.best);
     return {
       object: winner.draw,
       name: object.name,
@@ -182,6 +198,7 @@ export class PixelLocator {
       positionEye: slot(POSITION),
       normalEye: slot(NORMAL),
       correctNormalEye: slot(CORRECT_NORMAL),
+      normalObject: slot(NORMAL, objectAttr),
       color,
       rgba8: [to8bit(color[0]), to8bit(color[1]), to8bit(color[2]), 255],
     };

@@ -13,6 +13,9 @@ import { SEGMENT_LAYOUT } from './lines.js';
  * @property {number[]} origin eye space
  * @property {number[]} direction eye space, unit length (a zero vector draws nothing)
  * @property {readonly number[]} color RGB in [0, 1]
+ * @property {number} [length] eye-space length, instead of the call's
+ * @property {boolean} [line] a headless line through the origin, `length` each way: a tangent, which
+ *   has no side to point to
  */
 
 /** Arrow length in eye space (the sphere has radius 1). */
@@ -42,9 +45,13 @@ export function arrowVertices(out, arrows, length = ARROW_LENGTH) {
     out.set(color, k + 6);
     k += FLOATS_PER_SEGMENT;
   };
-  for (const { origin: o, direction: d, color } of arrows) {
+  for (const { origin: o, direction: d, color, length: own = length, line = false } of arrows) {
     if (d[0] === 0 && d[1] === 0 && d[2] === 0) continue;
-    const tip = [o[0] + length * d[0], o[1] + length * d[1], o[2] + length * d[2]];
+    const tip = [o[0] + own * d[0], o[1] + own * d[1], o[2] + own * d[2]];
+    if (line) {
+      segment([o[0] - own * d[0], o[1] - own * d[1], o[2] - own * d[2]], tip, color);
+      continue;
+    }
     // The head opens across the line of sight, so it reads as an arrow from the eye.
     let w = cross(d, tip);
     if (Math.hypot(...w) < 1e-6 * Math.hypot(...tip)) w = cross(d, [0, 1, 0]);
@@ -52,7 +59,7 @@ export function arrowVertices(out, arrows, length = ARROW_LENGTH) {
     const wl = Math.hypot(...w);
     segment(o, tip, color);
     for (const side of [1, -1]) {
-      segment(tip, [0, 1, 2].map((c) => tip[c] - HEAD_LENGTH * length * d[c] + side * HEAD_WIDTH * length * w[c] / wl), color);
+      segment(tip, [0, 1, 2].map((c) => tip[c] - HEAD_LENGTH * own * d[c] + side * HEAD_WIDTH * own * w[c] / wl), color);
     }
   }
   return k / FLOATS_PER_SEGMENT;

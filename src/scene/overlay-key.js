@@ -4,7 +4,8 @@
 // the labels follow an orbit frame by frame and any resize of the picture). Pure and DOM-free: the
 // page's key (src/ui/overlay-key.js) and node's tests read the same entries.
 import {
-  ARROW_COLORS, ARROW_COLORS_ON_LIGHT, AXIS_TINTS, AXIS_TINTS_ON_LIGHT, LINE_COLORS, LINE_COLORS_ON_LIGHT, isLight, lightColor,
+  ARROW_COLORS, ARROW_COLORS_ON_LIGHT, AXIS_TINTS, AXIS_TINTS_ON_LIGHT, LINE_COLORS, LINE_COLORS_ON_LIGHT,
+  TANGENT_COLORS, TANGENT_COLORS_ON_LIGHT, isLight, lightColor,
 } from '../core/colors.js';
 import { DEFAULT_AXIS_LENGTH, eyeGizmo } from './axes.js';
 import { eyeToPixel } from './light-handles.js';
@@ -13,7 +14,8 @@ import { eyeToPixel } from './light-handles.js';
  * One line of the key: its colours (one swatch each, followed by its name where `named`), then what
  * they are; dashed for the world's axes.
  * @typedef {object} KeyEntry
- * @property {string} id normals-correct, normals-naive, axes-object, axes-world, axes-eye, light-<i>, arrows
+ * @property {string} id normals-correct, normals-naive, axes-object, axes-world, axes-eye, light-<i>, arrows,
+ *   tangents
  * @property {{name: string, color: number[]}[]} swatches RGB in [0, 1]
  * @property {string} text after the swatches
  * @property {boolean} [named] each swatch is followed by its name (x, y, z; n̂, v̂, …)
@@ -68,7 +70,17 @@ export function keyEntries(scene, arrows = null, specularModel = scene.specularM
       text: `light ${i + 1} (${l.type === 'point' ? 'a point light' : 'its direction'})`,
     }));
   }
-  if (arrows && arrows.length) {
+  if (arrows && arrows.length && scene.view.tangents) {
+    // With the tangent argument on, the inspector draws its lines in the arrows' place.
+    const colors = light ? TANGENT_COLORS_ON_LIGHT : TANGENT_COLORS;
+    entries.push({
+      id: 'tangents',
+      swatches: [{ name: 'M·t', color: colors.tangent }, { name: 'M·n', color: colors.naive },
+        { name: 'N·n', color: colors.correct }, { name: '⊥', color: colors.perpendicular }],
+      named: true,
+      text: 'at the point: tangents, M·n, N·n, the surface\'s perpendicular',
+    });
+  } else if (arrows && arrows.length) {
     const colors = light ? ARROW_COLORS_ON_LIGHT : ARROW_COLORS;
     const a = specularModel === 'phong' ? 'r̂' : 'ĥ';
     entries.push({

@@ -140,6 +140,9 @@ export const SCHEMA = record({
     normals: flag(false), // per-vertex normals as lines, the correct and the naive ones
     axes: flag(false),    // object, world and eye axes
     lights: flag(false),  // the lights' handles, to see and drag
+    // At the inspected point (or, with none, where M·n is most wrong): two tangents carried by M, and
+    // M·n, N·n and the transformed surface's perpendicular, with their numbers in the inspector.
+    tangents: flag(false),
     // The split view: two halves side by side, each with one setting of the pairing (src/scene/split.js).
     split: oneOf(SPLIT_KINDS, 'none'),
   }),

@@ -9,18 +9,21 @@
 // a plot of the specular factor against the angle (src/ui/specular-plot.js).
 import { h, patchChildren } from './dom.js';
 import { specularPlot } from './specular-plot.js';
-import { ARROW_COLORS, ARROW_COLORS_ON_LIGHT, isLight, lightColor } from '../core/colors.js';
+import { ARROW_COLORS, ARROW_COLORS_ON_LIGHT, TANGENT_COLORS, TANGENT_COLORS_ON_LIGHT, isLight, lightColor } from '../core/colors.js';
 import { halfAt } from '../scene/split.js';
 import { to8bit } from '../reference/rasterizer.js';
 import { PixelLocator } from '../reference/locator.js';
 import { explainShading } from '../lighting/equation.js';
 import { angleDegrees } from '../lighting/normal-error.js';
 import { pixelEquationLines } from './pixel-equation.js';
+import { tangentArgument } from '../math/tangent-argument.js';
+import { drawCalls } from '../reference/pipeline.js';
+import { eyeToPixel } from '../scene/light-handles.js';
 
 /** @typedef {import('../scene/scene.js').Scene} Scene */
 /** @typedef {import('../reference/locator.js').PixelInspection} PixelInspection */
 /** @typedef {ReturnType<typeof explainShading>} Explained */
-/** @typedef {{origin: number[], direction: number[], color: readonly number[]}} Arrow */
+/** @typedef {{origin: number[], direction: number[], color: readonly number[], length?: number, line?: boolean}} Arrow */
 
 const fmt = (/** @type {number} */ x) => (Math.abs(x) < 5e-5 ? 0 : x).toFixed(4);
 const vec = (/** @type {ArrayLike<number>} */ v) => `(${Array.from(v, fmt).join(', ')})`;
@@ -37,6 +40,13 @@ const rgb8 = (/** @type {number[]|Float64Array} */ c) => `(${c.slice(0, 3).join(
  * @property {number} [angle] degrees between the used and the correct normal (the error view)
  * @property {Half|null} half the split view's half the pixel is in, its label and the pixel within it;
  *   null when the view is not split
+ * @property {TangentInspection} [tangent] the tangent argument at the point (view.tangents)
+ */
+
+/**
+ * The tangent argument at the inspected point: the numbers the panel shows, with the M they come from.
+ * @typedef {import('../math/tangent-argument.js').TangentArgument & {M: number[], point: number[]}} TangentInspection
+ *   M: the upper-left 3×3 of the object's MV, column-major; point: p_eye, where the lines start
  */
 
 /** @typedef {{side: 'left'|'right', label: string, pixel: number[]}} Half */
@@ -51,6 +61,7 @@ const rgb8 = (/** @type {number[]|Float64Array} */ c) => `(${c.slice(0, 3).join(
  * @property {PixelInspection|null} hit
  * @property {Explained|null} explained
  * @property {Arrow[]|null|false} arrows
+ * @property {TangentInspection|null} tangent
  * @property {Scene} view
  * @property {Half|null} half
  */
@@ -139,13 +150,16 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
     const half = inHalf ? { side: inHalf.half.side, label: inHalf.half.label, pixel: [inHalf.x, y] } : null;
     const hit = (half ? halfLocators[half.side] : locator).locate(view, half ? half.pixel[0] : x, y, { subpixelBits: subpixelBits() });
     const explained = hit && view.view.output !== 'normal-error' ? explainShading(hit.positionEye, hit.normalEye, view) : null;
-    looked = { scene: at, x, y, hit, explained, arrows: explained && !half && arrowsOf(explained, at), view, half };
+    const tangent = hit && view.view.tangents ? tangentAt(view, hit) : null;
+    // The tangent argument's lines take the arrows' place: n̂, v̂, l̂ and ĥ would hide the three normals.
+    const arrows = half ? false : tangent ? tangentArrows(tangent, at) : explained && arrowsOf(explained, at);
+    looked = { scene: at, x, y, hit, explained, arrows, tangent, view, half };
     return looked;
   }
 
   function show() {
     if (!pixel || !scene) { body.replaceChildren(); marker.hidden = true; result = null; present(equationHint()); return; }
-    const { x, y, hit, explained: e, half, view } = lookup(scene, pixel);
+    const { x, y, hit, explained: e, half, view, tangent } = lookup(scene, pixel);
     const where = half ? `, ${half.side} half (${half.label})` : '';
     const [width, height] = scene.viewport;
     marker.hidden = false;
@@ -167,8 +181,14 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
     /** @type {Inspection} */
     const shown = { pixel: [x, y], gpu, reference: hit.rgba8, hit, half };
     result = shown;
+    if (tangent) {
+      shown.tangent = tangent;
+      lines.push(...tangentSection(tangent, view));
+    }
     explainHit(view, hit, e, lines, shown);
-    if (e) {
+    if (tangent) {
+      present(tangentLines(tangent, `Pixel (${x}, ${y})${where}, ${hit.name}`));
+    } else if (e) {
       present(pixelEquationLines({ pixel: [x, y], name: hit.name, where, explained: e, scene: view,
         gpu: rgb8(gpu), reference: rgb8(hit.rgba8), to8: (c) => rgb8(Array.from(c, to8bit)) }));
     } else {
@@ -229,18 +249,46 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
     patchChildren(body, lines);
   }
 
+  /** Whether the pixel is the tangent argument's own choice (worstPixel), not the student's. */
+  let auto = false;
+  /** Whether the student let go of the point (Escape) while the argument is on: no new one until it is off. */
+  let dismissed = false;
+  /** view.tangents in the last scene seen, and whether pick() has just dropped its own point. */
+  let wasOn = false;
+  let dropped = false;
+  /**
+   * The tangent argument, turned on, starts at the point where M·n is most wrong (and again whenever no
+   * point is chosen), so the step shows its argument without a click, whatever pixel an earlier step
+   * left; turned off, its own point goes with it. A click or an arrow key makes the point the student's.
+   * @param {Scene} at
+   */
+  const pick = (at) => {
+    const on = at.view.tangents;
+    if (on && !wasOn) dismissed = false;
+    if (on && (!wasOn || (!pixel && !dismissed))) {
+      const worst = worstPixel(at);
+      if (worst) { pixel = worst; auto = true; looked = null; }
+    } else if (!on && auto) {
+      pixel = null; looked = null; auto = false; dropped = true;
+    }
+    wasOn = on;
+  };
+
   return {
-    select(x, y) { pixel = [x, y]; moved(); revealReadout(); },
+    select(x, y) { pixel = [x, y]; auto = false; moved(); revealReadout(); },
     /** No pixel selected: the panel shows its hint only, and the next frame draws no arrows. */
     clear() {
       if (!pixel) return;
       pixel = null;
+      auto = false;
+      dismissed = true;
       looked = null;
       moved();
     },
     move(dx, dy) {
       if (!scene) return;
       pixel = pixel ? [pixel[0] + dx, pixel[1] + dy] : [scene.viewport[0] >> 1, scene.viewport[1] >> 1];
+      auto = false;
       moved();
     },
     update(next) {
@@ -252,11 +300,15 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
         redraw?.(); // the frame drew the arrows at the old pixel
       }
       scene = next;
-      if (pixel) refresh();
+      pick(next);
+      // A point the frame's pick() dropped still has its marker and numbers up: they go now.
+      if (pixel || dropped) refresh();
+      dropped = false;
     },
     result: () => structuredClone(result),
     /** The frame's part: the selected pixel and its arrows, or null (no pixel, the background, the error view). */
     overlay(at) {
+      pick(at);
       if (!pixel) return null;
       const { x, y, arrows } = lookup(at, pixel);
       return arrows ? { probe: [x, y], arrows } : null;
@@ -268,6 +320,162 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
       return /** @type {PixelLocator['stats']} */ (Object.fromEntries(keys.map((k) => [k, sum(k)])));
     },
   };
+}
+
+/** Eye-space lengths of the tangent argument's lines (the sphere has radius 1): the perpendicular
+ * reaches past N·n, which lies along it, so both show; the tangents run both ways from the point. */
+const NORMAL_LENGTH = 0.6;
+const PERPENDICULAR_LENGTH = 0.8;
+const TANGENT_LENGTH = 0.45;
+/** Where the default point may be: its normal at least this cosine toward the eye, off the silhouette. */
+const MIN_FACING = 0.5;
+
+/**
+ * The tangent argument at a hit: M from its object's MV, n the mesh's interpolated normal there.
+ * The tangent plane is the plane perpendicular to that interpolated n, not the triangle's own plane:
+ * n is the normal the lighting transforms, and only for tangents of its own plane is nᵀt = 0, the
+ * premise of the proof. On a smooth mesh the two planes differ by a fraction of a degree.
+ * @param {Scene} view the scene or the split view's half the hit is in
+ * @param {PixelInspection} hit
+ * @returns {TangentInspection}
+ */
+function tangentAt(view, hit) {
+  const mv = view.objects[hit.object].modelView;
+  const M = [mv[0], mv[1], mv[2], mv[4], mv[5], mv[6], mv[8], mv[9], mv[10]];
+  return { ...tangentArgument(M, hit.normalObject), M, point: hit.positionEye.slice() };
+}
+
+/** @type {(v: ArrayLike<number>) => number[]} */
+const unitOf = (v) => {
+  const l = Math.hypot(v[0], v[1], v[2]);
+  return l > 0 && Number.isFinite(l) ? [v[0] / l, v[1] / l, v[2] / l] : [0, 0, 0];
+};
+
+/**
+ * The tangent argument's lines from p_eye: the perpendicular first (N·n is drawn over it), N·n, M·n,
+ * and the two tangents M·t₁, M·t₂ as lines through the point.
+ * @param {TangentInspection} tangent
+ * @param {Scene} scene
+ * @returns {Arrow[]}
+ */
+function tangentArrows({ point, perpendicular, Nn, Mn, Mt }, scene) {
+  const colors = isLight(scene.background) ? TANGENT_COLORS_ON_LIGHT : TANGENT_COLORS;
+  /** @type {Arrow[]} */
+  const arrows = [];
+  if (perpendicular) arrows.push({ origin: point, direction: perpendicular, color: colors.perpendicular, length: PERPENDICULAR_LENGTH });
+  arrows.push({ origin: point, direction: unitOf(Nn), color: colors.correct, length: NORMAL_LENGTH });
+  arrows.push({ origin: point, direction: unitOf(Mn), color: colors.naive, length: NORMAL_LENGTH });
+  for (const t of Mt) arrows.push({ origin: point, direction: unitOf(t), color: colors.tangent, length: TANGENT_LENGTH, line: true });
+  return arrows;
+}
+
+/**
+ * The pixel of the mesh vertex where M·n is furthest from N·n, the angle weighted by how squarely the
+ * surface faces the eye there (a point near the silhouette would send its lines out of the picture and
+ * show its tangents end-on), or null (a split view, nothing facing the eye, a point off the canvas).
+ * @param {Scene} scene
+ * @returns {[number, number]|null}
+ */
+function worstPixel(scene) {
+  if (scene.halves || scene.objects.length === 0) return null;
+  const [width, height] = scene.viewport;
+  let best = -Infinity;
+  /** @type {[number, number]|null} */
+  let chosen = null;
+  for (const { mesh: { positions, normals }, modelView: T, naiveNormalMatrix: M, correctNormalMatrix: C } of drawCalls(scene)) {
+    for (let i = 0; i < positions.length / 3; i++) {
+      const [x, y, z] = [positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]];
+      const [nx, ny, nz] = [normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]];
+      const p = [0, 1, 2].map((r) => T[r] * x + T[4 + r] * y + T[8 + r] * z + T[12 + r]);
+      const Mn = [0, 1, 2].map((r) => M[r] * nx + M[3 + r] * ny + M[6 + r] * nz);
+      const Cn = unitOf([0, 1, 2].map((r) => C[r] * nx + C[3 + r] * ny + C[6 + r] * nz));
+      const facing = -(Cn[0] * p[0] + Cn[1] * p[1] + Cn[2] * p[2]) / Math.hypot(p[0], p[1], p[2]);
+      if (!(facing >= MIN_FACING)) continue;
+      const score = angleDegrees(Mn, Cn) * facing;
+      if (!(score > best)) continue;
+      const at = eyeToPixel(scene, /** @type {[number, number, number]} */ (p));
+      if (!at || !(at[0] >= 0 && at[0] < width && at[1] >= 0 && at[1] < height)) continue;
+      best = score;
+      chosen = [Math.floor(at[0]), Math.floor(at[1])];
+    }
+  }
+  return chosen;
+}
+
+const fmtAngle = (/** @type {number|null} */ a) => (a === null ? 'undefined here' : `${a.toFixed(2)}°`);
+/** A number for the proof: small ones in scientific notation, so rounding reads as rounding. */
+const num = (/** @type {number} */ x) => (x === 0 ? '0' : Math.abs(x) < 1e-4 ? x.toExponential(1) : x.toFixed(4));
+
+/**
+ * What the matrix kind means for the argument, in words.
+ * @param {TangentInspection} tangent
+ */
+function kindNote({ kind, det }) {
+  switch (kind) {
+    case 'mirrored':
+      return `det M = ${num(det)} < 0: M mirrors. (M·t₁)×(M·t₂) then points into the surface, so the page's N = sign(det M)·cof M turns it back out; N is still a positive multiple of (M⁻¹)ᵀ, and the argument holds as it is.`;
+    case 'singular':
+      return `det M = ${num(det)}: M flattens the object, and M⁻¹ does not exist. The cofactor form still gives a perpendicular: cof(M)ᵀ·M = det M·I, so (cof M·n)ᵀ(M·t) = det M·nᵀt = 0 for every t. N·n is the flat side's normal (zero where n lies in the flattened direction).`;
+    case 'degenerate':
+      return 'M squashes the object to a line or a point: there is no surface and no tangent plane, and the page uses the identity as N.';
+    default:
+      return `det M = ${num(det)} > 0: M keeps orientation; the page's N is (M⁻¹)ᵀ times a positive factor k.`;
+  }
+}
+
+/**
+ * The inspector's section on the tangent argument: the vectors, the dot products, the angles and the
+ * proof with the numbers, as a table a screen reader reads row by row.
+ * @param {TangentInspection} tangent
+ * @param {Scene} scene
+ * @returns {Node[]}
+ */
+function tangentSection(tangent, scene) {
+  const { n, t, Mt, Mn, Nn, perpendicular, normalDots, naiveDots, correctDots, k } = tangent;
+  const colors = isLight(scene.background) ? TANGENT_COLORS_ON_LIGHT : TANGENT_COLORS;
+  const css = (/** @type {readonly number[]} */ c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
+  /** @type {(color: readonly number[]) => HTMLElement} */
+  const swatch = (color) => h('span', { class: 'swatch', style: `background: ${css(color)}`, 'aria-hidden': 'true' });
+  /** @type {(label: string, value: string, color?: readonly number[]) => HTMLElement} */
+  const row = (label, value, color) => h('tr', {}, h('th', { scope: 'row' }, ...(color ? [swatch(color), ' '] : []), label), h('td', {}, value));
+  const rows = [
+    row('n (object space, unit)', vec(n)),
+    row('t₁, t₂ (tangents: nᵀt = 0)', `${vec(t[0])}, ${vec(t[1])}`),
+    row('nᵀt₁, nᵀt₂', `${num(normalDots[0])}, ${num(normalDots[1])}`),
+    row('M·t₁, M·t₂ (the surface\'s tangents)', `${vec(Mt[0])}, ${vec(Mt[1])}`, colors.tangent),
+    row('M·n (naive)', vec(Mn), colors.naive),
+    row('N·n', vec(Nn), colors.correct),
+    row('⊥ = (M·t₁)×(M·t₂), normalized', perpendicular ? vec(perpendicular) : 'none: M·t₁ and M·t₂ are parallel here', colors.perpendicular),
+    row('(M·t₁)·(M·n), (M·t₂)·(M·n)', `${num(naiveDots[0])}, ${num(naiveDots[1])}`),
+    row('(M·t₁)·(N·n), (M·t₂)·(N·n)', `${num(correctDots[0])}, ${num(correctDots[1])}`),
+    row('angle between M·n and the surface', fmtAngle(tangent.angleToSurface)),
+    row('angle between M·n and ⊥', fmtAngle(tangent.angleToPerpendicular)),
+    row('angle between N·n and ⊥', fmtAngle(tangent.correctAngleToPerpendicular)),
+  ];
+  const proof = tangent.kind === 'degenerate' ? []
+    : [h('p', { class: 'tangent-proof' }, `(N·n)ᵀ(M·t₁) = nᵀ·NᵀM·t₁ = ${num(k)}·nᵀt₁ = ${num(k)}·${num(normalDots[0])} = ${num(correctDots[0])}, `
+      + `while (M·n)ᵀ(M·t₁) = nᵀ·MᵀM·t₁ = ${num(naiveDots[0])}: MᵀM is not a multiple of I when the scale is not uniform.`)];
+  return [
+    h('table', { class: 'values tangent-table' }, h('caption', {}, 'Why N: the tangent argument at this point'), h('tbody', {}, ...rows)),
+    ...proof,
+    h('p', { class: 'note' }, kindNote(tangent)),
+  ];
+}
+
+/**
+ * Presentation mode's lines for the tangent argument: the point, the two dot products, the proof.
+ * @param {TangentInspection} tangent
+ * @param {string} head
+ * @returns {Node[]}
+ */
+function tangentLines(tangent, head) {
+  const { naiveDots, correctDots, k, normalDots } = tangent;
+  return [
+    h('p', { class: 'pe-head' }, `${head}: M·n is ${fmtAngle(tangent.angleToPerpendicular)} off the surface's perpendicular.`),
+    h('p', {}, `(M·t₁)·(M·n) = ${num(naiveDots[0])}; (M·t₁)·(N·n) = ${num(correctDots[0])}`),
+    h('p', {}, tangent.kind === 'degenerate' ? kindNote(tangent)
+      : `(N·n)ᵀ(M·t₁) = nᵀ·NᵀM·t₁ = ${num(k)}·nᵀt₁ = ${num(k)}·${num(normalDots[0])} = ${num(correctDots[0])}`),
+  ];
 }
 
 /** The arrows' colours on a scene's background: darker ones on the light theme's. */

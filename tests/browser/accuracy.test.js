@@ -31,7 +31,7 @@ for (const name of Object.keys(PRESETS)) {
   test(`preset ${name}: the GPU matches the float64 reference`, async () => {
     const state = presetState(name);
     // The line overlays are not part of the reference picture; tests/browser/lines.test.js covers them.
-    state.view.normals = state.view.axes = false;
+    state.view.normals = state.view.axes = state.view.tangents = false;
     const result = await measureState(large, `accuracy-${name}`, state);
     assert.ok(result.ok, `${name}: ${describeResult(result)}`);
     assert.deepEqual(large.errors, []);

@@ -4,7 +4,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  ARROW_COLORS, ARROW_COLORS_ON_LIGHT, AXIS_TINTS, AXIS_TINTS_ON_LIGHT, LINE_COLORS, LINE_COLORS_ON_LIGHT, isLight, lightColor,
+  ARROW_COLORS, ARROW_COLORS_ON_LIGHT, AXIS_TINTS, AXIS_TINTS_ON_LIGHT, LINE_COLORS, LINE_COLORS_ON_LIGHT,
+  TANGENT_COLORS, TANGENT_COLORS_ON_LIGHT, isLight, lightColor,
 } from '../../src/core/colors.js';
 import { BACKGROUNDS } from '../../src/scene/scene.js';
 
@@ -110,3 +111,28 @@ test('each light is drawn in its own diffuse colour\'s hue, at full brightness, 
     assert.ok(lightColor([Number.NaN, 0, 0], bg).every(Number.isFinite), 'NaN in, a colour out');
   }
 });
+
+// The tangent argument's four lines replace the pixel's arrows, so they are told apart from each other
+// (and from the object's axes, which may be drawn with them), not from the arrows.
+for (const theme of ['dark', 'light']) {
+  test(`in the ${theme} theme the tangent argument's lines have 3:1 contrast and are told apart`, () => {
+    const bg = BACKGROUNDS[theme];
+    const colours = theme === 'light' ? TANGENT_COLORS_ON_LIGHT : TANGENT_COLORS;
+    const tints = theme === 'light' ? AXIS_TINTS_ON_LIGHT : AXIS_TINTS;
+    const entries = Object.entries(colours);
+    assert.equal(entries.length, 4);
+    for (const [name, colour] of entries) {
+      assert.ok(contrast(colour, bg) >= 3, `${name}: ${contrast(colour, bg).toFixed(2)}:1 on the ${theme} background`);
+      for (const [i, axis] of LINE_COLORS.axes.entries()) {
+        const c = tinted(axis, tints.object);
+        assert.ok(deltaE(colour, c) >= MIN_DELTA_E, `${name} and axis ${'xyz'[i]}: ΔE ${deltaE(colour, c).toFixed(1)}`);
+      }
+    }
+    for (let i = 0; i < entries.length; i++) {
+      for (let j = i + 1; j < entries.length; j++) {
+        const [[a, ca], [b, cb]] = [entries[i], entries[j]];
+        assert.ok(deltaE(ca, cb) >= MIN_DELTA_E, `${theme}: ${a} and ${b} are ΔE ${deltaE(ca, cb).toFixed(1)} apart`);
+      }
+    }
+  });
+}

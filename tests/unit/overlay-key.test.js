@@ -22,6 +22,18 @@ test('no overlay, no key; each overlay its own entries; arrows only when drawn',
   assert.deepEqual(ids(keyEntries(scene({ view: { split: 'normal-matrix', normals: true } }))), ['normals-correct', 'normals-naive']);
 });
 
+test('with the tangent argument on, the key names its four lines in the theme\'s colours instead of the arrows', () => {
+  const arrows = [{ origin: [0, 0, -3], direction: [0, 0, 1] }];
+  const dark = keyEntries(scene({ view: { tangents: true } }), arrows);
+  assert.deepEqual(ids(dark), ['tangents']);
+  assert.deepEqual(dark[0].swatches.map((s) => s.name), ['M·t', 'M·n', 'N·n', '⊥']);
+  // The same colours the colour test checks for 3:1 on each background: the dark theme's white ⊥, the light's near-black.
+  assert.deepEqual(dark[0].swatches[3].color, [1, 1, 1]);
+  const light = keyEntries(scene({ view: { tangents: true }, background: 'light' }), arrows);
+  assert.deepEqual(light[0].swatches[3].color, [0.12, 0.12, 0.12]);
+  assert.deepEqual(ids(keyEntries(scene({ view: { tangents: true } }), null)), [], 'no point, no lines, no key');
+});
+
 test('the world\'s X sits just past its tip, V·(1.68, 0, 0) projected by P; the object\'s letters are lower case', () => {
   const s = scene({ view: { axes: true }, camera: { yaw: 50, pitch: 20 } });
   const labels = axisLabels(s);
