@@ -78,7 +78,7 @@ export function keyEntries(scene, arrows = null, specularModel = scene.specularM
       swatches: [{ name: 'M·t', color: colors.tangent }, { name: 'M·n', color: colors.naive },
         { name: 'N·n', color: colors.correct }, { name: '⊥', color: colors.perpendicular }],
       named: true,
-      text: 'at the point: tangents, M·n, N·n, the surface\'s perpendicular',
+      text: '(⊥: the surface\'s own perpendicular)',
     });
   } else if (arrows && arrows.length) {
     const colors = light ? ARROW_COLORS_ON_LIGHT : ARROW_COLORS;

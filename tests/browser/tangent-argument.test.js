@@ -130,7 +130,7 @@ test('the step shows the argument without a click: a point where M·n is well of
     if (key !== 'perpendicular') assert.equal(all[key], near[key], `${key}: only near the point`);
   }
   const key = await page.$eval('#overlay-key [data-key="tangents"]', (li) => li.textContent);
-  assert.match(key, /M·t.*M·n.*N·n.*⊥/);
+  assert.match(key, /M·t.*M·n.*N·n.*⊥.*perpendicular/);
   assert.equal(await page.$('#overlay-key [data-key="arrows"]'), null, 'the pixel\'s own arrows give way');
   assert.deepEqual(errors, []);
 });
