@@ -242,7 +242,8 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
       (l) => [[vec(l.l)], [fmt(l.ln)], [vec(l.specularVector)], [fmt(l.specularDot), 'specular-dot'], [fmt(l.specular)]]));
     lines.push(lightsTable('each light\'s terms', ['l_a·m_a', 'diffuse', 'specular'],
       (l) => [[vec(l.ambient)], [vec(l.diffuseTerm)], [vec(l.specularTerm)]]));
-    lines.push(arrowKey(a, scene), specularPlot(scene.material.shininess, e.lights.map((l) => l.specularDot), scene.specularModel ?? 'blinn'));
+    // With the tangent argument on, its lines replace the arrows, and its table says their colours.
+    lines.push(...(scene.view.tangents ? [] : [arrowKey(a, scene)]), specularPlot(scene.material.shininess, e.lights.map((l) => l.specularDot), scene.specularModel ?? 'blinn'));
     if (scene.shading === 'vertex') {
       lines.push(h('p', { class: 'note' }, `Per-vertex shading: the GPU interpolated the colour from the vertices, ${rgb8(hit.rgba8)} by the reference; the equation at this pixel itself gives ${rgb8(e.color.map(to8bit))}.`));
     }
@@ -324,8 +325,8 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
 
 /** Eye-space lengths of the tangent argument's lines (the sphere has radius 1): the perpendicular
  * reaches past N·n, which lies along it, so both show; the tangents run both ways from the point. */
-const NORMAL_LENGTH = 0.6;
-const PERPENDICULAR_LENGTH = 0.8;
+const NORMAL_LENGTH = 0.5;
+const PERPENDICULAR_LENGTH = 0.7;
 const TANGENT_LENGTH = 0.45;
 /** Where the default point may be: its normal at least this cosine toward the eye, off the silhouette. */
 const MIN_FACING = 0.5;
@@ -405,6 +406,14 @@ function worstPixel(scene) {
 const fmtAngle = (/** @type {number|null} */ a) => (a === null ? 'undefined here' : `${a.toFixed(2)}°`);
 /** A number for the proof: small ones in scientific notation, so rounding reads as rounding. */
 const num = (/** @type {number} */ x) => (x === 0 ? '0' : Math.abs(x) < 1e-4 ? x.toExponential(1) : x.toFixed(4));
+/** A factor of a product: a negative one in brackets, so k·(−2.8e-17) does not read as a subtraction. */
+const factor = (/** @type {number} */ x) => (x < 0 ? `(${num(x)})` : num(x));
+
+/**
+ * Whether M·n leans off the perpendicular here by more than rounding.
+ * @param {TangentInspection} tangent
+ */
+const leans = ({ angleToPerpendicular }) => angleToPerpendicular !== null && angleToPerpendicular > 1e-6;
 
 /**
  * What the matrix kind means for the argument, in words.
@@ -445,7 +454,7 @@ function tangentSection(tangent, scene) {
     row('M·t₁, M·t₂ (the surface\'s tangents)', `${vec(Mt[0])}, ${vec(Mt[1])}`, colors.tangent),
     row('M·n (naive)', vec(Mn), colors.naive),
     row('N·n', vec(Nn), colors.correct),
-    row('⊥ = (M·t₁)×(M·t₂), normalized', perpendicular ? vec(perpendicular) : 'none: M·t₁ and M·t₂ are parallel here', colors.perpendicular),
+    row('⊥: (M·t₁)×(M·t₂) normalized, on N·n\'s side', perpendicular ? vec(perpendicular) : 'none: M·t₁ and M·t₂ are parallel here', colors.perpendicular),
     row('(M·t₁)·(M·n), (M·t₂)·(M·n)', `${num(naiveDots[0])}, ${num(naiveDots[1])}`),
     row('(M·t₁)·(N·n), (M·t₂)·(N·n)', `${num(correctDots[0])}, ${num(correctDots[1])}`),
     row('angle between M·n and the surface', fmtAngle(tangent.angleToSurface)),
@@ -453,8 +462,10 @@ function tangentSection(tangent, scene) {
     row('angle between N·n and ⊥', fmtAngle(tangent.correctAngleToPerpendicular)),
   ];
   const proof = tangent.kind === 'degenerate' ? []
-    : [h('p', { class: 'tangent-proof' }, `(N·n)ᵀ(M·t₁) = nᵀ·NᵀM·t₁ = ${num(k)}·nᵀt₁ = ${num(k)}·${num(normalDots[0])} = ${num(correctDots[0])}, `
-      + `while (M·n)ᵀ(M·t₁) = nᵀ·MᵀM·t₁ = ${num(naiveDots[0])}: MᵀM is not a multiple of I when the scale is not uniform.`)];
+    : [h('p', { class: 'tangent-proof' }, `(N·n)ᵀ(M·t₁) = nᵀ·NᵀM·t₁ = ${num(k)}·nᵀt₁ = ${num(k)}·${factor(normalDots[0])} = ${num(correctDots[0])}, `
+      + `while (M·n)ᵀ(M·t₁) = nᵀ·MᵀM·t₁ = ${num(naiveDots[0])}: ${leans(tangent)
+        ? 'MᵀM is not a multiple of I when the scale is not uniform, so M·n leans toward t₁.'
+        : 'here M·n is a normal too, since MᵀM·n lies along n (a uniform scale, or n along an axis of the scale).'}`)];
   return [
     h('table', { class: 'values tangent-table' }, h('caption', {}, 'Why N: the tangent argument at this point'), h('tbody', {}, ...rows)),
     ...proof,
@@ -474,7 +485,7 @@ function tangentLines(tangent, head) {
     h('p', { class: 'pe-head' }, `${head}: M·n is ${fmtAngle(tangent.angleToPerpendicular)} off the surface's perpendicular.`),
     h('p', {}, `(M·t₁)·(M·n) = ${num(naiveDots[0])}; (M·t₁)·(N·n) = ${num(correctDots[0])}`),
     h('p', {}, tangent.kind === 'degenerate' ? kindNote(tangent)
-      : `(N·n)ᵀ(M·t₁) = nᵀ·NᵀM·t₁ = ${num(k)}·nᵀt₁ = ${num(k)}·${num(normalDots[0])} = ${num(correctDots[0])}`),
+      : `(N·n)ᵀ(M·t₁) = nᵀ·NᵀM·t₁ = ${num(k)}·nᵀt₁ = ${num(k)}·${factor(normalDots[0])} = ${num(correctDots[0])}`),
   ];
 }
 

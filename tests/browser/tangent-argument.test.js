@@ -252,6 +252,17 @@ test('a singular M: M⁻¹ does not exist, the cofactor form still gives a perpe
   assert.ok(!/NaN|Infinity/.test(text), 'no NaN in the panel');
 });
 
+test('a uniform scale: M·n is a normal too, its dot products are 0, and the words say so', async () => {
+  await page.evaluate(() => window.demo.set({ transform: { scale: [1.2, 1.2, 1.2] } }));
+  const { tangent } = await inspected();
+  assert.equal(tangent.kind, 'rotation');
+  tangent.naiveDots.forEach((d) => assert.ok(Math.abs(d) < 1e-6, `(M·t)·(M·n) = ${d}`));
+  assert.ok(tangent.angleToPerpendicular < 1e-4, `${tangent.angleToPerpendicular}°`);
+  assert.match(await page.$eval('#inspector .tangent-proof', (p) => p.textContent), /here M·n is a normal too/);
+  // The pixel's own arrows are not drawn, so their key is not shown either.
+  assert.equal(await page.$('#inspector .arrow-key'), null);
+});
+
 for (const scheme of ['dark', 'light']) {
   test(`axe finds nothing in the ${scheme} theme with the tangent argument shown; the lines take the theme's colours`, async () => {
     const opened = await openPage(session.browser, `${session.url}?size=${SIZE}#preset=tangent-argument`, { scheme });
