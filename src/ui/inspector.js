@@ -256,6 +256,9 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
   let dismissed = false;
   /** view.tangents in the last scene seen, and whether pick() has just dropped its own point. */
   let wasOn = false;
+  /** The viewport the argument's own point was picked in: scaling a point picked in the first, small
+   * frames of a loading page would lose it, so it is picked again at each new size. */
+  let pickedIn = '';
   let dropped = false;
   /**
    * The tangent argument, turned on, starts at the point where M·n is most wrong (and again whenever no
@@ -266,9 +269,10 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
   const pick = (at) => {
     const on = at.view.tangents;
     if (on && !wasOn) dismissed = false;
-    if (on && (!wasOn || (!pixel && !dismissed))) {
+    const size = at.viewport.join('×');
+    if (on && (!wasOn || (!pixel && !dismissed) || (auto && size !== pickedIn))) {
       const worst = worstPixel(at);
-      if (worst) { pixel = worst; auto = true; looked = null; }
+      if (worst) { pixel = worst; auto = true; looked = null; pickedIn = size; }
     } else if (!on && auto) {
       pixel = null; looked = null; auto = false; dropped = true;
     }
@@ -293,8 +297,9 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
       moved();
     },
     update(next) {
-      // A resized canvas keeps the inspected spot: the pixel scales with the drawing buffer.
-      if (pixel && scene && (next.viewport[0] !== scene.viewport[0] || next.viewport[1] !== scene.viewport[1])) {
+      // A resized canvas keeps the inspected spot: the pixel scales with the drawing buffer (the
+      // argument's own point is picked anew at the new size instead, by pick()).
+      if (pixel && !auto && scene && (next.viewport[0] !== scene.viewport[0] || next.viewport[1] !== scene.viewport[1])) {
         const [from, to] = [scene.viewport, next.viewport];
         const scaled = (/** @type {number} */ p, /** @type {0|1} */ i) => Math.floor(((p + 0.5) / from[i]) * to[i]);
         pixel = [scaled(pixel[0], 0), scaled(pixel[1], 1)];

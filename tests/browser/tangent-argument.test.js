@@ -161,6 +161,31 @@ test('Escape lets go of the argument\'s point for good; the argument turned off 
   }
 });
 
+test('a resized picture keeps the argument\'s point where M·n is most wrong, as a page opened at that size has it', async () => {
+  const open = (width) => openPage(session.browser, `${session.url}#preset=tangent-argument`, {
+    before: (p) => p.setViewport({ width, height: 800, deviceScaleFactor: 1 }),
+  });
+  const sized = (p) => p.waitForFunction(() => {
+    const c = document.getElementById('view');
+    return c.width === Math.round(c.clientWidth * devicePixelRatio);
+  }).then(() => p.evaluate(() => window.demo.settled()));
+  const look = (p) => p.evaluate(() => ({ pixel: window.demo.inspected()?.pixel, viewport: window.demo.scene().viewport }));
+  const [{ page: resized, errors: e1 }, { page: direct, errors: e2 }] = await Promise.all([open(375), open(1280)]);
+  try {
+    await sized(resized);
+    await resized.setViewport({ width: 1280, height: 800, deviceScaleFactor: 1 });
+    await sized(resized);
+    await sized(direct);
+    const [a, b] = [await look(resized), await look(direct)];
+    assert.deepEqual(a.viewport, b.viewport, 'the same picture size');
+    assert.deepEqual(a.pixel, b.pixel, 'the same point');
+    assert.deepEqual([...e1, ...e2], []);
+  } finally {
+    await resized.close();
+    await direct.close();
+  }
+});
+
 test('the drawn tangents lie in the exact surface at the point; M·n stands off it and N·n on it', async () => {
   const { tangent } = await inspected();
   const { object, normalEye } = await exactSurface(tangent.point);
