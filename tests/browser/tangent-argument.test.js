@@ -170,10 +170,10 @@ test('a resized picture keeps the argument\'s point where M·n is most wrong, as
     return c.width === Math.round(c.clientWidth * devicePixelRatio);
   }).then(() => p.evaluate(() => window.demo.settled()));
   const look = (p) => p.evaluate(() => ({ pixel: window.demo.inspected()?.pixel, viewport: window.demo.scene().viewport }));
-  const [{ page: resized, errors: e1 }, { page: direct, errors: e2 }] = await Promise.all([open(375), open(1280)]);
+  const [{ page: resized, errors: e1 }, { page: direct, errors: e2 }] = await Promise.all([open(200), open(1920)]);
   try {
     await sized(resized);
-    await resized.setViewport({ width: 1280, height: 800, deviceScaleFactor: 1 });
+    await resized.setViewport({ width: 1920, height: 800, deviceScaleFactor: 1 });
     await sized(resized);
     await sized(direct);
     const [a, b] = [await look(resized), await look(direct)];
