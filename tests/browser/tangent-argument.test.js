@@ -288,6 +288,29 @@ test('a uniform scale: M·n is a normal too, its dot products are 0, and the wor
   assert.equal(await page.$('#inspector .arrow-key'), null);
 });
 
+test('the checkbox in "Normals and axes" turns the argument on and off by keyboard, in any step', async () => {
+  const { page: own, errors: ownErrors } = await openPage(session.browser, `${session.url}?size=${SIZE}#preset=non-uniform-scale`);
+  try {
+    const name = await own.evaluate(() => {
+      const box = document.getElementById('show-tangents');
+      return box.labels[0]?.textContent ?? '';
+    });
+    assert.match(name, /tangent argument/);
+    assert.equal(await own.evaluate(() => window.demo.inspected()), null);
+    await own.focus('#show-tangents');
+    await own.keyboard.press('Space');
+    await own.evaluate(() => window.demo.settled());
+    assert.equal((await own.evaluate(() => window.demo.get())).view.tangents, true);
+    assert.ok((await own.evaluate(() => window.demo.inspected()))?.tangent, 'its point and numbers, without a click');
+    await own.keyboard.press('Space');
+    await own.evaluate(() => window.demo.settled());
+    assert.equal(await own.evaluate(() => window.demo.inspected()), null, 'off again: its point goes');
+    assert.deepEqual(ownErrors, []);
+  } finally {
+    await own.close();
+  }
+});
+
 for (const scheme of ['dark', 'light']) {
   test(`axe finds nothing in the ${scheme} theme with the tangent argument shown; the lines take the theme's colours`, async () => {
     const opened = await openPage(session.browser, `${session.url}?size=${SIZE}#preset=tangent-argument`, { scheme });
