@@ -135,7 +135,7 @@ export const CONTROLS = [
     { id: 'show-axes', path: ['view', 'axes'], label: 'axes:', row: 'axes' },
     { slot: 'axes-key', row: 'axes' },
     { id: 'show-lights', path: ['view', 'lights'], label: 'lights (drag a handle to move its light):', row: 'lights' },
-    { id: 'show-tangents', path: ['view', 'tangents'], label: 'tangent argument at the inspected point (t, M·n, N·n, ⊥):' },
+    { id: 'show-tangents', path: ['view', 'tangents'], label: 'tangent argument at the inspected point (M·t, M·n, N·n, ⊥)' },
   ]),
   ...group('transform', [
     { id: 'translate', path: ['transform', 'translate'], label: 'translate T', ...position },
