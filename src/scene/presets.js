@@ -129,7 +129,7 @@ Object.assign(PRESETS, {
     patch: { mesh: { kind: 'cube' }, transform: { preRotate: [0, 0, 40], scale: [1, 0.45, 0.7], rotate: [20, -30, -20] }, view: { normals: true } },
   },
   'tangent-argument': {
-    caption: 'Why N works: a normal n is perpendicular to every tangent t of the surface (nᵀt = 0). M carries the tangents onto the stretched surface (M·t, drawn through the point); N·n stays perpendicular to every M·t, since (N·n)ᵀ(M·t) = nᵀ·NᵀM·t = nᵀt = 0 exactly when NᵀM = I, N = (M⁻¹)ᵀ. M·n leans off the surface\'s own perpendicular ⊥. Click another point, or use the arrow keys, and watch the numbers in the inspector.',
+    caption: 'Why N works: a normal n is perpendicular to every tangent t (nᵀt = 0). M carries the tangents onto the stretched surface (M·t); N·n stays perpendicular to them, since (N·n)ᵀ(M·t) = nᵀ·NᵀM·t = nᵀt = 0 when NᵀM = I, N = (M⁻¹)ᵀ. M·n leans off the surface\'s own perpendicular ⊥. Click, or use the arrow keys, to move the point; the pixel inspector shows the numbers.',
     patch: { transform: STRETCH, view: { tangents: true } },
   },
   'derivation-stages': {

@@ -487,10 +487,9 @@ function tangentSection(tangent, scene) {
 function tangentLines(tangent, head) {
   const { naiveDots, correctDots, k, normalDots } = tangent;
   return [
-    h('p', { class: 'pe-head' }, `${head}: M·n is ${fmtAngle(tangent.angleToPerpendicular)} off the surface's perpendicular.`),
-    h('p', {}, `(M·t₁)·(M·n) = ${num(naiveDots[0])}; (M·t₁)·(N·n) = ${num(correctDots[0])}`),
+    h('p', { class: 'pe-head' }, `${head}: M·n is ${fmtAngle(tangent.angleToPerpendicular)} off ⊥.`),
     h('p', {}, tangent.kind === 'degenerate' ? kindNote(tangent)
-      : `(N·n)ᵀ(M·t₁) = nᵀ·NᵀM·t₁ = ${num(k)}·nᵀt₁ = ${num(k)}·${factor(normalDots[0])} = ${num(correctDots[0])}`),
+      : `(M·t₁)·(M·n) = ${num(naiveDots[0])}; (N·n)ᵀ(M·t₁) = ${num(k)}·nᵀt₁ = ${num(k)}·${factor(normalDots[0])} = ${num(correctDots[0])}`),
   ];
 }
 
