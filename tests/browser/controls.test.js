@@ -3,6 +3,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { openPage, startSession } from './harness.js';
+import { stepOf } from '../../src/scene/tour.js';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -186,7 +187,8 @@ test('undo and redo go back through 10 mixed changes exactly and forward again, 
   assert.equal(await page.$eval('#redo', (el) => el.disabled), true);
   await page.evaluate(() => document.activeElement.blur());
   await press('ArrowRight');
-  await page.waitForFunction(() => document.getElementById('step-counter').textContent.startsWith('Step 17 '));
+  // The step after the linked one (mirrored): stepOf is 0-based, the counter 1-based.
+  await page.waitForFunction((n) => document.getElementById('step-counter').textContent.startsWith(`Step ${n} `), {}, stepOf('mirrored') + 2);
 }));
 
 test('the tour\'s hint fits the device: keys on a desktop, taps and no key names on a phone (375×667, touch, a coarse pointer)', async () => {
