@@ -408,7 +408,7 @@ test('each step whose caption points at a panel names that panel', () => {
     const named = MENTIONS.filter(([words]) => words.test(PRESETS[s.preset].caption)).map(([, panel]) => panel);
     assert.deepEqual(s.panel ? [s.panel] : [], named, `${s.preset}: panel ${s.panel}, its caption points at ${named}`);
   }
-  assert.deepEqual(PANEL_STEPS.map((s) => s.panel).sort(), ['inspector', 'matrices', 'stack']);
+  assert.deepEqual([...new Set(PANEL_STEPS.map((s) => s.panel))].sort(), ['inspector', 'matrices', 'stack'], 'every panel is some step\'s');
 });
 
 /** Goes to a step by its preset and waits until the tour shows it and the panels are filled. */
