@@ -28,6 +28,7 @@ import { SPHERE_RADIUS } from '../scene/meshes.js';
  * @property {Array<Pixel & {kind: string}>} mirrors mirror images of max far enough from it to be a mistake
  * @property {{x: number, y: number, r: number}} disc the sphere's outline in the picture
  * @property {number} radius a click this close to max is right
+ * @property {string} [radiusWords] what the radius is, after its pixels (Practice's: 8% of the picture)
  */
 
 /** The picture's width and height in pixels. */
@@ -68,16 +69,23 @@ const unit = (a) => {
 };
 
 /**
- * The sphere in the picture's scene, in eye coordinates: its centre, radius and the light's l̂.
+ * The sphere in the picture's scene, in eye coordinates: its centre, radius, the light's l̂ (a
+ * directional light's; for a point light the direction from the centre) and l̂ at a surface point p
+ * (a point light's changes across the sphere, as v̂ does).
  * @param {Scene} scene
  */
 function sphereOf(scene) {
   const mv = scene.objects[0].modelView;
   const light = scene.lights[0].positionEye;
+  const centre = [mv[12], mv[13], mv[14]];
+  const point = light[3] !== 0;
+  const l = point ? unit([0, 1, 2].map((i) => light[i] - centre[i])) : unit([light[0], light[1], light[2]]);
   return {
-    centre: [mv[12], mv[13], mv[14]],
+    centre,
     radius: SPHERE_RADIUS * Math.hypot(mv[0], mv[1], mv[2]), // a uniform scale: every column has this length
-    l: unit([light[0], light[1], light[2]]),
+    l,
+    /** @param {number[]} p */
+    toLight: (p) => (point ? unit([0, 1, 2].map((i) => light[i] - p[i])) : l),
   };
 }
 
@@ -105,7 +113,7 @@ function toPixel(scene, p) {
  * @returns {{p: number[], n: number[], h: number[], v: number[], value: number}}
  */
 function highlightMaximum(scene) {
-  const { centre, radius, l } = sphereOf(scene);
+  const { centre, radius, toLight } = sphereOf(scene);
   const toEye = unit(centre.map((x) => -x));
   // Two directions across â: x̂ and ŷ of the eye made perpendicular to â.
   /** @param {number[]} axis */
@@ -117,6 +125,7 @@ function highlightMaximum(scene) {
     const n = unit([0, 1, 2].map((i) => toEye[i] + x * e1[i] + y * e2[i]));
     const p = n.map((c, i) => centre[i] + radius * c);
     const v = unit(p.map((c) => -c));
+    const l = toLight(p);
     const h = unit(l.map((c, i) => c + v[i]));
     // Only the side facing the eye: (eye − p)·n̂ > 0.
     return { p, n, h, v, value: dot(v, n) > 0 ? dot(h, n) : -2 };
@@ -158,6 +167,32 @@ function discOf(scene) {
 
 /** @type {(a: {x: number, y: number}, b: {x: number, y: number}) => number} */
 const distance = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
+
+/**
+ * Where the highlight of a scene's sphere is, and the points a common mistake lands on: the key a click
+ * on its picture is judged with. Practice's exercises and the tour's prediction (src/practice/predict.js)
+ * build theirs from their own scenes with it.
+ * @param {Scene} scene one sphere, scaled uniformly, centred on the view axis; its first light shines on it
+ * @param {number} radius a click this close to the maximum is right, in the scene's pixels
+ * @returns {{key: HighlightKey, top: ReturnType<typeof highlightMaximum>, visible: boolean}} visible:
+ *   whether the diffuse maximum (n̂ = l̂) is on the side that faces the eye
+ */
+export function highlightKeyOf(scene, radius) {
+  const top = highlightMaximum(scene);
+  const max = toPixel(scene, top.p);
+  const { centre, radius: r, l } = sphereOf(scene);
+  const diffusePoint = l.map((x, i) => centre[i] + r * x);
+  // n̂ = l̂ must be on the visible side for the point facing the light to be the diffuse maximum.
+  const visible = dot(unit(diffusePoint.map((x) => -x)), l) > 0.05;
+  const diffuse = toPixel(scene, diffusePoint);
+  const disc = discOf(scene);
+  const mirrors = [
+    { kind: 'mirrored through the disc\'s centre', x: 2 * disc.x - max.x, y: 2 * disc.y - max.y },
+    { kind: 'left and right swapped', x: 2 * disc.x - max.x, y: max.y },
+    { kind: 'up and down swapped', x: max.x, y: 2 * disc.y - max.y },
+  ].filter((m) => distance(m, max) >= radius + CLEARANCE && distance(m, diffuse) >= radius + CLEARANCE);
+  return { top, visible, key: { max, diffuse, mirrors, disc, radius } };
+}
 
 /**
  * The picture of a draw: the lecture's sphere lit by one directional light toward l (world = eye
@@ -227,20 +262,11 @@ function exerciseOf(seed, l, shininess, cameraDistance) {
   const lit = pictureOf(l, shininess, cameraDistance, true);
   if (!picture || !lit) return null;
   const scene = pictureScene(picture);
-  const top = highlightMaximum(scene);
-  const max = toPixel(scene, top.p);
-  const { centre, radius, l: lEye } = sphereOf(scene);
-  const diffusePoint = lEye.map((x, i) => centre[i] + radius * x);
-  // n̂ = l̂ must be on the visible side for the point facing the light to be the diffuse maximum.
-  if (dot(unit(diffusePoint.map((x) => -x)), lEye) <= 0.05) return null;
-  const diffuse = toPixel(scene, diffusePoint);
-  const disc = discOf(scene);
+  const { top, visible, key } = highlightKeyOf(scene, HIGHLIGHT_RADIUS);
+  const { max, diffuse, disc } = key;
+  const { l: lEye } = sphereOf(scene);
+  if (!visible) return null;
   if (distance(max, disc) > 0.8 * disc.r || distance(max, diffuse) < HIGHLIGHT_RADIUS + CLEARANCE) return null;
-  const mirrors = [
-    { kind: 'mirrored through the disc\'s centre', x: 2 * disc.x - max.x, y: 2 * disc.y - max.y },
-    { kind: 'left and right swapped', x: 2 * disc.x - max.x, y: max.y },
-    { kind: 'up and down swapped', x: max.x, y: 2 * disc.y - max.y },
-  ].filter((m) => distance(m, max) >= HIGHLIGHT_RADIUS + CLEARANCE && distance(m, diffuse) >= HIGHLIGHT_RADIUS + CLEARANCE);
 
   const where = whereIs(l);
   const hOrtho = unit([lEye[0], lEye[1], lEye[2] + 1]);
@@ -268,7 +294,7 @@ function exerciseOf(seed, l, shininess, cameraDistance) {
       text(`At the maximum, p_eye = ${vectorText(top.p)}, n̂ = ${vectorText(top.n)} and v̂ = normalize(−p_eye) = ${vectorText(top.v)}, so ĥ = normalize(l̂ + v̂) = ${vectorText(top.h)} and ĥ·n̂ = ${decimal(top.value, 6)}: n̂ = ĥ there: the point where the sphere mirrors the light into the eye, and everywhere else ĥ·n̂ < 1. (v̂ = normalize(−p_eye) changes across the sphere, and ĥ with it.) It is at (${px(max.x)}, ${px(max.y)}) in the picture, pixels from the top left.`),
       text(`The diffuse term is largest where n̂ = l̂, at (${px(diffuse.x)}, ${px(diffuse.y)}): ${px(distance(max, diffuse))} px from the highlight. The highlight lies between it and the disc's centre (${px(disc.x)}, ${px(disc.y)}), where n̂ faces the eye, because ĥ lies halfway between l̂ and v̂.`),
     ],
-    key: /** @type {HighlightKey} */ ({ max, diffuse, mirrors, disc, radius: HIGHLIGHT_RADIUS }),
+    key,
   };
 }
 
@@ -315,7 +341,7 @@ function checkPoint(key, answer) {
   const click = { x: answer.x, y: answer.y };
   const { max, diffuse, mirrors, disc, radius } = key;
   const away = distance(click, max);
-  const within = `within ${decimal(radius, 1)} px, 8% of the picture`;
+  const within = `within ${decimal(radius, 1)} px, ${key.radiusWords ?? '8% of the picture'}`;
   if (distance(click, disc) > disc.r + 1) {
     return { right: false, message: `That click is off the sphere: the highlight is on the sphere's surface, where ĥ·n̂ is largest. Your click is ${px(away)} px from it; click on the sphere.` };
   }

@@ -240,12 +240,13 @@ function transformWords(draw) {
 }
 
 /**
- * What each way of transforming the normals does to this scene, and why it is wrong (or right).
+ * What each way of transforming the normals does to this scene, and why it is wrong (or right): the
+ * words a choice of picture is judged with (the tour's predictions, src/practice/predict.js, use them too).
  * @param {Normals} normals
- * @param {string} label
- * @param {Draw} draw
+ * @param {string} label the picture's name, as the sentence starts with it
+ * @param {Pick<Draw, 'scale'|'light'>} draw the scale of M and the direction toward the light (eye space)
  */
-function explain(normals, label, draw) {
+export function explain(normals, label, draw) {
   const light = lightWords(draw.light);
   switch (normals) {
     case 'correct':
