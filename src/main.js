@@ -29,6 +29,7 @@ import { createOverlayKey } from './ui/overlay-key.js';
 import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.js';
 import { attachPictureDrop, savePicture } from './ui/picture-file.js';
 import { createPlayButtons } from './ui/play-button.js';
+import { createPredict } from './ui/predict.js';
 import { createPresentation } from './ui/presentation.js';
 import { createPrintView } from './ui/print.js';
 import { createSplitLabels } from './ui/split-labels.js';
@@ -74,7 +75,7 @@ if (gl && (!highp || highp.precision < 23)) {
 // The panels call the app from their events, and the app drives the panels: it is made once they
 // exist (below) and they reach it through here; so does the tour's box, for presentation mode, which
 // is made once the box holds its button. No event or frame comes before both are made.
-const wired = /** @type {{app: App, presentation: ReturnType<typeof createPresentation>}} */ ({});
+const wired = /** @type {{app: App, presentation: ReturnType<typeof createPresentation>, router: ReturnType<typeof createRouter>}} */ ({});
 /** The exact link to the current scene: the URL written first. */
 const link = () => { wired.app.flushUrl(); return location.href; };
 
@@ -150,12 +151,25 @@ const controls = lazy(() => createControls(byId('controls'), {
 const equation = lazy(() => createEquation(byId('equation')), 'update');
 const matrices = lazy(() => createMatrixPanel(byId('matrices')), 'update');
 const stack = lazy(() => createStackPanel(byId('stack')), 'update');
+// Predict, then reveal (a step's activity): the question's picture is a look over the state; the point
+// it asks for is the inspector's; the split view's labels go through its mask.
+const predict = createPredict({
+  setLook: (look) => wired.app.setLook(look),
+  state: () => wired.app.state,
+  viewport: () => [canvas.width, canvas.height],
+  picked: () => /** @type {[number, number]|null} */ (inspector.result()?.pixel ?? null),
+  presenting: () => wired.presentation.on,
+  caption: () => byId('caption'), // made by the tour's box, below
+  leavingScene: () => wired.router.leavingScene(),
+});
 const tour = createTour(byId('tour'), {
-  loadPreset: (name) => wired.app.loadPreset(name),
+  // The tour loads a step (Next, Previous, Reset): a prediction step asks at once, a link shows its picture.
+  loadPreset: (name) => { predict.arriving(name); wired.app.loadPreset(name); },
   update: (patch) => wired.app.change(patch, { from: 'control' }),
   present: () => wired.presentation.toggle(true),
   playButton: play.button('tour-play'),
   playing: () => play.on,
+  activities: { predict: predict.activity },
 });
 // Presentation mode's button is in the tour's box.
 wired.presentation = createPresentation({
@@ -199,12 +213,12 @@ const stepPanel = createStepPanel(root, {
   matrices: details('matrices-panel'), stack: details('stack-panel'), inspector: details('inspector-panel'),
 }, { tour: byId('tour'), after: messageBox });
 const overlayKey = createOverlayKey(picture);
-const splitLabels = createSplitLabels(picture);
+const splitLabels = predict.labels(createSplitLabels(picture));
 
 // The Practice view (src/ui/practice.js), loaded when first opened: #practice in the URL, or the
 // Practice link beside the title.
 const loadPractice = () => Promise.all([import('./ui/practice.js'), import('./practice/kinds.js')]);
-const router = createRouter({
+const router = wired.router = createRouter({
   hash: location.hash,
   isPractice: isPracticeHash,
   loadPractice: () => loadPractice().then(([{ createPractice }, { KINDS }]) => () => createPractice(byId('practice'), {

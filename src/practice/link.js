@@ -60,3 +60,16 @@ export function readPracticeHash(hash, kinds) {
 export function practiceHash(kind, seed) {
   return `#practice=${kind}&seed=${seed}`;
 }
+
+/**
+ * Each kind's step in the tour, by its preset: where Practice's exercises of that kind link back to
+ * ("Back to the step"), and the tour's predictions' kinds link here ("Practise this").
+ * @type {Readonly<Record<string, string>>}
+ */
+export const PRACTICE_STEPS = {
+  'normal-matrix': 'rotate-scale-rotate',
+  'which-picture': 'naive-normals',
+  'light-pixel': 'lecture',
+  highlight: 'high-shininess',
+  inverse: 'rotate-scale-rotate',
+};

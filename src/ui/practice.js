@@ -5,7 +5,8 @@
 import { copyLink, h, needed, setHidden } from './dom.js';
 import { blockNode, createPictureQueue, lectureText } from './practice-blocks.js';
 import { createAnswerForm } from './practice-forms.js';
-import { practiceHash, readPracticeHash } from '../practice/link.js';
+import { PRACTICE_STEPS, practiceHash, readPracticeHash } from '../practice/link.js';
+import { STEPS } from '../scene/tour.js';
 import { freshSeed } from '../practice/random.js';
 import { exerciseId, readScore, recordCheck, recordShown, scoreText, summary } from '../practice/score.js';
 
@@ -123,7 +124,7 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
       h('p', { class: 'practice-meta' }, `Practises: ${current.practises}. `,
         h('span', { class: 'practice-seed' }, `Exercise ${current.seed}. `),
         h('button', { type: 'button', onclick: () => show(kind.id, freshSeed()) }, 'New exercise'), ' ',
-        h('button', { type: 'button', onclick: () => copyLink(link(), copied) }, 'Copy link'), ' ', copied),
+        h('button', { type: 'button', onclick: () => copyLink(link(), copied) }, 'Copy link'), ' ', copied, ...backLink(current.kind)),
       h('div', { class: 'practice-prompt' }, ...current.prompt.map((block) => blockNode(block, pictures))),
       form.node, parts.feedback, parts.hintList, parts.solution);
   }
@@ -205,14 +206,28 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
   };
 }
 
-/** @param {Verdict} verdict */
-function verdictNodes(verdict) {
+/**
+ * The link back to the tour's step of a kind ("Back to the step: …"), or nothing.
+ * @param {string} kind
+ */
+function backLink(kind) {
+  const preset = Object.hasOwn(PRACTICE_STEPS, kind) ? PRACTICE_STEPS[kind] : null;
+  const step = STEPS.find((s) => s.preset === preset);
+  return step ? [' ', h('a', { class: 'practice-back', href: `#preset=${step.preset}` }, `Back to the step: ${step.title}`)] : [];
+}
+
+/**
+ * A verdict as Practice shows it: right or wrong in bold, then why (the tour's predictions show theirs so too).
+ * @param {Verdict} verdict
+ * @param {string} [again] what to do after a wrong answer
+ */
+export function verdictNodes(verdict, again = ' Try again, ask for a hint, or show the answer.') {
   if (verdict.errors?.length) {
     return [h('p', {}, h('strong', {}, 'Could not read the answer. '), lectureText(verdict.message)),
       h('ul', {}, ...verdict.errors.map((e) => h('li', {}, e)))];
   }
   return [h('p', {}, h('strong', {}, verdict.right ? '✓ Right. ' : '✗ Not right. '), lectureText(verdict.message),
-    verdict.right ? '' : ' Try again, ask for a hint, or show the answer.')];
+    verdict.right ? '' : again)];
 }
 
 /**
