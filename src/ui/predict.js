@@ -85,7 +85,7 @@ export function createPredict(page) {
     const { prediction, box } = /** @type {NonNullable<typeof current>} */ (current);
     box.replaceChildren(h('p', { class: 'predict-offer' },
       h('button', { type: 'button', class: 'predict-ask', onclick: () => ask(true) }, 'Predict first'),
-      ' This step asks a question before it shows the answer. ', practiseLink(prediction)));
+      h('span', { class: 'hint' }, 'a question before the answer'), practiseLink(prediction)));
   }
 
   /**

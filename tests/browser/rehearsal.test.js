@@ -112,6 +112,8 @@ async function giveLecture([width, height], query, atEach) {
     before: (p) => p.setViewport({ width, height, deviceScaleFactor: 1 }),
   });
   for (let i = 0; i < STEPS.length; i++) {
+    // Presenting, a prediction step takes one press more: the instructor's reveal.
+    if (i > 0 && query === '?present' && STEPS[i - 1].activity === 'predict') await page.keyboard.press('PageDown');
     if (i > 0) await page.keyboard.press('PageDown');
     await atStep(page, i + 1);
     await atEach(page, STEPS[i], `${width}×${height} step ${i + 1} (${STEPS[i].preset})`);
