@@ -158,6 +158,7 @@ const predict = createPredict({
   state: () => wired.app.state,
   viewport: () => [canvas.width, canvas.height],
   picked: () => /** @type {[number, number]|null} */ (inspector.result()?.pixel ?? null),
+  inspect: (x, y) => inspector.select(x, y),
   presenting: () => wired.presentation.on,
   caption: () => byId('caption'), // made by the tour's box, below
   leavingScene: () => wired.router.leavingScene(),

@@ -35,6 +35,7 @@ const partsLoaded = () => (parts ??= loadParts());
  * @param {() => State} page.state the state shown now
  * @param {() => [number, number]} page.viewport the picture's pixels
  * @param {() => [number, number]|null} page.picked the point on the picture the inspector has (its pixels, y from the top)
+ * @param {(x: number, y: number) => void} page.inspect puts the inspector's point there (the revealed highlight)
  * @param {() => boolean} page.presenting
  * @param {() => HTMLElement} page.caption the step's caption, which explains the answer
  * @param {() => void} page.leavingScene called before a link to Practice is followed (the scene's link is written)
@@ -128,13 +129,19 @@ export function createPredict(page) {
       if (!loaded) return;
       const { questions } = loaded;
       let text;
+      /** @type {(Node|string)[]} */
+      let more = [];
       if (prediction.ask === 'point') {
         const built = questions.highlightQuestion(page.state(), page.viewport());
         text = 'errors' in built ? built.errors[0] : questions.answerText(built);
+        if (!('errors' in built)) {
+          const { x, y } = built.key.max;
+          more = [' ', h('button', { type: 'button', class: 'predict-inspect', onclick: () => page.inspect(Math.floor(x), Math.floor(y)) }, 'Inspect that point')];
+        }
       } else {
         text = exercise ? questions.answerText(exercise) : '';
       }
-      answer.replaceChildren(h('p', {}, h('strong', {}, 'The answer. '), loaded.blocks.lectureText(text)),
+      answer.replaceChildren(h('p', {}, h('strong', {}, 'The answer. '), loaded.blocks.lectureText(text), ...more),
         h('p', { class: 'hint' }, 'The caption above says why.'));
     };
 

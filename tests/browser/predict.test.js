@@ -166,6 +166,11 @@ test('the highlight: asked on the picture without its specular term; the diffuse
     await page.keyboard.press('Escape'); // the inspector's marker and arrows off, to compare the picture
     await page.evaluate(() => window.demo.settled());
     await assertStepPicture(page, 'high-shininess', 'answered');
+    // The answer's point, in the inspector: the specular term's brightest pixel.
+    await page.click('.predict-inspect');
+    await page.waitForFunction(() => window.demo.inspected());
+    const inspected = (await page.evaluate(() => window.demo.inspected())).pixel;
+    assert.ok(Math.hypot(inspected[0] - highlight[0], inspected[1] - highlight[1]) <= 3, `inspected ${inspected}, the brightest pixel ${highlight}`);
     assert.deepEqual(errors, []);
   } finally {
     await page.close();
