@@ -300,9 +300,10 @@ test('presenting: each prediction step shows "Reveal (→)"; Page Down reveals, 
       await page.close();
     }
   }
-  // Page Up at a question goes back at once.
+  // axe at a question in presentation mode, and Page Up there goes back at once.
   const { page } = await enter('naive-normals', { query: '&present', keys: true });
   try {
+    await assertAxeClean(page, 'presenting, at the question');
     await page.keyboard.press('PageUp');
     await page.waitForFunction((n) => document.getElementById('step-counter').textContent.startsWith(`Step ${n} `), {}, at('naive-normals'));
   } finally {
@@ -352,5 +353,34 @@ test('"Practise this" opens the step\'s kind in Practice, and Practice\'s link g
     } finally {
       await page.close();
     }
+  }
+});
+
+test('on a 375×667 phone: the question, its pictures and Reveal fit the width, are big enough to touch, and axe is clean', async () => {
+  const i = at('mirrored');
+  const { page, errors } = await openPage(session.browser, `${session.url}#preset=${STEPS[i + 1].preset}`, {
+    before: (p) => p.setViewport({ width: 375, height: 667, deviceScaleFactor: 2, isMobile: true, hasTouch: true }),
+  });
+  try {
+    await page.tap('#tour-previous');
+    await asked(page, i);
+    const boxes = await page.evaluate(() => ({
+      width: document.documentElement.scrollWidth,
+      parts: Array.from(document.querySelectorAll('.predict-reveal, .predict-practise, .predict .practice-choice, .predict .practice-check'),
+        (el) => [el.className, el.getBoundingClientRect().toJSON()]),
+    }));
+    assert.ok(boxes.width <= 375, `the page is ${boxes.width} px wide`);
+    assert.equal(boxes.parts.length, 6, 'Reveal, Practise this, three pictures and Check');
+    for (const [name, box] of boxes.parts) {
+      assert.ok(box.left >= 0 && box.right <= 375, `${name} ${box.left}–${box.right} is inside the width`);
+      assert.ok(box.height >= 24 && box.width >= 24, `${name} is ${box.width}×${box.height}, big enough to touch`);
+    }
+    const results = await axeScan(page, { rules: { 'target-size': { enabled: true } } });
+    assert.equal(results.violations.length, 0, results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`).join('; '));
+    await page.tap('.predict-reveal');
+    await revealed(page);
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
   }
 });
