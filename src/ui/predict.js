@@ -110,12 +110,13 @@ export function createPredict(page) {
       h('span', { class: 'working-only' }, 'Reveal shows the picture; Next moves on without it.'));
     const words = h('p', { class: 'predict-question' }, prediction.question);
     const area = h('div', { class: 'predict-area' }, h('p', { class: 'hint' }, 'Loading the question…'));
-    box.replaceChildren(h('section', { class: 'predict', 'aria-labelledby': 'predict-heading' },
+    const section = h('section', { class: 'predict', 'aria-labelledby': 'predict-heading' },
       h('h3', { id: 'predict-heading', class: 'predict-title', tabIndex: -1 }, 'Predict, then reveal'),
       words,
       // Reveal before the answer's controls: on a projector it stays in sight above the pictures.
       h('p', { class: 'predict-buttons' }, reveal, practiseLink(prediction)),
-      area, feedback, how, answer));
+      area, feedback, how, answer);
+    box.replaceChildren(section);
     const heading = /** @type {HTMLElement} */ (box.querySelector('#predict-heading'));
     if (focus) heading.focus();
 
@@ -142,7 +143,7 @@ export function createPredict(page) {
         text = exercise ? questions.answerText(exercise) : '';
       }
       answer.replaceChildren(h('p', {}, h('strong', {}, 'The answer. '), loaded.blocks.lectureText(text), ...more),
-        h('p', { class: 'hint' }, 'The caption above says why.'));
+        h('p', { class: 'hint working-only' }, 'The caption above says why.'));
     };
 
     const doReveal = () => {
@@ -150,6 +151,7 @@ export function createPredict(page) {
       revealed = true;
       unmask();
       reveal.disabled = true;
+      section.classList.add('revealed');
       setHidden(how, true);
       showAnswer();
     };
