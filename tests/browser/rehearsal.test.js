@@ -137,9 +137,10 @@ async function giveLecture([width, height], query, atEach) {
   for (let i = 0; i < STEPS.length; i++) {
     if (i > 0) {
       const presses = await pressUntilStep(page, 'PageDown', i + 1);
-      // The step left: one press, or one per stage it built first (a prediction's own count is its own).
-      const builds = { stages: 3 }[STEPS[i - 1].activity ?? 'none'] ?? (STEPS[i - 1].activity ? null : 0);
-      if (builds !== null) assert.equal(presses, builds + 1, `${width}×${height}: presses to leave step ${i} (${STEPS[i - 1].preset})`);
+      // The step left: one press, or one per stage it built first, or, presenting, one more at a
+      // prediction step (the instructor's reveal).
+      const builds = { stages: 3, predict: query === '?present' ? 1 : 0 }[STEPS[i - 1].activity ?? ''] ?? 0;
+      assert.equal(presses, builds + 1, `${width}×${height}${query}: presses to leave step ${i} (${STEPS[i - 1].preset})`);
     }
     await atStep(page, i + 1);
     await atEach(page, STEPS[i], `${width}×${height} step ${i + 1} (${STEPS[i].preset})`);
