@@ -147,9 +147,13 @@ test('Page Down builds the stages, then moves on; Page Up takes them back: never
     await page.keyboard.press('PageDown');
     await atStep(page, AT + 1);
     assert.equal(await stageShown(page), null);
+    // The next step asks first (a prediction step): it draws its F before the mirror, the scale's x
+    // made positive, and no stage of the derivation.
+    assert.equal(STEPS[AT].preset, 'mirrored', 'the step after the derivation');
     const next = presetState(STEPS[AT].preset);
+    const unmirrored = validate({ transform: { scale: next.transform.scale.map(Math.abs) } }, next).state;
     assert.deepEqual((await page.evaluate(() => window.demo.scene())).objects[0].modelView,
-      buildScene(next, [1, 1]).objects[0].modelView, 'the next step draws its own M, not a stage of it');
+      buildScene(unmirrored, [1, 1]).objects[0].modelView, 'the next step draws its own M, not a stage of it');
     assert.deepEqual(errors, []);
   } finally {
     await page.close();
