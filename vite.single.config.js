@@ -11,25 +11,38 @@ import baseConfig from './vite.config.js';
 export const SINGLE_FILE = 'phong-lighting.html';
 
 /**
- * KaTeX's CSS gives each @font-face three sources, woff2, woff and ttf; inlined, the three would make
- * the file about three times the fonts' size. Every browser that runs WebGL2 reads woff2, so the single
- * file keeps only that source. A KaTeX whose CSS no longer has this shape stops the build rather than
- * inlining fonts nobody loads.
+ * The KaTeX fonts the page's typeset equation uses: KaTeX runs at build time only, on equation-source.js'
+ * pieces (ALL_TEX), so this is known before the page runs. tests/browser/single-file.test.js typesets
+ * every piece in the browser and checks that the faces it loads are these, and no others.
+ */
+export const KATEX_FONTS = Object.freeze(['KaTeX_Main-Regular', 'KaTeX_Main-Italic', 'KaTeX_Main-Bold', 'KaTeX_Math-Italic',
+  'KaTeX_SansSerif-Regular', 'KaTeX_Size1-Regular']);
+
+/**
+ * KaTeX's CSS gives each of its 20 fonts an @font-face with three sources, woff2, woff and ttf; inlined, all
+ * of them would make the file about five times the size of the fonts the page uses. Every browser that runs
+ * WebGL2 reads woff2, so the single file keeps only that source, and only for KATEX_FONTS: the other faces
+ * are removed whole (the multi-file build keeps them all; a browser fetches only the faces it uses). A
+ * KaTeX whose CSS no longer has this shape, or lacks one of KATEX_FONTS, stops the build rather than
+ * inlining fonts nobody loads or dropping one the page needs.
  */
 function katexWoff2Only() {
   const katexCss = /[\\/]katex[\\/]dist[\\/]katex(?:\.min)?\.css$/;
   const otherSource = /,\s*url\([^)]*\.(?:woff|ttf)\)\s*format\(["'](?:woff|truetype)["']\)/g;
+  const fontOf = (face) => /url\([^)]*?([\w-]+)\.woff2\)/.exec(face)?.[1];
   return {
     name: 'katex-woff2-only',
     enforce: 'pre',
     transform(code, id) {
       if (!katexCss.test(id.split('?')[0])) return null;
       const faces = code.match(/@font-face\s*\{[^}]*\}/g) ?? [];
-      const kept = code.replace(otherSource, '');
+      const kept = code.replace(otherSource, '').replace(/@font-face\s*\{[^}]*\}/g, (face) => (KATEX_FONTS.includes(fontOf(face)) ? face : ''));
       const left = kept.match(/@font-face\s*\{[^}]*\}/g) ?? [];
       const woff2Only = (face) => /url\([^)]*\.woff2\)\s*format\(["']woff2["']\)\s*[;}]/.test(face) && !/\.(?:woff|ttf)\)/.test(face);
-      if (faces.length === 0 || !left.every(woff2Only)) {
-        this.error(`katex-woff2-only: ${id} does not have the @font-face sources this plugin expects (woff2, woff, ttf)`);
+      const missing = KATEX_FONTS.filter((font) => !left.some((face) => fontOf(face) === font));
+      if (faces.length === 0 || !left.every(woff2Only) || missing.length > 0) {
+        this.error(`katex-woff2-only: ${id} does not have the @font-face sources this plugin expects (woff2, woff, ttf)` +
+          `${missing.length ? `; no face for ${missing.join(', ')}` : ''}`);
       }
       return { code: kept, map: null };
     },

@@ -7,16 +7,21 @@ import assert from 'node:assert/strict';
 import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
+import { createRequire } from 'node:module';
+import katex from 'katex';
 import { compareWithReference, openPage, screenshotCanvas, startSession } from './harness.js';
+import { ALL_TEX } from '../../src/ui/equation-source.js';
+import { KATEX_FONTS } from '../../vite.single.config.js';
 
 const SINGLE = 'phong-lighting.html';
 /**
  * Measured 599,666 bytes (KaTeX's 20 fonts as woff2 only, base64: 346 kB; JS 217 kB; CSS 35 kB), then 687,182
  * with Practice (its five kinds' generators, checkers and the words of their messages and solutions, 52 kB of
- * minified JS, and its view, 11 kB), then 693,760 with the light theme and the print stylesheet; ~10% headroom
- * over the Practice figure.
+ * minified JS, and its view, 11 kB), then 693,760 with the light theme and the print stylesheet, 757,591 with
+ * the tangent argument, the staged derivation and the predictions; then 543,705 with only the 6 KaTeX fonts
+ * the equation uses (KATEX_FONTS, 134 kB in base64) instead of all 20. ~10% headroom over that.
  */
-const MAX_BYTES = 756_000;
+const MAX_BYTES = 600_000;
 
 /** The run's build (dist/ under `npm test`), served at the root of a plain file server. */
 let session;
@@ -113,12 +118,44 @@ test(`the single file is one file under ${MAX_BYTES} bytes, with KaTeX's fonts a
   const html = readFileSync(file, 'utf8');
   assert.doesNotMatch(html, /<script[^>]*\ssrc=|<link[^>]*rel="?stylesheet/, 'no external script or stylesheet');
   const formats = html.match(/format\("[^"]*"\)/g) ?? [];
-  assert.ok(formats.length >= 20, `KaTeX's @font-face sources are inlined (${formats.length} found)`);
+  assert.equal(formats.length, KATEX_FONTS.length, `KaTeX's @font-face sources are inlined, one per font the equation uses (${formats.length} found)`);
   assert.deepEqual([...new Set(formats)], ['format("woff2")'], 'only woff2 font sources');
   assert.doesNotMatch(html, /url\((?!data:)[^)]*\.(?:woff2?|ttf)\)/, 'no font by URL');
   // The second build did not empty the folder: the multi-file build is still there.
   assert.ok(existsSync(path.join(outDir, 'index.html')), 'index.html of the multi-file build');
   assert.ok(readdirSync(path.join(outDir, 'assets')).some((name) => name.endsWith('.js')), 'the multi-file build\'s assets');
+});
+
+/** Each KaTeX @font-face's font file (without extension), by its family, weight and style. */
+function katexFaces() {
+  const css = readFileSync(createRequire(import.meta.url).resolve('katex/dist/katex.min.css'), 'utf8');
+  return new Map((css.match(/@font-face\s*\{[^}]*\}/g) ?? []).map((face) => {
+    const value = (name) => new RegExp(`${name}:([^;}]+)`).exec(face)?.[1].trim().replace(/^"(.*)"$/, '$1'); // a family may be quoted
+    return [`${value('font-family')} ${value('font-weight')} ${value('font-style')}`, /([\w-]+)\.woff2/.exec(face)?.[1]];
+  }));
+}
+
+test('the single file keeps exactly the KaTeX fonts that the page\'s typeset pieces load, every piece shown at once', async () => {
+  // Every piece KaTeX typesets for the page (the build's ALL_TEX, typeset as vite.config.js does), all in
+  // sight on the multi-file page, which has all 20 faces: the faces the browser loads are the ones used.
+  const html = ALL_TEX.map((tex) => katex.renderToString(tex, { displayMode: false, throwOnError: true })).join(' ');
+  const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=lecture`);
+  try {
+    const loaded = await page.evaluate(async (pieces) => {
+      const all = document.createElement('div');
+      all.innerHTML = pieces;
+      document.body.prepend(all);
+      await document.fonts.ready;
+      return [...document.fonts].filter((face) => face.status === 'loaded').map((face) => `${face.family} ${face.weight} ${face.style}`);
+    }, html);
+    const faces = katexFaces();
+    assert.equal(faces.size, 20, 'KaTeX\'s CSS has its 20 faces');
+    const used = [...new Set(loaded.map((face) => faces.get(face) ?? face))].sort();
+    assert.deepEqual(used, [...KATEX_FONTS].sort(), 'the fonts the typeset pieces load');
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
 });
 
 test('the multi-file index.html opened from disk says to open phong-lighting.html, with no page error', async () => {
