@@ -2,7 +2,8 @@
 // shrunk into a grid, for looking at the lecture as a hall sees it:
 //   node tests/tools/lecture-sheet.js [out.png] [WIDTHxHEIGHT] [--steps dir]
 // Defaults: docs/screenshots/lecture-1920x1080.png at 1920×1080; --steps also keeps each full-size step.
-// Each step is reached by PageDown from the one before, as a clicker does, and waits for the page to settle.
+// Each step is reached by PageDown from the one before, as a clicker does (as many presses as the step before
+// takes), and waits for the page to settle.
 import path from 'node:path';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
@@ -38,13 +39,28 @@ function shrink(png, k) {
   return small;
 }
 
+/**
+ * Presses PageDown until the tour shows step n (1-based): a step with work of its own takes presses first.
+ * @param {import('puppeteer').Page} page
+ * @param {number} n
+ */
+async function pressUntil(page, n) {
+  for (let presses = 1; presses <= 8; presses++) {
+    await page.keyboard.press('PageDown');
+    await page.evaluate(() => window.demo.settled());
+    if (await page.$eval('#step-counter', (el, k) => el.textContent.startsWith(`Step ${k} `), n)) return;
+  }
+  throw new Error(`step ${n} not shown after 8 presses of PageDown`);
+}
+
 const session = await startSession();
 try {
   const before = (p) => p.setViewport({ width, height, deviceScaleFactor: 1 });
   const { page, errors } = await openPage(session.browser, `${session.url}?present#step=1`, { before });
   const shots = [];
   for (let i = 0; i < STEPS.length; i++) {
-    if (i > 0) await page.keyboard.press('PageDown');
+    // A step with work of its own takes presses first (the derivation's stages, a prediction's reveal).
+    if (i > 0) await pressUntil(page, i + 1);
     await page.waitForFunction((n) => document.getElementById('step-counter')?.textContent.startsWith(`Step ${n} `), {}, i + 1);
     await page.waitForFunction(() => {
       const c = document.getElementById('view');
