@@ -2,6 +2,7 @@
 // exponent, and the plot of max(ĥ·n̂, 0)^s against the angle for the current s.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { colorCounts } from '../support/pixels.js';
 import { openPage, readCanvasPixels, startSession } from './harness.js';
 import { ARROW_COLORS, lightColor } from '../../src/core/colors.js';
 
@@ -29,21 +30,7 @@ async function arrowPixels(center = [0, 0], radius = 0) {
   const png = await readCanvasPixels(page);
   const { lights, background } = await page.evaluate(() => window.demo.scene());
   const colors = { ...ARROW_COLORS, ...Object.fromEntries(lights.map((l, i) => [i ? `l${i + 1}` : 'l', lightColor(l.diffuse, background)])) };
-  const zero = () => Object.fromEntries(Object.keys(colors).map((k) => [k, 0]));
-  const all = zero();
-  const near = zero();
-  const targets = Object.entries(colors).map(([k, c]) => [k, c.map((x) => Math.round(x * 255))]);
-  for (let y = 0; y < SIZE; y++) {
-    for (let x = 0; x < SIZE; x++) {
-      const i = 4 * (y * SIZE + x);
-      for (const [k, [r, g, b]] of targets) {
-        if (png.data[i] !== r || png.data[i + 1] !== g || png.data[i + 2] !== b) continue;
-        all[k]++;
-        if (Math.max(Math.abs(x - center[0]), Math.abs(y - center[1])) <= radius) near[k]++;
-      }
-    }
-  }
-  return { all, near };
+  return colorCounts(png, colors, center, radius);
 }
 
 test('no arrows without a selected pixel; with one, v̂, l̂ and ĥ are drawn from it in their colours', async () => {

@@ -4,6 +4,7 @@
 // n and t it shows, and the surface is the exact ellipsoid M·(unit sphere), not the mesh.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { colorCounts } from '../support/pixels.js';
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import { openPage, readCanvasPixels, startSession } from './harness.js';
 import { axeScan } from './axe.js';
@@ -102,20 +103,7 @@ async function assertNumbersAgree() {
 
 /** Pixels of each of the tangent argument's colours (exactly, in 8 bits) within `radius` of `center`, and in all. */
 async function linePixels(center, radius, colors = TANGENT_COLORS) {
-  const png = await readCanvasPixels(page);
-  const targets = Object.entries(colors).map(([k, c]) => [k, c.map((x) => Math.round(x * 255))]);
-  const near = Object.fromEntries(targets.map(([k]) => [k, 0]));
-  const all = { ...near };
-  for (let y = 0; y < SIZE; y++) {
-    for (let x = 0; x < SIZE; x++) {
-      const i = 4 * (y * SIZE + x);
-      for (const [k, [r, g, b]] of targets) {
-        if (png.data[i] !== r || png.data[i + 1] !== g || png.data[i + 2] !== b) continue;
-        all[k]++;
-        if (Math.max(Math.abs(x - center[0]), Math.abs(y - center[1])) <= radius) near[k]++;
-      }
-    }
-  }
+  const { near, all } = colorCounts(await readCanvasPixels(page), colors, center, radius);
   return { near, all };
 }
 

@@ -1,5 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { brightest } from '../support/pixels.js';
 import { mat4, vec4 } from 'gl-matrix';
 import { highlightFallback, highlightKind } from '../../src/practice/highlight.js';
 import { pictureScene, renderPicture } from '../../src/practice/pictures.js';
@@ -13,18 +14,6 @@ import { validate } from '../../src/scene/state.js';
 const SEEDS = Array.from({ length: 50 }, (_, i) => i + 1);
 const point = (x, y) => ({ type: 'point', x, y });
 const distance = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
-
-/** The centroid of the brightest covered pixels (R + G + B), as a point in pixels from the top left. */
-function brightest(image) {
-  let best = -1, sx = 0, sy = 0, count = 0;
-  for (let i = 0; i < image.width * image.height; i++) {
-    if (!image.coverage[i]) continue;
-    const value = image.rgba[4 * i] + image.rgba[4 * i + 1] + image.rgba[4 * i + 2];
-    if (value > best) { best = value; sx = 0; sy = 0; count = 0; }
-    if (value === best) { sx += (i % image.width) + 0.5; sy += Math.floor(i / image.width) + 0.5; count++; }
-  }
-  return { x: sx / count, y: sy / count };
-}
 
 const unit = (a) => { const l = Math.hypot(...a); return a.map((x) => x / l); };
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

@@ -1,5 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { brightest } from '../support/pixels.js';
 import { PREDICTIONS, predictionOf } from '../../src/practice/predictions.js';
 import { answerText, choiceQuestion, highlightQuestion, judge } from '../../src/practice/predict.js';
 import { renderPicture } from '../../src/practice/pictures.js';
@@ -19,18 +20,6 @@ import { renderReference } from '../../src/reference/rasterizer.js';
 const point = (x, y) => ({ type: 'point', x, y });
 const choice = (id) => ({ type: 'choice', id });
 const distance = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
-
-/** The centroid of the brightest covered pixels of a reference image, pixels from the top left. */
-function brightest(image) {
-  let best = -1, sx = 0, sy = 0, count = 0;
-  for (let i = 0; i < image.width * image.height; i++) {
-    if (!image.coverage[i]) continue;
-    const value = image.rgba[4 * i] + image.rgba[4 * i + 1] + image.rgba[4 * i + 2];
-    if (value > best) { best = value; sx = 0; sy = 0; count = 0; }
-    if (value === best) { sx += (i % image.width) + 0.5; sy += Math.floor(i / image.width) + 0.5; count++; }
-  }
-  return { x: sx / count, y: sy / count };
-}
 
 /** The step's state with only some terms on, drawn by the reference renderer at a viewport. */
 function drawnWith(state, terms, viewport) {
