@@ -169,8 +169,7 @@ const predict = createPredict({
   leavingScene: () => wired.router.leavingScene(),
 });
 const tour = createTour(byId('tour'), {
-  // The tour loads a step (Next, Previous, Reset): a prediction step asks at once, a link shows its picture.
-  loadPreset: (name) => { predict.arriving(name); wired.app.loadPreset(name); },
+  loadPreset: (name) => wired.app.loadPreset(name),
   update: (patch) => wired.app.change(patch, { from: 'control' }),
   present: () => wired.presentation.toggle(true),
   playButton: play.button('tour-play'),

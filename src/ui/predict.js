@@ -39,12 +39,11 @@ const partsLoaded = () => (parts ??= loadParts());
  * @param {() => boolean} page.presenting
  * @param {() => HTMLElement} page.caption the step's caption, which explains the answer
  * @param {() => void} page.leavingScene called before a link to Practice is followed (the scene's link is written)
- * @returns {{activity: Activity, arriving(preset: string): void, labels(set: LabelSplit): LabelSplit,
- *   asking(): boolean}} arriving: the tour is loading this step (Next, Previous, Reset), so it asks at once;
+ * @returns {{activity: Activity, labels(set: LabelSplit): LabelSplit, asking(): boolean}} the activity
+ *   (it asks at once when the tour itself enters the step; a link shows the picture and offers to ask);
  *   labels: the split view's labels through the question's mask; asking: a question is up, not revealed
  */
 export function createPredict(page) {
-  let arriving = '';
   let entry = 0; // which entering of a step the box belongs to: a late load for an old one is dropped
   let asking = false;
   /** @type {[string, string]|null} the split's labels as the frame gave them */
@@ -208,12 +207,10 @@ export function createPredict(page) {
 
   /** @type {Activity} */
   const activity = {
-    enter(step, box) {
+    enter(step, box, byTour) {
       entry += 1;
       question = null;
       const prediction = predictionOf(step.preset);
-      const byTour = arriving === step.preset;
-      arriving = '';
       if (!prediction) {
         setHidden(box, true);
         current = null;
@@ -241,7 +238,6 @@ export function createPredict(page) {
 
   return {
     activity,
-    arriving(preset) { arriving = preset; },
     labels(set) {
       setLabels = set;
       return (next) => {

@@ -10,8 +10,9 @@ import { STEPS } from '../scene/tour.js';
 /**
  * One kind of activity, made once by main.js and entered for each step that names it.
  * @typedef {object} Activity
- * @property {(step: import('../scene/tour.js').TourStep, box: HTMLElement) => void} enter the tour shows
- *   the step from its start: build the activity into `box` (empty and shown)
+ * @property {(step: import('../scene/tour.js').TourStep, box: HTMLElement, byTour: boolean) => void} enter the
+ *   tour shows the step from its start: build the activity into `box` (empty and shown); byTour: the tour
+ *   itself moved there (Next, Previous, Reset), not a link or the step menu
  * @property {(delta: number) => boolean} beat Next (1) or Previous (−1) was pressed: true if the activity
  *   used the press (the tour then stays on the step)
  * @property {() => void} leave the tour left the step: undo whatever the activity holds outside its box
@@ -26,28 +27,29 @@ export function createStepActivities(box, kinds) {
   let current = null;
   let shown = -1;
 
-  /** @param {number} at */
-  const enter = (at) => {
+  /** @param {number} at @param {boolean} byTour */
+  const enter = (at, byTour) => {
     current?.leave();
     box.replaceChildren();
     const name = STEPS[at]?.activity;
     current = (name && kinds[name]) || null;
     setHidden(box, !current);
     shown = at;
-    current?.enter(STEPS[at], box);
+    current?.enter(STEPS[at], box, byTour);
   };
 
   return {
     /**
      * The tour shows step `at` (0-based): a step entered anew starts its activity.
      * @param {number} at
+     * @param {boolean} [byTour] whether the tour's own Next or Previous moved there
      */
-    step(at) {
-      if (at !== shown) enter(at);
+    step(at, byTour = false) {
+      if (at !== shown) enter(at, byTour);
     },
-    /** The current step was reset (its preset loaded again): its activity starts again too. */
+    /** The current step was reset (its preset loaded again) from the tour: its activity starts again too. */
     restart() {
-      if (shown >= 0) enter(shown);
+      if (shown >= 0) enter(shown, true);
     },
     /**
      * Next or Previous: whether the step's activity used it.

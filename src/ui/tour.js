@@ -96,7 +96,7 @@ export function createTour(root, actions) {
       actions.loadPreset(STEPS[target].preset);
       // Entered now, with the step's state current and before its frame: a look the activity sets (a
       // stage, the picture before a prediction) is that frame's, with no frame of the whole step first.
-      activities.step(target);
+      activities.step(target, true);
     }
   }
 
