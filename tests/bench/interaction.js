@@ -1,17 +1,26 @@
-// npm run bench:interaction: the time from a real input to the pixels that show it, on the BUILT page,
-// beside a one-slider three.js page (tests/bench/peer.html) driven the same way (a benchmark: it asserts
-// nothing). Both are built with Vite into a temporary folder and served by a plain file server on
-// 127.0.0.1. Puppeteer sends real input through CDP (key presses on a focused slider, a mouse drag across
-// it); in the page, a capture-phase listener on the slider takes the key or pointer event's timeStamp,
-// waits until window.demo.stats().frames has grown (checked after each animation frame, from a
-// setTimeout(0) queued in a requestAnimationFrame callback, so after that frame's callbacks have run),
-// then reads one pixel of the canvas with gl.readPixels (which waits for the GPU) and takes
-// performance.now(). Page and peer cases alternate, so the machine's load falls on both alike. Also:
-// the floor (the same driver with a key that changes nothing: one animation frame and the pixel read),
-// navigation to the first frame, and the size of the built JavaScript. Prints a markdown table and
-// writes it to bench-output/interaction.md.
+// npm run bench:interaction: what a person feels when a slider moves, on the BUILT page, beside a one-slider
+// three.js page (tests/bench/peer.html) driven the same way and, when asked, an older commit of the page
+// (a benchmark: it asserts nothing). Every page is built with Vite into a temporary folder and served by a
+// plain file server on 127.0.0.1. Puppeteer sends real input through CDP (key presses on a focused slider,
+// a mouse drag across it). Two figures per input:
+// - input to pixels: in the page, a capture-phase listener on the slider takes the key or pointer event's
+//   timeStamp, waits until window.demo.stats().frames has grown (checked after each animation frame, from
+//   a setTimeout(0) queued in a requestAnimationFrame callback, so after that frame's callbacks have run),
+//   then copies one pixel of the canvas into a 1×1 2D canvas (drawImage + getImageData, which waits for
+//   the canvas' content, drawn by WebGL on the page or shown as a worker's ImageBitmap) and takes
+//   performance.now(): the same wait and read on every page, whatever its design;
+// - main-thread work: Chromium's counters of the renderer's main thread (CDP Performance.getMetrics) over
+//   the counted inputs, per input, less the same tab's floor; a worker's busy time comes from a trace.
+// The floor is the same driver with a key that changes nothing (one animation frame and the pixel read).
+// The pages take turns going first from case to case, so the machine's load falls on all alike. Also:
+// navigation to the first frame, and the size of the built JavaScript. Prints markdown tables and writes
+// them to bench-output/interaction.md.
 //
-// BENCH_INPUTS (40), BENCH_WARMUP (5) and BENCH_LOADS (7) change the counts.
+//   node tests/bench/interaction.js [--baseline <git rev>]     (or BENCH_BASELINE=<rev>; default: none)
+// The baseline is checked out in a temporary git worktree and built by its own config (baseline.js).
+// BENCH_INPUTS (40), BENCH_WARMUP (5), BENCH_LOADS (7) and BENCH_TRACE_INPUTS (20: the traced inputs per
+// case on a page with a worker; 0 skips the trace) change the counts; BENCH_SCENES (default,8 lights,256
+// segments) runs some of the scenes.
 import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { loadavg, tmpdir } from 'node:os';
@@ -20,12 +29,14 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { build } from 'vite';
 import { launchBrowser } from '../browser/harness.js';
+import { baselineRev, buildBaseline } from './baseline.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const OUT = path.join(ROOT, 'bench-output');
 const INPUTS = Number(process.env.BENCH_INPUTS ?? 40);
 const WARMUP = Number(process.env.BENCH_WARMUP ?? 5);
 const LOADS = Number(process.env.BENCH_LOADS ?? 7);
+const TRACE_INPUTS = Number(process.env.BENCH_TRACE_INPUTS ?? 20);
 const VIEWPORT = { width: 1280, height: 800, deviceScaleFactor: 1 };
 /** How long one input may take to reach the screen before the run fails: a guard, never a pacing. */
 const GUARD_MS = 60_000;
@@ -47,11 +58,22 @@ function lights(n) {
 }
 
 // peer: the same mesh and lights on the three.js page (peer.js), so each row compares like with like.
-const SCENES = [
+const ALL_SCENES = [
   { name: 'default', patch: null, peer: { segments: 64, lights: 1 } },
   { name: '8 lights', patch: { lights: lights(8) }, peer: { segments: 64, lights: 8 } },
   { name: '256 segments', patch: { mesh: { segments: 256 } }, peer: { segments: 256, lights: 1 } },
 ];
+const SCENES = sceneList(process.env.BENCH_SCENES);
+
+/** The scenes BENCH_SCENES names (comma-separated), every scene without it; an unknown name stops the run. */
+function sceneList(names) {
+  if (!names) return ALL_SCENES;
+  return names.split(',').map((name) => {
+    const scene = ALL_SCENES.find((s) => s.name === name.trim());
+    if (!scene) throw new Error(`BENCH_SCENES: no scene "${name}" (the scenes: ${ALL_SCENES.map((s) => s.name).join(', ')})`);
+    return scene;
+  });
+}
 // The peer has one slider, #shininess: every input drives that one there.
 const INPUT_KINDS = [
   { name: 'keys, shininess', kind: 'keys', slider: 'shininess' },
@@ -62,25 +84,40 @@ const INPUT_KINDS = [
 // ---- In the browser ----
 
 /**
- * Runs in the page (the teaching page or the peer): listens on the sliders and measures every input.
- * Each input gives one result: from the key or pointer event's timeStamp (the input event's own if
- * there was none) to the performance.now() after the frame that shows it and a 1-pixel readPixels.
+ * Runs in the page (the teaching page, its baseline or the peer): listens on the sliders and measures
+ * every input. Each input gives one result: from the key or pointer event's timeStamp (the input event's
+ * own if there was none) to the performance.now() after the frame that shows it and a one-pixel read.
+ * "Shown" is the same for every design: window.demo.stats().frames has grown (a page that draws in a
+ * worker counts the frames it has put on the canvas), then one pixel of the page's canvas is copied into
+ * a 1×1 2D canvas (drawImage, then getImageData), which waits for the canvas' content whether a WebGL
+ * context on the page or an ImageBitmap from a worker made it.
  * @param {string[]} ids the sliders to listen on (those that exist)
  */
 function installProbe(ids) {
   const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('view'));
-  const gl = canvas.getContext('webgl2'); // the context the page made
-  const pixel = new Uint8Array(4);
+  const copy = document.createElement('canvas');
+  copy.width = 1;
+  copy.height = 1;
+  // A CPU-backed 2D canvas: drawImage copies the pixel now, not in a later GPU task.
+  const ctx = /** @type {CanvasRenderingContext2D} */ (copy.getContext('2d', { willReadFrequently: true }));
   const frames = () => window.demo.stats().frames;
   // After the next animation frame's callbacks (the page's draw among them) have run.
   const afterFrame = () => new Promise((resolve) => { requestAnimationFrame(() => setTimeout(resolve, 0)); });
   let raw = null; // the latest key or pointer event on a slider
   let floor = false; // floor mode: a keydown is measured through one frame, with nothing drawn
   let inflight = 0;
+  let read = true; // off while main-thread work is counted: a read waits for the GPU on the main thread
+  let blank = 0; // pixels read as transparent black: a canvas the probe could not see
   const done = [];
   const waiters = [];
   const idle = [];
 
+  function readPixel() {
+    ctx.clearRect(0, 0, 1, 1);
+    ctx.drawImage(canvas, canvas.width >> 1, canvas.height >> 1, 1, 1, 0, 0, 1, 1);
+    const [r, g, b, a] = ctx.getImageData(0, 0, 1, 1).data;
+    if (r + g + b + a === 0) blank++;
+  }
   function deliver(result) {
     if (waiters.length) waiters.shift()(result);
     else done.push(result);
@@ -90,7 +127,7 @@ function installProbe(ids) {
     try {
       const drawn = () => frames0 === null || frames() > frames0; // null: the floor, nothing to draw
       do await afterFrame(); while (!drawn());
-      gl.readPixels(gl.drawingBufferWidth >> 1, gl.drawingBufferHeight >> 1, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      if (read) readPixel();
       const t1 = performance.now();
       deliver({ ms: t1 - t0, fromInputEvent: tInput === null ? null : t1 - tInput, source, drawn: frames() - (frames0 ?? frames()) });
     } finally {
@@ -139,6 +176,8 @@ function installProbe(ids) {
       return done.splice(0).length;
     },
     floor(on) { floor = on; },
+    blank: () => blank,
+    read(on) { read = on; },
     value: (id) => {
       const slider = /** @type {HTMLInputElement} */ (document.getElementById(id));
       return { value: Number(slider.value), min: Number(slider.min), max: Number(slider.max) };
@@ -175,7 +214,7 @@ async function newTab(browser) {
   return tab;
 }
 
-/** The teaching page with one scene, the inspector off or on, and the probe installed. */
+/** The teaching page (current or baseline) with one scene, the inspector off or on, and the probe installed. */
 async function openSite(browser, url, scene, inspect) {
   const tab = await newTab(browser);
   await tab.goto(url, { waitUntil: 'load' });
@@ -208,20 +247,27 @@ const settle = (tab) => tab.evaluate((ms) => window.__probe.settle(ms), GUARD_MS
  * keys: ArrowRight and ArrowLeft alternately. drag: Home (the thumb to the left end, if not there),
  * mouse down on the thumb, then `count` moves across the slider, then mouse up.
  * floor: Shift, which changes nothing.
+ * `counted` brackets the inputs that count: `start()` runs before input number `from` is sent and `end()`
+ * once the last one is on the canvas, so a counter read in both sees those inputs and their frames only
+ * (the previous input's panel pass may fall inside, as the last one's falls outside).
+ * @param {{from: number, start: () => Promise<void>, end: () => Promise<void>}} [counted]
  */
-async function drive(tab, kind, slider, count) {
+async function drive(tab, kind, slider, count, counted = null) {
   await tab.bringToFront();
   await tab.focus(`#${slider}`);
   await settle(tab);
   const results = [];
+  const mark = async (i) => { if (counted && i === counted.from) await counted.start(); };
   if (kind === 'keys' || kind === 'floor') {
     await tab.evaluate((on) => window.__probe.floor(on), kind === 'floor');
     const { value, max } = await tab.evaluate((id) => window.__probe.value(id), slider);
     const keys = value >= max ? ['ArrowLeft', 'ArrowRight'] : ['ArrowRight', 'ArrowLeft'];
     for (let i = 0; i < count; i++) {
+      await mark(i);
       await tab.keyboard.press(kind === 'floor' ? 'Shift' : keys[i % 2]);
       results.push(await next(tab));
     }
+    await counted?.end();
     await tab.evaluate(() => window.__probe.floor(false));
   } else {
     const handle = await tab.$(`#${slider}`);
@@ -237,13 +283,97 @@ async function drive(tab, kind, slider, count) {
     await settle(tab);
     const [x0, x1] = [box.x + 20, box.x + box.width - 20];
     for (let i = 0; i < count; i++) {
+      await mark(i);
       await tab.mouse.move(x0 + ((x1 - x0) * i) / (count - 1), y);
       results.push(await next(tab));
     }
+    await counted?.end();
     await tab.mouse.up();
   }
   await settle(tab);
   return results;
+}
+
+// Chromium's own counters of the renderer's main thread (CDP Performance.getMetrics, in seconds).
+// TaskDuration is every task the main thread ran; Script, Layout and RecalcStyle are parts of it.
+// A worker's time is in none of them: it is taken from a trace (traceWorkers below).
+const METRICS = ['TaskDuration', 'ScriptDuration', 'LayoutDuration', 'RecalcStyleDuration', 'LayoutCount'];
+
+/**
+ * drive() without the pixel read (which would make the main thread wait for the GPU), with the main
+ * thread's counters read before the first counted input and after the last: the results and the work
+ * per counted input (ms; LayoutCount as a count).
+ */
+async function driveCounted(tab, kind, slider) {
+  tab.cdp ??= await tab.createCDPSession();
+  await tab.cdp.send('Performance.enable');
+  await tab.evaluate(() => window.__probe.read(false));
+  const read = async () => Object.fromEntries((await tab.cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
+  let m0 = null;
+  let m1 = null;
+  const results = await drive(tab, kind, slider, WARMUP + INPUTS, {
+    from: WARMUP, start: async () => { m0 = await read(); }, end: async () => { m1 = await read(); },
+  });
+  await tab.evaluate(() => window.__probe.read(true));
+  const work = Object.fromEntries(METRICS.map((k) => [k, ((m1[k] - m0[k]) * (k.endsWith('Count') ? 1 : 1000)) / INPUTS]));
+  return { results, work };
+}
+
+/** The floor of one tab, counted once: the idle driver's main-thread work per input. */
+async function floorOf(tab) {
+  tab.floor ??= await driveCounted(tab, 'floor', 'shininess');
+  return tab.floor;
+}
+
+/**
+ * The busy time of each thread of the tab's renderer process in a trace of TRACE_INPUTS inputs, per input:
+ * the main thread and every dedicated worker (the union of the trace's complete events on the thread,
+ * between two user-timing marks around the inputs). Only for a tab that has a worker.
+ */
+async function traceWorkers(tab, kind, slider) {
+  if (!tab.workers().length || !TRACE_INPUTS) return null;
+  await tab.evaluate(() => window.__probe.read(false));
+  await tab.tracing.start({ categories: ['toplevel', 'devtools.timeline', 'blink.user_timing'] });
+  let buffer;
+  try {
+    await drive(tab, kind, slider, TRACE_INPUTS, {
+      from: 0,
+      start: () => tab.evaluate(() => { performance.mark('bench-inputs-start'); }),
+      end: () => tab.evaluate(() => { performance.mark('bench-inputs-end'); }),
+    });
+  } finally {
+    buffer = await tab.tracing.stop();
+    await tab.evaluate(() => window.__probe.read(true));
+  }
+  const events = JSON.parse(Buffer.from(buffer).toString()).traceEvents;
+  const begin = events.find((e) => e.name === 'bench-inputs-start');
+  const finish = events.find((e) => e.name === 'bench-inputs-end');
+  if (!begin || !finish) return null;
+  const pid = begin.pid;
+  const names = new Map(events.filter((e) => e.name === 'thread_name' && e.pid === pid).map((e) => [e.tid, e.args.name]));
+  const spans = new Map();
+  for (const e of events) {
+    if (e.pid !== pid || e.ph !== 'X' || !e.dur) continue;
+    const a = Math.max(e.ts, begin.ts);
+    const b = Math.min(e.ts + e.dur, finish.ts);
+    if (b > a) (spans.get(e.tid) ?? spans.set(e.tid, []).get(e.tid)).push([a, b]);
+  }
+  const busy = (list) => {
+    let total = 0;
+    let end = -Infinity;
+    for (const [a, b] of list.sort((x, y) => x[0] - y[0])) {
+      if (b <= end) continue;
+      total += b - Math.max(a, end);
+      end = b;
+    }
+    return total / 1000 / TRACE_INPUTS;
+  };
+  const threads = { main: 0, workers: 0 };
+  for (const [tid, list] of spans) {
+    if (names.get(tid) === 'CrRendererMain') threads.main += busy(list);
+    else if (/worker thread/i.test(names.get(tid) ?? '') && !/ThreadPool/.test(names.get(tid))) threads.workers += busy(list);
+  }
+  return threads;
 }
 
 const sorted = (xs) => [...xs].sort((a, b) => a - b);
@@ -288,20 +418,24 @@ function jsSizes(dir) {
     });
 }
 
-async function buildAll(tmp) {
-  const site = path.join(tmp, 'site');
-  const peer = path.join(tmp, 'peer');
+async function buildAll(tmp, rev) {
+  const dirs = { site: path.join(tmp, 'site'), peer: path.join(tmp, 'peer') };
   // The page exactly as `npm run build` makes it; the peer in a build of its own, so the page's bundle
   // (and its size below) is what ships, and both are minified production builds.
-  await build({ root: ROOT, logLevel: 'error', build: { outDir: site, emptyOutDir: true } });
+  await build({ root: ROOT, logLevel: 'error', build: { outDir: dirs.site, emptyOutDir: true } });
   await build({
     root: ROOT, logLevel: 'error',
-    build: { outDir: peer, emptyOutDir: true, rolldownOptions: { input: path.join(ROOT, 'tests/bench/peer.html') } },
+    build: { outDir: dirs.peer, emptyOutDir: true, rolldownOptions: { input: path.join(ROOT, 'tests/bench/peer.html') } },
   });
-  return { site, peer };
+  let baseline = null;
+  if (rev) {
+    dirs.base = path.join(tmp, 'base');
+    baseline = buildBaseline(rev, dirs.base);
+  }
+  return { dirs, baseline };
 }
 
-/** A plain file server: /site/… from the page's build, /peer/… from the peer's. */
+/** A plain file server: /site/… from the page's build, /base/… from the baseline's, /peer/… from the peer's. */
 async function serve(dirs) {
   const server = createServer((request, response) => {
     const { pathname } = new URL(request.url, 'http://localhost');
@@ -319,71 +453,87 @@ async function serve(dirs) {
   return { server, origin: `http://127.0.0.1:${server.address().port}` };
 }
 
+/** jobs turned by `k` places: which page goes first moves on by one with every case. */
+const rotate = (jobs, k) => [...jobs.slice(k % jobs.length), ...jobs.slice(0, k % jobs.length)];
+
 async function main() {
+  const rev = baselineRev(process.argv.slice(2));
   const tmp = mkdtempSync(path.join(tmpdir(), 'phong-interaction-'));
   let server = null;
   let browser = null;
   try {
-    const dirs = await buildAll(tmp);
+    const { dirs, baseline } = await buildAll(tmp, rev);
     ({ server } = await serve(dirs));
     const origin = `http://127.0.0.1:${server.address().port}`;
-    const siteUrl = `${origin}/site/index.html#preset=lecture`;
-    const peerUrl = `${origin}/peer/tests/bench/peer.html`;
+    const url = { site: `${origin}/site/index.html#preset=lecture`, peer: `${origin}/peer/tests/bench/peer.html` };
+    if (baseline) url.base = `${origin}/base/index.html#preset=lecture`;
+    const pages = Object.keys(url); // site, peer[, base]: the order of the first case
+    const sites = pages.filter((p) => p !== 'peer');
     browser = await launchBrowser();
     const load = [loadavg()[0]];
     const errors = [];
-    const collect = (tab) => errors.push(...tab.errors.map((e) => `${tab.url()}: ${e}`));
+    const blank = Object.fromEntries(pages.map((p) => [p, 0]));
+    const close = async (which, tab) => {
+      blank[which] += await tab.evaluate(() => window.__probe?.blank() ?? 0);
+      errors.push(...tab.errors.map((e) => `${tab.url()}: ${e}`));
+      await tab.close();
+    };
 
-    // Navigation to the first frame: one warm-up load each, then page and peer alternately.
-    const first = { site: [], peer: [] };
+    // Navigation to the first frame: one warm-up load each, then the pages in turn, the first moving on.
+    const first = Object.fromEntries(pages.map((p) => [p, []]));
     for (let i = 0; i <= LOADS; i++) {
-      const [a, b] = i % 2 ? ['peer', 'site'] : ['site', 'peer'];
-      for (const which of [a, b]) {
-        const t = await firstFrame(browser, which === 'site' ? siteUrl : peerUrl);
+      for (const which of rotate(pages, i)) {
+        const t = await firstFrame(browser, url[which]);
         if (i > 0) first[which].push(t);
       }
     }
 
-    // The cases: each page case beside a peer run of the same input, alternating which goes first.
+    // The cases: each page case beside a peer run of the same input, the order turning from case to case.
     const rows = [];
+    const renderer = {};
     let canvas = null;
     let order = 0;
     for (const scene of SCENES) {
       for (const inspect of [false, true]) {
-        const site = await openSite(browser, siteUrl, scene, inspect);
-        canvas ??= await site.evaluate(() => { const c = document.getElementById('view'); return [c.width, c.height]; });
+        const tabs = {};
+        for (const which of sites) {
+          tabs[which] = await openSite(browser, url[which], scene, inspect);
+          renderer[which] ??= await tabs[which].evaluate(() => String(window.demo.renderer ?? 'main (no demo.renderer)'));
+        }
+        canvas ??= await tabs.site.evaluate(() => { const c = document.getElementById('view'); return [c.width, c.height]; });
         for (const input of INPUT_KINDS) {
           // The peer at the page's canvas size, with the case's mesh and lights.
-          const peer = await openPeer(browser, `${peerUrl}?size=${canvas[0]}&segments=${scene.peer.segments}&lights=${scene.peer.lights}`);
+          tabs.peer = await openPeer(browser, `${url.peer}?size=${canvas[0]}&segments=${scene.peer.segments}&lights=${scene.peer.lights}`);
           const runs = {};
-          const jobs = [
-            ['site', () => drive(site, input.kind, input.slider, WARMUP + INPUTS)],
-            ['peer', () => drive(peer, input.kind, 'shininess', WARMUP + INPUTS)],
-          ];
-          if (order++ % 2) jobs.reverse();
-          for (const [which, job] of jobs) runs[which] = summary(await job());
-          collect(peer);
-          await peer.close();
-          rows.push({ case: `${scene.name}${inspect ? ', pixel selected' : ''}`, input: input.name, ...runs });
-          console.log(`${rows.at(-1).case} | ${input.name}: ${runs.site.median.toFixed(1)} ms (peer ${runs.peer.median.toFixed(1)} ms)`);
+          for (const which of rotate(pages, order++)) {
+            const slider = which === 'peer' ? 'shininess' : input.slider;
+            const timed = summary(await drive(tabs[which], input.kind, slider, WARMUP + INPUTS));
+            const floor = await floorOf(tabs[which]);
+            const { work } = await driveCounted(tabs[which], input.kind, slider);
+            const workers = await traceWorkers(tabs[which], input.kind, slider);
+            runs[which] = { ...timed, work, floor: floor.work, workers };
+          }
+          await close('peer', tabs.peer);
+          const row = { case: `${scene.name}${inspect ? ', pixel selected' : ''}`, input: input.name, runs };
+          rows.push(row);
+          console.log(`${row.case} | ${input.name}: ${pages.map((p) => `${p} ${runs[p].median.toFixed(1)} ms, ` +
+            `${(runs[p].work.TaskDuration - runs[p].floor.TaskDuration).toFixed(1)} ms main thread`).join('; ')}`);
         }
-        collect(site);
-        await site.close();
+        for (const which of sites) await close(which, tabs[which]);
       }
     }
 
-    // The floor: the same driver, a key that changes nothing; one animation frame and the pixel read.
-    const floorSite = await openSite(browser, siteUrl, SCENES[0], false);
-    const floorPeer = await openPeer(browser, `${peerUrl}?size=${canvas[0]}`);
-    const floor = {
-      site: summary(await drive(floorSite, 'floor', 'shininess', WARMUP + INPUTS)),
-      peer: summary(await drive(floorPeer, 'floor', 'shininess', WARMUP + INPUTS)),
-    };
-    collect(floorSite);
-    collect(floorPeer);
+    // The floor's own timing: the idle driver on the default scene, one animation frame and the pixel read.
+    const floor = {};
+    for (const which of rotate(pages, order)) {
+      const tab = which === 'peer' ? await openPeer(browser, `${url.peer}?size=${canvas[0]}`) : await openSite(browser, url[which], SCENES[0], false);
+      floor[which] = summary(await drive(tab, 'floor', 'shininess', WARMUP + INPUTS));
+      await close(which, tab);
+    }
     load.push(loadavg()[0]);
 
-    report({ rows, floor, first, canvas, load, errors, sizes: { site: jsSizes(dirs.site), peer: jsSizes(dirs.peer) } });
+    const sizes = Object.fromEntries(pages.map((p) => [p, jsSizes(dirs[p])]));
+    report({ pages, baseline, rows, floor, first, canvas, load, errors, sizes, renderer, blank });
   } finally {
     await browser?.close();
     await new Promise((resolve) => { if (server) server.close(resolve); else resolve(); });
@@ -391,36 +541,111 @@ async function main() {
   }
 }
 
-function report({ rows, floor, first, canvas, load, errors, sizes }) {
-  const frames = { site: first.site.map((t) => t.frame), peer: first.peer.map((t) => t.frame) };
+function report({ pages, baseline, rows, floor, first, canvas, load, errors, sizes, renderer, blank }) {
+  const shown = ['site', 'base', 'peer'].filter((p) => pages.includes(p));
+  const mine = shown.filter((p) => p !== 'peer'); // the pages held against the peer
+  const label = {
+    site: 'current', base: baseline ? `baseline ${baseline.commit.slice(0, 7)}` : '', peer: 'peer',
+  };
   const f = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : '–');
   const kb = (bytes) => `${(bytes / 1024).toFixed(1)} KiB`;
   const total = (list, key) => list.reduce((sum, s) => sum + s[key], 0);
-  const line = (name, input, a, b) =>
-    `| ${name} | ${input} | ${f(a.median)} | ${f(a.p95)} | ${f(b.median)} | ${f(b.p95)} | ${f(a.median / b.median, 2)} | ${f(a.p95 / b.p95, 2)} |`;
-  const extraFrames = rows.flatMap((r) => [...r.site.drawn, ...r.peer.drawn]).filter((d) => d !== 1).length;
-  const gaps = rows.map((r) => r.site.gap).filter((g) => g !== null);
+  const cells = (values) => `| ${values.join(' | ')} |`;
+  const rule = (n) => cells(Array(n).fill('---'));
+
+  // Input to pixels.
+  const timeHead = ['case', 'input', ...shown.flatMap((p) => [`${label[p]} median`, `${label[p]} p95`]),
+    ...mine.map((p) => `${label[p]} / peer (median, p95)`)];
+  const timeLine = (name, input, runs) => cells([name, input, ...shown.flatMap((p) => [f(runs[p].median), f(runs[p].p95)]),
+    ...mine.map((p) => `${f(runs[p].median / runs.peer.median, 2)}, ${f(runs[p].p95 / runs.peer.p95, 2)}`)]);
+
+  // Main-thread work per input, less the same tab's floor.
+  const net = (run, key) => run.work[key] - run.floor[key];
+  const workCell = (run, less = true) => {
+    const v = (key) => (less ? net(run, key) : run.work[key]);
+    return `${f(v('TaskDuration'))} (script ${f(v('ScriptDuration'))}, layout ${f(v('LayoutDuration'))} ×${f(v('LayoutCount'))}, ` +
+      `style ${f(v('RecalcStyleDuration'))})`;
+  };
+  const workHead = ['case', 'input', ...shown.map((p) => `${label[p]} ms`), ...mine.map((p) => `${label[p]} / peer`)];
+  const workLine = (r) => cells([r.case, r.input, ...shown.map((p) => workCell(r.runs[p])),
+    ...mine.map((p) => f(net(r.runs[p], 'TaskDuration') / net(r.runs.peer, 'TaskDuration'), 2))]);
+  const traced = rows.flatMap((r) => shown.filter((p) => r.runs[p].workers).map((p) => ({ r, p, t: r.runs[p].workers })));
+
+  const frames = Object.fromEntries(shown.map((p) => [p, first[p].map((t) => t.frame)]));
+  const extraFrames = rows.flatMap((r) => shown.flatMap((p) => r.runs[p].drawn)).filter((d) => d !== 1).length;
+  const gaps = rows.map((r) => r.runs.site.gap).filter((g) => g !== null);
   const lines = [
-    `Input to new pixels, built page (${VIEWPORT.width}×${VIEWPORT.height} viewport, canvas ${canvas.join('×')}) against a one-slider three.js page (MeshPhongMaterial) at the same canvas size with each case's mesh and directional lights.`,
-    `Headless Chromium, SwiftShader. Per case ${INPUTS} inputs after ${WARMUP} warm-up inputs; page and peer runs alternate. Load average ${load.map((l) => l.toFixed(1)).join(' → ')}.`,
-    'Time: the key or pointer event\'s timeStamp → the frame counter has grown (checked after each animation frame) → a 1-pixel gl.readPixels → performance.now().',
-    'The peer has one slider (shininess): every row\'s peer columns drive that slider, with the row\'s kind of input.',
+    `Input to new pixels and main-thread work per input, built pages (${VIEWPORT.width}×${VIEWPORT.height} viewport, canvas ${canvas.join('×')}): ` +
+    `the current checkout${baseline ? `, the baseline ${baseline.commit.slice(0, 7)} ("${baseline.subject}")` : ''} and a one-slider three.js ` +
+    'page (MeshPhongMaterial) at the same canvas size with each case\'s mesh and directional lights.',
+    `Headless Chromium, SwiftShader. Per case ${INPUTS} inputs after ${WARMUP} warm-up inputs on each page; the page that goes first turns ` +
+    `from case to case. Load average ${load.map((l) => l.toFixed(1)).join(' → ')}. ` +
+    `Renderer: ${mine.map((p) => `${label[p]} ${renderer[p]}`).join(', ')}.`,
     '',
-    '| case | input | median ms | p95 ms | peer median | peer p95 | median / peer | p95 / peer |',
-    '| --- | --- | --- | --- | --- | --- | --- | --- |',
-    ...rows.map((r) => line(r.case, r.input, r.site, r.peer)),
-    line('floor (idle page)', 'Shift key: 1 animation frame + pixel read', floor.site, floor.peer),
+    '### Input to new pixels (ms)',
     '',
-    `Navigation → first frame (performance.now() at window.demo.firstFrame; the peer's at its first render), median of ${LOADS} loads after one warm-up: page ${f(median(frames.site), 0)} ms, peer ${f(median(frames.peer), 0)} ms (page loads ${frames.site.map((t) => f(t, 0)).join(', ')}; peer ${frames.peer.map((t) => f(t, 0)).join(', ')}). Page with every panel shown (window.demo.ready): ${f(median(first.site.map((t) => t.ready)), 0)} ms.`,
-    `Page JS (built): ${sizes.site.map((s) => `${s.name} ${kb(s.raw)} (gzip ${kb(s.gzip)})`).join('; ')}; total ${kb(total(sizes.site, 'raw'))}, gzip ${kb(total(sizes.site, 'gzip'))}`,
-    `Peer JS (built): total ${kb(total(sizes.peer, 'raw'))}, gzip ${kb(total(sizes.peer, 'gzip'))}`,
-    `Median gap between the key/pointer event and the slider's input event (page): ${f(median(gaps), 2)} ms. Inputs that drew other than one frame: ${extraFrames}.`,
+    'Time: the key or pointer event\'s timeStamp → window.demo.stats().frames has grown (checked after each animation frame) → one ' +
+    'pixel of the canvas copied into a 1×1 2D canvas (drawImage, getImageData) → performance.now(). The same read on every page, ' +
+    'whether it draws with WebGL on the page or shows a worker\'s ImageBitmap. The peer has one slider (shininess): every row\'s ' +
+    'peer columns drive that slider, with the row\'s kind of input.',
+    '',
+    cells(timeHead),
+    rule(timeHead.length),
+    ...rows.map((r) => timeLine(r.case, r.input, r.runs)),
+    timeLine('floor (idle page)', 'Shift key: 1 animation frame + pixel read', floor),
+    '',
+    '### Main-thread work per slider input (ms)',
+    '',
+    `Chromium's own counters of the renderer's main thread (CDP Performance.getMetrics: TaskDuration, and of it ScriptDuration, ` +
+    `LayoutDuration with the number of layouts, RecalcStyleDuration), read before the first and after the last of the ${INPUTS} ` +
+    'counted inputs, divided by the inputs, less the same tab\'s floor (the same driver with Shift, which changes nothing: the ' +
+    'idle frame, the probe and the driver\'s own commands). TaskDuration is the main thread only: a worker\'s time is not in it ' +
+    `(it is in the worker table below, where a page has one). Target: at most 1.5× the peer's.`,
+    '',
+    cells(workHead),
+    rule(workHead.length),
+    ...rows.map(workLine),
+    cells(['floor (subtracted above)', 'Shift key, per tab: median over the tabs', ...shown.map((p) => workCell({ work: medianWork(rows, p) }, false)),
+      ...mine.map(() => '')]),
+    '',
   ];
+  if (traced.length) {
+    lines.push(
+      '### Worker threads per slider input (ms)',
+      '',
+      `A trace of ${TRACE_INPUTS} more inputs of each case on a page with a dedicated worker (categories toplevel, devtools.timeline): ` +
+      'the time each thread of its renderer process was busy between the first input and the last frame, divided by the inputs ' +
+      '(nothing subtracted; the main thread of the same trace beside it, for scale).',
+      '',
+      cells(['case', 'input', 'page', 'workers ms', 'main thread ms (trace)']),
+      rule(5),
+      ...traced.map(({ r, p, t }) => cells([r.case, r.input, label[p], f(t.workers), f(t.main)])),
+      '',
+    );
+  } else {
+    lines.push('No page had a dedicated worker: all its work is in the main-thread table.', '');
+  }
+  lines.push(
+    `Navigation → first frame (performance.now() at window.demo.firstFrame; the peer's at its first render), median of ${LOADS} loads ` +
+    `after one warm-up: ${shown.map((p) => `${label[p]} ${f(median(frames[p]), 0)} ms (${frames[p].map((t) => f(t, 0)).join(', ')})`).join('; ')}. ` +
+    `With every panel shown (window.demo.ready): ${mine.map((p) => `${label[p]} ${f(median(first[p].map((t) => t.ready)), 0)} ms`).join(', ')}.`,
+    ...mine.map((p) => `${label[p]} JS (built): ${sizes[p].map((s) => `${s.name} ${kb(s.raw)} (gzip ${kb(s.gzip)})`).join('; ')}; ` +
+      `total ${kb(total(sizes[p], 'raw'))}, gzip ${kb(total(sizes[p], 'gzip'))}`),
+    `Peer JS (built): total ${kb(total(sizes.peer, 'raw'))}, gzip ${kb(total(sizes.peer, 'gzip'))}`,
+    `Median gap between the key/pointer event and the slider's input event (current): ${f(median(gaps), 2)} ms. ` +
+    `Inputs that drew other than one frame: ${extraFrames}. Probe pixels read as transparent black (a canvas the probe could not ` +
+    `see): ${shown.map((p) => `${label[p]} ${blank[p]}`).join(', ')}.`,
+  );
   if (errors.length) lines.push('', 'Errors in the pages:', ...errors.map((e) => `- ${e}`));
   console.log(`\n${lines.join('\n')}`);
   mkdirSync(OUT, { recursive: true });
   writeFileSync(path.join(OUT, 'interaction.md'), `${lines.join('\n')}\n`);
   console.log(`\nwrote ${path.join(OUT, 'interaction.md')}`);
+}
+
+/** The median of each counter over the floors of one page's tabs (every row carries its tab's floor). */
+function medianWork(rows, page) {
+  return Object.fromEntries(METRICS.map((k) => [k, median(rows.map((r) => r.runs[page].floor[k]))]));
 }
 
 await main();
