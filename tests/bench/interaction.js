@@ -30,6 +30,7 @@ import { gzipSync } from 'node:zlib';
 import { build } from 'vite';
 import { launchBrowser } from '../browser/harness.js';
 import { baselineRev, buildBaseline } from './baseline.js';
+import { threadBusy } from './trace-threads.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const OUT = path.join(ROOT, 'bench-output');
@@ -326,9 +327,8 @@ async function floorOf(tab) {
 }
 
 /**
- * The busy time of each thread of the tab's renderer process in a trace of TRACE_INPUTS inputs, per input:
- * the main thread and every dedicated worker (the union of the trace's complete events on the thread,
- * between two user-timing marks around the inputs). Only for a tab that has a worker.
+ * The busy time per input of the tab's main thread and of its dedicated workers in a trace of TRACE_INPUTS
+ * inputs, between two user-timing marks around them (trace-threads.js). Only for a tab that has a worker.
  */
 async function traceWorkers(tab, kind, slider) {
   if (!tab.workers().length || !TRACE_INPUTS) return null;
@@ -345,35 +345,8 @@ async function traceWorkers(tab, kind, slider) {
     buffer = await tab.tracing.stop();
     await tab.evaluate(() => window.__probe.read(true));
   }
-  const events = JSON.parse(Buffer.from(buffer).toString()).traceEvents;
-  const begin = events.find((e) => e.name === 'bench-inputs-start');
-  const finish = events.find((e) => e.name === 'bench-inputs-end');
-  if (!begin || !finish) return null;
-  const pid = begin.pid;
-  const names = new Map(events.filter((e) => e.name === 'thread_name' && e.pid === pid).map((e) => [e.tid, e.args.name]));
-  const spans = new Map();
-  for (const e of events) {
-    if (e.pid !== pid || e.ph !== 'X' || !e.dur) continue;
-    const a = Math.max(e.ts, begin.ts);
-    const b = Math.min(e.ts + e.dur, finish.ts);
-    if (b > a) (spans.get(e.tid) ?? spans.set(e.tid, []).get(e.tid)).push([a, b]);
-  }
-  const busy = (list) => {
-    let total = 0;
-    let end = -Infinity;
-    for (const [a, b] of list.sort((x, y) => x[0] - y[0])) {
-      if (b <= end) continue;
-      total += b - Math.max(a, end);
-      end = b;
-    }
-    return total / 1000 / TRACE_INPUTS;
-  };
-  const threads = { main: 0, workers: 0 };
-  for (const [tid, list] of spans) {
-    if (names.get(tid) === 'CrRendererMain') threads.main += busy(list);
-    else if (/worker thread/i.test(names.get(tid) ?? '') && !/ThreadPool/.test(names.get(tid))) threads.workers += busy(list);
-  }
-  return threads;
+  const busy = threadBusy(JSON.parse(Buffer.from(buffer).toString()).traceEvents, 'bench-inputs-start', 'bench-inputs-end');
+  return busy && { main: busy.main / TRACE_INPUTS, workers: busy.workers / TRACE_INPUTS, threads: busy.workerThreads };
 }
 
 const sorted = (xs) => [...xs].sort((a, b) => a - b);
@@ -566,9 +539,11 @@ function report({ pages, baseline, rows, floor, first, canvas, load, errors, siz
     return `${f(v('TaskDuration'))} (script ${f(v('ScriptDuration'))}, layout ${f(v('LayoutDuration'))} ×${f(v('LayoutCount'))}, ` +
       `style ${f(v('RecalcStyleDuration'))})`;
   };
+  // A peer whose work is within the counters' noise of its floor has no ratio to give.
+  const ratio = (a, b) => (b > 0.05 ? f(a / b, 2) : '–');
   const workHead = ['case', 'input', ...shown.map((p) => `${label[p]} ms`), ...mine.map((p) => `${label[p]} / peer`)];
   const workLine = (r) => cells([r.case, r.input, ...shown.map((p) => workCell(r.runs[p])),
-    ...mine.map((p) => f(net(r.runs[p], 'TaskDuration') / net(r.runs.peer, 'TaskDuration'), 2))]);
+    ...mine.map((p) => ratio(net(r.runs[p], 'TaskDuration'), net(r.runs.peer, 'TaskDuration')))]);
   const traced = rows.flatMap((r) => shown.filter((p) => r.runs[p].workers).map((p) => ({ r, p, t: r.runs[p].workers })));
 
   const frames = Object.fromEntries(shown.map((p) => [p, first[p].map((t) => t.frame)]));
@@ -619,7 +594,7 @@ function report({ pages, baseline, rows, floor, first, canvas, load, errors, siz
       '',
       cells(['case', 'input', 'page', 'workers ms', 'main thread ms (trace)']),
       rule(5),
-      ...traced.map(({ r, p, t }) => cells([r.case, r.input, label[p], f(t.workers), f(t.main)])),
+      ...traced.map(({ r, p, t }) => cells([r.case, r.input, label[p], `${f(t.workers)} (${t.threads} thread${t.threads === 1 ? '' : 's'})`, f(t.main)])),
       '',
     );
   } else {
