@@ -536,8 +536,9 @@ function report({ pages, baseline, rows, floor, first, canvas, load, errors, siz
   const net = (run, key) => run.work[key] - run.floor[key];
   const workCell = (run, less = true) => {
     const v = (key) => (less ? net(run, key) : run.work[key]);
+    const other = v('TaskDuration') - v('ScriptDuration') - v('LayoutDuration') - v('RecalcStyleDuration');
     return `${f(v('TaskDuration'))} (script ${f(v('ScriptDuration'))}, layout ${f(v('LayoutDuration'))} ×${f(v('LayoutCount'))}, ` +
-      `style ${f(v('RecalcStyleDuration'))})`;
+      `style ${f(v('RecalcStyleDuration'))}, other ${f(other)})`;
   };
   // A peer whose work is within the counters' noise of its floor has no ratio to give.
   const ratio = (a, b) => (b > 0.05 ? f(a / b, 2) : '–');
@@ -572,7 +573,8 @@ function report({ pages, baseline, rows, floor, first, canvas, load, errors, siz
     '### Main-thread work per slider input (ms)',
     '',
     `Chromium's own counters of the renderer's main thread (CDP Performance.getMetrics: TaskDuration, and of it ScriptDuration, ` +
-    `LayoutDuration with the number of layouts, RecalcStyleDuration), read before the first and after the last of the ${INPUTS} ` +
+    `LayoutDuration with the number of layouts, RecalcStyleDuration; other: the rest of the tasks, paint, commit and the ` +
+    `like), read before the first and after the last of the ${INPUTS} ` +
     'counted inputs, divided by the inputs, less the same tab\'s floor (the same driver with Shift, which changes nothing: the ' +
     'idle frame, the probe and the driver\'s own commands). TaskDuration is the main thread only: a worker\'s time is not in it ' +
     `(it is in the worker table below, where a page has one). Target: at most 1.5× the peer's.`,
