@@ -193,6 +193,7 @@ const lines = [
   `Lighthouse ${JSON.parse(readFileSync(path.join(ROOT, 'node_modules/lighthouse/package.json'), 'utf8')).version}, ` +
   `${RUNS} run${RUNS > 1 ? 's' : ''} per profile and page: median (each run); ✓/✗ against the targets. ` +
   PAGES.map((page) => `${page.label}: ${page.url}${page.key === 'baseline' && baseline ? ` (${baseline.commit}, "${baseline.subject}")` : ''}`).join('; '),
+  'Total blocking time and main-thread work are the main thread\'s: a worker\'s time is in neither (npm run bench:interaction reports it).',
   '',
   `| | ${columns.map(({ profile, page }) => (PAGES.length > 1 ? `${profile}, ${page.label}` : profile)).join(' | ')} |`,
   `| --- | ${columns.map(() => '---').join(' | ')} |`,
