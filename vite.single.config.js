@@ -49,6 +49,22 @@ function katexWoff2Only() {
   };
 }
 
+/**
+ * No render worker in the single file: inlined (Vite's `?worker&inline`, a Blob of its code) it made the
+ * file 617 kB, over single-file.test.js' MAX_BYTES, for the second copy of the renderer it carries. The
+ * file's page draws on its own canvas, the fallback (src/render/worker-graphics.js); the site has the worker.
+ */
+function noRenderWorker() {
+  const id = '\0no-render-worker';
+  return {
+    name: 'no-render-worker',
+    enforce: 'pre',
+    resolveId: (source) => (/render-worker\.js\?worker$/.test(source) ? id : null),
+    load: (resolved) => (resolved === id
+      ? 'export default class { constructor() { throw new Error("the single file draws on the page"); } }' : null),
+  };
+}
+
 /** Stops the build if anything but the one HTML file was written (an asset the plugin could not inline). */
 function onlyTheSingleFile() {
   return {
@@ -65,7 +81,7 @@ function onlyTheSingleFile() {
 export default mergeConfig(baseConfig, defineConfig({
   // vite-plugin-singlefile's recommended config inlines every asset whatever its size (it replaces
   // the multi-file build's assetsInlineLimit: 0), puts the CSS in one file and turns code splitting off.
-  plugins: [katexWoff2Only(), viteSingleFile({ outputFileName: SINGLE_FILE }), onlyTheSingleFile()],
+  plugins: [katexWoff2Only(), noRenderWorker(), viteSingleFile({ outputFileName: SINGLE_FILE }), onlyTheSingleFile()],
   // Nothing is copied beside the file: it must not need anything beside it.
   publicDir: false,
   build: { emptyOutDir: false },

@@ -10,6 +10,8 @@ interface Window {
     settled(): Promise<void>;
     scene(): import('./scene/scene.js').Scene | null;
     stats(): Record<string, number>;
+    /** Where the renderer's engine draws: the render worker, or the page (the fallback). */
+    readonly renderer: 'worker' | 'main' | null;
     messages(): string[];
     inspected(): object | null;
     play(on?: boolean): void;

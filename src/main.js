@@ -1,11 +1,12 @@
 // The browser shell: finds the page's elements, makes the WebGL2 context and the panels, and wires the
 // events to the parts that hold the behaviour: the app (src/app/app.js), the Explore/Practice router
 // (src/app/router.js), the staged start (src/app/startup.js) and the keys (src/app/keys.js). Also
-// window.demo.
+// window.demo. The render worker is started first of all (src/render/worker-start.js).
+import { started, workerName } from './render/worker-start.js';
 import './ui/embed.css';
 import './ui/practice.css';
 import './ui/print.css';
-import { createApp } from './app/app.js';
+import { NO_WEBGL2, createApp } from './app/app.js';
 import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.js';
 import { createGestures } from './app/gestures.js';
 import { parseSizeQuery, pixelAt } from './app/input.js';
@@ -13,7 +14,9 @@ import { createKeys } from './app/keys.js';
 import { createRouter } from './app/router.js';
 import { createStartup, lazy } from './app/startup.js';
 import { isPracticeHash } from './practice/link.js';
-import { FrameRenderer } from './render/frame-renderer.js';
+import { Engine } from './render/engine.js';
+import { createRenderHome } from './render/worker-graphics.js';
+import { fileMesh } from './scene/meshes.js';
 import { nextTask } from './render/schedule.js';
 import { LINE_SHADERS, PHONG_SHADERS } from './render/shaders.js';
 import { presetState } from './scene/presets.js';
@@ -59,24 +62,67 @@ const { size: fixedSize, messages: sizeMessages } = parseSizeQuery(location.sear
 // ?embed: the picture, its caption and at most one panel, for an iframe (src/ui/embed.js).
 const embed = readEmbedQuery(location.search);
 
-const gl = canvas.getContext('webgl2', {
-  antialias: false,
-  preserveDrawingBuffer: true,
-  alpha: false,
-  premultipliedAlpha: false,
-});
-/** @type {string[]} */
-const notices = [];
-// WebGL2 requires highp in fragment shaders, but a driver that lies would draw wrong highlights silently.
-const highp = gl?.getShaderPrecisionFormat(gl.FRAGMENT_SHADER, gl.HIGH_FLOAT);
-if (gl && (!highp || highp.precision < 23)) {
-  notices.push(`This GPU reports ${highp ? highp.precision : 'no'} bits of highp float precision in fragment shaders (23 are needed): highlights may be drawn wrong.`);
-}
-
 // The panels call the app from their events, and the app drives the panels: it is made once they
 // exist (below) and they reach it through here; so does the tour's box, for presentation mode, which
 // is made once the box holds its button. No event or frame comes before both are made.
 const wired = /** @type {{app: App, presentation: ReturnType<typeof createPresentation>, router: ReturnType<typeof createRouter>}} */ ({});
+/** @type {string[]} */
+const notices = [];
+// WebGL2 requires highp in fragment shaders, but a driver that lies would draw wrong highlights silently.
+const checkHighp = (/** @type {number} */ precision) => {
+  if (precision < 23) {
+    notices.push(`This GPU reports ${precision || 'no'} bits of highp float precision in fragment shaders (23 are needed): highlights may be drawn wrong.`);
+  }
+};
+
+// ?size=N draws N buffer pixels in N CSS pixels, whatever the screen.
+const pixelRatio = () => (fixedSize ? 1 : window.devicePixelRatio || 1);
+/**
+ * The fallback: the engine on the page's own context (the render worker has no WebGL2), or null.
+ * @returns {import('./render/engine.js').Graphics|null}
+ */
+const pageGraphics = () => {
+  const gl = canvas.getContext('webgl2', {
+    antialias: false,
+    preserveDrawingBuffer: true,
+    alpha: false,
+    premultipliedAlpha: false,
+  });
+  if (!gl) return null;
+  const highp = gl.getShaderPrecisionFormat(gl.FRAGMENT_SHADER, gl.HIGH_FLOAT);
+  checkHighp(highp ? highp.precision : 0);
+  // Context loss (a driver reset, too many contexts): keep the state, rebuild every GL resource on restore.
+  canvas.addEventListener('webglcontextlost', (event) => {
+    event.preventDefault(); // without this the browser never restores the context
+    wired.app.contextLost();
+  });
+  canvas.addEventListener('webglcontextrestored', () => wired.app.contextRestored());
+  const engine = new Engine(gl, { phong: PHONG_SHADERS, lines: LINE_SHADERS });
+  return {
+    draw: (scene, probe) => engine.frame(scene, { probe, pixelRatio: pixelRatio() }),
+    isLost: () => engine.isLost(),
+    prepare: (scene) => engine.prepare(scene),
+    get stats() { return engine.stats; },
+    restore: () => engine.restore(),
+  };
+};
+// Where the engine draws: the render worker, or the page (src/render/worker-graphics.js). The canvas names
+// its worker for tests (tests/browser/harness.js' inRenderer finds the worker by it).
+if (!(started instanceof Error)) canvas.dataset.renderWorker = workerName;
+const graphics = createRenderHome({
+  startWorker: () => { if (started instanceof Error) throw started; return started; },
+  canvas,
+  pageGraphics,
+  pixelRatio,
+  fileMesh,
+  noWebGL2: NO_WEBGL2,
+  events: {
+    ready: ({ highp }) => checkHighp(highp),
+    lost: () => wired.app.contextLost(),
+    restored: () => wired.app.contextRestored(),
+  },
+});
+
 /** The exact link to the current scene: the URL written first. */
 const link = () => { wired.app.flushUrl(); return location.href; };
 
@@ -88,8 +134,6 @@ const theme = createThemeControl(byId('theme-switch'), {
   storage: storage('localStorage'), onChange: () => wired.app.redraw(),
 });
 const inspector = createInspector(byId('inspector'), {
-  readPixel: (x, y) => /** @type {FrameRenderer} */ (wired.app.graphics).readPixel(x, y),
-  subpixelBits: () => /** @type {FrameRenderer} */ (wired.app.graphics).subpixelBits,
   marker: byId('marker'),
   redraw: () => wired.app.redraw(),
   equation: byId('pixel-equation'),
@@ -272,21 +316,18 @@ wired.app = createApp({
     playing: (on) => { play.playing(on); tour.playing(on); },
     fatal: (title, details) => showFatal(byId('fatal'), title, details),
   },
-  createGraphics: gl ? (stats) => new FrameRenderer(gl, { phong: PHONG_SHADERS, lines: LINE_SHADERS }, stats, {
-    // ?size=N draws N buffer pixels in N CSS pixels, whatever the screen.
-    pixelRatio: () => (fixedSize ? 1 : window.devicePixelRatio || 1),
-  }) : null,
+  createGraphics: () => graphics,
   viewport: () => [canvas.width, canvas.height],
   // While Practice is open the address bar holds the exercise's link: the scene's goes to Explore's link.
   writeHash: (hash) => router.writeScene(hash),
   hash: router.sceneHash,
   startMessages: [...sizeMessages, ...embed.messages, ...theme.messages],
   notices,
+  probe: (scene) => inspector.probe(scene),
   // Each frame's key on the picture and axis letters follow what that frame draws, arrows included.
-  overlay: (scene) => {
-    const drawn = inspector.overlay(scene);
-    overlayKey.update(scene, drawn?.arrows);
-    return drawn;
+  drawn: (scene, lookup) => {
+    inspector.drawn(scene, lookup);
+    overlayKey.update(scene, lookup?.arrows ?? undefined);
   },
   // The canvas' background follows the page's theme unless the scene fixes it (data-theme: src/ui/theme.js).
   theme: () => currentTheme(),
@@ -330,14 +371,6 @@ document.addEventListener('focusin', () => keys.focusIn());
 document.addEventListener('keydown', (event) => {
   keys.keyDown(event, /** @type {HTMLElement|null} */ (document.activeElement), event.target === canvas);
 });
-if (gl) {
-  // Context loss (a driver reset, too many contexts): keep the state, rebuild every GL resource on restore.
-  canvas.addEventListener('webglcontextlost', (event) => {
-    event.preventDefault(); // without this the browser never restores the context
-    app.contextLost();
-  });
-  canvas.addEventListener('webglcontextrestored', () => app.contextRestored());
-}
 // The drawing buffer follows the canvas' laid-out size (unless ?size fixes it).
 if (!fixedSize) new ResizeObserver(() => { if (resizeCanvas()) app.redraw(); }).observe(canvas);
 
@@ -389,10 +422,9 @@ window.demo = {
   playing: () => app.playing,
   settled: () => app.settled(),
   scene: () => structuredClone(app.scene),
-  stats: () => {
-    const { lookups, visited } = inspector.stats();
-    return { ...app.stats(), inspectorLookups: lookups, inspectorTriangles: visited };
-  },
+  stats: () => app.stats(),
+  /** Where the renderer's engine draws: 'worker' (the render worker) or 'main' (the page); null before that is known. */
+  get renderer() { return graphics.renderer; },
   messages: () => Array.from(messageBox.children, (li) => li.textContent),
   /** What the pixel inspector shows: the pixel, the GPU's and the reference's colours, the equation's numbers. */
   inspected: () => inspector.result(),

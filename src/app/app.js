@@ -35,8 +35,10 @@ import { createFramePass } from './frame-pass.js';
  * @property {(callback: () => void) => unknown} [afterFrame] runs callback in a task after the frame (a
  *   MessageChannel message by default: no timer clamping, and after the browser has shown the frame)
  * @property {(callback: () => void, ms: number) => unknown} [setTimer] setTimeout by default
- * @property {(scene: Scene) => (import('../render/frame-renderer.js').InspectorOverlay|null)} [overlay] what the
- *   frame draws over the scene for the pixel inspector (its arrows), or null
+ * @property {(scene: Scene) => ([number, number]|null)} [probe] the pixel the frame inspects (and draws the
+ *   pixel inspector's arrows of), or null
+ * @property {(scene: Scene, lookup: import('../reference/inspection.js').Lookup|null) => void} [drawn] the
+ *   frame of the scene is on the canvas, with what it found at the probe
  * @property {() => number} [now] the time in ms (performance.now by default): how far play turns the object
  * @property {() => 'dark'|'light'} [theme] the page's theme, for a state whose background follows it ('dark' by default)
  * @property {() => boolean} [autoplay] whether a step that plays by default may start on its own (false when
@@ -138,7 +140,8 @@ export function createApp(options) {
     afterFrame: options.afterFrame ?? nextTask(),
     messages: [...startMessages, ...start.messages],
     notices,
-    overlay: options.overlay,
+    probe: options.probe,
+    drawn: options.drawn,
     theme: options.theme ?? (() => 'dark'),
     look: (state) => (look ? look(state) : state),
   });

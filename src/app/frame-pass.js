@@ -1,25 +1,23 @@
 // The frame and the panel pass. Pixels first: a change only asks for a frame. The frame draws, and
 // only then, in a task after it (so the picture is on screen first), the panels catch up with the
-// latest scene, once however many changes came. A failure while drawing or filling a panel replaces
-// the picture with what went wrong, and nothing more is drawn.
+// latest scene, once however many changes came. A frame may be drawn elsewhere (the render worker):
+// it counts as drawn when its picture is on the canvas, and the panels follow it then, with what it
+// found at the inspected pixel. A failure while drawing or filling a panel replaces the picture with
+// what went wrong, and nothing more is drawn.
 import { SceneBuilder, themed } from '../scene/scene.js';
 import { emptyPicture } from '../scene/explain.js';
 import { splitLabels } from '../scene/split.js';
 import { FrameScheduler } from '../render/schedule.js';
 import { ShaderError } from '../gl/program.js';
+import { NoGraphics } from '../render/worker-graphics.js';
 
 /**
  * @typedef {import('../scene/state.js').State} State
  * @typedef {import('../scene/scene.js').Scene} Scene
  * @typedef {import('./history.js').Snapshot} Snapshot
- * @typedef {import('../render/frame-renderer.js').InspectorOverlay} InspectorOverlay
- *
- * What draws a scene: a FrameRenderer on the page, a fake in tests.
- * @typedef {object} Graphics
- * @property {(scene: Scene, overlay?: InspectorOverlay|null) => void} draw
- * @property {() => boolean} isLost whether its WebGL context is lost (drawing would do nothing)
- * @property {(scene: Scene) => void} [prepare] starts compiling what drawing the scene needs, without waiting
- * @property {{frames: number, compiles: number, meshBuilds: number}} stats
+ * @typedef {import('../reference/inspection.js').Lookup} Lookup
+ * @typedef {import('../render/engine.js').Drawn} Drawn
+ * @typedef {import('../render/engine.js').Graphics} Graphics
  *
  * The page around the app: every panel is only told what to show.
  * @typedef {object} View
@@ -49,8 +47,10 @@ import { ShaderError } from '../gl/program.js';
  * @property {(callback: () => void) => unknown} afterFrame runs callback in a task after the frame
  * @property {string[]} messages the first frame's problems
  * @property {string[]} notices standing warnings about this browser (the list is the pass's to change)
- * @property {(scene: Scene) => (InspectorOverlay|null)} [overlay] what the frame draws over the scene for
- *   the pixel inspector (its arrows), or null
+ * @property {(scene: Scene) => ([number, number]|null)} [probe] the pixel the frame inspects (and draws the
+ *   arrows of), or null
+ * @property {(scene: Scene, lookup: Lookup|null) => void} [drawn] the frame of the scene is on the canvas,
+ *   and this is what it found at the probe
  * @property {() => 'dark'|'light'} theme the page's theme, for a state whose background follows it
  * @property {(state: State) => State} [look] what the picture draws of the state: a step's view of it (a
  *   stage of a derivation), never an edit; the state itself by default
@@ -74,7 +74,7 @@ export function createFramePass(options) {
   /** @type {Promise<void>} the panel pass the latest frame scheduled */
   let panelsAfterFrame = Promise.resolve();
 
-  /** Runs one step of a frame; a failure replaces the picture with what went wrong. @param {() => void} step */
+  /** Runs one step of a frame; a failure replaces the picture with what went wrong. @param {() => void} step @returns {void} */
   const guarded = (step) => {
     try {
       step();
@@ -122,17 +122,38 @@ export function createFramePass(options) {
   };
   const panels = new FrameScheduler(updatePanels, options.afterFrame);
 
-  // A frame: play's turn first, then the picture; the panel pass follows it.
+  /** A failure the frame's draw reported, shown as guarded() does. @param {unknown} error @returns {never} */
+  const failed = (error) => {
+    if (error instanceof NoGraphics) {
+      broken = true;
+      view.fatal(...error.words);
+      refresh(pending.messages);
+    } else {
+      guarded(() => { throw error; });
+    }
+    throw error;
+  };
+
+  // A frame: play's turn first, then the picture; the panel pass follows it once it is on the canvas.
   const frames = new FrameScheduler(() => {
     if (options.beforeDraw()) frames.request(); // playing draws at the display's rate
-    panelsAfterFrame = panels.request();
     const gpu = graphics;
-    if (broken || !gpu || gpu.isLost()) return;
+    if (broken || !gpu || gpu.isLost()) { panelsAfterFrame = panels.request(); return undefined; }
+    /** @type {Scene} */
+    let drawing = /** @type {any} */ (null);
+    let result = /** @type {Drawn|void|Promise<Drawn>} */ (/** @type {unknown} */ (undefined));
     guarded(() => {
-      const drawn = builder.build(themed(look(shown().state), theme()), viewport());
-      scene = drawn;
-      gpu.draw(drawn, options.overlay?.(drawn) ?? null);
+      drawing = builder.build(themed(look(shown().state), theme()), viewport());
+      scene = drawing;
+      result = gpu.draw(drawing, options.probe?.(drawing) ?? null);
     });
+    const onCanvas = (/** @type {Drawn|void} */ drawn) => {
+      guarded(() => options.drawn?.(drawing, drawn?.lookup ?? null));
+      panelsAfterFrame = panels.request();
+    };
+    if (result instanceof Promise) return result.then(onCanvas, failed);
+    onCanvas(/** @type {Drawn|void} */ (result));
+    return undefined;
   }, options.requestFrame);
 
   /** Schedules the frame for a change and resolves once it is drawn and the panels show it. */
@@ -175,7 +196,10 @@ export function createFramePass(options) {
       return frames.request();
     },
     /** @returns {Promise<void>} resolves once every change so far is drawn and shown in the panels */
-    settled: () => (frames.pending ? frames.pending.promise.then(() => panelsAfterFrame) : panelsAfterFrame),
+    settled: () => {
+      const next = frames.pending?.promise ?? frames.inFlight;
+      return next ? next.then(() => panelsAfterFrame) : panelsAfterFrame;
+    },
     /** @returns {Promise<void>} the panel pass the latest frame scheduled */
     get panelsAfterFrame() { return panelsAfterFrame; },
     /** @returns {boolean} whether a fatal error is on screen (nothing more is drawn) */
@@ -187,7 +211,8 @@ export function createFramePass(options) {
     stats: () => ({ ...graphics?.stats, ...builder.stats }),
     /** Every GL resource is gone with the old context: build them again, keeping the counters. */
     rebuildGraphics() {
-      if (createGraphics) graphics = createGraphics(graphics?.stats);
+      if (graphics?.restore) graphics.restore();
+      else if (createGraphics) graphics = createGraphics(graphics?.stats);
     },
   };
 }

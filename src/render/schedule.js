@@ -1,9 +1,11 @@
 // Rendering on demand: request() schedules at most one animation frame, however many changes arrive
-// before it runs, and returns a promise that resolves once that frame has been drawn.
+// before it runs, and returns a promise that resolves once that frame has been drawn. A frame drawn
+// elsewhere (a worker) is a promise: while one is in flight the next waits for it, so there is at
+// most one in flight and the one after it draws the latest state, never a queue of stale frames.
 
 export class FrameScheduler {
   /**
-   * @param {() => void} drawFrame draws the current state
+   * @param {() => (void|Promise<void>)} drawFrame draws the current state; a promise: drawn once it resolves
    * @param {(callback: () => void) => unknown} [requestFrame] requestAnimationFrame by default
    */
   constructor(drawFrame, requestFrame = (cb) => requestAnimationFrame(cb)) {
@@ -11,6 +13,10 @@ export class FrameScheduler {
     this.requestFrame = requestFrame;
     /** @type {{promise: Promise<void>, resolve: () => void, reject: (error: unknown) => void}|null} the scheduled frame */
     this.pending = null;
+    /** @type {Promise<void>|null} the frame drawn elsewhere and not back yet */
+    this.inFlight = null;
+    /** Whether the scheduled frame's time came while another was in flight: it runs when that one is back. */
+    this.waiting = false;
   }
 
   /** @returns {Promise<void>} resolves after the next frame is drawn, rejects if drawing threw */
@@ -28,11 +34,17 @@ export class FrameScheduler {
 
   /** Draws the scheduled frame; only the frame request() asked for calls it, so one is pending. */
   run() {
+    if (this.inFlight) { this.waiting = true; return; }
     const { resolve, reject } = /** @type {NonNullable<FrameScheduler['pending']>} */ (this.pending);
     this.pending = null;
     try {
-      this.drawFrame();
-      resolve();
+      const drawn = this.drawFrame();
+      if (!(drawn instanceof Promise)) { resolve(); return; }
+      const inFlight = drawn.then(resolve, reject).finally(() => {
+        this.inFlight = null;
+        if (this.waiting) { this.waiting = false; this.run(); }
+      });
+      this.inFlight = inFlight;
     } catch (error) {
       reject(error);
     }

@@ -34,6 +34,9 @@ export function openFileMesh(mesh, extent) {
   opened = { mesh, extent, id: ++openedCount };
 }
 
+/** The opened file's mesh, its extent and its id (each file opened gets a new one), or null. */
+export const fileMesh = () => opened;
+
 /** Whether a file's mesh is open (mesh kind FILE_KIND draws it). */
 export const hasFileMesh = () => opened !== null;
 

@@ -1,29 +1,23 @@
-// The pixel inspector: click (or move with the arrow keys) to a pixel of the canvas and see what the
-// lecture's equation computes there, in float64, next to the colour the GPU wrote. The surface point
-// comes from the reference rasterizer (the same snapping, fill rule and depth test as the GPU), the
-// numbers from the shared equation (src/lighting/equation.js). One PixelLocator serves every lookup, so
-// a frame that changes only the lighting reuses the scene's geometry.
-//
-// A selected pixel's vectors are also drawn on the canvas (src/render/inspector-arrows.js): the frame
-// asks overlay() for them, and the panel, after the frame, reuses that frame's lookup. Beside the table,
-// a plot of the specular factor against the angle (src/ui/specular-plot.js).
+// The pixel inspector's panel: click (or move with the arrow keys) to a pixel of the canvas and see what
+// the lecture's equation computes there, in float64, next to the colour the GPU wrote. The numbers come
+// from src/reference/inspection.js, looked up by the frame that draws the pixel's arrows (the renderer's
+// engine, in a worker or on the page): this module keeps which pixel is selected, asks each frame for
+// it, and shows what that frame found, so the numbers follow the picture. Beside the table, a plot of
+// the specular factor against the angle (src/ui/specular-plot.js).
 import { h, patchChildren } from './dom.js';
 import { specularPlot } from './specular-plot.js';
-import { ARROW_COLORS, ARROW_COLORS_ON_LIGHT, TANGENT_COLORS, TANGENT_COLORS_ON_LIGHT, isLight, lightColor } from '../core/colors.js';
-import { halfAt } from '../scene/split.js';
+import { TANGENT_COLORS, TANGENT_COLORS_ON_LIGHT, isLight } from '../core/colors.js';
 import { to8bit } from '../reference/rasterizer.js';
-import { PixelLocator } from '../reference/locator.js';
-import { explainShading } from '../lighting/equation.js';
+import { arrowColors, clampPixel, lightArrowColors, viewAt, worstPixel } from '../reference/inspection.js';
 import { angleDegrees } from '../lighting/normal-error.js';
 import { pixelEquationLines } from './pixel-equation.js';
-import { tangentArgument } from '../math/tangent-argument.js';
-import { drawCalls } from '../reference/pipeline.js';
-import { eyeToPixel } from '../scene/light-handles.js';
 
 /** @typedef {import('../scene/scene.js').Scene} Scene */
 /** @typedef {import('../reference/locator.js').PixelInspection} PixelInspection */
-/** @typedef {ReturnType<typeof explainShading>} Explained */
-/** @typedef {{origin: number[], direction: number[], color: readonly number[], length?: number, line?: boolean}} Arrow */
+/** @typedef {import('../reference/inspection.js').Explained} Explained */
+/** @typedef {import('../reference/inspection.js').Lookup} Lookup */
+/** @typedef {import('../reference/inspection.js').Half} Half */
+/** @typedef {import('../reference/inspection.js').TangentInspection} TangentInspection */
 
 const fmt = (/** @type {number} */ x) => (Math.abs(x) < 5e-5 ? 0 : x).toFixed(4);
 const vec = (/** @type {ArrayLike<number>} */ v) => `(${Array.from(v, fmt).join(', ')})`;
@@ -35,8 +29,8 @@ const rgb8 = (/** @type {number[]|Float64Array} */ c) => `(${c.slice(0, 3).join(
  * @property {number[]} pixel [x, y], y from the top
  * @property {number[]} gpu RGBA the GPU wrote
  * @property {number[]} reference RGBA of the float64 reference
- * @property {import('../reference/locator.js').PixelInspection|null} hit null on the background
- * @property {ReturnType<typeof explainShading>} [explained] the equation's numbers (lit views)
+ * @property {PixelInspection|null} hit null on the background
+ * @property {Explained} [explained] the equation's numbers (lit views)
  * @property {number} [angle] degrees between the used and the correct normal (the error view)
  * @property {Half|null} half the split view's half the pixel is in, its label and the pixel within it;
  *   null when the view is not split
@@ -44,56 +38,26 @@ const rgb8 = (/** @type {number[]|Float64Array} */ c) => `(${c.slice(0, 3).join(
  */
 
 /**
- * The tangent argument at the inspected point: the numbers the panel shows, with the M they come from.
- * @typedef {import('../math/tangent-argument.js').TangentArgument & {M: number[], point: number[]}} TangentInspection
- *   M: the upper-left 3×3 of the object's MV, column-major; point: p_eye, where the lines start
- */
-
-/** @typedef {{side: 'left'|'right', label: string, pixel: number[]}} Half */
-
-/**
- * One lookup of a pixel: the scene it was made in, the pixel, the surface point under it and, in a lit
- * view, the equation there and the arrows it draws; `view` is the scene or the split view's half.
- * @typedef {object} Lookup
- * @property {Scene} scene
- * @property {number} x
- * @property {number} y
- * @property {PixelInspection|null} hit
- * @property {Explained|null} explained
- * @property {Arrow[]|null|false} arrows
- * @property {TangentInspection|null} tangent
- * @property {Scene} view
- * @property {Half|null} half
- */
-
-/**
  * @param {HTMLElement} root the panel
  * @param {object} page
- * @param {(x: number, y: number) => number[]} page.readPixel RGBA the GPU wrote at (x, y), y from the top
- * @param {() => number} page.subpixelBits gl.SUBPIXEL_BITS
  * @param {HTMLElement} page.marker an element placed over the inspected pixel
- * @param {() => void} [page.redraw] asks for a frame (the arrows follow the pixel); without it, the
- *   panel shows a new pixel at once
+ * @param {() => void} page.redraw asks for a frame: the new pixel's numbers and arrows come with it
  * @param {HTMLElement} [page.equation] where the pixel's equation with its numbers put in goes
  *   (presentation mode's view of a click, src/ui/pixel-equation.js)
  * @returns {{select(x: number, y: number): void, clear(): void, move(dx: number, dy: number): void,
- *   update(scene: import('../scene/scene.js').Scene): void, result: () => Inspection|null,
- *   overlay(scene: import('../scene/scene.js').Scene): {probe: [number, number],
- *   arrows: {origin: number[], direction: number[], color: readonly number[]}[]}|null,
- *   stats: () => PixelLocator['stats']}} overlay: the frame's part (render/frame-renderer.js'
- *   InspectorOverlay); stats: the locator's counters (geometries built, grids, lookups, triangles visited)
+ *   update(scene: Scene): void, result: () => Inspection|null,
+ *   probe(scene: Scene): [number, number]|null, drawn(scene: Scene, lookup: Lookup|null): void}}
+ *   probe: the pixel a frame of the scene looks up (and draws the arrows of), or null; drawn: what that
+ *   frame found there, once it is on the canvas
  */
-export function createInspector(root, { readPixel, subpixelBits, marker, redraw, equation }) {
+export function createInspector(root, { marker, redraw, equation }) {
   /** @type {[number, number]|null} */
   let pixel = null;
   /** @type {Scene|null} */
   let scene = null;
   /** @type {Inspection|null} */
   let result = null;
-  const locator = new PixelLocator();
-  // One more for each half of the split view, so that moving between the halves rebuilds no geometry.
-  const halfLocators = { left: new PixelLocator(), right: new PixelLocator() };
-  /** @type {Lookup|null} the latest lookup, which the panel after a frame shares with that frame's arrows */
+  /** @type {{scene: Scene, lookup: Lookup}|null} the latest frame's lookup, which the panel after it shows */
   let looked = null;
   const hint = h('p', { class: 'hint' }, 'Click a pixel of the picture (or focus it and use the arrow keys) to see the equation there.');
   const body = h('div', { class: 'inspector-body', 'aria-live': 'polite' });
@@ -119,8 +83,8 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
   };
   details?.addEventListener('toggle', () => { if (stale) refresh(); });
   present(equationHint());
-  // A new pixel: shown at once, and its arrows need a frame, after which update() shows it again.
-  const moved = () => { refresh(); redraw?.(); };
+  // A new pixel: its numbers and arrows come with the next frame, after which update() shows them.
+  const moved = () => { looked = null; redraw(); };
   /** In the one-column layout the readout sits under the sticky picture: a click brings it into sight. */
   const revealReadout = () => {
     const box = marker.parentElement;
@@ -130,42 +94,18 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
     if (top < under || top > window.innerHeight - 48) window.scrollBy(0, top - under - 8);
   };
 
-  /**
-   * The surface point under a pixel in `at` and, in a lit view, the equation there, looked up once.
-   * The pixel is kept inside the viewport (and the selected one moved there).
-   * @param {Scene} at
-   * @param {[number, number]} selected
-   * @returns {Lookup}
-   */
-  function lookup(at, selected) {
-    const [width, height] = at.viewport;
-    pixel = [Math.min(Math.max(selected[0], 0), width - 1), Math.min(Math.max(selected[1], 0), height - 1)];
-    const [x, y] = pixel;
-    if (looked && looked.scene === at && looked.x === x && looked.y === y) return looked;
-    // In the split view the half under the pixel is a single view of its own: inspect it there. Its
-    // arrows are not drawn (the overlay pass draws in the whole canvas' view).
-    const inHalf = at.halves ? halfAt(at.halves, x) : null;
-    const view = inHalf ? inHalf.half.scene : at;
-    /** @type {Half|null} */
-    const half = inHalf ? { side: inHalf.half.side, label: inHalf.half.label, pixel: [inHalf.x, y] } : null;
-    const hit = (half ? halfLocators[half.side] : locator).locate(view, half ? half.pixel[0] : x, y, { subpixelBits: subpixelBits() });
-    const explained = hit && view.view.output !== 'normal-error' ? explainShading(hit.positionEye, hit.normalEye, view) : null;
-    const tangent = hit && view.view.tangents ? tangentAt(view, hit) : null;
-    // The tangent argument's lines take the arrows' place: n̂, v̂, l̂ and ĥ would hide the three normals.
-    const arrows = half ? false : tangent ? tangentArrows(tangent, at) : explained && arrowsOf(explained, at);
-    looked = { scene: at, x, y, hit, explained, arrows, tangent, view, half };
-    return looked;
-  }
-
   function show() {
     if (!pixel || !scene) { body.replaceChildren(); marker.hidden = true; result = null; present(equationHint()); return; }
-    const { x, y, hit, explained: e, half, view, tangent } = lookup(scene, pixel);
+    // Until the frame of this scene and pixel is drawn, the panel keeps showing the picture on screen.
+    if (!looked || looked.scene !== scene || looked.lookup.x !== pixel[0] || looked.lookup.y !== pixel[1]) return;
+    const { x, y, hit, explained: e, half, tangent } = looked.lookup;
+    const gpu = /** @type {number[]} */ (looked.lookup.gpu);
+    const { view } = viewAt(scene, x, y);
     const where = half ? `, ${half.side} half (${half.label})` : '';
     const [width, height] = scene.viewport;
     marker.hidden = false;
     marker.style.left = `${((x + 0.5) / width) * 100}%`;
     marker.style.top = `${((y + 0.5) / height) * 100}%`;
-    const gpu = readPixel(x, y);
     if (!hit) {
       result = { pixel: [x, y], gpu, reference: scene.background.map(to8bit), hit: null, half };
       const text = `Pixel (${x}, ${y})${where}: the background. The GPU wrote ${rgb8(gpu)}.`;
@@ -287,7 +227,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
       pixel = null;
       auto = false;
       dismissed = true;
-      looked = null;
+      dropped = true; // the panel empties with the frame that takes the arrows away
       moved();
     },
     move(dx, dy) {
@@ -303,7 +243,7 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
         const [from, to] = [scene.viewport, next.viewport];
         const scaled = (/** @type {number} */ p, /** @type {0|1} */ i) => Math.floor(((p + 0.5) / from[i]) * to[i]);
         pixel = [scaled(pixel[0], 0), scaled(pixel[1], 1)];
-        redraw?.(); // the frame drew the arrows at the old pixel
+        redraw(); // the frame drew the arrows at the old pixel
       }
       scene = next;
       pick(next);
@@ -312,100 +252,18 @@ export function createInspector(root, { readPixel, subpixelBits, marker, redraw,
       dropped = false;
     },
     result: () => structuredClone(result),
-    /** The frame's part: the selected pixel and its arrows, or null (no pixel, the background, the error view). */
-    overlay(at) {
+    /** The pixel a frame of `at` looks up (kept inside its viewport), or null: no pixel is selected. */
+    probe(at) {
       pick(at);
       if (!pixel) return null;
-      const { x, y, arrows } = lookup(at, pixel);
-      return arrows ? { probe: [x, y], arrows } : null;
+      pixel = clampPixel(at, pixel);
+      return pixel;
     },
-    stats: () => {
-      const all = [locator, halfLocators.left, halfLocators.right].map((l) => l.stats);
-      const keys = /** @type {(keyof PixelLocator['stats'])[]} */ (Object.keys(locator.stats));
-      const sum = (/** @type {keyof PixelLocator['stats']} */ key) => all.reduce((n, s) => n + s[key], 0);
-      return /** @type {PixelLocator['stats']} */ (Object.fromEntries(keys.map((k) => [k, sum(k)])));
+    /** What the frame of `at` found at the pixel, now on the canvas: the panel after the frame shows it. */
+    drawn(at, lookup) {
+      looked = lookup ? { scene: at, lookup } : null;
     },
   };
-}
-
-/** Eye-space lengths of the tangent argument's lines (the sphere has radius 1): the perpendicular
- * reaches past N·n, which lies along it, so both show; the tangents run both ways from the point. */
-const NORMAL_LENGTH = 0.5;
-const PERPENDICULAR_LENGTH = 0.7;
-const TANGENT_LENGTH = 0.45;
-/** Where the default point may be: its normal at least this cosine toward the eye, off the silhouette. */
-const MIN_FACING = 0.5;
-
-/**
- * The tangent argument at a hit: M from its object's MV, n the mesh's interpolated normal there.
- * The tangent plane is the plane perpendicular to that interpolated n, not the triangle's own plane:
- * n is the normal the lighting transforms, and only for tangents of its own plane is nᵀt = 0, the
- * premise of the proof. On a smooth mesh the two planes differ by a fraction of a degree.
- * @param {Scene} view the scene or the split view's half the hit is in
- * @param {PixelInspection} hit
- * @returns {TangentInspection}
- */
-function tangentAt(view, hit) {
-  const mv = view.objects[hit.object].modelView;
-  const M = [mv[0], mv[1], mv[2], mv[4], mv[5], mv[6], mv[8], mv[9], mv[10]];
-  return { ...tangentArgument(M, hit.normalObject), M, point: hit.positionEye.slice() };
-}
-
-/** @type {(v: ArrayLike<number>) => number[]} */
-const unitOf = (v) => {
-  const l = Math.hypot(v[0], v[1], v[2]);
-  return l > 0 && Number.isFinite(l) ? [v[0] / l, v[1] / l, v[2] / l] : [0, 0, 0];
-};
-
-/**
- * The tangent argument's lines from p_eye: the perpendicular first (N·n is drawn over it), N·n, M·n,
- * and the two tangents M·t₁, M·t₂ as lines through the point.
- * @param {TangentInspection} tangent
- * @param {Scene} scene
- * @returns {Arrow[]}
- */
-function tangentArrows({ point, perpendicular, Nn, Mn, Mt }, scene) {
-  const colors = isLight(scene.background) ? TANGENT_COLORS_ON_LIGHT : TANGENT_COLORS;
-  /** @type {Arrow[]} */
-  const arrows = [];
-  if (perpendicular) arrows.push({ origin: point, direction: perpendicular, color: colors.perpendicular, length: PERPENDICULAR_LENGTH });
-  arrows.push({ origin: point, direction: unitOf(Nn), color: colors.correct, length: NORMAL_LENGTH });
-  arrows.push({ origin: point, direction: unitOf(Mn), color: colors.naive, length: NORMAL_LENGTH });
-  for (const t of Mt) arrows.push({ origin: point, direction: unitOf(t), color: colors.tangent, length: TANGENT_LENGTH, line: true });
-  return arrows;
-}
-
-/**
- * The pixel of the mesh vertex where M·n is furthest from N·n, the angle weighted by how squarely the
- * surface faces the eye there (a point near the silhouette would send its lines out of the picture and
- * show its tangents end-on), or null (a split view, nothing facing the eye, a point off the canvas).
- * @param {Scene} scene
- * @returns {[number, number]|null}
- */
-function worstPixel(scene) {
-  if (scene.halves || scene.objects.length === 0) return null;
-  const [width, height] = scene.viewport;
-  let best = -Infinity;
-  /** @type {[number, number]|null} */
-  let chosen = null;
-  for (const { mesh: { positions, normals }, modelView: T, naiveNormalMatrix: M, correctNormalMatrix: C } of drawCalls(scene)) {
-    for (let i = 0; i < positions.length / 3; i++) {
-      const [x, y, z] = [positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]];
-      const [nx, ny, nz] = [normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]];
-      const p = [0, 1, 2].map((r) => T[r] * x + T[4 + r] * y + T[8 + r] * z + T[12 + r]);
-      const Mn = [0, 1, 2].map((r) => M[r] * nx + M[3 + r] * ny + M[6 + r] * nz);
-      const Cn = unitOf([0, 1, 2].map((r) => C[r] * nx + C[3 + r] * ny + C[6 + r] * nz));
-      const facing = -(Cn[0] * p[0] + Cn[1] * p[1] + Cn[2] * p[2]) / Math.hypot(p[0], p[1], p[2]);
-      if (!(facing >= MIN_FACING)) continue;
-      const score = angleDegrees(Mn, Cn) * facing;
-      if (!(score > best)) continue;
-      const at = eyeToPixel(scene, /** @type {[number, number, number]} */ (p));
-      if (!at || !(at[0] >= 0 && at[0] < width && at[1] >= 0 && at[1] < height)) continue;
-      best = score;
-      chosen = [Math.floor(at[0]), Math.floor(at[1])];
-    }
-  }
-  return chosen;
 }
 
 const fmtAngle = (/** @type {number|null} */ a) => (a === null ? 'undefined here' : `${a.toFixed(2)}°`);
@@ -491,27 +349,6 @@ function tangentLines(tangent, head) {
     h('p', {}, tangent.kind === 'degenerate' ? kindNote(tangent)
       : `(M·t₁)·(M·n) = ${num(naiveDots[0])}; (N·n)ᵀ(M·t₁) = ${num(k)}·nᵀt₁ = ${num(k)}·${factor(normalDots[0])} = ${num(correctDots[0])}`),
   ];
-}
-
-/** The arrows' colours on a scene's background: darker ones on the light theme's. */
-const arrowColors = (/** @type {Scene} */ scene) => (isLight(scene.background) ? ARROW_COLORS_ON_LIGHT : ARROW_COLORS);
-
-/** Each light's l̂ colour: its own (its handle's), as the scene's lights are packed. */
-const lightArrowColors = (/** @type {Scene} */ scene) => scene.lights.map((light) => lightColor(light.diffuse, scene.background));
-
-/**
- * The arrows for explained vectors: n̂ and v̂, then each light's l̂ (in the light's colour) and ĥ (or r̂), from p_eye.
- * @param {Explained} explained
- * @param {Scene} scene
- * @returns {Arrow[]}
- */
-function arrowsOf({ p, n, v, lights }, scene) {
-  const colors = arrowColors(scene);
-  const own = lightArrowColors(scene);
-  /** @type {(direction: number[], color: readonly number[]) => Arrow} */
-  const arrow = (direction, color) => ({ origin: p, direction, color });
-  return [arrow(n, colors.n), arrow(v, colors.v),
-    ...lights.flatMap((l, i) => [arrow(l.l, own[i] ?? colors.l), arrow(l.specularVector, colors.h)])];
 }
 
 /**

@@ -1,29 +1,38 @@
 // The page skips whatever a frame does not need. Proved by counting work, never by timing: every
-// WebGL2 call is counted by a wrapper installed before the page loads, and window.demo.stats() counts
-// frames, compiles, mesh builds and matrix computations.
+// WebGL2 call is counted by a wrapper installed before the page and its render worker load (the
+// renderer's calls are the worker's, src/render/render-worker.js; the page's main thread makes none),
+// and window.demo.stats() counts frames, compiles, mesh builds and matrix computations.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { openPage, startSession } from './harness.js';
+import { beforeRenderWorker, inRenderer, openPage, startSession } from './harness.js';
 
 let session;
 let page;
 let errors;
+
+/** Counts every WebGL2 call in `globalThis.glCalls`, by name: run in the page and in the render worker. */
+function countGlCalls() {
+  const counts = {};
+  globalThis.glCalls = counts;
+  const proto = WebGL2RenderingContext.prototype;
+  for (const name of Object.getOwnPropertyNames(proto)) {
+    const descriptor = Object.getOwnPropertyDescriptor(proto, name);
+    if (typeof descriptor.value !== 'function' || name === 'constructor') continue;
+    const original = descriptor.value;
+    proto[name] = function counted(...args) {
+      counts[name] = (counts[name] ?? 0) + 1;
+      return original.apply(this, args);
+    };
+  }
+}
+
 before(async () => {
   session = await startSession();
   ({ page, errors } = await openPage(session.browser, `${session.url}?size=256`, {
-    before: (p) => p.evaluateOnNewDocument(() => {
-      const counts = {};
-      window.glCalls = counts;
-      const proto = WebGL2RenderingContext.prototype;
-      for (const name of Object.getOwnPropertyNames(proto)) {
-        const descriptor = Object.getOwnPropertyDescriptor(proto, name);
-        if (typeof descriptor.value !== 'function' || name === 'constructor') continue;
-        const original = descriptor.value;
-        proto[name] = function counted(...args) {
-          counts[name] = (counts[name] ?? 0) + 1;
-          return original.apply(this, args);
-        };
-      }
+    before: async (p) => {
+      await beforeRenderWorker(p, countGlCalls);
+      await p.evaluateOnNewDocument(countGlCalls);
+      await p.evaluateOnNewDocument(() => {
       // URL writes, counted the same way.
       window.urlWrites = 0;
       const replaceState = History.prototype.replaceState;
@@ -31,30 +40,40 @@ before(async () => {
         window.urlWrites++;
         return replaceState.apply(this, args);
       };
-    }),
+      });
+    },
   }));
 });
 after(async () => { await session?.close(); });
 
-/** Applies a patch (or runs a page function) and returns the GL calls and stats it cost. */
+/** The renderer's GL calls so far, by name: the render worker's (or, in the fallback, the page's). */
+const rendererCalls = () => inRenderer(page, () => ({ ...globalThis.glCalls }));
+/** The page's main thread's own GL calls so far. */
+const pageCalls = () => page.evaluate(() => ({ ...window.glCalls }));
+/** What grew from one count to the next. */
+const grown = (before, after) => Object.fromEntries(Object.entries(after).filter(([name, n]) => n !== (before[name] ?? 0))
+  .map(([name, n]) => [name, n - (before[name] ?? 0)]));
+
+/** Applies a patch and returns the renderer's GL calls and the stats it cost (an idle page draws nothing meanwhile). */
 async function cost(patch) {
-  return page.evaluate(async (patch) => {
-    const calls = { ...window.glCalls };
+  const calls = await rendererCalls();
+  const stats = await page.evaluate(async (patch) => {
     const stats = window.demo.stats();
     await window.demo.set(patch);
-    const delta = {};
-    for (const [name, n] of Object.entries(window.glCalls)) if (n !== (calls[name] ?? 0)) delta[name] = n - (calls[name] ?? 0);
     const statsDelta = {};
     for (const [name, n] of Object.entries(window.demo.stats())) if (n !== stats[name]) statsDelta[name] = n - stats[name];
-    return { calls: delta, stats: statsDelta };
+    return statsDelta;
   }, patch);
+  return { calls: grown(calls, await rendererCalls()), stats };
 }
 const uniformCalls = (calls) => Object.fromEntries(Object.entries(calls).filter(([name]) => name.startsWith('uniform')));
 
 test('an idle page issues no GL calls and draws no frames', async () => {
-  const totals = () => page.evaluate(() => ({
-    calls: Object.values(window.glCalls).reduce((a, b) => a + b, 0), frames: window.demo.stats().frames,
-  }));
+  const totals = async () => ({
+    calls: Object.values(await rendererCalls()).reduce((a, b) => a + b, 0),
+    page: Object.values(await pageCalls()).reduce((a, b) => a + b, 0),
+    frames: await page.evaluate(() => window.demo.stats().frames),
+  });
   const before = await totals();
   await page.evaluate(() => new Promise((resolve) => {
     let n = 10;
@@ -82,6 +101,22 @@ test('a frame where one slider changed issues only that uniform', async () => {
   assert.deepEqual(uniformCalls((await cost({ transform: { rotate: [0, 15, 0] } })).calls), { uniformMatrix4fv: 1, uniformMatrix3fv: 1 });
 });
 
+test('the render worker draws: a slider\'s input and its frame make no GL call on the page\'s main thread', async () => {
+  assert.equal(await page.evaluate(() => window.demo.renderer), 'worker');
+  const onPage = await pageCalls();
+  const inWorker = await rendererCalls();
+  await page.evaluate(() => {
+    const slider = /** @type {HTMLInputElement} */ (document.getElementById('shininess'));
+    slider.value = '4.5';
+    slider.dispatchEvent(new Event('input'));
+    return window.demo.settled();
+  });
+  assert.deepEqual(grown(onPage, await pageCalls()), {}, 'no GL call on the page');
+  const drawn = grown(inWorker, await rendererCalls());
+  assert.deepEqual(uniformCalls(drawn), { uniform1f: 1 }, 'the worker sends only the shininess');
+  assert.equal(drawn.drawElements, 1, 'and draws the frame');
+});
+
 test('sliders that change only values never recompile; each variant is compiled once and cached', async () => {
   for (const patch of [{ material: { shininess: 300 } }, { globalAmbient: [0.2, 0.1, 0] }, { transform: { scale: [1, 0.5, 0] } },
     { lights: [{ type: 'directional', position: [0, 0, 3] }] }, { material: { specular: [0.5, 0.5, 0.5] } }]) {
@@ -99,8 +134,7 @@ test('eight lights of which seven are off use the one-light program', async () =
   const eight = await cost({ lights: [{ enabled: true }, ...Array.from({ length: 7 }, () => ({ enabled: false }))] });
   assert.equal(eight.stats.compiles, undefined);
   assert.equal(one.stats.compiles, undefined);
-  const sizes = await page.evaluate(() => {
-    const gl = document.getElementById('view').getContext('webgl2');
+  const sizes = await inRenderer(page, (gl) => {
     const program = gl.getParameter(gl.CURRENT_PROGRAM);
     const out = {};
     for (let i = 0; i < gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS); i++) {
@@ -174,7 +208,8 @@ test('a burst of slider input events draws at most one frame per animation frame
       slider.value = String(2 + i * 0.1);
       slider.dispatchEvent(new Event('input'));
     }
-    await new Promise((resolve) => { requestAnimationFrame(() => requestAnimationFrame(resolve)); });
+    // Every frame the burst asked for is drawn (and back from the render worker) once settled.
+    await window.demo.settled();
     return window.demo.stats().frames - before;
   });
   assert.equal(drawn, 1);
@@ -245,8 +280,9 @@ test('the URL is written off the input path: not in the input\'s frame, once for
     slider.value = '5';
     slider.dispatchEvent(new Event('input'));
     const frames = window.demo.stats().frames;
-    // This callback runs after the page's own frame callback, which the input requested first.
-    await new Promise((resolve) => { requestAnimationFrame(resolve); });
+    // Until the input's frame is drawn (the render worker's frame is on the canvas), looked at after each
+    // animation frame: the page's own frame callback, which the input requested first, runs before this one.
+    while (window.demo.stats().frames === frames) await new Promise((resolve) => { requestAnimationFrame(resolve); });
     return { writes: window.urlWrites - before, drawn: window.demo.stats().frames - frames };
   });
   assert.deepEqual(inFrame, { writes: 0, drawn: 1 });

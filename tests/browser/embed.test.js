@@ -7,7 +7,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { axeScan } from './axe.js';
-import { openPage, readCanvasPixels, startSession } from './harness.js';
+import { inRenderer, openPage, readCanvasPixels, startSession } from './harness.js';
 import { compareImage, describeResult } from './oracle.js';
 import { validate } from '../../src/scene/state.js';
 import { PRESETS } from '../../src/scene/presets.js';
@@ -220,10 +220,10 @@ test('axe finds no accessibility violations in embed mode, with each panel, at 3
 
 /** A frame's canvas against the float64 reference of the scene it drew. */
 async function comparePicture(frame, name) {
-  const { scene, glError, subpixelBits } = await frame.evaluate(() => {
-    const gl = document.getElementById('view').getContext('webgl2');
-    return { scene: window.demo.scene(), glError: gl.getError(), subpixelBits: gl.getParameter(gl.SUBPIXEL_BITS) };
-  });
+  const scene = await frame.evaluate(() => window.demo.scene());
+  const { glError, subpixelBits } = await inRenderer(frame, (gl) => ({
+    glError: gl.getError(), subpixelBits: gl.getParameter(gl.SUBPIXEL_BITS),
+  }));
   const gpu = await readCanvasPixels(frame);
   assert.deepEqual([gpu.width, gpu.height], scene.viewport);
   return { result: compareImage(gpu.data, scene, { glError, subpixelBits, name }), scene };

@@ -297,11 +297,81 @@ export async function screenshotCanvas(page) {
   return PNG.sync.read(Buffer.from(buffer));
 }
 
-/** The canvas' drawing buffer through gl.readPixels, flipped to top-down rows like a PNG. */
+/**
+ * Runs `fn(gl, ...args)` where the page's renderer lives: in the render worker (src/render/render-worker.js,
+ * whose context is `self.renderContext`) when `demo.renderer` is 'worker', else in the page, on the canvas'
+ * own webgl2 context (the fallback). `fn` is sent as its source: it may use only its arguments.
+ * @template T
+ * @param {import('puppeteer').Page} page
+ * @param {(gl: WebGL2RenderingContext, ...args: any[]) => T} fn
+ * @param {...any} args plain JSON
+ * @returns {Promise<Awaited<T>>}
+ */
+export async function inRenderer(page, fn, ...args) {
+  const source = fn.toString();
+  const worker = await renderWorker(page);
+  if (worker) return worker.evaluate((source, args) => new Function(`return (${source})`)()(self.renderContext, ...args), source, args);
+  return page.evaluate((source, args) => new Function(`return (${source})`)()(document.getElementById('view').getContext('webgl2'), ...args),
+    source, args);
+}
+
+/**
+ * The render worker that draws a page's (or an iframe's) canvas, puppeteer's WebWorker; null when the
+ * page draws itself (demo.renderer 'main'). The canvas names its worker (data-render-worker = self.name).
+ * @param {import('puppeteer').Page|import('puppeteer').Frame} target
+ */
+export async function renderWorker(target) {
+  const { where, name } = await target.evaluate(() => ({
+    where: window.demo?.renderer ?? null, name: document.getElementById('view').dataset.renderWorker ?? null,
+  }));
+  if (where !== 'worker') return null;
+  const page = 'workers' in target ? target : target.page();
+  for (const worker of page.workers()) {
+    if (await worker.evaluate(() => self.name) === name) return worker;
+  }
+  throw new Error(`the render worker ${name} is not among the page's workers (${page.workers().map((w) => w.url()).join(', ')})`);
+}
+
+/**
+ * Runs `fn` in the render worker before its own script (as evaluateOnNewDocument does for the page): the
+ * worker's script is fetched by the test and served with `fn` in front of it. For an openPage `before`
+ * hook; `fn` is sent as its source (it may use nothing but the worker's globals). Without `fn`, the worker
+ * is replaced by `body` (a worker that says something else than the real one).
+ * @param {import('puppeteer').Page} page
+ * @param {(() => void)|null} fn
+ * @param {string} [body] the worker's whole script instead of its own
+ */
+export async function beforeRenderWorker(page, fn, body) {
+  await page.setRequestInterception(true);
+  page.on('request', async (request) => {
+    if (request.isInterceptResolutionHandled()) return;
+    if (!/render-worker[^/]*\.js/.test(new URL(request.url()).pathname)) { request.continue(); return; }
+    const script = body ?? `(${fn})();\n${await (await fetch(request.url())).text()}`;
+    request.respond({ status: 200, contentType: 'text/javascript', body: script });
+  });
+}
+
+/**
+ * The canvas' picture as a PNG (top-down rows): on the page's own context (the fallback) its drawing
+ * buffer through gl.readPixels; with the render worker, the frame the worker drew as the canvas holds it
+ * (its ImageBitmap, read through a 2D canvas: the worker's buffer is handed over with each frame, so
+ * readPixels there finds it empty). Either way without the DOM drawn over the canvas (the inspector's marker).
+ * @param {import('puppeteer').Page|import('puppeteer').Frame} page
+ */
 export async function readCanvasPixels(page) {
-  const { width, height, data } = await page.evaluate(() => {
-    const canvas = document.getElementById('view');
-    const gl = canvas.getContext('webgl2');
+  if (await renderWorker(page)) {
+    const { width, height, data } = await page.evaluate(() => {
+      const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('view'));
+      const copy = new OffscreenCanvas(canvas.width, canvas.height);
+      const context = /** @type {OffscreenCanvasRenderingContext2D} */ (copy.getContext('2d'));
+      context.drawImage(canvas, 0, 0);
+      return { width: canvas.width, height: canvas.height, data: Array.from(context.getImageData(0, 0, canvas.width, canvas.height).data) };
+    });
+    const png = new PNG({ width, height });
+    png.data.set(data);
+    return png;
+  }
+  const { width, height, data } = await inRenderer(page, (gl) => {
     const w = gl.drawingBufferWidth;
     const h = gl.drawingBufferHeight;
     const pixels = new Uint8Array(w * h * 4);

@@ -90,9 +90,17 @@ test('before the first frame the canvas already shows the scene\'s background, n
         set(value) {
           demo = value;
           const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('view'));
-          const gl = canvas.getContext('webgl2');
-          const pixel = new Uint8Array(4);
-          gl.readPixels(canvas.width >> 1, canvas.height >> 1, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+          let pixel;
+          if (value.renderer === 'main') {
+            // The page draws on its own canvas: what its drawing buffer holds.
+            const gl = canvas.getContext('webgl2');
+            pixel = new Uint8Array(4);
+            gl.readPixels(canvas.width >> 1, canvas.height >> 1, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+          } else {
+            // The render worker draws: until its first frame comes the canvas is transparent, and its own
+            // background shows.
+            pixel = getComputedStyle(canvas).backgroundColor.match(/\d+/g).map(Number).concat(255).slice(0, 4);
+          }
           window.__beforeFirstFrame = { frames: value.stats().frames, pixel: Array.from(pixel) };
         },
       });

@@ -7,7 +7,7 @@ import path from 'node:path';
 import { PNG } from 'pngjs';
 import { renderReference, to8bit } from '../../src/reference/rasterizer.js';
 import { compareImages, coverageOf, edgeBand, errorHeatmap } from '../../src/reference/metrics.js';
-import { OUTPUT_DIR, openPage, readCanvasPixels } from './harness.js';
+import { OUTPUT_DIR, inRenderer, openPage, readCanvasPixels } from './harness.js';
 
 /** Interior tolerance, in 8-bit levels per channel: one rounding step of the 8-bit output. */
 export const INTERIOR_MAX = 1;
@@ -28,10 +28,7 @@ export const BAND_SHARE = 0.05;
 export async function openTarget(browser, url, size) {
   const { page, errors } = await openPage(browser, `${url}?size=${size}`);
   // The GPU snaps vertex positions to 2^-SUBPIXEL_BITS of a pixel (4 in SwiftShader); so does the reference.
-  const subpixelBits = await page.evaluate(() => {
-    const gl = document.getElementById('view').getContext('webgl2');
-    return gl.getParameter(gl.SUBPIXEL_BITS);
-  });
+  const subpixelBits = await inRenderer(page, (gl) => gl.getParameter(gl.SUBPIXEL_BITS));
   return { page, errors, size, subpixelBits };
 }
 
@@ -63,10 +60,8 @@ export async function letGoOfPixel(page) {
 
 export async function compareCanvas(target, name) {
   const { page, subpixelBits } = target;
-  const { scene, glError } = await page.evaluate(() => ({
-    scene: window.demo.scene(),
-    glError: document.getElementById('view').getContext('webgl2').getError(),
-  }));
+  const scene = await page.evaluate(() => window.demo.scene());
+  const glError = await inRenderer(page, (gl) => gl.getError());
   // The drawing buffer itself (byte for byte the screenshot, see page.test.js), without the DOM on top
   // of the canvas, such as the pixel inspector's marker.
   const gpu = await readCanvasPixels(page);

@@ -3,7 +3,7 @@
 // and the axes' letters, which follow an orbit.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { loaded, openPage, startSession } from './harness.js';
+import { loaded, openPage, readCanvasPixels, startSession } from './harness.js';
 import { AXIS_TINTS, LINE_COLORS, LINE_COLORS_ON_LIGHT, lightColor } from '../../src/core/colors.js';
 
 let session;
@@ -40,12 +40,10 @@ async function axisWidth(page) {
   const [width, height] = scene.viewport;
   const x = Math.floor(((clip[0] / clip[2] + 1) / 2) * width);
   const y = Math.floor(((1 - clip[1] / clip[2]) / 2) * height);
-  const column = await page.evaluate((x) => {
-    const gl = document.getElementById('view').getContext('webgl2');
-    const pixels = new Uint8Array(gl.drawingBufferHeight * 4);
-    gl.readPixels(x, 0, 1, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-    return Array.from(pixels);
-  }, x);
+  // The canvas' picture (its rows top-down), one column of it, bottom-up as readPixels gives them.
+  const picture = await readCanvasPixels(page);
+  const column = [];
+  for (let row = height - 1; row >= 0; row--) column.push(...picture.data.subarray((row * width + x) * 4, (row * width + x) * 4 + 4));
   const red = to8(LINE_COLORS.axes[0].map((c, k) => c * AXIS_TINTS.object[k]));
   // To within one 8-bit step: 0.3 · 255 is 76.5.
   const isRed = (row) => { const i = 4 * (height - 1 - row); return red.every((v, c) => Math.abs(column[i + c] - v) <= 1); };

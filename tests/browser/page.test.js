@@ -2,7 +2,7 @@
 // errors, a missing WebGL2, shareable links and the controls.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { openPage, readCanvasPixels, screenshotCanvas, startSession } from './harness.js';
+import { beforeRenderWorker, openPage, readCanvasPixels, screenshotCanvas, startSession } from './harness.js';
 
 let session;
 before(async () => { session = await startSession({ source: 'the shader-error test swaps shaders/phong.frag, which the build inlines' }); });
@@ -153,12 +153,16 @@ test('without WebGL2 the page says so instead of showing a blank canvas', () => 
   assert.ok(await page.evaluate(() => document.querySelectorAll('#controls input').length > 20), 'the controls are still there');
 }, {
   wait: false,
-  before: (page) => page.evaluateOnNewDocument(() => {
-    const getContext = HTMLCanvasElement.prototype.getContext;
-    HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
-      return type === 'webgl2' ? null : getContext.call(this, type, ...rest);
-    };
-  }),
+  // No WebGL2 anywhere: the render worker says so, and the page's canvas has none either.
+  before: async (page) => {
+    await beforeRenderWorker(page, null, 'postMessage({ type: \'noWebGL2\' });');
+    await page.evaluateOnNewDocument(() => {
+      const getContext = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+        return type === 'webgl2' ? null : getContext.call(this, type, ...rest);
+      };
+    });
+  },
 }));
 
 test('a link restores the exact scene: same state, same picture', async () => {

@@ -4,7 +4,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { PRESETS } from '../../src/scene/presets.js';
-import { compareWithReference, openPage, screenshotCanvas, startSession } from './harness.js';
+import { compareWithReference, inRenderer, openPage, screenshotCanvas, startSession } from './harness.js';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -16,7 +16,7 @@ for (const name of Object.keys(PRESETS)) {
     try {
       const result = compareWithReference(name, await screenshotCanvas(page));
       assert.ok(result.ok, `${name}: ${result.report}`);
-      const glError = await page.evaluate(() => document.getElementById('view').getContext('webgl2').getError());
+      const glError = await inRenderer(page, (gl) => gl.getError());
       assert.equal(glError, 0, 'gl.getError()');
       assert.deepEqual(errors, [], 'console errors');
       assert.deepEqual(await page.evaluate(() => window.demo.messages()), [], 'page messages');

@@ -2,7 +2,7 @@
 // GPU that reports no highp float in fragment shaders, and links damaged on their way (cut, or padded).
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { openPage, screenshotCanvas, startSession } from './harness.js';
+import { beforeRenderWorker, inRenderer, openPage, screenshotCanvas, startSession } from './harness.js';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -20,22 +20,24 @@ test('after WebGL context loss and restore the page rebuilds its resources and d
   try {
     const before = await screenshotCanvas(page);
     const compiles = (await page.evaluate(() => window.demo.stats())).compiles;
-    await page.evaluate(() => {
-      window.lose = document.getElementById('view').getContext('webgl2').getExtension('WEBGL_lose_context');
-      window.lose.loseContext();
+    // The renderer's own context (the render worker's): its loss reaches the page as a message.
+    await inRenderer(page, (gl) => {
+      globalThis.lose = gl.getExtension('WEBGL_lose_context');
+      globalThis.lose.loseContext();
     });
-    await page.waitForFunction(() => document.getElementById('view').getContext('webgl2').isContextLost());
+    await page.waitForFunction(() => window.demo.messages().some((m) => /context was lost/.test(m)));
+    assert.equal(await inRenderer(page, (gl) => gl.isContextLost()), true);
     assert.match((await page.evaluate(() => window.demo.messages())).join('\n'), /context was lost/);
     // A change while the context is lost is kept, and drawn once the context is back.
     await page.evaluate(() => window.demo.set({ material: { shininess: 48 } }));
     const n = await frames(page);
-    await page.evaluate(() => window.lose.restoreContext());
+    await inRenderer(page, () => globalThis.lose.restoreContext());
     await page.waitForFunction((n) => window.demo.stats().frames > n, {}, n);
     const after = await screenshotCanvas(page);
     assert.ok(after.data.equals(before.data), 'the same pixels as before the loss');
     assert.ok((await page.evaluate(() => window.demo.stats())).compiles > compiles, 'the programs were compiled again');
     assert.deepEqual(await page.evaluate(() => window.demo.messages()), []);
-    assert.equal(await page.evaluate(() => document.getElementById('view').getContext('webgl2').getError()), 0);
+    assert.equal(await inRenderer(page, (gl) => gl.getError()), 0);
     assert.deepEqual(errors, []);
   } finally {
     await page.close();
@@ -82,16 +84,22 @@ test('resizing the window or the canvas keeps the aspect ratio right and redraws
 
 test('a GPU without highp fragment floats gets a message on the page instead of silently wrong highlights', async () => {
   const { page } = await openPage(session.browser, `${session.url}?size=256`, {
-    before: (p) => p.evaluateOnNewDocument(() => {
-      const original = WebGL2RenderingContext.prototype.getShaderPrecisionFormat;
-      WebGL2RenderingContext.prototype.getShaderPrecisionFormat = function (shader, type) {
-        const format = original.call(this, shader, type);
-        if (shader !== this.FRAGMENT_SHADER || type !== this.HIGH_FLOAT) return format;
-        return { rangeMin: 15, rangeMax: 15, precision: 10 };
+    // Where the renderer's context is made: the render worker (and the page, for the fallback).
+    before: async (p) => {
+      const lowHighp = () => {
+        const original = WebGL2RenderingContext.prototype.getShaderPrecisionFormat;
+        WebGL2RenderingContext.prototype.getShaderPrecisionFormat = function (shader, type) {
+          const format = original.call(this, shader, type);
+          if (shader !== this.FRAGMENT_SHADER || type !== this.HIGH_FLOAT) return format;
+          return { rangeMin: 15, rangeMax: 15, precision: 10 };
+        };
       };
-    }),
+      await beforeRenderWorker(p, lowHighp);
+      await p.evaluateOnNewDocument(lowHighp);
+    },
   });
   try {
+    assert.equal(await page.evaluate(() => window.demo.renderer), 'worker');
     assert.match((await page.evaluate(() => window.demo.messages())).join('\n'), /10 bits of highp float precision/);
     await page.evaluate(() => window.demo.set({ material: { shininess: 10 } }));
     assert.match((await page.evaluate(() => window.demo.messages())).join('\n'), /highp/, 'the warning stays');

@@ -60,13 +60,14 @@ for (const [split, [left, right]] of Object.entries(PAIRINGS)) {
 }
 
 /** Clicks drawing-buffer pixel (x, y) of the canvas and returns what the inspector says. */
-const inspect = (page, x, y) => page.evaluate((x, y) => {
+const inspect = (page, x, y) => page.evaluate(async (x, y) => {
   const canvas = document.getElementById('view');
   const rect = canvas.getBoundingClientRect();
   const at = (p, size, start, length) => start + ((p + 0.5) / size) * length;
   canvas.dispatchEvent(new MouseEvent('click', {
     clientX: at(x, canvas.width, rect.left, rect.width), clientY: at(y, canvas.height, rect.top, rect.height), bubbles: true,
   }));
+  await window.demo.settled(); // the numbers come with the frame that draws the pixel
   return { ...window.demo.inspected(), text: document.querySelector('.inspector-body p').textContent };
 }, x, y);
 

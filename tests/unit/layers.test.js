@@ -17,7 +17,8 @@ const ALLOWED = {
   scene: ['core', 'math', 'lighting'],
   reference: ['core', 'math', 'lighting', 'scene'],
   gl: ['core'],
-  render: ['core', 'math', 'lighting', 'scene', 'gl', 'shaders'],
+  // The engine (render/engine.js) runs the inspector's float64 lookup beside the frame that shows it.
+  render: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'shaders'],
   // The practice exercises: generated and checked with the scene, the equation and the reference renderer.
   practice: ['core', 'math', 'lighting', 'scene', 'reference'],
   ui: ['core', 'math', 'lighting', 'scene', 'reference', 'practice'],

@@ -40,3 +40,35 @@ test('a frame that throws rejects its promise', async () => {
   frames.flush();
   await assert.rejects(p, /boom/);
 });
+
+test('a frame drawn elsewhere resolves when it is back; requests meanwhile coalesce into one frame of the latest state', async () => {
+  const frames = fakeFrames();
+  const drawn = [];
+  /** @type {(() => void)[]} */
+  const back = [];
+  let state = 0;
+  const scheduler = new FrameScheduler(() => {
+    drawn.push(state);
+    return new Promise((resolve) => { back.push(resolve); });
+  }, frames.request);
+  let firstDone = false;
+  const first = scheduler.request().then(() => { firstDone = true; });
+  frames.flush();
+  assert.deepEqual(drawn, [0], 'the first frame is sent');
+  await Promise.resolve();
+  assert.equal(firstDone, false, 'and not drawn until it is back');
+  const later = [];
+  for (state = 1; state <= 5; state++) {
+    later.push(scheduler.request());
+    frames.flush(); // its animation frame comes while the first is in flight
+  }
+  state = 5;
+  assert.deepEqual(drawn, [0], 'at most one frame in flight');
+  back.shift()();
+  await first;
+  assert.deepEqual(drawn, [0, 5], 'the next frame draws the latest state, once');
+  back.shift()();
+  await Promise.all(later);
+  assert.deepEqual(drawn, [0, 5]);
+  assert.equal(scheduler.inFlight, null);
+});
