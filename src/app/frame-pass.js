@@ -64,6 +64,8 @@ export function createFramePass(options) {
   let graphics = createGraphics ? createGraphics() : null;
   /** @type {Scene|null} the scene of the latest frame */
   let scene = null;
+  /** @type {Scene|null} the scene of the latest frame on the canvas (a frame in flight is not yet) */
+  let onScreen = null;
   /** @type {Scene|null} the scene the scene panels (matrices, stack, inspector) show */
   let panelScene = null;
   /** @type {string|null} state.scene when the panels were last refreshed */
@@ -110,8 +112,8 @@ export function createFramePass(options) {
   /** After the frame: the panels catch up with the latest state and the latest drawn scene. */
   const updatePanels = () => {
     if (pending.due) refresh(pending.messages);
-    if (broken || scene === panelScene) return;
-    const drawn = /** @type {Scene} */ (scene);
+    if (broken || onScreen === panelScene) return;
+    const drawn = /** @type {Scene} */ (onScreen);
     panelScene = drawn;
     showMessages();
     guarded(() => {
@@ -148,6 +150,7 @@ export function createFramePass(options) {
       result = gpu.draw(drawing, options.probe?.(drawing) ?? null);
     });
     const onCanvas = (/** @type {Drawn|void} */ drawn) => {
+      onScreen = drawing;
       guarded(() => options.drawn?.(drawing, drawn?.lookup ?? null));
       panelsAfterFrame = panels.request();
     };

@@ -38,7 +38,8 @@ const choose = async (selector, value) => {
 async function clickPixel(x, y) {
   const box = await (await page().$('#view')).boundingBox();
   await page().mouse.click(box.x + ((x + 0.5) / SIZE) * box.width, box.y + ((y + 0.5) / SIZE) * box.height);
-  return page().evaluate(() => window.demo.inspected());
+  // The numbers come with the frame that draws the pixel.
+  return page().evaluate(() => window.demo.settled().then(() => window.demo.inspected()));
 }
 const differingPixels = (a, b) => {
   let n = 0;
@@ -105,10 +106,12 @@ test('the inspector moves with the arrow keys and follows the scene as it change
   await page().focus('#view');
   await page().keyboard.press('ArrowRight');
   await page().keyboard.press('ArrowDown');
+  await page().evaluate(() => window.demo.settled());
   assert.deepEqual((await page().evaluate(() => window.demo.inspected())).pixel, [101, 101]);
   await page().keyboard.down('Shift');
   await page().keyboard.press('ArrowLeft');
   await page().keyboard.up('Shift');
+  await page().evaluate(() => window.demo.settled());
   const before = await page().evaluate(() => window.demo.inspected());
   assert.deepEqual(before.pixel, [91, 101]);
   await choose('#term-view', 'diffuse');
@@ -259,6 +262,7 @@ test('every control has a label, and the page fits 1280×720 and a 375-pixel pho
       });
       const view = await (await p.$('#view')).boundingBox();
       await p.mouse.click(view.x + view.width * 0.35, view.y + view.height * 0.4); // the inspector's tables too
+      await p.evaluate(() => window.demo.settled()); // they come with the frame that draws the pixel
       assert.ok((await p.evaluate(() => window.demo.inspected())).hit, 'the click landed on the torus');
       const layout = await p.evaluate(() => {
         const canvas = document.getElementById('view').getBoundingClientRect();

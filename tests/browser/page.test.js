@@ -134,6 +134,9 @@ test('a shader that fails to compile shows its name and the log with line number
 }, {
   wait: false,
   before: async (page) => {
+    // The page's own canvas: the dev server's modules a worker imports are fetched by the worker, which the
+    // interception below may miss (render-worker.test.js breaks a shader in the worker itself).
+    await page.evaluateOnNewDocument(() => { delete window.OffscreenCanvas; });
     await page.setRequestInterception(true);
     page.on('request', (request) => {
       if (new URL(request.url()).pathname === '/shaders/phong.frag') {

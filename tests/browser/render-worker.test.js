@@ -68,3 +68,28 @@ test('a render worker without WebGL2: the page draws the same picture itself, on
   const page = await drawsTheReference('main', (p) => beforeRenderWorker(p, null, 'postMessage({ type: \'noWebGL2\' });'));
   await page.close();
 });
+
+test('a shader that fails to compile in the worker shows its name and the log with line numbers on the page', async () => {
+  const { page } = await openPage(session.browser, url(), {
+    wait: false,
+    before: (p) => beforeRenderWorker(p, () => {
+      // The Phong fragment shader, broken as the driver compiles it.
+      const shaderSource = WebGL2RenderingContext.prototype.shaderSource;
+      WebGL2RenderingContext.prototype.shaderSource = function broken(shader, source) {
+        const phong = this.getShaderParameter(shader, this.SHADER_TYPE) === this.FRAGMENT_SHADER && /u_lightPosEye/.test(source);
+        return shaderSource.call(this, shader, phong ? source.replace(/void main\(\)\s*\{/, '$& undefined_function();') : source);
+      };
+    }),
+  });
+  try {
+    await page.waitForSelector('#fatal:not([hidden])');
+    const text = await page.$eval('#fatal', (el) => el.textContent);
+    assert.match(text, /The shader shaders\/phong\.frag failed to compile/);
+    assert.match(text, /ERROR/);
+    assert.match(text, /\b1: #version 300 es/);
+    assert.match(text, /undefined_function/);
+    assert.equal(await page.evaluate(() => window.demo.renderer), 'worker');
+  } finally {
+    await page.close();
+  }
+});
