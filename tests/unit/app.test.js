@@ -514,3 +514,61 @@ test('a look a step sets from the panel pass is drawn before ready and settled r
   assert.equal(page.app.state.material.shininess, presetState('derivation-stages').material.shininess, 'the state is not the look');
   assert.deepEqual(page.app.history, { undo: 1, redo: 0 }, 'only the edit is an undo step');
 });
+
+test('a frame drawn elsewhere: the panels and the inspector follow once it is back, and changes meanwhile make one frame', async () => {
+  const calls = [];
+  const record = (name) => ({ [name === 'controls' ? 'sync' : 'update']: () => calls.push(name) });
+  const frames = [];
+  const tasks = [];
+  /** @type {{scene: any, probe: any, resolve: (drawn: any) => void}[]} */
+  const inFlight = [];
+  const drawnLookups = [];
+  const app = createApp({
+    view: {
+      controls: record('controls'), equation: record('equation'), matrices: record('matrices'), stack: record('stack'),
+      inspector: record('inspector'), tour: record('tour'), legend: () => {}, splitLabels: () => {}, openStack: () => {},
+      messages: () => {}, fatal: () => {}, playing: () => {},
+    },
+    createGraphics: () => ({
+      stats: { frames: 0, compiles: 0, meshBuilds: 0 },
+      isLost: () => false,
+      draw: (scene, probe) => new Promise((resolve) => { inFlight.push({ scene, probe, resolve }); }),
+    }),
+    viewport: () => [64, 48],
+    writeHash: () => {},
+    hash: '',
+    requestFrame: (callback) => frames.push(callback),
+    afterFrame: (callback) => tasks.push(callback),
+    setTimer: () => {},
+    probe: () => [3, 4],
+    drawn: (scene, lookup) => drawnLookups.push([scene.material.shininess, lookup]),
+  });
+  const run = async () => {
+    frames.splice(0).forEach((f) => f());
+    await new Promise((resolve) => { setImmediate(resolve); });
+    tasks.splice(0).forEach((t) => t());
+  };
+  await run();
+  assert.equal(inFlight.length, 1, 'the first frame is sent');
+  assert.deepEqual(inFlight[0].probe, [3, 4], 'with the inspected pixel');
+  assert.ok(!calls.includes('matrices'), 'no scene panel before the frame is back');
+  let firstDone = false;
+  app.firstFrame.then(() => { firstDone = true; });
+  app.change({ material: { shininess: 10 } });
+  app.change({ material: { shininess: 20 } });
+  await run();
+  assert.equal(inFlight.length, 1, 'at most one frame in flight');
+  assert.equal(firstDone, false);
+  inFlight[0].resolve({ lookup: { x: 3, y: 4 } });
+  await run();
+  assert.equal(firstDone, true);
+  const first = presetState('lecture').material.shininess; // the first frame's, the default link's
+  assert.deepEqual(drawnLookups, [[first, { x: 3, y: 4 }]], 'the inspector gets what the frame found');
+  assert.ok(calls.includes('matrices'), 'and the panels follow it');
+  assert.equal(inFlight.length, 2, 'the changes meanwhile: one frame');
+  assert.equal(inFlight[1].scene.material.shininess, 20, 'of the latest state');
+  inFlight[1].resolve({ lookup: null });
+  await run();
+  await app.settled();
+  assert.equal(inFlight.length, 2);
+});
