@@ -35,6 +35,12 @@ function countFrames(page, n) {
 }
 
 const deltas = (seen) => seen.slice(1).map((f, i) => f - seen[i]);
+/**
+ * Play's frames counted per animation frame need each frame drawn in its animation frame: on the page's
+ * own canvas (the fallback). In the render worker a frame counts when it comes back, whenever the worker
+ * finishes it; the last test counts what play asks of the worker there.
+ */
+const onThePage = (page) => page.evaluateOnNewDocument(() => { delete window.OffscreenCanvas; });
 /** Play's two buttons: the controls' (always there) and the tour box's (shown in a step that plays, or while playing). */
 const playButton = (page) => page.evaluate(() => ['play', 'tour-play'].map((id) => {
   const b = document.getElementById(id);
@@ -43,7 +49,7 @@ const playButton = (page) => page.evaluate(() => ['play', 'tour-play'].map((id) 
 const buttons = (text, pressed) => [{ text, pressed, shown: true }, { text, pressed, shown: true }];
 
 test('the step that plays turns the torus: one frame per animation frame, no URL write, the step still named', async () => {
-  const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${STEP}`, { motion: true });
+  const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${STEP}`, { motion: true, before: onThePage });
   await page.waitForFunction(() => window.demo.playing());
   assert.deepEqual(await playButton(page), buttons('❚❚ Pause', 'true'));
   const before = await readCanvasPixels(page);
@@ -66,7 +72,7 @@ test('the step that plays turns the torus: one frame per animation frame, no URL
 });
 
 test('Pause (the button) stops the frames and writes the angle to the link; K plays again', async () => {
-  const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${STEP}`, { motion: true });
+  const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${STEP}`, { motion: true, before: onThePage });
   await page.waitForFunction(() => window.demo.playing());
   await page.click('#play');
   assert.equal(await page.evaluate(() => window.demo.playing()), false);
@@ -102,7 +108,7 @@ async function setWindow(page, windowState) {
 }
 
 test('a hidden page draws nothing while playing; it turns again when shown', async () => {
-  const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${STEP}`, { motion: true });
+  const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${STEP}`, { motion: true, before: onThePage });
   await page.waitForFunction(() => window.demo.playing());
   const other = await session.browser.newPage();
   await setWindow(page, 'minimized');
@@ -125,7 +131,7 @@ test('a hidden page draws nothing while playing; it turns again when shown', asy
 });
 
 test('a reader who asked for reduced motion gets the step still, and Play still plays', async () => {
-  const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${STEP}`);
+  const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${STEP}`, { before: onThePage });
   await page.evaluate(() => window.demo.settled());
   assert.equal(await page.evaluate(() => window.demo.playing()), false);
   assert.deepEqual(await playButton(page), buttons('▶ Play', 'false'));
@@ -176,4 +182,27 @@ test('the step that plays writes no turned state while it turns, reached by Next
     assert.deepEqual(errors, []);
     await page.close();
   }
+});
+
+test('playing in the render worker: never more frames than animation frames, none piled up, and the torus turns', async () => {
+  const { page, errors } = await openPage(session.browser, `${session.url}?size=128#preset=${STEP}`, { motion: true });
+  await page.waitForFunction(() => window.demo.playing());
+  assert.equal(await page.evaluate(() => window.demo.renderer), 'worker');
+  const before = await readCanvasPixels(page);
+  const { seen, writes } = await countFrames(page, 20);
+  const drawn = seen.at(-1) - seen[0];
+  // At most one frame in flight: over 20 animation frames, at most the 20 asked for and the one in flight.
+  assert.ok(drawn >= 1 && drawn <= 21, `${drawn} frames in 20 animation frames`);
+  assert.deepEqual(writes, [], 'no URL write while it turns');
+  await page.click('#play');
+  await page.evaluate(() => window.demo.settled());
+  const paused = await page.evaluate(() => window.demo.stats().frames);
+  assert.deepEqual(deltas((await countFrames(page, 10)).seen), Array(10).fill(0), 'no frames while paused, none left in a queue');
+  assert.equal(await page.evaluate(() => window.demo.stats().frames), paused);
+  const now = await readCanvasPixels(page);
+  let moved = 0;
+  for (let i = 0; i < now.data.length; i += 4) if (now.data[i] !== before.data[i] || now.data[i + 1] !== before.data[i + 1]) moved++;
+  assert.ok(moved > 100, `${moved} pixels changed`);
+  assert.deepEqual(errors, []);
+  await page.close();
 });
