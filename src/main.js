@@ -14,11 +14,9 @@ import { createKeys } from './app/keys.js';
 import { createRouter } from './app/router.js';
 import { createStartup, lazy } from './app/startup.js';
 import { isPracticeHash } from './practice/link.js';
-import { Engine } from './render/engine.js';
 import { createRenderHome } from './render/worker-graphics.js';
 import { fileMesh } from './scene/meshes.js';
 import { nextTask } from './render/schedule.js';
-import { LINE_SHADERS, PHONG_SHADERS } from './render/shaders.js';
 import { presetState } from './scene/presets.js';
 import { stepOf } from './scene/tour.js';
 import { createControls } from './ui/controls.js';
@@ -78,10 +76,13 @@ const checkHighp = (/** @type {number} */ precision) => {
 // ?size=N draws N buffer pixels in N CSS pixels, whatever the screen.
 const pixelRatio = () => (fixedSize ? 1 : window.devicePixelRatio || 1);
 /**
- * The fallback: the engine on the page's own context (the render worker has no WebGL2), or null.
- * @returns {import('./render/engine.js').Graphics|null}
+ * The fallback: the engine on the page's own context (the render worker has no WebGL2), or null. Its code
+ * is loaded only then: with the worker, the page's own script parses no renderer. The context is made once
+ * it is here, so the prepare that clears it follows at once (a new WebGL canvas is black).
+ * @returns {Promise<import('./render/engine.js').Graphics|null>}
  */
-const pageGraphics = () => {
+const pageGraphics = async () => {
+  const [{ Engine }, { LINE_SHADERS, PHONG_SHADERS }] = await Promise.all([import('./render/engine.js'), import('./render/shaders.js')]);
   const gl = canvas.getContext('webgl2', {
     antialias: false,
     preserveDrawingBuffer: true,

@@ -40,8 +40,8 @@ export class NoGraphics extends Error {
  * @param {object} options
  * @param {() => Worker} options.startWorker makes the render worker (may throw: then the page draws)
  * @param {HTMLCanvasElement} options.canvas the page's canvas
- * @param {() => Graphics|null} options.pageGraphics the engine on the page's own webgl2 context, or null
- *   without WebGL2
+ * @param {() => (Graphics|null|Promise<Graphics|null>)} options.pageGraphics the engine on the page's own
+ *   webgl2 context, or null without WebGL2 (a promise: the page loads the engine only when it needs it)
  * @param {() => number} options.pixelRatio drawing-buffer pixels per CSS pixel
  * @param {() => FileMesh|null} options.fileMesh the opened OBJ file's mesh (sent to the worker once)
  * @param {[string, string]} options.noWebGL2 the fatal box's words where neither has WebGL2
@@ -53,6 +53,7 @@ export class NoGraphics extends Error {
 export function createRenderHome({ startWorker, canvas, pageGraphics, pixelRatio, fileMesh, noWebGL2, events }) {
   /** @type {'starting'|'worker'|'main'|'none'} */
   let mode = 'starting';
+  let fallingBack = false;
   /** @type {Graphics|null} */
   let page = null;
   /** @type {Scene|null} the scene prepared before the home was known */
@@ -85,15 +86,19 @@ export function createRenderHome({ startWorker, canvas, pageGraphics, pixelRatio
 
   /** The page draws: the worker cannot (no WebGL2 there, no worker, or it failed to start). */
   const fallBack = () => {
-    if (mode !== 'starting') return;
+    if (mode !== 'starting' || fallingBack) return;
+    fallingBack = true;
     worker?.terminate();
     worker = null;
-    page = pageGraphics();
-    mode = page ? 'main' : 'none';
-    if (page && prepared) {
-      try { page.prepare?.(prepared); } catch { /* the frame reports it */ }
-    }
-    settle(page ? 'main' : null);
+    const chosen = (/** @type {Graphics|null} */ graphics) => {
+      page = graphics;
+      mode = page ? 'main' : 'none';
+      if (page && prepared) {
+        try { page.prepare?.(prepared); } catch { /* the frame reports it */ }
+      }
+      settle(page ? 'main' : null);
+    };
+    Promise.resolve().then(pageGraphics).then(chosen, () => chosen(null));
   };
 
   /** @param {FromWorker} data */
@@ -173,7 +178,7 @@ export function createRenderHome({ startWorker, canvas, pageGraphics, pixelRatio
       if (mode === 'none') return;
       if (mode === 'starting') prepared = scene;
       paintBackdrop(scene);
-      send({ type: 'prepare', scene, size: scene.viewport });
+      if (worker) send({ type: 'prepare', scene, size: scene.viewport }); // none while falling back
     },
     get stats() { return mode === 'main' ? /** @type {Graphics} */ (page).stats : stats; },
     restore() {
