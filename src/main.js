@@ -298,9 +298,23 @@ const startup = createStartup({
   builds: [() => controls.build(), () => equation.build(), () => { matrices.build(); stack.build(); }],
 });
 
+// When the render worker draws, a change's frame is sent to it at once (in a task after the change), not
+// at the next animation frame: its picture then comes back, with the panels after it, before that frame,
+// and one frame shows the slider, the picture and the numbers together. At most one frame is sent per
+// animation frame (a burst of changes between two is one frame), and play turns at the display's rate.
+const frameTask = nextTask();
+let sentThisFrame = false;
+/** @param {() => void} callback */
+const sendFrame = (callback) => {
+  if (graphics.renderer !== 'worker' || wired.app?.playing || sentThisFrame) { startup.requestFrame(callback); return; }
+  sentThisFrame = true;
+  requestAnimationFrame(() => { sentThisFrame = false; });
+  frameTask(callback);
+};
+
 wired.app = createApp({
   afterFrame: startup.afterFrame,
-  requestFrame: startup.requestFrame,
+  requestFrame: sendFrame,
   view: {
     controls,
     equation,
