@@ -250,7 +250,12 @@ const router = wired.router = createRouter({
 const startup = createStartup({
   requestAnimationFrame: (callback) => requestAnimationFrame(callback),
   nextTask: nextTask(),
-  builds: [() => controls.build(), () => equation.build(), () => { matrices.build(); stack.build(); }],
+  builds: [() => controls.build().pieces, () => equation.build().pieces, () => {
+    // Filled with the drawn scene here, in a frame of its own, so the first panel pass finds it shown.
+    if (wired.app.scene) matrices.update(wired.app.scene);
+    else matrices.build();
+    stack.build();
+  }],
 });
 
 wired.app = createApp({

@@ -1,7 +1,7 @@
 // The page's start, staged so that the first paint and the first frame come before most of the
 // page's DOM. The first frame waits one frame more (the title, the tour's box and the picture's square
-// paint first, while the GPU compiles that frame's shaders). After it the controls and the panels are
-// built one per frame, each laid out in its own frame, before the first panel pass fills them: a
+// paint first, while the GPU compiles that frame's shaders). After it the controls (a section at a time)
+// and the panels are built one per frame, each laid out in its own frame, before the first panel pass: a
 // phone's main thread is never held for all of it at once, so a touch during loading waits for one
 // piece, not the whole page. The page counts as filled once that is done, the next frame has laid the
 // panels out (which asks for their fonts: KaTeX's arrive after the equation is built) and the fonts
@@ -30,7 +30,8 @@ export function lazy(make, method) {
  * @typedef {object} StartupOptions
  * @property {(callback: () => void) => unknown} requestAnimationFrame
  * @property {(callback: () => void) => void} nextTask posts callback to a task of its own
- * @property {(() => void)[]} builds the pieces built one per frame before the first panel pass
+ * @property {(() => (void|(() => void)[]))[]} builds the pieces built one per frame before the first panel
+ *   pass; a build may return pieces of its own (a panel's sections), built next, each in a frame of its own
  */
 
 /** @param {StartupOptions} options */
@@ -66,8 +67,12 @@ export function createStartup({ requestAnimationFrame, nextTask, builds }) {
         return;
       }
       // A build that throws is built again by the panel pass, whose failure the page reports.
-      now.reduce((done, step) => done.then(() => { step(); return afterNextFrame(); }), afterNextFrame())
-        .catch(() => {}).then(callback);
+      /** @type {(done: Promise<void>, step: () => (void|(() => void)[])) => Promise<void>} */
+      const build = (done, step) => done.then(() => {
+        const pieces = step();
+        return afterNextFrame().then(() => (Array.isArray(pieces) ? pieces : []).reduce(build, Promise.resolve()));
+      });
+      now.reduce(build, afterNextFrame()).catch(() => {}).then(callback);
     },
     /**
      * Resolves once the page is filled: `ready` settled (drawn, or the page knows it cannot draw), a

@@ -36,9 +36,13 @@ import './controls.css';
  */
 
 /**
+ * The panel: its sections' boxes at once, their controls made by `pieces`, one section each (the start
+ * runs one per frame, so no task holds a phone's thread for the whole panel); sync() makes whatever
+ * pieces have not run yet first.
  * @param {HTMLElement} root the panel element
  * @param {ControlsApp} app
- * @returns {{sync: (state: State, preset: string|null, history?: {undo: number, redo: number}) => void}}
+ * @returns {{sync: (state: State, preset: string|null, history?: {undo: number, redo: number}) => void,
+ *   pieces: (() => void)[]}}
  */
 export function createControls(root, app) {
   const builder = createControlBuilder(app);
@@ -64,15 +68,34 @@ export function createControls(root, app) {
   const top = builder.top(SCHEMA);
   /** @type {Record<string, HTMLDetailsElement>} */
   const sections = Object.fromEntries(Object.entries(PANEL_SECTIONS).map(([key, title]) => [key,
-    h('details', { class: 'section', id: `section-${key}`, open: true }, h('summary', {}, title),
-      ...builder.layout(CONTROLS.filter((entry) => entry.group === key), top, slots))]));
+    h('details', { class: 'section', id: `section-${key}`, open: true }, h('summary', {}, title))]));
   // The panel's background is on a box inside the column, not on the scrolling column itself: Chrome
   // composites a scroller with an opaque background into layers of its own, and on a software
   // compositor (SwiftShader) that doubled what every frame cost (docs/speed.md, "The controls' column").
   root.replaceChildren(h('div', { class: 'controls-body' }, skipLinks(sections), ...Object.values(sections)));
 
+  // A section's controls, shown at once in the current state (the lights' blocks too, which their sync
+  // makes), so the first panel pass finds them right and writes nothing.
+  const pieces = Object.entries(sections).map(([key, section]) => (/** @type {State} */ state) => {
+    section.append(...builder.layout(CONTROLS.filter((entry) => entry.group === key), top, slots));
+    if (key === 'lights') lights.sync(state);
+    builder.sync(state);
+  });
+  let built = 0;
+  /**
+   * Runs the pieces up to i that have not run, in order; one that throws runs again next time (the
+   * panel pass reports it).
+   * @param {number} i
+   * @param {State} state
+   */
+  const buildTo = (i, state) => {
+    for (; built <= i; built++) pieces[built](state);
+  };
+
   return {
+    pieces: pieces.map((_, i) => () => buildTo(i, app.getState())),
     sync(state, preset, steps = { undo: 0, redo: 0 }) {
+      buildTo(pieces.length - 1, state);
       history.sync(steps);
       lights.sync(state);
       presetMenu.sync(preset);

@@ -5,29 +5,36 @@
 // inside a wrapper of ours, so switching a term on or off, or the specular model, only toggles classes
 // and `hidden`. KaTeX's output keeps its MathML for screen readers; a piece that KaTeX could not render
 // shows the formula as plain text instead.
-import typeset from 'virtual:typeset-equation';
+import TYPESET from 'virtual:typeset-equation';
 import 'katex/dist/katex.min.css';
 import './equation.css';
 import { h } from './dom.js';
 import { LINES, modeOf, shows, TERMS, TOTAL } from './equation-source.js';
 
+/** How many pieces the start typesets the formulas in, each in a frame of its own (src/app/startup.js). */
+export const TYPESET_PIECES = 4;
+
 /**
- * A span holding one typeset formula (or its plain text where KaTeX failed), or words.
+ * A span holding one typeset formula (or its plain text where KaTeX failed), or words. A formula's
+ * KaTeX is put in by `typeset` (its span waits empty in its place until then).
  * @param {import('./equation-source.js').Piece} piece
+ * @param {(() => void)[]} typeset collects the formulas' fills, in source order
  */
-function piece({ tex, text, words }) {
+function formula({ tex, text, words }, typeset) {
   if (words) {
     const parts = words.split(/\*([^*]+)\*/); // odd indices are the *symbols*
     return h('span', { class: 'eq-words' }, ...parts.map((part, i) => (i % 2 ? h('var', {}, part) : part)));
   }
   const el = h('span', { class: 'eq-math' });
-  const html = tex === undefined ? null : typeset[tex];
-  if (html) {
-    el.innerHTML = html; // KaTeX's output for our own source, made at build time: no input reaches it
-  } else {
-    el.className = 'eq-math eq-fallback';
-    el.textContent = text ?? '';
-  }
+  typeset.push(() => {
+    const html = tex === undefined ? null : TYPESET[tex];
+    if (html) {
+      el.innerHTML = html; // KaTeX's output for our own source, made at build time: no input reaches it
+    } else {
+      el.className = 'eq-math eq-fallback';
+      el.textContent = text ?? '';
+    }
+  });
   return el;
 }
 
@@ -39,11 +46,16 @@ function piece({ tex, text, words }) {
 /** @typedef {Partial<Record<Term, boolean>> & {idle?: boolean, mode?: string}} Shown what the equation shows */
 
 /**
- * Renders the lighting equation into `container` (emptied first).
+ * Renders the lighting equation into `container` (emptied first): its lines at once, their formulas
+ * typeset by `pieces` (TYPESET_PIECES of them, in order: KaTeX's HTML is most of the page's elements and
+ * of its layout, so the start lays it out over several frames); update() typesets what is left first.
  * @param {HTMLElement} container
- * @returns {{update: (state: EquationState) => void}}
+ * @returns {{update: (state: EquationState) => void, pieces: (() => void)[]}}
  */
 export function createEquation(container) {
+  /** @type {(() => void)[]} */
+  const fills = [];
+  const piece = (/** @type {import('./equation-source.js').Piece} */ part) => formula(part, fills);
   /** @type {Record<Term, {wrapper: HTMLElement, off: HTMLElement}[]>} wrappers to mark, with the "off" text each shows or hides */
   const marked = { ambient: [], diffuse: [], specular: [] };
   /** @type {{line: import('./equation-source.js').Line, el: HTMLElement}[]} the lines shown only in some modes */
@@ -76,42 +88,55 @@ export function createEquation(container) {
   container.replaceChildren(h('div', { class: 'eq' }, ...lines.slice(0, first), lighting,
     ...lines.filter((_, i) => i > first && !LINES[i].lighting)));
 
+  const size = Math.ceil(fills.length / TYPESET_PIECES);
+  let filled = 0;
+  /** Typesets the formulas up to `end` that are not yet. @param {number} end */
+  const fillTo = (end) => {
+    for (; filled < Math.min(end, fills.length); filled++) fills[filled]();
+  };
+
   /** @type {Shown} */
   let shown = {};
+  /**
+   * Marks each term on or off (and none highlighted in the error view) and shows the lines of the
+   * page's mode: the specular model, the normal used, per fragment or per vertex, the error view.
+   * Touches only what changed.
+   * @param {EquationState} state
+   */
+  const show = (state) => {
+    const mode = modeOf(state);
+    /** @type {Required<Shown>} */
+    const next = {
+      ...(/** @type {Record<Term, boolean>} */ (Object.fromEntries(TERMS.map((t) => [t, Boolean(state.terms?.[t])])))),
+      idle: mode.output === 'normal-error',
+      mode: JSON.stringify(mode),
+    };
+    for (const term of TERMS) {
+      if (shown[term] === next[term] && shown.idle === next.idle) continue;
+      for (const { wrapper, off } of marked[term]) {
+        wrapper.classList.toggle('eq-on', next[term] && !next.idle);
+        wrapper.classList.toggle('eq-disabled', !next[term]);
+        off.hidden = next[term];
+      }
+    }
+    if (shown.idle !== next.idle) {
+      lighting.classList.toggle('eq-idle', next.idle);
+      idleNote.hidden = !next.idle;
+    }
+    if (shown.mode !== next.mode) {
+      for (const { line, el } of conditional) el.hidden = !shows(line, mode);
+    }
+    shown = next;
+  };
+  show({ terms: { ambient: true, diffuse: true, specular: true }, specularModel: 'blinn', shading: 'fragment',
+    view: { normalMatrix: 'correct', output: 'shaded' } });
   const equation = {
-    /**
-     * Marks each term on or off (and none highlighted in the error view) and shows the lines of the
-     * page's mode: the specular model, the normal used, per fragment or per vertex, the error view.
-     * Touches only what changed.
-     * @param {EquationState} state
-     */
+    pieces: Array.from({ length: TYPESET_PIECES }, (_, i) => () => fillTo((i + 1) * size)),
+    /** What show() does, with every formula typeset first. @param {EquationState} state */
     update(state) {
-      const mode = modeOf(state);
-      /** @type {Required<Shown>} */
-      const next = {
-        ...(/** @type {Record<Term, boolean>} */ (Object.fromEntries(TERMS.map((t) => [t, Boolean(state.terms?.[t])])))),
-        idle: mode.output === 'normal-error',
-        mode: JSON.stringify(mode),
-      };
-      for (const term of TERMS) {
-        if (shown[term] === next[term] && shown.idle === next.idle) continue;
-        for (const { wrapper, off } of marked[term]) {
-          wrapper.classList.toggle('eq-on', next[term] && !next.idle);
-          wrapper.classList.toggle('eq-disabled', !next[term]);
-          off.hidden = next[term];
-        }
-      }
-      if (shown.idle !== next.idle) {
-        lighting.classList.toggle('eq-idle', next.idle);
-        idleNote.hidden = !next.idle;
-      }
-      if (shown.mode !== next.mode) {
-        for (const { line, el } of conditional) el.hidden = !shows(line, mode);
-      }
-      shown = next;
+      fillTo(fills.length);
+      show(state);
     },
   };
-  equation.update({ terms: { ambient: true, diffuse: true, specular: true }, specularModel: 'blinn', shading: 'fragment',
-    view: { normalMatrix: 'correct', output: 'shaded' } });
   return equation;
 }

@@ -57,6 +57,20 @@ test('after the first frame each piece is built in a frame of its own, then the 
   assert.deepEqual(page.log, ['panel pass'], 'the task after the frame, with nothing built');
 });
 
+test('a build\'s own pieces (a panel\'s sections) are built after it, each in a frame of its own, before the next build', async () => {
+  const page = fakePage((log) => [
+    () => { log.push('build controls'); return ['scene', 'object', 'lights'].map((name) => () => { log.push(`section ${name}`); }); },
+    () => { log.push('build equation'); },
+  ]);
+  page.startup.afterFrame(() => page.log.push('panel pass'));
+  for (let i = 0; i < 6; i++) {
+    await page.frame();
+    await page.task();
+  }
+  assert.deepEqual(page.log, ['frame', 'build controls', 'frame', 'section scene', 'frame', 'section object', 'frame', 'section lights',
+    'frame', 'build equation', 'frame', 'panel pass']);
+});
+
 test('a build that throws still leaves the first panel pass to run (it builds the piece again)', async () => {
   const page = fakePage((log) => [() => { throw new Error('no room'); }, () => log.push('never')]);
   page.startup.afterFrame(() => page.log.push('panel pass'));
