@@ -295,7 +295,12 @@ const router = wired.router = createRouter({
 const startup = createStartup({
   requestAnimationFrame: (callback) => requestAnimationFrame(callback),
   nextTask: nextTask(),
-  builds: [() => controls.build(), () => equation.build(), () => { matrices.build(); stack.build(); }],
+  builds: [() => controls.build().pieces, () => equation.build().pieces, () => {
+    // Filled with the drawn scene here, in a frame of its own, so the first panel pass finds it shown.
+    if (wired.app.scene) matrices.update(wired.app.scene);
+    else matrices.build();
+    stack.build();
+  }],
 });
 
 // When the render worker draws, a change's frame is sent to it at once (in a task after the change), not
