@@ -53,6 +53,8 @@ const rgb8 = (/** @type {number[]|Float64Array} */ c) => `(${c.slice(0, 3).join(
 export function createInspector(root, { marker, redraw, equation }) {
   /** @type {[number, number]|null} */
   let pixel = null;
+  /** @type {[number, number]|null} the viewport of the frame that last looked the pixel up; null: a click's, the next frame's */
+  let pixelIn = null;
   /** @type {Scene|null} */
   let scene = null;
   /** @type {Inspection|null} */
@@ -220,7 +222,7 @@ export function createInspector(root, { marker, redraw, equation }) {
   };
 
   return {
-    select(x, y) { pixel = [x, y]; auto = false; moved(); revealReadout(); },
+    select(x, y) { pixel = [x, y]; pixelIn = null; auto = false; moved(); revealReadout(); },
     /** No pixel selected: the panel shows its hint only, and the next frame draws no arrows. */
     clear() {
       if (!pixel) return;
@@ -237,14 +239,6 @@ export function createInspector(root, { marker, redraw, equation }) {
       moved();
     },
     update(next) {
-      // A resized canvas keeps the inspected spot: the pixel scales with the drawing buffer (the
-      // argument's own point is picked anew at the new size instead, by pick()).
-      if (pixel && !auto && scene && (next.viewport[0] !== scene.viewport[0] || next.viewport[1] !== scene.viewport[1])) {
-        const [from, to] = [scene.viewport, next.viewport];
-        const scaled = (/** @type {number} */ p, /** @type {0|1} */ i) => Math.floor(((p + 0.5) / from[i]) * to[i]);
-        pixel = [scaled(pixel[0], 0), scaled(pixel[1], 1)];
-        redraw(); // the frame drew the arrows at the old pixel
-      }
       scene = next;
       pick(next);
       // A point the frame's pick() dropped still has its marker and numbers up: they go now.
@@ -254,7 +248,16 @@ export function createInspector(root, { marker, redraw, equation }) {
     result: () => structuredClone(result),
     /** The pixel a frame of `at` looks up (kept inside its viewport), or null: no pixel is selected. */
     probe(at) {
+      // A resized canvas keeps the inspected spot: the pixel scales with the drawing buffer, from the
+      // frame it was last drawn in (the argument's own point is picked anew at the new size, by pick()).
+      // A click's pixel is the canvas' now, which is the next frame's.
+      if (pixel && !auto && pixelIn && (at.viewport[0] !== pixelIn[0] || at.viewport[1] !== pixelIn[1])) {
+        const [from, to] = [pixelIn, at.viewport];
+        const scaled = (/** @type {number} */ p, /** @type {0|1} */ i) => Math.floor(((p + 0.5) / from[i]) * to[i]);
+        pixel = [scaled(pixel[0], 0), scaled(pixel[1], 1)];
+      }
       pick(at);
+      pixelIn = [at.viewport[0], at.viewport[1]];
       if (!pixel) return null;
       pixel = clampPixel(at, pixel);
       return pixel;

@@ -207,3 +207,48 @@ test('with two lights each l̂ arrow is drawn in its own light\'s colour, and th
     assert.ok(key.swatches.includes(`rgb(${r}, ${g}, ${b})`), `a swatch of rgb(${r}, ${g}, ${b}) in ${key.swatches}`);
   }
 });
+
+test('a resized canvas keeps the inspected spot, and a click just after a resize is the pixel clicked', async () => {
+  const { page: own } = await openPage(session.browser, `${session.url}#preset=high-shininess`, {
+    before: (p) => p.setViewport({ width: 1280, height: 800, deviceScaleFactor: 1 }),
+  });
+  try {
+    const drawnAtLayout = () => own.waitForFunction(() => {
+      const canvas = document.getElementById('view');
+      const { viewport } = window.demo.scene();
+      const laidOut = canvas.width === Math.round(canvas.clientWidth * devicePixelRatio);
+      return laidOut && viewport[0] === canvas.width && viewport[1] === canvas.height;
+    });
+    await drawnAtLayout();
+    await own.evaluate(() => window.demo.settled());
+    /** Clicks (fx, fy) of the canvas' box; returns the drawing-buffer pixel under the click, by the page's rule. */
+    const click = async ([fx, fy]) => {
+      const box = await (await own.$('#view')).boundingBox();
+      const [x, y] = [box.x + box.width * fx, box.y + box.height * fy];
+      const size = await own.evaluate(() => [document.getElementById('view').width, document.getElementById('view').height]);
+      await own.mouse.click(x, y);
+      await own.evaluate(() => window.demo.settled());
+      return [Math.floor(((x - box.x) / box.width) * size[0]), Math.floor(((y - box.y) / box.height) * size[1])];
+    };
+    const first = await click([0.6, 0.38]);
+    const from = (await own.evaluate(() => window.demo.scene())).viewport;
+    assert.deepEqual((await own.evaluate(() => window.demo.inspected())).pixel, first);
+    await own.setViewport({ width: 1024, height: 768, deviceScaleFactor: 1 });
+    await drawnAtLayout();
+    await own.evaluate(() => window.demo.settled());
+    const to = (await own.evaluate(() => window.demo.scene())).viewport;
+    assert.notDeepEqual(to, from, 'the drawing buffer changed size');
+    const scaled = first.map((p, i) => Math.floor(((p + 0.5) / from[i]) * to[i]));
+    const kept = await own.evaluate(() => window.demo.inspected());
+    assert.deepEqual(kept.pixel, scaled, 'the pixel scales with the drawing buffer');
+    assert.ok(kept.hit, 'still on the sphere');
+    // Resized again and clicked as soon as the frame at the new size is built, before its panels may have run:
+    // the click's pixel is the canvas' now, never scaled again.
+    await own.setViewport({ width: 1280, height: 800, deviceScaleFactor: 1 });
+    await drawnAtLayout();
+    const second = await click([0.4, 0.45]);
+    assert.deepEqual((await own.evaluate(() => window.demo.inspected())).pixel, second);
+  } finally {
+    await own.close();
+  }
+});
