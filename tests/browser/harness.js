@@ -9,6 +9,7 @@ import { createServer as createHttpServer } from 'node:http';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import assert from 'node:assert/strict';
 import puppeteer from 'puppeteer';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
@@ -428,4 +429,18 @@ export function compareWithReference(name, actual, { as = name, update = UPDATE 
     writePng(path.join(OUTPUT_DIR, `${as}.diff.png`), diff),
   ];
   return { ok: false, differing, budget, report: `${differing} pixels differ, over the budget of ${budget}:\n  ${files.join('\n  ')}` };
+}
+
+/**
+ * Waits for the fatal box of a Phong fragment shader broken with `undefined_function()`, and checks what it
+ * says: the shader's name, the compiler's log and the source with line numbers.
+ * @param {import('puppeteer').Page} page
+ */
+export async function expectShaderErrorBox(page) {
+  await page.waitForSelector('#fatal:not([hidden])');
+  const text = await page.$eval('#fatal', (el) => el.textContent);
+  assert.match(text, /The shader shaders\/phong\.frag failed to compile/);
+  assert.match(text, /ERROR/);
+  assert.match(text, /\b1: #version 300 es/);
+  assert.match(text, /undefined_function/);
 }

@@ -2,7 +2,7 @@
 // errors, a missing WebGL2, shareable links and the controls.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { beforeRenderWorker, openPage, readCanvasPixels, screenshotCanvas, startSession } from './harness.js';
+import { beforeRenderWorker, expectShaderErrorBox, openPage, readCanvasPixels, screenshotCanvas, startSession } from './harness.js';
 
 let session;
 before(async () => { session = await startSession({ source: 'the shader-error test swaps shaders/phong.frag, which the build inlines' }); });
@@ -125,12 +125,7 @@ test('window.demo.set() with NaN, Infinity and wrong types keeps a finite scene 
 }));
 
 test('a shader that fails to compile shows its name and the log with line numbers', () => withPage(`${session.sourceUrl}?size=512`, async (page) => {
-  await page.waitForSelector('#fatal:not([hidden])');
-  const text = await page.$eval('#fatal', (el) => el.textContent);
-  assert.match(text, /The shader shaders\/phong\.frag failed to compile/);
-  assert.match(text, /ERROR/);
-  assert.match(text, /\b1: #version 300 es/);
-  assert.match(text, /undefined_function/);
+  await expectShaderErrorBox(page);
 }, {
   wait: false,
   before: async (page) => {

@@ -3,7 +3,7 @@
 // Both draw the same reference picture.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { beforeRenderWorker, compareWithReference, openPage, readCanvasPixels, screenshotCanvas, startSession } from './harness.js';
+import { beforeRenderWorker, compareWithReference, expectShaderErrorBox, openPage, readCanvasPixels, screenshotCanvas, startSession } from './harness.js';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -82,12 +82,7 @@ test('a shader that fails to compile in the worker shows its name and the log wi
     }),
   });
   try {
-    await page.waitForSelector('#fatal:not([hidden])');
-    const text = await page.$eval('#fatal', (el) => el.textContent);
-    assert.match(text, /The shader shaders\/phong\.frag failed to compile/);
-    assert.match(text, /ERROR/);
-    assert.match(text, /\b1: #version 300 es/);
-    assert.match(text, /undefined_function/);
+    await expectShaderErrorBox(page);
     assert.equal(await page.evaluate(() => window.demo.renderer), 'worker');
   } finally {
     await page.close();
