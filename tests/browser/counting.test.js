@@ -5,6 +5,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { beforeRenderWorker, inRenderer, openPage, startSession } from './harness.js';
+import { URL_INTERVAL } from '../../src/app/url-writer.js';
 
 let session;
 let page;
@@ -274,18 +275,37 @@ test('the scrolling columns get no composited layers of their own: the root and 
 });
 
 test('the URL is written off the input path: not in the input\'s frame, once for a burst of 50, exactly for Copy link', async () => {
-  const inFrame = await page.evaluate(async () => {
-    const before = window.urlWrites;
+  const inFrame = await page.evaluate(async (interval) => {
     const slider = document.getElementById('shininess');
-    slider.value = '5';
+    const nextFrame = () => new Promise((resolve) => { requestAnimationFrame(resolve); });
+    // No write pending from before: a change, then its write (the URL holds its value).
+    slider.value = '4';
     slider.dispatchEvent(new Event('input'));
-    const frames = window.demo.stats().frames;
-    // Until the input's frame is drawn (the render worker's frame is on the canvas), looked at after each
-    // animation frame: the page's own frame callback, which the input requested first, runs before this one.
-    while (window.demo.stats().frames === frames) await new Promise((resolve) => { requestAnimationFrame(resolve); });
-    return { writes: window.urlWrites - before, drawn: window.demo.stats().frames - frames };
-  });
-  assert.deepEqual(inFrame, { writes: 0, drawn: 1 });
+    while (!decodeURIComponent(location.hash).includes(`"shininess":${window.demo.get().material.shininess}`)) await nextFrame();
+    // The URL writer's timer is held, so the only write that can come before the frame is one on the input's
+    // path, however long the frame takes to reach the canvas on a busy machine.
+    const held = [];
+    const setTimeout = window.setTimeout;
+    window.setTimeout = /** @type {typeof window.setTimeout} */ ((callback, ms, ...rest) => {
+      if (ms !== interval) return setTimeout(callback, ms, ...rest);
+      held.push(callback);
+      return 0;
+    });
+    try {
+      const before = window.urlWrites;
+      slider.value = '5';
+      slider.dispatchEvent(new Event('input'));
+      const frames = window.demo.stats().frames;
+      // Until the input's frame is on the canvas (the render worker's comes back when it is done).
+      while (window.demo.stats().frames === frames) await nextFrame();
+      const seen = { writes: window.urlWrites - before, drawn: window.demo.stats().frames - frames, timers: held.length };
+      held.forEach((callback) => callback());
+      return { ...seen, afterTimer: window.urlWrites - before };
+    } finally {
+      window.setTimeout = setTimeout;
+    }
+  }, URL_INTERVAL);
+  assert.deepEqual(inFrame, { writes: 0, drawn: 1, timers: 1, afterTimer: 1 });
 
   const burst = await page.evaluate(async () => {
     const before = window.urlWrites;
