@@ -278,10 +278,14 @@ test('the URL is written off the input path: not in the input\'s frame, once for
   const inFrame = await page.evaluate(async (interval) => {
     const slider = document.getElementById('shininess');
     const nextFrame = () => new Promise((resolve) => { requestAnimationFrame(resolve); });
-    // No write pending from before: a change, then its write (the URL holds its value).
-    slider.value = '4';
+    // No write pending from before: a change, then a write after it that holds its value (the writer's
+    // timer has run, and the next change sets a new one).
+    const drained = window.urlWrites;
+    slider.value = slider.value === '4' ? '3' : '4';
     slider.dispatchEvent(new Event('input'));
-    while (!decodeURIComponent(location.hash).includes(`"shininess":${window.demo.get().material.shininess}`)) await nextFrame();
+    const written = () => window.urlWrites > drained
+      && decodeURIComponent(location.hash).includes(`"shininess":${window.demo.get().material.shininess}`);
+    while (!written()) await nextFrame();
     // The URL writer's timer is held, so the only write that can come before the frame is one on the input's
     // path, however long the frame takes to reach the canvas on a busy machine.
     const held = [];
