@@ -9,7 +9,7 @@ export default [
   js.configs.recommended,
   {
     files: ['**/*.js', '**/*.cjs'],
-    languageOptions: { ecmaVersion: 2024, sourceType: 'module', globals: { ...globals.browser } },
+    languageOptions: { ecmaVersion: 2025, sourceType: 'module', globals: { ...globals.browser } },
     plugins: { '@stylistic': stylistic },
     linterOptions: { reportUnusedDisableDirectives: 'error' },
     rules: {

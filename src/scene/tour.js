@@ -1,8 +1,11 @@
 // The guided tour: every preset once, in the lecture's order (../shared/LECTURE.md), grouped in the
-// lecture's sections. A step is its preset, so a link names the step by the preset's name
-// (#preset=diffuse-only), which survives a reordering of the tour; #step=3 opens a step by number, in
-// the numbering of the link's format (src/scene/link-format.js keeps each format's).
-// The preset menu follows the same order and groups.
+// lecture's sections. Its steps are a lecture document (src/scene/tour.json, in the format of
+// src/lecture/format.js, which the page plays like any lecture); this module reads the tour's presets,
+// titles and sections from it for what numbers and lists the tour: links (#step=3, src/scene/link-format.js
+// keeps each format's numbering), the preset menu, Practice's way back to a step. A step is its preset, so a
+// link names the step by the preset's name (#preset=diffuse-only), which survives a reordering.
+import TOUR from './tour.json' with { type: 'json' };
+
 /**
  * One step: the preset it loads, a short title, the values that matter for it (state paths that
  * presentation mode shows in large type beside the picture), and the panel that carries the step's
@@ -17,47 +20,29 @@
  * @typedef {{title: string, steps: TourStep[]}} TourSection
  */
 
-/** @type {(preset: string, title: string, values?: string[], panel?: StepPanel) => TourStep} */
-const step = (preset, title, values = [], panel = undefined) => (panel ? { preset, title, values, panel } : { preset, title, values });
-/** @type {(activity: StepActivity, s: TourStep) => TourStep} */
-const withActivity = (activity, s) => ({ ...s, activity });
+/** The tour's document as written (tests/unit/lecture-format.test.js reads it with readLecture, message-free). */
+export const TOUR_LECTURE = TOUR;
 
-/** @type {TourSection[]} */
-export const TOUR_SECTIONS = [
-  { title: 'The lighting equation', steps: [
-    step('lecture', 'The three terms: ambient, diffuse, specular', ['material.shininess']),
-    step('ambient-only', 'Ambient alone', ['globalAmbient']),
-    step('diffuse-only', 'Diffuse alone'),
-    step('specular-only', 'Specular alone', ['material.shininess']),
-    withActivity('predict', step('high-shininess', 'The shininess exponent s', ['material.shininess'])),
-    step('phong-specular', 'Phong against Blinn-Phong', ['specularModel', 'material.shininess']),
-  ] },
-  { title: 'Many lights', steps: [
-    step('two-lights', 'The sum over lights'),
-  ] },
-  { title: 'Transforming normals', steps: [
-    step('normals-are-directions', 'Normals are directions', ['transform.scale', 'view.normalMatrix']),
-    step('translation-only', 'Translation leaves normals alone', ['transform.translate', 'view.normalMatrix']),
-    step('rotation-only', 'Rotation turns them with the surface', ['transform.rotate', 'view.normalMatrix']),
-    step('uniform-scale', 'A uniform scale only changes their length', ['transform.scale', 'view.normalMatrix']),
-    step('non-uniform-scale', 'A non-uniform scale needs N', ['transform.scale', 'transform.rotate']),
-    step('tangent-argument', 'Why N: normals stay perpendicular to tangents', ['transform.scale'], 'inspector'),
-    withActivity('predict', step('naive-normals', 'The naive M against N', ['transform.scale', 'view.normalMatrix'])),
-    step('normal-error', 'How wrong M is, pixel by pixel', ['transform.scale', 'view.output']),
-    step('rotate-scale-rotate', 'M = R1·S·R2, N = R1·S⁻¹·R2', ['transform.preRotate', 'transform.scale', 'transform.rotate'], 'matrices'),
-    withActivity('stages', step('derivation-stages', 'One factor at a time: R2, then S, then R1', ['transform.preRotate', 'transform.scale', 'transform.rotate'], 'matrices')),
-    withActivity('predict', step('mirrored', 'A mirror: det M < 0', ['transform.scale'])),
-    step('flattened', 'Flattened: M has no inverse', ['transform.scale']),
-  ] },
-  { title: 'Where the lighting happens', steps: [
-    step('eye-coordinates', 'Eye coordinates', ['camera.yaw', 'camera.pitch'], 'inspector'),
-    step('object-space-normals', 'Normals left in object space', ['view.normalMatrix']),
-    step('matrix-stack', 'The matrix stack', ['arm.base', 'arm.elbow'], 'stack'),
-  ] },
-  { title: 'Shading', steps: [
-    withActivity('predict', step('per-vertex', 'Per vertex against per fragment', ['shading', 'mesh.segments'])),
-  ] },
-];
+/**
+ * A step of the document as a tour step: its scene is a preset's name (`v=3&preset=<name>`).
+ * @param {{scene: string, title: string, values?: string[], panel?: string, activity?: string}} s
+ * @returns {TourStep}
+ */
+const tourStep = (s) => {
+  const preset = /** @type {string} */ (new URLSearchParams(s.scene).get('preset'));
+  const step = /** @type {TourStep} */ ({ preset, title: s.title, values: s.values ?? [] });
+  if (s.panel) step.panel = /** @type {StepPanel} */ (s.panel);
+  if (s.activity) step.activity = /** @type {StepActivity} */ (s.activity);
+  return step;
+};
+
+/** @type {TourSection[]} the steps, in runs of one section each */
+export const TOUR_SECTIONS = TOUR.steps.reduce((/** @type {TourSection[]} */ sections, s) => {
+  const last = sections.at(-1);
+  if (last && last.title === s.section) last.steps.push(tourStep(s));
+  else sections.push({ title: s.section ?? '', steps: [tourStep(s)] });
+  return sections;
+}, []);
 
 /** Every step in order. */
 export const STEPS = TOUR_SECTIONS.flatMap((section) => section.steps);

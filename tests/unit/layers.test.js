@@ -21,9 +21,11 @@ const ALLOWED = {
   render: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'shaders'],
   // The practice exercises: generated and checked with the scene, the equation and the reference renderer.
   practice: ['core', 'math', 'lighting', 'scene', 'reference'],
-  ui: ['core', 'math', 'lighting', 'scene', 'reference', 'practice'],
-  app: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui'],
-  main: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui', 'app', 'practice'],
+  // A lecture's document and its playing: steps made of scenes, a prediction named by its preset.
+  lecture: ['core', 'math', 'lighting', 'scene', 'reference', 'practice'],
+  ui: ['core', 'math', 'lighting', 'scene', 'reference', 'practice', 'lecture'],
+  app: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui', 'lecture'],
+  main: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui', 'app', 'practice', 'lecture'],
 };
 
 /** The layer of a file: its folder under src/, `main` for src/main.js, `shaders` for ../shaders/. */
