@@ -5,7 +5,6 @@
 // uses (a stage, a reveal) stays on the step. Entering a step, or resetting it, starts its activity
 // afresh; an edit of the step's scene does not.
 import { setHidden } from './dom.js';
-import { STEPS } from '../scene/tour.js';
 
 /**
  * One kind of activity, made once by main.js and entered for each step that names it.
@@ -21,8 +20,9 @@ import { STEPS } from '../scene/tour.js';
 /**
  * @param {HTMLElement} box the element in the tour's box that holds the current step's activity
  * @param {Partial<Record<import('../scene/tour.js').StepActivity, Activity>>} kinds
+ * @param {() => import('../lecture/play.js').PlayStep[]} steps the lecture's steps, as played
  */
-export function createStepActivities(box, kinds) {
+export function createStepActivities(box, kinds, steps) {
   /** @type {Activity|null} */
   let current = null;
   let shown = -1;
@@ -31,11 +31,13 @@ export function createStepActivities(box, kinds) {
   const enter = (at, byTour) => {
     current?.leave();
     box.replaceChildren();
-    const name = STEPS[at]?.activity;
+    const step = steps()[at];
+    const name = step?.activity;
     current = (name && kinds[name]) || null;
     setHidden(box, !current);
     shown = at;
-    current?.enter(STEPS[at], box, byTour);
+    // An activity reads the step as the tour's: a step made from a preset and changed is its preset's.
+    if (current && step) current.enter({ preset: step.preset ?? step.base, title: step.title, values: step.values ?? [] }, box, byTour);
   };
 
   return {
@@ -46,6 +48,14 @@ export function createStepActivities(box, kinds) {
      */
     step(at, byTour = false) {
       if (at !== shown) enter(at, byTour);
+    },
+    /** Another lecture is played: the step shown is left, and the next one shown is entered anew. */
+    reset() {
+      current?.leave();
+      current = null;
+      box.replaceChildren();
+      setHidden(box, true);
+      shown = -1;
     },
     /** The current step was reset (its preset loaded again) from the tour: its activity starts again too. */
     restart() {

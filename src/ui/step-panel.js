@@ -6,17 +6,17 @@
 // inspector stays under the picture. The caption is never scrolled away: entering a step scrolls its
 // column back to the tour's box if it is out of sight; the page itself never scrolls, so the picture
 // stays where it is.
-import { STEPS } from '../scene/tour.js';
 
 /**
  * @param {HTMLElement} root the element that gets data-step-panel (the <html>)
  * @param {Record<import('../scene/tour.js').StepPanel, HTMLDetailsElement>} panels
  * @param {{tour: HTMLElement, after: HTMLElement}} place tour: the tour's box, kept in sight; after: the
  *   element a notes panel is placed after (the messages under the tour's box)
+ * @param {() => {panel?: import('../scene/tour.js').StepPanel}[]} steps the lecture's steps, as played
  * @returns {{step(at: number): void, reveal(): void}} step: the tour shows step `at` (0-based);
  *   reveal: the panels show the step's scene, so the step's panel has its final place and size
  */
-export function createStepPanel(root, panels, { tour, after }) {
+export function createStepPanel(root, panels, { tour, after }, steps) {
   const column = after.parentElement;
   /** Where each notes panel lives when no step names it: a marker left in its place. */
   const homes = new Map();
@@ -35,7 +35,7 @@ export function createStepPanel(root, panels, { tour, after }) {
       if (at === shown) return;
       shown = at;
       due = true;
-      const name = STEPS[at]?.panel;
+      const name = steps()[at]?.panel;
       if (name) root.dataset.stepPanel = name; else delete root.dataset.stepPanel;
       const panel = name ? panels[name] : null;
       if (placed && placed !== panel) homes.get(placed).after(placed);

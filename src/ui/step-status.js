@@ -6,7 +6,8 @@
 import { CONTROLS, LIGHT_CONTROLS } from './control-table.js';
 import { PRESETS, stepStates } from '../scene/presets.js';
 import { diffState, validate } from '../scene/state.js';
-import { STEPS, stepOf } from '../scene/tour.js';
+import { BUILTIN_STEPS } from '../lecture/builtin.js';
+import { findStep } from '../lecture/play.js';
 import { valueAt } from './state-path.js';
 
 /**
@@ -122,13 +123,17 @@ function statesOf(name) {
  * @param {State} state
  * @param {string|null} preset the preset shown unchanged (the app's), or null
  * @param {string} base the preset the state was made from
+ * @param {import('../lecture/play.js').PlayStep[]} [steps] the lecture played (the built-in tour if omitted)
+ * @param {number} [current] the step shown so far (0-based), or -1
  * @returns {StepStatus}
  */
-export function stepStatus(state, preset, base) {
-  const index = Math.max(0, stepOf(base));
-  const name = STEPS[index].preset;
-  const { preset: start, alternatives } = statesOf(name);
-  const actions = (PRESETS[name].actions ?? []).map((action, i) => {
+export function stepStatus(state, preset, base, steps = BUILTIN_STEPS, current = -1) {
+  const index = findStep(steps, { state, preset, base }, current);
+  const step = steps[index];
+  // A step that is its preset as it is has the preset's caption buttons and their states; another is its scene.
+  const name = step.preset;
+  const { preset: start, alternatives } = name !== null ? statesOf(name) : { preset: step.state, alternatives: [] };
+  const actions = (name !== null ? PRESETS[name].actions ?? [] : []).map((action, i) => {
     // Shown already: the press goes back to the preset's values of what the action set.
     const on = distance(validate(action.patch, state).state, state) === 0;
     return on
@@ -136,8 +141,9 @@ export function stepStatus(state, preset, base) {
       : { label: action.label, patch: action.patch, on };
   });
   // A named preset is unchanged, whatever its play has turned; otherwise the nearest of the step's states.
-  const nearest = preset !== null ? null
+  const unchanged = name !== null ? preset === name : distance(start, state) === 0;
+  const nearest = unchanged ? null
     : [start, ...alternatives].reduce((best, s) => (distance(s, state) < distance(best, state) ? s : best));
   const changes = nearest ? describeChanges(nearest, state) : [];
-  return { at: index, caption: PRESETS[name].caption, changed: changes.length > 0, changes, actions };
+  return { at: index, caption: step.caption, changed: changes.length > 0, changes, actions };
 }

@@ -1,21 +1,19 @@
 // The guided tour's box above the equation: which step of the lecture this is, its title and caption,
 // Previous/Next, and in presentation mode the values that matter for the step in large type. An edit
 // never replaces the caption: the box says how the step was changed beside it, with "Reset this step".
-// The steps themselves are data (src/scene/tour.js); moving between them loads their presets. A step
-// with work of its own (src/ui/step-activity.js) holds it in the box, under the caption's buttons, and
-// takes Next and Previous first.
+// The steps are a lecture's (src/lecture/format.js): the built-in tour, or an instructor's, played the same
+// way; moving between them opens their scenes. A step with work of its own (src/ui/step-activity.js) holds
+// it in the box, under the caption's buttons, and takes Next and Previous first.
 import { h, setHidden, setText, symbol } from './dom.js';
 import { CONTROLS } from './control-table.js';
+import { BUILTIN_STEPS } from '../lecture/builtin.js';
 import { PRESETS } from '../scene/presets.js';
-import { STEPS, TOUCH_MEDIA, TOUR_SECTIONS, hintFor } from '../scene/tour.js';
+import { TOUCH_MEDIA, hintFor } from '../scene/tour.js';
 import { stepStatus } from './step-status.js';
 import { createStepActivities } from './step-activity.js';
 import { valueAt } from './state-path.js';
 
 /** @typedef {import('../scene/state.js').State} State */
-
-/** The section title of each step. */
-const SECTION_OF = TOUR_SECTIONS.flatMap((section) => section.steps.map(() => section.title));
 
 /** A number as the sliders show it: at most 2 decimals, no trailing zeros. */
 const short = (/** @type {number} */ x) => String(Math.round(x * 100) / 100);
@@ -40,15 +38,15 @@ export function describeValue(state, path) {
   return { label, value: text };
 }
 
+/** @typedef {import('../lecture/play.js').PlayStep} PlayStep */
+
 /**
  * @param {HTMLElement} root the <nav id="tour">
- * @param {{loadPreset(name: string): void, update(patch: object): void, present(): void,
+ * @param {{loadPreset(name: string): void, openScene(scene: string): void, update(patch: object): void, present(): void,
  *   playButton: HTMLButtonElement, playing(): boolean,
  *   activities?: Parameters<typeof createStepActivities>[1]}} actions update: an edit through the app (a
- *   caption's action); playButton: Play's button for the box (src/ui/play-button.js); activities: the
- *   steps' activities by name
- * @returns {{update(state: State, preset: string|null, base: string): void, go(delta: number): void,
- *   reset(): void, playing(on: boolean): void}}
+ *   caption's action); openScene: opens a step's scene (a link's hash, without '#'); playButton: Play's
+ *   button for the box (src/ui/play-button.js); activities: the steps' activities by name
  */
 export function createTour(root, actions) {
   const counter = h('span', { id: 'step-counter' });
@@ -59,7 +57,9 @@ export function createTour(root, actions) {
   const captionActions = h('p', { id: 'caption-actions', class: 'caption-actions' });
   const changes = h('p', { id: 'step-changes', class: 'step-changes', role: 'status' });
   const activityBox = h('div', { id: 'step-activity', class: 'step-activity', hidden: true });
-  const activities = createStepActivities(activityBox, actions.activities ?? {});
+  /** @type {PlayStep[]} the lecture played */
+  let steps = BUILTIN_STEPS;
+  const activities = createStepActivities(activityBox, actions.activities ?? {}, () => steps);
   // The hint fits the device: keys on a desktop, taps on a phone; it follows a change (a tablet's keyboard).
   const touch = window.matchMedia(TOUCH_MEDIA);
   const hint = h('p', { id: 'tour-hint', class: 'hint' }, hintFor(touch.matches));
@@ -76,7 +76,7 @@ export function createTour(root, actions) {
     title, caption, captionActions, activityBox, changes, hint, values,
     h('div', { class: 'tour-buttons' }, previous, next, reset, present, play));
 
-  let current = 0;
+  let current = -1; // none shown yet
   let shownStep = ''; // the step and whether it was changed, as last shown
   let shownChanges = ''; // the changes' text and the actions' labels, as last shown
   /** @type {import('./step-status.js').ShownAction[]} the caption's actions as last shown */
@@ -91,17 +91,27 @@ export function createTour(root, actions) {
    */
   function go(delta) {
     if (delta !== 0 && activities.beat(delta)) return;
-    const target = Math.min(STEPS.length - 1, Math.max(0, current + delta));
-    if (target !== current || delta === 0) {
-      actions.loadPreset(STEPS[target].preset);
-      // Entered now, with the step's state current and before its frame: a look the activity sets (a
-      // stage, the picture before a prediction) is that frame's, with no frame of the whole step first.
-      activities.step(target, true);
-    }
+    const at = Math.max(0, current);
+    const target = Math.min(steps.length - 1, Math.max(0, at + delta));
+    if (target !== at || delta === 0) open(target);
+  }
+
+  /** Opens a step from its start. @param {number} target 0-based, within the lecture */
+  function open(target) {
+    const step = steps[target];
+    if (!step) return;
+    current = target;
+    if (step.preset !== null) actions.loadPreset(step.preset);
+    else actions.openScene(step.scene);
+    // Entered now, with the step's state current and before its frame: a look the activity sets (a
+    // stage, the picture before a prediction) is that frame's, with no frame of the whole step first.
+    activities.step(target, true);
   }
 
   const resetStep = () => {
-    actions.loadPreset(STEPS[current].preset);
+    const step = steps[Math.max(0, current)];
+    if (step.preset !== null) actions.loadPreset(step.preset);
+    else actions.openScene(step.scene);
     activities.restart();
   };
 
@@ -116,17 +126,20 @@ export function createTour(root, actions) {
     shownStep = key;
     shownValues = null;
     current = at;
-    const step = STEPS[at];
-    setText(counter, `Step ${at + 1} of ${STEPS.length}${changed ? ' (changed)' : ''}`);
-    setText(section, SECTION_OF[at]);
+    const step = steps[at];
+    setText(counter, `Step ${at + 1} of ${steps.length}${changed ? ' (changed)' : ''}`);
+    setText(section, step.section ?? '');
     setText(title, step.title);
-    setText(caption, PRESETS[step.preset].caption);
-    setHidden(hint, at !== 0);
-    setHidden(play, !actions.playing() && !PRESETS[step.preset].play);
+    setText(caption, step.caption);
+    setHidden(hint, at !== 0 || steps !== BUILTIN_STEPS);
+    setHidden(play, !actions.playing() && !plays(step));
     setHidden(reset, !changed);
     if (previous.disabled !== (at === 0)) previous.disabled = at === 0;
-    if (next.disabled !== (at === STEPS.length - 1)) next.disabled = at === STEPS.length - 1;
+    if (next.disabled !== (at === steps.length - 1)) next.disabled = at === steps.length - 1;
   }
+
+  /** Whether a step plays on its own: its preset does, as it is. @param {PlayStep} step */
+  const plays = (step) => step.preset !== null && Boolean(PRESETS[step.preset].play);
 
   /**
    * How the step was changed, and the caption's buttons: rebuilt only when their words change.
@@ -165,18 +178,43 @@ export function createTour(root, actions) {
 
   return {
     go,
-    /** The current step's preset again, whole. */
+    /** Opens step `at` (0-based) from its start. @param {number} at */
+    goTo: (at) => open(Math.min(steps.length - 1, Math.max(0, at))),
+    /** @returns {number} the step shown (0-based) */
+    get at() { return Math.max(0, current); },
+    /** @returns {PlayStep[]} the lecture played */
+    steps: () => steps,
+    /**
+     * Plays another lecture's steps from now on (its first step is opened by the caller, or the scene on the
+     * page is found among them at the next update).
+     * @param {PlayStep[]} next at least one step
+     */
+    play(next) {
+      steps = next;
+      current = -1;
+      shownStep = '';
+      shownChanges = '';
+      activities.reset();
+    },
+    /** The current step again, whole. */
     reset: resetStep,
     /** Play started or stopped: the box shows its button while the object turns, or if the step plays. */
-    playing(on) {
-      setHidden(play, !on && !PRESETS[STEPS[current].preset].play);
+    playing(/** @type {boolean} */ on) {
+      setHidden(play, !on && !plays(steps[Math.max(0, current)]));
     },
+    /**
+     * @param {State} state
+     * @param {string|null} preset
+     * @param {string} base
+     * @returns {number} the step shown (0-based)
+     */
     update(state, preset, base) {
-      const status = stepStatus(state, preset, base);
+      const status = stepStatus(state, preset, base, steps, current);
       showStep(status.at, status.changed);
       activities.step(status.at);
       showChanges(status);
-      showValues(state, STEPS[status.at].values);
+      showValues(state, steps[status.at].values ?? []);
+      return status.at;
     },
   };
 }
