@@ -11,6 +11,7 @@ import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.j
 import { createGestures } from './app/gestures.js';
 import { parseSizeQuery, pixelAt } from './app/input.js';
 import { createKeys } from './app/keys.js';
+import { createLectures, lectureQuery, openLectureQuery } from './app/lectures.js';
 import { createRouter } from './app/router.js';
 import { createStartup, lazy } from './app/startup.js';
 import { isPracticeHash } from './practice/link.js';
@@ -18,7 +19,6 @@ import { createRenderHome } from './render/worker-graphics.js';
 import { fileMesh } from './scene/meshes.js';
 import { nextTask } from './render/schedule.js';
 import { presetState } from './scene/presets.js';
-import { stepOf } from './scene/tour.js';
 import { createControls } from './ui/controls.js';
 import { h, setHidden } from './ui/dom.js';
 import { createEmbed, embedButton, embedSnippet, embedTitle, listenToHost, readEmbedQuery } from './ui/embed.js';
@@ -215,6 +215,7 @@ const predict = createPredict({
 });
 const tour = createTour(byId('tour'), {
   loadPreset: (name) => wired.app.loadPreset(name),
+  openScene: (scene) => wired.app.openHash(`#${scene}`),
   update: (patch) => wired.app.change(patch, { from: 'control' }),
   present: () => wired.presentation.toggle(true),
   playButton: play.button('tour-play'),
@@ -262,7 +263,7 @@ if (!fixedSize) resizeCanvas();
 // tour's box otherwise, with the caption kept in sight once the panels show the step's scene.
 const stepPanel = createStepPanel(root, {
   matrices: details('matrices-panel'), stack: details('stack-panel'), inspector: details('inspector-panel'),
-}, { tour: byId('tour'), after: messageBox });
+}, { tour: byId('tour'), after: messageBox }, () => tour.steps());
 const overlayKey = createOverlayKey(picture);
 const splitLabels = predict.labels(createSplitLabels(picture));
 
@@ -327,7 +328,7 @@ wired.app = createApp({
     stack: { update: (scene) => { stack.update(scene); stepPanel.reveal(); } },
     inspector,
     tour: {
-      update: (state, preset, base) => { tour.update(state, preset, base); stages.update(); stepPanel.step(Math.max(0, stepOf(base))); },
+      update: (state, preset, base) => { stepPanel.step(tour.update(state, preset, base)); stages.update(); },
     },
     legend: (visible) => setHidden(legend, !visible),
     splitLabels,
@@ -355,6 +356,37 @@ wired.app = createApp({
   autoplay: () => !window.matchMedia('(prefers-reduced-motion: reduce)').matches,
 });
 const app = wired.app;
+
+// The lecture the tour plays (src/app/lectures.js): the built-in tour, or the one ?lecture= names, which the
+// URL's query keeps naming while it plays, so a reload, a shared link and the presenter's window open it too.
+/** @param {string|null} value ?lecture='s value, or null to drop it */
+const writeLectureQuery = (value) => {
+  const search = new URLSearchParams(location.search);
+  if (value === null) search.delete('lecture'); else search.set('lecture', value);
+  const text = search.toString().replace(/(^|&)(present|presenter)=(?=&|$)/g, '$1$2');
+  history.replaceState(history.state, '', `${location.pathname}${text ? `?${text}` : ''}${location.hash}`);
+};
+const lectures = createLectures({
+  onChange: (active) => {
+    tour.play(active.steps);
+    if (active.query !== lectureQuery(location.search)) writeLectureQuery(active.query);
+    app.redraw();
+  },
+});
+const lectureAsked = lectureQuery(location.search);
+if (lectureAsked !== null) {
+  openLectureQuery(lectureAsked, { fetch: (url) => fetch(url), href: location.href, storage: storage('localStorage') })
+    .then(({ lecture, source, messages }) => {
+      if (lecture) {
+        lectures.play(lecture, source, lectureAsked);
+        // A link with a scene opens that scene, in its step; the lecture's address alone opens its first step.
+        if (!router.sceneHash || router.sceneHash === '#') tour.goTo(0);
+      } else {
+        writeLectureQuery(null);
+      }
+      if (messages.length > 0) app.settled().then(() => app.report(messages));
+    });
+}
 
 const keys = createKeys({
   cameraKey: (event) => gestures.key(event),
