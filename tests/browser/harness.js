@@ -20,6 +20,7 @@ export const REFERENCE_DIR = path.join(ROOT, 'tests/reference');
 export const OUTPUT_DIR = path.join(ROOT, 'test-output');
 export const UPDATE = process.env.UPDATE_REFERENCES === '1';
 const FIXTURES = path.join(ROOT, 'tests/browser/fixtures');
+const GOLDEN = path.join(ROOT, 'tests/golden');
 
 /** The sub-path the built site is also served under, as a course site would (relative URLs must hold). */
 export const SUB_PATH = '/course/phong/';
@@ -106,11 +107,13 @@ export async function serveFolders(mounts) {
     const dir = prefix && path.resolve(mounts[prefix]);
     const file = dir && path.resolve(dir, decodeURIComponent(pathname.slice(prefix.length)) || 'index.html');
     if (!file || !file.startsWith(dir)) return response.writeHead(404).end();
+    let body;
     try {
-      response.writeHead(200, { 'content-type': CONTENT_TYPES[path.extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+      body = readFileSync(file);
     } catch {
-      response.writeHead(404).end();
+      return response.writeHead(404).end();
     }
+    return response.writeHead(200, { 'content-type': CONTENT_TYPES[path.extname(file)] ?? 'application/octet-stream' }).end(body);
   });
   await new Promise((resolve) => { server.listen(0, '127.0.0.1', () => resolve(undefined)); });
   return {
@@ -152,7 +155,8 @@ async function startDevServer() {
 
 /**
  * What one test run shares: the built site in `dist` served at / and at SUB_PATH (and the test fixtures at
- * /tests/browser/fixtures/), a Vite dev server of the sources when `source` is set, and one browser.
+ * /tests/browser/fixtures/ and the golden files at /tests/golden/, beside the page as a course's files
+ * are), a Vite dev server of the sources when `source` is set, and one browser.
  * The browser is started first and handed to `checkBrowser`, so a run under the wrong browser stops before
  * it builds anything (the check throws; the browser is closed).
  * @param {{dist?: string, source?: boolean, log?: string,
@@ -170,7 +174,7 @@ export async function startRun({ dist, source = false, log, checkBrowser } = {})
   const own = !dist;
   const out = dist ?? mkdtempSync(path.join(tmpdir(), 'phong-dist-'));
   await buildSite(out);
-  const site = await serveFolders({ '/': out, [SUB_PATH]: out, '/tests/browser/fixtures/': FIXTURES });
+  const site = await serveFolders({ '/': out, [SUB_PATH]: out, '/tests/browser/fixtures/': FIXTURES, '/tests/golden/': GOLDEN });
   const dev = source ? await startDevServer() : null;
   return {
     browser,
