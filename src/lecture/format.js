@@ -159,7 +159,8 @@ export function readLecture(input, { name = 'the lecture', table = TABLE } = {})
   /** @type {LectureStepData[]} */
   const steps = [];
   rawSteps.forEach((rawStep, i) => {
-    const step = readStep(rawStep, (m) => say(`step ${i + 1}${isRecord(rawStep) && typeof rawStep.title === 'string' ? ` ("${rawStep.title.slice(0, 40)}")` : ''}: ${m}`));
+    const label = isRecord(rawStep) && typeof rawStep.title === 'string' ? ` ("${rawStep.title.replace(CONTROL_CHARACTERS, '').slice(0, 40)}")` : '';
+    const step = readStep(rawStep, (m) => say(`step ${i + 1}${label}: ${m}`));
     if (step) steps.push(step);
   });
   if (steps.length === 0 && rawSteps.length > 0) return none('has no step that could be opened');
