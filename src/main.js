@@ -445,6 +445,8 @@ const hostDoor = {
   set: (/** @type {unknown} */ patch) => app.change(patch),
   get: () => app.state,
   preset: (/** @type {string} */ name) => app.loadPreset(name),
+  step: (/** @type {number} */ at) => { tour.goTo(at); return app.settled(); },
+  steps: () => tour.steps().length,
 };
 if (listenToHost(window, (data) => answerRequest(data, hostDoor), replyOrigin)) {
   app.ready.then(() => window.parent.postMessage(readyMessage(), '*'), () => {});

@@ -9,6 +9,8 @@
 //                                       is; replied to once the frame that shows it is drawn
 //   { type: 'phong:get', id }           asks for the current state
 //   { type: 'phong:preset', id, name }  loads a preset, as the tour's step menu does (its caption shows)
+//   { type: 'phong:step', id, step }    opens step `step` (1 to the number of steps) of the lecture the page
+//                                       plays (?lecture=, else the built-in tour), as Next and Previous do
 // Replies (page → host), each with `messages`, a list of plain strings (never HTML):
 //   { type: 'phong:result', id, messages }  the request was carried out; messages name every field that
 //                                           was clamped, ignored or kept (validate()'s words), [] if none
@@ -25,7 +27,7 @@ import { PRESETS } from '../scene/presets.js';
 /** The protocol's version, in the ready message. */
 export const PROTOCOL_VERSION = 1;
 export const PREFIX = 'phong:';
-export const REQUEST_TYPES = ['phong:set', 'phong:get', 'phong:preset'];
+export const REQUEST_TYPES = ['phong:set', 'phong:get', 'phong:preset', 'phong:step'];
 export const REPLY_TYPES = ['phong:result', 'phong:state', 'phong:error', 'phong:ready'];
 
 /**
@@ -45,6 +47,7 @@ const FIELDS = {
   'phong:set': ['type', 'id', 'patch'],
   'phong:get': ['type', 'id'],
   'phong:preset': ['type', 'id', 'name'],
+  'phong:step': ['type', 'id', 'step'],
 };
 
 /**
@@ -53,6 +56,8 @@ const FIELDS = {
  *   resolves once the frame is drawn
  * @property {() => object} get the current (valid) state
  * @property {(name: string) => Promise<unknown>} preset loads a preset (a name of PRESETS)
+ * @property {(at: number) => Promise<unknown>} step opens a step of the lecture played (0-based, within it)
+ * @property {() => number} steps how many steps the lecture played has
  *
  * @typedef {{type: string, id: string|number|null, messages: string[], state?: object}} Reply
  */
@@ -135,7 +140,8 @@ export const readyMessage = () => ({ type: 'phong:ready', protocol: PROTOCOL_VER
  *   | {kind: 'error', id: string|number|null, messages: string[]}
  *   | {kind: 'set', id: string|number|null, patch: object, messages: string[]}
  *   | {kind: 'get', id: string|number|null, messages: string[]}
- *   | {kind: 'preset', id: string|number|null, name: string, messages: string[]}} Request
+ *   | {kind: 'preset', id: string|number|null, name: string, messages: string[]}
+ *   | {kind: 'step', id: string|number|null, step: number, messages: string[]}} Request
  */
 
 /**
@@ -169,6 +175,11 @@ export function readRequest(data) {
     if (typeof name === 'string' && Object.hasOwn(PRESETS, name)) return { kind: 'preset', id, name, messages };
     return refuse(`request: name: expected a preset's name (${Object.keys(PRESETS).join(', ')}), got ${kind(name)}; nothing changed`);
   }
+  if (type === 'phong:step') {
+    const { step } = record;
+    if (typeof step === 'number' && Number.isInteger(step) && step >= 1) return { kind: 'step', id, step, messages };
+    return refuse(`request: step: expected a step's number (1, 2, …), got ${kind(step)}; nothing changed`);
+  }
   if (!Object.hasOwn(record, 'patch')) return refuse('request: phong:set needs a patch, e.g. {"material": {"shininess": 10}}; nothing changed');
   const { patch } = record;
   if (!isPlainObject(patch)) return refuse(`request: patch: expected an object, as window.demo.set takes, got ${kind(patch)}; nothing changed`);
@@ -193,6 +204,12 @@ export function answerRequest(data, door) {
     case 'preset':
       return Promise.resolve().then(() => door.preset(request.name))
         .then(() => ({ type: 'phong:result', id, messages: request.messages }), failed);
+    case 'step': {
+      const count = door.steps();
+      if (request.step > count) return Promise.resolve({ type: 'phong:error', id, messages: [`request: step: ${request.step} is not a step of the lecture (1 to ${count}); nothing changed`] });
+      return Promise.resolve().then(() => door.step(request.step - 1))
+        .then(() => ({ type: 'phong:result', id, messages: request.messages }), failed);
+    }
     case 'set':
       return Promise.resolve().then(() => door.set(request.patch))
         .then((result) => ({ type: 'phong:result', id, messages: [...request.messages, ...result.messages] }), failed);

@@ -18,6 +18,7 @@ function fakePage(start = presetState('lecture')) {
     state: start,
     sets: 0,
     presets: [],
+    steps: [],
     door: {
       set(patch) {
         page.sets++;
@@ -31,6 +32,11 @@ function fakePage(start = presetState('lecture')) {
         page.state = presetState(name);
         return Promise.resolve();
       },
+      step(at) {
+        page.steps.push(at);
+        return Promise.resolve();
+      },
+      steps: () => 6,
     },
   };
   return page;
@@ -72,6 +78,20 @@ test('phong:get answers the state; phong:preset loads a preset; an id is echoed,
   assert.deepEqual(await send(page, { type: 'phong:preset', name: 'two-lights' }), { type: 'phong:result', id: null, messages: [] });
   assert.deepEqual(page.presets, ['two-lights']);
   assert.deepEqual(page.state, presetState('two-lights'));
+});
+
+test('phong:step opens a step of the lecture played, by its number; a step it has not is refused', async () => {
+  const page = fakePage();
+  assert.deepEqual(await send(page, { type: 'phong:step', id: 's', step: 6 }), { type: 'phong:result', id: 's', messages: [] });
+  assert.deepEqual(page.steps, [5], 'step 6 is the sixth, 0-based 5');
+  assert.deepEqual(await send(page, { type: 'phong:step', step: 7 }),
+    { type: 'phong:error', id: null, messages: ['request: step: 7 is not a step of the lecture (1 to 6); nothing changed'] });
+  for (const bad of [0, -1, 2.5, '3', null, undefined, Infinity]) {
+    const reply = await send(page, { type: 'phong:step', step: bad });
+    assert.equal(reply.type, 'phong:error', String(bad));
+    assert.match(reply.messages[0], /step: expected a step's number/);
+  }
+  assert.deepEqual(page.steps, [5], 'no refused request opened a step');
 });
 
 test('messages that are not requests are ignored: no reply, nothing done', () => {
