@@ -105,11 +105,21 @@ test('a lecture packed in the link plays in the site, in the single file from di
       await page.close();
     }
   }
-  // Embedded in a slide: the step's picture and its caption from the lecture.
-  const { page, errors } = await openPage(session.browser, `${session.url}?embed&lecture=${packed}`);
+  // Embedded in a slide: the step's picture and its caption from the lecture; the host opens step 3 by number.
+  // The host is a page of the course site (about:blank cannot frame an http page: Chromium shows its error page).
+  const { page, errors } = await openPage(session.browser, `${session.url}tests/golden/links.json`, { wait: false });
   try {
-    await page.waitForFunction((caption) => document.getElementById('caption')?.textContent === caption, {}, expected[0].caption);
-    assert.deepEqual(await page.evaluate(() => window.demo.get()), recorded(expected[0].link));
+    await page.setContent(`<iframe id="phong" src="${session.url}?embed&lecture=${packed}" width="640" height="360"></iframe>`);
+    const frame = await (await page.$('#phong')).contentFrame();
+    await frame.waitForFunction((caption) => document.getElementById('caption')?.textContent === caption, {}, expected[0].caption);
+    assert.deepEqual(await frame.evaluate(() => window.demo.get()), recorded(expected[0].link));
+    const reply = await page.evaluate(() => new Promise((resolve) => {
+      window.addEventListener('message', (event) => { if (event.data?.id === 'to-3') resolve(event.data); });
+      document.getElementById('phong').contentWindow.postMessage({ type: 'phong:step', id: 'to-3', step: 3 }, '*');
+    }));
+    assert.deepEqual(reply, { type: 'phong:result', id: 'to-3', messages: [] });
+    assert.equal(await frame.evaluate(() => document.getElementById('caption').textContent), expected[2].caption);
+    assert.deepEqual(await frame.evaluate(() => window.demo.get()), recorded(expected[2].link));
     assert.deepEqual(errors, []);
   } finally {
     await page.close();
