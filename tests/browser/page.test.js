@@ -193,24 +193,24 @@ test('the controls drive the state: drag a slider, press keys, toggle a term, pi
   await page.mouse.down();
   await page.mouse.move(box.x - 20, box.y + box.height / 2, { steps: 5 });
   await page.mouse.up();
-  await animationFrames(page, 2);
+  await page.evaluate(() => window.demo.settled());
   assert.equal((await page.evaluate(() => window.demo.scene())).objects[0].mesh.segments, 3);
 
   // Keyboard: shininess up by one step (log2 slider, 0.01 per step).
   await page.focus('#shininess');
   await page.keyboard.press('ArrowRight');
-  await animationFrames(page, 2);
+  await page.evaluate(() => window.demo.settled());
   const s = (await page.evaluate(() => window.demo.get())).material.shininess;
   assert.ok(Math.abs(s - Math.round(2 ** 6.01 * 100) / 100) < 1e-9, `shininess ${s}`);
 
   await page.click('#term-specular');
-  await animationFrames(page, 2);
+  await page.evaluate(() => window.demo.settled());
   assert.equal((await page.evaluate(() => window.demo.scene())).terms.specular, false);
   await page.waitForFunction(() => location.hash.includes('specular'));
   assert.match(page.url(), /#v=3&preset=lecture&state=/, 'the URL follows the state');
 
   await page.select('#preset', 'ambient-only');
-  await animationFrames(page, 2);
+  await page.evaluate(() => window.demo.settled());
   assert.equal((await page.evaluate(() => window.demo.get())).terms.diffuse, false);
   await page.waitForFunction(() => location.hash === '#v=3&preset=ambient-only');
   assert.match(page.url(), /#v=3&preset=ambient-only$/);
@@ -249,7 +249,7 @@ test('a control that gives an invalid value is clamped as the URL\'s is, and say
       assert.deepEqual(messages, [words], id);
       assert.equal(clamped(await page.evaluate(() => window.demo.get())), limit, `${id} is clamped to the schema's limit`);
     }
-    await animationFrames(page, 2);
+    await page.evaluate(() => window.demo.settled());
     assert.equal((await page.evaluate(() => window.demo.scene())).objects[0].mesh.segments, 512, 'the clamped value is drawn');
     assert.deepEqual(errors, []);
   });
@@ -263,7 +263,7 @@ test('lights can be added up to 8 and removed', () => withPage(at(), async (page
     await page.click('xpath/.//button[text()="Add a light"]');
     await settled();
   }
-  await animationFrames(page, 2);
+  await page.evaluate(() => window.demo.settled());
   assert.equal((await page.evaluate(() => window.demo.get())).lights.length, 8);
   assert.equal(await page.$eval('xpath/.//button[text()="Add a light"]', (el) => el.disabled), true);
   assert.equal((await page.evaluate(() => window.demo.scene())).lights.length, 8);
@@ -271,7 +271,7 @@ test('lights can be added up to 8 and removed', () => withPage(at(), async (page
   await page.click('[aria-label="Remove light 8"]');
   await settled();
   await page.click('#light-0-enabled');
-  await animationFrames(page, 2);
+  await page.evaluate(() => window.demo.settled());
   assert.equal((await page.evaluate(() => window.demo.get())).lights.length, 7);
   assert.equal((await page.evaluate(() => window.demo.scene())).lights.length, 6, 'disabled lights are not drawn');
 }));
