@@ -6,12 +6,14 @@ import { started, workerName } from './render/worker-start.js';
 import './ui/embed.css';
 import './ui/practice.css';
 import './ui/print.css';
+import './ui/qr-code.css';
 import { NO_WEBGL2, createApp } from './app/app.js';
 import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.js';
 import { createGestures } from './app/gestures.js';
 import { parseSizeQuery, pixelAt } from './app/input.js';
 import { createKeys } from './app/keys.js';
 import { createRouter } from './app/router.js';
+import { PUBLIC_ADDRESS_KEY, readPublicAddress, shareAddress } from './app/share-address.js';
 import { createStartup, lazy } from './app/startup.js';
 import { isPracticeHash } from './practice/link.js';
 import { createRenderHome } from './render/worker-graphics.js';
@@ -33,6 +35,7 @@ import { createPlayButtons } from './ui/play-button.js';
 import { createPredict } from './ui/predict.js';
 import { createPresentation } from './ui/presentation.js';
 import { createPrintView } from './ui/print.js';
+import { createQrCode } from './ui/qr-code.js';
 import { createSplitLabels } from './ui/split-labels.js';
 import { createStagesActivity } from './ui/stages.js';
 import { createStepPanel } from './ui/step-panel.js';
@@ -170,6 +173,12 @@ const savePictureButton = () => h('button', {
       .catch((error) => wired.app.report([`picture: could not save the picture (${error.message})`]));
   },
 }, 'Save picture (PNG)');
+// The room's QR code of the scene's link (src/ui/qr-code.js, src/app/share-address.js): Q, and a button beside
+// Leave in presentation mode (placed below) and one in the controls. Not in embed mode, whose host page shares its own address.
+const qrCode = embed.on ? null : createQrCode({
+  address: (publicAddress) => shareAddress(link(), publicAddress),
+  readPublicAddress, storage: storage('localStorage'), storageKey: PUBLIC_ADDRESS_KEY,
+});
 // The controls and the equation and matrix panels are most of the page's DOM: the start builds them
 // after the first frame is drawn (pixels first; the layout keeps their columns' size).
 const controls = lazy(() => createControls(byId('controls'), {
@@ -190,8 +199,9 @@ const controls = lazy(() => createControls(byId('controls'), {
     play: () => [play.button('play')],
     // Beside "Copy link": the picture with the same link inside it.
     'save-picture': () => [savePictureButton()],
-    // An <iframe> of this scene in embed mode, to paste into a slide.
-    embed: () => embedButton(() => embedSnippet(link(), embedTitle(wired.app.base))),
+    // An <iframe> of this scene in embed mode, to paste into a slide; then the room's QR code, here too so the
+    // public address can be set before the lecture.
+    embed: () => [...embedButton(() => embedSnippet(link(), embedTitle(wired.app.base))), ...(qrCode ? [qrCode.button('qr-open')] : [])],
   },
 }), 'sync');
 const equation = lazy(() => createEquation(byId('equation')), 'update');
@@ -227,6 +237,7 @@ wired.presentation = createPresentation({
   root, button: /** @type {HTMLButtonElement} */ (byId('present')), location, history,
 });
 const { presentation } = wired;
+if (qrCode) byId('leave-presentation').after(qrCode.button('qr-open-present'));
 if (embed.on) {
   createEmbed({
     root,
@@ -327,7 +338,9 @@ wired.app = createApp({
     stack: { update: (scene) => { stack.update(scene); stepPanel.reveal(); } },
     inspector,
     tour: {
-      update: (state, preset, base) => { tour.update(state, preset, base); stages.update(); stepPanel.step(Math.max(0, stepOf(base))); },
+      update: (state, preset, base) => {
+        tour.update(state, preset, base); stages.update(); stepPanel.step(Math.max(0, stepOf(base))); qrCode?.follow();
+      },
     },
     legend: (visible) => setHidden(legend, !visible),
     splitLabels,
@@ -362,6 +375,7 @@ const keys = createKeys({
   tour,
   presenting: () => presentation.on,
   present: () => { if (!embed.on) presentation.toggle(true); },
+  qr: () => qrCode?.toggle(),
   leave: () => presentation.leave(),
   play: () => app.play(),
   undo: () => app.undo(),

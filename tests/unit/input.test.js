@@ -68,3 +68,12 @@ test('R resets the step, except where a typed r is the control\'s', () => {
   for (const tag of ['INPUT', 'SELECT', 'TEXTAREA']) assert.equal(pageKey({ key: 'r' }, on(tag), 'pointer'), null, tag);
   assert.equal(pageKey({ key: 'r', ctrlKey: true }, null), null, 'Ctrl+R reloads');
 });
+
+test('Q is the room\'s QR code, except in a field, where a q is a letter', () => {
+  for (const target of [null, on('BODY'), on('BUTTON'), on('CANVAS')]) {
+    assert.equal(pageKey({ key: 'q' }, target), 'qr');
+    assert.equal(pageKey({ key: 'Q' }, target), 'qr');
+  }
+  for (const tag of ['INPUT', 'SELECT', 'TEXTAREA']) assert.equal(pageKey({ key: 'q' }, on(tag)), null, tag);
+  assert.equal(pageKey({ key: 'q', ctrlKey: true }, null), null, 'Ctrl+Q is the browser\'s');
+});

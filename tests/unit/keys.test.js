@@ -11,6 +11,7 @@ function fakePage({ presenting = false, practicing = false, camera = ['w'] } = {
     tour: { go: (step) => log.push(`tour ${step}`), reset: () => log.push('tour reset') },
     presenting: () => presenting,
     present: () => log.push('present'),
+    qr: () => log.push('qr'),
     leave: () => log.push('leave'),
     play: () => log.push('play'),
     undo: () => log.push('undo'),
@@ -89,4 +90,17 @@ test('PageDown goes to a slider the keyboard reached, and to the tour when a poi
   page.keys.focusIn(); // a key since the pointer: Tab reached the next slider
   page.press('PageDown', { focused: SLIDER });
   assert.deepEqual(page.log, ['tour 1', 'tour 1'], 'reached by the keyboard again');
+});
+
+test('Q opens or closes the room\'s QR code from anywhere but a field, in and out of presentation mode', () => {
+  for (const presenting of [false, true]) {
+    const page = fakePage({ presenting });
+    assert.equal(page.press('q'), true);
+    assert.equal(page.press('Q', { focused: { tagName: 'BUTTON' } }), true);
+    assert.equal(page.press('q', { focused: { tagName: 'INPUT', type: 'url' } }), false, 'a q typed into the public address');
+    assert.deepEqual(page.log, ['qr', 'qr']);
+  }
+  const practicing = fakePage({ practicing: true });
+  practicing.press('q');
+  assert.deepEqual(practicing.log, [], 'Practice keeps its keys');
 });
