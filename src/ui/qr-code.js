@@ -88,7 +88,7 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
     autocomplete: 'url', spellcheck: false, 'aria-describedby': 'qr-public-hint qr-public-message',
   });
   const fieldMessage = h('p', { id: 'qr-public-message', class: 'qr-public-message', role: 'status' });
-  const form = h('form', { class: 'qr-public', novalidate: true },
+  const form = h('form', { class: 'qr-public', noValidate: true },
     h('label', { for: 'qr-public' }, 'Public address of the published page'),
     h('div', { class: 'qr-public-row' }, field, h('button', { type: 'submit', id: 'qr-save' }, 'Save')),
     h('p', { id: 'qr-public-hint', class: 'hint' },
