@@ -23,7 +23,7 @@ const LEVEL = 'M';
 const QUIET_ZONE = 4;
 
 /** The module matrix of `text` at LEVEL with its quiet zone, from uqr, loaded on first use. */
-const loadEncoder = () => import('uqr').then(({ encode }) => /** @type {Encode} */ (
+export const loadEncoder = () => import('uqr').then(({ encode }) => /** @type {Encode} */ (
   (text) => encode(text, { ecc: LEVEL, border: QUIET_ZONE })));
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -58,6 +58,32 @@ export function modulePath(data) {
 export function codeSide(modules, room, ratio) {
   const perModule = Math.max(1, Math.floor((room * ratio) / modules));
   return { side: (modules * perModule) / ratio, perModule };
+}
+
+/**
+ * The code for `target`, or why there is none: the whole link, else the scene without its lecture when the
+ * lecture makes the link too long for a code.
+ * @param {ShareAddress} target
+ * @param {Encode} encode
+ * @returns {{matrix: QrMatrix|null, address: string|null, notes: string[], reason: string|null}} address: what
+ *   the code carries (or, with no code, the address to copy)
+ */
+export function codeFor(target, encode) {
+  if (!target.address) return { matrix: null, address: null, notes: target.notes, reason: target.reason };
+  const tries = /** @type {[string|null, string|null][]} */ ([[target.address, null],
+    [target.sceneOnly, 'The lecture makes the link too long for a code: the code opens this scene alone, without the lecture.']]);
+  for (const [candidate, note] of tries) {
+    if (!candidate) continue;
+    try {
+      return { matrix: encode(candidate), address: candidate, notes: note ? [...target.notes, note] : target.notes, reason: null };
+    } catch (error) {
+      if (!(error instanceof RangeError)) throw error;
+    }
+  }
+  return {
+    matrix: null, address: target.address, notes: target.notes,
+    reason: `This link is too long for a QR code (${target.address.length} characters): copy it, or share a shorter scene.`,
+  };
 }
 
 /**
@@ -146,29 +172,6 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
     }
   }
 
-  /**
-   * The code for `target`, or why there is none: the whole link, else the scene without its lecture when
-   * the lecture makes it too long.
-   * @param {ShareAddress} target
-   * @returns {{matrix: QrMatrix|null, address: string|null, notes: string[], reason: string|null}}
-   */
-  function encodeFor(target) {
-    if (!target.address || !encode) return { matrix: null, address: target.address, notes: target.notes, reason: target.reason };
-    for (const [candidate, note] of /** @type {[string|null, string|null][]} */ ([[target.address, null],
-      [target.sceneOnly, 'The lecture makes the link too long for a code: the code opens this scene alone, without the lecture.']])) {
-      if (!candidate) continue;
-      try {
-        return { matrix: encode(candidate), address: candidate, notes: note ? [...target.notes, note] : target.notes, reason: null };
-      } catch (error) {
-        if (!(error instanceof RangeError)) throw error;
-      }
-    }
-    return {
-      matrix: null, address: target.address, notes: target.notes,
-      reason: `This link is too long for a QR code (${target.address.length} characters): copy it, or share a shorter scene.`,
-    };
-  }
-
   /** Draws the code for the scene shown now. @param {boolean} [resized] the box changed size */
   function draw(resized = false) {
     if (!dialog.open || !encode) return;
@@ -176,7 +179,7 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
     const key = JSON.stringify(shown);
     if (key === drawnFor && !resized) return;
     drawnFor = key;
-    const result = encodeFor(shown);
+    const result = codeFor(shown, encode);
     text.textContent = result.address ?? '';
     addressRow.hidden = result.address === null;
     why.hidden = result.reason === null;

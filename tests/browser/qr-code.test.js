@@ -16,7 +16,7 @@ import { PNG } from 'pngjs';
 import { axeScan } from './axe.js';
 import { SUB_PATH, loaded, openPage, startSession } from './harness.js';
 
-const HALL = 'http://hall.example';
+const HALL = 'https://hall.example';
 const HALL_PAGE = `${HALL}${SUB_PATH}`;
 
 let session;
@@ -153,7 +153,13 @@ test('by keyboard: "QR code (Q)" beside Leave opens it with the focus on Close, 
     assert.equal(await page.$eval('#qr-open-present', (el) => el.checkVisibility()), false, 'beside Leave only when presenting');
     assert.equal(await page.$eval('#qr-open', (el) => el.checkVisibility()), true, 'in the controls');
     await page.click('#qr-open');
-    assert.equal(await shownCode(page), withoutPresent(await page.evaluate(() => location.href)));
+    const carried = await shownCode(page);
+    assert.equal(carried, withoutPresent(await page.evaluate(() => location.href)));
+    // Copy: the address the code carries, on the clipboard.
+    await session.browser.overridePermissions(HALL, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+    await page.click('#qr-copy');
+    await page.waitForFunction(() => document.querySelector('#qr-dialog [role="status"]').textContent === 'Address copied.');
+    assert.equal(await page.evaluate(() => navigator.clipboard.readText()), carried);
     assert.deepEqual(errors, []);
   } finally {
     await page.close();

@@ -102,3 +102,54 @@ test('the public address: an http(s) URL of a place phones reach is kept; anythi
   }
   assert.ok((readPublicAddress(`x${'y'.repeat(500)}`).message ?? '').length < 200, 'a long paste is shortened in the message');
 });
+
+// The code drawn from that address (src/ui/qr-code.js' pure parts, with the page's own encoder).
+const { codeFor, codeSide, loadEncoder, modulePath } = await import('../../src/ui/qr-code.js');
+const encode = await loadEncoder();
+
+/** The modules an SVG path of `M x y h w v1 h-w z` rectangles covers, as rows of booleans. */
+function painted(d, size) {
+  const rows = Array.from({ length: size }, () => Array(size).fill(false));
+  for (const [, x, y, w] of d.matchAll(/M(\d+) (\d+)h(\d+)v1h-\d+z/g)) {
+    for (let i = 0; i < Number(w); i++) rows[Number(y)][Number(x) + i] = true;
+  }
+  return rows;
+}
+
+test('the code\'s path paints exactly the dark modules, inside a quiet zone of 4 white modules', () => {
+  const matrix = encode('https://course.example/phong/#v=3&preset=diffuse-only');
+  assert.equal(matrix.size, 4 * 2 + 17 + 4 * matrix.version, 'the symbol and its quiet zone');
+  assert.deepEqual(painted(modulePath(matrix.data), matrix.size), matrix.data);
+  for (let i = 0; i < matrix.size; i++) {
+    for (const j of [0, 1, 2, 3, matrix.size - 4, matrix.size - 3, matrix.size - 2, matrix.size - 1]) {
+      assert.equal(matrix.data[i][j] || matrix.data[j][i], false, `quiet zone at ${i}, ${j}`);
+    }
+  }
+  assert.equal(matrix.data[4][4], true, 'the finder pattern starts after the quiet zone');
+});
+
+test('the code\'s side: whole device pixels per module, as many as the room holds, never none', () => {
+  assert.deepEqual(codeSide(41, 1030, 1), { side: 1025, perModule: 25 });
+  assert.deepEqual(codeSide(41, 1030, 2), { side: 1025, perModule: 50 }, '2060 device pixels: 50 a module');
+  assert.deepEqual(codeSide(41, 1000, 1.5), { side: 984, perModule: 36 }, 'a fractional ratio: 1500 device pixels, 36 a module');
+  assert.deepEqual(codeSide(57, 330, 1), { side: 285, perModule: 5 });
+  assert.deepEqual(codeSide(57, 20, 1), { side: 57, perModule: 1 }, 'a window too small still gets a code');
+});
+
+test('a link too long for a code: the scene without its lecture, else the reason and the address to copy', () => {
+  const scene = 'https://course.example/phong/#v=3&preset=teapot';
+  const long = `https://course.example/phong/?lecture=z:${'A'.repeat(3000)}#v=3&preset=teapot`;
+  const withLecture = codeFor({ address: long, reason: null, notes: [], sceneOnly: scene }, encode);
+  assert.equal(withLecture.address, scene);
+  assert.ok(withLecture.matrix);
+  assert.deepEqual(withLecture.notes, ['The lecture makes the link too long for a code: the code opens this scene alone, without the lecture.']);
+  const fits = codeFor({ address: scene, reason: null, notes: ['a note'], sceneOnly: null }, encode);
+  assert.equal(fits.address, scene);
+  assert.deepEqual(fits.notes, ['a note']);
+  const tooLong = codeFor({ address: long, reason: null, notes: [], sceneOnly: null }, encode);
+  assert.equal(tooLong.matrix, null);
+  assert.equal(tooLong.address, long, 'still shown, to copy');
+  assert.equal(tooLong.reason, `This link is too long for a QR code (${long.length} characters): copy it, or share a shorter scene.`);
+  const none = codeFor({ address: null, reason: 'This page runs from file: …', notes: [], sceneOnly: null }, encode);
+  assert.deepEqual(none, { matrix: null, address: null, notes: [], reason: 'This page runs from file: …' });
+});
