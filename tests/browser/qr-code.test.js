@@ -141,9 +141,15 @@ test('by keyboard: "QR code (Q)" beside Leave opens it with the focus on Close, 
     assert.equal(await page.$eval('#qr-open-present', (el) => el.getAttribute('aria-keyshortcuts')), 'Q');
     await button.focus();
     await page.keyboard.press('Enter');
-    await shownCode(page);
+    const carried = await shownCode(page);
     assert.equal(await page.evaluate(() => document.activeElement?.id), 'qr-close', 'the focus is on Close');
     assert.equal(await page.evaluate(() => document.querySelector('#qr-dialog svg').getAttribute('role')), 'img');
+    // Copy: the address the code carries (not the page's own, which presents), on the clipboard.
+    await session.browser.overridePermissions(HALL, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+    await page.click('#qr-copy');
+    await page.waitForFunction(() => document.querySelector('#qr-dialog [role="status"]').textContent === 'Address copied.');
+    assert.equal(await page.evaluate(() => navigator.clipboard.readText()), carried);
+    await page.focus('#qr-close');
     await page.keyboard.press('q');
     await page.waitForFunction(() => !document.getElementById('qr-dialog').open);
     assert.equal(await page.evaluate(() => document.activeElement?.id), 'qr-open-present', 'the focus comes back');
@@ -153,13 +159,7 @@ test('by keyboard: "QR code (Q)" beside Leave opens it with the focus on Close, 
     assert.equal(await page.$eval('#qr-open-present', (el) => el.checkVisibility()), false, 'beside Leave only when presenting');
     assert.equal(await page.$eval('#qr-open', (el) => el.checkVisibility()), true, 'in the controls');
     await page.click('#qr-open');
-    const carried = await shownCode(page);
-    assert.equal(carried, withoutPresent(await page.evaluate(() => location.href)));
-    // Copy: the address the code carries, on the clipboard.
-    await session.browser.overridePermissions(HALL, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
-    await page.click('#qr-copy');
-    await page.waitForFunction(() => document.querySelector('#qr-dialog [role="status"]').textContent === 'Address copied.');
-    assert.equal(await page.evaluate(() => navigator.clipboard.readText()), carried);
+    assert.equal(await shownCode(page), withoutPresent(await page.evaluate(() => location.href)));
     assert.deepEqual(errors, []);
   } finally {
     await page.close();
