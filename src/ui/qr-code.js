@@ -102,8 +102,9 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
   if (kept !== null) kept = readPublicAddress(kept).address;
 
   const title = h('h2', { id: 'qr-title' }, 'Open this scene on a phone');
-  const box = h('div', { class: 'qr-box' });
+  // Why there is no code, where the code would be: the one thing the dialog then has to say.
   const why = h('p', { id: 'qr-reason', class: 'qr-reason', hidden: true });
+  const box = h('div', { class: 'qr-box' }, why);
   const text = h('code', { id: 'qr-address', class: 'qr-address' });
   const copied = h('span', { class: 'hint', role: 'status' });
   const copy = h('button', { type: 'button', id: 'qr-copy', onclick: () => copyAddress() }, 'Copy address');
@@ -122,7 +123,7 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
     fieldMessage);
   const close = h('button', { type: 'button', id: 'qr-close', class: 'qr-close', autofocus: true, onclick: () => dialog.close() }, 'Close (Esc)');
   const dialog = h('dialog', { id: 'qr-dialog', class: 'qr-dialog', 'aria-labelledby': 'qr-title' },
-    box, h('div', { class: 'qr-side' }, h('div', { class: 'qr-head' }, title, close), why, addressRow, notes, form));
+    box, h('div', { class: 'qr-side' }, h('div', { class: 'qr-head' }, title, close), addressRow, notes, form));
 
   /** @type {Encode|null} */
   let encode = null;
@@ -187,7 +188,7 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
     notes.replaceChildren(...result.notes.map((note) => h('li', {}, note)));
     dialog.dataset.address = result.matrix ? /** @type {string} */ (result.address) : '';
     if (!result.matrix) {
-      box.replaceChildren();
+      box.replaceChildren(why);
       return;
     }
     const n = result.matrix.size;
@@ -206,7 +207,7 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
     dark.setAttribute('d', modulePath(result.matrix.data));
     dark.setAttribute('fill', '#000');
     svg.append(white, dark);
-    box.replaceChildren(svg);
+    box.replaceChildren(svg, why);
   }
 
   /** Redraws the code if the scene's address changed (a step, a lecture, a saved public address). */

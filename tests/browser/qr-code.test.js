@@ -258,7 +258,7 @@ test('embed mode has no QR code: no button, and Q does nothing', async () => {
 });
 
 for (const scheme of /** @type {const} */ (['dark', 'light'])) {
-  test(`axe finds no violations with the QR dialog open, a message shown, in the ${scheme} theme`, async () => {
+  test(`axe finds no violations with the QR dialog open, a message shown, and with no code, in the ${scheme} theme`, async () => {
     const { page } = await openPage(session.browser, `${HALL_PAGE}?present#preset=teapot`, { before: hallPage(), scheme });
     try {
       await page.keyboard.press('q');
@@ -272,6 +272,16 @@ for (const scheme of /** @type {const} */ (['dark', 'light'])) {
       assert.ok(results.passes.some((rule) => rule.id === 'color-contrast'), 'axe checked the colours\' contrast');
     } finally {
       await page.close();
+    }
+    // No code: the run's own server is 127.0.0.1, and the reason stands where the code would.
+    const { page: local } = await openPage(session.browser, `${session.url}?present#preset=teapot`, { scheme });
+    try {
+      await local.keyboard.press('q');
+      await local.waitForFunction(() => document.getElementById('qr-dialog')?.open && !document.getElementById('qr-reason').hidden);
+      const results = await axeScan(local, { rules: { 'target-size': { enabled: true } } });
+      assert.deepEqual(results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`), []);
+    } finally {
+      await local.close();
     }
   });
 }
