@@ -15,6 +15,8 @@ import jsQR from 'jsqr';
 import { PNG } from 'pngjs';
 import { axeScan } from './axe.js';
 import { SUB_PATH, loaded, openPage, startSession } from './harness.js';
+import { DRAFT_KEY } from '../../src/app/lectures.js';
+import { emptyLecture, writeLecture } from '../../src/lecture/format.js';
 
 const HALL = 'https://hall.example';
 const HALL_PAGE = `${HALL}${SUB_PATH}`;
@@ -231,7 +233,13 @@ test('the single file from disk says why it has no code, refuses bad public addr
 });
 
 test('a draft lecture is left out of the code, which says so', async () => {
-  const { page } = await openPage(session.browser, `${HALL_PAGE}?present&lecture=draft#v=3&preset=teapot`, { before: hallPage() });
+  // A lecture is being edited in this browser: ?lecture=draft plays it.
+  const draft = writeLecture({ ...emptyLecture('Draft'), steps: [{ scene: 'v=3&preset=lecture', title: 'One', notes: '' }] });
+  const before = async (p) => {
+    await hallPage()(p);
+    await p.evaluateOnNewDocument((key, text) => localStorage.setItem(key, text), DRAFT_KEY, draft);
+  };
+  const { page } = await openPage(session.browser, `${HALL_PAGE}?present&lecture=draft#v=3&preset=teapot`, { before });
   try {
     await page.keyboard.press('q');
     const carried = await shownCode(page);
