@@ -48,7 +48,8 @@ export function describeValue(state, path) {
  *   caption's action); playButton: Play's button for the box (src/ui/play-button.js); activities: the
  *   steps' activities by name
  * @returns {{update(state: State, preset: string|null, base: string): void, go(delta: number): void,
- *   reset(): void, playing(on: boolean): void}}
+ *   reset(): void, playing(on: boolean): void, readonly at: number, goTo(i: number): void,
+ *   steps(): (import('../scene/tour.js').TourStep & {caption: string, notes: string, section: string})[]}}
  */
 export function createTour(root, actions) {
   const counter = h('span', { id: 'step-counter' });
@@ -163,8 +164,20 @@ export function createTour(root, actions) {
     shownValues = described.map(({ value }) => value);
   }
 
+  /** The steps as a lecture's play steps: the built-in tour's, with its presets' captions and no notes. */
+  const playSteps = STEPS.map((s, i) => ({ ...s, caption: PRESETS[s.preset].caption, notes: '', section: SECTION_OF[i] }));
+
   return {
     go,
+    /** The current step (0-based). */
+    get at() { return current; },
+    /** Goes to step `i` (0-based), past any activity of the current step. @param {number} i */
+    goTo(i) {
+      const target = Math.min(STEPS.length - 1, Math.max(0, Math.trunc(i) || 0));
+      actions.loadPreset(STEPS[target].preset);
+      activities.step(target, true);
+    },
+    steps: () => playSteps,
     /** The current step's preset again, whole. */
     reset: resetStep,
     /** Play started or stopped: the box shows its button while the object turns, or if the step plays. */
