@@ -6,8 +6,10 @@ import { started, workerName } from './render/worker-start.js';
 import './ui/embed.css';
 import './ui/practice.css';
 import './ui/print.css';
+import './ui/presenter.css';
 import { NO_WEBGL2, createApp } from './app/app.js';
 import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.js';
+import { connectPresenter } from './app/presenter-sync.js';
 import { createGestures } from './app/gestures.js';
 import { parseSizeQuery, pixelAt } from './app/input.js';
 import { createKeys } from './app/keys.js';
@@ -32,6 +34,7 @@ import { attachPictureDrop, savePicture } from './ui/picture-file.js';
 import { createPlayButtons } from './ui/play-button.js';
 import { createPredict } from './ui/predict.js';
 import { createPresentation } from './ui/presentation.js';
+import { createPresenter } from './ui/presenter.js';
 import { createPrintView } from './ui/print.js';
 import { createSplitLabels } from './ui/split-labels.js';
 import { createStagesActivity } from './ui/stages.js';
@@ -227,6 +230,11 @@ wired.presentation = createPresentation({
   root, button: /** @type {HTMLButtonElement} */ (byId('present')), location, history,
 });
 const { presentation } = wired;
+// The presenter view (src/ui/presenter.js): a second window kept in step with this one, with the notes,
+// the next step and a clock (?presenter); here, its button in the tour's box and N. Not in an iframe.
+const presenter = embed.on ? null : createPresenter({
+  root, tour, app: () => wired.app, tourBox: byId('tour'), connect: connectPresenter, link, notify: (messages) => wired.app.notify(messages),
+});
 if (embed.on) {
   createEmbed({
     root,
@@ -327,13 +335,15 @@ wired.app = createApp({
     stack: { update: (scene) => { stack.update(scene); stepPanel.reveal(); } },
     inspector,
     tour: {
-      update: (state, preset, base) => { tour.update(state, preset, base); stages.update(); stepPanel.step(Math.max(0, stepOf(base))); },
+      update: (state, preset, base) => {
+        tour.update(state, preset, base); stages.update(); stepPanel.step(Math.max(0, stepOf(base))); presenter?.update();
+      },
     },
     legend: (visible) => setHidden(legend, !visible),
     splitLabels,
     openStack: () => { details('stack-panel').open = true; },
     messages: (messages) => showMessages(messageBox, messages),
-    playing: (on) => { play.playing(on); tour.playing(on); },
+    playing: (on) => { play.playing(on); tour.playing(on); presenter?.playing(on); },
     fatal: (title, details) => showFatal(byId('fatal'), title, details),
   },
   createGraphics: () => graphics,
@@ -359,7 +369,8 @@ const app = wired.app;
 const keys = createKeys({
   cameraKey: (event) => gestures.key(event),
   inspector,
-  tour,
+  tour: presenter?.keys ?? tour,
+  presenterView: () => presenter?.open(),
   presenting: () => presentation.on,
   present: () => { if (!embed.on) presentation.toggle(true); },
   leave: () => presentation.leave(),

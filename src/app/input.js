@@ -61,15 +61,16 @@ const OWN_ARROWS = new Set(['INPUT', 'SELECT', 'CANVAS']);
 
 /**
  * A page-wide key: the tour's next and previous step (the arrows, and PageUp/PageDown, which
- * presentation clickers send), R to reset the step, P to present, K to play or pause (as video players
- * do), Escape to leave. The arrows are left to a focused slider, menu or canvas; PageUp/PageDown to a
- * slider or menu the keyboard reached (Tab), but not to one a pointer left the focus on (a dragged
- * slider still has it when the clicker is pressed), and to a text field however it was reached; every
- * key to a textarea; and any key with Ctrl, Alt or Meta to the browser.
+ * presentation clickers send), R to reset the step, P to present, N to open the presenter view (its
+ * notes), K to play or pause (as video players do), Escape to leave. The arrows are left to a focused
+ * slider, menu or canvas; PageUp/PageDown to a slider or menu the keyboard reached (Tab), but not to
+ * one a pointer left the focus on (a dragged slider still has it when the clicker is pressed), and to a
+ * text field however it was reached; every key to a textarea; and any key with Ctrl, Alt or Meta to the
+ * browser.
  * @param {{key: string, ctrlKey?: boolean, altKey?: boolean, metaKey?: boolean}} event
  * @param {{tagName: string, type?: string, isContentEditable?: boolean}|null} target the focused element
  * @param {'keyboard'|'pointer'} [focusedBy] how the focus reached `target`
- * @returns {'next'|'previous'|'reset'|'present'|'play'|'leave'|null}
+ * @returns {'next'|'previous'|'reset'|'present'|'presenter'|'play'|'leave'|null}
  */
 export function pageKey({ key, ctrlKey, altKey, metaKey }, target, focusedBy = 'keyboard') {
   if (ctrlKey || altKey || metaKey) return null;
@@ -86,6 +87,8 @@ export function pageKey({ key, ctrlKey, altKey, metaKey }, target, focusedBy = '
     case 'R': return control ? null : 'reset';
     case 'p':
     case 'P': return control ? null : 'present';
+    case 'n':
+    case 'N': return control ? null : 'presenter';
     case 'k':
     case 'K': return control ? null : 'play';
     case 'Escape': return 'leave';

@@ -17,6 +17,7 @@ import { historyKey, inspectorMove, pageKey } from './input.js';
  * @property {{go(step: number): void, reset(): void}} tour
  * @property {() => boolean} presenting whether presentation mode is on
  * @property {() => void} present turns presentation mode on
+ * @property {() => void} [presenterView] opens the presenter view (a second window)
  * @property {() => void} leave leaves presentation mode
  * @property {() => void} play starts or stops turning the object
  * @property {() => void} undo
@@ -54,6 +55,7 @@ export function createKeys(doors) {
     else if (action === 'previous') doors.tour.go(-1);
     else if (action === 'reset') doors.tour.reset();
     else if (action === 'present') doors.present();
+    else if (action === 'presenter') doors.presenterView?.();
     else if (action === 'play') doors.play();
     else doors.leave();
   };

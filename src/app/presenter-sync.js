@@ -348,3 +348,20 @@ export function createPresenterSync({ role, id, channel, doors, every }) {
     },
   };
 }
+
+/**
+ * This window's end on the page's channel, with the browser's own timer and a random id.
+ * @param {Role} role
+ * @param {SyncDoors} doors
+ * @param {{BroadcastChannel?: typeof BroadcastChannel, crypto?: Crypto, setInterval: typeof setInterval,
+ *   clearInterval: typeof clearInterval}} [view] the window (globalThis)
+ * @returns {ReturnType<typeof createPresenterSync>|null} null where the browser has no BroadcastChannel
+ */
+export function connectPresenter(role, doors, view = globalThis) {
+  if (typeof view.BroadcastChannel !== 'function') return null;
+  const id = view.crypto?.randomUUID?.() ?? `${Date.now()}-${Math.random()}`;
+  return createPresenterSync({
+    role, id, doors, channel: /** @type {Channel} */ (/** @type {unknown} */ (new view.BroadcastChannel(CHANNEL_NAME))),
+    every: (callback, ms) => { const timer = view.setInterval(callback, ms); return () => view.clearInterval(timer); },
+  });
+}

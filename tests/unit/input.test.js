@@ -19,6 +19,17 @@ test('the tour keys: arrows and PageUp/PageDown step, P presents, K plays or pau
   }
 });
 
+test('N opens the presenter view, except where a typed n is a letter', () => {
+  for (const target of [null, on('BODY'), on('BUTTON'), on('CANVAS')]) {
+    assert.equal(pageKey({ key: 'n' }, target), 'presenter');
+    assert.equal(pageKey({ key: 'N' }, target), 'presenter');
+  }
+  for (const target of [on('INPUT'), on('SELECT'), on('TEXTAREA'), { tagName: 'DIV', isContentEditable: true }]) {
+    assert.equal(pageKey({ key: 'n' }, target), null, target.tagName);
+  }
+  assert.equal(pageKey({ key: 'n', ctrlKey: true }, null), null, 'Ctrl+N is a new window');
+});
+
 test('a focused slider, menu, canvas or text field keeps its own keys, and the browser its shortcuts', () => {
   for (const tag of ['INPUT', 'SELECT', 'CANVAS']) {
     assert.equal(pageKey({ key: 'ArrowRight' }, on(tag)), null, tag);

@@ -8,6 +8,7 @@ import assert from 'node:assert/strict';
 import {
   CHANNEL_NAME, HEARTBEAT_MS, HIDDEN_HEARTBEAT_MS, MISSED_BEATS, createPresenterSync, fingerprint, readMessage,
 } from '../../src/app/presenter-sync.js';
+import { elapsedText, presenterUrl, readPresenterQuery } from '../../src/ui/presenter.js';
 
 /** The most messages one flush may deliver: a ping-pong between two windows would never stop. */
 const DELIVERY_LIMIT = 500;
@@ -419,4 +420,22 @@ test('a fingerprint tells two lectures apart and is the same for the same text',
   assert.notEqual(fingerprint('{"a":1}'), fingerprint('{"a":2}'));
   assert.match(fingerprint(''), /^[0-9a-f]{8}$/);
   assert.equal(fingerprint(''), '811c9dc5', 'FNV-1a of nothing is its offset basis');
+});
+
+test('the clock reads m:ss, then h:mm:ss from an hour, and 0:00 for nonsense', () => {
+  assert.equal(elapsedText(0), '0:00');
+  assert.equal(elapsedText(999), '0:00');
+  assert.equal(elapsedText(61_000), '1:01');
+  assert.equal(elapsedText(59 * 60_000 + 59_999), '59:59');
+  assert.equal(elapsedText(3600_000 + 5 * 60_000 + 7_000), '1:05:07');
+  for (const bad of [-5, NaN, Infinity]) assert.equal(elapsedText(bad), '0:00');
+});
+
+test('the presenter view opens this page with its query and hash, plus ?presenter, without ?present', () => {
+  assert.equal(presenterUrl('https://x.org/c/phong/?present&lecture=l.json#v=3&preset=mirrored'),
+    'https://x.org/c/phong/?presenter&lecture=l.json#v=3&preset=mirrored');
+  assert.equal(presenterUrl('http://127.0.0.1:5/#v=3&preset=lecture'), 'http://127.0.0.1:5/?presenter#v=3&preset=lecture');
+  assert.equal(presenterUrl('http://127.0.0.1:5/?presenter&theme=light'), 'http://127.0.0.1:5/?presenter&theme=light');
+  assert.equal(readPresenterQuery('?presenter&lecture=x.json'), true);
+  assert.equal(readPresenterQuery('?present'), false);
 });
