@@ -48,6 +48,11 @@ async function sameState(page, other) {
   assert.equal(JSON.stringify(await state(page)), expected);
 }
 const audienceMode = (page, on) => page.waitForFunction((on) => document.documentElement.classList.contains('audience') === on, {}, on);
+/** Waits until the audience shows the audience layout and the presenter has heard the audience's answer. */
+async function connected(audience, presenter) {
+  await audienceMode(audience, true);
+  await presenter.waitForFunction(() => document.getElementById('presenter-status')?.textContent.startsWith('The audience window follows'));
+}
 const sentStates = (page) => page.evaluate(() => window.presenterSent.state ?? 0);
 /** Whether each selector's element is seen (display and visibility), in order. */
 const seen = (page, selectors) => page.evaluate((list) => list.map((s) =>
@@ -62,7 +67,7 @@ test('the clicker in either window moves both, once each, and a slider in the pr
   const audience = await openAudience();
   const presenter = await openPresenter();
   try {
-    await audienceMode(audience.page, true);
+    await connected(audience.page, presenter.page);
     await atStep(presenter.page, 1);
     const before = [await sentStates(audience.page), await sentStates(presenter.page)];
     assert.deepEqual(before, [1, 0], 'the audience answered the presenter\'s hello; the presenter adopted it and sent nothing');
@@ -108,7 +113,7 @@ test('a step\'s activity takes a press in both windows: the derivation\'s stages
   const audience = await openAudience(`?present${hash}`);
   const presenter = await openPresenter(`?presenter${hash}`);
   try {
-    await audienceMode(audience.page, true);
+    await connected(audience.page, presenter.page);
     const modelView = (page) => page.evaluate(() => window.demo.settled().then(() => window.demo.scene().objects[0].modelView));
     const first = await modelView(presenter.page);
     await press(presenter.page, 'PageDown');
@@ -128,7 +133,7 @@ test('closing either window and opening it again resumes at the other\'s step; t
   let audience = await openAudience('?present#preset=rotate-scale-rotate');
   let presenter = await openPresenter();
   try {
-    await audienceMode(audience.page, true);
+    await connected(audience.page, presenter.page);
     await atStep(presenter.page, 16);
     // While the presenter is open: the picture, the caption and the step's panel (the matrices), nothing else.
     const parts = ['#view', '#caption', '#matrices-panel', '.equation', '#tour-next', '#step-values', '#presenter-open'];
@@ -172,6 +177,7 @@ test('the Presenter view button and N open the presenter window on this step; it
   try {
     for (const how of ['button', 'key']) {
       const target = session.browser.waitForTarget((t) => t.url().includes('?presenter'));
+      await page.bringToFront();
       if (how === 'button') await page.click('#presenter-open');
       else await press(page, 'n');
       const popup = await (await target).page();
@@ -179,17 +185,15 @@ test('the Presenter view button and N open the presenter window on this step; it
       const url = new URL(popup.url());
       assert.equal(url.search, '?presenter', `${how}: the presenter query, and not presentation mode`);
       assert.match(url.hash, /^#(v=3&)?preset=flattened$/, `${how}: this step`);
-      await popup.waitForFunction(() => window.demo?.ready);
-      await popup.evaluate(() => window.demo.ready);
       await popup.close();
     }
+    await page.close(); // alone, the presenter window keeps its own step
     const last = await openPresenter('?presenter#preset=per-vertex');
     opened.push(last.page);
     await last.page.waitForFunction(() => document.getElementById('presenter-next-title')?.textContent === 'This is the last step.');
     assert.equal(await last.page.$eval('#presenter-next', (el) => el.disabled), true);
   } finally {
-    for (const p of opened) if (!p.isClosed()) await p.close();
-    await page.close();
+    for (const p of [...opened, page]) if (!p.isClosed()) await p.close();
   }
 });
 
