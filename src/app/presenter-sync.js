@@ -210,6 +210,8 @@ export function createPresenterSync({ role, id, channel, doors, every }) {
   /** @param {Message} m @param {number} [promised] */
   const heard = (m, promised = HEARTBEAT_MS) => {
     const was = connected();
+    // Alone, a window does not follow what it shows (a report costs nothing): from now on it does.
+    if (!was && known !== null) known = keyOf(doors.shown());
     peers.set(m.id, { missed: 0, limit: Math.ceil(promised / HEARTBEAT_MS) + MISSED_BEATS });
     presence(was);
     beat();
@@ -300,13 +302,14 @@ export function createPresenterSync({ role, id, channel, doors, every }) {
     /**
      * What the window shows may have changed (called once its panels show a change): sent if the other
      * window does not show it already. The first report after the start or after an apply is the
-     * window's own starting point or the other window's state, and is not sent.
+     * window's own starting point or the other window's state, and is not sent; a window alone only
+     * takes its first.
      */
     report() {
+      if (!connected() && known !== null) return;
       const key = keyOf(doors.shown());
       if (known === null || key === known) { known = key; return; }
       known = key;
-      if (!connected()) return;
       seq += 1;
       lastFrom = id;
       post(stateMessage());

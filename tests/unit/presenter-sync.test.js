@@ -250,6 +250,29 @@ test('two ordinary tabs of the page never follow each other', () => {
   assert.deepEqual(a.timers, [], 'no heartbeat without a presenter');
 });
 
+test('a window alone reads nothing of its scene per panel pass, and follows it again once a presenter opens', () => {
+  const bus = fakeBus();
+  const audience = fakeWindow(bus, 'audience');
+  bus.flush();
+  let reads = 0;
+  // The doors read the fake's own field: counted through a getter.
+  const original = audience.shown;
+  Object.defineProperty(audience, 'shown', {
+    get() { reads++; return this._shown; }, set(v) { this._shown = v; }, configurable: true,
+  });
+  audience._shown = original;
+  for (let i = 0; i < 10; i++) audience.show({ hash: `v=3&preset=lecture&state={"material":{"shininess":${i + 2}}}` });
+  reads = 0;
+  for (let i = 0; i < 10; i++) { audience.due = true; bus.flush(); }
+  assert.equal(reads, 0, 'no reads while alone');
+  const presenter = fakeWindow(bus, 'presenter');
+  bus.flush();
+  assert.deepEqual(presenter.shown, audience._shown);
+  audience.show(original); // back to where it started alone: a change for the presenter
+  bus.flush();
+  assert.deepEqual(presenter.shown, original, 'the first change after the presenter came is sent');
+});
+
 test('a presenter that vanished without a bye is noticed when its heartbeats stop, counted in ticks', () => {
   const { bus, audience, presenter } = pair();
   assert.equal(audience.timers.length, 1, 'a heartbeat once a presenter is there');
