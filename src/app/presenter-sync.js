@@ -148,8 +148,6 @@ function markOf(active) {
   return { source: active.source, fingerprint: print };
 }
 
-/** @param {Shown} s */
-const keyOf = (s) => `${s.step} ${s.playing ? 1 : 0} ${s.hash}`;
 
 /**
  * One window's end of the protocol.
@@ -189,6 +187,11 @@ export function createPresenterSync({ role, id, channel, doors, every }) {
     return { type: 'state', ...(to ? { to } : {}), seq, ...shown, lecture: markOf(doors.lecture?.active()), started: doors.started?.() ?? null };
   };
 
+  /** What the other window follows of this one, as one text: the lecture, the step, Play and the scene. */
+  const currentKey = () => {
+    const s = doors.shown();
+    return `${markOf(doors.lecture?.active())?.fingerprint ?? ''} ${s.step} ${s.playing ? 1 : 0} ${s.hash}`;
+  };
   const connected = () => peers.size > 0;
   const presence = (/** @type {boolean} */ was) => { if (connected() !== was) doors.presence?.(connected()); };
 
@@ -211,7 +214,7 @@ export function createPresenterSync({ role, id, channel, doors, every }) {
   const heard = (m, promised = HEARTBEAT_MS) => {
     const was = connected();
     // Alone, a window does not follow what it shows (a report costs nothing): from now on it does.
-    if (!was && known !== null) known = keyOf(doors.shown());
+    if (!was && known !== null) known = currentKey();
     peers.set(m.id, { missed: 0, limit: Math.ceil(promised / HEARTBEAT_MS) + MISSED_BEATS });
     presence(was);
     beat();
@@ -225,7 +228,7 @@ export function createPresenterSync({ role, id, channel, doors, every }) {
     if (m.started && (role === 'audience' || m.to)) doors.clock?.(m.started);
     const shown = /** @type {Shown} */ ({ hash: m.hash, step: m.step, playing: m.playing });
     if (doors.apply(shown)) known = null; // the report of the applied scene is this window's to absorb
-    else known = keyOf(doors.shown());
+    else known = currentKey();
     // A presenter with two audience windows passes an audience's change on to the other.
     if (peers.size > 1 && role === 'presenter') {
       const state = { ...m };
@@ -307,7 +310,7 @@ export function createPresenterSync({ role, id, channel, doors, every }) {
      */
     report() {
       if (!connected() && known !== null) return;
-      const key = keyOf(doors.shown());
+      const key = currentKey();
       if (known === null || key === known) { known = key; return; }
       known = key;
       seq += 1;

@@ -361,6 +361,17 @@ test('a window that plays another lecture is sent the lecture, plays it, then sh
   assert.equal(audience.sync.counts().sent.lecture, 1, 'the lecture was sent once');
 });
 
+test('a lecture opened in one window reaches the other, even one whose first step is the scene shown', () => {
+  const tour = { format: 'phong-lecture', version: 1, title: 'Tour', steps: [{ scene: 'v=3&preset=lecture' }] };
+  const { bus, audience, presenter } = pair({ audience: { lecture: tour }, presenter: { lecture: tour } });
+  const mine = { format: 'phong-lecture', version: 1, title: 'Mine', steps: [{ scene: 'v=3&preset=lecture' }] };
+  presenter.active = { source: 'file', lecture: mine }; // opened from a file: the same step 1, the same scene
+  presenter.due = true;
+  bus.flush();
+  assert.equal(audience.active.lecture.title, 'Mine');
+  assert.deepEqual(audience.adopted, ['file']);
+});
+
 test('a lecture that cannot be read is not played, and its step is not shown', () => {
   const mine = { format: 'phong-lecture', title: 'Mine', steps: [] };
   const { bus, audience, presenter } = pair({ audience: { lecture: mine, source: 'file' }, presenter: { lecture: mine, source: 'file' } });
