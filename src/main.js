@@ -7,12 +7,15 @@ import './ui/embed.css';
 import './ui/practice.css';
 import './ui/print.css';
 import './ui/qr-code.css';
+import './ui/presenter.css';
 import { NO_WEBGL2, createApp } from './app/app.js';
 import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.js';
+import { connectPresenter } from './app/presenter-sync.js';
 import { createGestures } from './app/gestures.js';
 import { parseSizeQuery, pixelAt } from './app/input.js';
 import { createKeys } from './app/keys.js';
-import { createLectures, lectureQuery, openLectureQuery } from './app/lectures.js';
+import { DRAFT, createLectures, lectureQuery, openLectureQuery } from './app/lectures.js';
+import { readLecture } from './lecture/format.js';
 import { createRouter } from './app/router.js';
 import { PUBLIC_ADDRESS_KEY, readPublicAddress, shareAddress } from './app/share-address.js';
 import { createStartup, lazy } from './app/startup.js';
@@ -34,6 +37,7 @@ import { attachPictureDrop, savePicture } from './ui/picture-file.js';
 import { createPlayButtons } from './ui/play-button.js';
 import { createPredict } from './ui/predict.js';
 import { createPresentation } from './ui/presentation.js';
+import { createPresenter } from './ui/presenter.js';
 import { createPrintView } from './ui/print.js';
 import { createQrCode } from './ui/qr-code.js';
 import { createSplitLabels } from './ui/split-labels.js';
@@ -233,12 +237,43 @@ const tour = createTour(byId('tour'), {
   // An embedded step has no tour box to hold an activity: it shows the step's whole M, and its picture at once.
   activities: embed.on ? {} : { stages, predict: predict.activity },
 });
+// The lecture the tour plays (src/app/lectures.js): the built-in tour, or the one ?lecture= names, which the
+// URL's query keeps naming while it plays, so a reload, a shared link and the presenter's window open it too.
+/** @param {string|null} value ?lecture='s value, or null to drop it */
+const writeLectureQuery = (value) => {
+  const search = new URLSearchParams(location.search);
+  if (value === null) search.delete('lecture'); else search.set('lecture', value);
+  const text = search.toString().replace(/(^|&)(present|presenter)=(?=&|$)/g, '$1$2');
+  history.replaceState(history.state, '', `${location.pathname}${text ? `?${text}` : ''}${location.hash}`);
+};
+const lectures = createLectures({
+  onChange: (active) => {
+    tour.play(active.steps);
+    if (active.query !== lectureQuery(location.search)) writeLectureQuery(active.query);
+    wired.app?.redraw();
+  },
+});
 // Presentation mode's button is in the tour's box.
 wired.presentation = createPresentation({
   root, button: /** @type {HTMLButtonElement} */ (byId('present')), location, history,
 });
 const { presentation } = wired;
 if (qrCode) byId('leave-presentation').after(qrCode.button('qr-open-present'));
+// The presenter view (src/ui/presenter.js): a second window kept in step with this one, with the notes,
+// the next step and a clock (?presenter); here, its button in the tour's box and N. Not in an iframe.
+const presenter = embed.on ? null : createPresenter({
+  root, tour, app: () => wired.app, tourBox: byId('tour'), connect: connectPresenter, link, notify: (messages) => wired.app.notify(messages),
+  // Both windows play one lecture: the other window's, read through the same checks as a file, when it differs.
+  lecture: {
+    active: () => lectures.active(),
+    adopt: (data, source) => {
+      const { lecture } = readLecture(data, { name: 'the other window\'s lecture' });
+      if (!lecture) return false;
+      lectures.play(lecture, /** @type {import('./app/lectures.js').LectureSource} */ (source), source === 'draft' ? DRAFT : null);
+      return true;
+    },
+  },
+});
 if (embed.on) {
   createEmbed({
     root,
@@ -339,13 +374,15 @@ wired.app = createApp({
     stack: { update: (scene) => { stack.update(scene); stepPanel.reveal(); } },
     inspector,
     tour: {
-      update: (state, preset, base) => { stepPanel.step(tour.update(state, preset, base)); stages.update(); qrCode?.follow(); },
+      update: (state, preset, base) => {
+        stepPanel.step(tour.update(state, preset, base)); stages.update(); qrCode?.follow(); presenter?.update();
+      },
     },
     legend: (visible) => setHidden(legend, !visible),
     splitLabels,
     openStack: () => { details('stack-panel').open = true; },
     messages: (messages) => showMessages(messageBox, messages),
-    playing: (on) => { play.playing(on); tour.playing(on); },
+    playing: (on) => { play.playing(on); tour.playing(on); presenter?.playing(on); },
     fatal: (title, details) => showFatal(byId('fatal'), title, details),
   },
   createGraphics: () => graphics,
@@ -368,22 +405,7 @@ wired.app = createApp({
 });
 const app = wired.app;
 
-// The lecture the tour plays (src/app/lectures.js): the built-in tour, or the one ?lecture= names, which the
-// URL's query keeps naming while it plays, so a reload, a shared link and the presenter's window open it too.
-/** @param {string|null} value ?lecture='s value, or null to drop it */
-const writeLectureQuery = (value) => {
-  const search = new URLSearchParams(location.search);
-  if (value === null) search.delete('lecture'); else search.set('lecture', value);
-  const text = search.toString().replace(/(^|&)(present|presenter)=(?=&|$)/g, '$1$2');
-  history.replaceState(history.state, '', `${location.pathname}${text ? `?${text}` : ''}${location.hash}`);
-};
-const lectures = createLectures({
-  onChange: (active) => {
-    tour.play(active.steps);
-    if (active.query !== lectureQuery(location.search)) writeLectureQuery(active.query);
-    app.redraw();
-  },
-});
+// The lecture ?lecture= names, once it is fetched or unpacked (the page shows the link's scene meanwhile).
 const lectureAsked = lectureQuery(location.search);
 if (lectureAsked !== null) {
   openLectureQuery(lectureAsked, { fetch: (url) => fetch(url), href: location.href, storage: storage('localStorage') })
@@ -402,7 +424,8 @@ if (lectureAsked !== null) {
 const keys = createKeys({
   cameraKey: (event) => gestures.key(event),
   inspector,
-  tour,
+  tour: presenter?.keys ?? tour,
+  presenterView: () => presenter?.open(),
   presenting: () => presentation.on,
   present: () => { if (!embed.on) presentation.toggle(true); },
   qr: () => qrCode?.toggle(),

@@ -18,6 +18,7 @@ import { historyKey, inspectorMove, pageKey } from './input.js';
  * @property {() => boolean} presenting whether presentation mode is on
  * @property {() => void} present turns presentation mode on
  * @property {() => void} qr opens or closes the room's QR code
+ * @property {() => void} [presenterView] opens the presenter view (a second window)
  * @property {() => void} leave leaves presentation mode
  * @property {() => void} play starts or stops turning the object
  * @property {() => void} undo
@@ -56,6 +57,7 @@ export function createKeys(doors) {
     else if (action === 'reset') doors.tour.reset();
     else if (action === 'present') doors.present();
     else if (action === 'qr') doors.qr();
+    else if (action === 'presenter') doors.presenterView?.();
     else if (action === 'play') doors.play();
     else doors.leave();
   };
