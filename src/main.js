@@ -258,7 +258,7 @@ wired.presentation = createPresentation({
   root, button: /** @type {HTMLButtonElement} */ (byId('present')), location, history,
 });
 const { presentation } = wired;
-if (qrCode) byId('leave-presentation').after(qrCode.button('qr-open-present'));
+if (qrCode) byId('leave-presentation').after(qrCode.button('qr-open-present', { label: 'QR (Q)', tool: true }));
 // The presenter view (src/ui/presenter.js): a second window kept in step with this one, with the notes,
 // the next step and a clock (?presenter); here, its button in the tour's box and N. Not in an iframe.
 const presenter = embed.on ? null : createPresenter({

@@ -189,12 +189,13 @@ export function createPresenter({ root, tour, app, tourBox, connect, link, notif
     showClock();
     view.setInterval(showClock, CLOCK_MS);
   } else if (Channel) {
-    const leave = view.document.getElementById('leave-presentation') ?? view.document.getElementById('present');
-    leave?.after(h('button', {
-      type: 'button', id: 'presenter-open', 'aria-keyshortcuts': 'N',
-      title: 'A second window for you: this step and the next, your notes and a clock; this window follows it',
+    // After Leave and the room's QR code, in presentation mode's row of buttons: an instructor's tool, in short.
+    const place = ['qr-open-present', 'leave-presentation', 'present'].map((id) => view.document.getElementById(id)).find(Boolean);
+    place?.after(h('button', {
+      type: 'button', id: 'presenter-open', class: 'tour-tool', 'aria-keyshortcuts': 'N',
+      title: 'Presenter view: a second window for you with this step and the next, your notes and a clock; this window follows it',
       onclick: () => open(),
-    }, 'Presenter view (N)'));
+    }, 'Presenter (N)'));
   }
 
   let shownAt = -1;

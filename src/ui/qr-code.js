@@ -237,10 +237,13 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
   /**
    * A button that opens the dialog, for one place on the page.
    * @param {string} id
+   * @param {{label?: string, tool?: boolean}} [how] label: its words (short in presentation mode's row of
+   *   buttons, where the audience reads the step, not the tools); tool: an instructor's tool in that row
    */
-  const button = (id) => h('button', {
-    type: 'button', id, class: 'qr-open', 'aria-keyshortcuts': 'Q', 'aria-haspopup': 'dialog', onclick: () => { open(); },
-  }, 'QR code (Q)');
+  const button = (id, { label = 'QR code (Q)', tool = false } = {}) => h('button', {
+    type: 'button', id, class: tool ? 'qr-open tour-tool' : 'qr-open', 'aria-keyshortcuts': 'Q', 'aria-haspopup': 'dialog',
+    title: 'This step\'s link as a large QR code, for the phones in the room', onclick: () => { open(); },
+  }, label);
 
   return {
     button,
