@@ -11,7 +11,7 @@ import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.j
 import { createGestures } from './app/gestures.js';
 import { parseSizeQuery, pixelAt } from './app/input.js';
 import { createKeys } from './app/keys.js';
-import { createLectures, lectureQuery, openLectureQuery } from './app/lectures.js';
+import { DRAFT, DRAFT_KEY, createLectures, lectureQuery, openLectureQuery } from './app/lectures.js';
 import { createRouter } from './app/router.js';
 import { createStartup, lazy } from './app/startup.js';
 import { isPracticeHash } from './practice/link.js';
@@ -19,11 +19,15 @@ import { createRenderHome } from './render/worker-graphics.js';
 import { fileMesh } from './scene/meshes.js';
 import { nextTask } from './render/schedule.js';
 import { presetState } from './scene/presets.js';
+import { createControlRules } from './ui/control-rules.js';
 import { createControls } from './ui/controls.js';
 import { h, setHidden } from './ui/dom.js';
 import { createEmbed, embedButton, embedSnippet, embedTitle, listenToHost, readEmbedQuery } from './ui/embed.js';
 import { createEquation } from './ui/equation.js';
 import { createInspector } from './ui/inspector.js';
+import { createLectureEditor } from './ui/lecture-editor.js';
+import { rulesAt } from './lecture/format.js';
+import { encodeHash } from './scene/url.js';
 import { createMeshFile } from './ui/mesh-file.js';
 import { showFatal, showMessages } from './ui/messages.js';
 import { createOverlayKey } from './ui/overlay-key.js';
@@ -152,11 +156,22 @@ const resetView = () => {
   const { camera } = /** @type {import('./scene/state.js').State} */ (presetState(wired.app.base));
   return wired.app.change({ camera }, { from: 'control' });
 };
+// What the lecture lets the audience see and touch (src/ui/control-rules.js): a locked camera or lights also
+// ignore the picture's gestures.
+const controlRules = createControlRules({
+  controls: byId('controls'),
+  panels: {
+    equation: /** @type {HTMLElement} */ (document.querySelector('section.equation')),
+    matrices: details('matrices-panel'), stack: details('stack-panel'), inspector: details('inspector-panel'),
+  },
+});
+/** The rules of the lecture's step on the page, or the editor's while it shows them; set once both exist. */
+let applyRules = () => {};
 const gestures = createGestures({
   getState: () => wired.app.state,
   getScene: () => wired.app.scene,
   // One gesture (a drag, a pinch, a burst of wheel turns) is one undo step; letting go ends it.
-  update: (patch) => wired.app.change(patch, { from: 'control', group: 'canvas' }),
+  update: (patch) => (controlRules.allows(patch) ? wired.app.change(patch, { from: 'control', group: 'canvas' }) : undefined),
   resetView,
   rect: () => canvas.getBoundingClientRect(),
   size: () => [canvas.width, canvas.height],
@@ -328,7 +343,7 @@ wired.app = createApp({
     stack: { update: (scene) => { stack.update(scene); stepPanel.reveal(); } },
     inspector,
     tour: {
-      update: (state, preset, base) => { stepPanel.step(tour.update(state, preset, base)); stages.update(); },
+      update: (state, preset, base) => { stepPanel.step(tour.update(state, preset, base)); stages.update(); applyRules(); },
     },
     legend: (visible) => setHidden(legend, !visible),
     splitLabels,
@@ -373,6 +388,27 @@ const lectures = createLectures({
     app.redraw();
   },
 });
+// "Your lecture" (src/ui/lecture-editor.js): the draft, kept in this browser, played as ?lecture=draft.
+const editor = createLectureEditor(details('lecture-editor'), {
+  lectures,
+  tour,
+  scene: () => encodeHash(app.state, app.base),
+  openScene: (scene) => app.openHash(`#${scene}`),
+  link,
+  // After the frame of what the editor opened, so that change's messages do not replace these.
+  report: (messages) => { app.settled().then(() => app.report(messages)); },
+  storage: storage('localStorage'),
+  draftKey: DRAFT_KEY,
+  draftQuery: DRAFT,
+  rulesChanged: () => applyRules(),
+});
+/** @type {import('./lecture/format.js').ControlRules} */
+const NO_RULES = { hidden: [], locked: [] };
+applyRules = () => {
+  editor.followStep(tour.at);
+  controlRules.apply(editor.previewRules() ?? (lectures.builtin ? NO_RULES : rulesAt(lectures.active().lecture, tour.at)));
+};
+lectures.onChange(() => applyRules());
 const lectureAsked = lectureQuery(location.search);
 if (lectureAsked !== null) {
   openLectureQuery(lectureAsked, { fetch: (url) => fetch(url), href: location.href, storage: storage('localStorage') })
@@ -436,7 +472,9 @@ window.addEventListener('pagehide', () => app.flushUrl());
 document.addEventListener('visibilitychange', () => { if (document.hidden) app.flushUrl(); });
 
 document.addEventListener('dragover', (event) => event.preventDefault());
-document.addEventListener('drop', (event) => meshFile.drop(event));
+// A dropped file goes to its door by its name and type: a lecture (.json), a picture (.png, its own
+// listener below), else a mesh (.obj).
+document.addEventListener('drop', (event) => { if (!editor.drop(event)) meshFile.drop(event); });
 attachPictureDrop(document, { open: (hash) => app.openHash(hash), report: (messages) => app.report(messages) });
 
 // The host page of an iframe drives the scene with postMessage (src/app/embed-messages.js has the
