@@ -335,9 +335,15 @@ export function createLectureEditor(root, page) {
     for (const [input, name] of fields) {
       input.addEventListener('input', () => {
         if (selected < 0) return;
-        commit(setStepField(draft(), selected, name, input.value), { group: `${name} ${selected}` });
+        const edited = setStepField(draft(), selected, name, input.value);
+        // A title emptied to be typed again is "Untitled step" in the document, said only if left so (below).
+        const retyping = name === 'title' && input.value.trim() === '';
+        commit(retyping ? { ...edited, messages: [] } : edited, { group: `${name} ${selected}` });
       });
-      input.addEventListener('change', () => history.endGroup());
+      input.addEventListener('change', () => {
+        history.endGroup();
+        if (name === 'title' && input.value.trim() === '') { input.value = draft().steps[selected]?.title ?? ''; say('A step needs a title: it is called "Untitled step" until you give it one.'); }
+      });
       input.addEventListener('focus', () => { if (input !== panel) lastField = /** @type {HTMLInputElement} */ (input); });
     }
     lectureTitle.addEventListener('input', () => commit(setLectureTitle(draft(), lectureTitle.value), { group: 'lecture title' }));
@@ -497,7 +503,7 @@ export function createLectureEditor(root, page) {
     const button = (part, text, name, onclick, disabled = false) =>
       h('button', { type: 'button', class: `lecture-${part}`, 'data-part': part, 'aria-label': `${name} step ${i + 1}`, title: name, disabled, onclick: (/** @type {Event} */ e) => { e.stopPropagation(); onclick(); } }, text);
     const li = h('li', {
-      tabindex: 0, 'data-index': String(i), 'data-part': 'item', class: 'lecture-item', 'aria-current': i === selected ? 'true' : null,
+      tabIndex: 0, 'data-index': String(i), 'data-part': 'item', class: 'lecture-item', 'aria-current': i === selected ? 'true' : null,
       'aria-label': `Step ${label}${i === selected ? ', selected' : ''}`,
       onclick: () => { if (selected !== i) { selected = i; render(i); page.rulesChanged(); } },
       onkeydown: (/** @type {KeyboardEvent} */ event) => {
