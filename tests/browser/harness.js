@@ -106,11 +106,15 @@ export async function serveFolders(mounts) {
     const dir = prefix && path.resolve(mounts[prefix]);
     const file = dir && path.resolve(dir, decodeURIComponent(pathname.slice(prefix.length)) || 'index.html');
     if (!file || !file.startsWith(dir)) return response.writeHead(404).end();
+    let body;
     try {
-      response.writeHead(200, { 'content-type': CONTENT_TYPES[path.extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+      body = readFileSync(file);
     } catch {
-      response.writeHead(404).end();
+      return response.writeHead(404).end();
     }
+    // Headers only once the file is read: a missing file (an <img src=x> in a caption) is a 404, not a
+    // second writeHead that throws and takes the run's server down.
+    return response.writeHead(200, { 'content-type': CONTENT_TYPES[path.extname(file)] ?? 'application/octet-stream' }).end(body);
   });
   await new Promise((resolve) => { server.listen(0, '127.0.0.1', () => resolve(undefined)); });
   return {
