@@ -231,7 +231,7 @@ export function createLectureEditor(root, page) {
   async function openFile(file) {
     const name = `the file "${file.name.slice(0, 80)}"`;
     if (file.size > LECTURE_LIMITS.bytes) {
-      say(`${name}: is ${bytesText(file.size)}, over the limit of ${bytesText(LECTURE_LIMITS.bytes)} for a lecture; not opened`, { page: true });
+      say(`${name}: is ${bytesText(file.size)}, over the limit of ${bytesText(LECTURE_LIMITS.bytes)} for a lecture; not read, not opened`, { page: true });
       return;
     }
     let text;

@@ -232,7 +232,7 @@ test('files that do not open, or open in part, each say why in the page\'s messa
     const cases = [
       { name: 'notes.json', content: 'not { json', message: /^the file "notes\.json": is not JSON .*not opened/ },
       { name: 'newer.json', content: doc([step('v=3&preset=lecture', 'a')], { version: 9 }), message: /^the file "newer\.json": was written by a newer version of this page \(lecture format 9/ },
-      { name: 'huge.json', content: Buffer.alloc(10 * 1024 * 1024, 32), message: /^the file "huge\.json": is 10\.5 MB, over the limit of 1\.0 MB for a lecture; not opened/ },
+      { name: 'huge.json', content: Buffer.alloc(10 * 1024 * 1024, 32), message: /^the file "huge\.json": is 10\.5 MB, over the limit of 1\.0 MB for a lecture; not read, not opened/ },
       { name: 'many.json', content: doc(Array.from({ length: 5000 }, (_, i) => step('v=3&preset=lecture', `s${i}`))), message: /has 5,000 steps, over the limit of 500; opened the first 500/,
         steps: 500 },
       { name: 'bad-step.json', content: doc([step('v=3&preset=lecture', 'one'), step('v=3&preset=nothing-like-it', 'two'), step('v=3&preset=diffuse-only', 'three')]),
