@@ -333,6 +333,15 @@ const sendFrame = (callback) => {
   frameTask(callback);
 };
 
+/** @type {[import('./scene/state.js').State, string|null, string]|null} what the tour's box last showed */
+let tourShown = null;
+/** The tour's box, the step's panel, its stages and its rules, for the scene the panels show. */
+const showTour = (/** @type {[import('./scene/state.js').State, string|null, string]} */ ...shown) => {
+  tourShown = shown;
+  stepPanel.step(tour.update(...shown));
+  stages.update();
+  applyRules();
+};
 wired.app = createApp({
   afterFrame: startup.afterFrame,
   requestFrame: sendFrame,
@@ -343,7 +352,7 @@ wired.app = createApp({
     stack: { update: (scene) => { stack.update(scene); stepPanel.reveal(); } },
     inspector,
     tour: {
-      update: (state, preset, base) => { stepPanel.step(tour.update(state, preset, base)); stages.update(); applyRules(); },
+      update: (state, preset, base) => showTour(state, preset, base),
     },
     legend: (visible) => setHidden(legend, !visible),
     splitLabels,
@@ -408,7 +417,8 @@ applyRules = () => {
   editor.followStep(tour.at);
   controlRules.apply(editor.previewRules() ?? (lectures.builtin ? NO_RULES : rulesAt(lectures.active().lecture, tour.at)));
 };
-lectures.onChange(() => applyRules());
+// Another lecture, or the draft edited while it plays: the box shows its step now, with no change of the scene.
+lectures.onChange(() => { if (tourShown) showTour(...tourShown); else applyRules(); });
 const lectureAsked = lectureQuery(location.search);
 if (lectureAsked !== null) {
   openLectureQuery(lectureAsked, { fetch: (url) => fetch(url), href: location.href, storage: storage('localStorage') })

@@ -204,7 +204,7 @@ export function createLectureEditor(root, page) {
   function play() {
     if (draft().steps.length === 0) { say('The lecture has no steps yet: add the scene on the page as a step first.'); return; }
     page.lectures.play(draft(), 'draft', page.draftQuery);
-    page.tour.goTo(Math.max(0, selected));
+    page.tour.goTo(0);
     say(`Playing "${draft().title}" in the tour's box: Next and Previous (or Page Down and Page Up) step through it.`);
     page.rulesChanged();
   }

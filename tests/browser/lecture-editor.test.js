@@ -51,6 +51,15 @@ async function write(page, selector, text) {
   await page.keyboard.press('Tab');
 }
 
+/** Waits for an element's text, and says what it showed instead if it never comes. */
+async function waitForText(page, selector, text) {
+  try {
+    await page.waitForFunction((sel, want) => document.querySelector(sel)?.textContent === want, {}, selector, text);
+  } catch {
+    assert.equal(await page.$eval(selector, (el) => el.textContent), text, selector);
+  }
+}
+
 /** Selects step i (0-based) in the list by a click on its title. */
 async function selectStep(page, i) {
   await page.click(`#lecture-steps li:nth-child(${i + 1}) .lecture-item-title`);
@@ -268,6 +277,67 @@ test('a .json file dropped on the page opens as a lecture, not as a mesh', async
     await page.waitForFunction(() => document.getElementById('section-lights').hidden);
     assert.notEqual(await page.evaluate(() => window.demo.get().mesh.kind), 'file', 'the mesh door was not used');
     assert.ok((await page.evaluate(() => window.demo.messages())).some((m) => m.startsWith('Opened week.json (2 steps)')));
+  } finally {
+    await page.close();
+    await context.close();
+  }
+});
+
+test('a copied lecture link carries the lecture; edits show in the tour\'s box while it plays; a long one says to save it', async () => {
+  const context = await session.newContext();
+  await context.overridePermissions(session.url.replace(/\/$/, ''), ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+  const { page, errors } = await openPage(context, `${session.url}#preset=lecture`);
+  try {
+    await openEditor(page);
+    await choosePreset(page, 'two-lights');
+    await page.click('#lecture-add');
+    await choosePreset(page, 'diffuse-only');
+    await page.click('#lecture-add');
+    await page.click('#lecture-play');
+    await waitForText(page, '#step-counter', 'Step 1 of 2');
+    await selectStep(page, 0);
+    await write(page, '#lecture-caption', 'Typed while it plays');
+    await waitForText(page, '#caption', 'Typed while it plays');
+
+    await page.click('#lecture-link');
+    await page.waitForFunction(() => /^(Link copied|Copy the address|This lecture)/.test(document.getElementById('lecture-status').textContent));
+    assert.match(await page.$eval('#lecture-status', (el) => el.textContent), /^Link copied: it carries the lecture itself/);
+    const link = await page.evaluate(() => navigator.clipboard.readText());
+    assert.match(new URL(link).searchParams.get('lecture'), /^z:/);
+    const { page: other } = await openPage(context, link);
+    try {
+      assert.equal(await other.$eval('#step-counter', (el) => el.textContent), 'Step 1 of 2');
+      assert.equal(await other.$eval('#step-title', (el) => el.textContent), 'The sum over lights');
+      assert.equal(await other.$eval('#caption', (el) => el.textContent), 'Typed while it plays');
+    } finally {
+      await other.close();
+    }
+
+    await page.click('#lecture-from-tour');
+    await page.click('#lecture-link');
+    await page.waitForFunction(() => /^This lecture is too long for a link\. Save it .*\?lecture=more-lighting/.test(document.getElementById('lecture-status').textContent));
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+    await context.close();
+  }
+});
+
+test('a browser that refuses to keep the draft says so at the first edit, and the lecture goes on', async () => {
+  const context = await session.newContext();
+  const refuse = (page) => page.evaluateOnNewDocument(() => {
+    const keep = Storage.prototype.setItem;
+    Storage.prototype.setItem = function (key, value) {
+      if (key === 'phong.lecture.draft') throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+      return keep.call(this, key, value);
+    };
+  });
+  const { page } = await openPage(context, `${session.url}#preset=lecture`, { before: refuse });
+  try {
+    await openEditor(page);
+    await page.click('#lecture-add');
+    await page.waitForFunction(() => window.demo.messages().some((m) => /^lecture: this browser refused to keep the draft \(The quota has been exceeded\.\): save the lecture to a file/.test(m)));
+    assert.deepEqual(await listed(page), ['1. The three terms: ambient, diffuse, specular'], 'the edit is made');
   } finally {
     await page.close();
     await context.close();
