@@ -107,6 +107,8 @@ export async function serveFolders(mounts) {
     const dir = prefix && path.resolve(mounts[prefix]);
     const file = dir && path.resolve(dir, decodeURIComponent(pathname.slice(prefix.length)) || 'index.html');
     if (!file || !file.startsWith(dir)) return response.writeHead(404).end();
+    // Headers only once the file is read: a missing file (an <img src=x> in a caption) is a 404, not a
+    // second writeHead that throws and takes the run's server down.
     let body;
     try {
       body = readFileSync(file);
