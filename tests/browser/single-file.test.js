@@ -19,9 +19,13 @@ const SINGLE = 'phong-lighting.html';
  * with Practice (its five kinds' generators, checkers and the words of their messages and solutions, 52 kB of
  * minified JS, and its view, 11 kB), then 693,760 with the light theme and the print stylesheet, 757,591 with
  * the tangent argument, the staged derivation and the predictions; then 543,705 with only the 6 KaTeX fonts
- * the equation uses (KATEX_FONTS, 134 kB in base64) instead of all 20. ~10% headroom over that.
+ * the equation uses (KATEX_FONTS, 134 kB in base64) instead of all 20; 549,822 with the render worker's
+ * page side. Then 628,708 with an instructor's own lecture, which the single file plays and edits offline:
+ * the lecture format, its player and the tour as a document with presenter notes (+21.5 kB), the room's QR
+ * code with its encoder (+21.7 kB), the presenter view (+11.6 kB) and the editor (+24.0 kB), each measured
+ * by building the single file at the commit before and after it. ~10% headroom over that.
  */
-const MAX_BYTES = 600_000;
+const MAX_BYTES = 690_000;
 
 /** The run's build (dist/ under `npm test`), served at the root of a plain file server. */
 let session;
