@@ -1,6 +1,7 @@
 // "Your lecture", used as an instructor uses it, through the page only (clicks, keys, the preset menu, a
 // file input, a download): a lecture of five steps built, written, ruled, reordered, undone, saved, kept over
-// a reload, opened from its file and played step by step; the files that must not open, each with its
+// a reload, opened from its file, played step by step and presented with the presenter window beside it;
+// the files that must not open, each with its
 // message; axe over the editor in both themes.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -66,7 +67,7 @@ async function selectStep(page, i) {
   await page.waitForFunction((n) => document.querySelector('#lecture-step legend')?.textContent === `Step ${n}: its words`, {}, i + 1);
 }
 
-test('an instructor builds a lecture of five steps, saves it, reloads, opens the file and plays it', async () => {
+test('an instructor builds a lecture of five steps, saves it, reloads, opens the file, plays it and presents it with the presenter window', async () => {
   const context = await session.newContext();
   const { page, errors } = await openPage(context, `${session.url}#preset=lecture`);
   try {
@@ -216,6 +217,41 @@ test('an instructor builds a lecture of five steps, saves it, reloads, opens the
     await page.keyboard.press('+');
     await page.evaluate(() => window.demo.settled());
     assert.deepEqual(await page.evaluate(() => window.demo.get().camera), camera);
+
+    // Present it with the presenter window open: Page Down from either window moves both, and the
+    // presenter window shows the step's notes and the next step.
+    await page.evaluate(() => document.activeElement?.blur());
+    for (let k = 0; k < 4; k++) await page.keyboard.press('PageUp');
+    await page.waitForFunction(() => document.getElementById('step-counter').textContent.startsWith('Step 1 of 5'));
+    await page.keyboard.press('p');
+    await page.waitForFunction(() => document.documentElement.classList.contains('presenting'));
+    const popup = context.waitForTarget((t) => t.url().includes('?presenter'));
+    await page.keyboard.press('n');
+    const presenter = await (await popup).page();
+    await loaded(presenter);
+    await page.waitForFunction(() => document.documentElement.classList.contains('audience'));
+    /** Both windows at step n (1-based), on the same scene. */
+    const bothAt = async (n) => {
+      for (const p of [page, presenter]) {
+        await p.waitForFunction((k) => document.getElementById('step-counter').textContent.startsWith(`Step ${k} of 5`), {}, n);
+        await p.evaluate(() => window.demo.settled());
+      }
+      assert.deepEqual(await presenter.evaluate(() => window.demo.get()), await page.evaluate(() => window.demo.get()), `step ${n}: one scene`);
+      assert.equal(await presenter.$eval('#presenter-next-title', (el) => el.textContent), n < 5 ? order[n] : 'This is the last step.');
+    };
+    await bothAt(1);
+    await presenter.keyboard.press('PageDown');
+    await bothAt(2);
+    assert.equal(await presenter.$eval('#presenter-notes-text', (el) => el.textContent), 'n̂ is not used here.', 'the step\'s notes, written in the editor');
+    await page.keyboard.press('PageDown');
+    await bothAt(3);
+    await presenter.keyboard.press('PageDown');
+    await presenter.keyboard.press('PageDown');
+    await bothAt(5);
+    assert.equal(await presenter.$eval('#presenter-notes-text', (el) => el.textContent), 'Ask what s does before moving it.');
+    assert.equal(await page.$('#presenter-notes-text'), null, 'the audience never sees the notes');
+    await presenter.close();
+    await page.waitForFunction(() => !document.documentElement.classList.contains('audience'));
     assert.deepEqual(errors, []);
   } finally {
     await page.close();
