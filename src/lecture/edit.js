@@ -3,6 +3,7 @@
 // editor can never hold a document the page would refuse to open: an edit that would break a limit is
 // refused with the reason, a text over its limit is cut as reading it would cut it. DOM-free, so node
 // tests drive every edit as the page's editor makes it (src/ui/lecture-editor.js).
+import { createUndo } from '../core/undo.js';
 import { LECTURE_LIMITS, STEP_PANELS, readLecture, writeLecture } from './format.js';
 
 /**
@@ -216,53 +217,37 @@ export const EDIT_HISTORY_LIMIT = 200;
  */
 export function createEditHistory(initial, { limit = EDIT_HISTORY_LIMIT } = {}) {
   let current = initial;
-  /** @type {LectureData[]} */
-  let undone = [];
-  /** @type {LectureData[]} */
-  const done = [];
-  /** @type {string|null} */
-  let group = null;
+  /** @type {ReturnType<typeof createUndo<LectureData>>} */
+  const steps = createUndo(limit);
+  /** @param {LectureData|null} to @returns {boolean} */
+  const go = (to) => {
+    steps.endGroup();
+    if (!to) return false;
+    current = to;
+    return true;
+  };
   return {
     /** @returns {LectureData} the document now */
     get current() { return current; },
     /** @returns {{undo: number, redo: number}} how many steps there are to undo and to redo */
-    get counts() { return { undo: done.length, redo: undone.length }; },
+    get counts() { return steps.counts; },
     /**
      * Makes `next` the document: a new undo step, or part of the open one when `group` is the open group's.
      * @param {LectureData} next
      * @param {{group?: string|null}} [options]
      * @returns {boolean} whether anything changed
      */
-    apply(next, { group: joining = null } = {}) {
+    apply(next, { group = null } = {}) {
       if (next === current) return false;
-      if (joining === null || joining !== group) {
-        done.push(current);
-        if (done.length > limit) done.shift();
-      }
-      group = joining;
+      steps.record(current, group);
       current = next;
-      undone = [];
       return true;
     },
     /** The open group ends: the next edit is a new undo step. */
-    endGroup() { group = null; },
+    endGroup: () => steps.endGroup(),
     /** @returns {boolean} whether there was an edit to undo */
-    undo() {
-      const previous = done.pop();
-      group = null;
-      if (!previous) return false;
-      undone.push(current);
-      current = previous;
-      return true;
-    },
+    undo: () => go(steps.undo(current)),
     /** @returns {boolean} whether there was an edit to redo */
-    redo() {
-      const next = undone.pop();
-      group = null;
-      if (!next) return false;
-      done.push(current);
-      current = next;
-      return true;
-    },
+    redo: () => go(steps.redo(current)),
   };
 }
