@@ -260,6 +260,9 @@ export const mediaFeatures = ({ motion = false, scheme = 'dark' } = {}) => [
  */
 export async function emulateMedia(page, type, options) {
   await /** @type {any} */ (page)._client().send('Emulation.setEmulatedMedia', { media: type ?? '', features: mediaFeatures(options) });
+  // The command is answered before the page's renderer has taken the new media (on a busy machine a
+  // measurement right after it was once made with screen styles): wait until the page itself reports it.
+  await page.waitForFunction((print) => window.matchMedia('print').matches === print, {}, type === 'print');
 }
 
 /**
