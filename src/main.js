@@ -47,6 +47,7 @@ import { createQrCode } from './ui/qr-code.js';
 import { createSplitLabels } from './ui/split-labels.js';
 import { createStagesActivity } from './ui/stages.js';
 import { createStepPanel } from './ui/step-panel.js';
+import { createLanguageMenu, localize, startLanguage } from './ui/language.js';
 import { createThemeControl, currentTheme } from './ui/theme.js';
 import { createTour } from './ui/tour.js';
 
@@ -66,6 +67,14 @@ const exploreLink = /** @type {HTMLAnchorElement} */ (byId('explore-link'));
 const practiceLink = byId('practice-link');
 /** @param {'localStorage'|'sessionStorage'} name @returns {Storage|null} null where storage is refused */
 const storage = (name) => { try { return window[name]; } catch { return null; } };
+
+// The language first: everything below builds its words in it (src/ui/language.js).
+const languageMessages = startLanguage({ search: location.search, storage: storage('localStorage'), browser: navigator.languages ?? [] });
+localize(document);
+createLanguageMenu(byId('language-switch'), {
+  storage: storage('localStorage'), search: location.search,
+  reload: (search) => location.replace(`${location.pathname}${search}${location.hash}`),
+});
 
 const { size: fixedSize, messages: sizeMessages } = parseSizeQuery(location.search);
 // ?embed: the picture, its caption and at most one panel, for an iframe (src/ui/embed.js).
@@ -414,7 +423,7 @@ wired.app = createApp({
   // While Practice is open the address bar holds the exercise's link: the scene's goes to Explore's link.
   writeHash: (hash) => router.writeScene(hash),
   hash: router.sceneHash,
-  startMessages: [...sizeMessages, ...embed.messages, ...theme.messages],
+  startMessages: [...languageMessages, ...sizeMessages, ...embed.messages, ...theme.messages],
   notices,
   probe: (scene) => inspector.probe(scene),
   // Each frame's key on the picture and axis letters follow what that frame draws, arrows included.

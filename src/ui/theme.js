@@ -3,6 +3,7 @@
 // choice (localStorage 'phong-theme'), then the system's prefers-color-scheme; the colours are CSS
 // variables (src/style.css). This module is the live part: the control beside the title, the URL's
 // message for a bad ?theme, and following the system while the reader has not picked a theme.
+import { t } from '../i18n/i18n.js';
 import { h } from './dom.js';
 
 /** @typedef {'light'|'dark'} Theme */
@@ -26,7 +27,7 @@ export function readThemeQuery(search, shown) {
   if (!query.has('theme')) return { theme: null, messages: [] };
   const value = query.get('theme') ?? '';
   if (isTheme(value)) return { theme: /** @type {Theme} */ (value), messages: [] };
-  return { theme: null, messages: [`URL: theme: "${value.slice(0, 20)}" is not light or dark; showing the ${shown} theme`] };
+  return { theme: null, messages: [t('theme-unknown', { value: value.slice(0, 20), shown })] };
 }
 
 /**
@@ -85,17 +86,17 @@ export function createThemeControl(box, { root, search, storage, media, onChange
   };
   const select = h('select', {
     id: 'theme',
-    title: 'The page\'s colours: the system\'s setting, or always light or dark (remembered in this browser)',
+    title: t('theme-menu-title'),
     onchange: () => {
       choice = /** @type {ThemeChoice} */ (select.value);
       write(storage, choice);
       show();
     },
-  }, ...[['system', 'System'], ['light', 'Light'], ['dark', 'Dark']].map(([value, text]) => h('option', { value }, text)));
+  }, ...['system', 'light', 'dark'].map((value) => h('option', { value }, t(`theme-${value}`))));
   select.value = choice;
   // The inline script in index.html has set the theme before the first paint; without it, set it now.
   if (!isTheme(root.dataset.theme)) root.dataset.theme = resolveTheme({ query, stored, systemLight: media.matches });
-  box.replaceChildren(h('label', { for: 'theme' }, 'Theme'), select);
+  box.replaceChildren(h('label', { for: 'theme' }, t('theme-label')), select);
   media.addEventListener('change', () => { if (choice === 'system') show(); });
   return { select, choice: () => choice, messages };
 }
