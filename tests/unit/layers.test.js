@@ -12,20 +12,22 @@ const SRC = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../sr
 /** Each layer and the layers it may import from (packages from node_modules are always allowed). */
 const ALLOWED = {
   core: [],
-  math: ['core'],
-  lighting: ['core', 'math'],
-  scene: ['core', 'math', 'lighting'],
-  reference: ['core', 'math', 'lighting', 'scene'],
-  gl: ['core'],
+  // The page's words (messages, numbers in the locale): every layer that shows or says something asks it.
+  i18n: [],
+  math: ['core', 'i18n'],
+  lighting: ['core', 'i18n', 'math'],
+  scene: ['core', 'i18n', 'math', 'lighting'],
+  reference: ['core', 'i18n', 'math', 'lighting', 'scene'],
+  gl: ['core', 'i18n'],
   // The engine (render/engine.js) runs the inspector's float64 lookup beside the frame that shows it.
-  render: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'shaders'],
+  render: ['core', 'i18n', 'math', 'lighting', 'scene', 'reference', 'gl', 'shaders'],
   // The practice exercises: generated and checked with the scene, the equation and the reference renderer.
-  practice: ['core', 'math', 'lighting', 'scene', 'reference'],
+  practice: ['core', 'i18n', 'math', 'lighting', 'scene', 'reference'],
   // A lecture's document and its playing: steps made of scenes, a prediction named by its preset.
-  lecture: ['core', 'math', 'lighting', 'scene', 'reference', 'practice'],
-  ui: ['core', 'math', 'lighting', 'scene', 'reference', 'practice', 'lecture'],
-  app: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui', 'lecture'],
-  main: ['core', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui', 'app', 'practice', 'lecture'],
+  lecture: ['core', 'i18n', 'math', 'lighting', 'scene', 'reference', 'practice'],
+  ui: ['core', 'i18n', 'math', 'lighting', 'scene', 'reference', 'practice', 'lecture'],
+  app: ['core', 'i18n', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui', 'lecture'],
+  main: ['core', 'i18n', 'math', 'lighting', 'scene', 'reference', 'gl', 'render', 'ui', 'app', 'practice', 'lecture'],
 };
 
 /** The layer of a file: its folder under src/, `main` for src/main.js, `shaders` for ../shaders/. */

@@ -67,8 +67,8 @@ const code = codeFiles.map((file) => ({ file: path.relative(ROOT, file), text: r
 
 /**
  * The ids the code names: t('id'), tAttr('id'), tNodes('id'), data-l10n-id="id", and any quoted string that
- * is a message's id (a table of ids); an id built in a template (t(`tour-${id}-title`)) names every message
- * its pattern matches.
+ * is a message's id (a table of ids); an id built in a template given to a lookup (t(`tour-${id}-title`))
+ * names every message its pattern matches.
  */
 function namedIds() {
   const literal = new Set();
@@ -77,7 +77,8 @@ function namedIds() {
     for (const m of text.matchAll(/\b(?:t|tAttr|tNodes)\(\s*'([a-z0-9-]+)'/g)) literal.add(m[1]);
     for (const m of text.matchAll(/data-l10n-id="([a-z0-9-]+)"/g)) literal.add(m[1]);
     for (const m of text.matchAll(/['"`]([a-z][a-z0-9]*(?:-[a-z0-9]+)+)['"`]/g)) if (english.has(m[1])) literal.add(m[1]);
-    for (const m of text.matchAll(/`([a-z0-9-]*\$\{[^`]*)`/g)) {
+    // Only a template a lookup is given: a class name built the same way (`lecture-${part}`) names no message.
+    for (const m of text.matchAll(/\b(?:t|tAttr|tNodes)\(\s*`([a-z0-9-]*\$\{[^`]*)`/g)) {
       const source = m[1].split(/\$\{[^}]*\}/).map((part) => part.replace(/[-]/g, '\\-')).join('[a-z0-9-]+');
       if (/^[a-z]/.test(m[1]) && m[1].includes('-')) patterns.push(new RegExp(`^${source}$`));
     }
