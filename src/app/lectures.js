@@ -6,6 +6,7 @@ import { BUILTIN_LECTURE, BUILTIN_STEPS } from '../lecture/builtin.js';
 import { LECTURE_LIMITS, bytesText, readLecture } from '../lecture/format.js';
 import { PACKED_PREFIX, unpackLecture } from '../lecture/pack.js';
 import { playSteps } from '../lecture/play.js';
+import { t } from '../i18n/i18n.js';
 
 /** Where the lecture being edited is kept in this browser (localStorage): its document, as writeLecture writes it. */
 export const DRAFT_KEY = 'phong.lecture.draft';
@@ -40,33 +41,34 @@ export async function openLectureQuery(value, { fetch, href, storage }) {
   if (value === DRAFT) {
     const text = storage?.getItem(DRAFT_KEY) ?? null;
     if (text === null) {
-      return { lecture: null, source: 'draft', messages: ['URL: lecture=draft: no lecture is being edited in this browser (a draft lives in the browser it was made in); showed the built-in tour'] };
+      return { lecture: null, source: 'draft', messages: [t('lecture-url-no-draft')] };
     }
-    return { ...readLecture(text, { name: 'the lecture being edited' }), source: 'draft' };
+    return { ...readLecture(text, { name: t('lecture-name-editing') }), source: 'draft' };
   }
   if (value.startsWith(PACKED_PREFIX)) return { ...(await unpackLecture(value)), source: 'link' };
-  const name = `the lecture "${value.slice(0, 80)}"`;
-  /** @param {string} text */
-  const fail = (text) => ({ lecture: null, source: /** @type {LectureSource} */ ('url'), messages: [`URL: lecture: ${name} ${text}; showed the built-in tour`] });
-  if (value.trim() === '') return fail('is empty (?lecture= takes the address of a lecture\'s .json file beside the page)');
-  if (/^[a-z][a-z0-9+.-]*:|^\/\//i.test(value.trim())) {
-    return fail('is not an address beside the page: ?lecture= takes a relative address such as lectures/week3.json (or a lecture packed in the link)');
-  }
+  const name = t('lecture-name-url', { name: value.slice(0, 80) });
+  /** @param {string} id @param {import('../i18n/i18n.js').Args} [args] */
+  const fail = (id, args) => ({ lecture: null, source: /** @type {LectureSource} */ ('url'), messages: [t(id, { name, ...args })] });
+  if (value.trim() === '') return fail('lecture-url-empty');
+  if (/^[a-z][a-z0-9+.-]*:|^\/\//i.test(value.trim())) return fail('lecture-url-not-beside');
   const page = new URL(href);
   const url = new URL(value, href);
-  if (page.protocol === 'file:') return fail('cannot be fetched by a page opened from a file: open it with "Open lecture" instead');
-  if (url.origin !== page.origin) return fail('is not beside the page');
+  if (page.protocol === 'file:') return fail('lecture-url-from-file');
+  if (url.origin !== page.origin) return fail('lecture-url-other-origin');
   let response;
   try {
     response = await fetch(url.href);
   } catch (error) {
-    return fail(`could not be fetched (${/** @type {Error} */ (error).message})`);
+    return fail('lecture-url-fetch-failed', { error: /** @type {Error} */ (error).message });
   }
-  if (!response.ok) return fail(response.status === 404 ? 'was not found (HTTP 404)' : `could not be fetched (HTTP ${response.status})`);
+  if (!response.ok) return fail(response.status === 404 ? 'lecture-url-not-found' : 'lecture-url-http-error', { status: String(response.status) });
   const length = Number(response.headers.get('content-length'));
-  if (length > LECTURE_LIMITS.bytes) return fail(`is ${bytesText(length)}, over the limit of ${bytesText(LECTURE_LIMITS.bytes)} for a lecture`);
+  if (length > LECTURE_LIMITS.bytes) return fail('lecture-url-too-big', { size: bytesText(length), limit: bytesText(LECTURE_LIMITS.bytes) });
   const read = readLecture(await response.text(), { name });
-  return { ...read, source: 'url', messages: read.messages.map((m) => `URL: lecture: ${m}`).concat(read.lecture ? [] : ['URL: lecture: showed the built-in tour']) };
+  return {
+    ...read, source: 'url',
+    messages: read.messages.map((message) => t('lecture-url-message', { message })).concat(read.lecture ? [] : [t('lecture-url-showed-tour')]),
+  };
 }
 
 /**

@@ -5,6 +5,13 @@
 // tests drive every edit as the page's editor makes it (src/ui/lecture-editor.js).
 import { createUndo } from '../core/undo.js';
 import { LECTURE_LIMITS, STEP_PANELS, readLecture, writeLecture } from './format.js';
+import { t } from '../i18n/i18n.js';
+
+/**
+ * A message about the lecture being edited, in the reader's language.
+ * @param {string} id @param {import('../i18n/i18n.js').Args} [args]
+ */
+const about = (id, args) => t('lecture-read-about', { name: t('lecture-name-edit'), message: t(id, args) });
 
 /**
  * @typedef {import('./format.js').LectureData} LectureData
@@ -23,22 +30,23 @@ export const STEP_FIELDS = Object.freeze(['title', 'caption', 'notes', 'section'
  * would leave out a step or refuse it whole (an edit must never lose a step).
  * @param {LectureData} before
  * @param {LectureData} after
+ * @param {string} [refused] the message's id that says what a refused edit leaves as it was
  * @returns {Edited}
  */
-function checked(before, after) {
+function checked(before, after, refused = 'lecture-edit-not-made') {
   const text = writeLecture(after);
   if (text.length > LECTURE_LIMITS.bytes) {
-    return { lecture: before, messages: [`lecture: this edit would make the lecture longer than the ${LECTURE_LIMITS.bytes.toLocaleString('en-US')} characters a lecture may have; not made`] };
+    return { lecture: before, messages: [about('lecture-edit-too-big', { max: LECTURE_LIMITS.bytes })] };
   }
-  const read = readLecture(text, { name: 'lecture' });
+  const read = readLecture(text, { name: t('lecture-name-edit') });
   if (!read.lecture || read.lecture.steps.length !== after.steps.length) {
-    return { lecture: before, messages: [...read.messages, 'lecture: the edit was not made'] };
+    return { lecture: before, messages: [...read.messages, about(refused)] };
   }
   return { lecture: read.lecture, messages: read.messages };
 }
 
 /** @param {LectureData} lecture @param {number} i @returns {string[]} a message when i is no step */
-const noStep = (lecture, i) => (Number.isInteger(i) && i >= 0 && i < lecture.steps.length ? [] : [`lecture: there is no step ${i + 1}`]);
+const noStep = (lecture, i) => (Number.isInteger(i) && i >= 0 && i < lecture.steps.length ? [] : [about('lecture-edit-no-step', { number: i + 1 })]);
 
 /**
  * Adds a step at a place.
@@ -49,7 +57,7 @@ const noStep = (lecture, i) => (Number.isInteger(i) && i >= 0 && i < lecture.ste
  */
 export function addStep(lecture, step, at = lecture.steps.length) {
   if (lecture.steps.length >= LECTURE_LIMITS.steps) {
-    return { lecture, messages: [`lecture: a lecture has at most ${LECTURE_LIMITS.steps} steps; no step added`] };
+    return { lecture, messages: [about('lecture-edit-too-many', { max: String(LECTURE_LIMITS.steps) })] };
   }
   const place = Math.max(0, Math.min(lecture.steps.length, Math.trunc(at) || 0));
   const steps = lecture.steps.slice();
@@ -63,7 +71,7 @@ export function addStep(lecture, step, at = lecture.steps.length) {
  * @param {{title?: string, caption?: string, notes?: string, section?: string}} [texts]
  * @returns {LectureStepData}
  */
-export function sceneStep(scene, { title = 'A new step', caption, notes = '', section } = {}) {
+export function sceneStep(scene, { title = t('lecture-new-step'), caption, notes = '', section } = {}) {
   /** @type {LectureStepData} */
   const step = { scene: scene.replace(/^#/, ''), title, notes };
   if (caption !== undefined) step.caption = caption;
@@ -125,10 +133,10 @@ export function moveStep(lecture, from, to) {
 export function setStepField(lecture, i, field, value) {
   const missing = noStep(lecture, i);
   if (missing.length) return { lecture, messages: missing };
-  if (!STEP_FIELDS.includes(field)) return { lecture, messages: [`lecture: a step has no field "${String(field).slice(0, 40)}" the editor sets`] };
-  if (typeof value !== 'string') return { lecture, messages: [`lecture: step ${i + 1}: ${field}: not a text; not changed`] };
+  if (!STEP_FIELDS.includes(field)) return { lecture, messages: [about('lecture-edit-no-field', { field: String(field).slice(0, 40) })] };
+  if (typeof value !== 'string') return { lecture, messages: [about('lecture-edit-not-text', { number: i + 1, field })] };
   if (field === 'panel' && value !== '' && !STEP_PANELS.includes(value)) {
-    return { lecture, messages: [`lecture: step ${i + 1}: panel: "${value.slice(0, 40)}" is not a panel (${STEP_PANELS.join(', ')}); not changed`] };
+    return { lecture, messages: [about('lecture-edit-bad-panel', { number: i + 1, panel: value.slice(0, 40), panels: STEP_PANELS.join(', ') })] };
   }
   const step = { ...lecture.steps[i] };
   const optional = field === 'caption' || field === 'section' || field === 'panel';
@@ -136,11 +144,8 @@ export function setStepField(lecture, i, field, value) {
   else /** @type {Record<string, unknown>} */ (step)[field] = field === 'scene' ? value.replace(/^#/, '') : value;
   const steps = lecture.steps.slice();
   steps[i] = step;
-  const edited = checked(lecture, { ...lecture, steps });
-  if (field === 'scene' && edited.lecture === lecture) {
-    return { lecture, messages: edited.messages.map((m) => m.replace('the edit was not made', 'the step keeps its scene')) };
-  }
-  return edited;
+  // A scene the page cannot open is refused, and the step keeps the one it had.
+  return checked(lecture, { ...lecture, steps }, field === 'scene' ? 'lecture-edit-keeps-scene' : undefined);
 }
 
 /**
@@ -150,7 +155,7 @@ export function setStepField(lecture, i, field, value) {
  * @returns {Edited}
  */
 export function setLectureTitle(lecture, title) {
-  if (typeof title !== 'string') return { lecture, messages: ['lecture: title: not a text; not changed'] };
+  if (typeof title !== 'string') return { lecture, messages: [about('lecture-edit-title-not-text')] };
   return checked(lecture, { ...lecture, title });
 }
 

@@ -12,6 +12,7 @@
 import { decodeHash } from '../scene/url.js';
 import { schemaAt } from '../scene/state.js';
 import { predictionOf } from '../practice/predictions.js';
+import { formatNumber, t } from '../i18n/i18n.js';
 
 /** What the document says it is, so a stray JSON file is told apart from a lecture. */
 export const LECTURE_FORMAT = 'phong-lecture';
@@ -81,7 +82,7 @@ const noRules = () => ({ hidden: [], locked: [] });
  * @param {string} [title]
  * @returns {LectureData}
  */
-export const emptyLecture = (title = 'My lecture') => ({ format: LECTURE_FORMAT, version: LECTURE_VERSION, title, controls: noRules(), steps: [] });
+export const emptyLecture = (title = t('lecture-default-title')) => ({ format: LECTURE_FORMAT, version: LECTURE_VERSION, title, controls: noRules(), steps: [] });
 
 /**
  * The rules in force at a step: its own, or the lecture's.
@@ -95,11 +96,8 @@ export const rulesAt = (lecture, at) => lecture.steps[at]?.controls ?? lecture.c
 // eslint-disable-next-line no-control-regex
 const CONTROL_CHARACTERS = /[\u0000-\u0008\u000B-\u001F\u007F]/g;
 
-/** A number with a thousands separator, as the messages say sizes. @param {number} n */
-const count = (n) => n.toLocaleString('en-US');
-
-/** A size in bytes, in kB or MB. @param {number} n */
-export const bytesText = (n) => (n >= 1e6 ? `${(n / 1e6).toFixed(1)} MB` : `${Math.ceil(n / 1e3)} kB`);
+/** A size in bytes, in kB or MB, in the reader's locale. @param {number} n */
+export const bytesText = (n) => (n >= 1e6 ? t('lecture-size-mb', { size: formatNumber(n / 1e6, 1) }) : t('lecture-size-kb', { size: Math.ceil(n / 1e3) }));
 
 /** @param {unknown} value @returns {value is Record<string, unknown>} */
 const isRecord = (value) => typeof value === 'object' && value !== null && !Array.isArray(value);
@@ -110,60 +108,65 @@ const isRecord = (value) => typeof value === 'object' && value !== null && !Arra
  * version) gives null with the reason.
  * @param {unknown} input the file's text, or JSON already parsed
  * @param {{name?: string, table?: LectureTable}} [options] name: what the messages call the document (a
- *   file's name, a link); table: the format's version and migrations (tests make others)
+ *   file's name, a link), in the reader's language; table: the format's version and migrations (tests make others)
  * @returns {{lecture: LectureData|null, messages: string[]}}
  */
-export function readLecture(input, { name = 'the lecture', table = TABLE } = {}) {
+export function readLecture(input, { name = t('lecture-name-default'), table = TABLE } = {}) {
   /** @type {string[]} */
   const messages = [];
-  const say = (/** @type {string} */ text) => messages.push(`${name}: ${text}`);
-  const none = (/** @type {string} */ text) => { say(text); return { lecture: null, messages }; };
+  const say = (/** @type {string} */ message) => messages.push(t('lecture-read-about', { name, message }));
+  /** @param {string} id @param {import('../i18n/i18n.js').Args} [args] */
+  const none = (id, args) => { say(t(id, args)); return { lecture: null, messages }; };
+  const limit = bytesText(LECTURE_LIMITS.bytes);
 
   let raw = input;
   if (typeof input === 'string') {
-    if (input.length > LECTURE_LIMITS.bytes) return none(`is ${bytesText(input.length)}, over the limit of ${bytesText(LECTURE_LIMITS.bytes)} for a lecture; not opened`);
+    if (input.length > LECTURE_LIMITS.bytes) return none('lecture-read-too-big', { size: bytesText(input.length), limit });
     try {
       raw = JSON.parse(input);
     } catch (error) {
-      return none(`is not JSON (${/** @type {Error} */ (error).message.slice(0, 120)}); not opened. A lecture is the .json file that "Save lecture" writes.`);
+      return none('lecture-read-not-json', { error: /** @type {Error} */ (error).message.slice(0, 120) });
     }
   }
   if (!isRecord(raw) || raw.format !== LECTURE_FORMAT) {
-    return none(`is not a lecture (a lecture file says "format": "${LECTURE_FORMAT}"); not opened`);
+    return none('lecture-read-not-lecture', { format: LECTURE_FORMAT });
   }
   const version = raw.version;
   if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) {
-    return none(`"version": ${JSON.stringify(version)?.slice(0, 40)} is not a version of the lecture format (1 to ${table.version}); not opened`);
+    return none('lecture-read-bad-version', { version: String(JSON.stringify(version)?.slice(0, 40)), newest: String(table.version) });
   }
   if (version > table.version) {
-    return none(`was written by a newer version of this page (lecture format ${version}; this page reads formats 1 to ${table.version}); not opened. Open it in the page it was made with, or update this one.`);
+    return none('lecture-read-newer', { version: String(version), newest: String(table.version) });
   }
   for (let k = version; k < table.version; k++) {
     const migrated = table.migrations[k - 1](raw);
     raw = migrated.raw;
-    messages.push(...migrated.messages.map((m) => `${name}: ${m}`));
+    for (const message of migrated.messages) say(message);
   }
   const doc = /** @type {Record<string, unknown>} */ (raw);
 
   for (const key of Object.keys(doc)) {
-    if (!['format', 'version', 'title', 'controls', 'steps'].includes(key)) say(`unknown field "${key.slice(0, 40)}" ignored`);
+    if (!['format', 'version', 'title', 'controls', 'steps'].includes(key)) say(t('lecture-read-unknown-field', { field: key.slice(0, 40) }));
   }
-  const title = text(doc.title, 'title', LECTURE_LIMITS.title, say) ?? 'A lecture';
+  const title = text(doc.title, 'title', LECTURE_LIMITS.title, say) ?? t('lecture-untitled');
   const controls = rules(doc.controls, 'controls', say) ?? noRules();
-  if (!Array.isArray(doc.steps)) return none('has no "steps" list; not opened');
+  if (!Array.isArray(doc.steps)) return none('lecture-read-no-steps');
   let rawSteps = doc.steps;
   if (rawSteps.length > LECTURE_LIMITS.steps) {
-    say(`has ${count(rawSteps.length)} steps, over the limit of ${LECTURE_LIMITS.steps}; opened the first ${LECTURE_LIMITS.steps}`);
+    say(t('lecture-read-too-many-steps', { count: rawSteps.length, limit: String(LECTURE_LIMITS.steps) }));
     rawSteps = rawSteps.slice(0, LECTURE_LIMITS.steps);
   }
   /** @type {LectureStepData[]} */
   const steps = [];
   rawSteps.forEach((rawStep, i) => {
-    const label = isRecord(rawStep) && typeof rawStep.title === 'string' ? ` ("${rawStep.title.replace(CONTROL_CHARACTERS, '').slice(0, 40)}")` : '';
-    const step = readStep(rawStep, (m) => say(`step ${i + 1}${label}: ${m}`));
+    // A bad step is named by its number and, when it has one, its title (the author's words, as written).
+    const title = isRecord(rawStep) && typeof rawStep.title === 'string' ? rawStep.title.replace(CONTROL_CHARACTERS, '').slice(0, 40) : null;
+    const step = readStep(rawStep, (message) => say(title === null
+      ? t('lecture-read-step-untitled', { number: i + 1, message })
+      : t('lecture-read-step', { number: i + 1, title, message })));
     if (step) steps.push(step);
   });
-  if (steps.length === 0 && rawSteps.length > 0) return none('has no step that could be opened');
+  if (steps.length === 0 && rawSteps.length > 0) return none('lecture-read-no-step-opened');
   return { lecture: { format: LECTURE_FORMAT, version: table.version, title, controls, steps }, messages };
 }
 
@@ -178,12 +181,12 @@ export function readLecture(input, { name = 'the lecture', table = TABLE } = {})
 function text(value, field, max, say) {
   if (value === undefined) return undefined;
   if (typeof value !== 'string') {
-    say(`${field}: not a text (${typeof value}); ignored`);
+    say(t('lecture-read-not-text', { field, kind: typeof value }));
     return undefined;
   }
   const clean = value.replace(CONTROL_CHARACTERS, '');
   if (clean.length <= max) return clean;
-  say(`${field}: ${count(clean.length)} characters, over the limit of ${count(max)}; cut there`);
+  say(t('lecture-read-text-too-long', { field, length: clean.length, max }));
   return clean.slice(0, max);
 }
 
@@ -197,25 +200,25 @@ function text(value, field, max, say) {
 function rules(value, field, say) {
   if (value === undefined) return undefined;
   if (!isRecord(value)) {
-    say(`${field}: not an object with "hidden" and "locked" lists; ignored`);
+    say(t('lecture-read-rules-not-object', { field }));
     return undefined;
   }
   /** @param {'hidden'|'locked'} kind */
   const list = (kind) => {
     const entries = value[kind] ?? [];
     if (!Array.isArray(entries)) {
-      say(`${field}.${kind}: not a list; ignored`);
+      say(t('lecture-read-rules-not-list', { field: `${field}.${kind}` }));
       return [];
     }
     /** @type {string[]} */
     const known = [];
     for (const entry of entries) {
       if (typeof entry === 'string' && CONTROL_GROUPS.includes(entry)) { if (!known.includes(entry)) known.push(entry); }
-      else say(`${field}.${kind}: "${String(entry).slice(0, 40)}" is not one of the page's controls (${CONTROL_GROUPS.join(', ')}); ignored`);
+      else say(t('lecture-read-rules-unknown-group', { field: `${field}.${kind}`, group: String(entry).slice(0, 40), groups: CONTROL_GROUPS.join(', ') }));
     }
     return known;
   };
-  for (const key of Object.keys(value)) if (key !== 'hidden' && key !== 'locked') say(`${field}: unknown field "${key.slice(0, 40)}" ignored`);
+  for (const key of Object.keys(value)) if (key !== 'hidden' && key !== 'locked') say(t('lecture-read-unknown-subfield', { field, key: key.slice(0, 40) }));
   const hidden = list('hidden');
   return { hidden, locked: list('locked').filter((key) => !hidden.includes(key)) };
 }
@@ -228,27 +231,27 @@ function rules(value, field, say) {
  */
 function readStep(raw, say) {
   if (!isRecord(raw)) {
-    say('not an object; left out');
+    say(t('lecture-read-step-not-object'));
     return null;
   }
   if (typeof raw.scene !== 'string' || raw.scene.trim() === '') {
-    say('scene: missing (a step\'s scene is a link\'s hash, such as "v=3&preset=lecture"); left out');
+    say(t('lecture-read-scene-missing'));
     return null;
   }
   const scene = raw.scene.trim().replace(/^#/, '');
   const opened = decodeHash(scene);
   if (opened.messages.length > 0) {
-    say(`scene: ${opened.messages.map((m) => m.replace(/^URL: /, '').replace(/; (loaded|showed) .*$/, '')).join('; ')}; left out`);
+    say(t('lecture-read-scene-bad', { reason: opened.messages.map((m) => m.replace(/^URL: /, '').replace(/; (loaded|showed) .*$/, '')).join('; ') }));
     return null;
   }
   for (const key of Object.keys(raw)) {
-    if (!['scene', 'title', 'caption', 'notes', 'section', 'panel', 'values', 'activity', 'controls'].includes(key)) say(`unknown field "${key.slice(0, 40)}" ignored`);
+    if (!['scene', 'title', 'caption', 'notes', 'section', 'panel', 'values', 'activity', 'controls'].includes(key)) say(t('lecture-read-unknown-field', { field: key.slice(0, 40) }));
   }
   /** @type {LectureStepData} */
   const step = { scene, title: text(raw.title, 'title', LECTURE_LIMITS.title, say) ?? '', notes: text(raw.notes, 'notes', LECTURE_LIMITS.notes, say) ?? '' };
   if (step.title.trim() === '') {
-    step.title = 'Untitled step';
-    say('title: missing; called it "Untitled step"');
+    step.title = t('lecture-untitled-step');
+    say(t('lecture-read-title-missing', { title: step.title }));
   }
   const caption = text(raw.caption, 'caption', LECTURE_LIMITS.caption, say);
   if (caption !== undefined) step.caption = caption;
@@ -256,18 +259,18 @@ function readStep(raw, say) {
   if (section !== undefined && section.trim() !== '') step.section = section;
   if (raw.panel !== undefined) {
     if (STEP_PANELS.includes(/** @type {string} */ (raw.panel))) step.panel = /** @type {StepPanel} */ (raw.panel);
-    else say(`panel: "${String(raw.panel).slice(0, 40)}" is not a panel (${STEP_PANELS.join(', ')}); ignored`);
+    else say(t('lecture-read-bad-panel', { panel: String(raw.panel).slice(0, 40), panels: STEP_PANELS.join(', ') }));
   }
   if (raw.values !== undefined) {
     const values = Array.isArray(raw.values) ? raw.values : [];
     const known = values.filter((path) => typeof path === 'string' && schemaAt(path.split('.')) !== undefined);
-    if (!Array.isArray(raw.values) || known.length < values.length) say('values: only paths of the scene\'s state (such as "material.shininess") are shown; ignored the others');
+    if (!Array.isArray(raw.values) || known.length < values.length) say(t('lecture-read-bad-values'));
     if (known.length > 0) step.values = known;
   }
   if (raw.activity !== undefined) {
     const activity = /** @type {string} */ (raw.activity);
-    if (!STEP_ACTIVITIES.includes(activity)) say(`activity: "${String(activity).slice(0, 40)}" is not an activity (${STEP_ACTIVITIES.join(', ')}); ignored`);
-    else if (activity === 'predict' && (opened.preset === null || !predictionOf(opened.preset))) say('activity: "predict" asks about a step of the built-in tour, shown as its preset has it; ignored');
+    if (!STEP_ACTIVITIES.includes(activity)) say(t('lecture-read-bad-activity', { activity: String(activity).slice(0, 40), activities: STEP_ACTIVITIES.join(', ') }));
+    else if (activity === 'predict' && (opened.preset === null || !predictionOf(opened.preset))) say(t('lecture-read-predict-unknown'));
     else step.activity = /** @type {StepActivity} */ (activity);
   }
   const controls = rules(raw.controls, 'controls', say);

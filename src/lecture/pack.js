@@ -3,6 +3,7 @@
 // which a URL's query holds as it is. A link is kept short enough to paste, mail and put in a QR code:
 // a lecture whose packed text is longer than MAX_PACKED is saved as a file instead.
 import { readLecture, writeLecture } from './format.js';
+import { t } from '../i18n/i18n.js';
 
 /** The prefix that says the parameter is the lecture itself, not its address. */
 export const PACKED_PREFIX = 'z:';
@@ -47,14 +48,16 @@ export async function packLecture(lecture) {
  * @returns {Promise<{lecture: import('./format.js').LectureData|null, messages: string[]}>}
  */
 export async function unpackLecture(text) {
-  const name = 'the lecture in the link';
-  if (text.length > MAX_PACKED + 100) return { lecture: null, messages: [`${name}: is ${text.length} characters long, over the ${MAX_PACKED} a link carries; not opened`] };
+  const name = t('lecture-name-link');
+  if (text.length > MAX_PACKED + 100) {
+    return { lecture: null, messages: [t('lecture-read-about', { name, message: t('lecture-pack-too-long', { length: String(text.length), max: String(MAX_PACKED) }) })] };
+  }
   let json;
   try {
     const bytes = await through(fromBase64Url(text.slice(PACKED_PREFIX.length)), new DecompressionStream('deflate-raw'));
     json = new TextDecoder('utf-8', { fatal: true }).decode(bytes);
   } catch {
-    return { lecture: null, messages: [`${name}: could not be read (was the link cut off or changed?); not opened. Ask for the link again, or for the lecture's file.`] };
+    return { lecture: null, messages: [t('lecture-read-about', { name, message: t('lecture-pack-unreadable') })] };
   }
   return readLecture(json, { name });
 }

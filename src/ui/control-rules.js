@@ -6,14 +6,15 @@
 // Rules only ever hide or disable more: what presentation or embed mode hides stays hidden.
 import { h } from './dom.js';
 import { CONTROL_GROUPS } from '../lecture/format.js';
+import { t } from '../i18n/i18n.js';
 
 /** @typedef {import('../lecture/format.js').ControlRules} ControlRules */
 
 /** What the page's gestures change, by the group whose lock stops them (orbit and zoom: the camera). */
 const GESTURE_GROUPS = /** @type {const} */ (['camera', 'lights']);
 
-/** The note a locked group shows under its title. */
-export const LOCKED_NOTE = 'Locked in this step of the lecture: shown, not changed.';
+/** The note a locked group shows under its title, in the reader's language. */
+export const lockedNote = () => t('lecture-locked-note');
 
 const INPUTS = 'input, select, textarea, button';
 
@@ -44,7 +45,7 @@ export function createControlRules({ controls, panels }) {
       const lock = !hide && rules.locked.includes(group);
       if (lock) {
         if (!notes.has(element)) {
-          const note = h('p', { class: 'rule-note' }, LOCKED_NOTE);
+          const note = h('p', { class: 'rule-note' }, lockedNote());
           const head = element.firstElementChild;
           if (head && /^(SUMMARY|H2)$/.test(head.tagName)) head.after(note); else element.prepend(note);
           notes.set(element, note);

@@ -12,7 +12,7 @@
 // not KaTeX itself (docs/speed.md), so typesetting there would mean a second copy of KaTeX and a caption
 // that says something different to a screen reader than it shows.
 import { copyLink, h, setText } from './dom.js';
-import { PANEL_SECTIONS } from './control-table.js';
+import { t, tAttr } from '../i18n/i18n.js';
 import { BUILTIN_LECTURE } from '../lecture/builtin.js';
 import { CONTROL_GROUPS, LECTURE_LIMITS, STEP_PANELS, bytesText, emptyLecture, readLecture, rulesAt, writeLecture } from '../lecture/format.js';
 import {
@@ -42,17 +42,17 @@ import './lecture-editor.css';
  * @property {() => void} rulesChanged the rules the page shows may have changed (rules() says which)
  */
 
-/** The lecture's symbols, with the words a screen reader says for each button. */
+/**
+ * The lecture's symbols, each with its message: the words a screen reader says for its button
+ * (lecture-symbol-<name>, its title; .aria-label, what the button does).
+ */
 export const SYMBOLS = /** @type {const} */ ([
-  ['n̂', 'n hat, the normal'], ['l̂', 'l hat, toward the light'], ['ĥ', 'h hat, the half vector'], ['v̂', 'v hat, toward the eye'],
-  ['·', 'dot'], ['⁻¹', 'inverse, superscript minus one'], ['ᵀ', 'transpose, superscript T'], ['Σ', 'sum, sigma'], ['°', 'degrees'], ['≤', 'at most'],
+  ['n̂', 'n-hat'], ['l̂', 'l-hat'], ['ĥ', 'h-hat'], ['v̂', 'v-hat'],
+  ['·', 'dot'], ['⁻¹', 'inverse'], ['ᵀ', 'transpose'], ['Σ', 'sum'], ['°', 'degrees'], ['≤', 'at-most'],
 ]);
 
-/** The panels' names, as the rules' labels say them. */
-const PANEL_NAMES = { equation: 'The equation panel', matrices: 'Matrices panel', stack: 'Matrix stack panel', inspector: 'Pixel inspector' };
-
 /** @param {string} group @returns {string} its label: the control section's title or the panel's name */
-export const groupLabel = (group) => /** @type {Record<string, string>} */ ({ ...PANEL_SECTIONS, ...PANEL_NAMES })[group] ?? group;
+export const groupLabel = (group) => (CONTROL_GROUPS.includes(group) ? t(`lecture-group-${group}`) : group);
 
 /** Whether a file is a lecture's (by its name or type). @param {{name: string, type: string}} file */
 export const isLectureFile = (file) => /\.json$/i.test(file.name) || file.type === 'application/json';
@@ -71,7 +71,7 @@ export function createLectureEditor(root, page) {
   let initial = emptyLecture();
   const kept = readStorage();
   if (kept !== null) {
-    const read = readLecture(kept, { name: 'the lecture kept in this browser' });
+    const read = readLecture(kept, { name: t('lecture-name-kept') });
     if (read.lecture) initial = read.lecture;
     startMessages = read.messages;
   }
@@ -103,7 +103,7 @@ export function createLectureEditor(root, page) {
 
   function showCount() {
     const n = draft().steps.length;
-    setText(count, n ? ` (${n} step${n === 1 ? '' : 's'})` : '');
+    setText(count, n ? ` ${t('lecture-count', { count: n })}` : '');
   }
 
   /** Says something in the editor's live region and, if asked, in the page's messages. @param {string} text */
@@ -115,13 +115,13 @@ export function createLectureEditor(root, page) {
   /** Keeps the draft in this browser; a refusal is said, once, until storage works again. */
   function keep() {
     try {
-      if (!page.storage) throw new Error('this browser gives the page no storage');
+      if (!page.storage) throw new Error(t('lecture-no-storage'));
       page.storage.setItem(page.draftKey, writeLecture(draft()));
       storageFailed = false;
     } catch (error) {
       if (storageFailed) return;
       storageFailed = true;
-      say(`lecture: this browser refused to keep the draft (${/** @type {Error} */ (error).message.slice(0, 120)}): save the lecture to a file before you leave the page, or it is lost`, { page: true });
+      say(t('lecture-storage-refused', { reason: /** @type {Error} */ (error).message.slice(0, 120) }), { page: true });
     }
   }
 
@@ -150,7 +150,7 @@ export function createLectureEditor(root, page) {
       const at = page.tour.at;
       const shown = page.lectures.active().lecture.steps[at]?.scene;
       page.lectures.play(draft(), 'draft', page.draftQuery);
-      if (draft().steps.length === 0) say('The lecture has no steps: the tour shows the built-in tour.');
+      if (draft().steps.length === 0) say(t('lecture-playing-empty'));
       else if (draft().steps[at]?.scene !== shown) page.tour.goTo(Math.min(at, draft().steps.length - 1));
     }
     render(focus);
@@ -158,10 +158,10 @@ export function createLectureEditor(root, page) {
   }
 
   function undo() {
-    if (history.undo()) { say('Undone.'); changed(); } else say('Nothing to undo.');
+    if (history.undo()) { say(t('lecture-undone')); changed(); } else say(t('lecture-nothing-to-undo'));
   }
   function redo() {
-    if (history.redo()) { say('Redone.'); changed(); } else say('Nothing to redo.');
+    if (history.redo()) { say(t('lecture-redone')); changed(); } else say(t('lecture-nothing-to-redo'));
   }
 
   /** The step the page's scene came from in the lecture played: its words, to start the new step's. */
@@ -172,7 +172,7 @@ export function createLectureEditor(root, page) {
 
   function addScene() {
     const at = selected + 1;
-    commit(addStep(draft(), sceneStep(page.scene(), sceneWords()), at), { select: at, announce: `Added the scene as step ${at + 1}.` });
+    commit(addStep(draft(), sceneStep(page.scene(), sceneWords()), at), { select: at, announce: t('lecture-added', { number: at + 1 }) });
     view?.title.focus();
     view?.title.select();
   }
@@ -180,13 +180,13 @@ export function createLectureEditor(root, page) {
   /** @param {number} from @param {number} to */
   function move(from, to) {
     if (to < 0 || to >= draft().steps.length || to === from) return;
-    commit(moveStep(draft(), from, to), { select: to, focus: to, announce: `Step ${from + 1} moved to ${to + 1}.` });
+    commit(moveStep(draft(), from, to), { select: to, focus: to, announce: t('lecture-moved', { from: from + 1, to: to + 1 }) });
   }
 
   /** @param {number} i */
   function remove(i) {
     const title = draft().steps[i]?.title ?? '';
-    commit(deleteStep(draft(), i), { select: Math.min(i, draft().steps.length - 2), focus: null, announce: `Deleted step ${i + 1} ("${title.slice(0, 60)}"): Undo brings it back.` });
+    commit(deleteStep(draft(), i), { select: Math.min(i, draft().steps.length - 2), focus: null, announce: t('lecture-deleted', { number: i + 1, title: title.slice(0, 60) }) });
     const items = view?.list.children;
     if (items && items.length) /** @type {HTMLElement} */ (items[Math.min(i, items.length - 1)]).focus();
     else view?.add.focus();
@@ -202,16 +202,16 @@ export function createLectureEditor(root, page) {
   }
 
   function play() {
-    if (draft().steps.length === 0) { say('The lecture has no steps yet: add the scene on the page as a step first.'); return; }
+    if (draft().steps.length === 0) { say(t('lecture-play-empty')); return; }
     page.lectures.play(draft(), 'draft', page.draftQuery);
     page.tour.goTo(0);
-    say(`Playing "${draft().title}" in the tour's box: Next and Previous (or Page Down and Page Up) step through it.`);
+    say(t('lecture-playing', { title: draft().title }));
     page.rulesChanged();
   }
 
   function builtin() {
     page.lectures.builtinTour();
-    say('The tour\'s box plays the built-in tour again; your lecture stays here.');
+    say(t('lecture-builtin-again'));
     page.rulesChanged();
   }
 
@@ -221,7 +221,7 @@ export function createLectureEditor(root, page) {
     anchor.click();
     // Revoked later, not at once: some browsers start the download after click() returns.
     setTimeout(() => URL.revokeObjectURL(url), 60_000);
-    say(`Saved as ${anchor.download}: put it beside the page and open it with ?lecture=${anchor.download}, or open it here with "Open lecture…".`);
+    say(t('lecture-saved', { file: anchor.download }));
   }
 
   /**
@@ -229,14 +229,15 @@ export function createLectureEditor(root, page) {
    * @param {File} file
    */
   async function openFile(file) {
-    const name = `the file "${file.name.slice(0, 80)}"`;
+    const name = t('lecture-name-file', { name: file.name.slice(0, 80) });
     if (file.size > LECTURE_LIMITS.bytes) {
-      say(`${name}: is ${bytesText(file.size)}, over the limit of ${bytesText(LECTURE_LIMITS.bytes)} for a lecture; not read, not opened`, { page: true });
+      const message = t('lecture-file-too-big', { size: bytesText(file.size), limit: bytesText(LECTURE_LIMITS.bytes) });
+      say(t('lecture-read-about', { name, message }), { page: true });
       return;
     }
     let text;
     try { text = await file.text(); } catch (error) {
-      say(`${name}: could not be read (${/** @type {Error} */ (error).message}); not opened`, { page: true });
+      say(t('lecture-read-about', { name, message: t('lecture-file-unreadable', { error: /** @type {Error} */ (error).message }) }), { page: true });
       return;
     }
     const read = readLecture(text, { name });
@@ -248,25 +249,29 @@ export function createLectureEditor(root, page) {
     page.lectures.play(draft(), 'draft', page.draftQuery);
     page.tour.goTo(0);
     page.rulesChanged();
-    const opened = `Opened ${file.name.slice(0, 80)} (${read.lecture.steps.length} step${read.lecture.steps.length === 1 ? '' : 's'})${replaced ? '; your previous lecture is one Undo away (in "Your lecture")' : ''}.`;
+    const opened = t('lecture-opened', { file: file.name.slice(0, 80), count: read.lecture.steps.length, replaced: replaced ? 'yes' : 'no' });
     say([...read.messages, opened].join(' '));
     page.report([...read.messages, opened]);
   }
 
   async function copyLectureLink() {
     if (!view) return;
-    if (draft().steps.length === 0) { say('The lecture has no steps yet: there is nothing to link to.'); return; }
+    if (draft().steps.length === 0) { say(t('lecture-link-empty')); return; }
     const packed = await packLecture(draft());
     if (packed === null) {
-      say(`This lecture is too long for a link. Save it ("Save lecture"), put ${fileName(draft().title)} beside the page and share the page's address with ?lecture=${fileName(draft().title)}.`);
+      say(t('lecture-link-too-long', { file: fileName(draft().title) }));
       return;
     }
     const url = new URL(page.link());
     url.searchParams.set('lecture', packed);
     url.searchParams.delete('present');
     url.searchParams.delete('presenter');
-    await copyLink(url.href, view.status);
-    if (view.status.textContent === 'Link copied.') say(`Link copied: it carries the lecture itself (${url.href.length} characters) and opens at the scene on the page.`);
+    try {
+      await navigator.clipboard.writeText(url.href);
+      say(t('lecture-link-copied', { length: url.href.length }));
+    } catch {
+      await copyLink(url.href, view.status); // the page's own words for a clipboard that is not there
+    }
   }
 
   /** @returns {ControlRules|null} the rules the page shows while the editor's rules are open, or null */
@@ -279,17 +284,17 @@ export function createLectureEditor(root, page) {
   function build() {
     const status = h('p', { id: 'lecture-status', class: 'hint lecture-status', role: 'status' });
     const lectureTitle = /** @type {HTMLInputElement} */ (h('input', { id: 'lecture-title', type: 'text', maxLength: LECTURE_LIMITS.title }));
-    const add = h('button', { type: 'button', id: 'lecture-add', onclick: addScene }, 'Add this scene as a step');
-    const fileInput = /** @type {HTMLInputElement} */ (h('input', { type: 'file', id: 'lecture-file', accept: '.json,application/json', hidden: true, 'aria-label': 'Lecture file to open' }));
+    const add = h('button', { type: 'button', id: 'lecture-add', onclick: addScene }, t('lecture-add'));
+    const fileInput = /** @type {HTMLInputElement} */ (h('input', { type: 'file', id: 'lecture-file', accept: '.json,application/json', hidden: true, 'aria-label': tAttr('lecture-file', 'aria-label') }));
     fileInput.addEventListener('change', () => {
       const [file] = fileInput.files ?? [];
       if (file) openFile(file);
       fileInput.value = ''; // the same file again is a new change
     });
-    const undoButton = h('button', { type: 'button', id: 'lecture-undo', 'aria-keyshortcuts': 'Control+Z', title: 'Undo the last edit of the lecture (Ctrl+Z in this panel)', onclick: undo }, '↶ Undo');
-    const redoButton = h('button', { type: 'button', id: 'lecture-redo', 'aria-keyshortcuts': 'Control+Shift+Z', title: 'Redo (Ctrl+Shift+Z in this panel)', onclick: redo }, '↷ Redo');
-    const list = h('ol', { id: 'lecture-steps', class: 'lecture-steps', 'aria-label': 'The lecture\'s steps (Alt+↑ and Alt+↓ move the focused step)' });
-    const empty = h('p', { class: 'hint', id: 'lecture-empty' }, 'No steps yet: choose a scene (the step menu, the sliders) and add it, or start from the built-in tour.');
+    const undoButton = h('button', { type: 'button', id: 'lecture-undo', 'aria-keyshortcuts': 'Control+Z', title: tAttr('lecture-undo', 'title'), onclick: undo }, t('lecture-undo'));
+    const redoButton = h('button', { type: 'button', id: 'lecture-redo', 'aria-keyshortcuts': 'Control+Shift+Z', title: tAttr('lecture-redo', 'title'), onclick: redo }, t('lecture-redo'));
+    const list = h('ol', { id: 'lecture-steps', class: 'lecture-steps', 'aria-label': tAttr('lecture-steps', 'aria-label') });
+    const empty = h('p', { class: 'hint', id: 'lecture-empty' }, t('lecture-empty'));
 
     // The selected step's words.
     const legend = h('legend', {});
@@ -298,12 +303,12 @@ export function createLectureEditor(root, page) {
     const notes = /** @type {HTMLTextAreaElement} */ (h('textarea', { id: 'lecture-notes', rows: 4, maxLength: LECTURE_LIMITS.notes }));
     const section = /** @type {HTMLInputElement} */ (h('input', { id: 'lecture-section', type: 'text', maxLength: LECTURE_LIMITS.title }));
     const panel = /** @type {HTMLSelectElement} */ (h('select', { id: 'lecture-panel' },
-      h('option', { value: '' }, 'none'), ...STEP_PANELS.map((p) => h('option', { value: p }, groupLabel(p)))));
+      h('option', { value: '' }, t('lecture-panel-none')), ...STEP_PANELS.map((p) => h('option', { value: p }, groupLabel(p)))));
     /** @type {HTMLInputElement|HTMLTextAreaElement} the text field the symbols go into */
     let lastField = caption;
-    const symbols = h('div', { class: 'lecture-symbols', role: 'group', 'aria-label': 'Insert a symbol at the caret' },
-      ...SYMBOLS.map(([sym, words]) => h('button', {
-        type: 'button', class: 'lecture-symbol', 'aria-label': `Insert ${words}`, title: words,
+    const symbols = h('div', { class: 'lecture-symbols', role: 'group', 'aria-label': tAttr('lecture-symbols', 'aria-label') },
+      ...SYMBOLS.map(([sym, name]) => h('button', {
+        type: 'button', class: 'lecture-symbol', 'aria-label': tAttr(`lecture-symbol-${name}`, 'aria-label'), title: t(`lecture-symbol-${name}`),
         onclick: () => insert(sym),
       }, sym)));
     /** @param {string} sym */
@@ -317,17 +322,17 @@ export function createLectureEditor(root, page) {
     };
     const useScene = h('button', { type: 'button', id: 'lecture-use-scene', onclick: () => {
       if (selected < 0) return;
-      commit(setStepField(draft(), selected, 'scene', page.scene()), { announce: `Step ${selected + 1} now shows the scene on the page.` });
-    } }, 'Use the scene on the page');
+      commit(setStepField(draft(), selected, 'scene', page.scene()), { announce: t('lecture-used-scene', { number: selected + 1 }) });
+    } }, t('lecture-use-scene'));
     const field = (/** @type {string} */ id, /** @type {string} */ label, /** @type {Node} */ input, /** @type {string} */ hint = '') =>
       h('div', { class: 'lecture-field' }, h('label', { for: id }, label), hint ? h('span', { class: 'hint' }, ` ${hint}`) : null, input);
     const stepBox = h('fieldset', { id: 'lecture-step', class: 'lecture-step' }, legend,
-      field('lecture-step-title', 'Title', title),
-      field('lecture-caption', 'Caption', caption, '(what the audience reads; empty: the preset\'s own)'),
+      field('lecture-step-title', t('lecture-field-title'), title),
+      field('lecture-caption', t('lecture-field-caption'), caption, t('lecture-field-caption-hint')),
       symbols,
-      field('lecture-notes', 'Presenter notes', notes, '(only in the presenter\'s window)'),
-      field('lecture-section', 'Section', section),
-      field('lecture-panel', 'Panel that carries the point', panel),
+      field('lecture-notes', t('lecture-field-notes'), notes, t('lecture-field-notes-hint')),
+      field('lecture-section', t('lecture-field-section'), section),
+      field('lecture-panel', t('lecture-field-panel'), panel),
       h('div', { class: 'lecture-row' }, useScene));
 
     /** @type {[HTMLInputElement|HTMLTextAreaElement|HTMLSelectElement, import('../lecture/edit.js').StepField][]} */
@@ -342,7 +347,7 @@ export function createLectureEditor(root, page) {
       });
       input.addEventListener('change', () => {
         history.endGroup();
-        if (name === 'title' && input.value.trim() === '') { input.value = draft().steps[selected]?.title ?? ''; say('A step needs a title: it is called "Untitled step" until you give it one.'); }
+        if (name === 'title' && input.value.trim() === '') { input.value = draft().steps[selected]?.title ?? ''; say(t('lecture-title-needed', { title: t('lecture-untitled-step') })); }
       });
       input.addEventListener('focus', () => { if (input !== panel) lastField = /** @type {HTMLInputElement} */ (input); });
     }
@@ -353,11 +358,12 @@ export function createLectureEditor(root, page) {
     const scopeLecture = /** @type {HTMLInputElement} */ (h('input', { type: 'radio', name: 'lecture-rules-scope', id: 'lecture-rules-all', checked: true }));
     const scopeStep = /** @type {HTMLInputElement} */ (h('input', { type: 'radio', name: 'lecture-rules-scope', id: 'lecture-rules-step' }));
     const followLecture = h('button', { type: 'button', id: 'lecture-rules-follow', onclick: () => {
-      if (selected >= 0) commit(clearStepRules(draft(), selected), { announce: `Step ${selected + 1} follows the lecture's rules.` });
-    } }, 'This step follows the lecture\'s rules');
+      if (selected >= 0) commit(clearStepRules(draft(), selected), { announce: t('lecture-follows-rules', { number: selected + 1 }) });
+    } }, t('lecture-rules-follow'));
     const ruleSelects = CONTROL_GROUPS.map((group) => {
       const select = /** @type {HTMLSelectElement} */ (h('select', { id: `lecture-rule-${group}`, 'data-group': group },
-        h('option', { value: 'shown' }, 'Shown'), h('option', { value: 'hidden' }, 'Hidden'), h('option', { value: 'locked' }, 'Locked')));
+        h('option', { value: 'shown' }, t('lecture-rule-shown')), h('option', { value: 'hidden' }, t('lecture-rule-hidden')),
+        h('option', { value: 'locked' }, t('lecture-rule-locked'))));
       select.addEventListener('change', () => {
         const step = scopeStep.checked && selected >= 0 ? selected : null;
         commit(setRule(draft(), step, group, /** @type {'shown'|'hidden'|'locked'} */ (select.value)));
@@ -367,10 +373,10 @@ export function createLectureEditor(root, page) {
     for (const radio of [scopeLecture, scopeStep]) radio.addEventListener('change', () => { render(); page.rulesChanged(); });
     const scopeNote = h('p', { class: 'hint', id: 'lecture-rules-note' });
     const rules = /** @type {HTMLDetailsElement} */ (h('details', { id: 'lecture-rules', class: 'lecture-rules' },
-      h('summary', {}, 'What the audience sees'),
-      h('p', { class: 'hint' }, 'While this part is open the page shows these rules, so you see what the audience will.'),
-      h('fieldset', { class: 'lecture-scope' }, h('legend', {}, 'Rules for'),
-        h('label', {}, scopeLecture, ' the whole lecture'), ' ', h('label', {}, scopeStep, ' the selected step only')),
+      h('summary', {}, t('lecture-rules')),
+      h('p', { class: 'hint' }, t('lecture-rules-hint')),
+      h('fieldset', { class: 'lecture-scope' }, h('legend', {}, t('lecture-rules-for')),
+        h('label', {}, scopeLecture, ` ${t('lecture-rules-all')}`), ' ', h('label', {}, scopeStep, ` ${t('lecture-rules-step')}`)),
       scopeNote,
       h('div', { class: 'lecture-rule-grid' }, ...CONTROL_GROUPS.flatMap((group, i) => [h('label', { for: `lecture-rule-${group}` }, groupLabel(group)), ruleSelects[i]])),
       h('div', { class: 'lecture-row' }, followLecture)));
@@ -378,18 +384,18 @@ export function createLectureEditor(root, page) {
 
     const row = (/** @type {(Node|string)[]} */ ...nodes) => h('div', { class: 'lecture-row' }, ...nodes);
     root.append(h('div', { class: 'lecture-body' },
-      h('p', { class: 'hint' }, 'A lecture of your own: the scenes in your order, with your words. It is kept in this browser as you work; save it to keep it anywhere.'),
-      h('div', { class: 'lecture-field' }, h('label', { for: 'lecture-title' }, 'Lecture title'), lectureTitle),
+      h('p', { class: 'hint' }, t('lecture-intro')),
+      h('div', { class: 'lecture-field' }, h('label', { for: 'lecture-title' }, t('lecture-title')), lectureTitle),
       row(add, h('button', { type: 'button', id: 'lecture-from-tour', onclick: () => {
-        commit({ lecture: structuredClone(BUILTIN_LECTURE), messages: [] }, { select: 0, announce: `Copied the built-in tour's ${BUILTIN_LECTURE.steps.length} steps: Undo brings back the lecture before.` });
-      } }, 'Start from the built-in tour'), h('button', { type: 'button', id: 'lecture-new', onclick: () => {
-        commit({ lecture: emptyLecture(), messages: [] }, { select: -1, announce: 'A new empty lecture: Undo brings back the one before.' });
-      } }, 'New empty lecture')),
-      row(undoButton, redoButton, h('button', { type: 'button', id: 'lecture-play', onclick: play }, 'Play this lecture'),
-        h('button', { type: 'button', id: 'lecture-builtin', onclick: builtin }, 'Back to the built-in tour')),
-      row(h('button', { type: 'button', id: 'lecture-save', onclick: save }, 'Save lecture'),
-        h('button', { type: 'button', id: 'lecture-open', onclick: () => fileInput.click() }, 'Open lecture…'), fileInput,
-        h('button', { type: 'button', id: 'lecture-link', onclick: () => { copyLectureLink(); } }, 'Copy lecture link')),
+        commit({ lecture: structuredClone(BUILTIN_LECTURE), messages: [] }, { select: 0, announce: t('lecture-copied-tour', { count: BUILTIN_LECTURE.steps.length }) });
+      } }, t('lecture-from-tour')), h('button', { type: 'button', id: 'lecture-new', onclick: () => {
+        commit({ lecture: emptyLecture(), messages: [] }, { select: -1, announce: t('lecture-new-done') });
+      } }, t('lecture-new')),
+      row(undoButton, redoButton, h('button', { type: 'button', id: 'lecture-play', onclick: play }, t('lecture-play')),
+        h('button', { type: 'button', id: 'lecture-builtin', onclick: builtin }, t('lecture-builtin')),
+      row(h('button', { type: 'button', id: 'lecture-save', onclick: save }, t('lecture-save')),
+        h('button', { type: 'button', id: 'lecture-open', onclick: () => fileInput.click() }, t('lecture-open')), fileInput,
+        h('button', { type: 'button', id: 'lecture-link', onclick: () => { copyLectureLink(); } }, t('lecture-link')),
       status, empty, list, stepBox, rules));
 
     // Ctrl+Z and Ctrl+Shift+Z in the panel are the lecture's; a text field keeps its own undo of its text.
@@ -473,15 +479,15 @@ export function createLectureEditor(root, page) {
     const step = lecture.steps[selected];
     view.stepBox.hidden = !step;
     if (step) {
-      setText(view.legend, `Step ${selected + 1}: its words`);
+      setText(view.legend, t('lecture-step-words', { number: selected + 1 }));
       for (const [input, value] of /** @type {[HTMLInputElement|HTMLTextAreaElement|HTMLSelectElement, string][]} */ ([
         [view.title, step.title], [view.caption, step.caption ?? ''], [view.notes, step.notes], [view.section, step.section ?? ''], [view.panel, step.panel ?? ''],
       ])) if (input !== active && input.value !== value) input.value = value;
     }
     const stepScope = view.scopeStep.checked && step;
     const rules = stepScope ? rulesAt(lecture, selected) : lecture.controls;
-    setText(view.scopeNote, !stepScope ? 'Every step without rules of its own.'
-      : step.controls ? `Step ${selected + 1} has rules of its own.` : `Step ${selected + 1} follows the lecture's rules; a change gives it its own.`);
+    setText(view.scopeNote, !stepScope ? t('lecture-scope-all')
+      : t(step.controls ? 'lecture-scope-own' : 'lecture-scope-follows', { number: selected + 1 }));
     view.followLecture.hidden = !(stepScope && step.controls);
     view.scopeStep.disabled = !step;
     for (const select of view.ruleSelects) {
@@ -499,12 +505,15 @@ export function createLectureEditor(root, page) {
    */
   function item(step, i, n) {
     const label = `${i + 1}. ${step.title}`;
-    /** @type {(part: string, text: string, name: string, onclick: () => void, disabled?: boolean) => HTMLButtonElement} */
-    const button = (part, text, name, onclick, disabled = false) =>
-      h('button', { type: 'button', class: `lecture-${part}`, 'data-part': part, 'aria-label': `${name} step ${i + 1}`, title: name, disabled, onclick: (/** @type {Event} */ e) => { e.stopPropagation(); onclick(); } }, text);
+    // Each button's message: its text (↑ and ↓ are the arrows themselves), its title and its aria-label.
+    /** @type {(part: string, text: string|null, onclick: () => void, disabled?: boolean) => HTMLButtonElement} */
+    const button = (part, text, onclick, disabled = false) => h('button', {
+      type: 'button', class: `lecture-${part}`, 'data-part': part, 'aria-label': tAttr(`lecture-item-${part}`, 'aria-label', { number: i + 1 }),
+      title: tAttr(`lecture-item-${part}`, 'title'), disabled, onclick: (/** @type {Event} */ e) => { e.stopPropagation(); onclick(); },
+    }, text ?? t(`lecture-item-${part}`));
     const li = h('li', {
       tabIndex: 0, 'data-index': String(i), 'data-part': 'item', class: 'lecture-item', 'aria-current': i === selected ? 'true' : null,
-      'aria-label': `Step ${label}${i === selected ? ', selected' : ''}`,
+      'aria-label': t('lecture-item', { number: i + 1, title: step.title, selected: i === selected ? 'yes' : 'no' }),
       onclick: () => { if (selected !== i) { selected = i; render(i); page.rulesChanged(); } },
       onkeydown: (/** @type {KeyboardEvent} */ event) => {
         if (event.target !== li) return;
@@ -529,14 +538,16 @@ export function createLectureEditor(root, page) {
         }
       },
     },
-    h('span', { class: 'lecture-grip', 'aria-hidden': 'true', title: 'Drag to move' }, '⠿'),
+    h('span', { class: 'lecture-grip', 'aria-hidden': 'true', title: t('lecture-grip') }, '⠿'),
     h('span', { class: 'lecture-item-title' }, label),
     h('span', { class: 'lecture-item-buttons' },
-      button('open', 'Open', 'Show', () => openStep(i)),
-      button('up', '↑', 'Move up', () => move(i, i - 1), i === 0),
-      button('down', '↓', 'Move down', () => move(i, i + 1), i === n - 1),
-      button('duplicate', 'Duplicate', 'Duplicate', () => commit(duplicateStep(draft(), i), { select: i + 1, focus: i + 1, announce: `Step ${i + 1} duplicated as step ${i + 2}.` })),
-      button('delete', 'Delete', 'Delete', () => remove(i))));
+      button('open', null, () => openStep(i)),
+      button('up', '↑', () => move(i, i - 1), i === 0),
+      button('down', '↓', () => move(i, i + 1), i === n - 1),
+      button('duplicate', null, () => commit(duplicateStep(draft(), i), {
+        select: i + 1, focus: i + 1, announce: t('lecture-duplicated', { number: i + 1, copy: i + 2 }),
+      })),
+      button('delete', null, () => remove(i))));
     return li;
   }
 
