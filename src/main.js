@@ -48,6 +48,7 @@ import { createSplitLabels } from './ui/split-labels.js';
 import { createStagesActivity } from './ui/stages.js';
 import { createStepPanel } from './ui/step-panel.js';
 import { createLanguageMenu, localize, startLanguage } from './ui/language.js';
+import { t } from './i18n/i18n.js';
 import { createThemeControl, currentTheme } from './ui/theme.js';
 import { createTour } from './ui/tour.js';
 
@@ -282,7 +283,7 @@ wired.presentation = createPresentation({
   root, button: /** @type {HTMLButtonElement} */ (byId('present')), location, history,
 });
 const { presentation } = wired;
-if (qrCode) byId('leave-presentation').after(qrCode.button('qr-open-present', { label: 'QR (Q)', tool: true }));
+if (qrCode) byId('leave-presentation').after(qrCode.button('qr-open-present', { short: true, tool: true }));
 // The presenter view (src/ui/presenter.js): a second window kept in step with this one, with the notes,
 // the next step and a clock (?presenter); here, its button in the tour's box and N. Not in an iframe.
 const presenter = embed.on ? null : createPresenter({
@@ -291,7 +292,7 @@ const presenter = embed.on ? null : createPresenter({
   lecture: {
     active: () => lectures.active(),
     adopt: (data, source) => {
-      const { lecture } = readLecture(data, { name: 'the other window\'s lecture' });
+      const { lecture } = readLecture(data, { name: t('lecture-name-other-window') });
       if (!lecture) return false;
       lectures.play(lecture, /** @type {import('./app/lectures.js').LectureSource} */ (source), source === 'draft' ? DRAFT : null);
       return true;

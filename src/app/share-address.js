@@ -1,19 +1,35 @@
 // Which address the room's QR code carries, DOM-free: the page's own link as a phone should open it (the
 // scene, not presentation mode), or, when the page runs where no phone can reach it (a file on disk, this
 // computer's own addresses, a bare host name), the public address of the published page the instructor set
-// once, with the scene's query and hash carried over onto it; or why there is no code.
+// once, with the scene's query and hash carried over onto it; or why there is no code, in the reader's
+// language (the addresses themselves stay as they are).
+import { languageTag, t } from '../i18n/i18n.js';
 
 /** The localStorage key of the public address. */
 export const PUBLIC_ADDRESS_KEY = 'phong.share.address';
-
-/** What to do when there is no code: the words that end every reason. */
-const SET_IT = 'set the public address of the published page to get a code';
 
 /** Query parameters the code leaves out: a phone opens the scene, not the projector's presentation mode. */
 const DROPPED = new Set(['present']);
 
 /** @param {string} text @returns {string} the text with a capital first letter */
-const sentence = (text) => text.charAt(0).toUpperCase() + text.slice(1);
+const sentence = (text) => text.charAt(0).toLocaleUpperCase(languageTag()) + text.slice(1);
+
+/**
+ * What kind of place phones cannot reach a URL is, or null when they can.
+ * @param {URL} url
+ * @returns {{kind: 'file'|'scheme'|'own'|'nowhere'|'bare', host: string}|null} host: the host, or the scheme
+ */
+function placeOf(url) {
+  if (url.protocol === 'file:') return { kind: 'file', host: url.protocol };
+  if (url.protocol !== 'http:' && url.protocol !== 'https:') return { kind: 'scheme', host: url.protocol };
+  const host = url.hostname.toLowerCase();
+  if (host === 'localhost' || host.endsWith('.localhost')) return { kind: 'own', host };
+  if (/^127\.\d{1,3}\.\d{1,3}\.\d{1,3}$/.test(host) || host === '[::1]') return { kind: 'own', host };
+  if (host === '0.0.0.0' || host === '[::]') return { kind: 'nowhere', host };
+  // An IPv6 literal has no dot and may still be reachable; a bare name is looked up only on its own network.
+  if (!host.includes('.') && !host.startsWith('[')) return { kind: 'bare', host };
+  return null;
+}
 
 /**
  * Why phones cannot reach a page at this URL, or null when they can.
@@ -21,15 +37,8 @@ const sentence = (text) => text.charAt(0).toUpperCase() + text.slice(1);
  * @returns {string|null} e.g. "this page runs from file:", ending without a full stop
  */
 export function unreachable(url) {
-  if (url.protocol === 'file:') return 'this page runs from file: (a file on this computer)';
-  if (url.protocol !== 'http:' && url.protocol !== 'https:') return `this page runs from ${url.protocol}`;
-  const host = url.hostname.toLowerCase();
-  if (host === 'localhost' || host.endsWith('.localhost')) return `this page runs from ${host}, this computer's own address`;
-  if (/^127\.\d{1,3}\.\d{1,3}\.\d{1,3}$/.test(host) || host === '[::1]') return `this page runs from ${host}, this computer's own address`;
-  if (host === '0.0.0.0' || host === '[::]') return `this page runs from ${host}, which no phone can open`;
-  // An IPv6 literal has no dot and may still be reachable; a bare name is looked up only on its own network.
-  if (!host.includes('.') && !host.startsWith('[')) return `this page runs from "${host}", a name without a dot that phones cannot look up`;
-  return null;
+  const place = placeOf(url);
+  return place && t(`lecture-share-runs-${place.kind}`, { host: place.host });
 }
 
 /**
@@ -46,14 +55,14 @@ export function readPublicAddress(text) {
   try {
     url = new URL(typed);
   } catch {
-    return { address: null, message: `public address: "${shown}" is not a web address; give the published page's, starting with https://` };
+    return { address: null, message: t('lecture-share-not-address', { shown }) };
   }
   if (url.protocol !== 'http:' && url.protocol !== 'https:') {
-    return { address: null, message: `public address: "${shown}" is a ${url.protocol} address, not a web page's; give the published page's, starting with https://` };
+    return { address: null, message: t('lecture-share-not-web', { shown, scheme: url.protocol }) };
   }
-  const why = unreachable(url);
-  if (why) {
-    return { address: null, message: `public address: phones cannot open "${shown}" (${why.replace('this page runs from', 'it is')}); give the published page's` };
+  const place = placeOf(url);
+  if (place) {
+    return { address: null, message: t('lecture-share-unreachable', { shown, why: t(`lecture-share-is-${place.kind}`, { host: place.host }) }) };
   }
   return { address: url.href, message: null };
 }
@@ -102,7 +111,7 @@ export function shareAddress(link, publicAddress) {
   if (lecture === 'draft') {
     // The lecture being edited is in this browser's storage: a phone would find no lecture there.
     dropped.add('lecture');
-    notes.push('The lecture you are editing lives only in this browser: the code opens this scene alone, without the lecture.');
+    notes.push(t('lecture-share-draft-note'));
   }
   const query = keepQuery(page.search, dropped);
   const why = unreachable(page);
@@ -113,10 +122,10 @@ export function shareAddress(link, publicAddress) {
   } else if (publicAddress) {
     const published = new URL(publicAddress);
     base = `${published.origin}${published.pathname}`;
-    notes.push(`${sentence(why)}: the code carries the public address, ${base}, with this scene on it.`);
+    notes.push(t('lecture-share-public-note', { why: sentence(why), base }));
   }
   if (base === null) {
-    return { address: null, from: null, reason: `${sentence(why ?? '')}; ${SET_IT}.`, notes, sceneOnly: null };
+    return { address: null, from: null, reason: t('lecture-share-no-code', { why: sentence(why ?? '') }), notes, sceneOnly: null };
   }
   const address = `${base}${query}${page.hash}`;
   const hasLecture = lecture !== null && lecture !== 'draft';

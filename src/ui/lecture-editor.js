@@ -390,12 +390,12 @@ export function createLectureEditor(root, page) {
         commit({ lecture: structuredClone(BUILTIN_LECTURE), messages: [] }, { select: 0, announce: t('lecture-copied-tour', { count: BUILTIN_LECTURE.steps.length }) });
       } }, t('lecture-from-tour')), h('button', { type: 'button', id: 'lecture-new', onclick: () => {
         commit({ lecture: emptyLecture(), messages: [] }, { select: -1, announce: t('lecture-new-done') });
-      } }, t('lecture-new')),
+      } }, t('lecture-new'))),
       row(undoButton, redoButton, h('button', { type: 'button', id: 'lecture-play', onclick: play }, t('lecture-play')),
-        h('button', { type: 'button', id: 'lecture-builtin', onclick: builtin }, t('lecture-builtin')),
+        h('button', { type: 'button', id: 'lecture-builtin', onclick: builtin }, t('lecture-builtin'))),
       row(h('button', { type: 'button', id: 'lecture-save', onclick: save }, t('lecture-save')),
         h('button', { type: 'button', id: 'lecture-open', onclick: () => fileInput.click() }, t('lecture-open')), fileInput,
-        h('button', { type: 'button', id: 'lecture-link', onclick: () => { copyLectureLink(); } }, t('lecture-link')),
+        h('button', { type: 'button', id: 'lecture-link', onclick: () => { copyLectureLink(); } }, t('lecture-link'))),
       status, empty, list, stepBox, rules));
 
     // Ctrl+Z and Ctrl+Shift+Z in the panel are the lecture's; a text field keeps its own undo of its text.

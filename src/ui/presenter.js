@@ -7,6 +7,7 @@
 // is passed on as a press, everything else as the scene the press made.
 import { encodeHash } from '../scene/url.js';
 import { h, setHidden, setText } from './dom.js';
+import { LANGUAGE_KEY, language, languageTag, pickLanguage, t, tAttr } from '../i18n/i18n.js';
 
 /** The window name the presenter view opens in: a second press finds the same window. */
 export const PRESENTER_WINDOW = 'phong-presenter';
@@ -36,17 +37,35 @@ export const readPresenterQuery = (search) => new URLSearchParams(search).has('p
 
 /**
  * The presenter view's address: this page with its query and hash, plus ?presenter, without ?present
- * (the presenter window has its own layout).
+ * (the presenter window has its own layout), and with ?lang= when a language is given: the window this
+ * page opens speaks this page's language (openerLanguage says when it must be told). It is no link to
+ * share: only this page opens it.
  * @param {string} href the current address, its hash written
+ * @param {string} [lang] the opener's language (src/i18n/i18n.js language())
  */
-export function presenterUrl(href) {
+export function presenterUrl(href, lang) {
   const url = new URL(href);
   const query = new URLSearchParams(url.search);
   query.delete('present');
   query.delete('presenter');
+  if (lang) query.set('lang', lang);
   const rest = query.toString();
   url.search = `?presenter${rest ? `&${rest}` : ''}`;
   return url.href;
+}
+
+/**
+ * The language a window this page opens must be told (?lang=), or null when it would pick this page's
+ * language by itself: from the same storage and the same browser, as src/ui/language.js picks it. A
+ * language this page took from ?lang= (a test locale among them) is told.
+ * @param {Window} view
+ * @returns {string|null}
+ */
+export function openerLanguage(view) {
+  let stored = null;
+  try { stored = view.localStorage?.getItem(LANGUAGE_KEY) ?? null; } catch { /* refused: the window picks without it too */ }
+  const own = pickLanguage({ query: null, stored, browser: view.navigator?.languages ?? [] }).code;
+  return own === language() ? null : language();
 }
 
 /**
@@ -147,17 +166,17 @@ export function createPresenter({ root, tour, app, tourBox, connect, link, notif
   // The presenter window's own blocks: the clock and the clicker's buttons above the step, the notes and
   // the next step under it.
   const time = h('span', { id: 'presenter-time', class: 'presenter-figure' });
-  const elapsed = h('span', { id: 'presenter-elapsed', class: 'presenter-figure', role: 'timer', 'aria-label': 'Time since the lecture started' });
+  const elapsed = h('span', { id: 'presenter-elapsed', class: 'presenter-figure', role: 'timer', 'aria-label': tAttr('lecture-presenter-elapsed', 'aria-label') });
   const status = h('p', { id: 'presenter-status', class: 'presenter-status', role: 'status' });
   const notesText = h('p', { id: 'presenter-notes-text', class: 'presenter-notes-text' });
   const nextTitle = h('p', { id: 'presenter-next-title', class: 'presenter-next-title' });
   const nextCaption = h('p', { id: 'presenter-next-caption', class: 'presenter-next-caption' });
-  const previous = h('button', { type: 'button', id: 'presenter-previous', 'aria-keyshortcuts': 'ArrowLeft PageUp', onclick: () => go(-1) }, '← Previous');
-  const next = h('button', { type: 'button', id: 'presenter-next', 'aria-keyshortcuts': 'ArrowRight PageDown', onclick: () => go(1) }, 'Next →');
+  const previous = h('button', { type: 'button', id: 'presenter-previous', 'aria-keyshortcuts': 'ArrowLeft PageUp', onclick: () => go(-1) }, t('lecture-presenter-previous'));
+  const next = h('button', { type: 'button', id: 'presenter-next', 'aria-keyshortcuts': 'ArrowRight PageDown', onclick: () => go(1) }, t('lecture-presenter-next'));
   let shownClock = '';
   function showClock() {
     const now = Date.now();
-    const text = `${new Date(now).toLocaleTimeString([], { hour: '2-digit', minute: '2-digit' })} ${elapsedText(now - (started ?? now))}`;
+    const text = `${new Date(now).toLocaleTimeString(languageTag(), { hour: '2-digit', minute: '2-digit' })} ${elapsedText(now - (started ?? now))}`;
     if (text === shownClock) return;
     shownClock = text;
     setText(time, text.slice(0, text.lastIndexOf(' ')));
@@ -165,26 +184,26 @@ export function createPresenter({ root, tour, app, tourBox, connect, link, notif
   }
   const connected = (/** @type {boolean} */ on) => {
     if (role === 'audience') root.classList.toggle('audience', on);
-    else setText(status, on ? 'The audience window follows this one.' : 'No audience window is open: open this page in another window to present it.');
+    else setText(status, t(on ? 'lecture-presenter-connected' : 'lecture-presenter-alone'));
   };
 
   if (role === 'presenter') {
     root.classList.add('presenter');
-    view.document.title = `Presenter view · ${view.document.title}`;
+    view.document.title = t('lecture-presenter-window-title', { title: view.document.title });
     const restart = h('button', {
       type: 'button', id: 'presenter-restart',
       onclick: () => { started = Date.now(); showClock(); sync?.clockStarted(); },
-    }, 'Restart clock');
-    tourBox.before(h('section', { id: 'presenter-bar', class: 'presenter-bar', 'aria-label': 'Presenter view: clock and steps' },
-      h('p', { class: 'presenter-clock' }, h('span', { class: 'presenter-label' }, 'Time '), time,
-        h('span', { class: 'presenter-label' }, ' Elapsed '), elapsed, ' ', restart),
+    }, t('lecture-presenter-restart'));
+    tourBox.before(h('section', { id: 'presenter-bar', class: 'presenter-bar', 'aria-label': tAttr('lecture-presenter-bar', 'aria-label') },
+      h('p', { class: 'presenter-clock' }, h('span', { class: 'presenter-label' }, `${t('lecture-presenter-time')} `), time,
+        h('span', { class: 'presenter-label' }, ` ${t('lecture-presenter-elapsed')} `), elapsed, ' ', restart),
       h('div', { class: 'presenter-nav' }, previous, next),
       status));
     tourBox.after(
       h('section', { id: 'presenter-notes', class: 'presenter-notes', 'aria-labelledby': 'presenter-notes-title' },
-        h('h2', { id: 'presenter-notes-title' }, 'Notes'), notesText),
+        h('h2', { id: 'presenter-notes-title' }, t('lecture-presenter-notes')), notesText),
       h('section', { id: 'presenter-coming', class: 'presenter-coming', 'aria-labelledby': 'presenter-coming-title' },
-        h('h2', { id: 'presenter-coming-title' }, 'Next step'), nextTitle, nextCaption));
+        h('h2', { id: 'presenter-coming-title' }, t('lecture-presenter-coming')), nextTitle, nextCaption));
     connected(false);
     showClock();
     view.setInterval(showClock, CLOCK_MS);
@@ -193,9 +212,9 @@ export function createPresenter({ root, tour, app, tourBox, connect, link, notif
     const place = ['qr-open-present', 'leave-presentation', 'present'].map((id) => view.document.getElementById(id)).find(Boolean);
     place?.after(h('button', {
       type: 'button', id: 'presenter-open', class: 'tour-tool', 'aria-keyshortcuts': 'N',
-      title: 'Presenter view: a second window for you with this step and the next, your notes and a clock; this window follows it',
+      title: tAttr('lecture-presenter-open', 'title'),
       onclick: () => open(),
-    }, 'Presenter (N)'));
+    }, t('lecture-presenter-open')));
   }
 
   let shownAt = -1;
@@ -206,10 +225,10 @@ export function createPresenter({ root, tour, app, tourBox, connect, link, notif
     shownAt = at;
     const steps = tour.steps();
     const notes = steps[at]?.notes ?? '';
-    setText(notesText, notes || 'No notes for this step.');
+    setText(notesText, notes || t('lecture-presenter-no-notes'));
     notesText.classList.toggle('presenter-empty', !notes);
     const coming = steps[at + 1];
-    setText(nextTitle, coming ? `${at + 2}. ${coming.title}` : 'This is the last step.');
+    setText(nextTitle, coming ? `${at + 2}. ${coming.title}` : t('lecture-presenter-last'));
     setText(nextCaption, coming?.caption ?? '');
     setHidden(nextCaption, !coming);
     if (previous.disabled !== (at === 0)) previous.disabled = at === 0;
@@ -220,13 +239,13 @@ export function createPresenter({ root, tour, app, tourBox, connect, link, notif
   function open() {
     if (role === 'presenter') return;
     if (!Channel) {
-      notify(['presenter view: this browser cannot keep two windows in step (it has no BroadcastChannel)']);
+      notify([t('lecture-presenter-no-channel')]);
       return;
     }
     if (opened && !opened.closed) { opened.focus(); return; }
-    const url = presenterUrl(link());
+    const url = presenterUrl(link(), openerLanguage(view) ?? undefined);
     opened = view.open(url, PRESENTER_WINDOW, WINDOW_FEATURES);
-    if (!opened) notify([`presenter view: the browser blocked the new window; allow pop-ups for this page, or open ${url} in a new window`]);
+    if (!opened) notify([t('lecture-presenter-blocked', { url })]);
   }
 
   return {

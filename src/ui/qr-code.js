@@ -5,6 +5,7 @@
 // so a clicker's PageDown while it is open shows the new step's code. The encoder (uqr) is loaded the first
 // time the dialog opens: the page's start never parses it.
 import { h } from './dom.js';
+import { t, tAttr } from '../i18n/i18n.js';
 
 /**
  * @typedef {{address: string|null, reason: string|null, notes: string[], sceneOnly: string|null}} ShareAddress
@@ -71,7 +72,7 @@ export function codeSide(modules, room, ratio) {
 export function codeFor(target, encode) {
   if (!target.address) return { matrix: null, address: null, notes: target.notes, reason: target.reason };
   const tries = /** @type {[string|null, string|null][]} */ ([[target.address, null],
-    [target.sceneOnly, 'The lecture makes the link too long for a code: the code opens this scene alone, without the lecture.']]);
+    [target.sceneOnly, t('lecture-qr-scene-only')]]);
   for (const [candidate, note] of tries) {
     if (!candidate) continue;
     try {
@@ -82,7 +83,7 @@ export function codeFor(target, encode) {
   }
   return {
     matrix: null, address: target.address, notes: target.notes,
-    reason: `This link is too long for a QR code (${target.address.length} characters): copy it, or share a shorter scene.`,
+    reason: t('lecture-qr-too-long', { length: String(target.address.length) }),
   };
 }
 
@@ -101,13 +102,13 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
   // A stored address from an older page or typed elsewhere goes through the field's own check.
   if (kept !== null) kept = readPublicAddress(kept).address;
 
-  const title = h('h2', { id: 'qr-title' }, 'Open this scene on a phone');
+  const title = h('h2', { id: 'qr-title' }, t('lecture-qr-title'));
   // Why there is no code, where the code would be: the one thing the dialog then has to say.
   const why = h('p', { id: 'qr-reason', class: 'qr-reason', hidden: true });
   const box = h('div', { class: 'qr-box' }, why);
   const text = h('code', { id: 'qr-address', class: 'qr-address' });
   const copied = h('span', { class: 'hint', role: 'status' });
-  const copy = h('button', { type: 'button', id: 'qr-copy', onclick: () => copyAddress() }, 'Copy address');
+  const copy = h('button', { type: 'button', id: 'qr-copy', onclick: () => copyAddress() }, t('lecture-qr-copy'));
   const addressRow = h('div', { class: 'qr-address-row' }, text, h('div', {}, copy, ' ', copied));
   const notes = h('ul', { id: 'qr-notes', class: 'qr-notes', 'aria-live': 'polite' });
   const field = h('input', {
@@ -116,12 +117,11 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
   });
   const fieldMessage = h('p', { id: 'qr-public-message', class: 'qr-public-message', role: 'status' });
   const form = h('form', { class: 'qr-public', noValidate: true },
-    h('label', { for: 'qr-public' }, 'Public address of the published page'),
-    h('div', { class: 'qr-public-row' }, field, h('button', { type: 'submit', id: 'qr-save' }, 'Save')),
-    h('p', { id: 'qr-public-hint', class: 'hint' },
-      'Used when this page runs from a file or from this computer\'s own address, which phones cannot open; kept in this browser. Empty forgets it.'),
+    h('label', { for: 'qr-public' }, t('lecture-qr-public')),
+    h('div', { class: 'qr-public-row' }, field, h('button', { type: 'submit', id: 'qr-save' }, t('lecture-qr-save'))),
+    h('p', { id: 'qr-public-hint', class: 'hint' }, t('lecture-qr-public-hint')),
     fieldMessage);
-  const close = h('button', { type: 'button', id: 'qr-close', class: 'qr-close', autofocus: true, onclick: () => dialog.close() }, 'Close (Esc)');
+  const close = h('button', { type: 'button', id: 'qr-close', class: 'qr-close', autofocus: true, onclick: () => dialog.close() }, t('lecture-qr-close'));
   const dialog = h('dialog', { id: 'qr-dialog', class: 'qr-dialog', 'aria-labelledby': 'qr-title' },
     box, h('div', { class: 'qr-side' }, h('div', { class: 'qr-head' }, title, close), addressRow, notes, form));
 
@@ -155,9 +155,9 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
     kept = read.address;
     try {
       if (kept) storage?.setItem(storageKey, kept); else storage?.removeItem(storageKey);
-      fieldMessage.textContent = kept ? 'Saved in this browser.' : 'Forgotten.';
+      fieldMessage.textContent = t(kept ? 'lecture-qr-saved' : 'lecture-qr-forgotten');
     } catch {
-      fieldMessage.textContent = 'This browser refuses to keep it: it holds until the page is closed.';
+      fieldMessage.textContent = t('lecture-qr-not-kept');
     }
     if (kept) field.value = kept;
     follow();
@@ -167,9 +167,9 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
     if (!shown?.address) return;
     try {
       await navigator.clipboard.writeText(shown.address);
-      copied.textContent = 'Address copied.';
+      copied.textContent = t('lecture-qr-copied');
     } catch {
-      copied.textContent = 'Select the address and copy it (the clipboard is not available here).';
+      copied.textContent = t('lecture-qr-no-clipboard');
     }
   }
 
@@ -196,7 +196,7 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
     const svg = document.createElementNS(SVG, 'svg');
     for (const [name, value] of Object.entries({
       viewBox: `0 0 ${n} ${n}`, width: String(side), height: String(side), 'shape-rendering': 'crispEdges',
-      role: 'img', 'aria-label': `QR code of the address ${result.address}`, class: 'qr-code',
+      role: 'img', 'aria-label': tAttr('lecture-qr-code', 'aria-label', { address: /** @type {string} */ (result.address) }), class: 'qr-code',
       'data-modules': String(n), 'data-module-pixels': String(perModule),
     })) svg.setAttribute(name, value);
     const white = document.createElementNS(SVG, 'rect');
@@ -226,7 +226,7 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
         encode = await encoder();
       } catch (error) {
         why.hidden = false;
-        why.textContent = `The QR code's encoder could not be loaded (${error instanceof Error ? error.message : error}).`;
+        why.textContent = t('lecture-qr-no-encoder', { error: error instanceof Error ? error.message : String(error) });
         return;
       }
     }
@@ -237,13 +237,13 @@ export function createQrCode({ address, readPublicAddress, storage, storageKey, 
   /**
    * A button that opens the dialog, for one place on the page.
    * @param {string} id
-   * @param {{label?: string, tool?: boolean}} [how] label: its words (short in presentation mode's row of
+   * @param {{short?: boolean, tool?: boolean}} [how] short: its short words (in presentation mode's row of
    *   buttons, where the audience reads the step, not the tools); tool: an instructor's tool in that row
    */
-  const button = (id, { label = 'QR code (Q)', tool = false } = {}) => h('button', {
+  const button = (id, { short = false, tool = false } = {}) => h('button', {
     type: 'button', id, class: tool ? 'qr-open tour-tool' : 'qr-open', 'aria-keyshortcuts': 'Q', 'aria-haspopup': 'dialog',
-    title: 'This step\'s link as a large QR code, for the phones in the room', onclick: () => { open(); },
-  }, label);
+    title: tAttr('lecture-qr-open', 'title'), onclick: () => { open(); },
+  }, t(short ? 'lecture-qr-open-short' : 'lecture-qr-open'));
 
   return {
     button,

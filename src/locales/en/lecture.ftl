@@ -267,3 +267,84 @@ lecture-group-stack = Matrix stack panel
 lecture-group-inspector = Pixel inspector
 # The note under a locked group's title (src/ui/control-rules.js)
 lecture-locked-note = Locked in this step of the lecture: shown, not changed.
+
+## The presenter view (src/ui/presenter.js): the second window's clock, notes and next step, and its button.
+
+# The presenter window's title; $title: the page's own title
+lecture-presenter-window-title = Presenter view · { $title }
+lecture-presenter-bar =
+    .aria-label = Presenter view: clock and steps
+# Before the time of day
+lecture-presenter-time = Time
+# Before the time since the lecture started (m:ss)
+lecture-presenter-elapsed = Elapsed
+    .aria-label = Time since the lecture started
+lecture-presenter-restart = Restart clock
+lecture-presenter-previous = ← Previous
+lecture-presenter-next = Next →
+lecture-presenter-connected = The audience window follows this one.
+lecture-presenter-alone = No audience window is open: open this page in another window to present it.
+lecture-presenter-notes = Notes
+lecture-presenter-no-notes = No notes for this step.
+lecture-presenter-coming = Next step
+lecture-presenter-last = This is the last step.
+# N is the key that opens it
+lecture-presenter-open = Presenter (N)
+    .title = Presenter view: a second window for you with this step and the next, your notes and a clock; this window follows it
+lecture-presenter-no-channel = presenter view: this browser cannot keep two windows in step (it has no BroadcastChannel)
+# $url: the presenter window's address
+lecture-presenter-blocked = presenter view: the browser blocked the new window; allow pop-ups for this page, or open { $url } in a new window
+
+## The room's QR code: which address it carries (src/app/share-address.js). Addresses and schemes
+## ($host: a host such as localhost or 127.0.0.1, or a scheme such as blob:) stay as they are.
+
+# Why phones cannot reach the page, as the end of a sentence (no full stop)
+lecture-share-runs-file = this page runs from file: (a file on this computer)
+lecture-share-runs-scheme = this page runs from { $host }
+lecture-share-runs-own = this page runs from { $host }, this computer's own address
+lecture-share-runs-nowhere = this page runs from { $host }, which no phone can open
+lecture-share-runs-bare = this page runs from "{ $host }", a name without a dot that phones cannot look up
+# The same, said of a typed public address (inside lecture-share-unreachable's brackets)
+lecture-share-is-file = it is file: (a file on this computer)
+lecture-share-is-scheme = it is { $host }
+lecture-share-is-own = it is { $host }, this computer's own address
+lecture-share-is-nowhere = it is { $host }, which no phone can open
+lecture-share-is-bare = it is "{ $host }", a name without a dot that phones cannot look up
+# $why: a lecture-share-runs-… message, its first letter a capital
+lecture-share-no-code = { $why }; set the public address of the published page to get a code.
+# $base: the public address the code carries
+lecture-share-public-note = { $why }: the code carries the public address, { $base }, with this scene on it.
+lecture-share-draft-note = The lecture you are editing lives only in this browser: the code opens this scene alone, without the lecture.
+# $shown: what the reader typed (cut at 80 characters)
+lecture-share-not-address = public address: "{ $shown }" is not a web address; give the published page's, starting with https://
+# $scheme: the typed address's scheme, such as ftp:
+lecture-share-not-web = public address: "{ $shown }" is a { $scheme } address, not a web page's; give the published page's, starting with https://
+# $why: a lecture-share-is-… message
+lecture-share-unreachable = public address: phones cannot open "{ $shown }" ({ $why }); give the published page's
+
+## The room's QR code dialog (src/ui/qr-code.js)
+
+# Q is the key that opens it
+lecture-qr-open = QR code (Q)
+    .title = This step's link as a large QR code, for the phones in the room
+# The same button in presentation mode's row of buttons: as short as it can be
+lecture-qr-open-short = QR (Q)
+lecture-qr-title = Open this scene on a phone
+lecture-qr-copy = Copy address
+lecture-qr-copied = Address copied.
+lecture-qr-no-clipboard = Select the address and copy it (the clipboard is not available here).
+lecture-qr-public = Public address of the published page
+lecture-qr-save = Save
+lecture-qr-public-hint = Used when this page runs from a file or from this computer's own address, which phones cannot open; kept in this browser. Empty forgets it.
+lecture-qr-saved = Saved in this browser.
+lecture-qr-forgotten = Forgotten.
+lecture-qr-not-kept = This browser refuses to keep it: it holds until the page is closed.
+lecture-qr-close = Close (Esc)
+# $address: the address the code carries
+lecture-qr-code =
+    .aria-label = QR code of the address { $address }
+lecture-qr-scene-only = The lecture makes the link too long for a code: the code opens this scene alone, without the lecture.
+# $length: the link's characters
+lecture-qr-too-long = This link is too long for a QR code ({ $length } characters): copy it, or share a shorter scene.
+# $error: the browser's own words, often English
+lecture-qr-no-encoder = The QR code's encoder could not be loaded ({ $error }).
