@@ -16,6 +16,7 @@ import { PANEL_SECTIONS } from '../../src/ui/control-table.js';
 import { PRESETS, presetState } from '../../src/scene/presets.js';
 import { validate } from '../../src/scene/state.js';
 import { migrate } from '../../src/scene/link-format.js';
+import { SOURCE, setLanguage } from '../../src/i18n/i18n.js';
 
 const read = (/** @type {string} */ name) => readFileSync(new URL(`../golden/${name}`, import.meta.url), 'utf8');
 const todaysTour = JSON.parse(read('tour-steps.json'));
@@ -152,6 +153,24 @@ test('texts stay texts: HTML is kept as written (the page shows it as text), con
   ]);
   const predict = readLecture(doc([step('v=3&preset=lecture&state={"material":{"shininess":9}}', { activity: 'predict' })]));
   assert.equal(predict.lecture?.steps[0].activity, undefined, 'a prediction belongs to its preset as it is');
+});
+
+test('a bad step is named by its number and title in the reader\'s language: German under setLanguage(\'de\')', (t) => {
+  t.after(() => setLanguage(SOURCE));
+  setLanguage('de');
+  const { lecture, messages } = readLecture(doc([step(), step('v=3&preset=lecture', { title: 'Glanzlicht', panel: 'nowhere' }), { title: 'Ohne Szene' },
+    step('v=3&preset=lecture', { notes: 'n'.repeat(LECTURE_LIMITS.notes + 5) })]), { name: 'woche.json' });
+  assert.equal(lecture?.steps.length, 3, 'the step without a scene is left out, the others open');
+  assert.deepEqual(messages, [
+    'woche.json: Schritt 2 („Glanzlicht“): panel: "nowhere" ist kein Panel (matrices, stack, inspector); ignoriert',
+    'woche.json: Schritt 3 („Ohne Szene“): scene: fehlt (die Szene eines Schritts ist der Hash eines Links, etwa "v=3&preset=lecture"); weggelassen',
+    'woche.json: Schritt 4 („A step“): notes: 20.005 Zeichen, mehr als die erlaubten 20.000; dort abgeschnitten',
+  ]);
+  assert.deepEqual(readLecture('{', { name: 'woche.json' }).messages.map((m) => m.replace(/\(.*\)/, '(…)')),
+    ['woche.json: ist kein JSON (…); nicht geöffnet. Eine Vorlesung ist die .json-Datei, die „Vorlesung speichern“ schreibt.']);
+  assert.match(readLecture('x'.repeat(LECTURE_LIMITS.bytes + 1)).messages[0], /^die Vorlesung: ist 1,0 MB groß/, 'sizes with the decimal comma');
+  setLanguage('es');
+  assert.match(readLecture(doc([{ title: 'Sin escena' }])).messages[0], /^la clase: paso 1 \(«Sin escena»\): scene: falta/);
 });
 
 test('an older format is migrated to the page\'s, with a message for what has no equivalent', () => {
