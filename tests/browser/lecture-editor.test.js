@@ -402,3 +402,51 @@ for (const scheme of /** @type {const} */ (['dark', 'light'])) {
     }
   });
 }
+
+test('?lang=es: the editor\'s buttons and messages are Spanish, and so is the presenter window it opens', async () => {
+  const context = await session.newContext();
+  const { page, errors } = await openPage(context, `${session.url}?lang=es#preset=lecture`);
+  /** @type {import('puppeteer').Page|null} */
+  let popup = null;
+  try {
+    await openEditor(page);
+    const texts = (ids) => page.evaluate((list) => list.map((id) => document.getElementById(id)?.textContent), ids);
+    assert.deepEqual(await texts(['lecture-add', 'lecture-from-tour', 'lecture-new', 'lecture-undo', 'lecture-redo', 'lecture-play',
+      'lecture-builtin', 'lecture-save', 'lecture-open', 'lecture-link']), [
+      'Añadir esta escena como paso', 'Empezar con el recorrido integrado', 'Nueva clase vacía', '↶ Deshacer', '↷ Rehacer',
+      'Reproducir esta clase', 'Volver al recorrido integrado', 'Guardar clase', 'Abrir clase…', 'Copiar enlace de la clase']);
+    assert.equal(await page.$eval('#lecture-undo', (el) => el.title), 'Deshacer el último cambio de la clase (Ctrl+Z en este panel)');
+    assert.equal(await page.$eval('#lecture-rules > summary', (el) => el.textContent), 'Lo que ve el público');
+    await page.click('#lecture-add');
+    await waitForText(page, '#lecture-status', 'Escena añadida como paso 1.');
+    await waitForText(page, '#lecture-step legend', 'Paso 1: sus textos');
+    assert.equal(await page.$eval('#lecture-editor .lecture-count', (el) => el.textContent), ' (1 paso)');
+    assert.equal(await page.$eval('#lecture-steps .lecture-delete', (el) => el.getAttribute('aria-label')), 'Eliminar el paso 1');
+    assert.deepEqual(await page.$$eval('#lecture-rule-camera option', (els) => els.map((el) => [el.value, el.textContent])),
+      [['shown', 'Visible'], ['hidden', 'Oculto'], ['locked', 'Bloqueado']], 'the options\' values stay the file\'s words');
+
+    // Presentation mode shows the presenter view's button, in Spanish; it opens the window.
+    await page.evaluate(() => document.activeElement?.blur());
+    await page.keyboard.press('p');
+    await page.waitForFunction(() => document.documentElement.classList.contains('presenting'));
+    assert.equal(await page.$eval('#presenter-open', (el) => el.textContent), 'Presentador (N)');
+    assert.equal(await page.$eval('#qr-open-present', (el) => el.textContent), 'QR (Q)');
+    const target = context.waitForTarget((t) => t.url().includes('?presenter'));
+    await page.click('#presenter-open');
+    popup = await (await target).page();
+    await loaded(popup);
+    assert.equal(new URL(popup.url()).searchParams.get('lang'), 'es', 'the window is told the opener\'s language');
+    assert.deepEqual(await popup.evaluate(() => [document.documentElement.lang, document.documentElement.dir]), ['es', 'ltr']);
+    assert.match(await popup.title(), /^Vista del presentador · /);
+    await popup.waitForFunction(() => document.getElementById('presenter-status')?.textContent === 'La ventana del público sigue a esta.');
+    const shown = await popup.evaluate(() => ['presenter-restart', 'presenter-notes-title', 'presenter-coming-title', 'presenter-previous', 'presenter-next']
+      .map((id) => document.getElementById(id)?.textContent));
+    assert.deepEqual(shown, ['Reiniciar el reloj', 'Notas', 'Paso siguiente', '← Anterior', 'Siguiente →']);
+    assert.equal(await popup.$eval('#presenter-elapsed', (el) => el.getAttribute('aria-label')), 'Tiempo desde que empezó la clase');
+    assert.deepEqual(errors, []);
+  } finally {
+    if (popup && !popup.isClosed()) await popup.close();
+    await page.close();
+    await context.close();
+  }
+});
