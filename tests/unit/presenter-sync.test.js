@@ -8,7 +8,8 @@ import assert from 'node:assert/strict';
 import {
   CHANNEL_NAME, HEARTBEAT_MS, HIDDEN_HEARTBEAT_MS, MISSED_BEATS, createPresenterSync, fingerprint, readMessage,
 } from '../../src/app/presenter-sync.js';
-import { elapsedText, presenterUrl, readPresenterQuery } from '../../src/ui/presenter.js';
+import { elapsedText, openerLanguage, presenterUrl, readPresenterQuery } from '../../src/ui/presenter.js';
+import { LANGUAGE_KEY, SOURCE, setLanguage } from '../../src/i18n/i18n.js';
 
 /** The most messages one flush may deliver: a ping-pong between two windows would never stop. */
 const DELIVERY_LIMIT = 500;
@@ -472,4 +473,24 @@ test('the presenter view opens this page with its query and hash, plus ?presente
   assert.equal(presenterUrl('http://127.0.0.1:5/?presenter&theme=light'), 'http://127.0.0.1:5/?presenter&theme=light');
   assert.equal(readPresenterQuery('?presenter&lecture=x.json'), true);
   assert.equal(readPresenterQuery('?present'), false);
+});
+
+test('the presenter window is told the opener\'s language only when it would not pick it by itself', (t) => {
+  t.after(() => setLanguage(SOURCE));
+  /** A window with this stored choice and these browser languages. @param {string|null} stored @param {string[]} languages */
+  const view = (stored, languages) => /** @type {Window} */ (/** @type {unknown} */ ({
+    localStorage: { getItem: (key) => (key === LANGUAGE_KEY ? stored : null) }, navigator: { languages },
+  }));
+  setLanguage('es');
+  assert.equal(openerLanguage(view(null, ['en-US'])), 'es', '?lang=es in an English browser: told');
+  assert.equal(openerLanguage(view('es', ['en-US'])), null, 'the stored choice: the window picks it too');
+  assert.equal(openerLanguage(view(null, ['es-MX', 'en'])), null, 'the browser\'s language: the window picks it too');
+  const refusing = /** @type {Window} */ (/** @type {unknown} */ ({ get localStorage() { throw new Error('denied'); }, navigator: { languages: ['de'] } }));
+  assert.equal(openerLanguage(refusing), 'es', 'storage refused: the browser decides, and it would pick German');
+  setLanguage('rtl');
+  assert.equal(openerLanguage(view(null, ['en'])), 'rtl', 'a test locale comes only from ?lang=');
+  setLanguage(SOURCE);
+  assert.equal(openerLanguage(view(null, ['en'])), null);
+  assert.equal(presenterUrl('http://127.0.0.1:5/?lang=de&present#v=3&preset=lecture', 'es'), 'http://127.0.0.1:5/?presenter&lang=es#v=3&preset=lecture');
+  assert.equal(presenterUrl('http://127.0.0.1:5/#v=3&preset=lecture', 'de'), 'http://127.0.0.1:5/?presenter&lang=de#v=3&preset=lecture');
 });
