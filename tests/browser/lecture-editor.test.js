@@ -424,6 +424,9 @@ test('?lang=es: the editor\'s buttons and messages are Spanish, and so is the pr
     assert.equal(await page.$eval('#lecture-steps .lecture-delete', (el) => el.getAttribute('aria-label')), 'Eliminar el paso 1');
     assert.deepEqual(await page.$$eval('#lecture-rule-camera option', (els) => els.map((el) => [el.value, el.textContent])),
       [['shown', 'Visible'], ['hidden', 'Oculto'], ['locked', 'Bloqueado']], 'the options\' values stay the file\'s words');
+    await page.evaluate(() => window.demo.settled());
+    const axe = await axeScan(page, { rules: { 'target-size': { enabled: true } } });
+    assert.deepEqual(axe.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`), [], 'axe over the Spanish editor');
 
     // Presentation mode shows the presenter view's button, in Spanish; it opens the window.
     await page.evaluate(() => document.activeElement?.blur());
