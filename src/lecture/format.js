@@ -117,11 +117,10 @@ export function readLecture(input, { name = t('lecture-name-default'), table = T
   const say = (/** @type {string} */ message) => messages.push(t('lecture-read-about', { name, message }));
   /** @param {string} id @param {import('../i18n/i18n.js').Args} [args] */
   const none = (id, args) => { say(t(id, args)); return { lecture: null, messages }; };
-  const limit = bytesText(LECTURE_LIMITS.bytes);
 
   let raw = input;
   if (typeof input === 'string') {
-    if (input.length > LECTURE_LIMITS.bytes) return none('lecture-read-too-big', { size: bytesText(input.length), limit });
+    if (input.length > LECTURE_LIMITS.bytes) return none('lecture-read-too-big', { size: bytesText(input.length), limit: bytesText(LECTURE_LIMITS.bytes) });
     try {
       raw = JSON.parse(input);
     } catch (error) {
