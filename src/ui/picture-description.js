@@ -1,0 +1,101 @@
+// The picture told to a reader who cannot see it: the canvas' accessible description, kept current, and
+// a polite live region that says what a change did once the change has settled (src/reference/describe.js
+// has the facts, describe-text.js the words). A drag or a held key changes the state every frame; only
+// the state the page comes to rest on is described: after QUIET_MS without a new state, and not while a
+// pointer is down. The timer is passed in, so tests drive it; the page's is setTimeout.
+import { changeSentences, describeSentences, english } from './describe-text.js';
+
+/** How long the state must stay the same before it is described. */
+export const QUIET_MS = 600;
+
+/**
+ * @typedef {import('../scene/state.js').State} State
+ * @typedef {import('../reference/describe.js').Facts} Facts
+ *
+ * @typedef {object} PictureDescriptionOptions
+ * @property {{textContent: string|null}} description the element the canvas' aria-describedby names
+ * @property {{textContent: string|null, dataset: Record<string, string|undefined>}} region the live region
+ * @property {(state: State) => Facts} describe
+ * @property {(callback: () => void, ms: number) => () => void} schedule runs callback after ms; returns a cancel
+ * @property {import('./describe-text.js').Translate} [t] English if omitted
+ */
+
+/** @param {PictureDescriptionOptions} options */
+export function createPictureDescription({ description, region, describe, schedule, t = english }) {
+  /** @type {Facts|null} */
+  let described = null;
+  let describedKey = '';
+  /** @type {State|null} */
+  let pending = null;
+  let pendingKey = '';
+  /** @type {(() => void)|null} */
+  let cancel = null;
+  let held = false;
+  const stats = { descriptions: 0, announcements: 0 };
+
+  const describeNow = () => {
+    cancel = null;
+    if (!pending) return;
+    if (held) return; // described when the pointer lets go
+    const state = pending;
+    pending = null;
+    delete region.dataset.pending;
+    /** @type {Facts} */
+    let facts;
+    try {
+      facts = describe(state);
+    } catch {
+      // The picture still stands; its description says it has none rather than an old one.
+      description.textContent = t('describe-failed');
+      described = null;
+      describedKey = '';
+      return;
+    }
+    stats.descriptions++;
+    description.textContent = describeSentences(facts, t).join(' ');
+    const changes = described ? changeSentences(described, facts, t) : [];
+    described = facts;
+    describedKey = pendingKey;
+    if (changes.length === 0) return;
+    region.textContent = changes.join(' ');
+    stats.announcements++;
+  };
+
+  const restart = () => {
+    cancel?.();
+    cancel = schedule(describeNow, QUIET_MS);
+  };
+
+  return {
+    stats,
+    /**
+     * A frame drew this state: it is described once it has stayed for QUIET_MS.
+     * @param {State} state
+     */
+    drawn(state) {
+      const key = JSON.stringify(state);
+      if (key === (pending ? pendingKey : describedKey)) return;
+      if (key === describedKey) { // back where it was before the change: nothing to say
+        pending = null;
+        cancel?.();
+        cancel = null;
+        delete region.dataset.pending;
+        return;
+      }
+      pending = state;
+      pendingKey = key;
+      region.dataset.pending = '';
+      restart();
+    },
+    /**
+     * A pointer went down (true) or let go (false): a drag is described once, after it ends.
+     * @param {boolean} on
+     */
+    hold(on) {
+      held = on;
+      if (!on && pending) restart();
+    },
+    /** The description of the state described last, as sentences. */
+    sentences: () => (described ? describeSentences(described, t) : []),
+  };
+}

@@ -1,0 +1,169 @@
+// The picture's description in words (src/ui/describe-text.js) and when it is told
+// (src/ui/picture-description.js): the messages and their Fluent-like patterns, the sentences for the
+// presets, what a change says, and that a burst of changes is described once it settles, driven by a
+// fake timer.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { PRESETS, presetState } from '../../src/scene/presets.js';
+import { validate } from '../../src/scene/state.js';
+import { describePicture } from '../../src/reference/describe.js';
+import { MESSAGES, changeSentences, describeSentences, formatPattern, translator } from '../../src/ui/describe-text.js';
+import { QUIET_MS, createPictureDescription } from '../../src/ui/picture-description.js';
+
+const lecture = presetState('lecture');
+const with_ = (patch) => validate(patch, lecture).state;
+
+test('a pattern\'s placeables and select expressions, with a default variant and plural categories', () => {
+  assert.equal(formatPattern('It is turned { $degrees }° about { $axis }.', { degrees: 30, axis: 'z' }), 'It is turned 30° about z.');
+  const pattern = `{ $n ->
+    [0] none
+    [one] one place
+   *[other] { $n } places
+}`;
+  assert.equal(formatPattern(pattern, { n: 0 }), 'none');
+  assert.equal(formatPattern(pattern, { n: 1 }), 'one place');
+  assert.equal(formatPattern(pattern, { n: 3 }), '3 places');
+  assert.equal(formatPattern('{ $x ->\n  [a] A\n *[b] B\n}', { x: 'zzz' }), 'B');
+  assert.equal(formatPattern('{ $v }', { v: 1.5 }, 'de'), '1,5');
+  assert.throws(() => formatPattern('{ $missing }', {}), /\$missing/);
+  assert.throws(() => translator()('no-such-message'), /no-such-message/);
+});
+
+test('every message the code asks for exists, and every message is asked for', () => {
+  const source = ['src/ui/describe-text.js', 'src/ui/picture-description.js']
+    .map((file) => readFileSync(new URL(`../../${file}`, import.meta.url), 'utf8'))
+    .map((text) => text.slice(text.indexOf('\n};', text.indexOf('export const MESSAGES')) + 1 || 0)).join('\n');
+  const literal = new Set([...source.matchAll(/'((?:describe|change)-[a-z-]+)'/g)].map((m) => m[1]));
+  const prefixes = [...source.matchAll(/`((?:describe|change)-[a-z-]+)\$\{/g)].map((m) => m[1]);
+  for (const id of literal) assert.ok(Object.hasOwn(MESSAGES, id), `the code asks for ${id}, which has no message`);
+  for (const prefix of prefixes) assert.ok(Object.keys(MESSAGES).some((id) => id.startsWith(prefix)), `no message starts with ${prefix}`);
+  for (const id of Object.keys(MESSAGES)) {
+    assert.ok(literal.has(id) || prefixes.some((p) => id.startsWith(p)), `${id} is never used`);
+  }
+});
+
+test('every preset is described in whole sentences, with no argument left unfilled', () => {
+  for (const name of Object.keys(PRESETS)) {
+    const sentences = describeSentences(describePicture(presetState(name)));
+    assert.ok(sentences.length >= 2, name);
+    for (const sentence of sentences) {
+      assert.match(sentence, /^[A-Z].*[.:]$/s, `${name}: "${sentence}"`);
+      assert.doesNotMatch(sentence, /[{}$]|undefined|NaN/, `${name}: "${sentence}"`);
+    }
+  }
+});
+
+test('the lecture\'s sphere in words: lit toward the upper right, dark at the lower left, a small spot in the middle', () => {
+  assert.deepEqual(describeSentences(describePicture(lecture)), [
+    'The picture shows a sphere.',
+    'It is brightest toward the upper right.',
+    'Its lower left side faces away from the light and is dark.',
+    'The highlight is a small bright spot in the middle of the picture.',
+  ]);
+});
+
+test('a change says what moved; the same picture says nothing; another object is described whole', () => {
+  const before = describePicture(lecture);
+  assert.deepEqual(changeSentences(before, describePicture(with_({ lights: [{ position: [-3, 3, 2] }] }))), ['The dark side is now the lower right.']);
+  assert.deepEqual(changeSentences(before, describePicture(with_({ material: { diffuse: [0.3, 0.4, 0.7] } }))), []);
+  const turned = changeSentences(before, describePicture(with_({ camera: { yaw: -40 } })));
+  assert.equal(turned[0], 'The camera has moved: it looks from 40° to the left and 0° above.');
+  assert.ok(turned.includes('The highlight moved to the right.'), turned.join(' '));
+  const cube = changeSentences(before, describePicture(with_({ mesh: { kind: 'cube' } })));
+  assert.equal(cube[0], 'The picture shows a cube.');
+  assert.deepEqual(changeSentences(before, describePicture(with_({ terms: { specular: false } }))), ['The highlight is gone.']);
+});
+
+/** A fake clock: schedule() queues, run() fires what is due. */
+function fakeTimer() {
+  let now = 0;
+  const queue = [];
+  return {
+    schedule(callback, ms) {
+      const entry = { at: now + ms, callback, live: true };
+      queue.push(entry);
+      return () => { entry.live = false; };
+    },
+    advance(ms) {
+      now += ms;
+      for (const entry of queue.filter((e) => e.live && e.at <= now)) { entry.live = false; entry.callback(); }
+    },
+  };
+}
+
+function describer() {
+  const timer = fakeTimer();
+  const description = { textContent: '' };
+  const region = { textContent: '', dataset: {} };
+  let calls = 0;
+  const live = createPictureDescription({
+    description, region, schedule: timer.schedule, describe: (state) => { calls++; return describePicture(state); },
+  });
+  return { live, timer, description, region, calls: () => calls };
+}
+
+test('the first picture is described, not announced; a burst of changes is described once, after it settles', () => {
+  const { live, timer, description, region, calls } = describer();
+  live.drawn(lecture);
+  timer.advance(QUIET_MS);
+  assert.match(description.textContent, /^The picture shows a sphere\./);
+  assert.equal(live.stats.announcements, 0);
+  // A light dragged by keys, one state per frame, to the upper left.
+  for (let k = 0; k <= 20; k++) {
+    live.drawn(with_({ lights: [{ position: [1 - 0.2 * k, 1 + 0.1 * k, 1] }] }));
+    timer.advance(16);
+  }
+  assert.equal(calls(), 1, 'nothing is described while the changes come');
+  assert.ok('pending' in region.dataset);
+  timer.advance(QUIET_MS);
+  assert.equal(calls(), 2);
+  assert.equal(live.stats.announcements, 1);
+  assert.equal(region.textContent, 'The dark side is now the lower right.');
+  assert.ok(!('pending' in region.dataset));
+  live.drawn(with_({ lights: [{ position: [-3, 3, 3] }] }));
+  live.drawn(with_({ lights: [{ position: [-3, 3, 3] }] }));
+  timer.advance(QUIET_MS);
+  assert.equal(calls(), 3, 'a redraw of the same state is not a change');
+});
+
+test('while a pointer is down nothing is described; letting go describes the state it rests on, once', () => {
+  const { live, timer, region, calls } = describer();
+  live.drawn(lecture);
+  timer.advance(QUIET_MS);
+  live.hold(true);
+  for (let k = 0; k < 5; k++) {
+    live.drawn(with_({ material: { shininess: 64 - 12 * k } }));
+    timer.advance(2 * QUIET_MS); // a slow drag: longer than the quiet time between moves
+  }
+  live.drawn(with_({ material: { shininess: 1 } }));
+  timer.advance(2 * QUIET_MS);
+  assert.equal(calls(), 1);
+  live.hold(false);
+  timer.advance(QUIET_MS);
+  assert.equal(calls(), 2);
+  assert.equal(live.stats.announcements, 1);
+  assert.equal(region.textContent, 'The highlight is now a broad sheen.');
+});
+
+test('a change undone before it settles is not described', () => {
+  const { live, timer, calls } = describer();
+  live.drawn(lecture);
+  timer.advance(QUIET_MS);
+  live.drawn(with_({ lights: [{ position: [-3, 3, 2] }] }));
+  live.drawn(lecture);
+  timer.advance(QUIET_MS);
+  assert.equal(calls(), 1);
+  assert.equal(live.stats.announcements, 0);
+});
+
+test('a description that fails says so instead of keeping the old one', () => {
+  const timer = fakeTimer();
+  const description = { textContent: 'old' };
+  const live = createPictureDescription({
+    description, region: { textContent: '', dataset: {} }, schedule: timer.schedule, describe: () => { throw new Error('broken'); },
+  });
+  live.drawn(lecture);
+  timer.advance(QUIET_MS);
+  assert.equal(description.textContent, 'The picture could not be described.');
+});
