@@ -36,7 +36,10 @@ export function createPictureDescription({ description, region, describe, schedu
   const describeNow = () => {
     cancel = null;
     if (!pending) return;
-    if (held) return; // described when the pointer lets go
+    if (held) { // described when the pointer lets go; 'held' says the quiet time passed meanwhile (tests wait for it)
+      region.dataset.pending = 'held';
+      return;
+    }
     const state = pending;
     pending = null;
     delete region.dataset.pending;
@@ -72,19 +75,17 @@ export function createPictureDescription({ description, region, describe, schedu
      * A frame drew this state: it is described once it has stayed for QUIET_MS.
      * @param {State} state
      */
-    drawn(state) {
+    drawn(state) { // in the frame's pass: no DOM work here, only the timer
       const key = JSON.stringify(state);
       if (key === (pending ? pendingKey : describedKey)) return;
       if (key === describedKey) { // back where it was before the change: nothing to say
         pending = null;
         cancel?.();
         cancel = null;
-        delete region.dataset.pending;
         return;
       }
       pending = state;
       pendingKey = key;
-      region.dataset.pending = '';
       restart();
     },
     /**

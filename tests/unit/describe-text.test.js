@@ -115,12 +115,10 @@ test('the first picture is described, not announced; a burst of changes is descr
     timer.advance(16);
   }
   assert.equal(calls(), 1, 'nothing is described while the changes come');
-  assert.ok('pending' in region.dataset);
   timer.advance(QUIET_MS);
   assert.equal(calls(), 2);
   assert.equal(live.stats.announcements, 1);
   assert.equal(region.textContent, 'The dark side is now the lower right.');
-  assert.ok(!('pending' in region.dataset));
   live.drawn(with_({ lights: [{ position: [-3, 3, 3] }] }));
   live.drawn(with_({ lights: [{ position: [-3, 3, 3] }] }));
   timer.advance(QUIET_MS);
@@ -139,6 +137,7 @@ test('while a pointer is down nothing is described; letting go describes the sta
   live.drawn(with_({ material: { shininess: 1 } }));
   timer.advance(2 * QUIET_MS);
   assert.equal(calls(), 1);
+  assert.equal(region.dataset.pending, 'held');
   live.hold(false);
   timer.advance(QUIET_MS);
   assert.equal(calls(), 2);
