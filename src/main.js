@@ -36,6 +36,9 @@ import { encodeHash } from './scene/url.js';
 import { createMeshFile } from './ui/mesh-file.js';
 import { showFatal, showMessages } from './ui/messages.js';
 import { createOverlayKey } from './ui/overlay-key.js';
+import { createPictureDescription } from './ui/picture-description.js';
+import { describePicture } from './reference/describe.js';
+import { SceneBuilder } from './scene/scene.js';
 import { createLegend, createMatrixPanel, createStackPanel } from './ui/panels.js';
 import { attachPictureDrop, savePicture } from './ui/picture-file.js';
 import { createPlayButtons } from './ui/play-button.js';
@@ -335,6 +338,17 @@ const stepPanel = createStepPanel(root, {
   matrices: details('matrices-panel'), stack: details('stack-panel'), inspector: details('inspector-panel'),
 }, { tour: byId('tour'), after: messageBox }, () => tour.steps());
 const overlayKey = createOverlayKey(picture);
+// The picture in words (src/ui/picture-description.js): the canvas' description, and a polite announcement
+// of what a change did once it has settled; a pointer held down (a drag) is one change, told when let go.
+const describeBuilder = new SceneBuilder();
+const pictureDescription = createPictureDescription({
+  description: byId('picture-description'),
+  region: byId('picture-announcement'),
+  describe: (state) => describePicture(state, { builder: describeBuilder }),
+  schedule: (callback, ms) => { const timer = setTimeout(callback, ms); return () => clearTimeout(timer); },
+});
+document.addEventListener('pointerdown', () => pictureDescription.hold(true), true);
+for (const type of ['pointerup', 'pointercancel']) document.addEventListener(type, () => pictureDescription.hold(false), true);
 const splitLabels = predict.labels(createSplitLabels(picture));
 
 // The Practice view (src/ui/practice.js), loaded when first opened: #practice in the URL, or the
@@ -430,6 +444,7 @@ wired.app = createApp({
   drawn: (scene, lookup) => {
     inspector.drawn(scene, lookup);
     overlayKey.update(scene, lookup?.arrows ?? undefined);
+    pictureDescription.drawn(wired.app.state);
   },
   // The canvas' background follows the page's theme unless the scene fixes it (data-theme: src/ui/theme.js).
   theme: () => currentTheme(),
