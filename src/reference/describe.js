@@ -49,6 +49,7 @@ import {
  * @typedef {object} HighlightFacts
  * @property {'none'|'spot'|'sheen'} size
  * @property {Place|null} place the brightest specular pixel's cell of the picture's 3×3 grid
+ * @property {Place|null} side where that pixel is on the object, seen from the object's middle
  * @property {Place[]} others the cells of other highlights nearly as bright (RIVAL), brightest first: two
  *   lights, or a torus' inner and outer side, make two highlights a reader cannot rank
  * @property {[number, number]|null} pixel that pixel, [x, y] from the top left of the small picture
@@ -330,7 +331,7 @@ export function pictureFacts(scene) {
     return facts;
   }
   facts.light = lightFacts(s, indices, n, cx, cy);
-  facts.highlight = highlightFacts(s, n);
+  facts.highlight = highlightFacts(s, n, cx, cy);
   return facts;
 }
 
@@ -386,12 +387,14 @@ export function farEndDarkness({ width, covered, dark }, cx, cy, [ux, uy], share
 /**
  * @param {ReturnType<typeof samplePicture>} s
  * @param {number} n covered pixels
+ * @param {number} cx the object's middle
+ * @param {number} cy
  * @returns {HighlightFacts}
  */
-function highlightFacts(s, n) {
+function highlightFacts(s, n, cx, cy) {
   const { width, height, covered, specular } = s;
   const { index, value } = brightest(specular, covered, width);
-  if (value < HIGHLIGHT_NONE) return { size: 'none', place: null, others: [], pixel: null, peak: value, fraction: 0 };
+  if (value < HIGHLIGHT_NONE) return { size: 'none', place: null, side: null, others: [], pixel: null, peak: value, fraction: 0 };
   let bright = 0;
   for (let i = 0; i < specular.length; i++) if (covered[i] && specular[i] >= 0.5 * value) bright++;
   const x = index % width, y = Math.floor(index / width);
@@ -406,6 +409,7 @@ function highlightFacts(s, n) {
   return {
     size: bright / n < HIGHLIGHT_SPOT ? 'spot' : 'sheen',
     place,
+    side: Math.hypot(x - cx, y - cy) < MIDDLE * Math.sqrt(n / Math.PI) ? 'center' : sideOf(x - cx, y - cy),
     others,
     pixel: [x, y],
     peak: value,

@@ -83,7 +83,17 @@ export const MESSAGES = {
   'describe-highlight': `The highlight is { $size ->
     [spot] a small bright spot
    *[sheen] a broad sheen
-} { $place ->
+} { $side ->
+    [upper-left] toward its upper left
+    [top] toward its top
+    [upper-right] toward its upper right
+    [left] toward its left
+    [right] toward its right
+    [lower-left] toward its lower left
+    [bottom] toward its bottom
+    [lower-right] toward its lower right
+   *[center] in its middle
+}, { $place ->
     [upper-left] in the upper left
     [top] at the top
     [upper-right] in the upper right
@@ -154,6 +164,17 @@ export const MESSAGES = {
     [bottom] to the bottom
     [lower-right] to the lower right
    *[center] to the middle
+}.`,
+  'change-highlight-side': `The highlight moved on the object: it is now { $side ->
+    [upper-left] toward its upper left
+    [top] toward its top
+    [upper-right] toward its upper right
+    [left] toward its left
+    [right] toward its right
+    [lower-left] toward its lower left
+    [bottom] toward its bottom
+    [lower-right] toward its lower right
+   *[center] in its middle
 }.`,
   'change-highlight-size': `The highlight is now { $size ->
     [spot] a small bright spot
@@ -310,7 +331,9 @@ export function pictureSentences(picture, t) {
   }
   if (highlight) {
     if (highlight.size === 'none' || !highlight.place) out.push(t('describe-highlight-none'));
-    else if (highlight.others.length === 0) out.push(t('describe-highlight', { size: highlight.size, place: highlight.place }));
+    else if (highlight.others.length === 0) {
+      out.push(t('describe-highlight', { size: highlight.size, side: highlight.side ?? 'center', place: highlight.place }));
+    }
     else if (highlight.others.length === 1) out.push(t('describe-highlight-two', { place: highlight.place, other: highlight.others[0] }));
     else out.push(t('describe-highlight-many', { place: highlight.place, count: highlight.others.length + 1 }));
   }
@@ -370,6 +393,7 @@ function pictureChanges(before, after, t) {
     else if (a.size === 'none' && b.size !== 'none' && b.place) out.push(t('change-highlight-back', { place: b.place }));
     else if (b.size !== 'none' && b.place) {
       if (a.place !== b.place) out.push(t('change-highlight-moved', { place: b.place }));
+      else if (a.side !== b.side && b.side) out.push(t('change-highlight-side', { side: b.side }));
       if (a.size !== b.size) out.push(t('change-highlight-size', { size: b.size }));
     }
   }

@@ -44,7 +44,7 @@ test('the canvas\' description says where the sphere is lit and dark and where i
   assert.match(description, /The picture shows a sphere\./);
   assert.match(description, /brightest toward the upper right/);
   assert.match(description, /lower left side faces away from the light/);
-  assert.match(description, /a small bright spot in the middle of the picture/);
+  assert.match(description, /a small bright spot toward its upper right, in the middle of the picture/);
   assert.equal(await page.$eval('#picture-announcement', (el) => el.textContent), '', 'opening the page announces nothing');
   assert.deepEqual(errors, []);
   await page.close();

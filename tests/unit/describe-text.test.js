@@ -54,18 +54,21 @@ test('every preset is described in whole sentences, with no argument left unfill
   }
 });
 
-test('the lecture\'s sphere in words: lit toward the upper right, dark at the lower left, a small spot in the middle', () => {
+test('the lecture\'s sphere in words: lit toward the upper right, dark at the lower left, a small spot toward its upper right', () => {
   assert.deepEqual(describeSentences(describePicture(lecture)), [
     'The picture shows a sphere.',
     'It is brightest toward the upper right.',
     'Its lower left side faces away from the light and is dark.',
-    'The highlight is a small bright spot in the middle of the picture.',
+    'The highlight is a small bright spot toward its upper right, in the middle of the picture.',
   ]);
 });
 
 test('a change says what moved; the same picture says nothing; another object is described whole', () => {
   const before = describePicture(lecture);
-  assert.deepEqual(changeSentences(before, describePicture(with_({ lights: [{ position: [-3, 3, 2] }] }))), ['The dark side is now the lower right.']);
+  assert.deepEqual(changeSentences(before, describePicture(with_({ lights: [{ position: [-3, 3, 2] }] }))), [
+    'The highlight moved on the object: it is now toward its upper left.',
+    'The dark side is now the lower right.',
+  ]);
   assert.deepEqual(changeSentences(before, describePicture(with_({ material: { diffuse: [0.3, 0.4, 0.7] } }))), []);
   const turned = changeSentences(before, describePicture(with_({ camera: { yaw: -40 } })));
   assert.equal(turned[0], 'The camera has moved: it looks from 40° to the left and 0° above.');
@@ -118,7 +121,7 @@ test('the first picture is described, not announced; a burst of changes is descr
   timer.advance(QUIET_MS);
   assert.equal(calls(), 2);
   assert.equal(live.stats.announcements, 1);
-  assert.equal(region.textContent, 'The dark side is now the lower right.');
+  assert.equal(region.textContent, 'The highlight moved on the object: it is now toward its upper left. The dark side is now the lower right.');
   live.drawn(with_({ lights: [{ position: [-3, 3, 3] }] }));
   live.drawn(with_({ lights: [{ position: [-3, 3, 3] }] }));
   timer.advance(QUIET_MS);

@@ -155,6 +155,7 @@ test('the lecture\'s sphere is lit from the upper right, dark at the lower left,
   assert.equal(picture.light.darkPlace, 'lower-left');
   assert.equal(picture.highlight.size, 'spot');
   assert.equal(picture.highlight.place, 'center');
+  assert.equal(picture.highlight.side, 'upper-right');
 });
 
 test('a light moved to the upper left turns the lit and the dark side; the sphere moved there takes its highlight', () => {
