@@ -239,13 +239,17 @@ const equation = lazy(() => createEquation(byId('equation')), 'update');
 const matrices = lazy(() => createMatrixPanel(byId('matrices')), 'update');
 const stack = lazy(() => createStackPanel(byId('stack')), 'update');
 // The derivation's stages, a step's activity: what the picture draws at each is the app's look.
+// The look a step sets is also what the picture's description describes (below), never the answer it hides.
+/** @type {((state: import('./scene/state.js').State) => import('./scene/state.js').State)|null} */
+let pictureLook = null;
+const setLook = (/** @type {typeof pictureLook} */ look) => { pictureLook = look; return wired.app.setLook(look); };
 const stages = createStagesActivity({
-  setLook: (look) => wired.app.setLook(look), base: () => wired.app.base, state: () => wired.app.state, panelNote: byId('matrices-stage'),
+  setLook, base: () => wired.app.base, state: () => wired.app.state, panelNote: byId('matrices-stage'),
 });
 // Predict, then reveal (a step's activity): the question's picture is a look over the state; the point
 // it asks for is the inspector's; the split view's labels go through its mask.
 const predict = createPredict({
-  setLook: (look) => wired.app.setLook(look),
+  setLook,
   state: () => wired.app.state,
   viewport: () => [canvas.width, canvas.height],
   picked: () => /** @type {[number, number]|null} */ (inspector.result()?.pixel ?? null),
@@ -340,16 +344,24 @@ const stepPanel = createStepPanel(root, {
 const overlayKey = createOverlayKey(picture);
 // The picture in words (src/ui/picture-description.js): the canvas' description, and a polite announcement
 // of what a change did once it has settled; a pointer held down (a drag) is one change, told when let go.
+// What it describes is what the picture shows: the state through a step's look, and the split's labels as
+// the picture wears them (a prediction hides them until it is answered).
 const describeBuilder = new SceneBuilder();
 const pictureDescription = createPictureDescription({
   description: byId('picture-description'),
   region: byId('picture-announcement'),
-  describe: (state) => describePicture(state, { builder: describeBuilder }),
+  describe: (state, labels) => describePicture(state, { builder: describeBuilder, labels }),
   schedule: (callback, ms) => { const timer = setTimeout(callback, ms); return () => clearTimeout(timer); },
 });
+/** @type {[string, string]|null} */
+let shownLabels = null;
+const describeShown = () => {
+  if (wired.app) pictureDescription.drawn(pictureLook ? pictureLook(wired.app.state) : wired.app.state, shownLabels);
+};
 document.addEventListener('pointerdown', () => pictureDescription.hold(true), true);
 for (const type of ['pointerup', 'pointercancel']) document.addEventListener(type, () => pictureDescription.hold(false), true);
-const splitLabels = predict.labels(createSplitLabels(picture));
+const showSplitLabels = createSplitLabels(picture);
+const splitLabels = predict.labels((labels) => { shownLabels = labels; showSplitLabels(labels); describeShown(); });
 
 // The Practice view (src/ui/practice.js), loaded when first opened: #practice in the URL, or the
 // Practice link beside the title.
@@ -444,7 +456,7 @@ wired.app = createApp({
   drawn: (scene, lookup) => {
     inspector.drawn(scene, lookup);
     overlayKey.update(scene, lookup?.arrows ?? undefined);
-    pictureDescription.drawn(wired.app.state);
+    describeShown();
   },
   // The canvas' background follows the page's theme unless the scene fixes it (data-theme: src/ui/theme.js).
   theme: () => currentTheme(),

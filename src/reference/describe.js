@@ -78,7 +78,8 @@ import {
  * @property {{yaw: number, pitch: number, distance: number}} camera
  * @property {State['view']['split']} split
  * @property {PictureFacts|null} picture the single view's (null when split)
- * @property {{side: 'left'|'right', label: string, picture: PictureFacts}[]} halves the split's, left first
+ * @property {{side: 'left'|'right', label: string|null, picture: PictureFacts}[]} halves the split's, left first;
+ *   label: what the half's label on the picture says, null while it is hidden
  */
 
 /** The small picture's side in pixels: the facts' resolution (a ninth of it is a grid cell's third). */
@@ -448,10 +449,12 @@ function localPeaks(values, covered, width, height) {
  * state, the rest from a size × size float64 picture of it (split: each half of a 2·size square, so a
  * half keeps the page's tall shape at size columns).
  * @param {State} state a valid state
- * @param {{size?: number, builder?: SceneBuilder}} [options] builder: reused between calls (its caches)
+ * @param {{size?: number, builder?: SceneBuilder, labels?: [string, string]|null}} [options] builder: reused
+ *   between calls (its caches); labels: the split's labels as the picture shows them, when they may differ
+ *   from the state's (a prediction hides them): a half whose label is not its own is described unnamed
  * @returns {Facts}
  */
-export function describePicture(state, { size = DESCRIBE_SIZE, builder = new SceneBuilder() } = {}) {
+export function describePicture(state, { size = DESCRIBE_SIZE, builder = new SceneBuilder(), labels } = {}) {
   const split = state.view.split;
   /** @param {number} zoom */
   const build = (zoom) => {
@@ -466,7 +469,7 @@ export function describePicture(state, { size = DESCRIBE_SIZE, builder = new Sce
     picture: scene.halves ? null : viewFacts(build),
     halves: (scene.halves ?? []).map((half, i) => ({
       side: half.side,
-      label: half.label,
+      label: labels === undefined || labels?.[i] === half.label ? half.label : null,
       picture: viewFacts((zoom) => /** @type {import('../scene/scene.js').SceneHalf[]} */ (build(zoom).halves)[i].scene),
     })),
   };

@@ -3,7 +3,8 @@
 // has the facts, describe-text.js the words). A drag or a held key changes the state every frame; only
 // the state the page comes to rest on is described: after QUIET_MS without a new state, and not while a
 // pointer is down. The timer is passed in, so tests drive it; the page's is setTimeout.
-import { changeSentences, describeSentences, english } from './describe-text.js';
+import { changeSentences, describeSentences } from './describe-text.js';
+import { t } from '../i18n/i18n.js';
 
 /** How long the state must stay the same before it is described. */
 export const QUIET_MS = 600;
@@ -13,20 +14,23 @@ export const QUIET_MS = 600;
  * @typedef {import('../reference/describe.js').Facts} Facts
  *
  * @typedef {object} PictureDescriptionOptions
- * @property {{textContent: string|null}} description the element the canvas' aria-describedby names
+ * @property {{textContent: string|null, dataset?: Record<string, string|undefined>}} description the element the
+ *   canvas' aria-describedby names; its data-described counts the descriptions (tests wait for it)
  * @property {{textContent: string|null, dataset: Record<string, string|undefined>}} region the live region
- * @property {(state: State) => Facts} describe
+ * @property {(state: State, labels: [string, string]|null|undefined) => Facts} describe the facts of the
+ *   picture drawn of the state, with the split's labels as shown (undefined: the state's own)
  * @property {(callback: () => void, ms: number) => () => void} schedule runs callback after ms; returns a cancel
- * @property {import('./describe-text.js').Translate} [t] English if omitted
  */
 
 /** @param {PictureDescriptionOptions} options */
-export function createPictureDescription({ description, region, describe, schedule, t = english }) {
+export function createPictureDescription({ description, region, describe, schedule }) {
   /** @type {Facts|null} */
   let described = null;
   let describedKey = '';
   /** @type {State|null} */
   let pending = null;
+  /** @type {[string, string]|null|undefined} */
+  let pendingLabels;
   let pendingKey = '';
   /** @type {(() => void)|null} */
   let cancel = null;
@@ -41,12 +45,13 @@ export function createPictureDescription({ description, region, describe, schedu
       return;
     }
     const state = pending;
+    const labels = pendingLabels;
     pending = null;
     delete region.dataset.pending;
     /** @type {Facts} */
     let facts;
     try {
-      facts = describe(state);
+      facts = describe(state, labels);
     } catch {
       // The picture still stands; its description says it has none rather than an old one.
       description.textContent = t('describe-failed');
@@ -55,8 +60,9 @@ export function createPictureDescription({ description, region, describe, schedu
       return;
     }
     stats.descriptions++;
-    description.textContent = describeSentences(facts, t).join(' ');
-    const changes = described ? changeSentences(described, facts, t) : [];
+    description.textContent = describeSentences(facts).join(' ');
+    if (description.dataset) description.dataset.described = String(stats.descriptions);
+    const changes = described ? changeSentences(described, facts) : [];
     described = facts;
     describedKey = pendingKey;
     if (changes.length === 0) return;
@@ -72,11 +78,13 @@ export function createPictureDescription({ description, region, describe, schedu
   return {
     stats,
     /**
-     * A frame drew this state: it is described once it has stayed for QUIET_MS.
+     * A frame drew this state (the picture's own: a step's look applied), or the split's labels changed:
+     * it is described once it has stayed for QUIET_MS.
      * @param {State} state
+     * @param {[string, string]|null} [labels] the split's labels as the picture shows them
      */
-    drawn(state) { // in the frame's pass: no DOM work here, only the timer
-      const key = JSON.stringify(state);
+    drawn(state, labels) { // in the frame's pass: no DOM work here, only the timer
+      const key = JSON.stringify([state, labels ?? null]);
       if (key === (pending ? pendingKey : describedKey)) return;
       if (key === describedKey) { // back where it was before the change: nothing to say
         pending = null;
@@ -85,6 +93,7 @@ export function createPictureDescription({ description, region, describe, schedu
         return;
       }
       pending = state;
+      pendingLabels = labels;
       pendingKey = key;
       restart();
     },
@@ -97,6 +106,6 @@ export function createPictureDescription({ description, region, describe, schedu
       if (!on && pending) restart();
     },
     /** The description of the state described last, as sentences. */
-    sentences: () => (described ? describeSentences(described, t) : []),
+    sentences: () => (described ? describeSentences(described) : []),
   };
 }

@@ -8,38 +8,38 @@ import { readFileSync } from 'node:fs';
 import { PRESETS, presetState } from '../../src/scene/presets.js';
 import { validate } from '../../src/scene/state.js';
 import { describePicture } from '../../src/reference/describe.js';
-import { MESSAGES, changeSentences, describeSentences, formatPattern, translator } from '../../src/ui/describe-text.js';
+import { changeSentences, describeSentences } from '../../src/ui/describe-text.js';
+import { hasMessage, setLanguage, t } from '../../src/i18n/i18n.js';
 import { QUIET_MS, createPictureDescription } from '../../src/ui/picture-description.js';
 
 const lecture = presetState('lecture');
 const with_ = (patch) => validate(patch, lecture).state;
 
-test('a pattern\'s placeables and select expressions, with a default variant and plural categories', () => {
-  assert.equal(formatPattern('It is turned { $degrees }° about { $axis }.', { degrees: 30, axis: 'z' }), 'It is turned 30° about z.');
-  const pattern = `{ $n ->
-    [0] none
-    [one] one place
-   *[other] { $n } places
-}`;
-  assert.equal(formatPattern(pattern, { n: 0 }), 'none');
-  assert.equal(formatPattern(pattern, { n: 1 }), 'one place');
-  assert.equal(formatPattern(pattern, { n: 3 }), '3 places');
-  assert.equal(formatPattern('{ $x ->\n  [a] A\n *[b] B\n}', { x: 'zzz' }), 'B');
-  assert.equal(formatPattern('{ $v }', { v: 1.5 }, 'de'), '1,5');
-  assert.throws(() => formatPattern('{ $missing }', {}), /\$missing/);
-  assert.throws(() => translator()('no-such-message'), /no-such-message/);
+test('the messages are Fluent\'s: numbers in the locale, a select\'s default variant, every sentence in German and Spanish', () => {
+  const facts = describePicture(with_({ transform: { scale: [1.5, 1, 1] } }));
+  try {
+    assert.ok(describeSentences(facts).includes('It is stretched to 1.5 times its length along x.'));
+    setLanguage('de');
+    const german = describeSentences(facts);
+    assert.ok(german.includes('Entlang der x-Achse ist es auf das 1,5-Fache seiner Länge gestreckt.'), german.join(' '));
+    assert.equal(german[0], 'Das Bild zeigt eine Kugel.');
+    assert.equal(t('describe-object', { mesh: 'zzz' }), 'Das Bild zeigt das Modell aus deiner Datei.');
+    setLanguage('es');
+    const spanish = describeSentences(facts);
+    assert.ok(spanish.includes('El objeto está estirado a 1,5 veces su longitud a lo largo del eje x.'), spanish.join(' '));
+    assert.match(spanish.join(' '), /un pequeño punto brillante en su parte superior derecha, a la derecha de la imagen\./);
+  } finally {
+    setLanguage('en');
+  }
 });
 
-test('every message the code asks for exists, and every message is asked for', () => {
+test('every message the code asks for exists, in every language', () => {
   const source = ['src/ui/describe-text.js', 'src/ui/picture-description.js']
-    .map((file) => readFileSync(new URL(`../../${file}`, import.meta.url), 'utf8'))
-    .map((text) => text.slice(text.indexOf('\n};', text.indexOf('export const MESSAGES')) + 1 || 0)).join('\n');
+    .map((file) => readFileSync(new URL(`../../${file}`, import.meta.url), 'utf8')).join('\n');
   const literal = new Set([...source.matchAll(/'((?:describe|change)-[a-z-]+)'/g)].map((m) => m[1]));
-  const prefixes = [...source.matchAll(/`((?:describe|change)-[a-z-]+)\$\{/g)].map((m) => m[1]);
-  for (const id of literal) assert.ok(Object.hasOwn(MESSAGES, id), `the code asks for ${id}, which has no message`);
-  for (const prefix of prefixes) assert.ok(Object.keys(MESSAGES).some((id) => id.startsWith(prefix)), `no message starts with ${prefix}`);
-  for (const id of Object.keys(MESSAGES)) {
-    assert.ok(literal.has(id) || prefixes.some((p) => id.startsWith(p)), `${id} is never used`);
+  assert.ok(literal.size > 20);
+  for (const code of ['en', 'de', 'es']) {
+    for (const id of literal) assert.ok(hasMessage(id, code), `${code}: the code asks for ${id}, which has no message`);
   }
 });
 
