@@ -7,6 +7,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { PRESETS, presetState } from '../../src/scene/presets.js';
 import { validate } from '../../src/scene/state.js';
+import { PREDICTIONS } from '../../src/practice/predictions.js';
 import { describePicture } from '../../src/reference/describe.js';
 import { changeSentences, describeSentences } from '../../src/ui/describe-text.js';
 import { hasMessage, setLanguage, t } from '../../src/i18n/i18n.js';
@@ -168,4 +169,69 @@ test('a description that fails says so instead of keeping the old one', () => {
   live.drawn(lecture);
   timer.advance(QUIET_MS);
   assert.equal(description.textContent, 'The picture could not be described.');
+});
+
+test('a split view is described half by half, each under its label; a change says which half it is in', () => {
+  const state = presetState('naive-normals');
+  const sentences = describeSentences(describePicture(state));
+  const left = sentences.indexOf('The left half shows N = (M⁻¹)ᵀ.');
+  const right = sentences.indexOf('The right half shows M (naive).');
+  assert.ok(left > 0 && right > left + 1, sentences.join(' '));
+  for (const half of [sentences.slice(left + 1, right), sentences.slice(right + 1)]) {
+    assert.ok(half.some((s) => s.startsWith('The highlight is')), half.join(' '));
+    assert.ok(half.some((s) => s.includes('faces away from the light')), half.join(' '));
+  }
+  const moved = changeSentences(describePicture(state), describePicture(validate({ lights: [{ position: [-3, 3, 2] }] }, state).state));
+  assert.equal(moved[0], 'In the left half:');
+  assert.ok(moved.includes('In the right half:'), moved.join(' '));
+});
+
+test('before a prediction is revealed the description tells only the picture shown: no hidden highlight, no hidden label', () => {
+  // The highlight question: the picture is drawn without its specular term, so no highlight is told.
+  const shininess = PREDICTIONS['high-shininess'];
+  const asked = describeSentences(describePicture(shininess.look(presetState('high-shininess'))));
+  assert.ok(asked.includes('There is no highlight.'), asked.join(' '));
+  assert.ok(!asked.some((s) => s.startsWith('The highlight is')), asked.join(' '));
+  // Which half is lit wrongly: the halves' labels are hidden on the picture, and in the words.
+  const naive = presetState('naive-normals');
+  const masked = describeSentences(describePicture(naive, { labels: PREDICTIONS['naive-normals'].labels }));
+  assert.ok(masked.includes('The left half:') && masked.includes('The right half:'), masked.join(' '));
+  assert.doesNotMatch(masked.join(' '), /naive|M⁻¹/);
+  // The mirrored F: the picture before the mirror is not said to be mirrored.
+  const mirrored = describeSentences(describePicture(PREDICTIONS.mirrored.look(presetState('mirrored'))));
+  assert.ok(!mirrored.some((s) => s.startsWith('It is mirrored')), mirrored.join(' '));
+  assert.ok(describeSentences(describePicture(presetState('mirrored'))).some((s) => s.startsWith('It is mirrored')));
+});
+
+test('a zoom says the camera moved closer or away; a reset says it is back in front', () => {
+  const before = describePicture(lecture);
+  const closer = describePicture(with_({ camera: { distance: lecture.camera.distance * 0.8 } }));
+  assert.deepEqual(changeSentences(before, closer), ['The camera moved closer: the object looks bigger.']);
+  assert.deepEqual(changeSentences(closer, before), ['The camera moved away: the object looks smaller.']);
+  const turned = describePicture(with_({ camera: { yaw: 20 } }));
+  assert.equal(changeSentences(turned, before)[0], 'The camera is back in front: it looks at the object straight on.');
+});
+
+test('the description and its announcements in German: places, sides and numbers as a German reader says them', () => {
+  try {
+    setLanguage('de');
+    assert.deepEqual(describeSentences(describePicture(lecture)), [
+      'Das Bild zeigt eine Kugel.',
+      'Am hellsten ist es oben rechts.',
+      'Die Seite unten links ist vom Licht abgewandt und dunkel.',
+      'Das Glanzlicht ist ein kleiner heller Fleck oben rechts auf dem Objekt, in der Bildmitte.',
+    ]);
+    assert.deepEqual(changeSentences(describePicture(lecture), describePicture(with_({ lights: [{ position: [-3, 3, 2] }] }))), [
+      'Das Glanzlicht ist auf dem Objekt gewandert: Jetzt liegt es oben links auf dem Objekt.',
+      'Jetzt ist die Seite unten rechts dunkel.',
+    ]);
+    setLanguage('es');
+    assert.deepEqual(describeSentences(describePicture(lecture)).slice(1), [
+      'La zona más iluminada está arriba a la derecha.',
+      'Su lado inferior izquierdo está de espaldas a la luz y queda oscuro.',
+      'El brillo especular es un pequeño punto brillante en su parte superior derecha, en el centro de la imagen.',
+    ]);
+  } finally {
+    setLanguage('en');
+  }
 });
