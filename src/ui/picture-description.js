@@ -73,6 +73,7 @@ export function createPictureDescription({ description, region, describe, schedu
   const restart = () => {
     cancel?.();
     cancel = schedule(describeNow, QUIET_MS);
+    region.dataset.pending = 'quiet'; // an attribute, not the region's text: nothing is announced
   };
 
   return {
@@ -90,6 +91,7 @@ export function createPictureDescription({ description, region, describe, schedu
         pending = null;
         cancel?.();
         cancel = null;
+        delete region.dataset.pending;
         return;
       }
       pending = state;

@@ -1,7 +1,9 @@
 // The picture described on the page: the canvas' accessible description names the sphere's lit and dark
 // side and its highlight; a slider dragged with the mouse is announced once, after it is let go (the live
-// region's mutations counted); a camera key and a light's slider moved by keys each announce what
-// changed; axe is clean with the description and an announcement shown, in both themes.
+// region's mutations counted); a camera key, a held camera key and a light's slider moved by keys each
+// announce what changed, once; a prediction's step describes only the picture it shows until revealed;
+// the description and its announcements in German under ?lang=de; axe is clean with the description and
+// an announcement shown, in both themes and in German.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { axeScan } from './axe.js';
@@ -26,6 +28,13 @@ const described = async (page, count) => {
   return page.evaluate(() => window.announcements.slice());
 };
 
+/** Waits until every change is drawn and described: nothing is waiting for its quiet time. */
+const quiet = async (page) => {
+  await page.evaluate(() => window.demo.settled());
+  await page.waitForFunction(() => !document.getElementById('picture-announcement').dataset.pending
+    && document.getElementById('picture-description').dataset.described);
+};
+
 /** The canvas' accessible description, as the accessibility tree has it. */
 const canvasDescription = async (page) => {
   const snapshot = await page.accessibility.snapshot({ root: await page.$('#view') });
@@ -34,7 +43,7 @@ const canvasDescription = async (page) => {
 
 const openDescribed = async (hash = '', options = {}) => {
   const { page, errors } = await openPage(session.browser, `${session.url}${hash}`, options);
-  await page.waitForFunction(() => document.getElementById('picture-description').textContent !== '');
+  await page.waitForFunction(() => document.getElementById('picture-description').dataset.described);
   return { page, errors };
 };
 
@@ -94,6 +103,65 @@ test('a camera key on the picture and a light\'s slider moved by keys say what c
   const light = await described(page, 2);
   assert.equal(light.length, 2);
   assert.match(light[1], /The dark side is now the (right|lower right)\./);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a camera key held down (repeated presses) is announced once, after the camera stops', async () => {
+  const { page, errors } = await openDescribed();
+  await quiet(page);
+  const before = Number(await page.$eval('#picture-description', (el) => el.dataset.described));
+  await countAnnouncements(page);
+  await page.focus('#view');
+  for (let k = 0; k < 6; k++) await page.keyboard.press('d');
+  await quiet(page);
+  const said = await page.evaluate(() => window.announcements.slice());
+  assert.equal(said.length, 1, said.join(' | '));
+  assert.match(said[0], /^The camera has moved: it looks from 30° to the (left|right) and 0° above\./);
+  assert.equal(Number(await page.$eval('#picture-description', (el) => el.dataset.described)), before + 1, 'the burst is described once');
+  // A zoom by keys says the camera came closer; 0 says it is back in front.
+  await page.keyboard.press('+');
+  assert.deepEqual((await described(page, 2)).slice(1), ['The camera moved closer: the object looks bigger.']);
+  await page.keyboard.press('0');
+  const back = await described(page, 3);
+  assert.match(back[2], /^The camera is back in front: it looks at the object straight on\./);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a prediction\'s step describes only the picture it shows, and the reveal tells what appeared', async () => {
+  const steps = (await import('../../src/scene/tour.js')).STEPS;
+  const i = steps.findIndex((s) => s.preset === 'high-shininess');
+  const { page, errors } = await openDescribed(`#preset=${steps[i + 1].preset}`);
+  await quiet(page);
+  await page.click('#tour-previous');
+  await page.waitForFunction(() => document.querySelector('.predict-reveal'));
+  await quiet(page);
+  await countAnnouncements(page);
+  const asked = await canvasDescription(page);
+  assert.match(asked, /There is no highlight\./, 'the picture is drawn without its specular term');
+  assert.doesNotMatch(asked, /The highlight is/, asked);
+  await page.click('.predict-reveal');
+  const said = await described(page, 1);
+  assert.match(said[0], /^A highlight appeared /);
+  assert.match(await canvasDescription(page), /The highlight is a small bright spot/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('under ?lang=de the description and a camera key\'s announcement are German', async () => {
+  const { page, errors } = await openDescribed('?lang=de');
+  const description = await canvasDescription(page);
+  assert.match(description, /Das Bild zeigt eine Kugel\. Am hellsten ist es oben rechts\. Die Seite unten links ist vom Licht abgewandt und dunkel\./);
+  assert.match(description, /ein kleiner heller Fleck oben rechts auf dem Objekt, in der Bildmitte\./);
+  await quiet(page);
+  await countAnnouncements(page);
+  await page.focus('#view');
+  await page.keyboard.press('a');
+  const [said] = await described(page, 1);
+  assert.match(said, /^Die Kamera hat sich bewegt: Sie blickt aus 5° von (links|rechts) und 0° von oben\./);
+  const { violations } = await axeScan(page);
+  assert.deepEqual(violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target).join(' ')}`), []);
   assert.deepEqual(errors, []);
   await page.close();
 });
