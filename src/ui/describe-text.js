@@ -113,7 +113,8 @@ function pictureChanges(before, after) {
     if (m.dark === 'side' && m.darkPlace) out.push(t('change-dark-moved', { place: m.darkPlace }));
     else out.push(t(`change-dark-${m.dark === 'side' ? 'scattered' : m.dark}`));
   } else if (l && m && l.kind !== m.kind) {
-    out.push(...pictureSentences(after).filter((s) => !out.includes(s)));
+    // The light's sentences alone: what the highlight did is told above.
+    out.push(...pictureSentences({ ...after, highlight: null }).filter((s) => !out.includes(s)));
   }
   return out;
 }

@@ -64,6 +64,13 @@ export function createPredict(page) {
     caption.classList.toggle('predict-veiled', on);
     if (on) caption.setAttribute('aria-hidden', 'true');
     else caption.removeAttribute('aria-hidden');
+    // aria-hidden does not keep a caption out of a description that names it (the canvas'): drop it there.
+    for (const el of document.querySelectorAll(on ? `[aria-describedby~="${caption.id}"]` : '[data-veiled-describedby]')) {
+      if (on) el.setAttribute('data-veiled-describedby', el.getAttribute('aria-describedby') ?? '');
+      const ids = on ? (el.getAttribute('aria-describedby') ?? '').split(/\s+/).filter((id) => id !== caption.id) : [el.getAttribute('data-veiled-describedby') ?? ''];
+      el.setAttribute('aria-describedby', ids.join(' '));
+      if (!on) el.removeAttribute('data-veiled-describedby');
+    }
   };
 
   /** The picture, the labels and the caption as the step has them. */

@@ -141,10 +141,16 @@ test('a prediction\'s step describes only the picture it shows, and the reveal t
   const asked = await canvasDescription(page);
   assert.match(asked, /There is no highlight\./, 'the picture is drawn without its specular term');
   assert.doesNotMatch(asked, /The highlight is/, asked);
+  // The caption, which explains the answer, is veiled: the canvas' description does not read it either.
+  const caption = await page.$eval('#caption', (el) => el.textContent.trim());
+  assert.ok(caption.length > 0);
+  assert.ok(!asked.includes(caption), `the veiled caption is read: ${asked}`);
   await page.click('.predict-reveal');
   const said = await described(page, 1);
   assert.match(said[0], /^A highlight appeared /);
-  assert.match(await canvasDescription(page), /The highlight is a small bright spot/);
+  const revealed = await canvasDescription(page);
+  assert.match(revealed, /The highlight is a small bright spot/);
+  assert.ok(revealed.includes(caption), 'revealed, the caption is read again');
   assert.deepEqual(errors, []);
   await page.close();
 });

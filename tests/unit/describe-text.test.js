@@ -235,3 +235,12 @@ test('the description and its announcements in German: places, sides and numbers
     setLanguage('en');
   }
 });
+
+test('a change of the light\'s kind tells the light\'s sentences, and the highlight\'s once', () => {
+  const before = describePicture(lecture);
+  const flat = describePicture(with_({ terms: { diffuse: false, specular: false } }));
+  assert.deepEqual(changeSentences(before, flat), ['The highlight is gone.', 'No light adds diffuse light, so the object has one flat colour.']);
+  const specularOnly = describePicture(with_({ terms: { diffuse: false } }));
+  const back = changeSentences(flat, specularOnly);
+  assert.equal(back.filter((s) => /highlight/i.test(s)).length, 1, back.join(' '));
+});
