@@ -1,7 +1,7 @@
-// The picture's description in words (src/ui/describe-text.js) and when it is told
-// (src/ui/picture-description.js): the messages and their Fluent-like patterns, the sentences for the
-// presets, what a change says, and that a burst of changes is described once it settles, driven by a
-// fake timer.
+// The picture's description in words (src/ui/describe-text.js, its messages in
+// src/locales/*/describe.ftl) and when it is told (src/ui/picture-description.js): the sentences for the
+// presets in English, German and Spanish, a split's halves, what a prediction's picture lets be told,
+// what a change says, and that a burst of changes is described once it settles, driven by a fake timer.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
