@@ -8,6 +8,7 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { axeScan } from './axe.js';
 import { openPage, startSession } from './harness.js';
+import { QUIET_MS } from '../../src/ui/picture-description.js';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -107,13 +108,25 @@ test('a camera key on the picture and a light\'s slider moved by keys say what c
   await page.close();
 });
 
-test('a camera key held down (repeated presses) is announced once, after the camera stops', async () => {
+test('a camera key held down (repeated presses) is announced once, after the camera stops', async (t) => {
   const { page, errors } = await openDescribed();
   await quiet(page);
   const before = Number(await page.$eval('#picture-description', (el) => el.dataset.described));
   await countAnnouncements(page);
   await page.focus('#view');
-  for (let k = 0; k < 6; k++) await page.keyboard.press('d');
+  // A key's auto-repeat: each press in a frame of its own, as a held key's are, each a new state.
+  const stamps = [];
+  for (let k = 0; k < 6; k++) {
+    await page.keyboard.press('d');
+    await page.evaluate(() => new Promise((resolve) => { requestAnimationFrame(() => requestAnimationFrame(resolve)); }));
+    stamps.push(await page.evaluate(() => performance.now()));
+  }
+  const gap = Math.max(...stamps.slice(1).map((s, i) => s - stamps[i]));
+  if (gap >= QUIET_MS) { // the machine drew slower than a held key repeats: this run cannot tell
+    t.skip(`a press took ${Math.round(gap)} ms to draw, longer than the quiet time`);
+    await page.close();
+    return;
+  }
   await quiet(page);
   const said = await page.evaluate(() => window.announcements.slice());
   assert.equal(said.length, 1, said.join(' | '));
