@@ -238,11 +238,11 @@ const controls = lazy(() => createControls(byId('controls'), {
 const equation = lazy(() => createEquation(byId('equation')), 'update');
 const matrices = lazy(() => createMatrixPanel(byId('matrices')), 'update');
 const stack = lazy(() => createStackPanel(byId('stack')), 'update');
-// The derivation's stages, a step's activity: what the picture draws at each is the app's look.
 // The look a step sets is also what the picture's description describes (below), never the answer it hides.
 /** @type {((state: import('./scene/state.js').State) => import('./scene/state.js').State)|null} */
 let pictureLook = null;
 const setLook = (/** @type {typeof pictureLook} */ look) => { pictureLook = look; return wired.app.setLook(look); };
+// The derivation's stages, a step's activity: what the picture draws at each is the app's look.
 const stages = createStagesActivity({
   setLook, base: () => wired.app.base, state: () => wired.app.state, panelNote: byId('matrices-stage'),
 });
