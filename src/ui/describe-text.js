@@ -109,12 +109,13 @@ function pictureChanges(before, after) {
     }
   }
   const l = before.light, m = after.light;
-  if (l && m && m.kind === 'shaded' && (l.dark !== m.dark || l.darkPlace !== m.darkPlace)) {
+  if (l && m && l.kind !== m.kind) {
+    // Flat to shaded or back: the light's sentences whole (where it is brightest, its dark side); what
+    // the highlight did is told above.
+    out.push(...pictureSentences({ ...after, highlight: null }).filter((s) => !out.includes(s)));
+  } else if (l && m && m.kind === 'shaded' && (l.dark !== m.dark || l.darkPlace !== m.darkPlace)) {
     if (m.dark === 'side' && m.darkPlace) out.push(t('change-dark-moved', { place: m.darkPlace }));
     else out.push(t(`change-dark-${m.dark === 'side' ? 'scattered' : m.dark}`));
-  } else if (l && m && l.kind !== m.kind) {
-    // The light's sentences alone: what the highlight did is told above.
-    out.push(...pictureSentences({ ...after, highlight: null }).filter((s) => !out.includes(s)));
   }
   return out;
 }

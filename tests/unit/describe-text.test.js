@@ -243,4 +243,7 @@ test('a change of the light\'s kind tells the light\'s sentences, and the highli
   const specularOnly = describePicture(with_({ terms: { diffuse: false } }));
   const back = changeSentences(flat, specularOnly);
   assert.equal(back.filter((s) => /highlight/i.test(s)).length, 1, back.join(' '));
+  // Flat to shaded: where it is brightest as well as its dark side.
+  const shaded = describePicture(with_({ terms: { specular: false } }));
+  assert.deepEqual(changeSentences(flat, shaded), ['It is brightest toward the upper right.', 'Its lower left side faces away from the light and is dark.']);
 });
