@@ -1,6 +1,8 @@
 // The lighting equation's pieces as KaTeX source, with the plain text shown where KaTeX fails: pure
 // data, so the build typesets it ahead of time (the typeset-equation plugin in vite.config.js) and the
-// page ships KaTeX's output, not KaTeX.
+// page ships KaTeX's output, not KaTeX. Its prose is named by message id (src/locales/*/equation.ftl),
+// each sentence one message with its formulas as placeables, so a translator can move them; every TeX
+// piece, those in the prose too, is one of ALL_TEX's, since only those are typeset at build time.
 
 /** @typedef {'ambient'|'diffuse'|'specular'} Term a term of I = I_a + I_d + I_s, a key of State['terms'] */
 
@@ -11,8 +13,9 @@ const pEye = '\\mathbf{p}_{\\text{eye}}';
 
 /**
  * One piece of the equation: a formula (KaTeX source and the plain text shown if KaTeX throws), or
- * words between formulas, which wrap like text (`*x*` is a symbol).
- * @typedef {{tex?: string, text?: string, words?: string, term?: Term}} Piece
+ * prose: a message (`id`) whose `{ $name }` placeables are the formulas of `slots`, and which wraps
+ * like text (`*x*` in a message is a symbol).
+ * @typedef {{tex?: string, text?: string, id?: string, slots?: Record<string, Piece>, term?: Term}} Piece
  *
  * What the page draws, as far as the equation's text depends on it.
  * @typedef {{specularModel: 'blinn'|'phong', normalMatrix: 'correct'|'naive'|'object',
@@ -20,15 +23,15 @@ const pEye = '\\mathbf{p}_{\\text{eye}}';
  *
  * One line: its formulas; `term` if it is a lighting term's line (marked on or off); `lighting` if it
  * belongs to the lighting equation (dimmed in the error view, which evaluates none of it); `when`,
- * the modes it is shown in (every key it names must match; none: always); `badge`, a word shown on it;
+ * the modes it is shown in (every key it names must match; none: always); `badge`, a word shown on it (a message id);
  * `warn`, a choice the page makes wrong on purpose.
  * @typedef {{formulas: Piece[], term?: Term, lighting?: boolean, when?: Partial<Mode>, badge?: string,
  *   warn?: boolean}} Line
  */
 /** @type {(tex: string, text: string) => Piece} */
 const f = (tex, text) => ({ tex, text });
-/** @type {(text: string) => Piece} */
-const words = (text) => ({ words: text });
+/** @type {(id: string, slots?: Record<string, Piece>) => Piece} */
+const prose = (id, slots) => ({ id, slots });
 
 // The top line, in pieces so that each term has its own wrapper.
 /** @type {Piece[]} */
@@ -45,15 +48,14 @@ export const TOTAL = [
 const GATE = '{[\\hat{l}_i \\cdot \\hat{n} > 0]}\\,\\allowbreak';
 const TAIL = '\\,\\allowbreak l_{s,i}\\, m_s';
 const nObject = '\\mathbf{n}_{\\text{object}}';
-const UPPER_LEFT = f('M = \\text{upper-left } 3 \\times 3 \\text{ of } MV', 'M = upper-left 3×3 of MV');
+const UPPER_LEFT = prose('equation-upper-left', { M: f('M =', 'M ='), size: f('3 \\times 3', '3×3'), MV: f('MV', 'MV') });
 
 // The other lines; a line wraps between its formulas on a narrow screen.
 /** @type {Line[]} */
 export const LINES = [
   // The error view: what its picture shows, above the lighting it does not evaluate.
-  { when: { output: 'normal-error' }, badge: 'error view', formulas: [
-    f('\\theta = \\arccos(\\hat{n}_{\\text{used}} \\cdot \\hat{n}_{\\text{correct}})', 'θ = arccos(n̂_used · n̂_correct)'),
-    words('at every pixel, between the normal the page would light with (*n̂* below) and the correct *N* n, both interpolated across the triangle (computed as atan2(|a×b|, a·b), exact near 0°), mapped to the colour ramp from 0° to 90°: the picture is an angle, not lighting.'),
+  { when: { output: 'normal-error' }, badge: 'equation-badge-error-view', formulas: [
+    prose('equation-error-angle', { theta: f('\\theta = \\arccos(\\hat{n}_{\\text{used}} \\cdot \\hat{n}_{\\text{correct}})', 'θ = arccos(n̂_used · n̂_correct)') }),
   ] },
   { term: 'ambient', lighting: true, formulas: [f('I_a = g_a + \\sum\\nolimits_i l_{a,i}\\, m_a', 'I_a = g_a + Σ_i l_{a,i} m_a')] },
   { term: 'diffuse', lighting: true, formulas: [f('I_d = \\sum\\nolimits_i {\\max(\\hat{l}_i \\cdot \\hat{n},\\, 0)}\\,\\allowbreak l_{d,i}\\, m_d',
@@ -70,8 +72,7 @@ export const LINES = [
   ] },
   { lighting: true, formulas: [
     f(`\\hat{v} = ${normalize(`-${pEye}`)},`, 'v̂ = normalize(−p_eye),'),
-    f(`\\hat{l}_i = ${normalize(`\\mathbf{p}_{\\text{light},i} - ${pEye}`)}`, 'l̂_i = normalize(p_{light,i} − p_eye)'),
-    words('for a point light, or the unit direction toward light *i* for a directional one'),
+    prose('equation-light-direction', { light: f(`\\hat{l}_i = ${normalize(`\\mathbf{p}_{\\text{light},i} - ${pEye}`)}`, 'l̂_i = normalize(p_{light,i} − p_eye)') }),
   ] },
   // The normal the page actually uses (view.normalMatrix).
   { when: { normalMatrix: 'correct' }, formulas: [
@@ -79,21 +80,21 @@ export const LINES = [
     f('N = (M^{-1})^{\\mathsf{T}},', 'N = (M⁻¹)ᵀ,'),
     UPPER_LEFT,
   ] },
-  { when: { normalMatrix: 'naive' }, badge: 'wrong', warn: true, formulas: [
+  { when: { normalMatrix: 'naive' }, badge: 'equation-badge-wrong', warn: true, formulas: [
     f(`\\hat{n} = ${normalize(`M\\, ${nObject}`)},`, 'n̂ = normalize(M n_object),'),
     UPPER_LEFT,
-    words('the naive choice: wrong for a non-uniform scale, which tilts *M* n away from the surface\'s normal; the right matrix is *N* = (*M*⁻¹)ᵀ'),
+    prose('equation-naive-note'),
   ] },
-  { when: { normalMatrix: 'object' }, badge: 'untransformed', warn: true, formulas: [
+  { when: { normalMatrix: 'object' }, badge: 'equation-badge-untransformed', warn: true, formulas: [
     f(`\\hat{n} = ${normalize(nObject)}`, 'n̂ = normalize(n_object)'),
-    words('the object-space normal as it is, whatever *MV* turns or scales: the lighting does not follow the object'),
+    prose('equation-object-note'),
   ] },
   // Where the equation is evaluated (shading); the error view has its own line.
   { when: { shading: 'fragment', output: 'shaded' }, formulas: [
-    words('Evaluated per fragment (Phong shading): the eye-space position and the normal are interpolated across each triangle, *n̂* is normalized again, and *I* is computed at every pixel.'),
+    prose('equation-per-fragment'),
   ] },
   { when: { shading: 'vertex', output: 'shaded' }, formulas: [
-    words('Evaluated per vertex (Gouraud shading): *I* is computed at each vertex and the colours are interpolated across each triangle, so a highlight between vertices is smeared or lost.'),
+    prose('equation-per-vertex'),
   ] },
 ];
 
@@ -121,5 +122,8 @@ export function shows(line, mode) {
   return Object.entries(line.when ?? {}).every(([key, value]) => mode[/** @type {keyof Mode} */ (key)] === value);
 }
 
-/** Every KaTeX source of the equation, in order. */
-export const ALL_TEX = [...TOTAL, ...LINES.flatMap((line) => line.formulas)].filter((piece) => piece.tex).map((piece) => piece.tex);
+/** @type {(piece: Piece) => Piece[]} a piece and the formulas in its prose */
+const withSlots = (piece) => [piece, ...Object.values(piece.slots ?? {}).flatMap(withSlots)];
+/** Every KaTeX source of the equation, in order, the prose's formulas included. */
+export const ALL_TEX = [...TOTAL, ...LINES.flatMap((line) => line.formulas)].flatMap(withSlots).filter((piece) => piece.tex)
+  .map((piece) => /** @type {string} */ (piece.tex));

@@ -9,21 +9,31 @@ import TYPESET from 'virtual:typeset-equation';
 import 'katex/dist/katex.min.css';
 import './equation.css';
 import { h } from './dom.js';
+import { t, tNodes } from '../i18n/i18n.js';
 import { LINES, modeOf, shows, TERMS, TOTAL } from './equation-source.js';
 
 /** How many pieces the start typesets the formulas in, each in a frame of its own (src/app/startup.js). */
 export const TYPESET_PIECES = 4;
 
+/** @param {string} words a run of a message's text, its `*symbols*` as <var> */
+const wordsSpan = (words) => {
+  const parts = words.split(/\*([^*]+)\*/); // odd indices are the *symbols*
+  return h('span', { class: 'eq-words' }, ...parts.map((part, i) => (i % 2 ? h('var', {}, part) : part)));
+};
+
 /**
- * A span holding one typeset formula (or its plain text where KaTeX failed), or words. A formula's
- * KaTeX is put in by `typeset` (its span waits empty in its place until then).
+ * A span holding one typeset formula (or its plain text where KaTeX failed), or a message's words as
+ * spans beside the spans of the formulas placed in it (in the order the language puts them). A
+ * formula's KaTeX is put in by `typeset` (its span waits empty in its place until then).
  * @param {import('./equation-source.js').Piece} piece
  * @param {(() => void)[]} typeset collects the formulas' fills, in source order
+ * @returns {HTMLElement|HTMLElement[]}
  */
-function formula({ tex, text, words }, typeset) {
-  if (words) {
-    const parts = words.split(/\*([^*]+)\*/); // odd indices are the *symbols*
-    return h('span', { class: 'eq-words' }, ...parts.map((part, i) => (i % 2 ? h('var', {}, part) : part)));
+function formula({ tex, text, id, slots }, typeset) {
+  if (id) {
+    const nodes = Object.fromEntries(Object.entries(slots ?? {}).map(([name, slot]) => [name, formula(slot, typeset)]));
+    return tNodes(id, /** @type {Record<string, Node>} */ (nodes)).flatMap((part) => (typeof part === 'string'
+      ? (part.trim() ? [wordsSpan(part.trim())] : []) : [/** @type {HTMLElement} */ (part)]));
   }
   const el = h('span', { class: 'eq-math' });
   typeset.push(() => {
@@ -56,32 +66,32 @@ export function createEquation(container) {
   /** @type {(() => void)[]} */
   const fills = [];
   const piece = (/** @type {import('./equation-source.js').Piece} */ part) => formula(part, fills);
+  const pieces = (/** @type {import('./equation-source.js').Piece[]} */ parts) => parts.flatMap(piece);
   /** @type {Record<Term, {wrapper: HTMLElement, off: HTMLElement}[]>} wrappers to mark, with the "off" text each shows or hides */
   const marked = { ambient: [], diffuse: [], specular: [] };
   /** @type {{line: import('./equation-source.js').Line, el: HTMLElement}[]} the lines shown only in some modes */
   const conditional = [];
 
-  /** @type {(wrapper: HTMLElement, term: Term, offText: string) => HTMLElement} */
-  const mark = (wrapper, term, offText) => {
-    const off = h('span', { class: offText === 'off' ? 'eq-badge' : 'sr-only', hidden: true }, offText);
+  /** @type {(wrapper: HTMLElement, term: Term, badge: boolean) => HTMLElement} a badge "off", or hidden words " (off)" */
+  const mark = (wrapper, term, badge) => {
+    const off = h('span', { class: badge ? 'eq-badge' : 'sr-only', hidden: true }, badge ? t('equation-badge-off') : t('equation-term-off'));
     wrapper.append(off);
     marked[term].push({ wrapper, off });
     return wrapper;
   };
 
-  const total = h('div', { class: 'eq-line eq-total' }, ...TOTAL.map((part) => (part.term
-    ? mark(h('span', { class: 'eq-term' }, piece(part)), part.term, ' (off)')
+  const total = h('div', { class: 'eq-line eq-total' }, ...TOTAL.flatMap((part) => (part.term
+    ? mark(h('span', { class: 'eq-term' }, ...[piece(part)].flat()), part.term, false)
     : piece(part))));
   const lines = LINES.map((line) => {
     const { term, when, badge, warn, formulas } = line;
     const el = h('div', { class: `eq-line${term ? ' eq-term' : ''}${warn ? ' eq-wrong' : ''}` },
-      ...formulas.map(piece), badge ? h('span', { class: 'eq-badge' }, badge) : null);
+      ...pieces(formulas), badge ? h('span', { class: 'eq-badge' }, t(badge)) : null);
     if (when) conditional.push({ line, el });
-    return term ? mark(el, term, 'off') : el;
+    return term ? mark(el, term, true) : el;
   });
   // The error view evaluates none of the lighting equation: it is dimmed, and says so.
-  const idleNote = h('p', { class: 'eq-idle-note', hidden: true },
-    'Not evaluated in the normal-error view: the picture shows the angle θ above, not the lighting.');
+  const idleNote = h('p', { class: 'eq-idle-note', hidden: true }, t('equation-idle-note'));
   // In source order, with the lighting lines (and the top line) in one block where the first of them stands.
   const first = LINES.findIndex((line) => line.lighting);
   const lighting = h('div', { class: 'eq-lighting' }, idleNote, total, ...lines.filter((_, i) => LINES[i].lighting));

@@ -1,10 +1,13 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { LINES, modeOf, shows } from '../../src/ui/equation-source.js';
+import { t } from '../../src/i18n/i18n.js';
 
 const MODES = ['blinn', 'phong'].flatMap((specularModel) => ['correct', 'naive', 'object'].flatMap((normalMatrix) =>
   ['fragment', 'vertex'].flatMap((shading) => ['shaded', 'normal-error'].map((output) => ({ specularModel, normalMatrix, shading, output })))));
-const tex = (line) => line.formulas.map((p) => p.tex ?? p.words).join(' ');
+// A piece's TeX, or its prose (in English) with the TeX of the formulas placed in it.
+const piece = (p) => p.tex ?? [t(p.id), ...Object.values(p.slots ?? {}).map(piece)].join(' ');
+const tex = (line) => line.formulas.map(piece).join(' ');
 
 test('modeOf reads the four choices the equation follows from a state', () => {
   const state = { specularModel: 'phong', shading: 'vertex', view: { normalMatrix: 'naive', output: 'normal-error', normals: true, axes: false } };
