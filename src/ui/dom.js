@@ -1,4 +1,5 @@
 // Small DOM helpers. Text always goes in as text nodes: nothing here parses HTML.
+import { t } from '../i18n/i18n.js';
 
 /**
  * @template {keyof HTMLElementTagNameMap} K
@@ -63,8 +64,8 @@ export function matrixSections(rows) {
   const header = (/** @type {'row'|'col'} */ scope, /** @type {string} */ text) => h('th', { scope, class: 'sr-header' }, h('span', { class: 'sr-only' }, text));
   const columns = rows[0]?.length ?? 0;
   return [
-    h('thead', {}, h('tr', {}, h('td', { class: 'sr-header' }), ...Array.from({ length: columns }, (_, c) => header('col', `column ${c + 1}`)))),
-    h('tbody', {}, ...rows.map((row, r) => h('tr', {}, header('row', `row ${r + 1}`), ...row.map((cell) => h('td', {}, cell))))),
+    h('thead', {}, h('tr', {}, h('td', { class: 'sr-header' }), ...Array.from({ length: columns }, (_, c) => header('col', t('panels-matrix-column', { column: c + 1 }))))),
+    h('tbody', {}, ...rows.map((row, r) => h('tr', {}, header('row', t('panels-matrix-row', { row: r + 1 })), ...row.map((cell) => h('td', {}, cell))))),
   ];
 }
 

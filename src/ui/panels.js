@@ -3,6 +3,7 @@
 // the matrix-stack operations that drew the frame, and the legend of the normal-error view. Each is
 // rebuilt from the scene the renderer drew, as text only.
 import { h, matrixSections, needed, symbol } from './dom.js';
+import { decimalSeparator, t, tAttr, tNodes } from '../i18n/i18n.js';
 import { describeTransform } from '../math/decompose.js';
 import { NORMAL_ERROR_MAX_DEGREES, NORMAL_ERROR_RAMP, normalErrorColor } from '../lighting/normal-error.js';
 
@@ -10,14 +11,15 @@ import { NORMAL_ERROR_MAX_DEGREES, NORMAL_ERROR_RAMP, normalErrorColor } from '.
 /** @typedef {NonNullable<ReturnType<typeof describeTransform>>} Described what the matrices panel shows of an MV */
 
 /**
- * A number for a matrix cell: 3 decimals, or scientific notation when that would hide it.
+ * A number for a matrix cell: 3 decimals, or scientific notation when that would hide it, with the
+ * locale's decimal separator ('0,250' in German). The minus stays the hyphen-minus, as it was.
  * @param {number} x
  */
 export function formatNumber(x) {
   if (!Number.isFinite(x)) return String(x);
   const a = Math.abs(x);
-  if (a !== 0 && (a < 1e-3 || a >= 1e5)) return x.toExponential(2);
-  return (x + 0).toFixed(3); // + 0 turns -0 into 0
+  const text = a !== 0 && (a < 1e-3 || a >= 1e5) ? x.toExponential(2) : (x + 0).toFixed(3); // + 0 turns -0 into 0
+  return text.replace('.', decimalSeparator());
 }
 
 /**
@@ -69,10 +71,10 @@ const figure = (title, content) => h('figure', { class: 'matrix-figure' }, h('fi
 /** @param {HTMLElement} root */
 export function createMatrixPanel(root) {
   let chosen = 0;
-  const picker = h('select', { id: 'matrices-object', 'aria-label': 'object whose matrices are shown' });
+  const picker = h('select', { id: 'matrices-object', 'aria-label': tAttr('panels-object', 'aria-label') });
   picker.addEventListener('change', () => { chosen = Number(picker.value); panel.refresh(); });
   const body = h('div', { class: 'matrices-body' });
-  root.replaceChildren(h('div', { class: 'row' }, h('label', { for: 'matrices-object' }, 'object '), picker), body);
+  root.replaceChildren(h('div', { class: 'row' }, h('label', { for: 'matrices-object' }, t('panels-object'), ' '), picker), body);
 
   /** @param {import('../scene/scene.js').Scene} scene */
   function render(scene) {
@@ -88,20 +90,21 @@ export function createMatrixPanel(root) {
     const object = objects[chosen];
     const d = describeTransform(object.modelView, object.factors);
     if (!d) {
-      body.replaceChildren(h('p', { class: 'warning' }, 'MV is not finite: there is nothing to decompose.'));
+      body.replaceChildren(h('p', { class: 'warning' }, t('panels-not-finite')));
       return;
     }
     // replaceChildren() would print a null as the text "null": leave the missing parts out instead.
     body.replaceChildren(...[
       h('div', { class: 'matrix-row' },
-        figure(['MV (4×4)'], matrixTable(object.modelView, 4, 'model-view matrix')),
-        figure([symbol('M'), ' = upper-left 3×3'], matrixTable(d.M, 3, 'M'))),
-      h('p', { class: 'figures' },
-        'det M = ', h('span', { id: 'det-m' }, formatNumber(d.det)),
-        ', condition number κ = σ_max/σ_min = ', h('span', { id: 'condition' }, Number.isFinite(d.condition) ? formatNumber(d.condition) : '∞')),
+        figure(['MV (4×4)'], matrixTable(object.modelView, 4, t('panels-label-model-view'))),
+        figure(tNodes('panels-upper-left', { M: symbol('M') }), matrixTable(d.M, 3, 'M'))),
+      h('p', { class: 'figures' }, ...tNodes('panels-det-condition', {
+        det: h('span', { id: 'det-m' }, formatNumber(d.det)),
+        condition: h('span', { id: 'condition' }, Number.isFinite(d.condition) ? formatNumber(d.condition) : '∞'),
+      })),
       d.singular ? null : h('div', { class: 'matrix-row' },
-        figure(['M⁻¹'], matrixTable(needed(d.inverse, 'M⁻¹ of an invertible M'), 3, 'inverse of M')),
-        figure(['N = (M⁻¹)ᵀ'], matrixTable(needed(d.normalMatrix, 'N of an invertible M'), 3, 'normal matrix'))),
+        figure(['M⁻¹'], matrixTable(needed(d.inverse, 'M⁻¹ of an invertible M'), 3, t('panels-label-inverse'))),
+        figure(['N = (M⁻¹)ᵀ'], matrixTable(needed(d.normalMatrix, 'N of an invertible M'), 3, t('panels-label-normal-matrix')))),
       ...factorsPart(d),
       ...(d.singular ? singularPart(d, object.correctNormalMatrix) : derivationPart(d)),
       ...notes(d, scene.view.normalMatrix),
@@ -114,16 +117,16 @@ export function createMatrixPanel(root) {
 }
 
 const diagonal = (/** @type {number[]} */ s) => [s[0], 0, 0, 0, s[1], 0, 0, 0, s[2]];
-const diagText = (/** @type {number[]} */ s) => `diag(${s.map(formatNumber).join(', ')})`;
+/** Between a list's numbers: '; ' where the decimal separator is a comma, so (1,000; 0,500) stays readable. */
+export const listSeparator = () => (decimalSeparator() === ',' ? '; ' : ', ');
+const diagText = (/** @type {number[]} */ s) => `diag(${s.map((x) => formatNumber(x)).join(listSeparator())})`;
 
 /** M = R1·S·R2: where the factors come from, and the three tables. @param {Described} d */
 function factorsPart(d) {
   const { R1, S, R2, source } = d.factors;
   const where = source === 'sliders'
-    ? ['M = R1 · S · R2 as the page built it from the sliders: R1 = V·R, the camera\'s turn V times the rotate sliders R = Rx·Ry·Rz; S = ',
-      diagText(S), ', the scale sliders (signs as set); R2 = R₂, the preRotate sliders (Rx·Ry·Rz). The translation T does not enter M.']
-    : ['M = R1 · S · R2 by the singular value decomposition: here M is a longer product (the stack\'s own scales and turns), not one R·S·R₂ of the sliders. ',
-      'Its factors are ordered and signed to follow the object\'s own axes (R2 as close to the identity as the decomposition allows): S = ', diagText(S), '.'];
+    ? [t('panels-factors-sliders', { S: diagText(S) })]
+    : [t('panels-factors-svd'), ' ', t('panels-factors-svd-order', { S: diagText(S) })];
   return [
     h('p', { class: 'figures', id: 'factors-source' }, ...where),
     h('div', { class: 'matrix-row' },
@@ -137,13 +140,13 @@ function factorsPart(d) {
 function derivationPart(d) {
   return [
     h('div', { class: 'derivation', id: 'derivation' },
-      h('p', { class: 'figures' }, 'N from the factors, with the inverse in the right order:'),
+      h('p', { class: 'figures' }, t('panels-derivation-head')),
       h('p', { class: 'figures' }, 'M = R1 · S · R2'),
-      h('p', { class: 'figures' }, 'M⁻¹ = R2⁻¹ · S⁻¹ · R1⁻¹ = R2ᵀ · S⁻¹ · R1ᵀ (the inverse of a product takes the factors in reverse order; a rotation\'s inverse is its transpose)'),
-      h('p', { class: 'figures' }, 'N = (M⁻¹)ᵀ = (R1ᵀ)ᵀ · (S⁻¹)ᵀ · (R2ᵀ)ᵀ = R1 · S⁻¹ · R2 (the transpose reverses the order again; S⁻¹ is diagonal, its own transpose)'),
-      h('p', { class: 'hint' }, 'The lecture\'s slide writes M⁻¹ = R1⁻¹S⁻¹R2⁻¹: the order is R2⁻¹S⁻¹R1⁻¹. Its final N = R1S⁻¹R2 is right.')),
-    h('p', { class: 'figures' }, `N = R1 · S⁻¹ · R2 with S⁻¹ = ${diagText(d.factors.S.map((s) => 1 / s))}: the same rotations, the scale inverted, and the same N as (M⁻¹)ᵀ above:`),
-    figure(['R1 · S⁻¹ · R2'], matrixTable(needed(d.normalFromFactors, 'R1·S⁻¹·R2 of an invertible M'), 3, 'R1 times S inverse times R2')),
+      h('p', { class: 'figures' }, t('panels-derivation-inverse')),
+      h('p', { class: 'figures' }, t('panels-derivation-transpose')),
+      h('p', { class: 'hint' }, t('panels-derivation-slide'))),
+    h('p', { class: 'figures' }, t('panels-derivation-factors', { inverse: diagText(d.factors.S.map((s) => 1 / s)) })),
+    figure(['R1 · S⁻¹ · R2'], matrixTable(needed(d.normalFromFactors, 'R1·S⁻¹·R2 of an invertible M'), 3, t('panels-label-factors'))),
   ];
 }
 
@@ -155,13 +158,12 @@ function derivationPart(d) {
 function singularPart(d, uploaded) {
   const nonzero = [0, 1, 2].filter((i) => d.cofactorS[i] !== 0);
   const rankTwo = nonzero.length > 0;
-  const onto = nonzero.length === 1 ? `a multiple of R1's ${['first', 'second', 'third'][nonzero[0]]} column` : 'nearly one direction';
-  const why = rankTwo
-    ? `The page uses N = sign(det M)·cof(M), the cofactor matrix (columns b×c, c×a, a×b of M = [a b c]): wherever M is invertible it is (M⁻¹)ᵀ·det M, a multiple that normalize() removes. Here cof(M) = R1·cof(S)·R2 with cof(S) = diag(s_y·s_z, s_z·s_x, s_x·s_y) = ${diagText(d.cofactorS)}: it sends every normal of the surface to ${onto}, the flattened surface's one normal, which lights it.`
-    : 'M squashes the object to a line or a point, which covers no pixels: cof(M) is zero as well, so the page uploads the identity as N.';
+  // onto: 1, 2 or 3, R1's column every normal is sent to; 0: nearly one direction
+  const onto = nonzero.length === 1 ? nonzero[0] + 1 : 0;
+  const why = rankTwo ? t('panels-singular-cofactor', { cofactor: diagText(d.cofactorS), column: onto }) : t('panels-singular-degenerate');
   return [
-    h('p', { class: 'warning', role: 'note', id: 'singular-note' }, 'M is singular (det M = 0): M⁻¹ and S⁻¹ do not exist, so N = (M⁻¹)ᵀ cannot be formed. ', why),
-    figure([rankTwo ? 'N = sign(det M)·cof(M), as uploaded (largest entry 1)' : 'N, as uploaded (the identity)'], matrixTable(uploaded, 3, 'normal matrix')),
+    h('p', { class: 'warning', role: 'note', id: 'singular-note' }, t('panels-singular'), ' ', why),
+    figure([rankTwo ? t('panels-singular-uploaded') : t('panels-singular-identity')], matrixTable(uploaded, 3, t('panels-label-normal-matrix'))),
   ];
 }
 
@@ -171,10 +173,10 @@ function singularPart(d, uploaded) {
  */
 function notes(d, mode) {
   const out = [];
-  if (d.similarity && !d.singular) out.push(h('p', { class: 'note', id: 'similarity-note' }, 'A similarity (rotation, translation, uniform scale): N equals M up to a scale factor, so after normalizing, the naive M gives the same normals. The page takes this fast path.'));
-  if (d.mirrored) out.push(h('p', { class: 'warning', role: 'note' }, 'M mirrors space (det M < 0): the page keeps the sign of det M in N so normals point outward, and swaps the front-face winding.'));
-  if (mode === 'naive') out.push(h('p', { class: 'warning', role: 'note' }, 'The lighting now uses M instead of N: wrong wherever the scale is not uniform.'));
-  if (mode === 'object') out.push(h('p', { class: 'warning', role: 'note' }, 'The lighting now uses the object-space normals untransformed: they ignore every rotation and scale.'));
+  if (d.similarity && !d.singular) out.push(h('p', { class: 'note', id: 'similarity-note' }, t('panels-note-similarity')));
+  if (d.mirrored) out.push(h('p', { class: 'warning', role: 'note' }, t('panels-note-mirrored')));
+  if (mode === 'naive') out.push(h('p', { class: 'warning', role: 'note' }, t('panels-note-naive')));
+  if (mode === 'object') out.push(h('p', { class: 'warning', role: 'note' }, t('panels-note-object')));
   return out;
 }
 
@@ -185,11 +187,11 @@ function notes(d, mode) {
 export function createStackPanel(root) {
   return lazyPanel(root, (/** @type {Scene} */ scene) => JSON.stringify(scene.operations), (scene) => {
       root.replaceChildren(
-        h('p', { class: 'hint' }, 'Each operation, indented by the stack depth, with the matrix it leaves on top of the stack (the MV a draw uses):'),
+        h('p', { class: 'hint' }, t('panels-stack-hint')),
         h('ol', { class: 'stack' }, ...scene.operations.map((op) =>
           h('li', { style: `--depth: ${op.depth}`, class: op.text.startsWith('draw') ? 'draw' : '' },
-            h('code', {}, op.text), op.depth ? h('span', { class: 'hint' }, ` depth ${op.depth}`) : null,
-            matrixTable(op.matrix, 4, `matrix after ${op.text}`)))));
+            h('code', {}, op.text), op.depth ? h('span', { class: 'hint' }, ' ', t('panels-stack-depth', { depth: op.depth })) : null,
+            matrixTable(op.matrix, 4, t('panels-stack-matrix', { operation: op.text }))))));
   });
 }
 
@@ -204,8 +206,8 @@ export function createLegend(root) {
     return `rgb(${r} ${g} ${b}) ${(100 * i) / (NORMAL_ERROR_RAMP.length - 1)}%`;
   });
   root.replaceChildren(
-    h('p', {}, 'Each pixel shows the angle between the normal the lighting used and the correct one, N·n:'),
-    h('div', { class: 'ramp', style: `background: linear-gradient(to right, ${stops.join(', ')})`, role: 'img', 'aria-label': `colour ramp from 0° to ${NORMAL_ERROR_MAX_DEGREES}°` }),
-    h('div', { class: 'ramp-labels' }, ...[0, 22.5, 45, 67.5, 90].map((d) => h('span', {}, `${d}°`))),
+    h('p', {}, t('panels-legend')),
+    h('div', { class: 'ramp', style: `background: linear-gradient(to right, ${stops.join(', ')})`, role: 'img', 'aria-label': t('panels-legend-ramp', { max: NORMAL_ERROR_MAX_DEGREES }) }),
+    h('div', { class: 'ramp-labels' }, ...[0, 22.5, 45, 67.5, 90].map((d) => h('span', {}, t('panels-degrees', { degrees: d })))),
   );
 }
