@@ -11,6 +11,8 @@ import { to8bit } from '../reference/rasterizer.js';
 import { arrowColors, clampPixel, lightArrowColors, viewAt, worstPixel } from '../reference/inspection.js';
 import { angleDegrees } from '../lighting/normal-error.js';
 import { pixelEquationLines } from './pixel-equation.js';
+import { listSeparator } from './panels.js';
+import { decimalSeparator, formatNumber, t, tAttr, tNodes } from '../i18n/i18n.js';
 
 /** @typedef {import('../scene/scene.js').Scene} Scene */
 /** @typedef {import('../reference/locator.js').PixelInspection} PixelInspection */
@@ -19,8 +21,10 @@ import { pixelEquationLines } from './pixel-equation.js';
 /** @typedef {import('../reference/inspection.js').Half} Half */
 /** @typedef {import('../reference/inspection.js').TangentInspection} TangentInspection */
 
-const fmt = (/** @type {number} */ x) => (Math.abs(x) < 5e-5 ? 0 : x).toFixed(4);
-const vec = (/** @type {ArrayLike<number>} */ v) => `(${Array.from(v, fmt).join(', ')})`;
+/** A number's text with the locale's decimal separator (the minus stays the hyphen-minus). */
+const local = (/** @type {string} */ text) => text.replace('.', decimalSeparator());
+const fmt = (/** @type {number} */ x) => local((Math.abs(x) < 5e-5 ? 0 : x).toFixed(4));
+const vec = (/** @type {ArrayLike<number>} */ v) => `(${Array.from(v, fmt).join(listSeparator())})`;
 const rgb8 = (/** @type {number[]|Float64Array} */ c) => `(${c.slice(0, 3).join(', ')})`;
 
 /**
@@ -61,10 +65,15 @@ export function createInspector(root, { marker, redraw, equation }) {
   let result = null;
   /** @type {{scene: Scene, lookup: Lookup}|null} the latest frame's lookup, which the panel after it shows */
   let looked = null;
-  const hint = h('p', { class: 'hint' }, 'Click a pixel of the picture (or focus it and use the arrow keys) to see the equation there.');
-  const body = h('div', { class: 'inspector-body', 'aria-live': 'polite' });
-  root.replaceChildren(hint, body);
-  const equationHint = () => [h('p', { class: 'hint' }, 'Click a pixel of the picture to see the equation there, with its numbers.')];
+  const hint = h('p', { class: 'hint' }, t('inspector-hint'));
+  // The result in sentences, for a screen reader: announced (politely, whole) when the pixel or its
+  // numbers change; the tables beside it are read on request, not cell by cell as they change.
+  const summary = h('p', { class: 'sr-only inspector-summary', role: 'status', 'aria-atomic': 'true' });
+  const body = h('div', { class: 'inspector-body' });
+  root.replaceChildren(hint, summary, body);
+  /** @param {string} text */
+  const say = (text) => { if (summary.textContent !== text) summary.textContent = text; };
+  const equationHint = () => [h('p', { class: 'hint' }, t('inspector-equation-hint'))];
   /** Presentation mode's lines: the hint, a sentence (the background, the error view) or the equation. */
   const present = (/** @type {Node[]} */ nodes) => {
     // The hint has done its work once a pixel is chosen: its line goes to the readout.
@@ -97,29 +106,30 @@ export function createInspector(root, { marker, redraw, equation }) {
   };
 
   function show() {
-    if (!pixel || !scene) { body.replaceChildren(); marker.hidden = true; result = null; present(equationHint()); return; }
+    if (!pixel || !scene) { body.replaceChildren(); say(''); marker.hidden = true; result = null; present(equationHint()); return; }
     // Until the frame of this scene and pixel is drawn, the panel keeps showing the picture on screen.
     if (!looked || looked.scene !== scene || looked.lookup.x !== pixel[0] || looked.lookup.y !== pixel[1]) return;
     const { x, y, hit, explained: e, half, tangent } = looked.lookup;
     const gpu = /** @type {number[]} */ (looked.lookup.gpu);
     const { view } = viewAt(scene, x, y);
-    const where = half ? `, ${half.side} half (${half.label})` : '';
+    const head = pixelHead(x, y, half);
     const [width, height] = scene.viewport;
     marker.hidden = false;
     marker.style.left = `${((x + 0.5) / width) * 100}%`;
     marker.style.top = `${((y + 0.5) / height) * 100}%`;
     if (!hit) {
       result = { pixel: [x, y], gpu, reference: scene.background.map(to8bit), hit: null, half };
-      const text = `Pixel (${x}, ${y})${where}: the background. The GPU wrote ${rgb8(gpu)}.`;
+      const text = t('inspector-background', { pixel: head, gpu: rgb8(gpu) });
       patchChildren(body, [h('p', {}, text)]);
+      say(text);
       present([h('p', { class: 'pe-head' }, text)]);
       return;
     }
     const lines = [];
     const difference = Math.max(...[0, 1, 2].map((c) => Math.abs(gpu[c] - hit.rgba8[c])));
-    lines.push(h('p', { class: 'inspector-colour' },
-      `Pixel (${x}, ${y})${where}, ${hit.name}: the GPU wrote ${rgb8(gpu)}; the float64 reference gives ${rgb8(hit.rgba8)} `,
-      h('span', { class: difference <= 1 ? 'ok' : 'warning' }, `(${difference <= 1 ? 'within' : 'off by more than'} 1 level)`), '.'));
+    const named = t('inspector-pixel-object', { pixel: head, name: hit.name });
+    lines.push(h('p', { class: 'inspector-colour' }, ...tNodes('inspector-colour', { pixel: named, gpu: rgb8(gpu), reference: rgb8(hit.rgba8),
+      agreement: h('span', { class: difference <= 1 ? 'ok' : 'warning' }, t('inspector-agreement', { within: difference <= 1 ? 'yes' : 'no' })) })));
     /** @type {Inspection} */
     const shown = { pixel: [x, y], gpu, reference: hit.rgba8, hit, half };
     result = shown;
@@ -129,12 +139,17 @@ export function createInspector(root, { marker, redraw, equation }) {
     }
     explainHit(view, hit, e, lines, shown);
     if (tangent) {
-      present(tangentLines(tangent, `Pixel (${x}, ${y})${where}, ${hit.name}`));
+      const lines = tangentLines(tangent, named);
+      say(lines[0].textContent ?? '');
+      present(lines);
     } else if (e) {
-      present(pixelEquationLines({ pixel: [x, y], name: hit.name, where, explained: e, scene: view,
+      say(litSummary(named, e, view));
+      present(pixelEquationLines({ head: named, explained: e, scene: view,
         gpu: rgb8(gpu), reference: rgb8(hit.rgba8), to8: (c) => rgb8(Array.from(c, to8bit)) }));
     } else {
-      present([h('p', { class: 'pe-head' }, `Pixel (${x}, ${y})${where}, ${hit.name}: the angle between M·n and N·n is ${shown.angle?.toFixed(1)}°.`)]);
+      const text = t('inspector-error-angle', { pixel: named, angle: local((shown.angle ?? 0).toFixed(1)) });
+      say(text);
+      present([h('p', { class: 'pe-head' }, text)]);
     }
   }
 
@@ -151,9 +166,9 @@ export function createInspector(root, { marker, redraw, equation }) {
       const angle = angleDegrees(hit.normalEye, hit.correctNormalEye);
       shown.angle = angle;
       lines.push(table([
-        ['normal used (not normalized)', vec(hit.normalEye)],
-        ['correct N·n', vec(hit.correctNormalEye)],
-        ['angle between them', `${angle.toFixed(2)}°`],
+        [t('inspector-normal-used'), vec(hit.normalEye)],
+        [t('inspector-normal-correct'), vec(hit.correctNormalEye)],
+        [t('inspector-angle-between'), `${local(angle.toFixed(2))}°`],
       ]));
       patchChildren(body, lines);
       return;
@@ -161,16 +176,16 @@ export function createInspector(root, { marker, redraw, equation }) {
     shown.explained = e;
     const blinn = scene.specularModel !== 'phong';
     const [a, b] = blinn ? ['ĥ', 'n̂'] : ['r̂', 'v̂'];
-    const on = (/** @type {keyof Scene['terms']} */ key) => (scene.terms[key] ? '' : ' (off)');
+    const on = (/** @type {keyof Scene['terms']} */ key) => (scene.terms[key] ? '' : ` ${t('equation-term-off')}`);
     lines.push(table([
       [`I_a = g_a + Σ l_a·m_a${on('ambient')}`, vec(e.terms.ambient)],
       [`I_d${on('diffuse')}`, vec(e.terms.diffuse)],
       [`I_s${on('specular')}`, vec(e.terms.specular)],
-      ['I = clamp(the terms on)', `${vec(e.color)} → ${rgb8(e.color.map(to8bit))}`],
+      [t('inspector-total'), `${vec(e.color)} → ${rgb8(e.color.map(to8bit))}`],
     ], 'values inspector-result'));
     lines.push(table([
       ['p_eye', vec(e.p)],
-      ['n̂', `${vec(e.n)} (normals by ${{ correct: 'N', naive: 'M', object: 'nothing' }[scene.view.normalMatrix]})`],
+      ['n̂', `${vec(e.n)} ${t('inspector-normals-by', { matrix: scene.view.normalMatrix })}`],
       ['v̂ = normalize(−p_eye)', vec(e.v)],
     ]));
     // Each light's numbers in two tables (its vectors and factors, then its terms), so that they fit the
@@ -179,15 +194,15 @@ export function createInspector(root, { marker, redraw, equation }) {
     const lightRows = (/** @type {Cells} */ cells) => e.lights.map((l, i) => h('tr', {}, h('td', {}, String(i + 1)), ...cells(l).map(([value, cls]) => h('td', cls ? { class: cls } : {}, value))));
     /** @type {(label: string, heads: string[], cells: Cells) => HTMLTableElement} */
     const lightsTable = (label, heads, cells) => h('table', { class: 'lights-table', tabIndex: 0, 'aria-label': label },
-      h('thead', {}, h('tr', {}, ...['light', ...heads].map((t) => h('th', {}, t)))), h('tbody', {}, ...lightRows(cells)));
-    lines.push(lightsTable('each light\'s vectors and factors', ['l̂_i', 'l̂·n̂', `${a}_i`, `${a}·${b}`, `(${a}·${b})^s`],
+      h('thead', {}, h('tr', {}, ...[t('inspector-light'), ...heads].map((head) => h('th', {}, head)))), h('tbody', {}, ...lightRows(cells)));
+    lines.push(lightsTable(tAttr('inspector-lights-vectors', 'aria-label'), ['l̂_i', 'l̂·n̂', `${a}_i`, `${a}·${b}`, `(${a}·${b})^s`],
       (l) => [[vec(l.l)], [fmt(l.ln)], [vec(l.specularVector)], [fmt(l.specularDot), 'specular-dot'], [fmt(l.specular)]]));
-    lines.push(lightsTable('each light\'s terms', ['l_a·m_a', 'diffuse', 'specular'],
+    lines.push(lightsTable(tAttr('inspector-lights-terms', 'aria-label'), ['l_a·m_a', t('inspector-diffuse'), t('inspector-specular')],
       (l) => [[vec(l.ambient)], [vec(l.diffuseTerm)], [vec(l.specularTerm)]]));
     // With the tangent argument on, its lines replace the arrows, and its table says their colours.
     lines.push(...(scene.view.tangents ? [] : [arrowKey(a, scene)]), specularPlot(scene.material.shininess, e.lights.map((l) => l.specularDot), scene.specularModel ?? 'blinn'));
     if (scene.shading === 'vertex') {
-      lines.push(h('p', { class: 'note' }, `Per-vertex shading: the GPU interpolated the colour from the vertices, ${rgb8(hit.rgba8)} by the reference; the equation at this pixel itself gives ${rgb8(e.color.map(to8bit))}.`));
+      lines.push(h('p', { class: 'note' }, t('inspector-per-vertex', { reference: rgb8(hit.rgba8), equation: rgb8(e.color.map(to8bit)) })));
     }
     patchChildren(body, lines);
   }
@@ -269,9 +284,35 @@ export function createInspector(root, { marker, redraw, equation }) {
   };
 }
 
-const fmtAngle = (/** @type {number|null} */ a) => (a === null ? 'undefined here' : `${a.toFixed(2)}°`);
+const fmtAngle = (/** @type {number|null} */ a) => (a === null ? t('inspector-angle-undefined') : `${local(a.toFixed(2))}°`);
 /** A number for the proof: small ones in scientific notation, so rounding reads as rounding. */
-const num = (/** @type {number} */ x) => (x === 0 ? '0' : Math.abs(x) < 1e-4 ? x.toExponential(1) : x.toFixed(4));
+const num = (/** @type {number} */ x) => local(x === 0 ? '0' : Math.abs(x) < 1e-4 ? x.toExponential(1) : x.toFixed(4));
+
+/**
+ * The pixel, named in a sentence: "Pixel (120, 88)", with the split view's half when there is one.
+ * @param {number} x
+ * @param {number} y
+ * @param {Half|null} half
+ */
+const pixelHead = (x, y, half) => t('inspector-pixel', { x: String(x), y: String(y), side: half?.side ?? 'none', half: half?.label ?? '' });
+
+/**
+ * A lit pixel's result in one sentence for a screen reader: I, its terms and each light's l̂·n̂.
+ * @param {string} named the pixel and its object
+ * @param {Explained} e
+ * @param {Scene} scene
+ */
+function litSummary(named, e, scene) {
+  const two = (/** @type {number} */ x) => formatNumber(x, 2);
+  const colour = (/** @type {ArrayLike<number>} */ c) => Array.from({ length: 3 }, (_, i) => two(c[i])).join(' · ');
+  const term = (/** @type {ArrayLike<number>} */ c) => (c[0] === c[1] && c[1] === c[2] ? two(c[0]) : `(${colour(c)})`);
+  const many = e.lights.length > 1;
+  const dots = e.lights.map((l, i) => (many ? t('inspector-summary-dot-light', { light: i + 1, dot: two(l.ln) }) : t('inspector-summary-dot', { dot: two(l.ln) })))
+    .join(listSeparator());
+  const on = (/** @type {keyof Scene['terms']} */ key) => (scene.terms[key] ? 'on' : 'off');
+  return t('inspector-summary', { pixel: named, color: colour(e.color), ambient: term(e.terms.ambient), diffuse: term(e.terms.diffuse),
+    specular: term(e.terms.specular), dots, ambientOn: on('ambient'), diffuseOn: on('diffuse'), specularOn: on('specular') });
+}
 /** A factor of a product: a negative one in brackets, so k·(−2.8e-17) does not read as a subtraction. */
 const factor = (/** @type {number} */ x) => (x < 0 ? `(${num(x)})` : num(x));
 
@@ -288,13 +329,13 @@ const leans = ({ angleToPerpendicular }) => angleToPerpendicular !== null && ang
 function kindNote({ kind, det }) {
   switch (kind) {
     case 'mirrored':
-      return `det M = ${num(det)} < 0: M mirrors. (M·t₁)×(M·t₂) then points into the surface, so the page's N = sign(det M)·cof M turns it back out; N is still a positive multiple of (M⁻¹)ᵀ, and the argument holds as it is.`;
+      return t('inspector-kind-mirrored', { det: num(det) });
     case 'singular':
-      return `det M = ${num(det)}: M flattens the object, and M⁻¹ does not exist. The cofactor form still gives a perpendicular: cof(M)ᵀ·M = det M·I, so (cof M·n)ᵀ(M·t) = det M·nᵀt = 0 for every t. N·n is the flat side's normal (zero where n lies in the flattened direction).`;
+      return t('inspector-kind-singular', { det: num(det) });
     case 'degenerate':
-      return 'M squashes the object to a line or a point: there is no surface and no tangent plane, and the page uses the identity as N.';
+      return t('inspector-kind-degenerate');
     default:
-      return `det M = ${num(det)} > 0: M keeps orientation; the page's N is (M⁻¹)ᵀ times a positive factor k.`;
+      return t('inspector-kind-orientation', { det: num(det) });
   }
 }
 
@@ -306,34 +347,36 @@ function kindNote({ kind, det }) {
  * @returns {Node[]}
  */
 function tangentSection(tangent, scene) {
-  const { n, t, Mt, Mn, Nn, perpendicular, normalDots, naiveDots, correctDots, k } = tangent;
+  const { n, t: tangents, Mt, Mn, Nn, perpendicular, normalDots, naiveDots, correctDots, k } = tangent;
   const colors = isLight(scene.background) ? TANGENT_COLORS_ON_LIGHT : TANGENT_COLORS;
   const css = (/** @type {readonly number[]} */ c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
   /** @type {(color: readonly number[]) => HTMLElement} */
   const swatch = (color) => h('span', { class: 'swatch', style: `background: ${css(color)}`, 'aria-hidden': 'true' });
   /** @type {(label: string, value: string, color?: readonly number[]) => HTMLElement} */
   const row = (label, value, color) => h('tr', {}, h('th', { scope: 'row' }, ...(color ? [swatch(color), ' '] : []), label), h('td', {}, value));
+  const pair = (/** @type {string} */ a, /** @type {string} */ b) => `${a}${listSeparator()}${b}`;
   const rows = [
-    row('n (object space, unit)', vec(n)),
-    row('t₁, t₂ (tangents: nᵀt = 0)', `${vec(t[0])}, ${vec(t[1])}`),
-    row('nᵀt₁, nᵀt₂', `${num(normalDots[0])}, ${num(normalDots[1])}`),
-    row('M·t₁, M·t₂ (the surface\'s tangents)', `${vec(Mt[0])}, ${vec(Mt[1])}`, colors.tangent),
-    row('M·n (naive)', vec(Mn), colors.naive),
+    row(t('inspector-tangent-n'), vec(n)),
+    row(t('inspector-tangent-t'), pair(vec(tangents[0]), vec(tangents[1]))),
+    row('nᵀt₁, nᵀt₂', pair(num(normalDots[0]), num(normalDots[1]))),
+    row(t('inspector-tangent-mt'), pair(vec(Mt[0]), vec(Mt[1])), colors.tangent),
+    row(t('inspector-tangent-mn'), vec(Mn), colors.naive),
     row('N·n', vec(Nn), colors.correct),
-    row('⊥: (M·t₁)×(M·t₂) normalized, on N·n\'s side', perpendicular ? vec(perpendicular) : 'none: M·t₁ and M·t₂ are parallel here', colors.perpendicular),
-    row('(M·t₁)·(M·n), (M·t₂)·(M·n)', `${num(naiveDots[0])}, ${num(naiveDots[1])}`),
-    row('(M·t₁)·(N·n), (M·t₂)·(N·n)', `${num(correctDots[0])}, ${num(correctDots[1])}`),
-    row('angle between M·n and the surface', fmtAngle(tangent.angleToSurface)),
-    row('angle between M·n and ⊥', fmtAngle(tangent.angleToPerpendicular)),
-    row('angle between N·n and ⊥', fmtAngle(tangent.correctAngleToPerpendicular)),
+    row(t('inspector-tangent-perpendicular'), perpendicular ? vec(perpendicular) : t('inspector-tangent-parallel'), colors.perpendicular),
+    row('(M·t₁)·(M·n), (M·t₂)·(M·n)', pair(num(naiveDots[0]), num(naiveDots[1]))),
+    row('(M·t₁)·(N·n), (M·t₂)·(N·n)', pair(num(correctDots[0]), num(correctDots[1]))),
+    row(t('inspector-tangent-angle-surface'), fmtAngle(tangent.angleToSurface)),
+    row(t('inspector-tangent-angle-naive'), fmtAngle(tangent.angleToPerpendicular)),
+    row(t('inspector-tangent-angle-correct'), fmtAngle(tangent.correctAngleToPerpendicular)),
   ];
   const proof = tangent.kind === 'degenerate' ? []
-    : [h('p', { class: 'tangent-proof' }, `(N·n)ᵀ(M·t₁) = nᵀ·NᵀM·t₁ = ${num(k)}·nᵀt₁ = ${num(k)}·${factor(normalDots[0])} = ${num(correctDots[0])}, `
-      + `while (M·n)ᵀ(M·t₁) = nᵀ·MᵀM·t₁ = ${num(naiveDots[0])}: ${leans(tangent)
-        ? 'MᵀM is not a multiple of I when the scale is not uniform, so M·n leans toward t₁.'
-        : 'here M·n is a normal too, since MᵀM·n lies along n (a uniform scale, or n along an axis of the scale).'}`)];
+    : [h('p', { class: 'tangent-proof' }, t('inspector-tangent-proof', {
+      correct: `(N·n)ᵀ(M·t₁) = nᵀ·NᵀM·t₁ = ${num(k)}·nᵀt₁ = ${num(k)}·${factor(normalDots[0])} = ${num(correctDots[0])}`,
+      naive: `(M·n)ᵀ(M·t₁) = nᵀ·MᵀM·t₁ = ${num(naiveDots[0])}`,
+      leans: leans(tangent) ? 'yes' : 'no',
+    }))];
   return [
-    h('table', { class: 'values tangent-table' }, h('caption', {}, 'Why N: the tangent argument at this point'), h('tbody', {}, ...rows)),
+    h('table', { class: 'values tangent-table' }, h('caption', {}, t('inspector-tangent-caption')), h('tbody', {}, ...rows)),
     ...proof,
     h('p', { class: 'note' }, kindNote(tangent)),
   ];
@@ -348,7 +391,7 @@ function tangentSection(tangent, scene) {
 function tangentLines(tangent, head) {
   const { naiveDots, correctDots, k, normalDots } = tangent;
   return [
-    h('p', { class: 'pe-head' }, `${head}: M·n is ${fmtAngle(tangent.angleToPerpendicular)} off ⊥.`),
+    h('p', { class: 'pe-head' }, t('inspector-tangent-head', { pixel: head, angle: fmtAngle(tangent.angleToPerpendicular) })),
     h('p', {}, tangent.kind === 'degenerate' ? kindNote(tangent)
       : `(M·t₁)·(M·n) = ${num(naiveDots[0])}; (N·n)ᵀ(M·t₁) = ${num(k)}·nᵀt₁ = ${num(k)}·${factor(normalDots[0])} = ${num(correctDots[0])}`),
   ];
@@ -364,7 +407,7 @@ function arrowKey(a, scene) {
   const css = (/** @type {readonly number[]} */ c) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
   /** @type {[readonly number[], string][]} */
   const entries = [[colors.n, 'n̂'], [colors.v, 'v̂'], ...lightArrowColors(scene).map((c, i) => /** @type {[readonly number[], string]} */ ([c, `l̂_${i + 1}`])), [colors.h, `${a}_i`]];
-  return h('p', { class: 'arrow-key' }, 'Arrows on the picture: ', ...entries.flatMap(([color, name]) => [
+  return h('p', { class: 'arrow-key' }, t('inspector-arrows'), ' ', ...entries.flatMap(([color, name]) => [
     h('span', { class: 'swatch', style: `background: ${css(color)}`, 'aria-hidden': 'true' }), `${name} `]));
 }
 

@@ -3,14 +3,16 @@
 // back of a hall. Its numbers are the inspector's own float64 evaluation (src/lighting/equation.js).
 import { h } from './dom.js';
 import { TERMS } from './equation-source.js';
+import { listSeparator } from './panels.js';
+import { decimalSeparator, t } from '../i18n/i18n.js';
 
 /** @typedef {import('./equation-source.js').Term} Term */
 
-/** A number as the hall reads it: 2 decimals, no trailing zeros, no −0. */
-const num = (/** @type {number} */ x) => String(Math.round(x * 100) / 100 + 0);
-/** A colour: one number when its channels agree, else (r, g, b). */
-const colour = (/** @type {ArrayLike<number>} */ c) => (c[0] === c[1] && c[1] === c[2] ? num(c[0]) : `(${Array.from({ length: 3 }, (_, i) => num(c[i])).join(', ')})`);
-const vector = (/** @type {ArrayLike<number>} */ v) => `(${Array.from(v, num).join(', ')})`;
+/** A number as the hall reads it: 2 decimals, no trailing zeros, no −0, the locale's decimal separator. */
+const num = (/** @type {number} */ x) => String(Math.round(x * 100) / 100 + 0).replace('.', decimalSeparator());
+/** A colour: one number when its channels agree, else (r, g, b) ('; ' between them where the decimal separator is a comma). */
+const colour = (/** @type {ArrayLike<number>} */ c) => (c[0] === c[1] && c[1] === c[2] ? num(c[0]) : `(${Array.from({ length: 3 }, (_, i) => num(c[i])).join(listSeparator())})`);
+const vector = (/** @type {ArrayLike<number>} */ v) => `(${Array.from(v, num).join(listSeparator())})`;
 
 /**
  * One line: the symbol, then the substituted expression (data-term, data-light name it for tests and styles).
@@ -24,9 +26,7 @@ const line = (symbol, expression, data = {}) => h('p', { class: 'pe-line', ...da
 /**
  * The lines for a lit pixel.
  * @param {object} shown
- * @param {number[]} shown.pixel
- * @param {string} shown.name the object's name
- * @param {string} shown.where e.g. ", left half (N)"
+ * @param {string} shown.head the pixel and its object, named (e.g. "Pixel (120, 88), sphere")
  * @param {ReturnType<typeof import('../lighting/equation.js').explainShading>} shown.explained
  * @param {import('../lighting/equation.js').LightingInputs & {shading?: string}} shown.scene
  *   the view the pixel is in (the scene, or the split view's half)
@@ -35,36 +35,36 @@ const line = (symbol, expression, data = {}) => h('p', { class: 'pe-line', ...da
  * @param {(c: ArrayLike<number>) => string} shown.to8 a colour in 8 bits, as text
  * @returns {HTMLElement[]}
  */
-export function pixelEquationLines({ pixel, name, where, explained: e, scene, gpu, reference, to8 }) {
+export function pixelEquationLines({ head, explained: e, scene, gpu, reference, to8 }) {
   const { material, lights, terms } = scene;
   const many = lights.length > 1;
   /** I with its term's letter (and the light's number) as a subscript, as the lecture writes it. */
   const I = (/** @type {string} */ term, i = -1) => ['I', h('sub', {}, i >= 0 && many ? `${term},${i + 1}` : term)];
-  const off = (/** @type {Term} */ key) => (terms[key] ? '' : ' (off)');
+  const off = (/** @type {Term} */ key) => (terms[key] ? '' : ` ${t('equation-term-off')}`);
   const phong = scene.specularModel === 'phong';
-  const lines = [h('p', { class: 'pe-head' }, `Pixel (${pixel[0]}, ${pixel[1]})${where}, ${name}`)];
+  const sep = listSeparator();
+  const lines = [h('p', { class: 'pe-head' }, head)];
   lines.push(h('p', { class: 'pe-vectors' }, `p_eye = ${vector(e.p)}, n̂ = ${vector(e.n)}, v̂ = ${vector(e.v)}`,
     ...e.lights.map((l, i) => `, l̂${many ? `_${i + 1}` : ''} = ${vector(l.l)}`)));
   const ambientParts = [colour(scene.globalAmbient), ...lights.map((light) => `${colour(light.ambient)}·${colour(material.ambient)}`)];
   lines.push(line([...I('a'), off('ambient')], `${ambientParts.join(' + ')} = ${colour(e.terms.ambient)}`, { 'data-term': 'ambient' }));
   e.lights.forEach((l, i) => {
-    lines.push(line([...I('d', i), many ? '' : off('diffuse')], `max(${num(l.ln)}, 0)·${colour(lights[i].diffuse)}·${colour(material.diffuse)} = ${colour(l.diffuseTerm)}`,
+    lines.push(line([...I('d', i), many ? '' : off('diffuse')], `max(${num(l.ln)}${sep}0)·${colour(lights[i].diffuse)}·${colour(material.diffuse)} = ${colour(l.diffuseTerm)}`,
       { 'data-term': 'diffuse', 'data-light': String(i) }));
   });
   if (many) lines.push(line([...I('d'), off('diffuse')], `${e.lights.map((l) => colour(l.diffuseTerm)).join(' + ')} = ${colour(e.terms.diffuse)}`, { 'data-term': 'diffuse' }));
   e.lights.forEach((l, i) => {
     // The [l̂·n̂ > 0] gate: a light behind the surface adds no highlight.
     const expression = l.ln > 0
-      ? [`max(${num(l.specularDot)}, 0)`, h('sup', {}, num(material.shininess)),
+      ? [`max(${num(l.specularDot)}${sep}0)`, h('sup', {}, num(material.shininess)),
         `·${colour(lights[i].specular)}·${colour(material.specular)} = ${colour(l.specularTerm)}`]
-      : `0 (l̂·n̂ = ${num(l.ln)} ≤ 0: the light is behind the surface)`;
+      : t('inspector-equation-behind', { dot: num(l.ln) });
     lines.push(line([...I('s', i), many ? '' : off('specular')], expression, { 'data-term': 'specular', 'data-light': String(i), title: phong ? 'max(r̂·v̂, 0)^s' : 'max(ĥ·n̂, 0)^s' }));
   });
   if (many) lines.push(line([...I('s'), off('specular')], `${e.lights.map((l) => colour(l.specularTerm)).join(' + ')} = ${colour(e.terms.specular)}`, { 'data-term': 'specular' }));
   const on = TERMS.filter((key) => terms[key]);
   lines.push(line('I', `clamp(${on.map((key) => colour(e.terms[key])).join(' + ') || '0'}) = ${colour(e.color)} → ${to8(e.color)}`, { 'data-term': 'total' }));
   // Per vertex the GPU's colour is interpolated from the vertices', not the equation at this pixel.
-  const interpolated = scene.shading === 'vertex' ? ' (per vertex: both interpolated from the vertices\' colours)' : '';
-  lines.push(h('p', { class: 'pe-gpu' }, `The GPU wrote ${gpu}; the float64 reference gives ${reference}${interpolated}.`));
+  lines.push(h('p', { class: 'pe-gpu' }, t('inspector-equation-gpu', { gpu, reference, shading: scene.shading === 'vertex' ? 'vertex' : 'fragment' })));
   return lines;
 }
