@@ -22,18 +22,19 @@ const wordsSpan = (words) => {
 };
 
 /**
- * A span holding one typeset formula (or its plain text where KaTeX failed), or a message's words as
- * spans beside the spans of the formulas placed in it (in the order the language puts them). A
- * formula's KaTeX is put in by `typeset` (its span waits empty in its place until then).
+ * A span holding one typeset formula (or its plain text where KaTeX failed), or a message: its words'
+ * spans and the spans of the formulas placed in it, in the order the language puts them. A formula's
+ * KaTeX is put in by `typeset` (its span waits empty in its place until then).
  * @param {import('./equation-source.js').Piece} piece
  * @param {(() => void)[]} typeset collects the formulas' fills, in source order
- * @returns {HTMLElement|HTMLElement[]}
+ * @returns {HTMLElement}
  */
 function formula({ tex, text, id, slots }, typeset) {
   if (id) {
     const nodes = Object.fromEntries(Object.entries(slots ?? {}).map(([name, slot]) => [name, formula(slot, typeset)]));
-    return tNodes(id, /** @type {Record<string, Node>} */ (nodes)).flatMap((part) => (typeof part === 'string'
-      ? (part.trim() ? [wordsSpan(part.trim())] : []) : [/** @type {HTMLElement} */ (part)]));
+    // One flex item of the line, wrapping inside like text: its words and formulas in the message's order.
+    return h('span', { class: 'eq-prose' }, ...tNodes(id, /** @type {Record<string, Node>} */ (nodes))
+      .map((part) => (typeof part === 'string' ? wordsSpan(part) : part)));
   }
   const el = h('span', { class: 'eq-math' });
   typeset.push(() => {
@@ -66,7 +67,7 @@ export function createEquation(container) {
   /** @type {(() => void)[]} */
   const fills = [];
   const piece = (/** @type {import('./equation-source.js').Piece} */ part) => formula(part, fills);
-  const pieces = (/** @type {import('./equation-source.js').Piece[]} */ parts) => parts.flatMap(piece);
+  const pieces = (/** @type {import('./equation-source.js').Piece[]} */ parts) => parts.map(piece);
   /** @type {Record<Term, {wrapper: HTMLElement, off: HTMLElement}[]>} wrappers to mark, with the "off" text each shows or hides */
   const marked = { ambient: [], diffuse: [], specular: [] };
   /** @type {{line: import('./equation-source.js').Line, el: HTMLElement}[]} the lines shown only in some modes */
@@ -80,8 +81,8 @@ export function createEquation(container) {
     return wrapper;
   };
 
-  const total = h('div', { class: 'eq-line eq-total' }, ...TOTAL.flatMap((part) => (part.term
-    ? mark(h('span', { class: 'eq-term' }, ...[piece(part)].flat()), part.term, false)
+  const total = h('div', { class: 'eq-line eq-total' }, ...TOTAL.map((part) => (part.term
+    ? mark(h('span', { class: 'eq-term' }, piece(part)), part.term, false)
     : piece(part))));
   const lines = LINES.map((line) => {
     const { term, when, badge, warn, formulas } = line;

@@ -66,8 +66,13 @@ test('?lang=de: the inspector shows decimal commas and German words, and its sum
 });
 
 test('?lang=de: the equation\'s prose is German, its formulas typeset where the sentence puts them', async () => {
-  const text = await page.$eval('#equation', (root) => Array.from(root.querySelectorAll('.eq-words'), (el) => el.textContent).join(' | '));
+  const { text, upperLeft } = await page.$eval('#equation', (root) => ({
+    text: Array.from(root.querySelectorAll('.eq-words'), (el) => el.textContent).join(' | '),
+    // The message "{ $M } obere linke { $size }-Teilmatrix von { $MV }": formulas (F) where German puts them.
+    upperLeft: Array.from([...root.querySelectorAll('.eq-prose')].find((el) => el.textContent.includes('obere linke'))?.children ?? [],
+      (el) => (el.classList.contains('eq-math') ? `F:${el.querySelector('annotation')?.textContent}` : el.textContent.trim())),
+  }));
   assert.match(text, /Pro Fragment ausgewertet \(Phong-Shading\)/);
-  assert.match(text, /obere linke \| .* \| -Teilmatrix von/s);
+  assert.deepEqual(upperLeft, ['F:M =', 'obere linke', 'F:3 \\times 3', '-Teilmatrix von', 'F:MV']);
   assert.doesNotMatch(text, /Evaluated per|upper-left/);
 });
