@@ -1,7 +1,7 @@
 ## Der Pixel-Inspektor (src/ui/inspector.js) und im Präsentationsmodus die Gleichung am untersuchten Pixel
 ## (src/ui/pixel-equation.js). Zahlen kommen fertig formatiert; mathematische Symbole bleiben, wie sie sind.
 
-inspector-hint = Klicke auf ein Pixel des Bildes (oder fokussiere das Bild und nimm die Pfeiltasten), um dort die Gleichung zu sehen.
+inspector-hint = Klicke auf ein Pixel des Bildes (oder fokussiere das Bild und verwende die Pfeiltasten), um dort die Gleichung zu sehen.
 inspector-equation-hint = Klicke auf ein Pixel des Bildes, um dort die Gleichung mit ihren Zahlen zu sehen.
 inspector-pixel = { $side ->
         [left] Pixel ({ $x }, { $y }), linke Hälfte ({ $half })
@@ -17,7 +17,7 @@ inspector-agreement = { $within ->
     }
 inspector-error-angle = { $pixel }: Der Winkel zwischen M·n und N·n beträgt { $angle }°.
 inspector-normal-used = verwendete Normale (nicht normalisiert)
-inspector-normal-correct = korrekte N·n
+inspector-normal-correct = korrekte Normale N·n
 inspector-angle-between = Winkel dazwischen
 inspector-total = I = clamp(die eingeschalteten Anteile)
 inspector-normals-by = { $matrix ->

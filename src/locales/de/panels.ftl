@@ -9,7 +9,7 @@ panels-not-finite = MV ist nicht endlich: Es gibt nichts zu zerlegen.
 panels-label-model-view = Modelview-Matrix
 panels-label-inverse = Inverse von M
 panels-label-normal-matrix = Normalenmatrix
-panels-label-factors = R1 mal S invers mal R2
+panels-label-factors = R1 mal Inverse von S mal R2
 panels-upper-left = { $M } = obere linke 3×3-Teilmatrix
 panels-det-condition = det M = { $det }, Konditionszahl κ = σ_max/σ_min = { $condition }
 panels-factors-sliders = M = R1 · S · R2, wie die Seite sie aus den Schiebereglern gebaut hat: R1 = V·R, die Drehung V der Kamera mal die Drehregler R = Rx·Ry·Rz; S = { $S }, die Skalierungsregler (Vorzeichen wie eingestellt); R2 = R₂, die preRotate-Regler (Rx·Ry·Rz). Die Verschiebung T geht nicht in M ein.

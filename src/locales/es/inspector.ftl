@@ -12,8 +12,8 @@ inspector-pixel-object = { $pixel }, { $name }
 inspector-background = { $pixel }: el fondo. La GPU escribió { $gpu }.
 inspector-colour = { $pixel }: la GPU escribió { $gpu }; la referencia en float64 da { $reference } { $agreement }.
 inspector-agreement = { $within ->
-        [yes] (a 1 nivel como mucho)
-       *[no] (a más de 1 nivel)
+        [yes] (diferencia de 1 nivel como máximo)
+       *[no] (diferencia de más de 1 nivel)
     }
 inspector-error-angle = { $pixel }: el ángulo entre M·n y N·n es de { $angle }°.
 inspector-normal-used = normal usada (sin normalizar)
