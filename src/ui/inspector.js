@@ -21,6 +21,8 @@ import { decimalSeparator, formatNumber, t, tAttr, tNodes } from '../i18n/i18n.j
 /** @typedef {import('../reference/inspection.js').Half} Half */
 /** @typedef {import('../reference/inspection.js').TangentInspection} TangentInspection */
 
+/** How long the same pixel's numbers must hold still before its summary says them (ms). */
+const SUMMARY_SETTLE_MS = 600;
 /** A number's text with the locale's decimal separator (the minus stays the hyphen-minus). */
 const local = (/** @type {string} */ text) => text.replace('.', decimalSeparator());
 const fmt = (/** @type {number} */ x) => local((Math.abs(x) < 5e-5 ? 0 : x).toFixed(4));
@@ -66,13 +68,27 @@ export function createInspector(root, { marker, redraw, equation }) {
   /** @type {{scene: Scene, lookup: Lookup}|null} the latest frame's lookup, which the panel after it shows */
   let looked = null;
   const hint = h('p', { class: 'hint' }, t('inspector-hint'));
-  // The result in sentences, for a screen reader: announced (politely, whole) when the pixel or its
-  // numbers change; the tables beside it are read on request, not cell by cell as they change.
+  // The result in sentences, for a screen reader: announced (politely, whole) when another pixel is
+  // inspected, and when the same pixel's numbers change only once they have settled (a slider's drag
+  // says its last numbers, not each frame's); the tables beside it are read on request, not cell by
+  // cell as they change.
   const summary = h('p', { class: 'sr-only inspector-summary', role: 'status', 'aria-atomic': 'true' });
   const body = h('div', { class: 'inspector-body' });
   root.replaceChildren(hint, summary, body);
-  /** @param {string} text */
-  const say = (text) => { if (summary.textContent !== text) summary.textContent = text; };
+  let saidAt = '';
+  /** @type {ReturnType<typeof setTimeout>|undefined} */
+  let saying;
+  /**
+   * @param {string} text the summary ('' when no pixel is inspected)
+   * @param {string} [at] the inspected pixel, as a key
+   */
+  const say = (text, at = '') => {
+    clearTimeout(saying);
+    const put = () => { if (summary.textContent !== text) summary.textContent = text; };
+    if (at !== saidAt || !text) put();
+    else saying = setTimeout(put, SUMMARY_SETTLE_MS);
+    saidAt = at;
+  };
   const equationHint = () => [h('p', { class: 'hint' }, t('inspector-equation-hint'))];
   /** Presentation mode's lines: the hint, a sentence (the background, the error view) or the equation. */
   const present = (/** @type {Node[]} */ nodes) => {
@@ -113,6 +129,7 @@ export function createInspector(root, { marker, redraw, equation }) {
     const gpu = /** @type {number[]} */ (looked.lookup.gpu);
     const { view } = viewAt(scene, x, y);
     const head = pixelHead(x, y, half);
+    const at = `${x},${y}`;
     const [width, height] = scene.viewport;
     marker.hidden = false;
     marker.style.left = `${((x + 0.5) / width) * 100}%`;
@@ -121,7 +138,7 @@ export function createInspector(root, { marker, redraw, equation }) {
       result = { pixel: [x, y], gpu, reference: scene.background.map(to8bit), hit: null, half };
       const text = t('inspector-background', { pixel: head, gpu: rgb8(gpu) });
       patchChildren(body, [h('p', {}, text)]);
-      say(text);
+      say(text, at);
       present([h('p', { class: 'pe-head' }, text)]);
       return;
     }
@@ -139,16 +156,16 @@ export function createInspector(root, { marker, redraw, equation }) {
     }
     explainHit(view, hit, e, lines, shown);
     if (tangent) {
-      const lines = tangentLines(tangent, named);
-      say(lines[0].textContent ?? '');
-      present(lines);
+      const presented = tangentLines(tangent, named);
+      say(presented[0].textContent ?? '', at);
+      present(presented);
     } else if (e) {
-      say(litSummary(named, e, view));
+      say(litSummary(named, e, view), at);
       present(pixelEquationLines({ head: named, explained: e, scene: view,
         gpu: rgb8(gpu), reference: rgb8(hit.rgba8), to8: (c) => rgb8(Array.from(c, to8bit)) }));
     } else {
       const text = t('inspector-error-angle', { pixel: named, angle: local((shown.angle ?? 0).toFixed(1)) });
-      say(text);
+      say(text, at);
       present([h('p', { class: 'pe-head' }, text)]);
     }
   }

@@ -61,6 +61,11 @@ test('?lang=de: the inspector shows decimal commas and German words, and its sum
   const second = await read();
   assert.match(second.summary, /^Pixel \(100, 150\), .+: I = /, second.summary);
   assert.notEqual(second.summary, first.summary);
+  // The same pixel's numbers, changed: its summary follows once they settle.
+  await page.evaluate(() => window.demo.set({ material: { shininess: 4 } }));
+  await page.evaluate(() => window.demo.settled());
+  await page.waitForFunction((was) => document.querySelector('.inspector-summary').textContent !== was, { timeout: 5000 }, second.summary);
+  assert.match((await read()).summary, /^Pixel \(100, 150\), .+: I = /);
   await clickPixel([2, 2]);
   assert.match((await read()).summary, /^Pixel \(2, 2\): der Hintergrund\. Die GPU hat \(\d+, \d+, \d+\) geschrieben\.$/);
 });
