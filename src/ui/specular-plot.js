@@ -1,6 +1,7 @@
 // The classic Phong applets' plot: the specular factor max(cos θ, 0)^s against θ, the angle between
 // ĥ and n̂ (Blinn) or r̂ and v̂ (Phong), from 0° to 90°, for the current shininess s, with the
 // inspected pixel's lights as points on the curve. An inline SVG, rebuilt by the pixel inspector.
+import { decimalSeparator, t } from '../i18n/i18n.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 /** The plot area inside the SVG's viewBox (the axes' labels sit outside it). */
@@ -58,14 +59,16 @@ export function specularPlot(shininess, dots, model) {
   const [a, b] = model === 'phong' ? ['r̂', 'v̂'] : ['ĥ', 'n̂'];
   const { left, top, width, height } = PLOT_AREA;
   const bottom = top + height;
-  const label = `max(${a}·${b}, 0)^s against the angle between ${a} and ${b}, for s = ${shininess}`;
+  const local = (/** @type {string} */ x) => x.replace('.', decimalSeparator());
+  const s = local(String(shininess));
+  const label = t('inspector-plot-label', { a, b, s });
   /** @type {(tx: number, ty: number, anchor: string, content: string) => SVGElement} */
   const text = (tx, ty, anchor, content) => svg('text', { x: tx, y: ty, 'text-anchor': anchor }, content);
   const points = dots.map((dot, i) => {
     const clamped = Math.min(Math.max(dot, -1), 1);
     const degrees = Math.min((Math.acos(clamped) * 180) / Math.PI, 90);
     return svg('circle', { class: 'plot-point', cx: x(degrees), cy: y(Math.max(clamped, 0) ** shininess), r: 3, 'data-dot': dot },
-      svg('title', {}, `light ${i + 1}: ${a}·${b} = ${dot.toFixed(4)}, θ = ${degrees.toFixed(2)}°`));
+      svg('title', {}, t('inspector-plot-point', { light: i + 1, a, b, dot: local(dot.toFixed(4)), angle: local(degrees.toFixed(2)) })));
   });
   return /** @type {SVGSVGElement} */ (svg('svg', {
     class: 'specular-plot', viewBox: VIEW.join(' '), role: 'img', 'aria-label': label,
@@ -77,5 +80,5 @@ export function specularPlot(shininess, dots, model) {
   ...points,
   text(left - 4, top + 4, 'end', '1'), text(left - 4, bottom, 'end', '0'),
   text(left, bottom + 13, 'middle', '0°'), text(left + width / 2, bottom + 13, 'middle', '45°'), text(left + width, bottom + 13, 'middle', '90°'),
-  text(left + width / 2, bottom + 28, 'middle', `angle between ${a} and ${b}; curve (${a}·${b})^s, s = ${shininess}`)));
+  text(left + width / 2, bottom + 28, 'middle', t('inspector-plot-axis', { a, b, s }))));
 }

@@ -73,3 +73,7 @@ inspector-equation-gpu = Die GPU hat { $gpu } geschrieben; die float64-Referenz 
         [vertex] {" "}(pro Vertex: beide aus den Farben der Vertices interpoliert).
        *[fragment] .
     }
+
+inspector-plot-label = max({ $a }·{ $b }, 0)^s über dem Winkel zwischen { $a } und { $b }, für s = { $s }
+inspector-plot-point = Licht { $light }: { $a }·{ $b } = { $dot }, θ = { $angle }°
+inspector-plot-axis = Winkel zwischen { $a } und { $b }; Kurve ({ $a }·{ $b })^s, s = { $s }

@@ -96,3 +96,9 @@ inspector-equation-gpu = The GPU wrote { $gpu }; the float64 reference gives { $
         [vertex] {" "}(per vertex: both interpolated from the vertices' colours).
        *[fragment] .
     }
+
+# The plot of the specular factor beside the tables (src/ui/specular-plot.js). $a, $b: the two unit
+# vectors (ĥ and n̂, or r̂ and v̂); $s: the shininess exponent; $light: the light's number; $dot: $a·$b
+inspector-plot-label = max({ $a }·{ $b }, 0)^s against the angle between { $a } and { $b }, for s = { $s }
+inspector-plot-point = light { $light }: { $a }·{ $b } = { $dot }, θ = { $angle }°
+inspector-plot-axis = angle between { $a } and { $b }; curve ({ $a }·{ $b })^s, s = { $s }

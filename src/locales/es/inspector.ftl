@@ -73,3 +73,7 @@ inspector-equation-gpu = La GPU escribió { $gpu }; la referencia en float64 da 
         [vertex] {" "}(por vértice: ambos interpolados a partir de los colores de los vértices).
        *[fragment] .
     }
+
+inspector-plot-label = max({ $a }·{ $b }, 0)^s frente al ángulo entre { $a } y { $b }, con s = { $s }
+inspector-plot-point = luz { $light }: { $a }·{ $b } = { $dot }, θ = { $angle }°
+inspector-plot-axis = ángulo entre { $a } y { $b }; curva ({ $a }·{ $b })^s, s = { $s }
