@@ -3,6 +3,7 @@
 // what that frame draws, and where each axis' letter goes (its tip, in the picture's own fractions, so
 // the labels follow an orbit frame by frame and any resize of the picture). Pure and DOM-free: the
 // page's key (src/ui/overlay-key.js) and node's tests read the same entries.
+import { t } from '../i18n/i18n.js';
 import {
   ARROW_COLORS, ARROW_COLORS_ON_LIGHT, AXIS_TINTS, AXIS_TINTS_ON_LIGHT, LINE_COLORS, LINE_COLORS_ON_LIGHT,
   TANGENT_COLORS, TANGENT_COLORS_ON_LIGHT, isLight, lightColor,
@@ -52,22 +53,22 @@ export function keyEntries(scene, arrows = null, specularModel = scene.specularM
   /** @type {KeyEntry[]} */
   const entries = [];
   if (shown('normals')) {
-    entries.push({ id: 'normals-correct', swatches: [{ name: 'N·n', color: lines.correct }], text: 'N·n: normals by N = (M⁻¹)ᵀ' });
-    entries.push({ id: 'normals-naive', swatches: [{ name: 'M·n', color: lines.naive }], text: 'M·n: normals by the naive M' });
+    entries.push({ id: 'normals-correct', swatches: [{ name: 'N·n', color: lines.correct }], text: t('controls-overlay-normals-correct') });
+    entries.push({ id: 'normals-naive', swatches: [{ name: 'M·n', color: lines.naive }], text: t('controls-overlay-normals-naive') });
   }
   if (shown('axes')) {
     /** @type {(names: string, t: readonly number[]) => {name: string, color: number[]}[]} */
     const axes = (names, t) => LINE_COLORS.axes.map((c, i) => ({ name: names[i], color: tint(c, t) }));
-    entries.push({ id: 'axes-object', swatches: axes('xyz', tints.object), named: true, text: 'the object\'s axes' });
-    entries.push({ id: 'axes-world', swatches: axes('XYZ', tints.world), named: true, dashed: true, text: 'the world\'s axes (dashed)' });
-    entries.push({ id: 'axes-eye', swatches: axes('xyz', tints.eye), named: true, text: 'eye axes (lower left)' });
+    entries.push({ id: 'axes-object', swatches: axes('xyz', tints.object), named: true, text: t('controls-overlay-axes-object') });
+    entries.push({ id: 'axes-world', swatches: axes('XYZ', tints.world), named: true, dashed: true, text: t('controls-overlay-axes-world') });
+    entries.push({ id: 'axes-eye', swatches: axes('xyz', tints.eye), named: true, text: t('controls-overlay-axes-eye') });
   }
   const handles = views(scene).find((view) => view.view.lights && view.lights.length > 0);
   if (handles) {
     handles.lights.forEach((l, i) => entries.push({
       id: `light-${i + 1}`,
-      swatches: [{ name: `light ${i + 1}`, color: lightColor(l.diffuse, scene.background) }],
-      text: `light ${i + 1} (${l.type === 'point' ? 'a point light' : 'its direction'})`,
+      swatches: [{ name: t('controls-overlay-light-name', { n: i + 1 }), color: lightColor(l.diffuse, scene.background) }],
+      text: t('controls-overlay-light', { n: i + 1, type: l.type }),
     }));
   }
   if (arrows && arrows.length && scene.view.tangents) {
@@ -78,7 +79,7 @@ export function keyEntries(scene, arrows = null, specularModel = scene.specularM
       swatches: [{ name: 'M·t', color: colors.tangent }, { name: 'M·n', color: colors.naive },
         { name: 'N·n', color: colors.correct }, { name: '⊥', color: colors.perpendicular }],
       named: true,
-      text: '(⊥: the surface\'s own perpendicular)',
+      text: t('controls-overlay-tangents'),
     });
   } else if (arrows && arrows.length) {
     const colors = light ? ARROW_COLORS_ON_LIGHT : ARROW_COLORS;
@@ -89,7 +90,7 @@ export function keyEntries(scene, arrows = null, specularModel = scene.specularM
         ...scene.lights.map((l, i) => ({ name: `l̂${subscript(i + 1)}`, color: lightColor(l.diffuse, scene.background) })),
         { name: a, color: colors.h }],
       named: true,
-      text: 'the pixel\'s vectors',
+      text: t('controls-overlay-arrows'),
     });
   }
   return entries;

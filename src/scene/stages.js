@@ -5,6 +5,7 @@
 // rotate sliders), so a stage is a state whose later factors are the identity: the whole page then draws
 // it exactly as it draws any state (the picture, its normals overlay, the matrices panel, the reference
 // renderer), with N derived from that stage's M as always. The translation and the camera stay as they are.
+import { decimalSeparator, t } from '../i18n/i18n.js';
 import { mat3 } from 'gl-matrix';
 import { sliderFactors } from './scene.js';
 
@@ -74,8 +75,12 @@ export function stageMatrices(transform, k) {
 /** @param {ArrayLike<number>} d @returns {mat3} diag(d) */
 const diagonal = (d) => new Float64Array([d[0], 0, 0, 0, d[1], 0, 0, 0, d[2]]);
 
-/** A number as the stage's words show it: at most 2 decimals, a minus sign, no −0. @param {number} x */
-const short = (x) => String(Math.round(x * 100) / 100 + 0).replace('-', '−');
+/**
+ * A number as the stage's words show it: at most 2 decimals, the locale's decimal separator, a minus
+ * sign, no −0.
+ * @param {number} x
+ */
+const short = (x) => String(Math.round(x * 100) / 100 + 0).replace('-', '−').replace('.', decimalSeparator());
 
 /**
  * A rotation of the sliders in words: Rx(a°)·Ry(b°)·Rz(c°) without the zero turns, or I.
@@ -86,8 +91,13 @@ export function rotationText(degrees) {
   return turns.length ? turns.join('·') : 'I';
 }
 
-/** @param {ArrayLike<number>} s @returns {string} diag(…) */
-const diagText = (s) => `diag(${Array.from(s, short).join(', ')})`;
+/**
+ * diag(…) of the numbers; where the decimal separator is a comma, the numbers are parted by semicolons
+ * (diag(1,5; 0,6; 1)), as such a locale writes a list of decimals.
+ * @param {ArrayLike<number>} s
+ * @returns {string}
+ */
+const diagText = (s) => `diag(${Array.from(s, short).join(decimalSeparator() === ',' ? '; ' : ', ')})`;
 
 /**
  * What a stage shows, in words, with the step's own numbers: the button's label and the factor it adds,
@@ -103,20 +113,21 @@ export function describeStage(state, k) {
   const inverse = zero ? 'cof(S)' : 'S⁻¹';
   // The matrices panel's R1 is V·R, with the camera's turn V in front: the words say so once it turned.
   const turned = state.camera.yaw !== 0 || state.camera.pitch !== 0;
-  const view = turned ? ' (the matrices panel shows it times the camera\'s turn V)' : '';
-  /** @type {[string, string, string, string][]} label, factor, M and N so far, what the stage does */
+  const camera = turned ? 'turned' : 'still';
+  /** @type {[string, string, string, () => string][]} label, factor, M and N so far, what the stage does */
   const stages = [
-    ['Object', 'M = I', 'M = I, N = I',
-      `The object as modelled${view}: its normals are perpendicular to its faces.`],
-    ['R2', `R2 = ${rotationText(preRotate)}`, 'M = R2, N = R2',
-      `R2 = ${rotationText(preRotate)} turns the surface and its normals alike (a rotation is its own N): still perpendicular.`],
-    ['S·R2', `S = ${diagText(scale)}`, `M = S·R2, N = ${inverse}·R2`, zero
-      ? `S = ${diagText(scale)} flattens the surface. S⁻¹ does not exist: the page turns the normals by the cofactor form cof(S) = ${diagText([scale[1] * scale[2], scale[2] * scale[0], scale[0] * scale[1]])} instead, which still gives the flat surface its one normal.`
-      : `S = ${diagText(scale)} ${scale.filter((v) => v < 0).length % 2 ? 'mirrors and scales' : 'scales'} the surface; the normals go through S⁻¹ = ${diagText(scale.map((v) => 1 / v))}, which keeps them perpendicular to it, where M·n leans with the stretch.`],
+    [t('controls-stage-object'), 'M = I', 'M = I, N = I', () => t('controls-stage-object-more', { camera })],
+    ['R2', `R2 = ${rotationText(preRotate)}`, 'M = R2, N = R2', () => t('controls-stage-r2-more', { rotation: rotationText(preRotate) })],
+    ['S·R2', `S = ${diagText(scale)}`, `M = S·R2, N = ${inverse}·R2`, () => (zero
+      ? t('controls-stage-flat-more', { scale: diagText(scale), cofactor: diagText([scale[1] * scale[2], scale[2] * scale[0], scale[0] * scale[1]]) })
+      : t('controls-stage-scale-more', {
+        scale: diagText(scale), inverse: diagText(scale.map((v) => 1 / v)), mirrors: scale.filter((v) => v < 0).length % 2 ? 'yes' : 'no',
+      }))],
     ['R1·S·R2', `R1 = ${rotationText(rotate)}`, `M = R1·S·R2, N = R1·${inverse}·R2`,
-      `R1 = ${rotationText(rotate)}${view} turns the stretched surface and its normals with it: ${zero ? 'the cofactor form' : 'the same N as (M⁻¹)ᵀ'}, in the matrices panel.`],
+      () => t('controls-stage-r1-more', { rotation: rotationText(rotate), camera, normals: zero ? 'cofactor' : 'inverse' })],
   ];
-  const [label, factor, so, more] = stages[stage];
-  const head = `Stage ${stage + 1} of ${STAGE_COUNT}: ${so}.`;
+  const [label, factor, so, words] = stages[stage];
+  const more = words();
+  const head = t('controls-stage-head', { n: stage + 1, count: STAGE_COUNT, matrices: so });
   return { label, factor, head, more, text: `${head} ${more}` };
 }

@@ -4,7 +4,8 @@
 // and back keeps it; picking a colour at intensity 0 picks it at 1. The conversions are
 // color-intensity.js'.
 import { h } from './dom.js';
-import { COMPONENTS, CONTROL_WORDS, controlLabel, precision, sliderValueText } from './control-table.js';
+import { COMPONENTS, CONTROL_WORDS, controlLabel, fieldNumber, precision, sliderValueText } from './control-table.js';
+import { t } from '../i18n/i18n.js';
 import { checkTyped, schemaAt } from '../scene/state.js';
 import { fromHex, fromHue, hueOf, intensityOf, toHex } from './color-intensity.js';
 import { paint, swatch } from './swatch.js';
@@ -45,7 +46,7 @@ export function createColorControl({ app, edit, slider, valueField, resetButton 
       return edit(path, kept.rgb, words);
     };
     const name = text.name();
-    const picker = h('input', { type: 'color', id: `${id}-picker`, 'aria-label': `${name}, colour` });
+    const picker = h('input', { type: 'color', id: `${id}-picker`, 'aria-label': t('controls-color-name', { name }) });
     picker.addEventListener('input', () => {
       const intensity = intensityOf(rgbAt(app.getState()));
       write(fromHex(picker.value), intensity > 0 ? intensity : 1);
@@ -56,7 +57,7 @@ export function createColorControl({ app, edit, slider, valueField, resetButton 
       if (picker.value !== hex) picker.value = hex;
     });
     const intensityId = `${id}-intensity`;
-    const intensityName = `${name}, intensity`;
+    const intensityName = t('controls-intensity-name', { name });
     /** @param {unknown} value */
     const setIntensity = (value) => {
       const rgb = rgbAt(app.getState());
@@ -64,20 +65,23 @@ export function createColorControl({ app, edit, slider, valueField, resetButton 
       // per channel the hue spreads it to); not a number, the colour stays with one message.
       const now = intensityOf(rgb);
       const range = /** @type {{min: number, max: number}} */ (schemaAt([0], schema));
-      const typed = checkTyped(range, value, now, controlLabel(path, 'intensity') ?? intensityName);
+      const typed = checkTyped(range, value, now, controlLabel(path, t('controls-intensity')) ?? intensityName);
       const words = { ...CONTROL_WORDS, messages: typed.messages };
       if (typed.value === now) return edit(path, rgb, words);
       return write(hueNow(rgb), typed.value, words);
     };
-    const format = (/** @type {number} */ v) => v.toFixed(entry.digits);
+    // The slider's value is the page's own ('0.70'); the field and the spoken value are the reader's ('0,70').
+    const format = (/** @type {number} */ v) => fieldNumber(v, entry.digits ?? 2);
     const intensity = h('input', { type: 'range', id: intensityId, min: 0, max: 1, step: entry.step, 'aria-label': intensityName });
     intensity.addEventListener('input', () => setIntensity(Number(intensity.value)));
     intensity.addEventListener('change', () => app.endEdit());
     /** @type {string|null} */
     let said = null;
     watch((state) => {
-      const shown = format(intensityOf(rgbAt(state)));
-      if (intensity.value !== shown) intensity.value = shown;
+      const now = intensityOf(rgbAt(state));
+      const at = now.toFixed(entry.digits ?? 2);
+      if (intensity.value !== at) intensity.value = at;
+      const shown = format(now);
       if (said !== shown) {
         said = shown;
         intensity.setAttribute('aria-valuetext', sliderValueText(entry, shown));
@@ -88,9 +92,9 @@ export function createColorControl({ app, edit, slider, valueField, resetButton 
     }, watch);
     return h('fieldset', { class: 'vector color' },
       h('legend', {}, text.label(), sample, resetButton(name, path)),
-      h('div', { class: 'slider' }, h('label', { for: picker.id, ondblclick: () => app.reset(path) }, 'colour'), picker),
-      h('div', { class: 'slider' }, h('label', { for: intensityId, ondblclick: () => app.reset(path) }, 'intensity'), intensity, field),
-      h('details', { class: 'rgb' }, h('summary', {}, 'RGB'),
+      h('div', { class: 'slider' }, h('label', { for: picker.id, ondblclick: () => app.reset(path) }, t('controls-color')), picker),
+      h('div', { class: 'slider' }, h('label', { for: intensityId, ondblclick: () => app.reset(path) }, t('controls-intensity')), intensity, field),
+      h('details', { class: 'rgb' }, h('summary', {}, t('controls-rgb')),
         ...COMPONENTS.rgb.map((label, k) => slider(entry, { id: `${id}-${k}`, path: [...path, k], schema, text, watch }, label, text.name(k)))));
   };
 }

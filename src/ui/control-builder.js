@@ -6,7 +6,8 @@
 // control's own words), and sync() writes the current state back into every widget. Entries that are
 // not one state value (`slot`) are made by the widget the caller names for the slot.
 import { h, setHidden, symbol } from './dom.js';
-import { COMPONENTS, CONTROL_WORDS, controlName, precision, readNumber, roundTo, sliderValueText } from './control-table.js';
+import { COMPONENTS, CONTROL_WORDS, controlName, fieldNumber, plainNumber, precision, readNumber, roundTo, sliderValueText } from './control-table.js';
+import { t, tAttr } from '../i18n/i18n.js';
 import { schemaAt } from '../scene/state.js';
 import { createColorControl } from './color-control.js';
 import { valueAt } from './state-path.js';
@@ -77,7 +78,8 @@ import { valueAt } from './state-path.js';
  */
 
 /**
- * A slider's scale: `toUi` maps a value to the slider's position, `fromUi` back, `format` shows a value.
+ * A slider's scale: `toUi` maps a value to the slider's position, `fromUi` back, `format` shows a value
+ * in the reader's locale (the field beside the slider; its decimal separator is the language's).
  * @typedef {object} Scale
  * @property {(v: number) => number} toUi
  * @property {(t: number) => number} fromUi
@@ -89,12 +91,12 @@ const SCALES = {
   linear: {
     toUi: (v) => v,
     fromUi: (t) => t,
-    format: (v, digits) => (digits === undefined ? String(v) : v.toFixed(digits)),
+    format: (v, digits) => (digits === undefined ? plainNumber(v) : fieldNumber(v, digits)),
   },
   log: {
     toUi: (v) => Math.log2(v),
     fromUi: (t) => Math.round(2 ** t * 100) / 100,
-    format: (v, digits) => (v >= 100 ? v.toFixed(0) : v.toFixed(digits)),
+    format: (v, digits) => (v >= 100 ? fieldNumber(v, 0) : fieldNumber(v, digits ?? 2)),
   },
 };
 
@@ -157,7 +159,7 @@ export function createControlBuilder(app) {
    * @param {StatePath} path
    */
   const resetButton = (name, path) => h('button', {
-    type: 'button', class: 'reset', 'aria-label': `reset ${name}`, title: 'Reset to this step\'s value (or double-click the label)',
+    type: 'button', class: 'reset', 'aria-label': tAttr('controls-reset', 'aria-label', { name }), title: tAttr('controls-reset', 'title'),
     onclick: () => app.reset(path),
   }, '↺');
 
@@ -165,7 +167,8 @@ export function createControlBuilder(app) {
    * The number field beside a slider: shows the value, takes a typed one on Enter or leaving the
    * field (a bad one gets validate()'s message, and the field shows the value kept), and steps by
    * `step` with the up and down arrows. While it is being typed in, sync() leaves it alone. A typed
-   * number is read with a decimal comma as a point and kept to the `decimals` the field shows.
+   * number is read in the reader's locale (a decimal comma in German or Spanish; a comma is a decimal
+   * point in English too) and kept to the `decimals` the field shows.
    * @param {string} id
    * @param {string} name the control's accessible name
    * @param {object} how
@@ -177,7 +180,7 @@ export function createControlBuilder(app) {
    * @param {(sync: Sync) => void} watch
    */
   function valueField(id, name, { value, format, step, decimals: kept, edit: set }, watch) {
-    const field = h('input', { type: 'text', inputmode: 'decimal', id, class: 'value', 'aria-label': `${name}, value`, autocomplete: 'off', spellcheck: false });
+    const field = h('input', { type: 'text', inputmode: 'decimal', id, class: 'value', 'aria-label': t('controls-value-name', { name }), autocomplete: 'off', spellcheck: false });
     let typing = false;
     const decimals = (String(step).split('.')[1] ?? '').length;
     field.addEventListener('input', () => { typing = true; });

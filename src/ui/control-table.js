@@ -6,22 +6,30 @@
 //
 // The kind of control follows from the schema type at the path: a number is a slider, a vector a
 // set of sliders (with a colour sample for 'rgb'), an enum a select, a boolean a checkbox.
+//
+// The words are message ids (src/locales/<language>/controls.ftl): the table is built when the module is
+// imported, before the page's language is set, so an entry's `label` and `options` are read through
+// getters that look the words up when they are used, in the page's language.
+import { decimalSeparator, formatNumber, parseDecimal, t } from '../i18n/i18n.js';
 
 /**
  * @typedef {object} ControlEntry
  * @property {string} group the section it sits in, a key of PANEL_SECTIONS
  * @property {(string|number)[]} [path] the state path it sets; in LIGHT_CONTROLS, relative to one light
  * @property {string} [id] the element's id (vector components: id-0, id-1, id-2; lights: light-<i>-id)
- * @property {string} [label] the words, after the symbol if there is one
+ * @property {string} [label] the words, after the symbol if there is one (in the table a message id; read, the
+ *   message in the page's language)
  * @property {string} [symbol] the lecture's symbol, e.g. 'm_d'; in LIGHT_CONTROLS 'l_{d,i}', i the light's number
  * @property {'linear'|'log'} [scale] numbers and vectors: how the slider maps to the value (log: log2)
  * @property {number} [step] numbers and vectors: the slider's step, in slider units (log: of log2 s)
  * @property {number} [digits] numbers and vectors: decimals shown beside the slider; absent, the value as it is
- * @property {string} [unit] numbers and vectors: the unit a screen reader says after the value ('degrees')
+ * @property {string} [unit] numbers and vectors: the message that says the value with its unit, for a screen
+ *   reader ('controls-unit-degrees': '30 degrees')
  * @property {number} [reach] numbers and vectors: the slider covers only ±reach (within the schema's range), the
  *   useful region; the number field beside it takes the schema's whole range
  * @property {'xyz'|'rgb'} [components] vectors: the components' names; 'rgb' is a colour
- * @property {[string, string][]} [options] enums: [value, label] in the schema's order; absent, the values are the labels
+ * @property {[string, string][]} [options] enums: [value, label] in the schema's order (in the table, [value, message
+ *   id]; read, the label in the page's language); absent, the values are the labels
  * @property {string} [row] inline controls (selects, checkboxes, inline slots) with the same row share one
  *   `div.row <row>`; without one, each has its own row
  * @property {{id: string, shown: (state: import('../scene/state.js').State) => boolean}} [box] consecutive entries with the same box
@@ -30,16 +38,16 @@
  *   menu, the term-view shortcut, colour keys, the lights list, a light's Remove button)
  */
 
-/** The panel's sections in order: key -> title. */
+/** The panel's sections in order: key -> title, in the page's language when it is read. */
 export const PANEL_SECTIONS = {
-  scene: 'Scene',
-  object: 'Object',
-  normals: 'Normals and axes',
-  transform: 'Transform (MV = V·T·Rx·Ry·Rz·S·R₂)',
-  camera: 'Camera (V)',
-  material: 'Material',
-  ambient: 'Global ambient',
-  lights: 'Lights',
+  get scene() { return t('controls-section-scene'); },
+  get object() { return t('controls-section-object'); },
+  get normals() { return t('controls-section-normals'); },
+  get transform() { return t('controls-section-transform'); },
+  get camera() { return t('controls-section-camera'); },
+  get material() { return t('controls-section-material'); },
+  get ambient() { return t('controls-section-ambient'); },
+  get lights() { return t('controls-section-lights'); },
 };
 
 /** The sections the skip links at the top of the panel move to, in the links' order; each link says its key. */
@@ -47,7 +55,13 @@ export const SKIP_LINKS = ['material', 'lights', 'transform', 'camera'];
 
 /** A vector control's component names, as shown and as said (in the slider's accessible name). */
 export const COMPONENTS = { xyz: ['x', 'y', 'z'], rgb: ['R', 'G', 'B'] };
-const SPOKEN_COMPONENTS = { xyz: ['x', 'y', 'z'], rgb: ['red', 'green', 'blue'] };
+/** The components as said: the axes by their letters, a colour's channels by name. @type {Record<'xyz'|'rgb', () => string[]>} */
+const SPOKEN_COMPONENTS = {
+  xyz: () => ['x', 'y', 'z'],
+  rgb: () => [t('controls-component-red'), t('controls-component-green'), t('controls-component-blue')],
+};
+/** @param {ControlEntry} entry @param {number} component */
+const spoken = (entry, component) => SPOKEN_COMPONENTS[entry.components ?? 'xyz']()[component];
 
 /**
  * A lecture symbol as plain text, with the light's number for i: 'l_{d,i}' for light 1 is 'l_d,1'.
@@ -65,9 +79,10 @@ const symbolText = (symbol, n) => (n ? symbol.replace(',i}', `,${n}}`) : symbol)
  * @returns {string}
  */
 export function controlName(entry, { n, component } = {}) {
-  const words = [n ? `light ${n}` : '', entry.symbol ? symbolText(entry.symbol, n) : '', (entry.label ?? '').replace(/\s*\(.*\)$/, '')];
-  const name = words.filter(Boolean).join(' ');
-  return component === undefined ? name : `${name}, ${SPOKEN_COMPONENTS[entry.components ?? 'xyz'][component]}`;
+  const words = [entry.symbol ? symbolText(entry.symbol, n) : '', (entry.label ?? '').replace(/\s*\(.*\)$/, '')];
+  const own = words.filter(Boolean).join(' ');
+  const name = n ? t('controls-name-light', { n, name: own }) : own;
+  return component === undefined ? name : t('controls-name-component', { name, component: spoken(entry, component) });
 }
 
 /**
@@ -78,10 +93,25 @@ export function controlName(entry, { n, component } = {}) {
  * @returns {string}
  */
 export function sliderValueText(entry, shown) {
-  const value = String(Number(shown));
-  if (entry.unit) return `${value} ${entry.unit}`;
+  const value = plainNumber(parseDecimal(shown));
+  if (entry.unit) return t(entry.unit, { value });
   return entry.symbol && !entry.components ? `${entry.symbol} = ${value}` : value;
 }
+
+/**
+ * A number without trailing zeros, with the locale's decimal separator and the keyboard's minus (what a
+ * person types back): '0,8' in German, '-15'.
+ * @param {number} x
+ */
+export const plainNumber = (x) => String(x + 0).replace('.', decimalSeparator());
+
+/**
+ * A number as the field beside a slider shows it: `digits` decimals with the locale's separator, and
+ * the keyboard's minus, since the reader edits it there ('-0,50' in German). Links never use this.
+ * @param {number} x
+ * @param {number} digits
+ */
+export const fieldNumber = (x, digits) => formatNumber(x, digits).replace('\u2212', '-');
 
 /** @type {ControlEntry['box']} */
 const ARM_ONLY = { id: 'arm-controls', shown: (state) => state.scene === 'arm' };
@@ -94,13 +124,30 @@ const ARM_ONLY = { id: 'arm-controls', shown: (state) => state.scene === 'arm' }
  * @param {SectionEntry[]} entries
  * @returns {ControlEntry[]}
  */
-const group = (key, entries) => entries.map((entry) => ({ group: key, ...entry }));
+const group = (key, entries) => entries.map((entry) => localized({ group: key, ...entry }));
+
+/**
+ * An entry whose label and options, message ids in the table, read as the messages in the page's
+ * language at the time they are read (never at import, before the language is set).
+ * @param {ControlEntry} entry
+ * @returns {ControlEntry}
+ */
+function localized(entry) {
+  const { label, options, ...rest } = entry;
+  /** @type {ControlEntry} */
+  const out = rest;
+  if (label !== undefined) Object.defineProperty(out, 'label', { enumerable: true, get: () => t(label) });
+  if (options !== undefined) {
+    Object.defineProperty(out, 'options', { enumerable: true, get: () => options.map(([value, id]) => [value, t(id)]) });
+  }
+  return out;
+}
 /** @type {SectionEntry} */
 const position = { scale: 'linear', step: 0.01, digits: 2, components: 'xyz' };
 /** @type {SectionEntry} */
-const angles = { scale: 'linear', step: 1, digits: 0, components: 'xyz', unit: 'degrees' };
+const angles = { scale: 'linear', step: 1, digits: 0, components: 'xyz', unit: 'controls-unit-degrees' };
 /** @type {SectionEntry} */
-const degrees = { scale: 'linear', step: 1, unit: 'degrees' };
+const degrees = { scale: 'linear', step: 1, unit: 'controls-unit-degrees' };
 /** @type {(id: string, path: string[], symbol: string, label: string) => SectionEntry} */
 const color = (id, path, symbol, label) => ({ id, path, symbol, label, scale: 'linear', step: 0.01, digits: 2, components: 'rgb' });
 
@@ -113,54 +160,54 @@ export const CONTROLS = [
     { slot: 'history' },
   ]),
   ...group('object', [
-    { id: 'scene-kind', path: ['scene'], label: 'scene', options: [['single', 'one object'], ['arm', 'base and arm (push/pop)']] },
-    { id: 'mesh-kind', path: ['mesh', 'kind'], label: 'mesh', options: [['sphere', 'sphere'], ['cube', 'cube'], ['torus', 'torus'], ['letter-f', 'letter F (asymmetric)'], ['teapot', 'Utah teapot'], ['file', 'opened OBJ file']] },
+    { id: 'scene-kind', path: ['scene'], label: 'controls-scene-kind', options: [['single', 'controls-scene-kind-single'], ['arm', 'controls-scene-kind-arm']] },
+    { id: 'mesh-kind', path: ['mesh', 'kind'], label: 'controls-mesh-kind', options: [['sphere', 'controls-mesh-kind-sphere'], ['cube', 'controls-mesh-kind-cube'], ['torus', 'controls-mesh-kind-torus'], ['letter-f', 'controls-mesh-kind-letter-f'], ['teapot', 'controls-mesh-kind-teapot'], ['file', 'controls-mesh-kind-file']] },
     { slot: 'mesh-file' }, // "Open an OBJ file…": src/ui/mesh-file.js
-    { id: 'segments', path: ['mesh', 'segments'], label: 'segments', scale: 'linear', step: 1, digits: 0 },
-    { id: 'shading', path: ['shading'], label: 'shading', options: [['fragment', 'per-fragment (Phong shading)'], ['vertex', 'per-vertex (Gouraud shading)']] },
-    { id: 'term-ambient', path: ['terms', 'ambient'], symbol: 'I_a', label: 'ambient', row: 'terms' },
-    { id: 'term-diffuse', path: ['terms', 'diffuse'], symbol: 'I_d', label: 'diffuse', row: 'terms' },
-    { id: 'term-specular', path: ['terms', 'specular'], symbol: 'I_s', label: 'specular', row: 'terms' },
+    { id: 'segments', path: ['mesh', 'segments'], label: 'controls-segments', scale: 'linear', step: 1, digits: 0 },
+    { id: 'shading', path: ['shading'], label: 'controls-shading', options: [['fragment', 'controls-shading-fragment'], ['vertex', 'controls-shading-vertex']] },
+    { id: 'term-ambient', path: ['terms', 'ambient'], symbol: 'I_a', label: 'controls-term-ambient', row: 'terms' },
+    { id: 'term-diffuse', path: ['terms', 'diffuse'], symbol: 'I_d', label: 'controls-term-diffuse', row: 'terms' },
+    { id: 'term-specular', path: ['terms', 'specular'], symbol: 'I_s', label: 'controls-term-specular', row: 'terms' },
     { slot: 'term-view' },
-    { id: 'specular-model', path: ['specularModel'], label: 'specular', options: [['blinn', 'Blinn: (ĥ·n̂)^s, half-angle'], ['phong', 'Phong: (r̂·v̂)^s, reflection']] },
+    { id: 'specular-model', path: ['specularModel'], label: 'controls-specular-model', options: [['blinn', 'controls-specular-model-blinn'], ['phong', 'controls-specular-model-phong']] },
     // The canvas' background is part of the scene (and so of its link): the theme's, or one of them.
-    { id: 'background', path: ['background'], label: 'background', options: [['theme', 'the page theme\'s'], ['light', 'light grey'], ['dark', 'dark grey']] },
+    { id: 'background', path: ['background'], label: 'controls-background', options: [['theme', 'controls-background-theme'], ['light', 'controls-background-light'], ['dark', 'controls-background-dark']] },
   ]),
   ...group('normals', [
-    { id: 'normal-matrix', path: ['view', 'normalMatrix'], label: 'normals transformed by', options: [['correct', 'N = (M⁻¹)ᵀ (correct)'], ['naive', 'M (naive)'], ['object', 'nothing (object space)']] },
-    { id: 'output', path: ['view', 'output'], label: 'picture', options: [['shaded', 'lit'], ['normal-error', 'normal error (degrees)']] },
-    { id: 'split', path: ['view', 'split'], label: 'split view', options: [['none', 'off: one picture'], ['normal-matrix', 'N | M (naive)'], ['shading', 'per fragment | per vertex'], ['specular', 'Blinn | Phong'], ['output', 'lit | normal error'], ['object-space', 'N | object space']] },
-    { id: 'show-normals', path: ['view', 'normals'], label: 'normal vectors:', row: 'normals' },
+    { id: 'normal-matrix', path: ['view', 'normalMatrix'], label: 'controls-normal-matrix', options: [['correct', 'controls-normal-matrix-correct'], ['naive', 'controls-normal-matrix-naive'], ['object', 'controls-normal-matrix-object']] },
+    { id: 'output', path: ['view', 'output'], label: 'controls-output', options: [['shaded', 'controls-output-shaded'], ['normal-error', 'controls-output-normal-error']] },
+    { id: 'split', path: ['view', 'split'], label: 'controls-split', options: [['none', 'controls-split-none'], ['normal-matrix', 'controls-split-normal-matrix'], ['shading', 'controls-split-shading'], ['specular', 'controls-split-specular'], ['output', 'controls-split-output'], ['object-space', 'controls-split-object-space']] },
+    { id: 'show-normals', path: ['view', 'normals'], label: 'controls-show-normals', row: 'normals' },
     { slot: 'normals-key', row: 'normals' },
-    { id: 'show-axes', path: ['view', 'axes'], label: 'axes:', row: 'axes' },
+    { id: 'show-axes', path: ['view', 'axes'], label: 'controls-show-axes', row: 'axes' },
     { slot: 'axes-key', row: 'axes' },
-    { id: 'show-lights', path: ['view', 'lights'], label: 'lights (drag a handle to move its light):', row: 'lights' },
-    { id: 'show-tangents', path: ['view', 'tangents'], label: 'tangent argument at the inspected point (M·t, M·n, N·n, ⊥)' },
+    { id: 'show-lights', path: ['view', 'lights'], label: 'controls-show-lights', row: 'lights' },
+    { id: 'show-tangents', path: ['view', 'tangents'], label: 'controls-show-tangents' },
   ]),
   ...group('transform', [
-    { id: 'translate', path: ['transform', 'translate'], label: 'translate T', ...position },
-    { id: 'rotate', path: ['transform', 'rotate'], label: 'rotate R (degrees)', ...angles },
+    { id: 'translate', path: ['transform', 'translate'], label: 'controls-translate', ...position },
+    { id: 'rotate', path: ['transform', 'rotate'], label: 'controls-rotate', ...angles },
     { slot: 'play' }, // Play: turns rotate y (src/ui/play-button.js, owned by main.js)
-    { id: 'scale', path: ['transform', 'scale'], label: 'scale S (through 0 to negative: flattened, mirrored)', ...position },
-    { id: 'pre-rotate', path: ['transform', 'preRotate'], label: 'rotate R₂ before scaling (degrees)', ...angles },
-    { id: 'arm-base', path: ['arm', 'base'], label: 'arm: base°', ...degrees, box: ARM_ONLY },
-    { id: 'arm-elbow', path: ['arm', 'elbow'], label: 'arm: joint°', ...degrees, box: ARM_ONLY },
+    { id: 'scale', path: ['transform', 'scale'], label: 'controls-scale', ...position },
+    { id: 'pre-rotate', path: ['transform', 'preRotate'], label: 'controls-pre-rotate', ...angles },
+    { id: 'arm-base', path: ['arm', 'base'], label: 'controls-arm-base', ...degrees, box: ARM_ONLY },
+    { id: 'arm-elbow', path: ['arm', 'elbow'], label: 'controls-arm-elbow', ...degrees, box: ARM_ONLY },
   ]),
   ...group('camera', [
-    { id: 'camera-yaw', path: ['camera', 'yaw'], label: 'yaw°', ...degrees },
-    { id: 'camera-pitch', path: ['camera', 'pitch'], label: 'pitch°', ...degrees },
-    { id: 'camera-distance', path: ['camera', 'distance'], label: 'distance', scale: 'linear', step: 0.01, digits: 2 },
+    { id: 'camera-yaw', path: ['camera', 'yaw'], label: 'controls-camera-yaw', ...degrees },
+    { id: 'camera-pitch', path: ['camera', 'pitch'], label: 'controls-camera-pitch', ...degrees },
+    { id: 'camera-distance', path: ['camera', 'distance'], label: 'controls-camera-distance', scale: 'linear', step: 0.01, digits: 2 },
     { slot: 'reset-view' },
   ]),
   ...group('material', [
-    color('material-ambient', ['material', 'ambient'], 'm_a', 'ambient'),
-    color('material-diffuse', ['material', 'diffuse'], 'm_d', 'diffuse'),
-    color('material-specular', ['material', 'specular'], 'm_s', 'specular'),
+    color('material-ambient', ['material', 'ambient'], 'm_a', 'controls-material-ambient'),
+    color('material-diffuse', ['material', 'diffuse'], 'm_d', 'controls-material-diffuse'),
+    color('material-specular', ['material', 'specular'], 'm_s', 'controls-material-specular'),
     // s from 1 to 2048 is 0 to 11 on a log2 slider.
-    { id: 'shininess', path: ['material', 'shininess'], symbol: 's', label: 'shininess', scale: 'log', step: 0.01, digits: 2 },
+    { id: 'shininess', path: ['material', 'shininess'], symbol: 's', label: 'controls-shininess', scale: 'log', step: 0.01, digits: 2 },
   ]),
   ...group('ambient', [
-    color('global-ambient', ['globalAmbient'], 'g_a', 'global ambient'),
+    color('global-ambient', ['globalAmbient'], 'g_a', 'controls-global-ambient'),
   ]),
   ...group('lights', [
     { slot: 'lights' },
@@ -169,16 +216,16 @@ export const CONTROLS = [
 
 /** @type {ControlEntry[]} the controls of one light, in the order they appear in its section */
 export const LIGHT_CONTROLS = group('lights', [
-  { id: 'enabled', path: ['enabled'], label: 'on', row: 'head' },
-  { id: 'type', path: ['type'], label: 'type', row: 'head' },
+  { id: 'enabled', path: ['enabled'], label: 'controls-light-enabled', row: 'head' },
+  { id: 'type', path: ['type'], label: 'controls-light-type', options: [['directional', 'controls-light-type-directional'], ['point', 'controls-light-type-point']], row: 'head' },
   { slot: 'remove', row: 'head' },
   // ±5 holds every useful light: the objects fit in the unit sphere and the eye is 4 away, a point light
   // farther out is nearly a directional one, and a direction's length does not matter. Links may hold
   // up to the schema's ±20; the number field takes those.
-  { id: 'position', path: ['position'], label: 'position (world; for a directional light, the direction toward it)', ...position, reach: 5 },
-  color('ambient', ['ambient'], 'l_{a,i}', 'ambient'),
-  color('diffuse', ['diffuse'], 'l_{d,i}', 'diffuse'),
-  color('specular', ['specular'], 'l_{s,i}', 'specular'),
+  { id: 'position', path: ['position'], label: 'controls-light-position', ...position, reach: 5 },
+  color('ambient', ['ambient'], 'l_{a,i}', 'controls-light-ambient'),
+  color('diffuse', ['diffuse'], 'l_{d,i}', 'controls-light-diffuse'),
+  color('specular', ['specular'], 'l_{s,i}', 'controls-light-specular'),
 ]);
 
 /**
@@ -204,7 +251,7 @@ export function entryAt(path) {
  * The control at a state path in the lecture's words, for its messages: the symbol, the label in
  * parentheses, and the component: 'g_a (global ambient), red', 'light 2 l_d,2 (diffuse), blue',
  * 'scale S, x', 's (shininess)'. `part` names a part of a colour control instead of a component
- * ('intensity'). Undefined where no control sets the path.
+ * ('intensity', in the page's language). Undefined where no control sets the path.
  * @param {(string|number)[]} path
  * @param {string} [part]
  * @returns {string|undefined}
@@ -214,10 +261,10 @@ export function controlLabel(path, part) {
   if (!found) return undefined;
   const { entry, n, component } = found;
   const words = (entry.label ?? '').replace(/\s*\(.*\)$/, '').replace(/:$/, '');
-  const head = entry.symbol ? `${symbolText(entry.symbol, n)} (${words})` : words;
-  const name = n ? `light ${n} ${head}` : head;
-  const after = part ?? (component === undefined ? undefined : SPOKEN_COMPONENTS[entry.components ?? 'xyz'][component]);
-  return after === undefined ? name : `${name}, ${after}`;
+  const head = entry.symbol ? t('controls-name-symbol', { symbol: symbolText(entry.symbol, n), words }) : words;
+  const name = n ? t('controls-name-light', { n, name: head }) : head;
+  const after = part ?? (component === undefined ? undefined : spoken(entry, component));
+  return after === undefined ? name : t('controls-name-component', { name, component: after });
 }
 
 /**
@@ -271,6 +318,9 @@ export function roundAt(path, value) {
  */
 export function readNumber(text) {
   const trimmed = text.trim();
+  // The locale's way first ('0,5' in German, '0.5' anywhere), then a comma where the locale has a point.
+  const read = parseDecimal(trimmed);
+  if (!Number.isNaN(read)) return read;
   const plain = trimmed.replace(/^[\u2212\u2013]/, '-');
   const pointed = /^[+-]?(\d+,\d*|,\d+)$/.test(plain) ? plain.replace(',', '.') : plain;
   const n = Number(pointed);

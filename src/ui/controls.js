@@ -3,6 +3,7 @@
 // step menu, undo and redo, the term view, the line keys, the lights list, and the slots other
 // modules own). Controls keep no state of their own: an input calls app.edit(path, value), which the
 // page validates like any other input, and sync() writes the current state back into every control.
+import { t, tAttr } from '../i18n/i18n.js';
 import { h } from './dom.js';
 import { CONTROLS, PANEL_SECTIONS, SKIP_LINKS } from './control-table.js';
 import { SCHEMA } from '../scene/state.js';
@@ -62,7 +63,7 @@ export function createControls(root, app) {
     'axes-key': axesKey,
     lights: lights.nodes,
     // The camera of the step's preset (what double-click and 0 on the canvas do).
-    'reset-view': () => [h('button', { type: 'button', id: 'reset-view', onclick: () => app.resetView() }, 'Reset view')],
+    'reset-view': () => [h('button', { type: 'button', id: 'reset-view', onclick: () => app.resetView() }, t('controls-reset-view'))],
   };
 
   const top = builder.top(SCHEMA);
@@ -117,7 +118,7 @@ function skipLinks(sections) {
       sections[key].open = true;
       sections[key].querySelector('summary')?.focus();
     },
-  }, key);
-  return h('nav', { class: 'skip-links', 'aria-label': 'Skip to a section' },
-    'Skip to: ', ...SKIP_LINKS.flatMap((key, i) => (i ? [' · ', link(key)] : [link(key)])));
+  }, t(`controls-skip-${key}`));
+  return h('nav', { class: 'skip-links', 'aria-label': tAttr('controls-skip-to', 'aria-label') },
+    t('controls-skip-to'), ' ', ...SKIP_LINKS.flatMap((key, i) => (i ? [' · ', link(key)] : [link(key)])));
 }

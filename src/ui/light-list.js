@@ -1,6 +1,7 @@
 // The lights' section: one collapsible block per light, made from LIGHT_CONTROLS by the control
 // builder, with "Add a light" under them and a Remove button in each. The blocks are rebuilt when the
 // number of lights changes; their syncs are a sync group of the builder that the rebuild refills.
+import { t, tAttr } from '../i18n/i18n.js';
 import { h } from './dom.js';
 import { LIGHT_CONTROLS } from './control-table.js';
 import { LIGHT_SCHEMA, MAX_LIGHTS, defaults } from '../scene/state.js';
@@ -22,7 +23,7 @@ export function createLightList(app, builder) {
       const { lights } = app.getState();
       if (lights.length < MAX_LIGHTS) app.update({ lights: [...lights, /** @type {Light} */ (defaults(LIGHT_SCHEMA))] });
     },
-  }, 'Add a light');
+  }, t('controls-add-light'));
   const syncs = builder.syncGroup();
 
   /**
@@ -32,9 +33,9 @@ export function createLightList(app, builder) {
    */
   const remove = ({ i, n }) => [h('button', {
     type: 'button',
-    'aria-label': `Remove light ${n}`,
+    'aria-label': tAttr('controls-remove-light', 'aria-label', { n: /** @type {number} */ (n) }),
     onclick: () => app.update({ lights: app.getState().lights.filter((_, j) => j !== i) }),
-  }, 'Remove')];
+  }, t('controls-remove-light'))];
 
   /** @param {number} count */
   function build(count) {
@@ -46,7 +47,7 @@ export function createLightList(app, builder) {
     for (let i = 0; i < count; i++) {
       const at = { id: `light-${i}-`, path: ['lights', i], schema: LIGHT_SCHEMA, i, n: i + 1, syncs };
       box.append(h('details', { class: 'light', open: i === 0 },
-        h('summary', {}, `Light ${i + 1}`), ...builder.layout(LIGHT_CONTROLS, at, { remove })));
+        h('summary', {}, t('controls-light-summary', { n: i + 1 })), ...builder.layout(LIGHT_CONTROLS, at, { remove })));
     }
     if (focused >= 0) (box.children[Math.min(focused, count - 1)]?.querySelector('summary') ?? add).focus();
   }

@@ -2,6 +2,7 @@
 // draws), in the picture's lower-right corner, and each axis' letter at its tip, moved every frame so
 // it follows an orbit. Real text in the canvas' positioned box, placed in fractions of the picture, so
 // it is crisp at any size, follows any resize and is read by screen readers like the page's other text.
+import { tAttr } from '../i18n/i18n.js';
 import { h, setHidden } from './dom.js';
 import { axisLabels, keyEntries } from '../scene/overlay-key.js';
 import './overlay-key.css';
@@ -16,10 +17,10 @@ const css = (/** @type {readonly number[]} */ c) => `rgb(${c.map((x) => Math.rou
  *   update: called with each frame's scene and the inspector's arrows drawn in it
  */
 export function createOverlayKey(box) {
-  const key = h('div', { class: 'overlay-key', id: 'overlay-key', role: 'group', 'aria-label': 'Key to the lines on the picture' });
+  const key = h('div', { class: 'overlay-key', id: 'overlay-key', role: 'group', 'aria-label': tAttr('controls-overlay-key', 'aria-label') });
   const list = h('ul', {});
   key.append(list);
-  const letters = h('div', { class: 'axis-labels', 'aria-label': 'the axes\' letters', role: 'group' });
+  const letters = h('div', { class: 'axis-labels', 'aria-label': tAttr('controls-axis-letters', 'aria-label'), role: 'group' });
   key.hidden = letters.hidden = true;
   box.insertBefore(letters, box.querySelector('.fatal'));
   box.insertBefore(key, box.querySelector('.fatal'));

@@ -2,10 +2,8 @@
 // (src/core/png-link.js), and a dropped PNG read back to that link's hash, which the app opens like any
 // link (decodeHash: validated, with the URL's messages). Other dropped files are left to their own
 // handlers (the OBJ meshes).
+import { t } from '../i18n/i18n.js';
 import { LINK_KEYWORD, PngError, addTextChunk, readTextChunk } from '../core/png-link.js';
-
-/** The source named in this door's messages. */
-const SOURCE = 'picture';
 
 /** Whether a file is one this module reads (a PNG by type or name). */
 export const isPicture = (/** @type {File} */ file) => file.type === 'image/png' || /\.png$/i.test(file.name);
@@ -18,14 +16,14 @@ export const isPicture = (/** @type {File} */ file) => file.type === 'image/png'
 export function pictureHash(bytes) {
   try {
     const link = readTextChunk(bytes);
-    if (link === null) return { message: `${SOURCE}: this PNG holds no scene link (no "${LINK_KEYWORD}" text): only pictures saved by this page's "Save picture" button do; the scene is unchanged` };
+    if (link === null) return { message: t('controls-picture-no-link', { keyword: LINK_KEYWORD }) };
     let hash = '';
     try { hash = new URL(link).hash; } catch { /* not a URL: no hash */ }
-    if (!hash) return { message: `${SOURCE}: the PNG's scene link is not a link with a scene (#…) in it; the scene is unchanged` };
+    if (!hash) return { message: t('controls-picture-no-scene') };
     return { hash };
   } catch (error) {
     if (!(error instanceof PngError)) throw error;
-    return { message: `${SOURCE}: ${error.message}; the scene is unchanged` };
+    return { message: t('controls-picture-damaged', { reason: error.message }) };
   }
 }
 

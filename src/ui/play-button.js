@@ -1,6 +1,7 @@
 // Play's buttons: one in the controls' transform section (always there) and one in the tour's box for
 // a step that plays on its own (so that its Pause is at hand beside the caption, in presentation mode
 // too). Both toggle Play and show whether the object turns.
+import { t, tAttr } from '../i18n/i18n.js';
 import { h } from './dom.js';
 
 /**
@@ -13,12 +14,12 @@ export function createPlayButtons(toggle) {
   let on = false;
   const show = (/** @type {HTMLButtonElement} */ button) => {
     button.setAttribute('aria-pressed', String(on));
-    button.textContent = on ? '❚❚ Pause' : '▶ Play';
+    button.textContent = on ? t('controls-pause') : t('controls-play');
   };
   return {
     button(id) {
       const button = h('button', {
-        type: 'button', id, class: 'play', 'aria-keyshortcuts': 'K', title: 'Turn the object about its y axis on its own, or stop it (K)',
+        type: 'button', id, class: 'play', 'aria-keyshortcuts': 'K', title: tAttr('controls-play', 'title'),
         onclick: toggle,
       });
       show(button);

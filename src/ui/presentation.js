@@ -3,6 +3,7 @@
 // html.presenting). Entered by the Present button, the P key or ?present in the URL; Escape, the
 // Leave button or leaving full screen ends it. The URL's query says whether it is on, so a link
 // opens the page the way it was shared.
+import { t } from '../i18n/i18n.js';
 import { h } from './dom.js';
 
 /**
@@ -13,7 +14,7 @@ import { h } from './dom.js';
  */
 export function createPresentation({ root, button, location, history }) {
   // Present and Leave swap places; their hidden flags, set here, decide which shows.
-  const leave = h('button', { type: 'button', id: 'leave-presentation', 'aria-keyshortcuts': 'Escape', hidden: true }, 'Leave (Esc)');
+  const leave = h('button', { type: 'button', id: 'leave-presentation', 'aria-keyshortcuts': 'Escape', hidden: true }, t('controls-leave-presentation'));
   button.after(leave);
 
   const query = () => new URLSearchParams(location.search);

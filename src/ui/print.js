@@ -2,6 +2,7 @@
 // put in as an <img> of the canvas, since a WebGL canvas may print blank or stale in some browsers; the
 // panels the handout needs are opened and the scene's link is written under the picture. After printing
 // the page is as it was. Chrome's page.pdf() fires the same events as a print.
+import { tNodes } from '../i18n/i18n.js';
 import { h, needed } from './dom.js';
 
 /**
@@ -25,7 +26,7 @@ export function createPrintView({ canvas, describe, link, open = [], win = windo
       class: 'print-only print-picture', src: canvas.toDataURL('image/png'), alt: describe(),
       width: canvas.width, height: canvas.height,
     });
-    const address = h('p', { class: 'print-only print-link' }, 'This scene: ', h('span', {}, link()));
+    const address = h('p', { class: 'print-only print-link' }, ...tNodes('controls-print-link', { link: h('span', {}, link()) }));
     // The canvas keeps its size while it is hidden behind the image: the drawing buffer follows the
     // canvas' laid-out size (main.js), and a new size clears it until the next frame, so a print laid out
     // at another width would leave a blank canvas for the next print's image (and a frame to draw).

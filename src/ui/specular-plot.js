@@ -1,6 +1,7 @@
 // The classic Phong applets' plot: the specular factor max(cos θ, 0)^s against θ, the angle between
 // ĥ and n̂ (Blinn) or r̂ and v̂ (Phong), from 0° to 90°, for the current shininess s, with the
 // inspected pixel's lights as points on the curve. An inline SVG, rebuilt by the pixel inspector.
+import { decimalSeparator, formatNumber, t } from '../i18n/i18n.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 /** The plot area inside the SVG's viewBox (the axes' labels sit outside it). */
@@ -9,6 +10,8 @@ const VIEW = [0, 0, PLOT_AREA.left + PLOT_AREA.width + 12, PLOT_AREA.top + PLOT_
 /** Samples of the curve, closer together near 0°, where a large s puts all of its peak. */
 const SAMPLES = 240;
 
+/** A number as the reader reads it, without trailing zeros: s = 64, s = 2,5 in German. @param {number} v */
+const plain = (v) => String(v).replace('.', decimalSeparator());
 const round = (/** @type {number} */ x) => Math.round(x * 1000) / 1000;
 const x = (/** @type {number} */ degrees) => round(PLOT_AREA.left + (degrees / 90) * PLOT_AREA.width);
 const y = (/** @type {number} */ value) => round(PLOT_AREA.top + (1 - value) * PLOT_AREA.height);
@@ -58,14 +61,15 @@ export function specularPlot(shininess, dots, model) {
   const [a, b] = model === 'phong' ? ['r̂', 'v̂'] : ['ĥ', 'n̂'];
   const { left, top, width, height } = PLOT_AREA;
   const bottom = top + height;
-  const label = `max(${a}·${b}, 0)^s against the angle between ${a} and ${b}, for s = ${shininess}`;
+  const s = plain(shininess);
+  const label = t('controls-plot-label', { a, b, s });
   /** @type {(tx: number, ty: number, anchor: string, content: string) => SVGElement} */
   const text = (tx, ty, anchor, content) => svg('text', { x: tx, y: ty, 'text-anchor': anchor }, content);
   const points = dots.map((dot, i) => {
     const clamped = Math.min(Math.max(dot, -1), 1);
     const degrees = Math.min((Math.acos(clamped) * 180) / Math.PI, 90);
     return svg('circle', { class: 'plot-point', cx: x(degrees), cy: y(Math.max(clamped, 0) ** shininess), r: 3, 'data-dot': dot },
-      svg('title', {}, `light ${i + 1}: ${a}·${b} = ${dot.toFixed(4)}, θ = ${degrees.toFixed(2)}°`));
+      svg('title', {}, t('controls-plot-point', { n: i + 1, a, b, dot: formatNumber(dot, 4), angle: formatNumber(degrees, 2) })));
   });
   return /** @type {SVGSVGElement} */ (svg('svg', {
     class: 'specular-plot', viewBox: VIEW.join(' '), role: 'img', 'aria-label': label,
@@ -77,5 +81,5 @@ export function specularPlot(shininess, dots, model) {
   ...points,
   text(left - 4, top + 4, 'end', '1'), text(left - 4, bottom, 'end', '0'),
   text(left, bottom + 13, 'middle', '0°'), text(left + width / 2, bottom + 13, 'middle', '45°'), text(left + width, bottom + 13, 'middle', '90°'),
-  text(left + width / 2, bottom + 28, 'middle', `angle between ${a} and ${b}; curve (${a}·${b})^s, s = ${shininess}`)));
+  text(left + width / 2, bottom + 28, 'middle', t('controls-plot-axis', { a, b, s }))));
 }

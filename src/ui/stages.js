@@ -4,6 +4,7 @@
 // the tour (a clicker's Page Down and Page Up) build the stages first, as a slide's builds. A stage is
 // what the picture draws (the app's look), never an edit: no undo step, no link, the step unchanged;
 // an edit of the step's sliders keeps the stage.
+import { t, tAttr } from '../i18n/i18n.js';
 import { h, setHidden, setText } from './dom.js';
 import { FULL, STAGE_COUNT, describeStage, stagedState } from '../scene/stages.js';
 
@@ -32,8 +33,8 @@ export function createStagesActivity(doors) {
   const head = h('strong', { class: 'stage-head' });
   const more = h('span', { class: 'stage-more' });
   const text = h('p', { id: 'stage-text', class: 'stage-text', 'aria-live': 'polite' }, head, ' ', more);
-  const previous = h('button', { type: 'button', id: 'stage-previous', class: 'stage-step', onclick: () => go(stage - 1) }, '← Previous stage');
-  const next = h('button', { type: 'button', id: 'stage-next', class: 'stage-step', onclick: () => go(stage + 1) }, 'Next stage →');
+  const previous = h('button', { type: 'button', id: 'stage-previous', class: 'stage-step', onclick: () => go(stage - 1) }, t('controls-stage-previous'));
+  const next = h('button', { type: 'button', id: 'stage-next', class: 'stage-step', onclick: () => go(stage + 1) }, t('controls-stage-next'));
   /** @type {string} the words as last shown */
   let shown = '';
 
@@ -63,7 +64,7 @@ export function createStagesActivity(doors) {
     if (doors.panelNote) {
       // The tables show the stage's factors: before the last stage the note says why R1 or S is I there.
       const so = stage === 0 ? 'I' : words[stage].label;
-      setText(doors.panelNote, `Stage ${stage + 1} of ${STAGE_COUNT} of the derivation: the tables show M = ${so} so far; the factors still to come are the identity here, not the sliders' values.`);
+      setText(doors.panelNote, t('controls-stage-panel-note', { n: stage + 1, count: STAGE_COUNT, matrix: so }));
       setHidden(doors.panelNote, stage === FULL);
     }
   };
@@ -89,7 +90,7 @@ export function createStagesActivity(doors) {
           h('span', { class: 'stage-label' }, label), ' ', h('span', { class: 'stage-factor' }));
       });
       box.replaceChildren(
-        h('div', { class: 'stages', role: 'group', 'aria-label': 'Stages of M = R1·S·R2' },
+        h('div', { class: 'stages', role: 'group', 'aria-label': tAttr('controls-stages', 'aria-label') },
           h('div', { class: 'stage-buttons' }, ...stageButtons),
           text,
           h('div', { class: 'stage-steps' }, previous, next)));
