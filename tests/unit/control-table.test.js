@@ -192,3 +192,26 @@ test('an orbit writes whole degrees and the wheel hundredths, as the camera slid
   assert.equal(Number(distance.toFixed(2)), distance);
   assert.deepEqual(linked(page.state).opened, page.state);
 });
+
+test('in German a typed decimal comma is read, a point too; the field and the spoken value show a comma', async (t) => {
+  const { setLanguage } = await import('../../src/i18n/i18n.js');
+  const { readNumber, fieldNumber } = await import('../../src/ui/control-table.js');
+  t.after(() => setLanguage('en'));
+  setLanguage('de');
+  assert.equal(readNumber('0,5'), 0.5);
+  assert.equal(readNumber('0.5'), 0.5);
+  assert.equal(readNumber('−0,25'), -0.25);
+  assert.equal(readNumber('1.000,5'), '1.000,5', 'a point never groups digits: no number');
+  assert.equal(fieldNumber(0.5, 2), '0,50');
+  assert.equal(fieldNumber(-0.5, 2), '-0,50', 'the field shows the minus a reader types');
+  assert.equal(sliderValueText(byId(CONTROLS, 'material-diffuse'), '0,80'), '0,8');
+  assert.equal(sliderValueText(byId(CONTROLS, 'rotate'), '30'), '30 Grad');
+  assert.equal(byId(CONTROLS, 'shininess').label, 'Glanzexponent', 'a label is read in the page\'s language');
+  assert.deepEqual(byId(LIGHT_CONTROLS, 'type').options, [['directional', 'Richtungslicht'], ['point', 'Punktlicht']]);
+  assert.equal(controlName(byId(LIGHT_CONTROLS, 'specular'), { n: 2, component: 2 }), 'Licht 2 l_s,2 spekular, Blau');
+  assert.equal(PANEL_SECTIONS.lights, 'Lichtquellen');
+  setLanguage('en');
+  assert.equal(readNumber('0.5'), 0.5);
+  assert.equal(fieldNumber(0.5, 2), '0.50');
+  assert.equal(byId(CONTROLS, 'shininess').label, 'shininess');
+});
