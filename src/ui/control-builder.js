@@ -96,7 +96,7 @@ const SCALES = {
   log: {
     toUi: (v) => Math.log2(v),
     fromUi: (t) => Math.round(2 ** t * 100) / 100,
-    format: (v, digits) => (v >= 100 ? fieldNumber(v, 0) : fieldNumber(v, digits ?? 2)),
+    format: (v, digits) => (v >= 100 ? fieldNumber(v, 0) : fieldNumber(v, digits ?? 0)),
   },
 };
 

@@ -50,7 +50,7 @@ export function createMeshFile(app) {
       const { mesh, extent, triangles, computedNormals } = parser.finish();
       openFileMesh(mesh, extent);
       await app.update({ mesh: { kind: FILE_KIND } });
-      app.notify([t('controls-file-opened', { name, triangles, normals: computedNormals ? 'computed' : 'file', link: notInLink() })]);
+      app.notify([t('controls-file-opened', { name, count: triangles, triangles: String(triangles), normals: computedNormals ? 'computed' : 'file', link: notInLink() })]);
     } catch (error) {
       if (!(error instanceof ObjError)) throw error;
       if (load === latest) app.notify([t('controls-file-refused', { name, reason: error.message })]);

@@ -1,6 +1,6 @@
 // The step menu at the top of the panel: the presets in the tour's order and groups, each named by its
 // step, and "Copy link" beside it. A scene that no step shows selects the disabled "changed" entry.
-import { hasMessage, t } from '../i18n/i18n.js';
+import { SOURCE, hasMessage, t } from '../i18n/i18n.js';
 import { copyLink, h } from './dom.js';
 import { TOUR_SECTIONS } from '../scene/tour.js';
 
@@ -9,7 +9,7 @@ import { TOUR_SECTIONS } from '../scene/tour.js';
  * the title as the tour gives it.
  * @param {import('../scene/tour.js').TourStep} step
  */
-const stepTitle = (step) => (hasMessage(`tour-${step.preset}-title`) ? t(`tour-${step.preset}-title`) : step.title);
+const stepTitle = (step) => (hasMessage(`tour-${step.preset}-title`, SOURCE) ? t(`tour-${step.preset}-title`) : step.title);
 
 /**
  * @param {object} app

@@ -140,7 +140,7 @@ controls-file-open = OBJ-Datei öffnen …
     .aria-label = OBJ-Datei, die geöffnet werden soll
 controls-file-hint = oder zieh eine auf die Seite; sie steht nicht im Link
 controls-file-not-in-link = eine geöffnete Datei steht nicht im Link; der Link zeigt die Szene mit dem Netz des Schritts
-controls-file-opened = Datei: { $name } geöffnet: { $triangles ->
+controls-file-opened = Datei: { $name } geöffnet: { $count ->
         [one] ein Dreieck
        *[other] { $triangles } Dreiecke
     }, { $normals ->

@@ -149,8 +149,9 @@ controls-file-open = Open an OBJ file…
     .aria-label = OBJ file to open
 controls-file-hint = or drop one on the page; not kept in the link
 controls-file-not-in-link = an opened file is not in the link; the link shows the scene with the step's own mesh
-# $name: the file's name; $triangles: how many; $normals: computed or file; $link: controls-file-not-in-link
-controls-file-opened = file: opened { $name }: { $triangles ->
+# $name: the file's name; $count: how many triangles (a number, for the plural), $triangles: the same as
+# written (no digit grouping); $normals: computed or file; $link: controls-file-not-in-link
+controls-file-opened = file: opened { $name }: { $count ->
         [one] one triangle
        *[other] { $triangles } triangles
     }, { $normals ->

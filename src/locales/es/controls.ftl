@@ -140,7 +140,7 @@ controls-file-open = Abrir un archivo OBJ…
     .aria-label = Archivo OBJ que abrir
 controls-file-hint = o suelta uno sobre la página; no se guarda en el enlace
 controls-file-not-in-link = un archivo abierto no está en el enlace; el enlace muestra la escena con la malla propia del paso
-controls-file-opened = archivo: se abrió { $name }: { $triangles ->
+controls-file-opened = archivo: se abrió { $name }: { $count ->
         [one] un triángulo
        *[other] { $triangles } triángulos
     }, { $normals ->
