@@ -12,7 +12,7 @@ controls-section-material = Material
 controls-section-ambient = Globales ambientes Licht
 controls-section-lights = Lichtquellen
 
-controls-skip-to = Springe zu:
+controls-skip-to = Direkt zu:
     .aria-label = Zu einem Abschnitt springen
 controls-skip-material = Material
 controls-skip-lights = Lichtquellen
@@ -62,7 +62,7 @@ controls-split-output = beleuchtet | Normalenfehler
 controls-split-object-space = N | Objektraum
 controls-show-normals = Normalenvektoren:
 controls-show-axes = Achsen:
-controls-show-lights = Lichtquellen (zieh an einem Griff, um sein Licht zu verschieben):
+controls-show-lights = Lichtquellen (zieh an einem Anfasser, um seine Lichtquelle zu verschieben):
 controls-show-tangents = Tangentenargument am untersuchten Punkt (M·t, M·n, N·n, ⊥)
 controls-translate = Verschiebung T
 controls-rotate = Drehung R (Grad)
