@@ -15,6 +15,7 @@
 // writes links with them, and tests build retuned or migrated "page versions" from the same pieces.
 import { PRESETS, presetState } from './presets.js';
 import { STEPS } from './tour.js';
+import { t } from '../i18n/i18n.js';
 
 /**
  * The link format the page writes (v=3 in the hash). A link without v is format 1: every link before v
@@ -131,15 +132,15 @@ export function numberingAt(version, table = LINKS) {
 export function readVersion(values, table = LINKS) {
   if (values.length === 0) return { version: 1, messages: [] };
   const messages = [];
-  if (values.length > 1) messages.push(`URL: v: given ${values.length} times (${values.map((v) => `"${v.slice(0, 10)}"`).join(', ')}); used the first`);
+  if (values.length > 1) messages.push(t('app-url-version-repeated', { count: values.length, values: values.map((v) => `"${v.slice(0, 10)}"`).join(', ') }));
   const text = values[0].trim();
   if (!/^\d{1,9}$/.test(text) || Number(text) < 1) {
-    messages.push(`URL: v: "${text.slice(0, 20)}" is not a link format version (a whole number from 1); read the link as format ${table.version}`);
+    messages.push(t('app-url-version-invalid', { text: text.slice(0, 20), version: String(table.version) }));
     return { version: table.version, messages };
   }
   const version = Number(text);
   if (version > table.version) {
-    messages.push(`URL: v: this link was made with a newer version of the page (link format ${version}; this page reads up to ${table.version}): it shows the closest scene it can`);
+    messages.push(t('app-url-version-newer', { version: String(version), current: String(table.version) }));
     return { version: table.version, messages };
   }
   return { version, messages };
@@ -158,7 +159,7 @@ export function migrate(raw, from, table = LINKS) {
   for (let k = from; k < table.version; k++) {
     const step = table.migrations[k - 1](current);
     current = step.raw;
-    messages.push(...step.messages.map((m) => `URL: ${m} (link format ${k + 1})`));
+    messages.push(...step.messages.map((message) => t('app-url-migrated', { message, version: String(k + 1) })));
   }
   return { raw: current, messages };
 }

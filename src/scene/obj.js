@@ -7,6 +7,8 @@
 //
 // Parsing goes line by line in chunks (ObjParser.feed), so the page can yield between them and draw.
 
+import { t } from '../i18n/i18n.js';
+
 /** The most triangles a file may have after triangulation (the GPU side copes; the inspector's grid is the limit). */
 export const MAX_TRIANGLES = 500_000;
 /** Coordinates beyond this are taken as a broken file: float32 keeps only ~7 digits, and scaling would flatten the rest. */
@@ -20,12 +22,12 @@ export class ObjError extends Error {}
  * @returns {string}
  */
 export function decodeObjBytes(bytes) {
-  if (bytes.length === 0) throw new ObjError('the file is empty');
-  if (bytes.includes(0)) throw new ObjError('the file is binary, not OBJ text');
+  if (bytes.length === 0) throw new ObjError(t('app-obj-empty'));
+  if (bytes.includes(0)) throw new ObjError(t('app-obj-binary'));
   try {
     return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
   } catch {
-    throw new ObjError('the file is binary, not OBJ text (it is not UTF-8)');
+    throw new ObjError(t('app-obj-not-utf8'));
   }
 }
 
@@ -62,7 +64,7 @@ export class ObjParser {
     const parts = line.split(/\s+/);
     const keyword = parts[0];
     if (!KNOWN.has(keyword)) {
-      if (++this.unknown > 10 && this.unknown > this.known) throw new ObjError(`this is not OBJ text (line ${this.line} starts with "${keyword.slice(0, 20)}")`);
+      if (++this.unknown > 10 && this.unknown > this.known) throw new ObjError(t('app-obj-not-obj-line', { line: String(this.line), keyword: keyword.slice(0, 20) }));
       return;
     }
     this.known++;
@@ -77,11 +79,11 @@ export class ObjParser {
    * @param {string} keyword for messages
    */
   readNumbers(parts, out, keyword) {
-    if (parts.length < 4) throw new ObjError(`line ${this.line}: "${keyword}" needs three numbers`);
+    if (parts.length < 4) throw new ObjError(t('app-obj-three-numbers', { line: String(this.line), keyword }));
     for (let i = 1; i <= 3; i++) {
       const value = Number(parts[i]);
-      if (!Number.isFinite(value)) throw new ObjError(`line ${this.line}: "${parts[i].slice(0, 20)}" is not a number`);
-      if (Math.abs(value) > MAX_COORDINATE) throw new ObjError(`line ${this.line}: the coordinate ${parts[i].slice(0, 20)} is beyond ±${MAX_COORDINATE}`);
+      if (!Number.isFinite(value)) throw new ObjError(t('app-obj-not-number', { line: String(this.line), text: parts[i].slice(0, 20) }));
+      if (Math.abs(value) > MAX_COORDINATE) throw new ObjError(t('app-obj-too-far', { line: String(this.line), text: parts[i].slice(0, 20), max: String(MAX_COORDINATE) }));
       out.push(value);
     }
   }
@@ -107,21 +109,21 @@ export class ObjParser {
    */
   index(text, count, what) {
     const n = Number(text);
-    if (!Number.isInteger(n) || n === 0) throw new ObjError(`line ${this.line}: "${text.slice(0, 20)}" is not a ${what} index`);
+    if (!Number.isInteger(n) || n === 0) throw new ObjError(t('app-obj-not-index', { line: String(this.line), text: text.slice(0, 20), what }));
     const i = n > 0 ? n - 1 : count + n;
-    if (i < 0 || i >= count) throw new ObjError(`line ${this.line}: ${what} index ${n} is out of range (${count} so far)`);
+    if (i < 0 || i >= count) throw new ObjError(t('app-obj-index-range', { line: String(this.line), what, index: String(n), count: String(count) }));
     return i;
   }
 
   /** @param {string[]} parts the line's words, 'f' first */
   readFace(parts) {
-    if (parts.length < 4) throw new ObjError(`line ${this.line}: a face needs at least three corners`);
+    if (parts.length < 4) throw new ObjError(t('app-obj-face-corners', { line: String(this.line) }));
     const corners = parts.slice(1).map((c) => this.corner(c));
     // A fan from the first corner: right for convex polygons, which is what OBJ exporters write.
     for (let k = 1; k + 1 < corners.length; k++) {
       for (const [p, n] of [corners[0], corners[k], corners[k + 1]]) { this.corners.push(p); this.cornerNormals.push(n); }
     }
-    if (this.corners.length / 3 > MAX_TRIANGLES) throw new ObjError(`the file has more than ${MAX_TRIANGLES.toLocaleString('en')} triangles, the limit`);
+    if (this.corners.length / 3 > MAX_TRIANGLES) throw new ObjError(t('app-obj-too-many', { max: MAX_TRIANGLES }));
   }
 
   /**
@@ -130,9 +132,9 @@ export class ObjParser {
    */
   finish() {
     if (this.rest) { this.readLine(this.rest); this.rest = ''; }
-    if (this.known === 0) throw new ObjError('this is not OBJ text (no v or f lines)');
+    if (this.known === 0) throw new ObjError(t('app-obj-not-obj'));
     const triangles = this.corners.length / 3;
-    if (triangles === 0) throw new ObjError('the file has no faces');
+    if (triangles === 0) throw new ObjError(t('app-obj-no-faces'));
     const fromFile = this.cornerNormals.every((n) => n >= 0);
     const { positions, normals, indices } = fromFile ? this.withFileNormals() : this.withComputedNormals();
     const extent = fitToUnit(positions);
@@ -204,7 +206,7 @@ function fitToUnit(positions) {
   for (let i = 0; i < positions.length; i += 3) {
     radius = Math.max(radius, Math.hypot(positions[i] - centre[0], positions[i + 1] - centre[1], positions[i + 2] - centre[2]));
   }
-  if (!(radius > 0)) throw new ObjError('the faces have no size (every vertex is at one point)');
+  if (!(radius > 0)) throw new ObjError(t('app-obj-no-size'));
   // A hair under 1, so float32 rounding keeps every vertex within 1.
   const scale = (1 - 1e-6) / radius;
   for (let i = 0; i < positions.length; i++) positions[i] = (positions[i] - centre[i % 3]) * scale;

@@ -5,6 +5,7 @@ import { FILE_KIND, MESH_KINDS, hasFileMesh } from './meshes.js';
 import { MAX_LIGHTS } from '../core/limits.js';
 import { CAMERA } from './scene.js';
 import { SPLIT_KINDS } from './split.js';
+import { decimalSeparator, t } from '../i18n/i18n.js';
 
 export { MAX_LIGHTS };
 
@@ -304,10 +305,10 @@ export function validate(patch, base = DEFAULT_STATE, wording = {}) {
   const state = check(SCHEMA, patch, base, { up: null, key: null, text: 'state', name: wording.name }, report);
   if (state.mesh.kind === FILE_KIND && !hasFileMesh()) {
     const kept = base.mesh.kind === FILE_KIND ? DEFAULT_STATE.mesh.kind : base.mesh.kind;
-    report(`state.mesh.kind: no OBJ file is open (open one with the file button or drop it on the page); kept ${kept}`);
+    report(t('app-state-no-file', { kept }));
     state.mesh.kind = kept;
   }
-  if (dropped) messages.push(`… and ${dropped} more problems`);
+  if (dropped) messages.push(t('app-state-more', { count: dropped, shown: String(dropped) }));
   return { state, messages };
 }
 
@@ -342,7 +343,7 @@ function check(schema, value, base, at, report) {
     case 'number': return checkNumber(schema, value, base, at, report);
     case 'vector': {
       if (!Array.isArray(value) || value.length !== base.length) {
-        report(`${path}: expected ${base.length} numbers, got ${describe(value)}; kept ${describe(base)}`);
+        report(t('app-state-expected-numbers', { path, count: String(base.length), got: describe(value), kept: describe(base) }));
         return base.slice();
       }
       return value.map((v, i) => checkNumber(schema, v, base[i], below(at, i), report));
@@ -350,19 +351,19 @@ function check(schema, value, base, at, report) {
     case 'enum':
       // includes() compares with ===, so any value may be asked about.
       if (schema.values.includes(/** @type {string} */ (value))) return value;
-      report(`${path}: expected one of ${schema.values.join(', ')}, got ${describe(value)}; kept ${base}`);
+      report(t('app-state-expected-one-of', { path, values: schema.values.join(', '), got: describe(value), kept: base }));
       return base;
     case 'boolean':
       if (typeof value === 'boolean') return value;
-      report(`${path}: expected true or false, got ${describe(value)}; kept ${base}`);
+      report(t('app-state-expected-boolean', { path, got: describe(value), kept: String(base) }));
       return base;
     case 'object': {
       if (!isPlainObject(value)) {
-        report(`${path}: expected an object, got ${describe(value)}; kept the current values`);
+        report(t('app-state-expected-object', { path, got: describe(value) }));
         return copy(schema, base);
       }
       for (const key of Object.keys(value)) {
-        if (!Object.hasOwn(schema.fields, key)) report(`${path}: unknown field '${clip(key)}' ignored`);
+        if (!Object.hasOwn(schema.fields, key)) report(t('app-state-unknown-field', { path, key: clip(key) }));
       }
       /** @type {Record<string, unknown>} */
       const out = {};
@@ -375,11 +376,11 @@ function check(schema, value, base, at, report) {
     }
     case 'array': {
       if (!Array.isArray(value)) {
-        report(`${path}: expected a list, got ${describe(value)}; kept the current list`);
+        report(t('app-state-expected-list', { path, got: describe(value) }));
         return copy(schema, base);
       }
       if (value.length > schema.maxLength) {
-        report(`${path}: at most ${schema.maxLength} entries, got ${value.length}; kept the first ${schema.maxLength}`);
+        report(t('app-state-too-many', { path, max: String(schema.maxLength), count: String(value.length) }));
       }
       // Entry i is merged over the current entry i, or over the item's defaults for a new entry. Array.from
       // visits a list's holes too (map skips them and would keep them: new Array(2) from demo.set or a
@@ -412,8 +413,8 @@ function copy(schema, value) {
   }
 }
 
-/** A number as a person reads it: a real minus sign. @param {number} v */
-const spoken = (v) => (v < 0 ? `−${-v}` : String(v));
+/** A number as a person reads it: a real minus sign, the locale's decimal separator. @param {number} v */
+const spoken = (v) => (v < 0 ? `−${-v}` : String(v)).replace('.', decimalSeparator());
 
 /**
  * One number checked against its schema: non-numbers keep `base`, numbers out of range are clamped,
@@ -430,8 +431,11 @@ function checkNumber(schema, value, base, at, report) {
   const nameOf = () => at.name?.(keysOf(at));
   if (typeof value !== 'number' || !Number.isFinite(value)) {
     const name = nameOf();
-    if (name === undefined) report(`${at.text}: expected a number from ${schema.min} to ${schema.max}, got ${describe(value)}; kept ${base}`);
-    else report(`${name}: ${describe(value)} is not a number from ${spoken(schema.min)} to ${spoken(schema.max)}; kept ${spoken(base)}${typeof value === 'string' ? '. Type digits, with a dot for decimals (1.5).' : ''}`);
+    if (name === undefined) report(t('app-state-not-number', { path: at.text, min: String(schema.min), max: String(schema.max), got: describe(value), kept: String(base) }));
+    else {
+      const args = { name, got: describe(value), min: spoken(schema.min), max: spoken(schema.max), kept: spoken(base) };
+      report(typeof value === 'string' ? t('app-control-not-number-typed', args) : t('app-control-not-number', args));
+    }
     return base;
   }
   let v = schema.integer ? Math.round(value) : value;
@@ -439,13 +443,13 @@ function checkNumber(schema, value, base, at, report) {
     v = Math.min(schema.max, Math.max(schema.min, v));
     const name = nameOf();
     report(name === undefined
-      ? `${at.text}: ${value} is outside ${schema.min} to ${schema.max}; clamped to ${v}`
-      : `${name}: ${spoken(value)} is outside ${spoken(schema.min)}…${spoken(schema.max)}; set to ${spoken(v)}`);
+      ? t('app-state-outside', { path: at.text, value: String(value), min: String(schema.min), max: String(schema.max), set: String(v) })
+      : t('app-control-outside', { name, value: spoken(value), min: spoken(schema.min), max: spoken(schema.max), set: spoken(v) }));
   } else if (v !== value) {
     const name = nameOf();
     report(name === undefined
-      ? `${at.text}: expected a whole number, got ${value}; rounded to ${v}`
-      : `${name}: ${spoken(value)} is not a whole number; rounded to ${spoken(v)}`);
+      ? t('app-state-not-whole', { path: at.text, value: String(value), set: String(v) })
+      : t('app-control-not-whole', { name, value: spoken(value), set: spoken(v) }));
   }
   return v;
 }
@@ -483,8 +487,8 @@ function describe(value) {
   if (typeof value === 'number' || typeof value === 'boolean' || value == null) return String(value);
   if (typeof value === 'string') return `"${clip(value)}"`;
   if (Array.isArray(value)) return value.length <= 4 && value.every((v) => typeof v === 'number')
-    ? `[${value.join(', ')}]` : `a list of ${value.length}`;
-  return typeof value === 'object' ? 'an object' : `a ${typeof value}`;
+    ? `[${value.join(', ')}]` : t('app-value-list', { count: value.length, shown: String(value.length) });
+  return typeof value === 'object' ? t('app-value-object') : t('app-value-kind', { kind: typeof value });
 }
 
 /**

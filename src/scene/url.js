@@ -13,6 +13,7 @@ import { DEFAULT_PRESET, PRESETS } from './presets.js';
 import { diffState, validate } from './state.js';
 import { FILE_KIND } from './meshes.js';
 import { LINKS, migrate, numberingAt, presetAt, readVersion } from './link-format.js';
+import { t } from '../i18n/i18n.js';
 
 /** Longer hashes are ignored whole: no scene needs more, and parsing one costs time. */
 export const MAX_HASH_LENGTH = 16384;
@@ -49,8 +50,7 @@ function withoutFile(state, base, table) {
  * What the page says while it shows an opened file.
  * @param {string} base the preset the link names
  */
-export const fileNotInLink = (base) =>
-  `an opened file is not in the link; the link shows this scene with the '${base}' step's mesh (${LINKS.presetState(base).mesh.kind})`;
+export const fileNotInLink = (base) => t('app-file-not-in-link', { base, kind: LINKS.presetState(base).mesh.kind });
 
 /**
  * A `+` typed in a hash, read as a person means it: in an exponent (1e+3, 2.5E+2) it is a plus;
@@ -111,15 +111,15 @@ export function decodeHash(hash, table = LINKS) {
   const fallback = (messages) => ({ state: table.presetState(DEFAULT_PRESET), messages, preset: DEFAULT_PRESET, base: DEFAULT_PRESET });
   if (text.length === 0) return fallback([]);
   if (text.length > MAX_HASH_LENGTH) {
-    return fallback([`URL: the hash is ${text.length} characters long, over the limit of ${MAX_HASH_LENGTH}; ignored it and loaded the '${DEFAULT_PRESET}' preset`]);
+    return fallback([t('app-url-too-long', { length: String(text.length), max: String(MAX_HASH_LENGTH), preset: DEFAULT_PRESET })]);
   }
 
   const params = parameters(text);
   const get = (/** @type {string} */ name) => params.find(({ key }) => key === name)?.value ?? null;
   const { version, messages } = readVersion(params.filter(({ key }) => key === 'v').map(({ value }) => value), table);
   for (const key of new Set(params.map((p) => p.key))) {
-    if (!['preset', 'state', 'step', 'v'].includes(key)) messages.push(`URL: unknown parameter '${key.slice(0, 40)}' ignored`);
-    else if (key !== 'v' && params.filter((p) => p.key === key).length > 1) messages.push(`URL: ${key}: given more than once; used the first`);
+    if (!['preset', 'state', 'step', 'v'].includes(key)) messages.push(t('app-url-unknown-parameter', { key: key.slice(0, 40) }));
+    else if (key !== 'v' && params.filter((p) => p.key === key).length > 1) messages.push(t('app-url-repeated', { key }));
   }
 
   let preset = get('preset');
@@ -128,12 +128,15 @@ export function decodeHash(hash, table = LINKS) {
     const n = /^\d{1,3}$/.test(step.trim()) ? Number(step) : NaN;
     const steps = numberingAt(version, table);
     if (n >= 1 && n <= steps.length) preset = steps[n - 1];
-    else messages.push(`URL: step: "${step.slice(0, 40)}" is not a step of the tour (1 to ${steps.length}); loaded step 1${version < table.version ? ` (a link without v=${table.version} counts the steps as link format ${version} did)` : ''}`);
+    else {
+      const args = { step: step.slice(0, 40), count: String(steps.length), version: String(version), current: String(table.version) };
+      messages.push(version < table.version ? t('app-url-step-unknown-old', args) : t('app-url-step-unknown', args));
+    }
   } else if (step !== null) {
-    messages.push('URL: step: ignored, since the link names a preset');
+    messages.push(t('app-url-step-ignored'));
   }
   if (preset !== null && !table.hasPreset(preset)) {
-    messages.push(`URL: preset: unknown preset "${preset.slice(0, 40)}"; loaded '${DEFAULT_PRESET}' (presets: ${Object.keys(PRESETS).join(', ')})`);
+    messages.push(t('app-url-preset-unknown', { preset: preset.slice(0, 40), loaded: DEFAULT_PRESET, presets: Object.keys(PRESETS).join(', ') }));
     preset = null;
   }
   const base = preset ?? DEFAULT_PRESET;
@@ -146,9 +149,7 @@ export function decodeHash(hash, table = LINKS) {
   const { broken } = /** @type {typeof params[number]} */ (
     params.find(({ key }) => key === 'state'));
   if (broken) {
-    messages.push(broken.cut
-      ? `URL: state: could not be read: the link was cut off inside it (it ends in "${broken.escape}"); showed the '${base}' step without it. Copy the whole link again to get the changed scene.`
-      : `URL: state: could not be read: "${broken.escape}" is not a %-escape; showed the '${base}' step without it`);
+    messages.push(t(broken.cut ? 'app-url-state-cut' : 'app-url-state-escape', { escape: broken.escape, base }));
     return { state: table.presetState(base), messages, preset: base, base };
   }
   // A patch is read against the preset as the link's format defined it, in today's shape.
@@ -157,7 +158,7 @@ export function decodeHash(hash, table = LINKS) {
   try {
     patch = JSON.parse(json);
   } catch {
-    messages.push(`URL: state: not valid JSON (was the link cut off?); showed the '${base}' step without it`);
+    messages.push(t('app-url-state-json', { base }));
     return { state: table.presetState(base), messages, preset: base, base }; // the preset's name alone
   }
   const migrated = migrate(patch, version, table);
@@ -165,11 +166,11 @@ export function decodeHash(hash, table = LINKS) {
   patch = migrated.raw;
   if (patch?.mesh?.kind === FILE_KIND) {
     patch = { ...patch, mesh: { ...patch.mesh, kind: baseState.mesh.kind } };
-    messages.push(`URL: state.mesh.kind: ${fileNotInLink(base)}`);
+    messages.push(t('app-url-state-file', { message: fileNotInLink(base) }));
   }
   const result = validate(patch, baseState);
   // A patched preset is a custom scene: `preset` is null so the page does not show the preset's caption.
   // A patch that changes nothing (only ignored fields, or the preset's own values) leaves the step as it is.
   const same = Object.keys(diffState(table.presetState(base), result.state)).length === 0;
-  return { state: result.state, messages: messages.concat(result.messages.map((m) => `URL: ${m}`)), preset: same ? base : null, base };
+  return { state: result.state, messages: messages.concat(result.messages.map((message) => t('app-url-message', { message }))), preset: same ? base : null, base };
 }
