@@ -8,7 +8,8 @@ import './ui/practice.css';
 import './ui/print.css';
 import './ui/qr-code.css';
 import './ui/presenter.css';
-import { NO_WEBGL2, createApp } from './app/app.js';
+import { createApp, noWebGL2 } from './app/app.js';
+import { t, tAttr } from './i18n/i18n.js';
 import { answerRequest, readyMessage, replyOrigin } from './app/embed-messages.js';
 import { connectPresenter } from './app/presenter-sync.js';
 import { createGestures } from './app/gestures.js';
@@ -89,7 +90,7 @@ const notices = [];
 // WebGL2 requires highp in fragment shaders, but a driver that lies would draw wrong highlights silently.
 const checkHighp = (/** @type {number} */ precision) => {
   if (precision < 23) {
-    notices.push(`This GPU reports ${precision || 'no'} bits of highp float precision in fragment shaders (23 are needed): highlights may be drawn wrong.`);
+    notices.push(t('app-highp', { precision: precision || 0 }));
   }
 };
 
@@ -136,7 +137,7 @@ const graphics = createRenderHome({
   pageGraphics,
   pixelRatio,
   fileMesh,
-  noWebGL2: NO_WEBGL2,
+  noWebGL2: noWebGL2(),
   events: {
     ready: ({ highp }) => checkHighp(highp),
     lost: () => wired.app.contextLost(),
@@ -195,12 +196,12 @@ const gestures = createGestures({
 // Save the picture with its link in the PNG (beside "Copy link"); a dropped picture opens its link like a pasted one.
 const savePictureButton = () => h('button', {
   type: 'button', id: 'save-picture', class: 'save-picture',
-  title: 'A PNG of the picture whose metadata holds this scene\'s link: drop it on the page to open the scene again',
+  title: tAttr('app-save-picture', 'title'),
   onclick: () => {
     savePicture(canvas, link(), 'phong-scene.png')
-      .catch((error) => wired.app.report([`picture: could not save the picture (${error.message})`]));
+      .catch((error) => wired.app.report([t('app-save-picture-failed', { error: error.message })]));
   },
-}, 'Save picture (PNG)');
+}, t('app-save-picture'));
 // The room's QR code of the scene's link (src/ui/qr-code.js, src/app/share-address.js): Q, and a button beside
 // Leave in presentation mode (placed below) and one in the controls. Not in embed mode, whose host page shares its own address.
 const qrCode = embed.on ? null : createQrCode({
@@ -548,7 +549,7 @@ if (listenToHost(window, (data) => answerRequest(data, hostDoor), replyOrigin)) 
 // Print: the handout (src/ui/print.css); the picture as an image, the matrices open, the scene's link.
 createPrintView({
   canvas,
-  describe: () => `The picture: ${byId('step-title').textContent}. ${byId('caption').textContent}`,
+  describe: () => t('app-print-picture', { title: byId('step-title').textContent ?? '', caption: byId('caption').textContent ?? '' }),
   link,
   open: [details('matrices-panel')],
 });

@@ -15,6 +15,7 @@ import { createHistory } from './history.js';
 import { createPlay } from './play.js';
 import { createUrlWriter } from './url-writer.js';
 import { createFramePass } from './frame-pass.js';
+import { t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('../scene/state.js').State} State
@@ -66,12 +67,10 @@ export { URL_INTERVAL } from './url-writer.js';
 export { HISTORY_LIMIT } from './history.js';
 export { PLAY_MAX_STEP, PLAY_SPEED, turned } from './play.js';
 
-export const CONTEXT_LOST = 'The WebGL context was lost; the picture comes back when the browser restores it.';
-/** @type {[string, string]} */
-export const NO_WEBGL2 = [
-  'This page needs WebGL2, and this browser did not provide it.',
-  'Use a current Chrome, Edge, Firefox or Safari, and check that hardware acceleration (or WebGL) is not turned off in its settings.',
-];
+/** The notice while the WebGL context is lost, in the page's language. */
+export const contextLost = () => t('app-context-lost');
+/** The fatal box's title and details where there is no WebGL2. @returns {[string, string]} */
+export const noWebGL2 = () => [t('app-no-webgl2'), t('app-no-webgl2-help')];
 
 /** @type {Map<string, State[]>} each step's own states (stepStates), built once */
 const ownStates = new Map();
@@ -209,7 +208,7 @@ export function createApp(options) {
   const change = (patch, { from = null, at, group = null, words = {} } = {}) => {
     const result = validate(at ? patchAt(current.state, at, patch) : patch, current.state, words);
     // A control's own words need no door's name; a message that names a state path keeps it.
-    const worded = from ? result.messages.map((m) => (!words.name || m.startsWith('state') ? `${from}: ${m}` : m)) : result.messages;
+    const worded = from ? result.messages.map((message) => (!words.name || message.startsWith('state') ? t('app-from', { from, message }) : message)) : result.messages;
     const messages = [...(words.messages ?? []), ...worded];
     return commit({ state: result.state, preset: null, base: current.base }, { messages, group })
       .then(() => ({ messages: result.messages }));
@@ -239,7 +238,7 @@ export function createApp(options) {
     return path.reduce((/** @type {any} */ o, k) => o[k], { ...step, lights });
   };
 
-  const firstFrame = pass.start(NO_WEBGL2);
+  const firstFrame = pass.start(noWebGL2());
   const ready = firstFrame.then(() => pass.panelsAfterFrame).then(() => lookDrawn);
   firstFrame.catch(() => {});
   ready.catch(() => {}); // the fatal box already says what went wrong
@@ -316,12 +315,14 @@ export function createApp(options) {
     },
     stats: () => pass.stats(),
     contextLost() {
-      if (!notices.includes(CONTEXT_LOST)) notices.push(CONTEXT_LOST);
+      const lost = contextLost();
+      if (!notices.includes(lost)) notices.push(lost);
       pass.refresh([]);
     },
     /** Every GL resource is gone with the old context: build them again, keep the state and the counters. */
     contextRestored() {
-      if (notices.includes(CONTEXT_LOST)) notices.splice(notices.indexOf(CONTEXT_LOST), 1);
+      const lost = contextLost();
+      if (notices.includes(lost)) notices.splice(notices.indexOf(lost), 1);
       pass.rebuildGraphics();
       pass.refresh([]);
       return pass.redraw();

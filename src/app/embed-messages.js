@@ -23,6 +23,7 @@
 // own reply types. Everything else gets exactly one reply. Nothing in a message is evaluated or
 // inserted as HTML; a patch reaches the state only through validate().
 import { PRESETS } from '../scene/presets.js';
+import { t } from '../i18n/i18n.js';
 
 /** The protocol's version, in the ready message. */
 export const PROTOCOL_VERSION = 1;
@@ -80,10 +81,10 @@ const keyPath = (path, key) => (/^[A-Za-z_$][\w$]*$/.test(key) ? `${path}.${key}
 /** What kind of value this is, in a message: never the value itself beyond a clipped string. @param {unknown} value */
 function kind(value) {
   if (value === null || value === undefined || typeof value === 'number' || typeof value === 'boolean') return String(value);
-  if (typeof value === 'string') return `a string ("${clip(value)}")`;
-  if (Array.isArray(value)) return 'a list';
-  if (typeof value === 'object') return isPlainObject(value) ? 'an object' : `a ${Object.prototype.toString.call(value).slice(8, -1)}`;
-  return `a ${typeof value}`;
+  if (typeof value === 'string') return t('embed-kind-string', { text: clip(value) });
+  if (Array.isArray(value)) return t('embed-kind-list');
+  if (typeof value === 'object') return isPlainObject(value) ? t('embed-kind-object') : t('embed-kind-class', { name: Object.prototype.toString.call(value).slice(8, -1) });
+  return t('app-value-kind', { kind: typeof value });
 }
 
 /**
@@ -98,7 +99,7 @@ function kind(value) {
  */
 export function checkPlainData(value, limit = MAX_REQUEST_SIZE, name = 'request') {
   let size = 0;
-  const tooLarge = () => `${name}: larger than the limit of ${limit} (each value counts 1, each string and key its length too); nothing changed`;
+  const tooLarge = () => t('embed-too-large', { name, limit: String(limit) });
   /** @type {[unknown, string][]} */
   const stack = [[value, name]];
   while (stack.length > 0) {
@@ -108,16 +109,16 @@ export function checkPlainData(value, limit = MAX_REQUEST_SIZE, name = 'request'
     if (size > limit) return tooLarge();
     if (typeof v !== 'object' || v === null) continue;
     if (Array.isArray(v)) {
-      if (Object.getPrototypeOf(v) !== Array.prototype) return `${path}: ${kind(v)} is not plain data`;
+      if (Object.getPrototypeOf(v) !== Array.prototype) return t('embed-not-plain-list', { path, kind: kind(v) });
       if (size + v.length > limit) return tooLarge();
       for (let i = v.length - 1; i >= 0; i--) {
         // A structured clone keeps a list's holes, and validate() would keep them as holes.
-        if (!(i in v)) return `${path}: a list with holes (entry ${i} is missing); send every entry (an empty object keeps a light as it is)`;
+        if (!(i in v)) return t('embed-holes', { path, entry: String(i) });
         stack.push([v[i], `${path}[${i}]`]);
       }
       continue;
     }
-    if (!isPlainObject(v)) return `${path}: ${kind(v)} is not plain data (send objects, lists, strings, numbers and booleans)`;
+    if (!isPlainObject(v)) return t('embed-not-plain', { path, kind: kind(v) });
     for (const key in v) {
       if (!Object.hasOwn(v, key)) continue;
       size += key.length;
@@ -163,26 +164,26 @@ export function readRequest(data) {
   // Size first: nothing below reads more than a few fields of a request that passed it.
   const problem = checkPlainData(data);
   if (problem) return refuse(problem);
-  if (!idOk) return refuse(`request: id must be a string of at most ${MAX_ID_LENGTH} characters or a finite number, got ${kind(rawId)}; nothing changed`);
+  if (!idOk) return refuse(t('embed-bad-id', { max: String(MAX_ID_LENGTH), got: kind(rawId) }));
   if (!Object.hasOwn(FIELDS, type)) {
-    return refuse(`request: unknown type "${clip(type)}" (requests: ${REQUEST_TYPES.join(', ')}); nothing changed`);
+    return refuse(t('embed-unknown-type', { type: clip(type), types: REQUEST_TYPES.join(', ') }));
   }
   const messages = Object.keys(record).filter((key) => !FIELDS[type].includes(key))
-    .map((key) => `request: unknown field '${clip(key)}' ignored`);
+    .map((key) => t('embed-unknown-field', { key: clip(key) }));
   if (type === 'phong:get') return { kind: 'get', id, messages };
   if (type === 'phong:preset') {
     const { name } = record;
     if (typeof name === 'string' && Object.hasOwn(PRESETS, name)) return { kind: 'preset', id, name, messages };
-    return refuse(`request: name: expected a preset's name (${Object.keys(PRESETS).join(', ')}), got ${kind(name)}; nothing changed`);
+    return refuse(t('embed-bad-name', { presets: Object.keys(PRESETS).join(', '), got: kind(name) }));
   }
   if (type === 'phong:step') {
     const { step } = record;
     if (typeof step === 'number' && Number.isInteger(step) && step >= 1) return { kind: 'step', id, step, messages };
-    return refuse(`request: step: expected a step's number (1, 2, …), got ${kind(step)}; nothing changed`);
+    return refuse(t('embed-bad-step', { got: kind(step) }));
   }
-  if (!Object.hasOwn(record, 'patch')) return refuse('request: phong:set needs a patch, e.g. {"material": {"shininess": 10}}; nothing changed');
+  if (!Object.hasOwn(record, 'patch')) return refuse(t('embed-no-patch'));
   const { patch } = record;
-  if (!isPlainObject(patch)) return refuse(`request: patch: expected an object, as window.demo.set takes, got ${kind(patch)}; nothing changed`);
+  if (!isPlainObject(patch)) return refuse(t('embed-bad-patch', { got: kind(patch) }));
   return { kind: 'set', id, patch: /** @type {object} */ (patch), messages };
 }
 
@@ -197,7 +198,7 @@ export function answerRequest(data, door) {
   const request = readRequest(data);
   if (request.kind === 'ignore') return null;
   const { id } = request;
-  const failed = (/** @type {Error|undefined} */ error) => ({ type: 'phong:error', id, messages: [`request: the page could not carry it out (${error?.message ?? error})`] });
+  const failed = (/** @type {Error|undefined} */ error) => ({ type: 'phong:error', id, messages: [t('embed-failed', { error: String(error?.message ?? error) })] });
   switch (request.kind) {
     case 'error': return Promise.resolve({ type: 'phong:error', id, messages: request.messages });
     case 'get': return Promise.resolve({ type: 'phong:state', id, state: door.get(), messages: request.messages });
@@ -206,7 +207,7 @@ export function answerRequest(data, door) {
         .then(() => ({ type: 'phong:result', id, messages: request.messages }), failed);
     case 'step': {
       const count = door.steps();
-      if (request.step > count) return Promise.resolve({ type: 'phong:error', id, messages: [`request: step: ${request.step} is not a step of the lecture (1 to ${count}); nothing changed`] });
+      if (request.step > count) return Promise.resolve({ type: 'phong:error', id, messages: [t('embed-step-range', { step: String(request.step), count: String(count) })] });
       return Promise.resolve().then(() => door.step(request.step - 1))
         .then(() => ({ type: 'phong:result', id, messages: request.messages }), failed);
     }

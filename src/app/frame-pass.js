@@ -10,6 +10,7 @@ import { splitLabels } from '../scene/split.js';
 import { FrameScheduler } from '../render/schedule.js';
 import { ShaderError } from '../gl/program.js';
 import { NoGraphics } from '../render/worker-graphics.js';
+import { t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('../scene/state.js').State} State
@@ -83,8 +84,8 @@ export function createFramePass(options) {
     } catch (error) {
       broken = true;
       const { message } = /** @type {Error} */ (error);
-      if (error instanceof ShaderError) view.fatal(error.summary, error.details);
-      else view.fatal(`Drawing failed: ${message}`);
+      if (error instanceof ShaderError) view.fatal(error.failed ? t(`app-fatal-shader-${error.failed.kind}`, { name: error.failed.name }) : error.summary, error.details);
+      else view.fatal(t('app-fatal-drawing', { message }));
       throw error;
     }
   };

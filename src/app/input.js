@@ -1,5 +1,6 @@
 // Page input that is not a state edit, as pure functions: the ?size query, and where a click or an
 // arrow key puts the pixel inspector.
+import { t } from '../i18n/i18n.js';
 
 /** The smallest and largest fixed drawing-buffer size ?size=N accepts. */
 export const SIZE_RANGE = Object.freeze([16, 4096]);
@@ -17,7 +18,7 @@ export function parseSizeQuery(search) {
   if (n >= SIZE_RANGE[0] && n <= SIZE_RANGE[1]) return { size: n, messages: [] };
   return {
     size: null,
-    messages: [`URL: size: expected a whole number of pixels from ${SIZE_RANGE[0]} to ${SIZE_RANGE[1]}, got "${text.slice(0, 20)}"; the canvas follows the window`],
+    messages: [t('app-url-size', { min: String(SIZE_RANGE[0]), max: String(SIZE_RANGE[1]), got: text.slice(0, 20) })],
   };
 }
 

@@ -3,6 +3,7 @@
 // bar: the scene's link goes to the Explore link instead, and coming back to the scene (the Explore
 // link, or Back to where Practice was opened from) puts the scene's latest link back in the address.
 // DOM-free: main.js hands it the page's doors, so node tests drive it with fakes.
+import { t } from '../i18n/i18n.js';
 
 /**
  * The Practice view once made (src/ui/practice.js).
@@ -66,7 +67,7 @@ export function createRouter(options) {
       return view.drawn();
     }).catch((/** @type {Error} */ error) => {
       showView(false);
-      options.report([`practice: the exercises could not be loaded (${error.message})`]);
+      options.report([t('app-practice-not-loaded', { error: error.message })]);
     });
   };
 

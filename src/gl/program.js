@@ -8,12 +8,15 @@ export class ShaderError extends Error {
   /**
    * @param {string} message
    * @param {string} details the info log and the numbered source
+   * @param {{kind: 'compile'|'link', name: string}|null} [failed] what failed, for the reader's words (the
+   *   page says it in its language; the worker, which made the error, knows none)
    */
-  constructor(message, details) {
+  constructor(message, details, failed = null) {
     super(`${message}\n${details}`);
     this.name = 'ShaderError';
     this.summary = message;
     this.details = details;
+    this.failed = failed;
   }
 }
 
@@ -107,13 +110,13 @@ export function finishProgram(gl, { program, vs, fs, sources }) {
     for (const [shader, shaderName, source] of shaders) {
       if (!error && !gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
         const log = gl.getShaderInfoLog(shader) || '(the compiler gave no log)';
-        error = new ShaderError(`The shader ${shaderName} failed to compile.`, `${log.trim()}\n\n${addLineNumbers(source)}`);
+        error = new ShaderError(`The shader ${shaderName} failed to compile.`, `${log.trim()}\n\n${addLineNumbers(source)}`, { kind: 'compile', name: shaderName });
       }
     }
     if (!error) {
       const log = gl.getProgramInfoLog(program) || '(the linker gave no log)';
       error = new ShaderError(`The program ${name} failed to link.`,
-        `${log.trim()}\n\n${vertexName}:\n${addLineNumbers(vertex)}\n\n${fragmentName}:\n${addLineNumbers(fragment)}`);
+        `${log.trim()}\n\n${vertexName}:\n${addLineNumbers(vertex)}\n\n${fragmentName}:\n${addLineNumbers(fragment)}`, { kind: 'link', name });
     }
   }
   gl.deleteShader(vs);

@@ -78,7 +78,7 @@ scope.onmessage = (/** @type {MessageEvent<ToWorker>} */ { data }) => {
     const bitmap = /** @type {OffscreenCanvas} */ (canvas).transferToImageBitmap();
     post({ type: 'frame', id, result, bitmap }, [bitmap]);
   } catch (error) {
-    const { name, message, summary, details } = /** @type {Error & {summary?: string, details?: string}} */ (error);
-    post({ type: 'failed', id, error: { name, message, summary, details } });
+    const { name, message, summary, details, failed } = /** @type {Error & {summary?: string, details?: string, failed?: object|null}} */ (error);
+    post({ type: 'failed', id, error: { name, message, summary, details, failed } });
   }
 };

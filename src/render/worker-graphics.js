@@ -6,6 +6,7 @@
 // context only once the worker said it draws, so the fallback can still make a webgl2 context on it.
 // At most one frame is in flight (src/render/schedule.js); the counters are mirrored as each comes back.
 import { ShaderError } from '../gl/program.js';
+import { t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('../scene/scene.js').Scene} Scene
@@ -23,7 +24,8 @@ import { ShaderError } from '../gl/program.js';
  * @typedef {{type: 'ready', subpixelBits: number, highp: number}
  *   | {type: 'noWebGL2'}
  *   | {type: 'frame', id: number, result: FrameResult, bitmap: ImageBitmap|null}
- *   | {type: 'failed', id: number, error: {name: string, message: string, summary?: string, details?: string}}
+ *   | {type: 'failed', id: number, error: {name: string, message: string, summary?: string, details?: string,
+ *       failed?: {kind: 'compile'|'link', name: string}|null}}
  *   | {type: 'lost'} | {type: 'restored'}} FromWorker
  */
 
@@ -127,8 +129,8 @@ export function createRenderHome({ startWorker, canvas, pageGraphics, pixelRatio
         calls.delete(data.id);
         if (!call) return;
         if (data.type === 'failed') {
-          const { name, message, summary, details } = data.error;
-          call.reject(name === 'ShaderError' ? new ShaderError(summary ?? message, details ?? '') : new Error(message));
+          const { name, message, summary, details, failed } = data.error;
+          call.reject(name === 'ShaderError' ? new ShaderError(summary ?? message, details ?? '', failed) : new Error(message));
           return;
         }
         Object.assign(stats, data.result.stats);
@@ -144,7 +146,7 @@ export function createRenderHome({ startWorker, canvas, pageGraphics, pixelRatio
     worker.onerror = (event) => {
       event.preventDefault();
       if (mode === 'starting') { fallBack(); return; }
-      for (const call of calls.values()) call.reject(new Error(`the render worker stopped (${event.message || 'an error'})`));
+      for (const call of calls.values()) call.reject(new Error(t('app-worker-stopped', { error: event.message || t('app-worker-error') })));
       calls.clear();
     };
   } catch {

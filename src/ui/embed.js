@@ -5,6 +5,7 @@
 // and the window end of the postMessage protocol (the protocol itself: src/app/embed-messages.js).
 // The URL helpers are DOM-free, for node's tests (so main.js, not this module, imports embed.css).
 import { h } from './dom.js';
+import { t, tAttr } from '../i18n/i18n.js';
 import { STEPS } from '../scene/tour.js';
 
 /** The panels one embed may show, the values of ?embed=. */
@@ -27,7 +28,7 @@ export function readEmbedQuery(search) {
   return {
     on: true,
     panel: null,
-    messages: [`URL: embed: expected nothing or one of ${EMBED_PANELS.join(', ')}, got "${value.slice(0, 40)}"; showing the picture and its caption only`],
+    messages: [t('embed-url-panel', { panels: EMBED_PANELS.join(', '), got: value.slice(0, 40) })],
   };
 }
 
@@ -67,7 +68,7 @@ const attribute = (/** @type {string} */ text) => text.replace(/&/g, '&amp;').re
  */
 export function embedTitle(base) {
   const step = STEPS.find((s) => s.preset === base);
-  return `Phong lighting and the normal matrix${step ? `: ${step.title}` : ''}`;
+  return step ? t('embed-frame-title-step', { step: step.title }) : t('embed-frame-title');
 }
 
 /**
@@ -98,8 +99,8 @@ export function createEmbed({ root, layout, panel, panels, href }) {
   for (const scroller of [panels.caption, panels.legend, box instanceof HTMLDetailsElement ? null : box]) scroller?.setAttribute('tabindex', '0');
   const link = h('a', {
     class: 'embed-link', target: '_blank', rel: 'noopener', href: fullPageUrl(location.href),
-    title: 'This scene on the full page, with its controls, in a new tab',
-  }, 'Open the full page ↗');
+    title: tAttr('embed-full-page', 'title'),
+  }, t('embed-full-page'));
   // A patch from the host changes the scene without a navigation: the address is written when used.
   const refresh = () => { link.href = fullPageUrl(href()); };
   for (const type of ['pointerenter', 'focus', 'click', 'auxclick', 'contextmenu']) link.addEventListener(type, refresh);
@@ -115,24 +116,24 @@ export function createEmbed({ root, layout, panel, panels, href }) {
  */
 export function embedButton(snippet) {
   const status = h('span', { class: 'hint', role: 'status' });
-  const field = h('input', { type: 'text', readOnly: true, class: 'embed-code', 'aria-label': 'Embed code', hidden: true });
+  const field = h('input', { type: 'text', readOnly: true, class: 'embed-code', 'aria-label': t('embed-code'), hidden: true });
   const button = h('button', {
     type: 'button', id: 'copy-embed',
-    title: 'Copies an <iframe> for this scene (only the picture and its caption) to paste into a page or a slide',
+    title: tAttr('embed-button', 'title'),
     onclick: async () => {
       const text = snippet();
       field.value = text;
       try {
         await navigator.clipboard.writeText(text);
         field.hidden = true;
-        status.textContent = 'Embed code copied.';
+        status.textContent = t('embed-copied');
       } catch {
         field.hidden = false;
         field.select();
-        status.textContent = 'Copy the embed code from the field (the clipboard is not available here).';
+        status.textContent = t('embed-copy-by-hand');
       }
     },
-  }, 'Embed');
+  }, t('embed-button'));
   return [button, status, field];
 }
 

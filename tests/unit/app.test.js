@@ -2,7 +2,7 @@
 // it is asked to draw, and animation frames run when the test says so.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { CONTEXT_LOST, HISTORY_LIMIT, NO_WEBGL2, PLAY_MAX_STEP, PLAY_SPEED, URL_INTERVAL, createApp, turned } from '../../src/app/app.js';
+import { HISTORY_LIMIT, PLAY_MAX_STEP, PLAY_SPEED, URL_INTERVAL, contextLost, createApp, noWebGL2, turned } from '../../src/app/app.js';
 import { presetState } from '../../src/scene/presets.js';
 import { ShaderError } from '../../src/gl/program.js';
 import { decodeHash } from '../../src/scene/url.js';
@@ -152,7 +152,7 @@ test('a lost context keeps the state, draws nothing and says so; the restore reb
   page.flush();
   page.lose(true);
   page.app.contextLost();
-  assert.deepEqual(page.log.messages.at(-1), [CONTEXT_LOST]);
+  assert.deepEqual(page.log.messages.at(-1), [contextLost()]);
   page.app.change({ material: { shininess: 48 } });
   page.flush();
   assert.equal(page.log.drawn.length, 1, 'nothing drawn while lost');
@@ -169,7 +169,7 @@ test('a lost context keeps the state, draws nothing and says so; the restore reb
 
 test('no WebGL2: the fatal message, and ready rejects; a shader error: its summary and log, and no more frames', async () => {
   const none = fakePage({ graphics: false });
-  assert.deepEqual(none.log.fatal, { title: NO_WEBGL2[0], details: NO_WEBGL2[1] });
+  assert.deepEqual(none.log.fatal, { title: noWebGL2()[0], details: noWebGL2()[1] });
   await assert.rejects(none.app.ready);
 
   const broken = fakePage({ draw: () => { throw new ShaderError('The shader x failed to compile.', '1: log'); } });

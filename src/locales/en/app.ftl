@@ -100,3 +100,38 @@ app-obj-face-corners = line { $line }: a face needs at least three corners
 app-obj-too-many = the file has more than { $max } triangles, the limit
 app-obj-no-faces = the file has no faces
 app-obj-no-size = the faces have no size (every vertex is at one point)
+
+## The page's other messages.
+
+# $min, $max: pixels; $got: what ?size= said
+app-url-size = URL: size: expected a whole number of pixels from { $min } to { $max }, got "{ $got }"; the canvas follows the window
+# $error: why, as the browser said it (often in English)
+app-practice-not-loaded = practice: the exercises could not be loaded ({ $error })
+# $from: the door a change came through (demo.set, the embed protocol…); $message: what it did not take as given
+app-from = { $from }: { $message }
+# $precision: the bits the GPU reports
+app-highp = This GPU reports { $precision ->
+    [0] no
+   *[other] { $precision }
+} bits of highp float precision in fragment shaders (23 are needed): highlights may be drawn wrong.
+app-context-lost = The WebGL context was lost; the picture comes back when the browser restores it.
+
+## The fatal box, where the picture cannot be drawn at all.
+
+app-no-webgl2 = This page needs WebGL2, and this browser did not provide it.
+app-no-webgl2-help = Use a current Chrome, Edge, Firefox or Safari, and check that hardware acceleration (or WebGL) is not turned off in its settings.
+# $name: the shader's file (shaders/phong.frag)
+app-fatal-shader-compile = The shader { $name } failed to compile.
+# $name: the program's name (phong, lines)
+app-fatal-shader-link = The program { $name } failed to link.
+# $message: what went wrong (app-worker-stopped, or the browser's words)
+app-fatal-drawing = Drawing failed: { $message }
+# $error: the browser's words, or app-worker-error
+app-worker-stopped = the render worker stopped ({ $error })
+app-worker-error = an error
+app-save-picture = Save picture (PNG)
+    .title = A PNG of the picture whose metadata holds this scene's link: drop it on the page to open the scene again
+# $error: why, as the browser said it
+app-save-picture-failed = picture: could not save the picture ({ $error })
+# The printed handout's description of the picture. $title: the step's title; $caption: its caption
+app-print-picture = The picture: { $title }. { $caption }
