@@ -1,5 +1,7 @@
+import { readFileSync, readdirSync } from 'node:fs';
 import { defineConfig } from 'vite';
 import katex from 'katex';
+import { FluentBundle, FluentResource } from '@fluent/bundle';
 import { ALL_TEX } from './src/ui/equation-source.js';
 
 /**
@@ -29,11 +31,44 @@ function typesetEquation() {
   };
 }
 
+/**
+ * The file:// box's words (index.html's last script, which runs where the page's module cannot, so it
+ * cannot ask src/i18n/): every language's `embed-file-warning` from src/locales/<language>/embed.ftl,
+ * formatted here in node, put into the script as a map language → [heading, text], the text with
+ * {link} and {command} where the script puts the link and the command.
+ */
+function fileWarningWords() {
+  const locales = new URL('./src/locales/', import.meta.url);
+  const marker = '/* file-warning */ {}';
+  return {
+    name: 'file-warning-words',
+    transformIndexHtml(html) {
+      if (!html.includes(marker)) return html;
+      /** @type {Record<string, [string, string]>} */
+      const texts = {};
+      for (const language of readdirSync(locales).sort()) {
+        let source;
+        try { source = readFileSync(new URL(`${language}/embed.ftl`, locales), 'utf8'); } catch { continue; }
+        const bundle = new FluentBundle(language, { useIsolating: false });
+        bundle.addResource(new FluentResource(source));
+        const message = bundle.getMessage('embed-file-warning');
+        if (!message?.value || !message.attributes.heading) continue;
+        texts[language] = [
+          bundle.formatPattern(message.attributes.heading),
+          bundle.formatPattern(message.value, { link: '{link}', command: '{command}' }),
+        ];
+      }
+      // Inside a <script>: no "</" may end it early.
+      return html.replace(marker, JSON.stringify(texts).replace(/</g, '\\u003c'));
+    },
+  };
+}
+
 // vite.single.config.js builds on this config (mergeConfig): what changes here changes in both builds.
 export default defineConfig({
   // Relative asset URLs: the built site works from any sub-path, and from a plain folder.
   base: './',
-  plugins: [typesetEquation()],
+  plugins: [typesetEquation(), fileWarningWords()],
   optimizeDeps: { include: ['gl-matrix'] },
   build: { outDir: 'dist', assetsInlineLimit: 0 },
 });

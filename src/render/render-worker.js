@@ -78,7 +78,8 @@ scope.onmessage = (/** @type {MessageEvent<ToWorker>} */ { data }) => {
     const bitmap = /** @type {OffscreenCanvas} */ (canvas).transferToImageBitmap();
     post({ type: 'frame', id, result, bitmap }, [bitmap]);
   } catch (error) {
-    const { name, message, summary, details, failed } = /** @type {Error & {summary?: string, details?: string, failed?: object|null}} */ (error);
+    /** @typedef {{summary?: string, details?: string, failed?: {kind: 'compile'|'link', name: string}|null}} Shader */
+    const { name, message, summary, details, failed } = /** @type {Error & Shader} */ (error);
     post({ type: 'failed', id, error: { name, message, summary, details, failed } });
   }
 };

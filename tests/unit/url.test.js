@@ -7,6 +7,7 @@ import { LINK_VERSION } from '../../src/scene/link-format.js';
 import { DEFAULT_STATE, diffState, validate } from '../../src/scene/state.js';
 import { randomState } from '../support/random-state.js';
 import { random } from '../support/random.js';
+import { setLanguage } from '../../src/i18n/i18n.js';
 
 test('the lecture asks for these presets, and each is a valid state', () => {
   for (const name of ['lecture', 'non-uniform-scale', 'high-shininess', 'ambient-only', 'mirrored', 'flattened', 'two-lights']) {
@@ -153,4 +154,19 @@ test('a link typed or edited by hand reads as a person means it: 1e+3 is a numbe
   const decoded = decodeHash(formEncoded);
   assert.deepEqual([decoded.messages, decoded.state.shading, decoded.state.mesh.kind], [[], 'vertex', 'cube']);
   assert.match(decodeHash('#state={"a+b":1}').messages.join(), /unknown field 'a b'/);
+});
+
+test('a link\'s messages come in the page\'s language, and back in English after', (t2) => {
+  t2.after(() => setLanguage('en'));
+  setLanguage('de');
+  const german = decodeHash('#v=2&preset=nope&colour=1&state={"material":{"shininess":9999}}').messages;
+  assert.deepEqual(german, [
+    'URL: Unbekannter Parameter „colour“ ignoriert',
+    'URL: preset: unbekanntes Preset „nope“; „lecture“ wurde geladen (Presets: ' + Object.keys(PRESETS).join(', ') + ')',
+    'URL: state.material.shininess: 9999 liegt außerhalb von 1 bis 2048; auf 2048 begrenzt',
+  ]);
+  setLanguage('en');
+  const english = decodeHash('#v=2&preset=nope&colour=1&state={"material":{"shininess":9999}}').messages;
+  assert.equal(english[0], 'URL: unknown parameter \'colour\' ignored');
+  assert.match(english[2], /^URL: state\.material\.shininess: 9999 is outside 1 to 2048; clamped to 2048$/);
 });
