@@ -174,9 +174,30 @@ test('the multi-file index.html opened from disk says to open phong-lighting.htm
     });
     assert.match(text, /phong-lighting\.html/);
     assert.match(text, /npm run preview/);
+    assert.match(text, /^This page cannot run from a file on disk: the browser blocks its script\. Open phong-lighting\.html/);
     assert.ok(width > 100 && height > 20, `the box has a size (${width}×${height})`);
     assert.equal(await page.evaluate(() => document.querySelector('#file-warning a')?.getAttribute('href')), SINGLE);
     assert.equal(await warned(), true, 'the observer that the other tests rely on saw the box');
+    assert.deepEqual(pageErrors, [], 'page errors');
+  } finally {
+    await page.close();
+  }
+});
+
+test('the multi-file index.html opened from disk with ?lang=de says it in German, from embed.ftl', async () => {
+  const url = `${pathToFileURL(path.join(outDir, 'index.html')).href}?lang=de`;
+  const { page, pageErrors } = await openRecorded(url, { wait: false, allow: () => true });
+  try {
+    const box = await page.waitForSelector('#file-warning[role="alert"]', { visible: true });
+    const { text, strong, lang } = await box.evaluate((element) => ({
+      text: element.textContent, strong: element.querySelector('strong')?.textContent, lang: document.documentElement.lang,
+    }));
+    assert.equal(strong, 'Diese Seite kann nicht als Datei von der Festplatte laufen:');
+    assert.match(text, /Der Browser blockiert ihr Skript\. Öffne stattdessen phong-lighting\.html \(die einzelne Datei daneben\)/);
+    assert.match(text, /z\. B\. mit npm run preview\.$/);
+    assert.equal(lang, 'de');
+    assert.equal(await page.evaluate(() => document.querySelector('#file-warning a')?.getAttribute('href')), SINGLE);
+    assert.equal(await page.evaluate(() => document.querySelector('#file-warning code')?.textContent), 'npm run preview');
     assert.deepEqual(pageErrors, [], 'page errors');
   } finally {
     await page.close();
