@@ -103,3 +103,12 @@ app-save-picture = Bild speichern (PNG)
     .title = Ein PNG des Bilds, in dessen Metadaten der Link dieser Szene steht: Zieh es auf die Seite, um die Szene wieder zu öffnen
 app-save-picture-failed = Bild: Das Bild konnte nicht gespeichert werden ({ $error })
 app-print-picture = Das Bild: { $title }. { $caption }
+
+## Die Beschriftungen der beiden Hälften in der geteilten Ansicht.
+
+app-split-naive = M (naiv)
+app-split-fragment = pro Fragment
+app-split-vertex = pro Vertex (Gouraud)
+app-split-lit = beleuchtet
+app-split-normal-error = Normalenfehler θ
+app-split-object-space = Objektraum (ohne N)

@@ -135,3 +135,12 @@ app-save-picture = Save picture (PNG)
 app-save-picture-failed = picture: could not save the picture ({ $error })
 # The printed handout's description of the picture. $title: the step's title; $caption: its caption
 app-print-picture = The picture: { $title }. { $caption }
+
+## The split view's labels on each half (a formula's label, N = (M⁻¹)ᵀ, is the same in every language).
+
+app-split-naive = M (naive)
+app-split-fragment = per fragment
+app-split-vertex = per vertex (Gouraud)
+app-split-lit = lit
+app-split-normal-error = normal error θ
+app-split-object-space = object space (no N)

@@ -103,3 +103,12 @@ app-save-picture = Guardar imagen (PNG)
     .title = Un PNG de la imagen con el enlace de esta escena en sus metadatos: arrástralo a la página para volver a abrir la escena
 app-save-picture-failed = imagen: no se pudo guardar la imagen ({ $error })
 app-print-picture = La imagen: { $title }. { $caption }
+
+## Las etiquetas de cada mitad en la vista dividida.
+
+app-split-naive = M (ingenua)
+app-split-fragment = por fragmento
+app-split-vertex = por vértice (Gouraud)
+app-split-lit = iluminada
+app-split-normal-error = error de la normal θ
+app-split-object-space = espacio del objeto (sin N)
