@@ -11,6 +11,7 @@ import { MAX_LIGHTS, validate } from '../../src/scene/state.js';
 import { presetState } from '../../src/scene/presets.js';
 import { encodeHash } from '../../src/scene/url.js';
 import { embedSnippet, embedTitle, embedUrl, fullPageUrl, readEmbedQuery } from '../../src/ui/embed.js';
+import { setLanguage } from '../../src/i18n/i18n.js';
 
 /** A page's doors over one state, as main.js wires them to the app: set() is window.demo.set's validate(). */
 function fakePage(start = presetState('lecture')) {
@@ -337,4 +338,17 @@ test('the Embed snippet is one iframe of 640×360 with the embed URL, a title, l
   assert.equal(embedSnippet('http://h.test/#preset=lecture', 'a "quoted" <b>title</b> & more'),
     '<iframe src="http://h.test/?embed#preset=lecture" width="640" height="360" title="a &quot;quoted&quot; &lt;b&gt;title&lt;/b&gt; &amp; more" loading="lazy" style="border:0"></iframe>');
   assert.equal(embedTitle('no-such-preset'), 'Phong lighting and the normal matrix');
+});
+
+test('a reply\'s words are in the page\'s language; its type and the field names stay as the protocol has them', async (t2) => {
+  t2.after(() => setLanguage('en'));
+  setLanguage('es');
+  const page = fakePage();
+  const refused = await send(page, { type: 'phong:step', id: 'a', step: 99 });
+  assert.deepEqual(refused, { type: 'phong:error', id: 'a', messages: ['request: step: 99 no es un paso de la clase (del 1 al 6); no se cambió nada'] });
+  const odd = await send(page, { type: 'phong:get', id: 1, colour: 'red' });
+  assert.equal(odd.type, 'phong:state');
+  assert.deepEqual(odd.messages, ['request: campo desconocido «colour», ignorado']);
+  setLanguage('en');
+  assert.deepEqual((await send(page, { type: 'phong:get', id: 1, colour: 'red' })).messages, ['request: unknown field \'colour\' ignored']);
 });
