@@ -2,7 +2,6 @@
 // setting changed. Each pairing names the setting each half draws with and the label it wears. Pure and
 // DOM-free: the scene builder makes each half's scene from halfStates(), the renderer, the reference
 // renderer and the inspector find a half with halfAt().
-import { t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('./state.js').State} State
@@ -23,6 +22,16 @@ export const SPLIT_KINDS = /** @type {const} */ (['none', 'normal-matrix', 'shad
 /** @typedef {Exclude<typeof SPLIT_KINDS[number], 'none'>} Pairing a split that is on */
 
 /**
+ * The words of a worded label, by its message's id: the page's t(), which state.js hands in. This module
+ * does not import the messages itself: the render worker imports it (halfAt) and reads no label, and
+ * would otherwise carry every language's messages.
+ * @type {(id: string) => string}
+ */
+let words = (id) => id;
+/** @param {(id: string) => string} say the page's t() */
+export const useWords = (say) => { words = say; };
+
+/**
  * view.split -> [left, right]. A label in words is a getter: it is read in the page's language when shown
  * (the language is set after this module has run); a formula's label is the same in every language.
  * @type {Readonly<Record<Pairing, [HalfSetting, HalfSetting]>>}
@@ -30,25 +39,25 @@ export const SPLIT_KINDS = /** @type {const} */ (['none', 'normal-matrix', 'shad
 export const SPLITS = {
   'normal-matrix': [
     { label: 'N = (M⁻¹)ᵀ', apply: (s) => { s.view.normalMatrix = 'correct'; } },
-    { get label() { return t('app-split-naive'); }, apply: (s) => { s.view.normalMatrix = 'naive'; } },
+    { get label() { return words('app-split-naive'); }, apply: (s) => { s.view.normalMatrix = 'naive'; } },
   ],
   shading: [
-    { get label() { return t('app-split-fragment'); }, apply: (s) => { s.shading = 'fragment'; } },
-    { get label() { return t('app-split-vertex'); }, apply: (s) => { s.shading = 'vertex'; } },
+    { get label() { return words('app-split-fragment'); }, apply: (s) => { s.shading = 'fragment'; } },
+    { get label() { return words('app-split-vertex'); }, apply: (s) => { s.shading = 'vertex'; } },
   ],
   specular: [
     { label: 'Blinn (ĥ·n̂)^s', apply: (s) => { s.specularModel = 'blinn'; } },
     { label: 'Phong (r̂·v̂)^s', apply: (s) => { s.specularModel = 'phong'; } },
   ],
   output: [
-    { get label() { return t('app-split-lit'); }, apply: (s) => { s.view.output = 'shaded'; } },
-    { get label() { return t('app-split-normal-error'); }, apply: (s) => { s.view.output = 'normal-error'; } },
+    { get label() { return words('app-split-lit'); }, apply: (s) => { s.view.output = 'shaded'; } },
+    { get label() { return words('app-split-normal-error'); }, apply: (s) => { s.view.output = 'normal-error'; } },
   ],
   // Normals that turn with the object against normals that do not: as it turns, the highlight stays
   // toward the light on the left and rides with the surface on the right.
   'object-space': [
     { label: 'N = (M⁻¹)ᵀ', apply: (s) => { s.view.normalMatrix = 'correct'; } },
-    { get label() { return t('app-split-object-space'); }, apply: (s) => { s.view.normalMatrix = 'object'; } },
+    { get label() { return words('app-split-object-space'); }, apply: (s) => { s.view.normalMatrix = 'object'; } },
   ],
 };
 

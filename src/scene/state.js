@@ -4,8 +4,11 @@
 import { FILE_KIND, MESH_KINDS, hasFileMesh } from './meshes.js';
 import { MAX_LIGHTS } from '../core/limits.js';
 import { CAMERA } from './scene.js';
-import { SPLIT_KINDS } from './split.js';
+import { SPLIT_KINDS, useWords } from './split.js';
 import { decimalSeparator, t } from '../i18n/i18n.js';
+
+// The split view's labels in the page's language (split.js imports no messages: the render worker loads it).
+useWords(t);
 
 export { MAX_LIGHTS };
 

@@ -3,7 +3,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { buildScene } from '../../src/scene/scene.js';
-import { SPLIT_KINDS, halfAt } from '../../src/scene/split.js';
+import { SPLIT_KINDS, halfAt, splitLabels } from '../../src/scene/split.js';
+import { setLanguage } from '../../src/i18n/i18n.js';
 import { validate } from '../../src/scene/state.js';
 import { PRESETS, presetState } from '../../src/scene/presets.js';
 import { decodeHash, encodeHash } from '../../src/scene/url.js';
@@ -100,4 +101,15 @@ test('view.split takes its pairings, keeps the old value for anything else, and 
     assert.deepEqual(decodeHash(`#${encodeHash(s, 'lecture')}`).state, s, split);
   }
   assert.equal(encodeHash(presetState('naive-normals'), 'naive-normals'), 'v=3&preset=naive-normals');
+});
+
+test('a label in words is read in the page\'s language; a formula\'s is the same in all', (t2) => {
+  t2.after(() => setLanguage('en'));
+  const state = presetState('naive-normals');
+  setLanguage('es');
+  assert.deepEqual(splitLabels(state), ['N = (M⁻¹)ᵀ', 'M (ingenua)']);
+  setLanguage('de');
+  assert.deepEqual(splitLabels({ ...state, view: { ...state.view, split: 'shading' } }), ['pro Fragment', 'pro Vertex (Gouraud)']);
+  setLanguage('en');
+  assert.deepEqual(splitLabels(state), ['N = (M⁻¹)ᵀ', 'M (naive)']);
 });

@@ -5,7 +5,7 @@
 ## Links (Hash und Query der Adresse). „URL:“ beginnt jede Meldung über die Adresse.
 
 app-url-message = URL: { $message }
-app-url-too-long = URL: Der Hash ist { $length } Zeichen lang, mehr als die Grenze von { $max }; ignoriert, das Preset „{ $preset }“ wurde geladen
+app-url-too-long = URL: Der Hash ist { $length } Zeichen lang und damit über der Grenze von { $max }; er wird ignoriert, geladen wurde das Preset „{ $preset }“
 app-url-unknown-parameter = URL: Unbekannter Parameter „{ $key }“ ignoriert
 app-url-repeated = URL: { $key }: mehrfach angegeben; der erste Wert gilt
 app-url-step-unknown = URL: step: „{ $step }“ ist kein Schritt der Tour (1 bis { $count }); Schritt 1 wurde geladen
@@ -19,7 +19,7 @@ app-url-state-file = URL: state.mesh.kind: { $message }
 app-file-not-in-link = Eine geöffnete Datei steht nicht im Link; der Link zeigt diese Szene mit dem Mesh des Schritts „{ $base }“ ({ $kind })
 app-url-version-repeated = URL: v: { $count } mal angegeben ({ $values }); der erste Wert gilt
 app-url-version-invalid = URL: v: „{ $text }“ ist keine Version des Linkformats (eine ganze Zahl ab 1); der Link wird als Format { $version } gelesen
-app-url-version-newer = URL: v: Dieser Link stammt von einer neueren Version der Seite (Linkformat { $version }; diese Seite liest bis { $current }): Sie zeigt die ähnlichste Szene, die sie kann
+app-url-version-newer = URL: v: Dieser Link stammt von einer neueren Version der Seite (Linkformat { $version }; diese Seite liest bis { $current }): Sie zeigt die Szene so genau, wie sie kann
 app-url-migrated = URL: { $message } (Linkformat { $version })
 
 ## Die Felder der Szene geprüft. $got, $kept: ein Wert, wie JSON ihn schreibt, oder eine der app-value-Meldungen.

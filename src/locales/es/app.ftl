@@ -41,7 +41,7 @@ app-state-outside = { $path }: { $value } está fuera del intervalo de { $min } 
 app-state-not-whole = { $path }: se esperaba un número entero, llegó { $value }; se redondeó a { $set }
 app-control-not-number = { $name }: { $got } no es un número de { $min } a { $max }; se mantiene { $kept }
 app-control-not-number-typed = { $name }: { $got } no es un número de { $min } a { $max }; se mantiene { $kept }. Escribe cifras, con coma para los decimales (1,5).
-app-control-outside = { $name }: { $value } está fuera de { $min }…{ $max }; se puso a { $set }
+app-control-outside = { $name }: { $value } está fuera de { $min }…{ $max }; se fijó en { $set }
 app-control-not-whole = { $name }: { $value } no es un número entero; se redondeó a { $set }
 app-value-list = { $count ->
     [one] una lista de { $shown } elemento
