@@ -103,6 +103,16 @@ test('a bad URL names each bad field, falls back, and still draws the scene', ()
   assert.deepEqual(errors, []);
 }));
 
+test('?lang=de: the messages list says what is wrong with a link in German', async () => {
+  await withPage(`${session.url}?size=512&lang=de#preset=teapot&colour=1`, async (page, errors) => {
+    const shown = await page.$$eval('#messages li', (items) => items.map((li) => li.textContent));
+    assert.ok(shown.includes('URL: Unbekannter Parameter „colour“ ignoriert'), shown.join(' | '));
+    assert.ok(shown.some((text) => text.startsWith('URL: preset: unbekanntes Preset „teapot“; „lecture“ wurde geladen')), shown.join(' | '));
+    assert.equal(await page.evaluate(() => document.documentElement.lang), 'de');
+    assert.deepEqual(errors, []);
+  });
+});
+
 test('an unknown preset and an oversized hash fall back to the lecture scene with a message', async () => {
   await withPage(at('#preset=teapot'), async (page) => {
     assert.match((await page.evaluate(() => window.demo.messages())).join('\n'), /unknown preset "teapot"/);

@@ -83,7 +83,10 @@ app-obj-no-size = Die Flächen haben keine Ausdehnung (alle Vertices liegen in e
 
 app-url-size = URL: size: eine ganze Zahl von Pixeln von { $min } bis { $max } erwartet, „{ $got }“ erhalten; die Zeichenfläche folgt dem Fenster
 app-practice-not-loaded = Üben: Die Aufgaben konnten nicht geladen werden ({ $error })
-app-from = { $from }: { $message }
+app-from = { $from ->
+    [control] Bedienelement
+   *[other] { $from }
+}: { $message }
 app-highp = Diese GPU meldet { $precision ->
     [0] keine
    *[other] { $precision }

@@ -107,8 +107,11 @@ app-obj-no-size = the faces have no size (every vertex is at one point)
 app-url-size = URL: size: expected a whole number of pixels from { $min } to { $max }, got "{ $got }"; the canvas follows the window
 # $error: why, as the browser said it (often in English)
 app-practice-not-loaded = practice: the exercises could not be loaded ({ $error })
-# $from: the door a change came through (demo.set, the embed protocol…); $message: what it did not take as given
-app-from = { $from }: { $message }
+# $from: the door a change came through (control: a control of the page); $message: what it did not take as given
+app-from = { $from ->
+    [control] control
+   *[other] { $from }
+}: { $message }
 # $precision: the bits the GPU reports
 app-highp = This GPU reports { $precision ->
     [0] no

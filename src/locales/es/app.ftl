@@ -83,7 +83,10 @@ app-obj-no-size = las caras no tienen tamaño (todos los vértices están en un 
 
 app-url-size = URL: size: se esperaba un número entero de píxeles del { $min } al { $max }, llegó «{ $got }»; el lienzo sigue a la ventana
 app-practice-not-loaded = Practicar: no se pudieron cargar los ejercicios ({ $error })
-app-from = { $from }: { $message }
+app-from = { $from ->
+    [control] control
+   *[other] { $from }
+}: { $message }
 app-highp = Esta GPU indica { $precision ->
     [0] ningún bit
    *[other] { $precision } bits
