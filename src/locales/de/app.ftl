@@ -17,20 +17,20 @@ app-url-state-escape = URL: state: nicht lesbar: „{ $escape }“ ist kein gül
 app-url-state-json = URL: state: kein gültiges JSON (wurde der Link abgeschnitten?); der Schritt „{ $base }“ wird ohne ihn gezeigt
 app-url-state-file = URL: state.mesh.kind: { $message }
 app-file-not-in-link = Eine geöffnete Datei steht nicht im Link; der Link zeigt diese Szene mit dem Mesh des Schritts „{ $base }“ ({ $kind })
-app-url-version-repeated = URL: v: { $count } mal angegeben ({ $values }); der erste Wert gilt
+app-url-version-repeated = URL: v: { $count }-mal angegeben ({ $values }); der erste Wert gilt
 app-url-version-invalid = URL: v: „{ $text }“ ist keine Version des Linkformats (eine ganze Zahl ab 1); der Link wird als Format { $version } gelesen
-app-url-version-newer = URL: v: Dieser Link stammt von einer neueren Version der Seite (Linkformat { $version }; diese Seite liest bis { $current }): Sie zeigt die Szene so genau, wie sie kann
+app-url-version-newer = URL: v: Dieser Link stammt von einer neueren Version der Seite (Linkformat { $version }; diese Seite liest bis { $current }): Die Seite zeigt die Szene, so gut sie kann
 app-url-migrated = URL: { $message } (Linkformat { $version })
 
 ## Die Felder der Szene geprüft. $got, $kept: ein Wert, wie JSON ihn schreibt, oder eine der app-value-Meldungen.
 
-app-state-no-file = state.mesh.kind: Keine OBJ-Datei geöffnet (öffne eine mit dem Datei-Button oder zieh sie auf die Seite); { $kept } beibehalten
+app-state-no-file = state.mesh.kind: Es ist keine OBJ-Datei geöffnet (öffne eine mit dem Datei-Button oder zieh sie auf die Seite); { $kept } beibehalten
 app-state-more = { $count ->
     [one] … und { $shown } weiteres Problem
    *[other] … und { $shown } weitere Probleme
 }
 app-state-expected-numbers = { $path }: { $count } Zahlen erwartet, { $got } erhalten; { $kept } beibehalten
-app-state-expected-one-of = { $path }: einer von { $values } erwartet, { $got } erhalten; { $kept } beibehalten
+app-state-expected-one-of = { $path }: einer der Werte { $values } erwartet, { $got } erhalten; { $kept } beibehalten
 app-state-expected-boolean = { $path }: true oder false erwartet, { $got } erhalten; { $kept } beibehalten
 app-state-expected-object = { $path }: ein Objekt erwartet, { $got } erhalten; die bisherigen Werte bleiben
 app-state-unknown-field = { $path }: Unbekanntes Feld „{ $key }“ ignoriert

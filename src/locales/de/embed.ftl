@@ -2,7 +2,7 @@
 ## Antworten des Einbettungsprotokolls an die Host-Seite. Typen (phong:set…), Feldnamen (request, patch, name,
 ## step, id) und ein $path bleiben, wie sie sind: Das Skript der Host-Seite nennt sie so.
 
-embed-url-panel = URL: embed: nichts oder eines von { $panels } erwartet, „{ $got }“ erhalten; nur das Bild und seine Bildunterschrift werden gezeigt
+embed-url-panel = URL: embed: nichts oder einen der Werte { $panels } erwartet, „{ $got }“ erhalten; nur das Bild und seine Bildunterschrift werden gezeigt
 embed-frame-title = Phong-Beleuchtung und die Normalenmatrix
 embed-frame-title-step = Phong-Beleuchtung und die Normalenmatrix: { $step }
 embed-full-page = Ganze Seite öffnen ↗

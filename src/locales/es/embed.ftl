@@ -14,9 +14,9 @@ embed-copied = Código para incrustar copiado.
 embed-copy-by-hand = Copia el código para incrustar desde el campo (aquí no hay portapapeles disponible).
 
 embed-too-large = { $name }: supera el límite de { $limit } (cada valor cuenta 1, y cada cadena y clave, además, su longitud); no se cambió nada
-embed-not-plain-list = { $path }: { $kind } no son datos simples
+embed-not-plain-list = { $path }: { $kind } no es un dato simple
 embed-holes = { $path }: una lista con huecos (falta la entrada { $entry }); envía todas las entradas (un objeto vacío deja una luz como está)
-embed-not-plain = { $path }: { $kind } no son datos simples (envía objetos, listas, cadenas, números y booleanos)
+embed-not-plain = { $path }: { $kind } no es un dato simple (envía objetos, listas, cadenas, números y booleanos)
 embed-bad-id = request: id debe ser una cadena de { $max } caracteres como mucho o un número finito, llegó { $got }; no se cambió nada
 embed-unknown-type = request: tipo desconocido «{ $type }» (solicitudes: { $types }); no se cambió nada
 embed-unknown-field = request: campo desconocido «{ $key }», ignorado
