@@ -52,7 +52,6 @@ import { createSplitLabels } from './ui/split-labels.js';
 import { createStagesActivity } from './ui/stages.js';
 import { createStepPanel } from './ui/step-panel.js';
 import { createLanguageMenu, localize, startLanguage } from './ui/language.js';
-import { t } from './i18n/i18n.js';
 import { createThemeControl, currentTheme } from './ui/theme.js';
 import { createTour } from './ui/tour.js';
 

@@ -182,9 +182,6 @@ controls-split-labels =
 
 ## Die Kurve des spekularen Anteils im Pixel-Inspektor
 
-controls-plot-label = max({ $a }·{ $b }, 0)^s über dem Winkel zwischen { $a } und { $b }, für s = { $s }
-controls-plot-point = Licht { $n }: { $a }·{ $b } = { $dot }, θ = { $angle }°
-controls-plot-axis = Winkel zwischen { $a } und { $b }; Kurve ({ $a }·{ $b })^s, s = { $s }
 
 ## Der Ausdruck
 

@@ -200,10 +200,6 @@ controls-split-labels =
 ## The specular plot in the pixel inspector. $a and $b are the two unit vectors (ĥ and n̂, or r̂ and v̂),
 ## $s the shininess.
 
-controls-plot-label = max({ $a }·{ $b }, 0)^s against the angle between { $a } and { $b }, for s = { $s }
-# A light's point on the curve: $n its number, $dot the dot product, $angle θ in degrees
-controls-plot-point = light { $n }: { $a }·{ $b } = { $dot }, θ = { $angle }°
-controls-plot-axis = angle between { $a } and { $b }; curve ({ $a }·{ $b })^s, s = { $s }
 
 ## The printed handout
 

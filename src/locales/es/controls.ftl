@@ -182,9 +182,6 @@ controls-split-labels =
 
 ## La curva del término especular en el inspector de píxeles
 
-controls-plot-label = max({ $a }·{ $b }, 0)^s frente al ángulo entre { $a } y { $b }, para s = { $s }
-controls-plot-point = luz { $n }: { $a }·{ $b } = { $dot }, θ = { $angle }°
-controls-plot-axis = ángulo entre { $a } y { $b }; curva ({ $a }·{ $b })^s, s = { $s }
 
 ## La hoja impresa
 
