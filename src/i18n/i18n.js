@@ -187,7 +187,14 @@ export function tNodes(id, args) {
       marked[name] = value;
     }
   }
-  return t(id, marked).split('\u0001').map((piece, i) => (i % 2 === 1 ? nodes[Number(piece)] : piece)).filter((piece) => piece !== '');
+  // A node the message names twice (or the doubled test locale repeats) is cloned: a node has one place.
+  const placed = new Set();
+  const node = (/** @type {string} */ index) => {
+    const found = nodes[Number(index)];
+    if (!placed.has(found)) { placed.add(found); return found; }
+    return found.cloneNode(true);
+  };
+  return t(id, marked).split('\u0001').map((piece, i) => (i % 2 === 1 ? node(piece) : piece)).filter((piece) => piece !== '');
 }
 
 /** @type {Map<string, Intl.NumberFormat>} */
