@@ -4,6 +4,7 @@ import { mat4 } from 'gl-matrix';
 import { rankAtMostOne } from '../math/normal-matrix.js';
 import { CUBE_HALF_SIZE, meshExtent, sphereInnerRadius } from './meshes.js';
 import { CAMERA } from './scene.js';
+import { decimalSeparator, t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('./scene.js').Scene} Scene
@@ -11,17 +12,18 @@ import { CAMERA } from './scene.js';
  */
 
 /**
- * The messages for why the objects cover no pixels, each given the subject ('the object', 'the object is').
- * @type {Record<'point'|'line'|'behind'|'inside'|'outside'|'edge-on'|'tiny', (subject: {what: string, is: string}) => string>}
+ * The messages for why the objects cover no pixels (src/locales/<language>/explain.ftl), each given the
+ * subject: 'object' (one object) or 'arm' (the base and the arm), made when they are shown.
+ * @type {Record<'point'|'line'|'behind'|'inside'|'outside'|'edge-on'|'tiny', (subject: string) => string>}
  */
 const HIDDEN = {
-  point: ({ what }) => `Nothing to see: a scale of 0 on every axis squashes ${what} to a point (M = 0), which covers no pixels. Make at least two of scale S's x, y, z non-zero.`,
-  line: ({ what }) => `Nothing to see: a scale of 0 on two axes squashes ${what} to a line (M has rank 1), which covers no pixels. Make at least two of scale S's x, y, z non-zero (one 0 is fine: a flat disc).`,
-  behind: ({ is }) => `Nothing to see: ${is} behind the camera (or nearer than its near plane, ${CAMERA.near} in front of the eye). Move it back in front with translate T toward 0: the camera looks at the origin from ${CAMERA.distance} away.`,
-  inside: ({ is }) => `Nothing to see: ${is} around the camera. Only a surface's outside is drawn (its inside faces turn away from the eye and are culled). Move it away with translate T, or shrink it with scale S.`,
-  outside: ({ is }) => `Nothing to see: ${is} outside the view (the camera sees ${Math.round(CAMERA.fovy * 180 / Math.PI)}° around the origin). Bring it back toward the centre with translate T, or turn the camera.`,
-  'edge-on': ({ what }) => `Nothing to see: a scale of 0 flattens ${what} into a plane (M has rank 2), and the eye lies in that plane, so the flat shape is seen edge-on, a line with no width. Turn it (rotate R, e.g. y = 30°), orbit the camera (yaw°, pitch°), or make the scale S that is 0 non-zero.`,
-  tiny: ({ is }) => `Almost nothing to see: ${is} smaller than one pixel of the picture (too small or too far away). Make scale S larger, or bring the camera nearer (distance).`,
+  point: (subject) => t('explain-point', { subject }),
+  line: (subject) => t('explain-line', { subject }),
+  behind: (subject) => t('explain-behind', { subject, near: CAMERA.near, distance: CAMERA.distance }),
+  inside: (subject) => t('explain-inside', { subject }),
+  outside: (subject) => t('explain-outside', { subject, angle: Math.round(CAMERA.fovy * 180 / Math.PI) }),
+  'edge-on': (subject) => t('explain-edge-on', { subject }),
+  tiny: (subject) => t('explain-tiny', { subject }),
 };
 
 /**
@@ -121,10 +123,10 @@ function eyeInside({ mesh, modelView }) {
  */
 export const NEAR_BLACK = 0.03;
 
-/** @param {number} v */
-const round = (v) => String(Math.round(v * 1000) / 1000);
-/** @param {number[]} v */
-const rgb = (v) => (v.every((c) => c === v[0]) ? round(v[0]) : `(${v.map(round).join(', ')})`);
+/** @param {number} v to 3 decimals, with the locale's decimal separator */
+const round = (v) => String(Math.round(v * 1000) / 1000).replace('.', decimalSeparator());
+/** @param {number[]} v one number for a grey, else (r, g, b) */
+const rgb = (v) => (v.every((c) => c === v[0]) ? round(v[0]) : t('explain-color', { r: round(v[0]), g: round(v[1]), b: round(v[2]) }));
 
 /**
  * The brightest colour any pixel of the lit object can have, per channel: each term at its largest
@@ -161,26 +163,14 @@ function black(scene) {
   const { terms, lights, globalAmbient, material } = scene;
   const { total, global, lights: fromLights } = brightest(scene);
   if (total.some((v) => v >= NEAR_BLACK)) return null;
-  if (!terms.ambient && !terms.diffuse && !terms.specular) {
-    return 'The object is black: all three terms of I = I_a + I_d + I_s are switched off. Switch a term on (the I_a, I_d, I_s boxes).';
-  }
-  const noLight = lights.length === 0 ? 'no light is on' : null;
-  if (total.every((v) => v === 0)) {
-    const why = [
-      noLight ?? 'each light\'s colours times the material\'s are 0 for the terms that are on',
-      terms.ambient ? 'the global ambient g_a is 0' : 'the ambient term is off',
-    ];
-    return `The object is black: no term of I = I_a + I_d + I_s adds any light (${why.join(', and ')}). Turn a light on (or raise its colours and the material's), or raise g_a with the ambient term on.`;
-  }
-  const why = [
-    noLight ?? `the lights add at most ${rgb(fromLights)} (their colours times the material's, for the terms that are on)`,
-    terms.ambient ? `g_a·m_a is only ${rgb(global)} (g_a ${rgb(globalAmbient)}, m_a ${rgb(material.ambient)})` : 'the ambient term is off',
-  ];
-  const ambient = terms.ambient ? 'raise g_a (global ambient) or m_a (ambient)' : 'switch the ambient term I_a on';
-  const fix = noLight
-    ? `Turn a light on (its "on" box under Lights), or ${ambient}`
-    : `Raise a light's l_d,i (diffuse) or the material's m_d (diffuse), or ${ambient}`;
-  return `The object is nearly black: no pixel can be brighter than ${rgb(total)} of 1 (I = I_a + I_d + I_s at its largest), since ${why.join(', and ')}. ${fix}.`;
+  if (!terms.ambient && !terms.diffuse && !terms.specular) return t('explain-terms-off');
+  const lightsOn = lights.length > 0;
+  const ambient = terms.ambient ? 'on' : 'off';
+  if (total.every((v) => v === 0)) return t('explain-black', { lights: lightsOn ? 'zero' : 'none', ambient });
+  return t('explain-nearly-black', {
+    total: rgb(total), lights: lightsOn ? 'some' : 'none', added: rgb(fromLights),
+    ambient, global: rgb(global), ga: rgb(globalAmbient), ma: rgb(material.ambient),
+  });
 }
 
 /**
@@ -193,9 +183,7 @@ function black(scene) {
 export function emptyPicture(scene) {
   const reasons = scene.objects.map((object) => hidden(scene, object));
   if (reasons.every((r) => r !== null)) {
-    const subject = scene.objects.length === 1
-      ? { what: 'the object', is: 'the object is' }
-      : { what: 'the base and the arm', is: 'the base and the arm are' };
+    const subject = scene.objects.length === 1 ? 'object' : 'arm';
     return [...new Set(reasons)].map((r) => HIDDEN[r](subject));
   }
   // The error view colours the angle between two normals; the lights play no part in it.

@@ -9,6 +9,7 @@ import { diffState, validate } from '../scene/state.js';
 import { BUILTIN_STEPS } from '../lecture/builtin.js';
 import { findStep } from '../lecture/play.js';
 import { valueAt } from './state-path.js';
+import { decimalSeparator, t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('../scene/state.js').State} State
@@ -32,8 +33,17 @@ import { valueAt } from './state-path.js';
 /** The most changes listed; the rest are counted. */
 export const MAX_CHANGES = 3;
 
-/** A number as the sliders show it: at most 2 decimals, no trailing zeros. */
-const short = (/** @type {number} */ x) => String(Math.round(x * 100) / 100);
+/** A number as the sliders show it: at most 2 decimals, no trailing zeros, the locale's decimal separator. */
+export const short = (/** @type {number} */ x) => String(Math.round(x * 100) / 100).replace('.', decimalSeparator());
+
+/**
+ * A vector as the controls show it: (x, y, z), in the locale's way of listing decimals.
+ * @param {readonly number[]} v
+ */
+export const vectorText = (v) => {
+  const [x, y, z] = v.map(short);
+  return t('tour-vector', { x, y, z });
+};
 
 /** A control's words, without the explanation in parentheses or a trailing colon. */
 const words = (/** @type {ControlEntry|undefined} */ entry, /** @type {string} */ fallback) => (entry?.label ?? fallback).replace(/\s*\(.*\)$/, '').replace(/:$/, '');
@@ -45,9 +55,9 @@ const words = (/** @type {ControlEntry|undefined} */ entry, /** @type {string} *
  * @returns {string}
  */
 function shown(entry, value) {
-  if (Array.isArray(value)) return `(${value.map(short).join(', ')})`;
+  if (Array.isArray(value)) return vectorText(value);
   if (typeof value === 'number') return short(value);
-  if (typeof value === 'boolean') return value ? 'on' : 'off';
+  if (typeof value === 'boolean') return value ? t('tour-value-on') : t('tour-value-off');
   return entry?.options?.find(([v]) => v === value)?.[1].replace(/\s*\(.*\)$/, '') ?? String(value);
 }
 
@@ -78,23 +88,25 @@ export function describeChanges(from, state) {
   const out = [];
   const patch = diffState(from, state);
   const { camera, lights, ...rest } = patch;
-  if (camera) out.push('yaw' in camera || 'pitch' in camera ? 'camera moved' : 'camera zoomed');
+  if (camera) out.push('yaw' in camera || 'pitch' in camera ? t('tour-change-camera-moved') : t('tour-change-camera-zoomed'));
   for (const [path, value] of leaves(rest)) {
     const entry = CONTROLS.find((e) => e.path?.join('.') === path.join('.'));
-    out.push(`${words(entry, String(path.at(-1)))} ${shown(entry, valueAt(from, path))} → ${shown(entry, value)}`);
+    const control = words(entry, String(path.at(-1)));
+    out.push(t('tour-change-value', { control, from: shown(entry, valueAt(from, path)), to: shown(entry, value) }));
   }
   if (lights) {
     state.lights.forEach((light, i) => {
-      if (i >= from.lights.length) { out.push(`light ${i + 1} added`); return; }
+      if (i >= from.lights.length) { out.push(t('tour-change-light-added', { light: i + 1 })); return; }
       for (const [path, value] of leaves(lights[i] ?? {})) {
         const entry = LIGHT_CONTROLS.find((e) => e.path?.join('.') === path.join('.'));
-        out.push(`light ${i + 1} ${words(entry, String(path.at(-1)))} ${shown(entry, valueAt(from.lights[i], path))} → ${shown(entry, value)}`);
+        const control = words(entry, String(path.at(-1)));
+        out.push(t('tour-change-light-value', { light: i + 1, control, from: shown(entry, valueAt(from.lights[i], path)), to: shown(entry, value) }));
       }
     });
-    for (let i = state.lights.length; i < from.lights.length; i++) out.push(`light ${i + 1} removed`);
+    for (let i = state.lights.length; i < from.lights.length; i++) out.push(t('tour-change-light-removed', { light: i + 1 }));
   }
   if (out.length <= MAX_CHANGES) return out;
-  return [...out.slice(0, MAX_CHANGES - 1), `${out.length - MAX_CHANGES + 1} more`];
+  return [...out.slice(0, MAX_CHANGES - 1), t('tour-change-more', { count: out.length - MAX_CHANGES + 1 })];
 }
 
 /** The changes' count that decides which of a step's states a scene is closest to. */

@@ -9,14 +9,12 @@ import { CONTROLS } from './control-table.js';
 import { BUILTIN_STEPS } from '../lecture/builtin.js';
 import { PRESETS } from '../scene/presets.js';
 import { TOUCH_MEDIA, hintFor } from '../scene/tour.js';
-import { stepStatus } from './step-status.js';
+import { short, stepStatus, vectorText } from './step-status.js';
+import { t } from '../i18n/i18n.js';
 import { createStepActivities } from './step-activity.js';
 import { valueAt } from './state-path.js';
 
 /** @typedef {import('../scene/state.js').State} State */
-
-/** A number as the sliders show it: at most 2 decimals, no trailing zeros. */
-const short = (/** @type {number} */ x) => String(Math.round(x * 100) / 100);
 
 /**
  * What presentation mode shows for one state path: the control's symbol and words, and its value as
@@ -32,7 +30,7 @@ export function describeValue(state, path) {
   const words = (entry?.label ?? keys.at(-1) ?? '').replace(/\s*\(.*\)$/, '');
   const label = entry?.symbol ? [symbol(entry.symbol), ` ${words}`] : [words];
   let text;
-  if (Array.isArray(value)) text = `(${value.map((v) => short(v)).join(', ')})`;
+  if (Array.isArray(value)) text = vectorText(value);
   else if (typeof value === 'number') text = short(value);
   else text = entry?.options?.find(([v]) => v === value)?.[1] ?? String(value);
   return { label, value: text };
@@ -65,10 +63,10 @@ export function createTour(root, actions) {
   const hint = h('p', { id: 'tour-hint', class: 'hint' }, hintFor(touch.matches));
   touch.addEventListener('change', () => setText(hint, hintFor(touch.matches)));
   const values = h('dl', { id: 'step-values', class: 'step-values' });
-  const previous = h('button', { type: 'button', id: 'tour-previous', 'aria-keyshortcuts': 'ArrowLeft PageUp', onclick: () => go(-1) }, '← Previous');
-  const next = h('button', { type: 'button', id: 'tour-next', 'aria-keyshortcuts': 'ArrowRight PageDown', onclick: () => go(1) }, 'Next →');
-  const reset = h('button', { type: 'button', id: 'tour-reset', 'aria-keyshortcuts': 'R', onclick: () => resetStep() }, 'Reset this step (R)');
-  const present = h('button', { type: 'button', id: 'present', 'aria-keyshortcuts': 'P', onclick: () => actions.present() }, 'Present (P)');
+  const previous = h('button', { type: 'button', id: 'tour-previous', 'aria-keyshortcuts': 'ArrowLeft PageUp', onclick: () => go(-1) }, t('tour-previous'));
+  const next = h('button', { type: 'button', id: 'tour-next', 'aria-keyshortcuts': 'ArrowRight PageDown', onclick: () => go(1) }, t('tour-next'));
+  const reset = h('button', { type: 'button', id: 'tour-reset', 'aria-keyshortcuts': 'R', onclick: () => resetStep() }, t('tour-reset'));
+  const present = h('button', { type: 'button', id: 'present', 'aria-keyshortcuts': 'P', onclick: () => actions.present() }, t('tour-present'));
   // Play's button, in the box of a step that plays on its own or while the object turns.
   const play = actions.playButton;
   root.replaceChildren(
@@ -127,7 +125,7 @@ export function createTour(root, actions) {
     shownValues = null;
     current = at;
     const step = steps[at];
-    setText(counter, `Step ${at + 1} of ${steps.length}${changed ? ' (changed)' : ''}`);
+    setText(counter, t(changed ? 'tour-step-counter-changed' : 'tour-step-counter', { at: at + 1, count: steps.length }));
     setText(section, step.section ?? '');
     setText(title, step.title);
     setText(caption, step.caption);
@@ -150,7 +148,7 @@ export function createTour(root, actions) {
     shownActions = status.actions;
     if (key === shownChanges) return;
     shownChanges = key;
-    setText(changes, status.changed ? `Changed: ${status.changes.join('; ')}.` : '');
+    setText(changes, status.changed ? t('tour-changed', { changes: status.changes.join('; ') }) : '');
     setHidden(changes, !status.changed);
     captionActions.replaceChildren(...status.actions.map((action, i) => h('button', {
       type: 'button', class: 'caption-action', 'aria-pressed': String(action.on),

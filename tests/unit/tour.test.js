@@ -31,9 +31,9 @@ test('each step has a title, and the values it presents are state paths', () => 
 
 test('the tour\'s hint names keys for a keyboard and only taps, drags and pinches for a touch screen', async () => {
   const { HINT, TOUCH_HINT, hintFor } = await import('../../src/scene/tour.js');
-  assert.equal(hintFor(false), HINT);
+  assert.equal(hintFor(false), HINT());
   assert.match(hintFor(false), /→ or Page Down.*P presents/);
-  assert.equal(hintFor(true), TOUCH_HINT);
+  assert.equal(hintFor(true), TOUCH_HINT());
   assert.match(hintFor(true), /tap the picture/);
   assert.doesNotMatch(hintFor(true), /→|←|Page ?(Down|Up)|\bP\b|\bkeys?\b|click|Enter|Esc/i);
 });
