@@ -12,15 +12,24 @@ explain-line = Nichts zu sehen: Eine Skalierung mit 0 auf zwei Achsen drückt { 
 explain-behind = Nichts zu sehen: { $subject ->
     [arm] Die Basis und der Arm liegen
    *[object] Das Objekt liegt
-} hinter der Kamera (oder näher als ihre vordere Clipping-Ebene, { $near } vor dem Auge). Hol es mit der Verschiebung T Richtung 0 wieder nach vorn: Die Kamera blickt aus { $distance } Entfernung auf den Ursprung.
+} hinter der Kamera (oder näher als ihre vordere Clipping-Ebene, { $near } vor dem Auge). Hol { $subject ->
+    [arm] sie
+   *[object] es
+} mit der Verschiebung T Richtung 0 wieder nach vorn: Die Kamera blickt aus einer Entfernung von { $distance } auf den Ursprung.
 explain-inside = Nichts zu sehen: { $subject ->
     [arm] Die Basis und der Arm umschließen
    *[object] Das Objekt umschließt
-} die Kamera. Gezeichnet wird nur die Außenseite einer Oberfläche (ihre Innenflächen sind vom Auge abgewandt und werden verworfen). Schieb es mit der Verschiebung T weg oder verkleinere es mit der Skalierung S.
+} die Kamera. Gezeichnet wird nur die Außenseite einer Oberfläche (ihre Innenflächen sind vom Auge abgewandt und werden verworfen). { $subject ->
+    [arm] Schieb sie mit der Verschiebung T weg oder verkleinere sie mit der Skalierung S.
+   *[object] Schieb es mit der Verschiebung T weg oder verkleinere es mit der Skalierung S.
+}
 explain-outside = Nichts zu sehen: { $subject ->
     [arm] Die Basis und der Arm liegen
    *[object] Das Objekt liegt
-} außerhalb des Sichtfelds (die Kamera sieht { $angle }° um den Ursprung herum). Hol es mit der Verschiebung T zurück zur Mitte oder dreh die Kamera.
+} außerhalb des Sichtfelds (die Kamera sieht { $angle }° um den Ursprung herum). Hol { $subject ->
+    [arm] sie
+   *[object] es
+} mit der Verschiebung T zurück zur Mitte oder dreh die Kamera.
 explain-edge-on = Nichts zu sehen: Eine Skalierung mit 0 drückt { $subject ->
     [arm] die Basis und den Arm
    *[object] das Objekt

@@ -64,15 +64,15 @@ tour-step-counter = { $count ->
    *[other] Schritt { $at } von { $count }
 }
 tour-step-counter-changed = { $count ->
-    [one] Schritt { $at } von { $count } (verändert)
-   *[other] Schritt { $at } von { $count } (verändert)
+    [one] Schritt { $at } von { $count } (geändert)
+   *[other] Schritt { $at } von { $count } (geändert)
 }
 tour-previous = ← Zurück
 tour-next = Weiter →
 tour-reset = Schritt zurücksetzen (R)
 tour-present = Präsentieren (P)
 
-tour-changed = Verändert: { $changes }.
+tour-changed = Geändert: { $changes }.
 tour-change-camera-moved = Kamera bewegt
 tour-change-camera-zoomed = Kamera gezoomt
 tour-change-value = { $control }: { $from } → { $to }

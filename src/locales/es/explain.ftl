@@ -12,19 +12,31 @@ explain-line = No hay nada que ver: una escala de 0 en dos ejes reduce { $subjec
 explain-behind = No hay nada que ver: { $subject ->
     [arm] la base y el brazo están
    *[object] el objeto está
-} detrás de la cámara (o más cerca que su plano cercano, a { $near } delante del ojo). Vuelve a ponerlo delante con la traslación T hacia 0: la cámara mira al origen desde { $distance } de distancia.
+} detrás de la cámara (o más cerca que su plano cercano, a { $near } delante del ojo). Vuelve a { $subject ->
+    [arm] ponerlos
+   *[object] ponerlo
+} delante con la traslación T hacia 0: la cámara mira al origen desde una distancia de { $distance }.
 explain-inside = No hay nada que ver: { $subject ->
     [arm] la base y el brazo rodean
    *[object] el objeto rodea
-} la cámara. Solo se dibuja el exterior de una superficie (sus caras interiores miran en sentido contrario al ojo y se descartan). Apártalo con la traslación T o encógelo con la escala S.
+} la cámara. Solo se dibuja el exterior de una superficie (sus caras interiores miran en sentido contrario al ojo y se descartan). { $subject ->
+    [arm] Apártalos con la traslación T o encógelos con la escala S.
+   *[object] Apártalo con la traslación T o encógelo con la escala S.
+}
 explain-outside = No hay nada que ver: { $subject ->
     [arm] la base y el brazo están
    *[object] el objeto está
-} fuera de la vista (la cámara ve { $angle }° alrededor del origen). Devuélvelo hacia el centro con la traslación T o gira la cámara.
+} fuera de la vista (la cámara ve { $angle }° alrededor del origen). { $subject ->
+    [arm] Devuélvelos
+   *[object] Devuélvelo
+} hacia el centro con la traslación T o gira la cámara.
 explain-edge-on = No hay nada que ver: una escala de 0 aplana { $subject ->
     [arm] la base y el brazo
    *[object] el objeto
-} en un plano (M tiene rango 2), y el ojo está en ese plano, así que la forma plana se ve de canto, como una línea sin anchura. Gíralo (rotación R, p. ej. y = 30°), orbita la cámara (yaw°, pitch°) o haz que el valor de la escala S que es 0 no lo sea.
+} en un plano (M tiene rango 2), y el ojo está en ese plano, así que la forma plana se ve de canto, como una línea sin anchura. { $subject ->
+    [arm] Gíralos
+   *[object] Gíralo
+} (rotación R, p. ej. y = 30°), orbita la cámara (yaw°, pitch°) o haz que el valor de la escala S que es 0 no lo sea.
 explain-tiny = Casi no hay nada que ver: { $subject ->
     [arm] la base y el brazo son más pequeños
    *[object] el objeto es más pequeño

@@ -74,7 +74,7 @@ tour-present = Presentar (P)
 
 tour-changed = Cambios: { $changes }.
 tour-change-camera-moved = cámara movida
-tour-change-camera-zoomed = zoom de la cámara cambiado
+tour-change-camera-zoomed = cámara acercada o alejada
 tour-change-value = { $control }: { $from } → { $to }
 tour-change-light-value = luz { $light }, { $control }: { $from } → { $to }
 tour-change-light-added = luz { $light } añadida
