@@ -60,7 +60,8 @@ tour-hint = Step through the lecture with Next (→ or Page Down); drag the slid
 # The same on a touch screen
 tour-hint-touch = Step through the lecture with Next; drag the sliders; tap the picture to inspect a pixel, drag on it to turn the view, pinch to zoom; Present shows the picture large.
 
-# The tour's box. $at: the step's number (from 1); $count: the lecture's steps
+# The tour's box. $at: the step's number (from 1); $count: the lecture's steps (a number: a language
+# whose words change with it selects on $count, as German and Spanish do)
 tour-step-counter = Step { $at } of { $count }
 tour-step-counter-changed = Step { $at } of { $count } (changed)
 tour-previous = ← Previous
