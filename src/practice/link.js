@@ -2,6 +2,7 @@
 // instructor can hand the same exercise to a class. Read like every other door: never throws, and a
 // bad kind or seed gives a message and a sane fallback (the first kind, a fresh seed).
 import { SEED_MAX } from './random.js';
+import { t } from '../i18n/i18n.js';
 
 /**
  * Whether a hash belongs to the practice view.
@@ -30,24 +31,24 @@ export function readPracticeHash(hash, kinds) {
       key = decodeURIComponent(key);
       value = decodeURIComponent(value);
     } catch {
-      messages.push('practice link: a parameter could not be read; ignored it');
+      messages.push(t('practice-link-unreadable'));
       continue;
     }
-    if (key !== 'practice' && key !== 'seed') messages.push(`practice link: unknown parameter '${key.slice(0, 40)}' ignored`);
-    else if (params.has(key)) messages.push(`practice link: '${key}' is given twice; used the first`);
+    if (key !== 'practice' && key !== 'seed') messages.push(t('practice-link-unknown', { key: key.slice(0, 40) }));
+    else if (params.has(key)) messages.push(t('practice-link-twice', { key }));
     else params.set(key, value);
   }
   let kind = params.get('practice') ?? '';
   if (kind === '') kind = kinds[0];
   else if (!kinds.includes(kind)) {
-    messages.push(`practice link: no exercise kind "${kind.slice(0, 40)}"; opened '${kinds[0]}' (kinds: ${kinds.join(', ')})`);
+    messages.push(t('practice-link-no-kind', { kind: kind.slice(0, 40), opened: kinds[0], kinds: kinds.join(', ') }));
     kind = kinds[0];
   }
   let seed = null;
   if (params.has('seed')) {
     const typed = /** @type {string} */ (params.get('seed')).trim(); // has('seed') just said so
     if (/^\d{1,6}$/.test(typed) && Number(typed) >= 1 && Number(typed) <= SEED_MAX) seed = Number(typed);
-    else messages.push(`practice link: seed "${typed.slice(0, 40)}" is not a whole number from 1 to ${SEED_MAX}; drew a new exercise`);
+    else messages.push(t('practice-link-seed', { seed: typed.slice(0, 40), max: String(SEED_MAX) }));
   }
   return { kind, seed, messages };
 }

@@ -2,6 +2,7 @@
 // the page shows them and as JSON keeps them; typed cells read into one with a message per bad cell.
 import { parseNumbers } from './parse.js';
 import { exact } from './format.js';
+import { t } from '../i18n/i18n.js';
 
 /** @typedef {number[][]} Matrix row by row */
 /** @typedef {'x'|'y'|'z'} Axis */
@@ -96,7 +97,7 @@ export function distance(a, b) {
  *   texts: the cells as typed (trimmed), for the messages
  */
 export function readCells(cells, size) {
-  if (!Array.isArray(cells)) return { errors: [`No entries were typed: type the ${size * size} entries, row by row.`] };
+  if (!Array.isArray(cells)) return { errors: [t('practice-cells-none', { count: size * size })] };
   /** @type {string[]} */
   const errors = [];
   /** @type {string[]} */
@@ -106,17 +107,17 @@ export function readCells(cells, size) {
   for (let r = 0; r < size; r++) {
     const row = cells[r];
     if (row != null && !Array.isArray(row)) {
-      errors.push(`Row ${r + 1} is not a list of ${size} entries.`);
+      errors.push(t('practice-cells-not-a-row', { row: r + 1, size }));
       continue;
     }
-    if (row && row.length > size) errors.push(`Row ${r + 1} has ${row.length} entries; the matrix has ${size} columns.`);
+    if (row && row.length > size) errors.push(t('practice-cells-long-row', { row: r + 1, count: row.length, size }));
     for (let c = 0; c < size; c++) {
       const cell = row?.[c];
       texts.push(typeof cell === 'string' || typeof cell === 'number' ? String(cell) : '');
-      names.push(`row ${r + 1}, column ${c + 1}`);
+      names.push(cellName(r, c));
     }
   }
-  if (cells.length > size) errors.push(`There are ${cells.length} rows; the matrix has ${size}.`);
+  if (cells.length > size) errors.push(t('practice-cells-rows', { count: cells.length, size }));
   const parsed = parseNumbers(texts, names);
   if (parsed.errors) errors.unshift(...parsed.errors);
   if (errors.length > 0) return { errors };
@@ -131,8 +132,7 @@ export function readCells(cells, size) {
  * @returns {import('./exercise.js').Verdict}
  */
 export function unreadable(errors) {
-  const what = errors.length === 1 ? 'One thing could not be read' : `${errors.length} things could not be read`;
-  return { right: false, message: `${what} (listed below): fix ${errors.length === 1 ? 'it' : 'them'}; the answer was not checked yet.`, errors };
+  return { right: false, message: t('practice-unreadable', { count: errors.length }), errors };
 }
 
 /**
@@ -140,7 +140,7 @@ export function unreadable(errors) {
  * @param {number} i
  * @param {number} j
  */
-export const cellName = (i, j) => `row ${i + 1}, column ${j + 1}`;
+export const cellName = (i, j) => t('practice-cell', { row: i + 1, column: j + 1 });
 
 /**
  * @param {number} x

@@ -2,6 +2,8 @@
 // src/practice/predict.js builds each question as a Practice exercise): what each asks, which Practice
 // kind judges it, the picture drawn before the reveal (a look over the state, never an edit of it) and the
 // split view's labels meanwhile. Light and DOM-free: the tour needs it the moment a step is entered.
+// The words are the reader's language's, looked up when they are read (the table is built at import).
+import { t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('../scene/state.js').State} State
@@ -27,28 +29,28 @@ export const PREDICTIONS = {
   'high-shininess': {
     kind: 'highlight',
     ask: 'point',
-    question: 'The picture is drawn without its specular term. With s = 1024, where will the highlight (ĥ·n̂)^s be brightest? Put the point there on the picture, then check it.',
+    get question() { return t('predict-high-shininess-question'); },
     look: (state) => drawn(state, (s) => { s.terms.specular = false; }),
     labels: null,
   },
   'naive-normals': {
     kind: 'which-picture',
     ask: 'half',
-    question: 'The same stretched sphere twice: one half transforms its normals with N = (M⁻¹)ᵀ, the other with M itself. Which half is lit wrongly?',
+    get question() { return t('predict-naive-normals-question'); },
     look: null,
-    labels: ['one half', 'the other half'],
+    get labels() { return /** @type {[string, string]} */ ([t('predict-label-one-half'), t('predict-label-other-half')]); },
   },
   mirrored: {
     kind: 'which-picture',
     ask: 'picture',
-    question: 'The picture shows the letter F before the mirror. Scale x = −1 mirrors it: det M = −1. Which picture shows the mirrored F lit with N = (M⁻¹)ᵀ?',
+    get question() { return t('predict-mirrored-question'); },
     look: (state) => drawn(state, (s) => { s.transform.scale[0] = Math.abs(s.transform.scale[0]); }),
     labels: null,
   },
   'per-vertex': {
     kind: 'which-picture',
     ask: 'picture',
-    question: 'The picture shows the 24-segment sphere shaded per fragment: the equation at every pixel. Per vertex (Gouraud) the equation runs only at the vertices and the colours are interpolated between them. Which picture is the sphere shaded per vertex?',
+    get question() { return t('predict-per-vertex-question'); },
     look: (state) => drawn(state, (s) => { s.view.split = 'none'; s.shading = 'fragment'; }),
     labels: null,
   },

@@ -1,5 +1,6 @@
 // The session's score: which exercises were tried, which answered right and on which try. Kept in
 // sessionStorage by the page (nothing leaves the browser); DOM-free, so node tests drive it.
+import { t } from '../i18n/i18n.js';
 
 /**
  * One exercise's record.
@@ -82,7 +83,6 @@ export function readScore(text) {
  * @param {{tried: number, right: number, firstTry: number}} s
  */
 export function scoreText({ tried, right, firstTry }) {
-  if (tried === 0) return 'No exercise tried yet in this session.';
-  const exercises = (/** @type {number} */ n) => `${n} exercise${n === 1 ? '' : 's'}`;
-  return `This session: ${right} of ${exercises(tried)} right, ${firstTry} on the first try.`;
+  if (tried === 0) return t('practice-score-none');
+  return t('practice-score', { right, tried, firstTry });
 }

@@ -3,6 +3,8 @@
 // after the text is on screen, so a new exercise shows its words at once.
 import { h, matrixSections, needed } from './dom.js';
 import { renderPicture } from '../practice/pictures.js';
+import { numberList } from '../practice/format.js';
+import { t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('../practice/exercise.js').Block} Block
@@ -38,7 +40,7 @@ const label = lectureText;
 export function matrixFigure(name, rows) {
   return h('figure', { class: 'practice-matrix' },
     h('figcaption', {}, label(name)),
-    h('table', { class: 'matrix', 'aria-label': `${name}, ${rows.length} by ${rows[0]?.length ?? 0}` },
+    h('table', { class: 'matrix', 'aria-label': t('practice-matrix-label', { name, rows: rows.length, columns: rows[0]?.length ?? 0 }) },
       ...matrixSections(rows)));
 }
 
@@ -132,7 +134,7 @@ export function blockNode(block, pictures, marks) {
     case 'vector':
       // A scalar (s) without parentheses.
       return h('p', { class: 'practice-vector' }, label(block.label),
-        block.values.length === 1 ? ` = ${block.values[0]}` : ` = (${block.values.join(', ')})`);
+        block.values.length === 1 ? ` = ${block.values[0]}` : ` = (${numberList(block.values)})`);
     case 'picture':
       return h('figure', { class: 'practice-figure' },
         pictureCanvas(pictures, block.picture, block.label, marks), h('figcaption', {}, block.label));

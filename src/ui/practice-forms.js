@@ -4,7 +4,8 @@
 // (Shift: 10 pixels) and Enter. What was typed reaches the checker as text (src/practice/parse.js reads it).
 import { h, matrixSections } from './dom.js';
 import { pictureCanvas } from './practice-blocks.js';
-import { NUMBER_FORMS } from '../practice/parse.js';
+import { numberForms } from '../practice/parse.js';
+import { decimalSeparator, t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('../practice/exercise.js').Form} Form
@@ -18,8 +19,13 @@ import { NUMBER_FORMS } from '../practice/parse.js';
  * @property {() => Mark[]} marks the answer's mark on a picture (the point form's), for the solution
  */
 
-/** Splits pasted text into numbers' texts: spaces, commas between numbers, semicolons, brackets and newlines separate. */
-const pastedCells = (/** @type {string} */ text) => text.replace(/[[\]()]/g, ' ').split(/[\s;]+|,(?=\s|$)|,\s*/).filter((part) => part !== '');
+/**
+ * Splits pasted text into numbers' texts: spaces, commas between numbers, semicolons, brackets and newlines
+ * separate. In a comma locale a comma between digits is a decimal comma (0,5), and only a comma before a
+ * space separates.
+ */
+const pastedCells = (/** @type {string} */ text) => text.replace(/[[\]()]/g, ' ')
+  .split(decimalSeparator() === ',' ? /[\s;]+|,(?=\s|$)/ : /[\s;]+|,(?=\s|$)|,\s*/).filter((part) => part !== '');
 
 /**
  * @param {Form} form
@@ -28,7 +34,7 @@ const pastedCells = (/** @type {string} */ text) => text.replace(/[[\]()]/g, ' '
  * @returns {AnswerForm}
  */
 export function createAnswerForm(form, { submit, pictures, id, buttons = [] }) {
-  const check = h('button', { type: 'submit', class: 'practice-check' }, 'Check');
+  const check = h('button', { type: 'submit', class: 'practice-check' }, t('practice-check'));
   /** @type {() => Answer} */
   let read = () => ({ type: 'choice', id: '' });
   /** @type {HTMLElement[]} */
@@ -39,10 +45,10 @@ export function createAnswerForm(form, { submit, pictures, id, buttons = [] }) {
 
   if (form.type === 'matrix') {
     const n = form.size;
-    const name = form.label.split(' ')[0] || 'answer';
+    const name = form.label.split(' ')[0] || t('practice-parse-answer');
     const cells = Array.from({ length: n }, (_, r) => Array.from({ length: n }, (_, c) => h('input', {
       type: 'text', inputMode: 'text', autocomplete: 'off', spellcheck: false, size: 5, class: 'practice-cell',
-      id: `${id}-${r}-${c}`, 'aria-label': `${name} row ${r + 1}, column ${c + 1}`,
+      id: `${id}-${r}-${c}`, 'aria-label': t('practice-cell-label', { name, row: r + 1, column: c + 1 }),
     })));
     // Nine numbers pasted into one cell (a matrix copied from notes) fill the grid from there.
     cells.flat().forEach((cell, at, all) => cell.addEventListener('paste', (event) => {
@@ -56,11 +62,11 @@ export function createAnswerForm(form, { submit, pictures, id, buttons = [] }) {
     body = [
       h('table', { class: 'matrix matrix-input', 'aria-label': form.label },
         ...matrixSections(cells)),
-      h('p', { class: 'hint' }, `Each cell: ${NUMBER_FORMS}. Pasting ${n * n} numbers into the first cell fills the grid.`),
+      h('p', { class: 'hint' }, t('practice-cells-hint', { forms: numberForms(), count: n * n })),
     ];
     if (form.shortcuts?.length) {
-      body.push(h('p', { class: 'practice-shortcuts', role: 'group', 'aria-label': 'Or answer with a formula' },
-        'Or answer with: ',
+      body.push(h('p', { class: 'practice-shortcuts', role: 'group', 'aria-label': t('practice-shortcuts') },
+        `${t('practice-shortcuts-lead')} `,
         ...form.shortcuts.map((s) => h('button', { type: 'button', onclick: () => submit({ type: 'shortcut', id: s.id }) }, s.label))));
     }
   } else if (form.type === 'rgb') {
@@ -69,14 +75,14 @@ export function createAnswerForm(form, { submit, pictures, id, buttons = [] }) {
       id: `${id}-${channel}`,
     }));
     const scale = h('select', { id: `${id}-scale` },
-      h('option', { value: '1' }, '0 to 1'), h('option', { value: '255' }, '0 to 255'));
+      h('option', { value: '1' }, t('practice-scale-1')), h('option', { value: '255' }, t('practice-scale-255')));
     read = () => ({ type: 'rgb', channels: channels.map((c) => c.value), scale: scale.value === '255' ? 255 : 1 });
     first = () => channels[0];
     body = [
       h('p', { class: 'practice-rgb' },
-        ...['red', 'green', 'blue'].flatMap((channel, i) => [h('label', { for: channels[i].id }, `I ${channel} `), channels[i], ' ']),
-        h('label', { for: scale.id }, 'on a scale of '), scale),
-      h('p', { class: 'hint' }, `Each channel: ${NUMBER_FORMS}.`),
+        ...['red', 'green', 'blue'].flatMap((channel, i) => [h('label', { for: channels[i].id }, `${t(`practice-rgb-${channel}`)} `), channels[i], ' ']),
+        h('label', { for: scale.id }, `${t('practice-scale')} `), scale),
+      h('p', { class: 'hint' }, t('practice-channels-hint', { forms: numberForms() })),
     ];
   } else if (form.type === 'choice') {
     const name = `${id}-choice`;
@@ -84,22 +90,22 @@ export function createAnswerForm(form, { submit, pictures, id, buttons = [] }) {
     read = () => ({ type: 'choice', id: radios.find((r) => r.checked)?.value ?? '' });
     first = () => radios[0];
     body = [h('div', { class: 'practice-choices' }, ...form.options.map((option, i) => h('label', { class: 'practice-choice', for: radios[i].id },
-      pictureCanvas(pictures, option.picture, `Picture ${option.label}`),
+      pictureCanvas(pictures, option.picture, t('practice-picture', { name: option.label })),
       h('span', {}, radios[i], ` ${option.label}`))))];
   } else if (form.type === 'point') {
     const size = form.picture.size;
     /** @type {{x: number, y: number}|null} */
     let point = null;
-    const where = h('p', { class: 'hint', 'aria-live': 'polite' }, 'Click the picture where you expect the highlight, or focus it and use the arrow keys and Enter.');
-    const canvas = pictureCanvas(pictures, form.picture, `${form.label}: the picture to click`);
+    const where = h('p', { class: 'hint', 'aria-live': 'polite' }, t('practice-point-how'));
+    const canvas = pictureCanvas(pictures, form.picture, t('practice-point-picture', { label: form.label }));
     canvas.tabIndex = 0;
     canvas.setAttribute('aria-keyshortcuts', 'ArrowUp ArrowDown ArrowLeft ArrowRight Enter');
     const show = () => {
       pictures.draw(canvas, form.picture, marks());
       if (!point) return;
-      where.textContent = `Your point: x ${point.x}, y ${point.y} (of ${size} × ${size} pixels, from the top left). Enter or Check to answer.`;
+      where.textContent = t('practice-point-at', { x: point.x, y: point.y, size });
     };
-    marks = () => (point ? [{ ...point, label: 'your answer', kind: 'answer' }] : []);
+    marks = () => (point ? [{ ...point, label: t('practice-point-mark'), kind: 'answer' }] : []);
     canvas.addEventListener('click', (event) => {
       const rect = canvas.getBoundingClientRect();
       const x = Math.floor(((event.clientX - rect.left) / rect.width) * size);

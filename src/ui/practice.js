@@ -9,6 +9,7 @@ import { PRACTICE_STEPS, practiceHash, readPracticeHash } from '../practice/link
 import { STEPS } from '../scene/tour.js';
 import { freshSeed } from '../practice/random.js';
 import { exerciseId, readScore, recordCheck, recordShown, scoreText, summary } from '../practice/score.js';
+import { t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('../practice/exercise.js').ExerciseKind} ExerciseKind
@@ -44,7 +45,7 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
     type: 'button', role: 'tab', id: `practice-tab-${k.id}`, 'aria-controls': 'practice-exercise',
     onclick: () => { if (k !== kind) show(k.id, freshSeed()); },
   }, k.title));
-  const tablist = h('div', { class: 'practice-kinds', role: 'tablist', 'aria-label': 'Kinds of exercise' }, ...tabs);
+  const tablist = h('div', { class: 'practice-kinds', role: 'tablist', 'aria-label': t('practice-kinds') }, ...tabs);
   // Tabs as the ARIA pattern has them: one tab stop; the arrow keys, Home and End move between kinds.
   tablist.addEventListener('keydown', (event) => {
     const at = tabs.indexOf(/** @type {HTMLButtonElement} */ (event.target));
@@ -61,8 +62,8 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
   const scoreLine = h('p', { class: 'practice-score', 'aria-live': 'polite' });
   root.append(
     h('div', { class: 'practice-head' },
-      h('h2', { id: 'practice-title' }, 'Practice'),
-      h('p', { class: 'hint' }, 'Exercises drawn from the lecture and checked by this page. Each has a link of its own: copy it to hand the same exercise to someone else. Your score stays in this browser.')),
+      h('h2', { id: 'practice-title' }, t('practice-heading')),
+      h('p', { class: 'hint' }, t('practice-intro'))),
     tablist, messages, panel, scoreLine);
 
   const saveScore = (/** @type {typeof score} */ next) => {
@@ -105,26 +106,26 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
   /** The drawn exercise's parts: everything below but render() runs once an exercise is drawn. */
   const drawn = () => needed(parts, 'the exercise\'s parts (drawn by render())');
 
-  const hintLabel = (/** @type {Exercise} */ current) => (hints >= current.hints.length ? 'No more hints' : `Hint (${current.hints.length - hints} left)`);
+  const hintLabel = (/** @type {Exercise} */ current) => (hints >= current.hints.length ? t('practice-hints-none') : t('practice-hint-button', { count: current.hints.length - hints }));
 
   function render() {
     const current = /** @type {Exercise} */ (exercise);
     const copied = h('span', { class: 'hint', 'aria-live': 'polite' });
     const hintButton = h('button', { type: 'button', class: 'practice-hint', onclick: () => showHint() }, hintLabel(current));
-    const showButton = h('button', { type: 'button', class: 'practice-show', onclick: () => showAnswer() }, 'Show the answer');
+    const showButton = h('button', { type: 'button', class: 'practice-show', onclick: () => showAnswer() }, t('practice-show'));
     form = createAnswerForm(current.form, { submit: answer, pictures, id: `practice-${current.kind}`, buttons: [hintButton, showButton] });
     parts = {
       hintButton, showButton,
       feedback: h('div', { class: 'practice-feedback', role: 'status', 'aria-live': 'polite' }),
-      hintList: h('ol', { class: 'practice-hints', 'aria-label': 'Hints' }),
-      solution: h('section', { class: 'practice-solution', 'aria-label': 'The answer, step by step', hidden: true }),
+      hintList: h('ol', { class: 'practice-hints', 'aria-label': t('practice-hints') }),
+      solution: h('section', { class: 'practice-solution', 'aria-label': t('practice-solution'), hidden: true }),
     };
     panel.replaceChildren(
       h('h3', { tabIndex: -1 }, current.title),
-      h('p', { class: 'practice-meta' }, `Practises: ${current.practises}. `,
-        h('span', { class: 'practice-seed' }, `Exercise ${current.seed}. `),
-        h('button', { type: 'button', onclick: () => show(kind.id, freshSeed()) }, 'New exercise'), ' ',
-        h('button', { type: 'button', onclick: () => copyLink(link(), copied) }, 'Copy link'), ' ', copied, ...backLink(current.kind)),
+      h('p', { class: 'practice-meta' }, `${t('practice-practises', { practises: current.practises })} `,
+        h('span', { class: 'practice-seed' }, `${t('practice-seed', { seed: String(current.seed) })} `),
+        h('button', { type: 'button', onclick: () => show(kind.id, freshSeed()) }, t('practice-new')), ' ',
+        h('button', { type: 'button', onclick: () => copyLink(link(), copied) }, t('practice-copy-link')), ' ', copied, ...backLink(current.kind)),
       h('div', { class: 'practice-prompt' }, ...current.prompt.map((block) => blockNode(block, pictures))),
       form.node, parts.feedback, parts.hintList, parts.solution);
   }
@@ -135,7 +136,7 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
     finished = true;
     const { solution, showButton } = drawn();
     const answerForm = needed(form, 'the exercise\'s answer form');
-    solution.replaceChildren(h('h4', { tabIndex: -1 }, 'The answer, step by step'),
+    solution.replaceChildren(h('h4', { tabIndex: -1 }, t('practice-solution')),
       ...current.solution.map((block) => blockNode(block, pictures, answerForm.marks())));
     setHidden(solution, false);
     showButton.disabled = true;
@@ -172,7 +173,7 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
       verdict = kind.check(current, given);
     } catch (error) {
       // The kinds never throw (their tests say so); if one did, the student still gets words, not a stack.
-      verdict = { right: false, message: 'The page could not check this answer.', errors: [String(/** @type {{message?: unknown}|null} */ (error)?.message ?? error)] };
+      verdict = { right: false, message: t('practice-check-failed'), errors: [String(/** @type {{message?: unknown}|null} */ (error)?.message ?? error)] };
     }
     if (!verdict.errors?.length) saveScore(recordCheck(score, exerciseId(current.kind, current.seed), verdict.right));
     const outcome = verdict.errors?.length ? 'unread' : verdict.right ? 'right' : 'wrong';
@@ -213,7 +214,7 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
 function backLink(kind) {
   const preset = Object.hasOwn(PRACTICE_STEPS, kind) ? PRACTICE_STEPS[kind] : null;
   const step = STEPS.find((s) => s.preset === preset);
-  return step ? [' ', h('a', { class: 'practice-back', href: `#preset=${step.preset}` }, `Back to the step: ${step.title}`)] : [];
+  return step ? [' ', h('a', { class: 'practice-back', href: `#preset=${step.preset}` }, t('practice-back', { step: step.title }))] : [];
 }
 
 /**
@@ -221,13 +222,13 @@ function backLink(kind) {
  * @param {Verdict} verdict
  * @param {string} [again] what to do after a wrong answer
  */
-export function verdictNodes(verdict, again = ' Try again, ask for a hint, or show the answer.') {
+export function verdictNodes(verdict, again = t('practice-again')) {
   if (verdict.errors?.length) {
-    return [h('p', {}, h('strong', {}, 'Could not read the answer. '), lectureText(verdict.message)),
+    return [h('p', {}, h('strong', {}, `${t('practice-unread')} `), lectureText(verdict.message)),
       h('ul', {}, ...verdict.errors.map((e) => h('li', {}, e)))];
   }
-  return [h('p', {}, h('strong', {}, verdict.right ? '✓ Right. ' : '✗ Not right. '), lectureText(verdict.message),
-    verdict.right ? '' : again)];
+  return [h('p', {}, h('strong', {}, `${verdict.right ? t('practice-right') : t('practice-wrong')} `), lectureText(verdict.message),
+    verdict.right ? '' : ` ${again}`)];
 }
 
 /**

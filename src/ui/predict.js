@@ -11,6 +11,7 @@
 import './predict.css';
 import { h, setHidden } from './dom.js';
 import { predictionOf } from '../practice/predictions.js';
+import { t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('../scene/state.js').State} State
@@ -78,14 +79,14 @@ export function createPredict(page) {
   /** "Practise this": the kind's exercises in Practice. */
   const practiseLink = (/** @type {Prediction} */ prediction) => h('a', {
     class: 'predict-practise', href: `#practice=${prediction.kind}`, onclick: () => page.leavingScene(),
-  }, 'Practise this');
+  }, t('predict-practise'));
 
   /** A step opened by a link: its picture at once, and the offer to ask. */
   function offer() {
     const { prediction, box } = /** @type {NonNullable<typeof current>} */ (current);
     box.replaceChildren(h('p', { class: 'predict-offer' },
-      h('button', { type: 'button', class: 'predict-ask', onclick: () => ask(true) }, 'Predict first'),
-      h('span', { class: 'hint' }, 'a question before the answer'), practiseLink(prediction)));
+      h('button', { type: 'button', class: 'predict-ask', onclick: () => ask(true) }, t('predict-ask')),
+      h('span', { class: 'hint' }, t('predict-ask-hint')), practiseLink(prediction)));
   }
 
   /**
@@ -103,14 +104,14 @@ export function createPredict(page) {
     const feedback = h('div', { class: 'practice-feedback predict-feedback', role: 'status', 'aria-live': 'polite' });
     const answer = h('div', { class: 'predict-answer', 'aria-live': 'polite' });
     const reveal = h('button', { type: 'button', class: 'predict-reveal' },
-      'Reveal', h('span', { class: 'present-only' }, ' (→)'));
+      t('predict-reveal'), h('span', { class: 'present-only' }, ' (→)'));
     const how = h('p', { class: 'hint predict-how' },
-      h('span', { class: 'present-only' }, 'Predict aloud: Next (→) reveals the picture.'),
-      h('span', { class: 'working-only' }, 'Reveal shows the picture; Next moves on without it.'));
+      h('span', { class: 'present-only' }, t('predict-how-presenting')),
+      h('span', { class: 'working-only' }, t('predict-how')));
     const words = h('p', { class: 'predict-question' }, prediction.question);
-    const area = h('div', { class: 'predict-area' }, h('p', { class: 'hint' }, 'Loading the question…'));
+    const area = h('div', { class: 'predict-area' }, h('p', { class: 'hint' }, t('predict-loading')));
     const section = h('section', { class: 'predict', 'aria-labelledby': 'predict-heading' },
-      h('h3', { id: 'predict-heading', class: 'predict-title', tabIndex: -1 }, 'Predict, then reveal'),
+      h('h3', { id: 'predict-heading', class: 'predict-title', tabIndex: -1 }, t('predict-title')),
       words,
       // Reveal before the answer's controls: on a projector it stays in sight above the pictures.
       h('p', { class: 'predict-buttons' }, reveal, practiseLink(prediction)),
@@ -136,13 +137,13 @@ export function createPredict(page) {
         text = 'errors' in built ? built.errors[0] : questions.answerText(built);
         if (!('errors' in built)) {
           const { x, y } = built.key.max;
-          more = [' ', h('button', { type: 'button', class: 'predict-inspect', onclick: () => page.inspect(Math.floor(x), Math.floor(y)) }, 'Inspect that point')];
+          more = [' ', h('button', { type: 'button', class: 'predict-inspect', onclick: () => page.inspect(Math.floor(x), Math.floor(y)) }, t('predict-inspect'))];
         }
       } else {
         text = exercise ? questions.answerText(exercise) : '';
       }
-      answer.replaceChildren(h('p', {}, h('strong', {}, 'The answer. '), loaded.blocks.lectureText(text), ...more),
-        h('p', { class: 'hint working-only' }, 'The caption above says why.'));
+      answer.replaceChildren(h('p', {}, h('strong', {}, `${t('predict-answer')} `), loaded.blocks.lectureText(text), ...more),
+        h('p', { class: 'hint working-only' }, t('predict-caption-why')));
     };
 
     const doReveal = () => {
@@ -170,7 +171,7 @@ export function createPredict(page) {
       }
       const outcome = verdict.errors?.length ? 'unread' : verdict.right ? 'right' : 'wrong';
       feedback.className = `practice-feedback predict-feedback ${outcome}`;
-      feedback.replaceChildren(...practice.verdictNodes(verdict, ' Try again, or reveal the picture.'));
+      feedback.replaceChildren(...practice.verdictNodes(verdict, t('predict-again')));
       if (verdict.right) doReveal();
     };
 
@@ -180,12 +181,12 @@ export function createPredict(page) {
       const { questions, blocks, forms } = ready;
       words.replaceChildren(blocks.lectureText(prediction.question)); // s as an exponent, as Practice writes it
       if (prediction.ask === 'point') {
-        const where = h('p', { class: 'hint' }, 'Click the picture, or focus it (Tab) and move the point with the arrow keys; then check it.');
+        const where = h('p', { class: 'hint' }, t('predict-point-how'));
         const check = h('button', { type: 'button', class: 'predict-check', onclick: () => {
           const point = page.picked();
           // The inspector's pixel, at its centre: the kind measures from pixel centres.
           judged(point ? { type: 'point', x: point[0] + 0.5, y: point[1] + 0.5 } : { type: 'point', x: NaN, y: NaN });
-        } }, 'Check this point');
+        } }, t('predict-check-point'));
         area.replaceChildren(where, h('p', { class: 'predict-buttons' }, check));
       } else if (prediction.ask === 'half') {
         exercise = questions.choiceQuestion(preset, page.state());
@@ -201,7 +202,7 @@ export function createPredict(page) {
       }
       if (revealed) showAnswer();
     }, () => {
-      if (at === entry) area.replaceChildren(h('p', {}, 'The question could not be loaded: Reveal shows the picture.'));
+      if (at === entry) area.replaceChildren(h('p', {}, t('predict-load-failed')));
     });
   }
 
