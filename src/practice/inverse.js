@@ -3,7 +3,8 @@
 // The answer is checked exactly: √3/2 typed as √3/2 is √3/2, and 3-decimal typing (0.866) is the
 // coarsest that still passes.
 import { createRandom } from './random.js';
-import { exact } from './format.js';
+import { exact, numberList } from './format.js';
+import { t } from '../i18n/i18n.js';
 import { guardedCheck } from './check.js';
 import { cellName, clean, degreesName, diagonal, display, distance, identity, multiply, readCells, rotation, scaled, transpose, unreadable } from './matrix.js';
 
@@ -16,7 +17,7 @@ import { cellName, clean, degreesName, diagonal, display, distance, identity, mu
  */
 const TOLERANCE = 0.0006;
 /** What the messages say about it. */
-const ACCURACY = 'Checked exactly: √3/2, 1/2 and −1 are exact, and a decimal needs 3 places: 0.866 for √3/2 is accepted, 0.87 is not.';
+const accuracy = () => t('practice-inverse-accuracy');
 /** How close a typed answer must be to a common mistake to be named as it: 2-decimal typing. */
 const LOOSE_TOLERANCE = 0.006;
 
@@ -46,7 +47,11 @@ const AXES = /** @type {const} */ (['x', 'y', 'z']);
  * @param {number[]} v
  * @returns {string} '(2, −3, 1)'
  */
-const triple = (v) => `(${v.map(exact).join(', ')})`;
+const triple = (v) => `(${numberList(v.map(exact))})`;
+/** @param {number[]} v @returns {string} '2, −3, 1' */
+const entries = (v) => numberList(v.map(exact));
+/** @param {boolean} yes @returns {string} a selector's value */
+const yesNo = (yes) => (yes ? 'yes' : 'no');
 
 
 /**
@@ -94,24 +99,24 @@ function translationExercise(seed, offset) {
   return {
     kind: 'inverse',
     seed,
-    title: 'Inverses',
-    practises: 'Matrix Inverses (a translation\'s inverse)',
+    title: t('practice-inverse-title'),
+    practises: t('practice-inverse-practises-translation'),
     prompt: [
-      { type: 'text', text: `M is the translation T${triple(offset)}. Type M⁻¹, the matrix that undoes it: M·M⁻¹ = I.` },
+      { type: 'text', text: t('practice-inverse-prompt-translation', { offset: triple(offset) }) },
       { type: 'matrix', label: 'M', rows: display(M) },
     ],
     form: { type: 'matrix', size: 4, label: 'M⁻¹' },
     hints: [
-      `If you move ${Math.abs(x)} to the ${x < 0 ? 'left' : 'right'} along x, how do you get back to where you started?`,
-      'A translation by (−x, −y, −z) undoes a translation by (x, y, z): only the last column changes.',
-      `M⁻¹ = T${triple(back)}: the identity with ${back.map(exact).join(', ')} in the last column.`,
+      t('practice-inverse-hint-translation-1', { distance: exact(Math.abs(x)), side: x < 0 ? 'left' : 'right' }),
+      t('practice-inverse-hint-translation-2'),
+      t('practice-inverse-hint-translation-3', { inverse: triple(back), column: entries(back) }),
     ],
     solution: [
-      { type: 'text', text: `A translation by (−x, −y, −z) undoes a translation by (x, y, z), so M⁻¹ = T${triple(back)}: negate the last column, keep the rest.` },
+      { type: 'text', text: t('practice-inverse-solution-translation', { inverse: triple(back) }) },
       { type: 'matrix', label: 'M⁻¹', rows: display(inverse) },
-      { type: 'text', text: 'Check: M·M⁻¹ = I, the identity.' },
+      { type: 'text', text: t('practice-inverse-check') },
       { type: 'matrix', label: 'M·M⁻¹', rows: display(multiply(M, inverse)) },
-      { type: 'text', text: `Transpose? Who cares! Mᵀ is not the inverse of a translation: it moves ${offset.map(exact).join(', ')} into the bottom row, where a point's w would pick them up.` },
+      { type: 'text', text: t('practice-inverse-solution-translation-transpose', { offset: entries(offset) }) },
     ],
     key: /** @type {InverseKey} */ ({ transform: 'translation', size: 4, M, inverse, offset }),
   };
@@ -130,24 +135,24 @@ function scaleExercise(seed, factors) {
   return {
     kind: 'inverse',
     seed,
-    title: 'Inverses',
-    practises: 'Example: Scale Matrix Inverse',
+    title: t('practice-inverse-title'),
+    practises: t('practice-inverse-practises-scale'),
     prompt: [
-      { type: 'text', text: `M is the scale S${triple(factors)}. Type M⁻¹, the matrix that undoes it: M·M⁻¹ = I.` },
+      { type: 'text', text: t('practice-inverse-prompt-scale', { factors: triple(factors) }) },
       { type: 'matrix', label: 'M', rows: display(M) },
     ],
     form: { type: 'matrix', size: 4, label: 'M⁻¹' },
     hints: [
-      `Which number undoes multiplying by ${exact(example)}? It is the same for each axis of a scale.`,
-      'A scale of (1/x, 1/y, 1/z) undoes a scale of (x, y, z); the 1 in the corner stays 1.',
-      `M⁻¹ = S${triple(undo)}: the diagonal ${[...undo, 1].map(exact).join(', ')}.`,
+      t('practice-inverse-hint-scale-1', { factor: exact(example) }),
+      t('practice-inverse-hint-scale-2'),
+      t('practice-inverse-hint-scale-3', { inverse: triple(undo), diagonal: entries([...undo, 1]) }),
     ],
     solution: [
-      { type: 'text', text: `A scale of (1/x, 1/y, 1/z) undoes a scale of (x, y, z): each axis is scaled by x, then by 1/x, and x·(1/x) = 1. So M⁻¹ = S${triple(undo)}.` },
+      { type: 'text', text: t('practice-inverse-solution-scale', { inverse: triple(undo) }) },
       { type: 'matrix', label: 'M⁻¹', rows: display(inverse) },
-      { type: 'text', text: 'Check: M·M⁻¹ = I, the identity.' },
+      { type: 'text', text: t('practice-inverse-check') },
       { type: 'matrix', label: 'M·M⁻¹', rows: display(multiply(M, inverse)) },
-      { type: 'text', text: 'Notice that Sᵀ = S: a diagonal matrix is its own transpose, so the transpose is no shortcut here. (The normal matrix uses this fact later.)' },
+      { type: 'text', text: t('practice-inverse-solution-scale-transpose') },
     ],
     key: /** @type {InverseKey} */ ({ transform: 'scale', size: 4, M, inverse, factors }),
   };
@@ -167,34 +172,31 @@ function rotationExercise(seed, axis, degrees, size) {
   return {
     kind: 'inverse',
     seed,
-    title: 'Inverses',
-    practises: 'Example: Rotation Matrix Inverse',
+    title: t('practice-inverse-title'),
+    practises: t('practice-inverse-practises-rotation'),
     prompt: [
-      { type: 'text', text: `M is a rotation about the ${axis} axis. Type M⁻¹, the matrix that undoes it: M·M⁻¹ = I.` },
+      { type: 'text', text: t('practice-inverse-prompt-rotation', { axis }) },
       { type: 'matrix', label: 'M', rows: display(M) },
     ],
     form: { type: 'matrix', size: /** @type {3|4} */ (size), label: 'M⁻¹' },
     hints: [
-      `M turns space about the ${axis} axis by some angle θ (read it from the cosines and sines). What undoes a turn?`,
-      'A rotation by −θ undoes a rotation by θ about the same axis: R(θ)⁻¹ = R(−θ). For a rotation that is also its transpose, Rᵀ.',
-      `M = R(${degreesName(degrees)}) about ${axis}, so M⁻¹ = R(${degreesName(-degrees)}) = Mᵀ: M with its rows and columns exchanged${selfInverse ? ' (here that is M itself)' : ''}.`,
+      t('practice-inverse-hint-rotation-1', { axis }),
+      t('practice-inverse-hint-rotation-2'),
+      t('practice-inverse-hint-rotation-3', { angle: degreesName(degrees), back: degreesName(-degrees), axis, self: yesNo(selfInverse) }),
     ],
     solution: [
-      { type: 'text', text: `M is the rotation by θ = ${degreesName(degrees)} about the ${axis} axis. A rotation by −θ about the same axis undoes it: M⁻¹ = R(${degreesName(-degrees)}).` },
+      { type: 'text', text: t('practice-inverse-solution-rotation', { angle: degreesName(degrees), back: degreesName(-degrees), axis }) },
       { type: 'matrix', label: 'M⁻¹', rows: display(inverse) },
-      { type: 'text', text: 'Check: M·M⁻¹ = I, the identity.' },
+      { type: 'text', text: t('practice-inverse-check') },
       { type: 'matrix', label: 'M·M⁻¹', rows: display(multiply(M, inverse)) },
-      {
-        type: 'text',
-        text: `And R⁻¹ = R(−θ) = Rᵀ: cos(−θ) = cos θ and sin(−θ) = −sin θ, so turning back only moves the sines across the diagonal${selfInverse ? '; at 180° the sines are 0 and R is its own inverse' : ''}. That is why (R⁻¹)ᵀ = R, which the normal matrix uses.`,
-      },
+      { type: 'text', text: t('practice-inverse-solution-rotation-transpose', { self: yesNo(selfInverse) }) },
     ],
     key: /** @type {InverseKey} */ ({ transform: 'rotation', size, M, inverse, axis, degrees }),
   };
 }
 
 /** What a damaged exercise's verdict says: the answer is not the student's fault. */
-const DAMAGED = { message: 'This exercise could not be checked: its data are damaged. Draw a new one.', error: 'The exercise\'s data are damaged.' };
+const DAMAGED = { get message() { return t('practice-damaged'); }, get error() { return t('practice-damaged-error'); } };
 
 /**
  * @param {InverseKey} key
@@ -204,7 +206,7 @@ const DAMAGED = { message: 'This exercise could not be checked: its data are dam
 function judge(key, answer) {
   const { size, M, inverse, transform } = key;
   if (!answer || answer.type !== 'matrix') {
-    return unreadable([`This exercise takes a ${size}×${size} matrix: type its ${size * size} entries, row by row.`]);
+    return unreadable([t('practice-inverse-takes', { size, count: size * size })]);
   }
   const read = readCells(answer.cells, size);
   if (read.errors) return unreadable(read.errors);
@@ -214,33 +216,33 @@ function judge(key, answer) {
   // A mistake is named even when typed to 2 decimals (0.71 for √2/2), unless it is too close to the
   // inverse to tell apart (M itself at 180°).
   const like = (/** @type {Matrix} */ m) => distance(typed, m) <= LOOSE_TOLERANCE && distance(m, inverse) > 4 * LOOSE_TOLERANCE;
-  const rounding = (/** @type {Matrix} */ m) => (same(m) ? '' : ' (And a decimal needs 3 places: 0.866 for √3/2.)');
+  const rounding = (/** @type {Matrix} */ m) => (same(m) ? '' : ` ${t('practice-inverse-rounding')}`);
   const offset = key.offset ?? [];
   const factors = key.factors ?? [];
   const degrees = key.degrees ?? 0;
 
   if (same(inverse)) {
     const why = {
-      translation: `T${triple(offset.map((x) => clean(-x)))} moves back what M moved`,
-      scale: `S${triple(factors.map((x) => 1 / x))} scales each axis back by the reciprocal of M's factor`,
-      rotation: `R(${degreesName(-degrees)}) = Mᵀ turns back what M turned${Math.abs(degrees) === 180 ? ' (at 180° that is M itself)' : ''}`,
-    }[transform];
-    return { right: true, message: `M⁻¹ = ${why}, and M·M⁻¹ = I. ${ACCURACY}` };
+      translation: () => t('practice-inverse-right-translation', { inverse: triple(offset.map((x) => clean(-x))) }),
+      scale: () => t('practice-inverse-right-scale', { inverse: triple(factors.map((x) => 1 / x)) }),
+      rotation: () => t('practice-inverse-right-rotation', { back: degreesName(-degrees), self: yesNo(Math.abs(degrees) === 180) }),
+    }[transform]();
+    return { right: true, message: `${why} ${accuracy()}` };
   }
   if (typed.every((row) => row.every((x) => Math.abs(x) <= TOLERANCE))) {
-    return { right: false, message: 'That is the zero matrix: M·0 = 0, never I. The inverse undoes M.' };
+    return { right: false, message: t('practice-inverse-zero') };
   }
   const itself = {
-    translation: `That is M itself: moving by ${triple(offset)} again doubles the move. The inverse moves back: T${triple(offset.map((x) => clean(-x)))}.`,
-    scale: `That is M itself (and also Mᵀ: Sᵀ = S). It applies the scale ${triple(factors)} a second time; the inverse scales back by the reciprocals.`,
-    rotation: `That is M itself, the rotation by the same angle ${degreesName(degrees)}: it turns further instead of back. The inverse is the rotation by ${degreesName(-degrees)}.`,
-  }[transform];
+    translation: () => t('practice-inverse-itself-translation', { offset: triple(offset), inverse: triple(offset.map((x) => clean(-x))) }),
+    scale: () => t('practice-inverse-itself-scale', { factors: triple(factors) }),
+    rotation: () => t('practice-inverse-itself-rotation', { angle: degreesName(degrees), back: degreesName(-degrees) }),
+  }[transform]();
   if (like(M)) return { right: false, message: itself + rounding(M) };
   // Before the mistakes below: one entry off by its sign is that, even where it also makes −M (a 90° turn's 3×3, its 1 negated).
   const flipped = signFlip(typed, inverse);
   if (flipped) {
     const [i, j] = flipped;
-    return { right: false, message: `A sign error: ${cellName(i, j)} should be ${exact(inverse[i][j])}, you typed ${shown[i][j]}; ${signReason(key, i, j)}. The rest is right.` };
+    return { right: false, message: t('practice-inverse-sign', { cell: cellName(i, j), value: exact(inverse[i][j]), typed: shown[i][j], reason: signReason(key, i, j) }) };
   }
   /** @type {Array<[Matrix, string]>} */
   const mistakes = [];
@@ -248,27 +250,27 @@ function judge(key, answer) {
     const reciprocal = identity(4);
     offset.forEach((x, i) => { reciprocal[i][3] = 1 / x; });
     mistakes.push(
-      [transpose(M), 'That is Mᵀ, the transpose: x, y, z land in the bottom row. Transpose? Who cares! — not for a translation\'s inverse: negate the last column instead.'],
-      [transpose(inverse), 'The right numbers in the wrong place: the translation part goes in the last column, not the bottom row (that is (M⁻¹)ᵀ).'],
-      [reciprocal, 'That puts 1/x in the last column: reciprocals undo a scale. A translation by x is undone by −x.'],
+      [transpose(M), t('practice-inverse-mistake-transpose')],
+      [transpose(inverse), t('practice-inverse-mistake-bottom-row')],
+      [reciprocal, t('practice-inverse-mistake-reciprocal')],
     );
   }
   if (transform === 'scale') {
     mistakes.push([
       diagonal([...factors.map((x) => -x), 1]),
-      'That is the negated scale, −x instead of 1/x: scaling by −2 flips and stretches, it does not undo a scale by 2. A scale of (1/x, 1/y, 1/z) does.',
+      t('practice-inverse-mistake-negated-scale'),
     ]);
   }
   if (transform === 'rotation') {
-    mistakes.push([scaled(M, -1), 'That is −M, every entry negated: turning back negates only the sines (R(−θ)), not the cosines or the 1.']);
+    mistakes.push([scaled(M, -1), t('practice-inverse-mistake-negated-rotation')]);
   }
   for (const [matrix, message] of mistakes) {
     if (like(matrix)) return { right: false, message: message + rounding(matrix) };
   }
   if (distance(typed, inverse) < 0.01) {
-    return { right: false, message: `Close, but rounded: ${offEntries(typed, shown, key).join('; ')}. Type the roots as roots (√2/2) or to 3 decimals (0.707). ${ACCURACY}` };
+    return { right: false, message: `${t('practice-inverse-close', { entries: offEntries(typed, shown, key).join('; ') })} ${accuracy()}` };
   }
-  return { right: false, message: `Not M⁻¹: ${offEntries(typed, shown, key).join('; ')}. ${ACCURACY}` };
+  return { right: false, message: `${t('practice-inverse-not', { entries: offEntries(typed, shown, key).join('; ') })} ${accuracy()}` };
 }
 
 /**
@@ -279,11 +281,11 @@ function judge(key, answer) {
  */
 function signReason(key, i, j) {
   if (key.transform === 'translation') {
-    return j === 3 && i < 3 ? 'each entry of the last column is the offset negated' : 'the rest of a translation stays the identity';
+    return j === 3 && i < 3 ? t('practice-inverse-reason-offset') : t('practice-inverse-reason-identity');
   }
-  if (key.transform === 'scale') return i === 3 ? 'the 1 in the corner stays 1' : 'a scale by x is undone by 1/x, with the same sign';
-  if (i === j) return 'cosines and the axis\' 1 keep their sign: cos(−θ) = cos θ';
-  return 'sin(−θ) = −sin θ, so each sine changes sign once and the two stay opposite';
+  if (key.transform === 'scale') return i === 3 ? t('practice-inverse-reason-corner') : t('practice-inverse-reason-reciprocal');
+  if (i === j) return t('practice-inverse-reason-cosine');
+  return t('practice-inverse-reason-sine');
 }
 
 /**
@@ -313,17 +315,17 @@ function offEntries(typed, shown, key) {
   /** @type {string[]} */
   const notes = [];
   target.forEach((row, i) => row.forEach((x, j) => {
-    const t = typed[i][j];
-    if (Math.abs(t - x) <= TOLERANCE) return;
-    let note = `${cellName(i, j)} should be ${exact(x)}, you typed ${shown[i][j]}`;
+    const typedValue = typed[i][j];
+    if (Math.abs(typedValue - x) <= TOLERANCE) return;
     const m = key.M[i][j];
-    if (Math.abs(t - x) < 0.01) note += ' (close, but not to 3 decimals)';
-    else if (key.transform === 'scale' && i === j && i < 3 && Math.abs(t + m) <= TOLERANCE) note += ' (the negated scale: undo x with 1/x)';
-    else if (Math.abs(t - m) <= TOLERANCE && Math.abs(m - x) > TOLERANCE) note += ' (M\'s entry)';
-    notes.push(note);
+    let why = 'none';
+    if (Math.abs(typedValue - x) < 0.01) why = 'close';
+    else if (key.transform === 'scale' && i === j && i < 3 && Math.abs(typedValue + m) <= TOLERANCE) why = 'negated';
+    else if (Math.abs(typedValue - m) <= TOLERANCE && Math.abs(m - x) > TOLERANCE) why = 'entry-of-m';
+    notes.push(t('practice-inverse-entry-off', { cell: cellName(i, j), value: exact(x), typed: shown[i][j], why }));
   }));
   return notes;
 }
 
 /** @type {import('./exercise.js').ExerciseKind} */
-export const inverseKind = { id: 'inverse', title: 'Inverses', generate, check: guardedCheck(judge, DAMAGED) };
+export const inverseKind = { id: 'inverse', get title() { return t('practice-inverse-title'); }, generate, check: guardedCheck(judge, DAMAGED) };

@@ -84,3 +84,90 @@ practice-link-twice = Übungslink: „{ $key }“ steht zweimal da; der erste gi
 practice-link-no-kind = Übungslink: Es gibt keine Aufgabenart „{ $kind }“; geöffnet wurde „{ $opened }“ (Arten: { $kinds })
 # $seed: what the link said; $max: the largest seed
 practice-link-seed = Übungslink: Seed „{ $seed }“ ist keine ganze Zahl von 1 bis { $max }; eine neue Aufgabe wurde gezogen
+
+## Shared by the kinds.
+
+practice-damaged = Diese Aufgabe ließ sich nicht prüfen: Ihre Daten sind beschädigt. Zieh eine neue.
+practice-damaged-error = Die Daten der Aufgabe sind beschädigt.
+
+## Inverses: invert a translation, a scale or a rotation.
+
+practice-inverse-title = Inverse
+# The lecture's slides the exercise practises
+practice-inverse-practises-translation = Inverse Matrizen (die Inverse einer Verschiebung)
+practice-inverse-practises-scale = Beispiel: Inverse einer Skalierungsmatrix
+practice-inverse-practises-rotation = Beispiel: Inverse einer Drehmatrix
+# $offset: the translation, e.g. (2, −3, 1)
+practice-inverse-prompt-translation = M ist die Verschiebung T{ $offset }. Gib M⁻¹ ein, die Matrix, die sie rückgängig macht: M·M⁻¹ = I.
+# $distance: how far M moves along x; $side: left or right
+practice-inverse-hint-translation-1 = Wenn du dich um { $distance } entlang x nach { $side ->
+    [left] links
+   *[right] rechts
+} bewegst, wie kommst du zurück zum Ausgangspunkt?
+practice-inverse-hint-translation-2 = Eine Verschiebung um (−x, −y, −z) macht eine Verschiebung um (x, y, z) rückgängig: Nur die letzte Spalte ändert sich.
+# $inverse: the inverse translation, e.g. (−2, 3, −1); $column: its numbers, e.g. −2, 3, −1
+practice-inverse-hint-translation-3 = M⁻¹ = T{ $inverse }: die Einheitsmatrix mit { $column } in der letzten Spalte.
+practice-inverse-solution-translation = Eine Verschiebung um (−x, −y, −z) macht eine Verschiebung um (x, y, z) rückgängig, also M⁻¹ = T{ $inverse }: Negiere die letzte Spalte, der Rest bleibt.
+practice-inverse-check = Probe: M·M⁻¹ = I, die Einheitsmatrix.
+# $offset: the translation's numbers, e.g. 2, −3, 1
+practice-inverse-solution-translation-transpose = Transponieren? Egal! Mᵀ ist nicht die Inverse einer Verschiebung: Sie schiebt { $offset } in die unterste Zeile, wo das w eines Punktes sie aufgreifen würde.
+# $factors: the scale, e.g. (2, 1/2, −1)
+practice-inverse-prompt-scale = M ist die Skalierung S{ $factors }. Gib M⁻¹ ein, die Matrix, die sie rückgängig macht: M·M⁻¹ = I.
+practice-inverse-hint-scale-1 = Welche Zahl macht das Multiplizieren mit { $factor } rückgängig? Für jede Achse einer Skalierung gilt dasselbe.
+practice-inverse-hint-scale-2 = Eine Skalierung um (1/x, 1/y, 1/z) macht eine Skalierung um (x, y, z) rückgängig; die 1 in der Ecke bleibt 1.
+# $inverse: the inverse scale, e.g. (1/2, 2, −1); $diagonal: its diagonal, e.g. 1/2, 2, −1, 1
+practice-inverse-hint-scale-3 = M⁻¹ = S{ $inverse }: die Diagonale { $diagonal }.
+practice-inverse-solution-scale = Eine Skalierung um (1/x, 1/y, 1/z) macht eine Skalierung um (x, y, z) rückgängig: Jede Achse wird mit x skaliert, dann mit 1/x, und x·(1/x) = 1. Also M⁻¹ = S{ $inverse }.
+practice-inverse-solution-scale-transpose = Beachte: Sᵀ = S. Eine Diagonalmatrix ist ihre eigene Transponierte, das Transponieren ist hier also keine Abkürzung. (Die Normalenmatrix nutzt das später.)
+# $axis: x, y or z
+practice-inverse-prompt-rotation = M ist eine Drehung um die { $axis }-Achse. Gib M⁻¹ ein, die Matrix, die sie rückgängig macht: M·M⁻¹ = I.
+practice-inverse-hint-rotation-1 = M dreht den Raum um die { $axis }-Achse um einen Winkel θ (lies ihn an den Kosinus- und Sinuswerten ab). Was macht eine Drehung rückgängig?
+practice-inverse-hint-rotation-2 = Eine Drehung um −θ macht eine Drehung um θ um dieselbe Achse rückgängig: R(θ)⁻¹ = R(−θ). Bei einer Drehung ist das auch ihre Transponierte, Rᵀ.
+# $angle: M's angle, e.g. 90°; $back: the angle negated; $self: yes at 180° (M is its own inverse)
+practice-inverse-hint-rotation-3 = M = R({ $angle }) um { $axis }, also M⁻¹ = R({ $back }) = Mᵀ: M mit vertauschten Zeilen und Spalten{ $self ->
+    [yes] {" "}(hier ist das M selbst).
+   *[no] .
+}
+practice-inverse-solution-rotation = M ist die Drehung um θ = { $angle } um die { $axis }-Achse. Eine Drehung um −θ um dieselbe Achse macht sie rückgängig: M⁻¹ = R({ $back }).
+# $self: yes at 180°
+practice-inverse-solution-rotation-transpose = Und R⁻¹ = R(−θ) = Rᵀ: cos(−θ) = cos θ und sin(−θ) = −sin θ, das Zurückdrehen verschiebt also nur die Sinuswerte über die Diagonale{ $self ->
+    [yes] ; bei 180° sind die Sinuswerte 0, und R ist seine eigene Inverse
+   *[no] {""}
+}. Deshalb gilt (R⁻¹)ᵀ = R, was die Normalenmatrix nutzt.
+practice-inverse-accuracy = Exakt geprüft: √3/2, 1/2 und −1 sind exakt, eine Dezimalzahl braucht 3 Nachkommastellen: 0,866 für √3/2 wird akzeptiert, 0,87 nicht.
+# $size: 3 or 4; $count: the entries
+practice-inverse-takes = Diese Aufgabe verlangt eine { $size }×{ $size }-Matrix: Gib ihre { $count } Einträge Zeile für Zeile ein.
+practice-inverse-rounding = (Und eine Dezimalzahl braucht 3 Nachkommastellen: 0,866 für √3/2.)
+practice-inverse-right-translation = M⁻¹ = T{ $inverse } schiebt zurück, was M verschoben hat, und M·M⁻¹ = I.
+practice-inverse-right-scale = M⁻¹ = S{ $inverse } skaliert jede Achse mit dem Kehrwert des Faktors von M zurück, und M·M⁻¹ = I.
+practice-inverse-right-rotation = M⁻¹ = R({ $back }) = Mᵀ dreht zurück, was M gedreht hat{ $self ->
+    [yes] {" "}(bei 180° ist das M selbst)
+   *[no] {""}
+}, und M·M⁻¹ = I.
+practice-inverse-zero = Das ist die Nullmatrix: M·0 = 0, niemals I. Die Inverse macht M rückgängig.
+practice-inverse-itself-translation = Das ist M selbst: Nochmals um { $offset } zu verschieben verdoppelt die Verschiebung. Die Inverse schiebt zurück: T{ $inverse }.
+practice-inverse-itself-scale = Das ist M selbst (und auch Mᵀ: Sᵀ = S). Es wendet die Skalierung { $factors } ein zweites Mal an; die Inverse skaliert mit den Kehrwerten zurück.
+practice-inverse-itself-rotation = Das ist M selbst, die Drehung um denselben Winkel { $angle }: Sie dreht weiter statt zurück. Die Inverse ist die Drehung um { $back }.
+# $cell: practice-cell; $value: the right entry; $typed: what was typed; $reason: one of practice-inverse-reason-*
+practice-inverse-sign = Ein Vorzeichenfehler: { $cell } sollte { $value } sein, du hast { $typed } eingegeben; { $reason }. Der Rest stimmt.
+practice-inverse-reason-offset = jeder Eintrag der letzten Spalte ist die negierte Verschiebung
+practice-inverse-reason-identity = der Rest einer Verschiebung bleibt die Einheitsmatrix
+practice-inverse-reason-corner = die 1 in der Ecke bleibt 1
+practice-inverse-reason-reciprocal = eine Skalierung um x wird durch 1/x rückgängig gemacht, mit demselben Vorzeichen
+practice-inverse-reason-cosine = die Kosinuswerte und die 1 der Achse behalten ihr Vorzeichen: cos(−θ) = cos θ
+practice-inverse-reason-sine = sin(−θ) = −sin θ, also wechselt jeder Sinus einmal das Vorzeichen, und die beiden bleiben entgegengesetzt
+practice-inverse-mistake-transpose = Das ist Mᵀ, die Transponierte: x, y, z landen in der untersten Zeile. Transponieren? Egal! – nur nicht für die Inverse einer Verschiebung: Negiere stattdessen die letzte Spalte.
+practice-inverse-mistake-bottom-row = Die richtigen Zahlen am falschen Platz: Der Verschiebungsanteil gehört in die letzte Spalte, nicht in die unterste Zeile (das ist (M⁻¹)ᵀ).
+practice-inverse-mistake-reciprocal = Das setzt 1/x in die letzte Spalte: Kehrwerte machen eine Skalierung rückgängig. Eine Verschiebung um x macht −x rückgängig.
+practice-inverse-mistake-negated-scale = Das ist die negierte Skalierung, −x statt 1/x: Skalieren mit −2 spiegelt und streckt, es macht eine Skalierung um 2 nicht rückgängig. Eine Skalierung um (1/x, 1/y, 1/z) schon.
+practice-inverse-mistake-negated-rotation = Das ist −M, jeder Eintrag negiert: Das Zurückdrehen negiert nur die Sinuswerte (R(−θ)), nicht die Kosinuswerte und nicht die 1.
+# $entries: practice-inverse-entry-off notes, joined by semicolons
+practice-inverse-close = Knapp, aber gerundet: { $entries }. Gib Wurzeln als Wurzeln ein (√2/2) oder mit 3 Nachkommastellen (0,707).
+practice-inverse-not = Nicht M⁻¹: { $entries }.
+# $why: close (rounded), negated (−x for 1/x), entry-of-m (M's own entry) or none
+practice-inverse-entry-off = { $cell } sollte { $value } sein, du hast { $typed } eingegeben{ $why ->
+    [close] {" "}(knapp, aber nicht auf 3 Nachkommastellen)
+    [negated] {" "}(die negierte Skalierung: x macht man mit 1/x rückgängig)
+    [entry-of-m] {" "}(der Eintrag von M)
+   *[none] {""}
+}

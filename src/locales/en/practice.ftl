@@ -84,3 +84,90 @@ practice-link-twice = practice link: '{ $key }' is given twice; used the first
 practice-link-no-kind = practice link: no exercise kind "{ $kind }"; opened '{ $opened }' (kinds: { $kinds })
 # $seed: what the link said; $max: the largest seed
 practice-link-seed = practice link: seed "{ $seed }" is not a whole number from 1 to { $max }; drew a new exercise
+
+## Shared by the kinds.
+
+practice-damaged = This exercise could not be checked: its data are damaged. Draw a new one.
+practice-damaged-error = The exercise's data are damaged.
+
+## Inverses: invert a translation, a scale or a rotation.
+
+practice-inverse-title = Inverses
+# The lecture's slides the exercise practises
+practice-inverse-practises-translation = Matrix Inverses (a translation's inverse)
+practice-inverse-practises-scale = Example: Scale Matrix Inverse
+practice-inverse-practises-rotation = Example: Rotation Matrix Inverse
+# $offset: the translation, e.g. (2, −3, 1)
+practice-inverse-prompt-translation = M is the translation T{ $offset }. Type M⁻¹, the matrix that undoes it: M·M⁻¹ = I.
+# $distance: how far M moves along x; $side: left or right
+practice-inverse-hint-translation-1 = If you move { $distance } to the { $side ->
+    [left] left
+   *[right] right
+} along x, how do you get back to where you started?
+practice-inverse-hint-translation-2 = A translation by (−x, −y, −z) undoes a translation by (x, y, z): only the last column changes.
+# $inverse: the inverse translation, e.g. (−2, 3, −1); $column: its numbers, e.g. −2, 3, −1
+practice-inverse-hint-translation-3 = M⁻¹ = T{ $inverse }: the identity with { $column } in the last column.
+practice-inverse-solution-translation = A translation by (−x, −y, −z) undoes a translation by (x, y, z), so M⁻¹ = T{ $inverse }: negate the last column, keep the rest.
+practice-inverse-check = Check: M·M⁻¹ = I, the identity.
+# $offset: the translation's numbers, e.g. 2, −3, 1
+practice-inverse-solution-translation-transpose = Transpose? Who cares! Mᵀ is not the inverse of a translation: it moves { $offset } into the bottom row, where a point's w would pick them up.
+# $factors: the scale, e.g. (2, 1/2, −1)
+practice-inverse-prompt-scale = M is the scale S{ $factors }. Type M⁻¹, the matrix that undoes it: M·M⁻¹ = I.
+practice-inverse-hint-scale-1 = Which number undoes multiplying by { $factor }? It is the same for each axis of a scale.
+practice-inverse-hint-scale-2 = A scale of (1/x, 1/y, 1/z) undoes a scale of (x, y, z); the 1 in the corner stays 1.
+# $inverse: the inverse scale, e.g. (1/2, 2, −1); $diagonal: its diagonal, e.g. 1/2, 2, −1, 1
+practice-inverse-hint-scale-3 = M⁻¹ = S{ $inverse }: the diagonal { $diagonal }.
+practice-inverse-solution-scale = A scale of (1/x, 1/y, 1/z) undoes a scale of (x, y, z): each axis is scaled by x, then by 1/x, and x·(1/x) = 1. So M⁻¹ = S{ $inverse }.
+practice-inverse-solution-scale-transpose = Notice that Sᵀ = S: a diagonal matrix is its own transpose, so the transpose is no shortcut here. (The normal matrix uses this fact later.)
+# $axis: x, y or z
+practice-inverse-prompt-rotation = M is a rotation about the { $axis } axis. Type M⁻¹, the matrix that undoes it: M·M⁻¹ = I.
+practice-inverse-hint-rotation-1 = M turns space about the { $axis } axis by some angle θ (read it from the cosines and sines). What undoes a turn?
+practice-inverse-hint-rotation-2 = A rotation by −θ undoes a rotation by θ about the same axis: R(θ)⁻¹ = R(−θ). For a rotation that is also its transpose, Rᵀ.
+# $angle: M's angle, e.g. 90°; $back: the angle negated; $self: yes at 180° (M is its own inverse)
+practice-inverse-hint-rotation-3 = M = R({ $angle }) about { $axis }, so M⁻¹ = R({ $back }) = Mᵀ: M with its rows and columns exchanged{ $self ->
+    [yes] {" "}(here that is M itself).
+   *[no] .
+}
+practice-inverse-solution-rotation = M is the rotation by θ = { $angle } about the { $axis } axis. A rotation by −θ about the same axis undoes it: M⁻¹ = R({ $back }).
+# $self: yes at 180°
+practice-inverse-solution-rotation-transpose = And R⁻¹ = R(−θ) = Rᵀ: cos(−θ) = cos θ and sin(−θ) = −sin θ, so turning back only moves the sines across the diagonal{ $self ->
+    [yes] ; at 180° the sines are 0 and R is its own inverse
+   *[no] {""}
+}. That is why (R⁻¹)ᵀ = R, which the normal matrix uses.
+practice-inverse-accuracy = Checked exactly: √3/2, 1/2 and −1 are exact, and a decimal needs 3 places: 0.866 for √3/2 is accepted, 0.87 is not.
+# $size: 3 or 4; $count: the entries
+practice-inverse-takes = This exercise takes a { $size }×{ $size } matrix: type its { $count } entries, row by row.
+practice-inverse-rounding = (And a decimal needs 3 places: 0.866 for √3/2.)
+practice-inverse-right-translation = M⁻¹ = T{ $inverse } moves back what M moved, and M·M⁻¹ = I.
+practice-inverse-right-scale = M⁻¹ = S{ $inverse } scales each axis back by the reciprocal of M's factor, and M·M⁻¹ = I.
+practice-inverse-right-rotation = M⁻¹ = R({ $back }) = Mᵀ turns back what M turned{ $self ->
+    [yes] {" "}(at 180° that is M itself)
+   *[no] {""}
+}, and M·M⁻¹ = I.
+practice-inverse-zero = That is the zero matrix: M·0 = 0, never I. The inverse undoes M.
+practice-inverse-itself-translation = That is M itself: moving by { $offset } again doubles the move. The inverse moves back: T{ $inverse }.
+practice-inverse-itself-scale = That is M itself (and also Mᵀ: Sᵀ = S). It applies the scale { $factors } a second time; the inverse scales back by the reciprocals.
+practice-inverse-itself-rotation = That is M itself, the rotation by the same angle { $angle }: it turns further instead of back. The inverse is the rotation by { $back }.
+# $cell: practice-cell; $value: the right entry; $typed: what was typed; $reason: one of practice-inverse-reason-*
+practice-inverse-sign = A sign error: { $cell } should be { $value }, you typed { $typed }; { $reason }. The rest is right.
+practice-inverse-reason-offset = each entry of the last column is the offset negated
+practice-inverse-reason-identity = the rest of a translation stays the identity
+practice-inverse-reason-corner = the 1 in the corner stays 1
+practice-inverse-reason-reciprocal = a scale by x is undone by 1/x, with the same sign
+practice-inverse-reason-cosine = cosines and the axis' 1 keep their sign: cos(−θ) = cos θ
+practice-inverse-reason-sine = sin(−θ) = −sin θ, so each sine changes sign once and the two stay opposite
+practice-inverse-mistake-transpose = That is Mᵀ, the transpose: x, y, z land in the bottom row. Transpose? Who cares! — not for a translation's inverse: negate the last column instead.
+practice-inverse-mistake-bottom-row = The right numbers in the wrong place: the translation part goes in the last column, not the bottom row (that is (M⁻¹)ᵀ).
+practice-inverse-mistake-reciprocal = That puts 1/x in the last column: reciprocals undo a scale. A translation by x is undone by −x.
+practice-inverse-mistake-negated-scale = That is the negated scale, −x instead of 1/x: scaling by −2 flips and stretches, it does not undo a scale by 2. A scale of (1/x, 1/y, 1/z) does.
+practice-inverse-mistake-negated-rotation = That is −M, every entry negated: turning back negates only the sines (R(−θ)), not the cosines or the 1.
+# $entries: practice-inverse-entry-off notes, joined by semicolons
+practice-inverse-close = Close, but rounded: { $entries }. Type the roots as roots (√2/2) or to 3 decimals (0.707).
+practice-inverse-not = Not M⁻¹: { $entries }.
+# $why: close (rounded), negated (−x for 1/x), entry-of-m (M's own entry) or none
+practice-inverse-entry-off = { $cell } should be { $value }, you typed { $typed }{ $why ->
+    [close] {" "}(close, but not to 3 decimals)
+    [negated] {" "}(the negated scale: undo x with 1/x)
+    [entry-of-m] {" "}(M's entry)
+   *[none] {""}
+}

@@ -87,3 +87,90 @@ practice-link-twice = enlace de práctica: «{ $key }» aparece dos veces; se us
 practice-link-no-kind = enlace de práctica: no hay ningún tipo de ejercicio «{ $kind }»; se ha abierto «{ $opened }» (tipos: { $kinds })
 # $seed: what the link said; $max: the largest seed
 practice-link-seed = enlace de práctica: la semilla «{ $seed }» no es un número entero de 1 a { $max }; se ha generado un ejercicio nuevo
+
+## Shared by the kinds.
+
+practice-damaged = No se pudo comprobar este ejercicio: sus datos están dañados. Genera uno nuevo.
+practice-damaged-error = Los datos del ejercicio están dañados.
+
+## Inverses: invert a translation, a scale or a rotation.
+
+practice-inverse-title = Inversas
+# The lecture's slides the exercise practises
+practice-inverse-practises-translation = Matrices inversas (la inversa de una traslación)
+practice-inverse-practises-scale = Ejemplo: inversa de una matriz de escala
+practice-inverse-practises-rotation = Ejemplo: inversa de una matriz de rotación
+# $offset: the translation, e.g. (2, −3, 1)
+practice-inverse-prompt-translation = M es la traslación T{ $offset }. Escribe M⁻¹, la matriz que la deshace: M·M⁻¹ = I.
+# $distance: how far M moves along x; $side: left or right
+practice-inverse-hint-translation-1 = Si te mueves { $distance } hacia la { $side ->
+    [left] izquierda
+   *[right] derecha
+} a lo largo de x, ¿cómo vuelves al punto de partida?
+practice-inverse-hint-translation-2 = Una traslación por (−x, −y, −z) deshace una traslación por (x, y, z): solo cambia la última columna.
+# $inverse: the inverse translation, e.g. (−2, 3, −1); $column: its numbers, e.g. −2, 3, −1
+practice-inverse-hint-translation-3 = M⁻¹ = T{ $inverse }: la identidad con { $column } en la última columna.
+practice-inverse-solution-translation = Una traslación por (−x, −y, −z) deshace una traslación por (x, y, z), así que M⁻¹ = T{ $inverse }: cambia el signo de la última columna y deja el resto.
+practice-inverse-check = Comprobación: M·M⁻¹ = I, la identidad.
+# $offset: the translation's numbers, e.g. 2, −3, 1
+practice-inverse-solution-translation-transpose = ¿Trasponer? ¡Qué más da! Mᵀ no es la inversa de una traslación: lleva { $offset } a la última fila, donde la w de un punto los recogería.
+# $factors: the scale, e.g. (2, 1/2, −1)
+practice-inverse-prompt-scale = M es la escala S{ $factors }. Escribe M⁻¹, la matriz que la deshace: M·M⁻¹ = I.
+practice-inverse-hint-scale-1 = ¿Qué número deshace multiplicar por { $factor }? Es lo mismo en cada eje de una escala.
+practice-inverse-hint-scale-2 = Una escala de (1/x, 1/y, 1/z) deshace una escala de (x, y, z); el 1 de la esquina sigue siendo 1.
+# $inverse: the inverse scale, e.g. (1/2, 2, −1); $diagonal: its diagonal, e.g. 1/2, 2, −1, 1
+practice-inverse-hint-scale-3 = M⁻¹ = S{ $inverse }: la diagonal { $diagonal }.
+practice-inverse-solution-scale = Una escala de (1/x, 1/y, 1/z) deshace una escala de (x, y, z): cada eje se escala por x, luego por 1/x, y x·(1/x) = 1. Así que M⁻¹ = S{ $inverse }.
+practice-inverse-solution-scale-transpose = Fíjate en que Sᵀ = S: una matriz diagonal es su propia traspuesta, así que trasponer no es ningún atajo aquí. (La matriz normal usa este hecho más adelante).
+# $axis: x, y or z
+practice-inverse-prompt-rotation = M es una rotación alrededor del eje { $axis }. Escribe M⁻¹, la matriz que la deshace: M·M⁻¹ = I.
+practice-inverse-hint-rotation-1 = M gira el espacio alrededor del eje { $axis } un ángulo θ (léelo en los cosenos y senos). ¿Qué deshace un giro?
+practice-inverse-hint-rotation-2 = Una rotación de −θ deshace una rotación de θ alrededor del mismo eje: R(θ)⁻¹ = R(−θ). En una rotación, eso es también su traspuesta, Rᵀ.
+# $angle: M's angle, e.g. 90°; $back: the angle negated; $self: yes at 180° (M is its own inverse)
+practice-inverse-hint-rotation-3 = M = R({ $angle }) alrededor de { $axis }, así que M⁻¹ = R({ $back }) = Mᵀ: M con sus filas y columnas intercambiadas{ $self ->
+    [yes] {" "}(aquí eso es la propia M).
+   *[no] .
+}
+practice-inverse-solution-rotation = M es la rotación de θ = { $angle } alrededor del eje { $axis }. Una rotación de −θ alrededor del mismo eje la deshace: M⁻¹ = R({ $back }).
+# $self: yes at 180°
+practice-inverse-solution-rotation-transpose = Y R⁻¹ = R(−θ) = Rᵀ: cos(−θ) = cos θ y sin(−θ) = −sin θ, así que girar hacia atrás solo pasa los senos al otro lado de la diagonal{ $self ->
+    [yes] ; a 180° los senos son 0 y R es su propia inversa
+   *[no] {""}
+}. Por eso (R⁻¹)ᵀ = R, algo que usa la matriz normal.
+practice-inverse-accuracy = Se comprueba con exactitud: √3/2, 1/2 y −1 son exactos, y un decimal necesita 3 cifras decimales: 0,866 para √3/2 se acepta, 0,87 no.
+# $size: 3 or 4; $count: the entries
+practice-inverse-takes = Este ejercicio pide una matriz de { $size }×{ $size }: escribe sus { $count } elementos, fila por fila.
+practice-inverse-rounding = (Y un decimal necesita 3 cifras decimales: 0,866 para √3/2).
+practice-inverse-right-translation = M⁻¹ = T{ $inverse } devuelve lo que M desplazó, y M·M⁻¹ = I.
+practice-inverse-right-scale = M⁻¹ = S{ $inverse } vuelve a escalar cada eje por el inverso del factor de M, y M·M⁻¹ = I.
+practice-inverse-right-rotation = M⁻¹ = R({ $back }) = Mᵀ deshace el giro de M{ $self ->
+    [yes] {" "}(a 180° eso es la propia M)
+   *[no] {""}
+}, y M·M⁻¹ = I.
+practice-inverse-zero = Esa es la matriz nula: M·0 = 0, nunca I. La inversa deshace M.
+practice-inverse-itself-translation = Esa es la propia M: desplazar otra vez por { $offset } duplica el desplazamiento. La inversa lo devuelve: T{ $inverse }.
+practice-inverse-itself-scale = Esa es la propia M (y también Mᵀ: Sᵀ = S). Aplica la escala { $factors } por segunda vez; la inversa escala de vuelta por los inversos.
+practice-inverse-itself-rotation = Esa es la propia M, la rotación del mismo ángulo { $angle }: gira más en lugar de volver. La inversa es la rotación de { $back }.
+# $cell: practice-cell; $value: the right entry; $typed: what was typed; $reason: one of practice-inverse-reason-*
+practice-inverse-sign = Un error de signo: en la { $cell } debería ir { $value } y has escrito { $typed }; { $reason }. El resto está bien.
+practice-inverse-reason-offset = cada elemento de la última columna es el desplazamiento con el signo cambiado
+practice-inverse-reason-identity = el resto de una traslación sigue siendo la identidad
+practice-inverse-reason-corner = el 1 de la esquina sigue siendo 1
+practice-inverse-reason-reciprocal = una escala por x se deshace con 1/x, con el mismo signo
+practice-inverse-reason-cosine = los cosenos y el 1 del eje conservan su signo: cos(−θ) = cos θ
+practice-inverse-reason-sine = sin(−θ) = −sin θ, así que cada seno cambia de signo una vez y los dos siguen siendo opuestos
+practice-inverse-mistake-transpose = Esa es Mᵀ, la traspuesta: x, y, z acaban en la última fila. ¿Trasponer? ¡Qué más da! — pero no para la inversa de una traslación: cambia el signo de la última columna.
+practice-inverse-mistake-bottom-row = Los números correctos en el sitio equivocado: la parte de traslación va en la última columna, no en la última fila (eso es (M⁻¹)ᵀ).
+practice-inverse-mistake-reciprocal = Eso pone 1/x en la última columna: los inversos deshacen una escala. Una traslación por x se deshace con −x.
+practice-inverse-mistake-negated-scale = Esa es la escala con el signo cambiado, −x en lugar de 1/x: escalar por −2 refleja y estira, no deshace una escala por 2. Una escala de (1/x, 1/y, 1/z) sí.
+practice-inverse-mistake-negated-rotation = Esa es −M, con todos los elementos cambiados de signo: girar hacia atrás solo cambia el signo de los senos (R(−θ)), no el de los cosenos ni el del 1.
+# $entries: practice-inverse-entry-off notes, joined by semicolons
+practice-inverse-close = Casi, pero redondeado: { $entries }. Escribe las raíces como raíces (√2/2) o con 3 decimales (0,707).
+practice-inverse-not = No es M⁻¹: { $entries }.
+# $why: close (rounded), negated (−x for 1/x), entry-of-m (M's own entry) or none
+practice-inverse-entry-off = en la { $cell } debería ir { $value } y has escrito { $typed }{ $why ->
+    [close] {" "}(casi, pero no con 3 decimales)
+    [negated] {" "}(la escala con el signo cambiado: x se deshace con 1/x)
+    [entry-of-m] {" "}(el elemento de M)
+   *[none] {""}
+}
