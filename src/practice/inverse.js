@@ -322,7 +322,7 @@ function offEntries(typed, shown, key) {
     if (Math.abs(typedValue - x) < 0.01) why = 'close';
     else if (key.transform === 'scale' && i === j && i < 3 && Math.abs(typedValue + m) <= TOLERANCE) why = 'negated';
     else if (Math.abs(typedValue - m) <= TOLERANCE && Math.abs(m - x) > TOLERANCE) why = 'entry-of-m';
-    notes.push(t('practice-inverse-entry-off', { cell: cellName(i, j), value: exact(x), typed: shown[i][j], why }));
+    notes.push(t('practice-entry-off', { cell: cellName(i, j), value: exact(x), typed: shown[i][j], why }));
   }));
   return notes;
 }

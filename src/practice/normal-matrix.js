@@ -3,7 +3,8 @@
 // student types N (any positive multiple: the shader normalizes) or picks a formula; the checker names
 // the usual mistakes (M, M⁻¹, Mᵀ, the factors in the wrong order, normals turned inward, one sign).
 import { createRandom } from './random.js';
-import { decimal, exact } from './format.js';
+import { decimal, exact, numberList } from './format.js';
+import { t } from '../i18n/i18n.js';
 import { guardedCheck } from './check.js';
 import { cellName, degreesName, diagonal, display, identity, multiply, readCells, rotation, scaled, transpose, unreadable } from './matrix.js';
 
@@ -23,8 +24,8 @@ const AXES = /** @type {const} */ (['x', 'y', 'z']);
  */
 const TOLERANCE = 0.01;
 const RELATIVE_TOLERANCE = 0.03;
-/** What the messages say about the tolerance. */
-const ACCURACY = 'entries are checked to about 2 decimals: 0.33 for 1/3 is accepted';
+/** What the messages say about the tolerance, in parentheses. */
+const accuracy = () => `(${t('practice-normal-accuracy')})`;
 
 const SHORTCUTS = [
   { id: 'M', label: 'N = M' },
@@ -48,13 +49,15 @@ const SHORTCUTS = [
  * @param {Turn} turn
  * @returns {string}
  */
-const turnName = (turn) => (turn ? `the rotation by ${degreesName(turn.degrees)} about ${turn.axis}` : 'the identity (no rotation)');
+const turnName = (turn) => (turn ? t('practice-normal-turn', { angle: degreesName(turn.degrees), axis: turn.axis }) : t('practice-normal-no-turn'));
+/** @param {boolean} yes @returns {string} a selector's value */
+const yesNo = (yes) => (yes ? 'yes' : 'no');
 
 /**
  * @param {number[]} d
  * @returns {string} 'diag(2, 1/2, 3)'
  */
-const diagName = (d) => `diag(${d.map(exact).join(', ')})`;
+const diagName = (d) => `diag(${numberList(d.map(exact))})`;
 
 /**
  * @param {Turn} turn
@@ -173,51 +176,47 @@ function build(seed, r1, S, r2) {
   const k = 1 / (S[0] * S[0]); // N = k·M when similar
   const mirror = det < 0;
 
+  const length = exact(Math.abs(S[0]));
   const hints = [
-    'N = (M⁻¹)ᵀ, the inverse-transpose of M. A rotation comes through it unchanged; a scale comes out inverted. Any positive multiple of N will do: the shader normalizes the normal.',
-    `M = R₁·S·R₂ with R₁ = ${turnName(r1)}, S = ${diagName(S)} and R₂ = ${turnName(r2)}. So N = R₁·S⁻¹·R₂ with S⁻¹ = ${diagName(undo)}.`
-      + (similarity ? ` Notice that S is uniform${mirror ? ' (up to the mirror\'s sign)' : ''}: every column of M has length ${exact(Math.abs(S[0]))}.` : ''),
+    t('practice-normal-hint-1'),
+    t('practice-normal-hint-2', { r1: turnName(r1), s: diagName(S), r2: turnName(r2), inverse: diagName(undo) })
+      + (similarity ? ` ${t('practice-normal-hint-2-uniform', { mirror: yesNo(mirror), length })}` : ''),
     similarity
-      ? `S is uniform, so M is ${exact(Math.abs(S[0]))} times a rotation${mirror ? ' (with a mirror)' : ''} and N = (M⁻¹)ᵀ = ${multipleName(k, 'M')}: a positive multiple of M, so N = M is right here.`
-      : 'M has one nonzero entry in each row and each column, and so does N, in the same places: each of N\'s is the reciprocal of M\'s (where M has 2, N has 1/2; where M has −1/2, N has −2).',
+      ? t('practice-normal-hint-3-uniform', { length, mirror: yesNo(mirror), multiple: multipleName(k, 'M') })
+      : t('practice-normal-hint-3'),
   ];
 
   /** @type {import('./exercise.js').Block[]} */
   const solution = [
-    { type: 'text', text: `M = R₁·S·R₂: R₁ is ${turnName(r1)}, S = ${diagName(S)}, R₂ is ${turnName(r2)}.` },
+    { type: 'text', text: t('practice-normal-solution-factors', { r1: turnName(r1), s: diagName(S), r2: turnName(r2) }) },
     { type: 'matrix', label: 'R₁', rows: display(R1) },
     { type: 'matrix', label: 'S', rows: display(diagonal(S)) },
     { type: 'matrix', label: 'R₂', rows: display(R2) },
     {
       type: 'text',
-      text: 'M⁻¹ = (R₁·S·R₂)⁻¹ = R₂⁻¹·S⁻¹·R₁⁻¹ (the order reverses), and transposing reverses it back: (M⁻¹)ᵀ = (R₁⁻¹)ᵀ·(S⁻¹)ᵀ·(R₂⁻¹)ᵀ. '
-        + 'A rotation\'s inverse is its transpose, so (R⁻¹)ᵀ = R; S is diagonal, so (S⁻¹)ᵀ = S⁻¹, each entry inverted:',
+      text: t('practice-normal-solution-order'),
     },
     { type: 'matrix', label: 'S⁻¹', rows: display(diagonal(undo)) },
-    { type: 'text', text: 'N = R₁·S⁻¹·R₂: the rotations stay, the scale is undone.' },
+    { type: 'text', text: t('practice-normal-solution-n') },
     { type: 'matrix', label: 'N = R₁·S⁻¹·R₂', rows: display(N) },
-    { type: 'text', text: 'It equals (M⁻¹)ᵀ: here is M⁻¹, N with rows and columns exchanged, and M·M⁻¹ = I.' },
+    { type: 'text', text: t('practice-normal-solution-check') },
     { type: 'matrix', label: 'M⁻¹ = R₂ᵀ·S⁻¹·R₁ᵀ', rows: display(inverse) },
     { type: 'matrix', label: 'M·M⁻¹', rows: display(multiply(M, inverse)) },
   ];
   if (similarity) {
-    solution.push({ type: 'text', text: `S is uniform (|a| = |b| = |c| = ${exact(Math.abs(S[0]))}), so N = ${multipleName(k, 'M')}: any positive multiple of M, M itself included, is a right N.` });
+    solution.push({ type: 'text', text: t('practice-normal-solution-uniform', { length, multiple: multipleName(k, 'M') }) });
   }
   if (mirror) {
-    solution.push({ type: 'text', text: `det M = ${exact(det)} < 0: M mirrors space. N keeps the mirror's sign (1/(−x) = −1/x); a negative multiple of N, such as the cofactor matrix det M·N, would turn the normals inward.` });
+    solution.push({ type: 'text', text: t('practice-normal-solution-mirror', { det: exact(det) }) });
   }
 
   return {
     kind: 'normal-matrix',
     seed,
-    title: 'Compute N',
-    practises: 'Introducing the Normal Matrix, N; Deriving the Normal Matrix',
+    title: t('practice-normal-title'),
+    practises: t('practice-normal-practises'),
     prompt: [
-      {
-        type: 'text',
-        text: `M is the upper-left 3×3 of a model-view matrix, built from one or two rotations and a scale. det M = ${exact(det)} ≠ 0, so M is invertible and its normal matrix N exists. `
-          + 'Type N, nine numbers (1/2, 0.5 and −1 are all fine; any positive multiple of N is accepted), or pick the formula N equals.',
-      },
+      { type: 'text', text: t('practice-normal-prompt', { det: exact(det), half: decimal(0.5) }) },
       { type: 'matrix', label: 'M', rows: display(M) },
     ],
     form: { type: 'matrix', size: 3, label: 'N', shortcuts: SHORTCUTS.map((s) => ({ ...s })) },
@@ -228,7 +227,7 @@ function build(seed, r1, S, r2) {
 }
 
 /** What a damaged exercise's verdict says: the answer is not the student's fault. */
-const DAMAGED = { message: 'This exercise could not be checked: its data are damaged. Draw a new one.', error: 'The exercise\'s data are damaged.' };
+const DAMAGED = { get message() { return t('practice-damaged'); }, get error() { return t('practice-damaged-error'); } };
 
 /**
  * @param {NormalMatrixKey} key
@@ -236,13 +235,13 @@ const DAMAGED = { message: 'This exercise could not be checked: its data are dam
  * @returns {import('./exercise.js').Verdict}
  */
 function judge(key, answer) {
-  const pick = `type the nine entries of N, or pick one of ${SHORTCUTS.map((s) => s.label).join(', ')}`;
-  if (!answer || (answer.type !== 'matrix' && answer.type !== 'shortcut')) return unreadable([`This exercise takes a 3×3 matrix: ${pick}.`]);
+  const shortcuts = SHORTCUTS.map((s) => s.label).join(', ');
+  if (!answer || (answer.type !== 'matrix' && answer.type !== 'shortcut')) return unreadable([t('practice-normal-takes', { shortcuts })]);
   if (answer.type === 'shortcut') {
     /** @type {Record<string, Matrix|undefined>} */
-    const shortcuts = { M: key.M, inverse: key.inverse, transpose: transpose(key.M), 'inverse-transpose': key.N };
-    const named = shortcuts[answer.id];
-    if (!named) return unreadable([`There is no choice "${String(answer.id).slice(0, 40)}": ${pick}.`]);
+    const matrices = { M: key.M, inverse: key.inverse, transpose: transpose(key.M), 'inverse-transpose': key.N };
+    const named = matrices[answer.id];
+    if (!named) return unreadable([t('practice-normal-no-choice', { choice: String(answer.id).slice(0, 40), shortcuts })]);
     return judgeShortcut(key, answer.id, named);
   }
   const read = readCells(answer.cells, 3);
@@ -258,15 +257,11 @@ function judge(key, answer) {
  */
 function judgeShortcut(key, id, named) {
   const k = multipleOf(named, key.N, 1, 1e-9);
-  if (id === 'inverse-transpose') return { right: true, message: 'N = (M⁻¹)ᵀ, the inverse-transpose of M, for every invertible M.' };
+  if (id === 'inverse-transpose') return { right: true, message: t('practice-normal-shortcut-right') };
   if (k !== null) {
-    return { right: true, message: `Here S is uniform, so M is a number times a rotation${key.S.some((x) => x < 0) ? ' and a mirror' : ''}, and N = (M⁻¹)ᵀ = ${multipleName(1 / k, 'M')}. Any positive multiple works (the shader normalizes). In general N = (M⁻¹)ᵀ.` };
+    return { right: true, message: t('practice-normal-shortcut-uniform', { mirror: yesNo(key.S.some((x) => x < 0)), multiple: multipleName(1 / k, 'M') }) };
   }
-  const message = {
-    M: 'N = M only when M scales every direction alike. This M stretches some axes more than others, and its normals must be squashed where the surface is stretched: N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂.',
-    inverse: 'M⁻¹ undoes M, but N is its transpose: N = (M⁻¹)ᵀ. With rotations in M, M⁻¹ turns the wrong way.',
-    transpose: 'Mᵀ is the transpose alone: it turns the rotations back but does not invert the scale. N = (M⁻¹)ᵀ.',
-  }[id] ?? 'Not N.';
+  const message = ['M', 'inverse', 'transpose'].includes(id) ? t(`practice-normal-shortcut-${id.toLowerCase()}`) : t('practice-normal-not-n');
   return { right: false, message };
 }
 
@@ -280,24 +275,24 @@ function judgeMatrix(key, typed, shown) {
   const { M, N, R1, R2, S } = key;
   const undo = diagonal(S.map((x) => 1 / x));
   if (typed.flat().every((x) => Math.abs(x) < 1e-9)) {
-    return { right: false, message: 'That is all zeros: every normal would become the zero vector, which the shader cannot normalize. N = (M⁻¹)ᵀ is invertible, like M.' };
+    return { right: false, message: t('practice-normal-zero') };
   }
   const k = multipleOf(typed, N);
   if (k !== null) {
-    const uniform = key.similarity && multipleOf(typed, M) !== null ? ' (S is uniform, so that is also a multiple of M)' : '';
+    const uniform = yesNo(key.similarity && multipleOf(typed, M) !== null);
     const which = isOne(k)
-      ? 'that is N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂'
-      : `your N is ${multipleName(k, '(M⁻¹)ᵀ')}: the shader normalizes, so any positive multiple works`;
-    return { right: true, message: `${capital(which)}${uniform}. (${capital(ACCURACY)}.)` };
+      ? t('practice-normal-right', { uniform })
+      : t('practice-normal-right-multiple', { multiple: multipleName(k, '(M⁻¹)ᵀ'), uniform });
+    return { right: true, message: `${which} ${accuracy()}` };
   }
 
   /** @type {Array<[Matrix, string]>} */
   const mistakes = [
-    [M, 'That is M itself, R₁·S·R₂ with S not inverted: a stretched surface needs its normals squashed, so N = R₁·S⁻¹·R₂ = (M⁻¹)ᵀ.'],
-    [key.inverse, 'That is M⁻¹ — N is its transpose, (M⁻¹)ᵀ. M⁻¹ turns the rotations the wrong way.'],
-    [transpose(M), 'That is Mᵀ, the transpose alone: it turns the rotations back (Rᵀ = R⁻¹) but leaves the scale uninverted. N = (M⁻¹)ᵀ: invert as well as transpose.'],
-    [multiply(multiply(R2, undo), R1), 'That is R₂·S⁻¹·R₁: the factors in the wrong order. N = R₁·S⁻¹·R₂, in the same order as M = R₁·S·R₂ (inverting reverses the order, transposing reverses it back).'],
-    [multiply(multiply(transpose(R1), undo), transpose(R2)), 'That is R₁ᵀ·S⁻¹·R₂ᵀ: the rotations were inverted too. In N they stay as they are, since (R⁻¹)ᵀ = R; only S is inverted.'],
+    [M, t('practice-normal-mistake-m')],
+    [key.inverse, t('practice-normal-mistake-inverse')],
+    [transpose(M), t('practice-normal-mistake-transpose')],
+    [multiply(multiply(R2, undo), R1), t('practice-normal-mistake-order')],
+    [multiply(multiply(transpose(R1), undo), transpose(R2)), t('practice-normal-mistake-rotations')],
   ];
   for (const [matrix, message] of mistakes) {
     if (multipleOf(typed, matrix) !== null) return { right: false, message };
@@ -306,14 +301,13 @@ function judgeMatrix(key, typed, shown) {
   if (negative !== null) {
     return {
       right: false,
-      message: `Your N is ${multipleName(negative, '(M⁻¹)ᵀ')}, a negative multiple: every normal turned inward, so lit sides go dark. Only positive multiples work`
-        + (S.some((x) => x < 0) ? ' (det M < 0 here: the cofactor matrix det M·(M⁻¹)ᵀ has exactly this sign error).' : '.'),
+      message: t('practice-normal-negative', { multiple: multipleName(negative, '(M⁻¹)ᵀ'), mirror: yesNo(S.some((x) => x < 0)) }),
     };
   }
   const flipped = signFlip(typed, N);
   if (flipped) {
     const [i, j] = flipped.cell;
-    return { right: false, message: `One sign is wrong: ${cellName(i, j)} should be ${exact(flipped.k * N[i][j])}${isOne(flipped.k) ? '' : ` (your other entries are ${multipleName(flipped.k, 'N')})`}, you typed ${shown[i][j]}. The rest is right.` };
+    return { right: false, message: t('practice-normal-sign', { cell: cellName(i, j), value: exact(flipped.k * N[i][j]), multiple: isOne(flipped.k) ? 'none' : multipleName(flipped.k, 'N'), typed: shown[i][j] }) };
   }
   return { right: false, message: offEntries(typed, shown, key) };
 }
@@ -348,30 +342,27 @@ function signFlip(typed, N) {
 function offEntries(typed, shown, key) {
   const { N, M } = key;
   const a = typed.flat();
-  const t = N.flat();
+  const n = N.flat();
   const tolerance = Math.min(TOLERANCE, RELATIVE_TOLERANCE * Math.max(...a.map(Math.abs)));
   let best = 1;
   let fits = -1;
   const simple = (/** @type {number} */ k) => [1, 2, 3, 4].some((q) => Math.abs(k * q - Math.round(k * q)) <= 0.01 * k * q);
-  for (const k of [1, ...t.map((x, i) => (x === 0 ? 0 : a[i] / x)).filter((x) => x > 0 && simple(x))]) {
-    const count = a.filter((x, i) => Math.abs(x - k * t[i]) <= tolerance).length;
+  for (const k of [1, ...n.map((x, i) => (x === 0 ? 0 : a[i] / x)).filter((x) => x > 0 && simple(x))]) {
+    const count = a.filter((x, i) => Math.abs(x - k * n[i]) <= tolerance).length;
     if (count > fits || (count === fits && Math.abs(Math.log(k)) < Math.abs(Math.log(best)))) { best = k; fits = count; }
   }
   const target = scaled(N, best);
   /** @type {string[]} */
   const notes = [];
   target.forEach((row, i) => row.forEach((x, j) => {
-    if (Math.abs(typed[i][j] - x) > tolerance) notes.push(`${cellName(i, j)} should be ${exact(x)}, you typed ${shown[i][j]}`);
+    if (Math.abs(typed[i][j] - x) > tolerance) notes.push(t('practice-entry-off', { cell: cellName(i, j), value: exact(x), typed: shown[i][j], why: 'none' }));
   }));
   const pattern = typed.some((row, i) => row.some((x, j) => (Math.abs(x) > tolerance) !== (M[i][j] !== 0)));
-  const scale = isOne(best) ? '' : ` (against ${multipleName(best, 'N')}, the multiple most of your entries fit)`;
-  return `Not a positive multiple of N = (M⁻¹)ᵀ${scale}: ${notes.join('; ')}.`
-    + (pattern ? ' N has its nonzero entries in the same places as M.' : '')
-    + ` (${capital(ACCURACY)}.)`;
+  const against = isOne(best) ? 'none' : multipleName(best, 'N');
+  return t('practice-normal-off', { against, entries: notes.join('; ') })
+    + (pattern ? ` ${t('practice-normal-pattern')}` : '')
+    + ` ${accuracy()}`;
 }
 
-/** @param {string} text */
-const capital = (text) => text.charAt(0).toUpperCase() + text.slice(1);
-
 /** @type {import('./exercise.js').ExerciseKind} */
-export const normalMatrixKind = { id: 'normal-matrix', title: 'Compute N', generate, check: guardedCheck(judge, DAMAGED) };
+export const normalMatrixKind = { id: 'normal-matrix', get title() { return t('practice-normal-title'); }, generate, check: guardedCheck(judge, DAMAGED) };

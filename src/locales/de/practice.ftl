@@ -161,13 +161,90 @@ practice-inverse-mistake-bottom-row = Die richtigen Zahlen am falschen Platz: De
 practice-inverse-mistake-reciprocal = Das setzt 1/x in die letzte Spalte: Kehrwerte machen eine Skalierung rückgängig. Eine Verschiebung um x macht −x rückgängig.
 practice-inverse-mistake-negated-scale = Das ist die negierte Skalierung, −x statt 1/x: Skalieren mit −2 spiegelt und streckt, es macht eine Skalierung um 2 nicht rückgängig. Eine Skalierung um (1/x, 1/y, 1/z) schon.
 practice-inverse-mistake-negated-rotation = Das ist −M, jeder Eintrag negiert: Das Zurückdrehen negiert nur die Sinuswerte (R(−θ)), nicht die Kosinuswerte und nicht die 1.
-# $entries: practice-inverse-entry-off notes, joined by semicolons
+# $entries: practice-entry-off notes, joined by semicolons
 practice-inverse-close = Knapp, aber gerundet: { $entries }. Gib Wurzeln als Wurzeln ein (√2/2) oder mit 3 Nachkommastellen (0,707).
 practice-inverse-not = Nicht M⁻¹: { $entries }.
 # $why: close (rounded), negated (−x for 1/x), entry-of-m (M's own entry) or none
-practice-inverse-entry-off = { $cell } sollte { $value } sein, du hast { $typed } eingegeben{ $why ->
+practice-entry-off = { $cell } sollte { $value } sein, du hast { $typed } eingegeben{ $why ->
     [close] {" "}(knapp, aber nicht auf 3 Nachkommastellen)
     [negated] {" "}(die negierte Skalierung: x macht man mit 1/x rückgängig)
     [entry-of-m] {" "}(der Eintrag von M)
    *[none] {""}
 }
+
+## Compute N: the normal matrix of M = R₁·S·R₂.
+
+practice-normal-title = N berechnen
+# The lecture's slides the exercise practises
+practice-normal-practises = Einführung der Normalenmatrix N; Herleitung der Normalenmatrix
+practice-normal-accuracy = Die Einträge werden auf etwa 2 Nachkommastellen geprüft: 0,33 für 1/3 wird akzeptiert.
+# A rotation, R₁ or R₂: $angle e.g. 90°, $axis x, y or z
+practice-normal-turn = die Drehung um { $angle } um { $axis }
+practice-normal-no-turn = die Einheitsmatrix (keine Drehung)
+# $det: det M; $half: 0.5 in the reader's locale
+practice-normal-prompt = M ist der obere linke 3×3-Block einer Modelview-Matrix, aufgebaut aus einer oder zwei Drehungen und einer Skalierung. det M = { $det } ≠ 0, also ist M invertierbar, und seine Normalenmatrix N existiert. Gib N ein, neun Zahlen (1/2, { $half } und −1 gehen alle; jedes positive Vielfache von N wird akzeptiert), oder wähle die Formel, der N entspricht.
+practice-normal-hint-1 = N = (M⁻¹)ᵀ, die inverse Transponierte von M. Eine Drehung kommt unverändert hindurch, eine Skalierung kommt invertiert heraus. Jedes positive Vielfache von N genügt: Der Shader normalisiert die Normale.
+# $r1, $r2: practice-normal-turn or practice-normal-no-turn; $s: S, e.g. diag(2, 1, 1/2); $inverse: S⁻¹
+practice-normal-hint-2 = M = R₁·S·R₂ mit R₁ = { $r1 }, S = { $s } und R₂ = { $r2 }. Also N = R₁·S⁻¹·R₂ mit S⁻¹ = { $inverse }.
+# $mirror: yes when a factor of S is negative; $length: each column's length
+practice-normal-hint-2-uniform = Beachte, dass S gleichmäßig ist{ $mirror ->
+    [yes] {" "}(bis auf das Vorzeichen der Spiegelung)
+   *[no] {""}
+}: Jede Spalte von M hat die Länge { $length }.
+# $multiple: N as a multiple of M, e.g. 1/4·M
+practice-normal-hint-3-uniform = S ist gleichmäßig, also ist M das { $length }-Fache einer Drehung{ $mirror ->
+    [yes] {" "}(mit Spiegelung)
+   *[no] {""}
+} und N = (M⁻¹)ᵀ = { $multiple }: ein positives Vielfaches von M, hier ist N = M also richtig.
+practice-normal-hint-3 = M hat in jeder Zeile und jeder Spalte genau einen Eintrag ungleich null, N ebenso, an denselben Stellen: Jeder Eintrag von N ist der Kehrwert des Eintrags von M (wo M 2 hat, hat N 1/2; wo M −1/2 hat, hat N −2).
+practice-normal-solution-factors = M = R₁·S·R₂: R₁ ist { $r1 }, S = { $s }, R₂ ist { $r2 }.
+practice-normal-solution-order = M⁻¹ = (R₁·S·R₂)⁻¹ = R₂⁻¹·S⁻¹·R₁⁻¹ (die Reihenfolge kehrt sich um), und das Transponieren kehrt sie wieder zurück: (M⁻¹)ᵀ = (R₁⁻¹)ᵀ·(S⁻¹)ᵀ·(R₂⁻¹)ᵀ. Die Inverse einer Drehung ist ihre Transponierte, also (R⁻¹)ᵀ = R; S ist diagonal, also (S⁻¹)ᵀ = S⁻¹, jeder Eintrag invertiert:
+practice-normal-solution-n = N = R₁·S⁻¹·R₂: Die Drehungen bleiben, die Skalierung wird rückgängig gemacht.
+practice-normal-solution-check = Das ist gleich (M⁻¹)ᵀ: Hier ist M⁻¹, also N mit vertauschten Zeilen und Spalten, und M·M⁻¹ = I.
+practice-normal-solution-uniform = S ist gleichmäßig (|a| = |b| = |c| = { $length }), also N = { $multiple }: Jedes positive Vielfache von M, M selbst eingeschlossen, ist ein richtiges N.
+practice-normal-solution-mirror = det M = { $det } < 0: M spiegelt den Raum. N behält das Vorzeichen der Spiegelung (1/(−x) = −1/x); ein negatives Vielfaches von N, etwa die Kofaktormatrix det M·N, würde die Normalen nach innen drehen.
+# $shortcuts: the formulas to pick, e.g. N = M, N = M⁻¹
+practice-normal-takes = Diese Aufgabe verlangt eine 3×3-Matrix: Gib die neun Einträge von N ein oder wähle eine von { $shortcuts }.
+# $choice: what the answer named
+practice-normal-no-choice = Es gibt keine Auswahl „{ $choice }“: Gib die neun Einträge von N ein oder wähle eine von { $shortcuts }.
+practice-normal-shortcut-right = N = (M⁻¹)ᵀ, die inverse Transponierte von M, für jedes invertierbare M.
+practice-normal-shortcut-uniform = Hier ist S gleichmäßig, also ist M eine Zahl mal eine Drehung{ $mirror ->
+    [yes] {" "}und eine Spiegelung
+   *[no] {""}
+}, und N = (M⁻¹)ᵀ = { $multiple }. Jedes positive Vielfache geht (der Shader normalisiert). Im Allgemeinen ist N = (M⁻¹)ᵀ.
+practice-normal-shortcut-m = N = M gilt nur, wenn M jede Richtung gleich skaliert. Dieses M streckt manche Achsen stärker als andere, und seine Normalen müssen dort gestaucht werden, wo die Fläche gestreckt wird: N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂.
+practice-normal-shortcut-inverse = M⁻¹ macht M rückgängig, aber N ist ihre Transponierte: N = (M⁻¹)ᵀ. Mit Drehungen in M dreht M⁻¹ in die falsche Richtung.
+practice-normal-shortcut-transpose = Mᵀ ist nur die Transponierte: Sie dreht die Drehungen zurück, invertiert aber die Skalierung nicht. N = (M⁻¹)ᵀ.
+practice-normal-not-n = Nicht N.
+practice-normal-zero = Das sind lauter Nullen: Jede Normale würde zum Nullvektor, den der Shader nicht normalisieren kann. N = (M⁻¹)ᵀ ist invertierbar, wie M.
+# $uniform: yes when S is uniform and the answer is also a multiple of M
+practice-normal-right = Das ist N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂{ $uniform ->
+    [yes] {" "}(S ist gleichmäßig, also ist das auch ein Vielfaches von M)
+   *[no] {""}
+}.
+# $multiple: the answer as a multiple of (M⁻¹)ᵀ, e.g. 2·(M⁻¹)ᵀ
+practice-normal-right-multiple = Dein N ist { $multiple }: Der Shader normalisiert, also geht jedes positive Vielfache{ $uniform ->
+    [yes] {" "}(S ist gleichmäßig, also ist das auch ein Vielfaches von M)
+   *[no] {""}
+}.
+practice-normal-mistake-m = Das ist M selbst, R₁·S·R₂ mit nicht invertiertem S: Eine gestreckte Fläche braucht gestauchte Normalen, also N = R₁·S⁻¹·R₂ = (M⁻¹)ᵀ.
+practice-normal-mistake-inverse = Das ist M⁻¹ – N ist ihre Transponierte, (M⁻¹)ᵀ. M⁻¹ dreht die Drehungen in die falsche Richtung.
+practice-normal-mistake-transpose = Das ist Mᵀ, nur die Transponierte: Sie dreht die Drehungen zurück (Rᵀ = R⁻¹), lässt aber die Skalierung uninvertiert. N = (M⁻¹)ᵀ: invertieren und transponieren.
+practice-normal-mistake-order = Das ist R₂·S⁻¹·R₁: die Faktoren in der falschen Reihenfolge. N = R₁·S⁻¹·R₂, in derselben Reihenfolge wie M = R₁·S·R₂ (das Invertieren kehrt die Reihenfolge um, das Transponieren kehrt sie zurück).
+practice-normal-mistake-rotations = Das ist R₁ᵀ·S⁻¹·R₂ᵀ: Die Drehungen wurden mit invertiert. In N bleiben sie, wie sie sind, denn (R⁻¹)ᵀ = R; nur S wird invertiert.
+# $multiple: e.g. −(M⁻¹)ᵀ; $mirror: yes when det M < 0
+practice-normal-negative = Dein N ist { $multiple }, ein negatives Vielfaches: Jede Normale zeigt nach innen, also werden beleuchtete Seiten dunkel. Nur positive Vielfache gehen{ $mirror ->
+    [yes] {" "}(hier ist det M < 0: Die Kofaktormatrix det M·(M⁻¹)ᵀ hat genau diesen Vorzeichenfehler).
+   *[no] .
+}
+# $multiple: the multiple of N the other entries fit, or none (N itself)
+practice-normal-sign = Ein Vorzeichen ist falsch: { $cell } sollte { $value } sein{ $multiple ->
+    [none] {""}
+   *[other] {" "}(deine übrigen Einträge sind { $multiple })
+}, du hast { $typed } eingegeben. Der Rest stimmt.
+# $against: the multiple of N most entries fit, or none (N itself); $entries: practice-entry-off notes
+practice-normal-off = Kein positives Vielfaches von N = (M⁻¹)ᵀ{ $against ->
+    [none] {""}
+   *[other] {" "}(verglichen mit { $against }, dem Vielfachen, zu dem die meisten deiner Einträge passen)
+}: { $entries }.
+practice-normal-pattern = N hat seine Einträge ungleich null an denselben Stellen wie M.

@@ -161,13 +161,90 @@ practice-inverse-mistake-bottom-row = The right numbers in the wrong place: the 
 practice-inverse-mistake-reciprocal = That puts 1/x in the last column: reciprocals undo a scale. A translation by x is undone by −x.
 practice-inverse-mistake-negated-scale = That is the negated scale, −x instead of 1/x: scaling by −2 flips and stretches, it does not undo a scale by 2. A scale of (1/x, 1/y, 1/z) does.
 practice-inverse-mistake-negated-rotation = That is −M, every entry negated: turning back negates only the sines (R(−θ)), not the cosines or the 1.
-# $entries: practice-inverse-entry-off notes, joined by semicolons
+# $entries: practice-entry-off notes, joined by semicolons
 practice-inverse-close = Close, but rounded: { $entries }. Type the roots as roots (√2/2) or to 3 decimals (0.707).
 practice-inverse-not = Not M⁻¹: { $entries }.
 # $why: close (rounded), negated (−x for 1/x), entry-of-m (M's own entry) or none
-practice-inverse-entry-off = { $cell } should be { $value }, you typed { $typed }{ $why ->
+practice-entry-off = { $cell } should be { $value }, you typed { $typed }{ $why ->
     [close] {" "}(close, but not to 3 decimals)
     [negated] {" "}(the negated scale: undo x with 1/x)
     [entry-of-m] {" "}(M's entry)
    *[none] {""}
 }
+
+## Compute N: the normal matrix of M = R₁·S·R₂.
+
+practice-normal-title = Compute N
+# The lecture's slides the exercise practises
+practice-normal-practises = Introducing the Normal Matrix, N; Deriving the Normal Matrix
+practice-normal-accuracy = Entries are checked to about 2 decimals: 0.33 for 1/3 is accepted.
+# A rotation, R₁ or R₂: $angle e.g. 90°, $axis x, y or z
+practice-normal-turn = the rotation by { $angle } about { $axis }
+practice-normal-no-turn = the identity (no rotation)
+# $det: det M; $half: 0.5 in the reader's locale
+practice-normal-prompt = M is the upper-left 3×3 of a model-view matrix, built from one or two rotations and a scale. det M = { $det } ≠ 0, so M is invertible and its normal matrix N exists. Type N, nine numbers (1/2, { $half } and −1 are all fine; any positive multiple of N is accepted), or pick the formula N equals.
+practice-normal-hint-1 = N = (M⁻¹)ᵀ, the inverse-transpose of M. A rotation comes through it unchanged; a scale comes out inverted. Any positive multiple of N will do: the shader normalizes the normal.
+# $r1, $r2: practice-normal-turn or practice-normal-no-turn; $s: S, e.g. diag(2, 1, 1/2); $inverse: S⁻¹
+practice-normal-hint-2 = M = R₁·S·R₂ with R₁ = { $r1 }, S = { $s } and R₂ = { $r2 }. So N = R₁·S⁻¹·R₂ with S⁻¹ = { $inverse }.
+# $mirror: yes when a factor of S is negative; $length: each column's length
+practice-normal-hint-2-uniform = Notice that S is uniform{ $mirror ->
+    [yes] {" "}(up to the mirror's sign)
+   *[no] {""}
+}: every column of M has length { $length }.
+# $multiple: N as a multiple of M, e.g. 1/4·M
+practice-normal-hint-3-uniform = S is uniform, so M is { $length } times a rotation{ $mirror ->
+    [yes] {" "}(with a mirror)
+   *[no] {""}
+} and N = (M⁻¹)ᵀ = { $multiple }: a positive multiple of M, so N = M is right here.
+practice-normal-hint-3 = M has one nonzero entry in each row and each column, and so does N, in the same places: each of N's is the reciprocal of M's (where M has 2, N has 1/2; where M has −1/2, N has −2).
+practice-normal-solution-factors = M = R₁·S·R₂: R₁ is { $r1 }, S = { $s }, R₂ is { $r2 }.
+practice-normal-solution-order = M⁻¹ = (R₁·S·R₂)⁻¹ = R₂⁻¹·S⁻¹·R₁⁻¹ (the order reverses), and transposing reverses it back: (M⁻¹)ᵀ = (R₁⁻¹)ᵀ·(S⁻¹)ᵀ·(R₂⁻¹)ᵀ. A rotation's inverse is its transpose, so (R⁻¹)ᵀ = R; S is diagonal, so (S⁻¹)ᵀ = S⁻¹, each entry inverted:
+practice-normal-solution-n = N = R₁·S⁻¹·R₂: the rotations stay, the scale is undone.
+practice-normal-solution-check = It equals (M⁻¹)ᵀ: here is M⁻¹, N with rows and columns exchanged, and M·M⁻¹ = I.
+practice-normal-solution-uniform = S is uniform (|a| = |b| = |c| = { $length }), so N = { $multiple }: any positive multiple of M, M itself included, is a right N.
+practice-normal-solution-mirror = det M = { $det } < 0: M mirrors space. N keeps the mirror's sign (1/(−x) = −1/x); a negative multiple of N, such as the cofactor matrix det M·N, would turn the normals inward.
+# $shortcuts: the formulas to pick, e.g. N = M, N = M⁻¹
+practice-normal-takes = This exercise takes a 3×3 matrix: type the nine entries of N, or pick one of { $shortcuts }.
+# $choice: what the answer named
+practice-normal-no-choice = There is no choice "{ $choice }": type the nine entries of N, or pick one of { $shortcuts }.
+practice-normal-shortcut-right = N = (M⁻¹)ᵀ, the inverse-transpose of M, for every invertible M.
+practice-normal-shortcut-uniform = Here S is uniform, so M is a number times a rotation{ $mirror ->
+    [yes] {" "}and a mirror
+   *[no] {""}
+}, and N = (M⁻¹)ᵀ = { $multiple }. Any positive multiple works (the shader normalizes). In general N = (M⁻¹)ᵀ.
+practice-normal-shortcut-m = N = M only when M scales every direction alike. This M stretches some axes more than others, and its normals must be squashed where the surface is stretched: N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂.
+practice-normal-shortcut-inverse = M⁻¹ undoes M, but N is its transpose: N = (M⁻¹)ᵀ. With rotations in M, M⁻¹ turns the wrong way.
+practice-normal-shortcut-transpose = Mᵀ is the transpose alone: it turns the rotations back but does not invert the scale. N = (M⁻¹)ᵀ.
+practice-normal-not-n = Not N.
+practice-normal-zero = That is all zeros: every normal would become the zero vector, which the shader cannot normalize. N = (M⁻¹)ᵀ is invertible, like M.
+# $uniform: yes when S is uniform and the answer is also a multiple of M
+practice-normal-right = That is N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂{ $uniform ->
+    [yes] {" "}(S is uniform, so that is also a multiple of M)
+   *[no] {""}
+}.
+# $multiple: the answer as a multiple of (M⁻¹)ᵀ, e.g. 2·(M⁻¹)ᵀ
+practice-normal-right-multiple = Your N is { $multiple }: the shader normalizes, so any positive multiple works{ $uniform ->
+    [yes] {" "}(S is uniform, so that is also a multiple of M)
+   *[no] {""}
+}.
+practice-normal-mistake-m = That is M itself, R₁·S·R₂ with S not inverted: a stretched surface needs its normals squashed, so N = R₁·S⁻¹·R₂ = (M⁻¹)ᵀ.
+practice-normal-mistake-inverse = That is M⁻¹ — N is its transpose, (M⁻¹)ᵀ. M⁻¹ turns the rotations the wrong way.
+practice-normal-mistake-transpose = That is Mᵀ, the transpose alone: it turns the rotations back (Rᵀ = R⁻¹) but leaves the scale uninverted. N = (M⁻¹)ᵀ: invert as well as transpose.
+practice-normal-mistake-order = That is R₂·S⁻¹·R₁: the factors in the wrong order. N = R₁·S⁻¹·R₂, in the same order as M = R₁·S·R₂ (inverting reverses the order, transposing reverses it back).
+practice-normal-mistake-rotations = That is R₁ᵀ·S⁻¹·R₂ᵀ: the rotations were inverted too. In N they stay as they are, since (R⁻¹)ᵀ = R; only S is inverted.
+# $multiple: e.g. −(M⁻¹)ᵀ; $mirror: yes when det M < 0
+practice-normal-negative = Your N is { $multiple }, a negative multiple: every normal turned inward, so lit sides go dark. Only positive multiples work{ $mirror ->
+    [yes] {" "}(det M < 0 here: the cofactor matrix det M·(M⁻¹)ᵀ has exactly this sign error).
+   *[no] .
+}
+# $multiple: the multiple of N the other entries fit, or none (N itself)
+practice-normal-sign = One sign is wrong: { $cell } should be { $value }{ $multiple ->
+    [none] {""}
+   *[other] {" "}(your other entries are { $multiple })
+}, you typed { $typed }. The rest is right.
+# $against: the multiple of N most entries fit, or none (N itself); $entries: practice-entry-off notes
+practice-normal-off = Not a positive multiple of N = (M⁻¹)ᵀ{ $against ->
+    [none] {""}
+   *[other] {" "}(against { $against }, the multiple most of your entries fit)
+}: { $entries }.
+practice-normal-pattern = N has its nonzero entries in the same places as M.

@@ -164,13 +164,90 @@ practice-inverse-mistake-bottom-row = Los números correctos en el sitio equivoc
 practice-inverse-mistake-reciprocal = Eso pone 1/x en la última columna: los inversos deshacen una escala. Una traslación por x se deshace con −x.
 practice-inverse-mistake-negated-scale = Esa es la escala con el signo cambiado, −x en lugar de 1/x: escalar por −2 refleja y estira, no deshace una escala por 2. Una escala de (1/x, 1/y, 1/z) sí.
 practice-inverse-mistake-negated-rotation = Esa es −M, con todos los elementos cambiados de signo: girar hacia atrás solo cambia el signo de los senos (R(−θ)), no el de los cosenos ni el del 1.
-# $entries: practice-inverse-entry-off notes, joined by semicolons
+# $entries: practice-entry-off notes, joined by semicolons
 practice-inverse-close = Casi, pero redondeado: { $entries }. Escribe las raíces como raíces (√2/2) o con 3 decimales (0,707).
 practice-inverse-not = No es M⁻¹: { $entries }.
 # $why: close (rounded), negated (−x for 1/x), entry-of-m (M's own entry) or none
-practice-inverse-entry-off = en la { $cell } debería ir { $value } y has escrito { $typed }{ $why ->
+practice-entry-off = en la { $cell } debería ir { $value } y has escrito { $typed }{ $why ->
     [close] {" "}(casi, pero no con 3 decimales)
     [negated] {" "}(la escala con el signo cambiado: x se deshace con 1/x)
     [entry-of-m] {" "}(el elemento de M)
    *[none] {""}
 }
+
+## Compute N: the normal matrix of M = R₁·S·R₂.
+
+practice-normal-title = Calcula N
+# The lecture's slides the exercise practises
+practice-normal-practises = Presentación de la matriz normal N; Deducción de la matriz normal
+practice-normal-accuracy = Los elementos se comprueban con unos 2 decimales: 0,33 para 1/3 se acepta.
+# A rotation, R₁ or R₂: $angle e.g. 90°, $axis x, y or z
+practice-normal-turn = la rotación de { $angle } alrededor de { $axis }
+practice-normal-no-turn = la identidad (sin rotación)
+# $det: det M; $half: 0.5 in the reader's locale
+practice-normal-prompt = M es el bloque 3×3 superior izquierdo de una matriz modelo-vista, construida con una o dos rotaciones y una escala. det M = { $det } ≠ 0, así que M es invertible y su matriz normal N existe. Escribe N, nueve números (1/2, { $half } y −1 valen; se acepta cualquier múltiplo positivo de N), o elige la fórmula a la que es igual N.
+practice-normal-hint-1 = N = (M⁻¹)ᵀ, la inversa traspuesta de M. Una rotación la atraviesa sin cambios; una escala sale invertida. Sirve cualquier múltiplo positivo de N: el shader normaliza la normal.
+# $r1, $r2: practice-normal-turn or practice-normal-no-turn; $s: S, e.g. diag(2, 1, 1/2); $inverse: S⁻¹
+practice-normal-hint-2 = M = R₁·S·R₂ con R₁ = { $r1 }, S = { $s } y R₂ = { $r2 }. Así que N = R₁·S⁻¹·R₂ con S⁻¹ = { $inverse }.
+# $mirror: yes when a factor of S is negative; $length: each column's length
+practice-normal-hint-2-uniform = Fíjate en que S es uniforme{ $mirror ->
+    [yes] {" "}(salvo el signo del reflejo)
+   *[no] {""}
+}: cada columna de M mide { $length }.
+# $multiple: N as a multiple of M, e.g. 1/4·M
+practice-normal-hint-3-uniform = S es uniforme, así que M es { $length } veces una rotación{ $mirror ->
+    [yes] {" "}(con un reflejo)
+   *[no] {""}
+} y N = (M⁻¹)ᵀ = { $multiple }: un múltiplo positivo de M, así que aquí N = M es correcto.
+practice-normal-hint-3 = M tiene un único elemento distinto de cero en cada fila y en cada columna, y N también, en los mismos sitios: cada uno de N es el inverso del de M (donde M tiene 2, N tiene 1/2; donde M tiene −1/2, N tiene −2).
+practice-normal-solution-factors = M = R₁·S·R₂: R₁ es { $r1 }, S = { $s }, R₂ es { $r2 }.
+practice-normal-solution-order = M⁻¹ = (R₁·S·R₂)⁻¹ = R₂⁻¹·S⁻¹·R₁⁻¹ (el orden se invierte), y trasponer lo vuelve a invertir: (M⁻¹)ᵀ = (R₁⁻¹)ᵀ·(S⁻¹)ᵀ·(R₂⁻¹)ᵀ. La inversa de una rotación es su traspuesta, así que (R⁻¹)ᵀ = R; S es diagonal, así que (S⁻¹)ᵀ = S⁻¹, con cada elemento invertido:
+practice-normal-solution-n = N = R₁·S⁻¹·R₂: las rotaciones se quedan, la escala se deshace.
+practice-normal-solution-check = Es igual a (M⁻¹)ᵀ: aquí está M⁻¹, N con filas y columnas intercambiadas, y M·M⁻¹ = I.
+practice-normal-solution-uniform = S es uniforme (|a| = |b| = |c| = { $length }), así que N = { $multiple }: cualquier múltiplo positivo de M, incluida la propia M, es una N correcta.
+practice-normal-solution-mirror = det M = { $det } < 0: M refleja el espacio. N conserva el signo del reflejo (1/(−x) = −1/x); un múltiplo negativo de N, como la matriz de cofactores det M·N, volvería las normales hacia dentro.
+# $shortcuts: the formulas to pick, e.g. N = M, N = M⁻¹
+practice-normal-takes = Este ejercicio pide una matriz de 3×3: escribe los nueve elementos de N o elige una de { $shortcuts }.
+# $choice: what the answer named
+practice-normal-no-choice = No existe la opción «{ $choice }»: escribe los nueve elementos de N o elige una de { $shortcuts }.
+practice-normal-shortcut-right = N = (M⁻¹)ᵀ, la inversa traspuesta de M, para toda M invertible.
+practice-normal-shortcut-uniform = Aquí S es uniforme, así que M es un número por una rotación{ $mirror ->
+    [yes] {" "}y un reflejo
+   *[no] {""}
+}, y N = (M⁻¹)ᵀ = { $multiple }. Sirve cualquier múltiplo positivo (el shader normaliza). En general, N = (M⁻¹)ᵀ.
+practice-normal-shortcut-m = N = M solo cuando M escala todas las direcciones por igual. Esta M estira unos ejes más que otros, y sus normales deben encogerse donde la superficie se estira: N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂.
+practice-normal-shortcut-inverse = M⁻¹ deshace M, pero N es su traspuesta: N = (M⁻¹)ᵀ. Con rotaciones en M, M⁻¹ gira en sentido contrario.
+practice-normal-shortcut-transpose = Mᵀ es solo la traspuesta: deshace las rotaciones, pero no invierte la escala. N = (M⁻¹)ᵀ.
+practice-normal-not-n = No es N.
+practice-normal-zero = Son todo ceros: cada normal se convertiría en el vector nulo, que el shader no puede normalizar. N = (M⁻¹)ᵀ es invertible, como M.
+# $uniform: yes when S is uniform and the answer is also a multiple of M
+practice-normal-right = Eso es N = (M⁻¹)ᵀ = R₁·S⁻¹·R₂{ $uniform ->
+    [yes] {" "}(S es uniforme, así que también es un múltiplo de M)
+   *[no] {""}
+}.
+# $multiple: the answer as a multiple of (M⁻¹)ᵀ, e.g. 2·(M⁻¹)ᵀ
+practice-normal-right-multiple = Tu N es { $multiple }: el shader normaliza, así que sirve cualquier múltiplo positivo{ $uniform ->
+    [yes] {" "}(S es uniforme, así que también es un múltiplo de M)
+   *[no] {""}
+}.
+practice-normal-mistake-m = Esa es la propia M, R₁·S·R₂ sin invertir S: una superficie estirada necesita sus normales encogidas, así que N = R₁·S⁻¹·R₂ = (M⁻¹)ᵀ.
+practice-normal-mistake-inverse = Esa es M⁻¹; N es su traspuesta, (M⁻¹)ᵀ. M⁻¹ gira las rotaciones en sentido contrario.
+practice-normal-mistake-transpose = Esa es Mᵀ, solo la traspuesta: deshace las rotaciones (Rᵀ = R⁻¹), pero deja la escala sin invertir. N = (M⁻¹)ᵀ: hay que invertir además de trasponer.
+practice-normal-mistake-order = Eso es R₂·S⁻¹·R₁: los factores en el orden equivocado. N = R₁·S⁻¹·R₂, en el mismo orden que M = R₁·S·R₂ (invertir invierte el orden y trasponer lo vuelve a invertir).
+practice-normal-mistake-rotations = Eso es R₁ᵀ·S⁻¹·R₂ᵀ: también se invirtieron las rotaciones. En N se quedan como están, porque (R⁻¹)ᵀ = R; solo se invierte S.
+# $multiple: e.g. −(M⁻¹)ᵀ; $mirror: yes when det M < 0
+practice-normal-negative = Tu N es { $multiple }, un múltiplo negativo: todas las normales apuntan hacia dentro, así que las caras iluminadas se oscurecen. Solo sirven los múltiplos positivos{ $mirror ->
+    [yes] {" "}(aquí det M < 0: la matriz de cofactores det M·(M⁻¹)ᵀ tiene exactamente este error de signo).
+   *[no] .
+}
+# $multiple: the multiple of N the other entries fit, or none (N itself)
+practice-normal-sign = Hay un signo mal: en la { $cell } debería ir { $value }{ $multiple ->
+    [none] {""}
+   *[other] {" "}(tus demás elementos son { $multiple })
+} y has escrito { $typed }. El resto está bien.
+# $against: the multiple of N most entries fit, or none (N itself); $entries: practice-entry-off notes
+practice-normal-off = No es un múltiplo positivo de N = (M⁻¹)ᵀ{ $against ->
+    [none] {""}
+   *[other] {" "}(comparado con { $against }, el múltiplo al que se ajustan la mayoría de tus elementos)
+}: { $entries }.
+practice-normal-pattern = N tiene sus elementos distintos de cero en los mismos sitios que M.
