@@ -5,7 +5,8 @@
 // the picture's pixels. The solution draws the same scene with the specular term on and marks the point.
 import { vec3 } from 'gl-matrix';
 import { createRandom } from './random.js';
-import { decimal } from './format.js';
+import { decimal, numberList } from './format.js';
+import { t } from '../i18n/i18n.js';
 import { guardedCheck } from './check.js';
 import { pictureScene } from './pictures.js';
 import { presetState } from '../scene/presets.js';
@@ -25,7 +26,8 @@ import { SPHERE_RADIUS } from '../scene/meshes.js';
  * @typedef {object} HighlightKey
  * @property {Pixel} max where ĥ·n̂ is largest
  * @property {Pixel} diffuse where l̂·n̂ is largest: the brightest point of the prompt's picture
- * @property {Array<Pixel & {kind: string}>} mirrors mirror images of max far enough from it to be a mistake
+ * @property {Array<Pixel & {kind: 'centre'|'left-right'|'up-down'}>} mirrors mirror images of max far enough from it to
+ *   be a mistake: through the disc's centre, left and right swapped, up and down swapped
  * @property {{x: number, y: number, r: number}} disc the sphere's outline in the picture
  * @property {number} radius a click this close to max is right
  * @property {string} [radiusWords] what the radius is, after its pixels (Practice's: 8% of the picture)
@@ -187,9 +189,9 @@ export function highlightKeyOf(scene, radius) {
   const diffuse = toPixel(scene, diffusePoint);
   const disc = discOf(scene);
   const mirrors = [
-    { kind: 'mirrored through the disc\'s centre', x: 2 * disc.x - max.x, y: 2 * disc.y - max.y },
-    { kind: 'left and right swapped', x: 2 * disc.x - max.x, y: max.y },
-    { kind: 'up and down swapped', x: max.x, y: 2 * disc.y - max.y },
+    { kind: /** @type {const} */ ('centre'), x: 2 * disc.x - max.x, y: 2 * disc.y - max.y },
+    { kind: /** @type {const} */ ('left-right'), x: 2 * disc.x - max.x, y: max.y },
+    { kind: /** @type {const} */ ('up-down'), x: max.x, y: 2 * disc.y - max.y },
   ].filter((m) => distance(m, max) >= radius + CLEARANCE && distance(m, diffuse) >= radius + CLEARANCE);
   return { top, visible, key: { max, diffuse, mirrors, disc, radius } };
 }
@@ -220,12 +222,9 @@ function pictureOf(l, shininess, cameraDistance, specular) {
  * @param {number[]} l
  */
 function whereIs(l) {
-  const sides = [];
-  if (l[1] > 0.15) sides.push('above');
-  if (l[1] < -0.15) sides.push('below');
-  if (l[0] > 0.15) sides.push('to the right of');
-  if (l[0] < -0.15) sides.push('to the left of');
-  return `${sides.join(' and ')} the sphere and in front of it, on the viewer's side`;
+  const vertical = l[1] > 0.15 ? 'above' : l[1] < -0.15 ? 'below' : 'none';
+  const horizontal = l[0] > 0.15 ? 'right' : l[0] < -0.15 ? 'left' : 'none';
+  return t('practice-highlight-where', { vertical, horizontal });
 }
 
 /**
@@ -235,10 +234,9 @@ function whereIs(l) {
  */
 function whichWay(from, to) {
   const dx = to.x - from.x, dy = to.y - from.y;
-  const words = [];
-  if (Math.abs(dy) > 0.4 * Math.abs(dx)) words.push(dy < 0 ? 'up' : 'down');
-  if (Math.abs(dx) > 0.4 * Math.abs(dy)) words.push(dx > 0 ? 'to the right' : 'to the left');
-  return words.join(' and ');
+  const vertical = Math.abs(dy) > 0.4 * Math.abs(dx) ? (dy < 0 ? 'up' : 'down') : 'none';
+  const horizontal = Math.abs(dx) > 0.4 * Math.abs(dy) ? (dx > 0 ? 'right' : 'left') : 'none';
+  return t('practice-highlight-way', { vertical, horizontal });
 }
 
 /** @param {number} x */
@@ -246,7 +244,7 @@ const px = (x) => String(Math.round(x));
 /** @param {string} t */
 const text = (t) => ({ type: /** @type {const} */ ('text'), text: t });
 /** @param {number[]} v */
-const vectorText = (v) => `(${v.map((x) => decimal(x, 3)).join(', ')})`;
+const vectorText = (v) => `(${numberList(v.map((x) => decimal(x, 3)))})`;
 
 /**
  * The exercise for one draw, or null if it is not well posed: the maximum must be well inside the
@@ -273,26 +271,31 @@ function exerciseOf(seed, l, shininess, cameraDistance) {
   return {
     kind: 'highlight',
     seed,
-    title: 'Predict the highlight',
-    practises: 'Specular Reflections: the shininess exponent and the half-angle vector ĥ',
+    title: t('practice-highlight-title'),
+    practises: t('practice-highlight-practises'),
     prompt: [
-      text(`A sphere of radius 1 is lit by one directional light, ${where}: l̂ = ${vectorText(lEye)} in eye coordinates, the direction toward the light. The viewer is at the camera: in eye coordinates the eye is at the origin looking down −z, and the sphere's centre is at (0, 0, −${decimal(cameraDistance)}). The material's shininess is s = ${shininess}.`),
-      text('The picture shows only I_a + I_d, the ambient and diffuse terms: the specular term is switched off. Click where the highlight I_s = max(ĥ·n̂, 0)^s·l_s·m_s will be brightest.'),
+      text(t('practice-highlight-prompt', { where, light: vectorText(lEye), distance: decimal(cameraDistance), shininess: String(shininess) })),
+      text(t('practice-highlight-prompt-click')),
     ],
-    form: { type: 'point', label: 'Click the highlight\'s brightest point', picture },
+    form: { type: 'point', label: t('practice-highlight-form'), picture },
     hints: [
-      'The highlight is brightest where ĥ·n̂ is largest, ĥ = normalize(l̂ + v̂): where n̂ points along ĥ. The shininess s only makes the highlight smaller or larger; it does not move it.',
-      'ĥ lies halfway between l̂ (toward the light) and v̂ (toward the eye). The brightest point of this picture is where n̂ = l̂; the centre of the disc is where n̂ points at the eye. The highlight lies between the two — not on the brightest point.',
-      `Near the sphere v̂ ≈ (0, 0, 1), so ĥ ≈ normalize(l̂ + (0, 0, 1)) = ${vectorText(hOrtho)}: the highlight is where n̂ = ĥ, ${whichWay(disc, max)} of the disc's centre, about ${decimal(distance(max, disc) / disc.r, 1)} of the way from the centre to the edge.`,
+      t('practice-highlight-hint-1'),
+      t('practice-highlight-hint-2'),
+      t('practice-highlight-hint-3', { half: vectorText(hOrtho), way: whichWay(disc, max), share: decimal(distance(max, disc) / disc.r, 1) }),
     ],
     solution: [
       {
         type: 'picture',
-        label: 'The same sphere with the specular term on',
-        picture: { ...lit, marks: [{ x: max.x, y: max.y, label: 'maximum of (ĥ·n̂)^s' }] },
+        label: t('practice-highlight-solution-picture'),
+        picture: { ...lit, marks: [{ x: max.x, y: max.y, label: t('practice-highlight-solution-mark') }] },
       },
-      text(`At the maximum, p_eye = ${vectorText(top.p)}, n̂ = ${vectorText(top.n)} and v̂ = normalize(−p_eye) = ${vectorText(top.v)}, so ĥ = normalize(l̂ + v̂) = ${vectorText(top.h)} and ĥ·n̂ = ${decimal(top.value, 6)}: n̂ = ĥ there: the point where the sphere mirrors the light into the eye, and everywhere else ĥ·n̂ < 1. (v̂ = normalize(−p_eye) changes across the sphere, and ĥ with it.) It is at (${px(max.x)}, ${px(max.y)}) in the picture, pixels from the top left.`),
-      text(`The diffuse term is largest where n̂ = l̂, at (${px(diffuse.x)}, ${px(diffuse.y)}): ${px(distance(max, diffuse))} px from the highlight. The highlight lies between it and the disc's centre (${px(disc.x)}, ${px(disc.y)}), where n̂ faces the eye, because ĥ lies halfway between l̂ and v̂.`),
+      text(t('practice-highlight-solution-maximum', {
+        p: vectorText(top.p), n: vectorText(top.n), v: vectorText(top.v), h: vectorText(top.h),
+        value: decimal(top.value, 6), x: px(max.x), y: px(max.y),
+      })),
+      text(t('practice-highlight-solution-diffuse', {
+        x: px(diffuse.x), y: px(diffuse.y), distance: px(distance(max, diffuse)), centreX: px(disc.x), centreY: px(disc.y),
+      })),
     ],
     key,
   };
@@ -323,7 +326,7 @@ export function highlightFallback(seed) {
 }
 
 /** What a damaged exercise's verdict says (never reached with an exercise from generate()). */
-const DAMAGED = { message: 'This click could not be checked.', error: 'The exercise could not be read: open it again.' };
+const DAMAGED = { get message() { return t('practice-highlight-damaged'); }, get error() { return t('practice-damaged-open-again'); } };
 
 /**
  * @param {HighlightKey} key
@@ -332,37 +335,39 @@ const DAMAGED = { message: 'This click could not be checked.', error: 'The exerc
  */
 function checkPoint(key, answer) {
   if (answer === null || typeof answer !== 'object' || answer.type !== 'point') {
-    const error = 'Click a point in the picture.';
+    const error = t('practice-highlight-click');
     return { right: false, message: error, errors: [error] };
   }
   const errors = ['x', 'y'].filter((c) => typeof answer[c] !== 'number' || !Number.isFinite(answer[c]))
-    .map((c) => `The click's ${c} is not a number of pixels (${answer[c] === undefined ? 'missing' : String(answer[c]).slice(0, 24)}): click a point in the picture.`);
+    .map((c) => t('practice-highlight-click-not-a-number', {
+      coordinate: c, given: answer[c] === undefined ? 'missing' : String(answer[c]).slice(0, 24),
+    }));
   if (errors.length > 0) return { right: false, message: errors[0], errors };
   const click = { x: answer.x, y: answer.y };
   const { max, diffuse, mirrors, disc, radius } = key;
   const away = distance(click, max);
-  const within = `within ${decimal(radius, 1)} px, ${key.radiusWords ?? '8% of the picture'}`;
+  const within = t('practice-highlight-within', { radius: decimal(radius, 1), share: key.radiusWords ?? t('practice-highlight-share') });
   if (distance(click, disc) > disc.r + 1) {
-    return { right: false, message: `That click is off the sphere: the highlight is on the sphere's surface, where ĥ·n̂ is largest. Your click is ${px(away)} px from it; click on the sphere.` };
+    return { right: false, message: t('practice-highlight-off-sphere', { away: px(away) }) };
   }
   if (away <= radius) {
-    return { right: true, message: `Your click is ${px(away)} px from the maximum of (ĥ·n̂)^s at (${px(max.x)}, ${px(max.y)}) (${within}).` };
+    return { right: true, message: t('practice-highlight-right', { away: px(away), x: px(max.x), y: px(max.y), within }) };
   }
-  const far = `Your click is ${px(away)} px from the maximum of (ĥ·n̂)^s (it must be ${within}).`;
+  const far = t('practice-highlight-far', { away: px(away), within });
   if (distance(click, diffuse) <= radius) {
-    return { right: false, message: `${far} That is the diffuse maximum, where n̂ faces the light and l̂·n̂ is largest: the brightest point of the picture. The highlight is where n̂ faces ĥ = normalize(l̂ + v̂), halfway between the light and the eye: between the brightest point and the centre of the disc.` };
+    return { right: false, message: `${far} ${t('practice-highlight-diffuse')}` };
   }
   const mirror = mirrors.find((m) => distance(click, m) <= radius);
   if (mirror) {
-    return { right: false, message: `${far} That is the highlight's mirror image (${mirror.kind}): the highlight is on the side of the sphere toward the light, the same side as the brightest point of the picture.` };
+    return { right: false, message: `${far} ${t('practice-highlight-mirror', { mirror: mirror.kind })}` };
   }
-  return { right: false, message: `${far} The maximum is ${whichWay(click, max)} of your click. ĥ = normalize(l̂ + v̂) lies halfway between the light and the eye, so the highlight is between the brightest point of the picture (n̂ = l̂) and the disc's centre (n̂ toward the eye).` };
+  return { right: false, message: `${far} ${t('practice-highlight-way-off', { way: whichWay(click, max) })}` };
 }
 
 /** @type {import('./exercise.js').ExerciseKind} */
 export const highlightKind = {
   id: 'highlight',
-  title: 'Predict the highlight',
+  get title() { return t('practice-highlight-title'); },
   generate,
   check: guardedCheck(checkPoint, DAMAGED),
 };

@@ -8,6 +8,7 @@ import { decimal } from './format.js';
 import { highlightKeyOf, highlightKind } from './highlight.js';
 import { PICTURE_SIZE, explain, whichPictureKind } from './which-picture.js';
 import { PREDICTIONS, predictionOf } from './predictions.js';
+import { t } from '../i18n/i18n.js';
 
 /**
  * @typedef {import('./exercise.js').Exercise} Exercise
@@ -58,8 +59,8 @@ function choiceExercise(preset, label, options, right) {
   return {
     kind: 'which-picture',
     seed: 0,
-    title: 'Predict, then reveal',
-    practises: `the tour's step ${preset}`,
+    title: t('predict-title'),
+    practises: t('predict-practises', { preset }),
     prompt: [{ type: 'text', text: /** @type {Prediction} */ (predictionOf(preset)).question }],
     form: { type: 'choice', label, options: options.map(({ id, label: name, picture: spec }) => ({ id, label: name, picture: spec })) },
     hints: [],
@@ -80,12 +81,12 @@ function halfExercise(state) {
   const draw = drawOf(state);
   const halves = halfStates(state);
   const options = ['left', 'right'].map((side, i) => ({
-    id: side, label: `the ${side} half`, picture: picture(halves[i]),
-    why: explain(halves[i].view.normalMatrix, `The ${side} half`, draw),
+    id: side, label: t(`predict-half-${side}`), picture: picture(halves[i]),
+    why: explain(halves[i].view.normalMatrix, t(`predict-half-${side}-start`), draw),
   }));
   // The question asks for the wrong one: the half whose normals are not transformed by N.
   const wrong = options.find((o) => o.picture.normals !== 'correct') ?? options[1];
-  return choiceExercise('naive-normals', 'Which half is lit wrongly?', options, wrong.id);
+  return choiceExercise('naive-normals', t('predict-half-form'), options, wrong.id);
 }
 
 /**
@@ -100,7 +101,7 @@ function mirrorExercise(state) {
     const spec = { ...picture(state), normals };
     return { id: label.toLowerCase(), label, picture: spec, why: explain(normals, label, draw) };
   });
-  return choiceExercise('mirrored', 'Which picture is the mirrored F, lit with N?', options, 'b');
+  return choiceExercise('mirrored', t('predict-mirrored-form'), options, 'b');
 }
 
 /**
@@ -114,11 +115,11 @@ function shadingExercise(state) {
   const none = drawn(vertex, (s) => { s.terms.specular = false; });
   const segments = state.mesh.segments;
   const options = [
-    { id: 'a', label: 'A', picture: picture(fragment), why: 'A is shaded per fragment, the picture on the canvas: the equation runs at every pixel with the interpolated normal, so the highlight is the round spot where (ĥ·n̂)^s peaks. Per vertex it runs only at the vertices.' },
-    { id: 'b', label: 'B', picture: picture(none), why: `B has no highlight at all. Per vertex the highlight does not vanish on this ${segments}-segment sphere: the vertices near the peak of (ĥ·n̂)^s are lit brightly, and their colour is interpolated across the triangles around them.` },
-    { id: 'c', label: 'C', picture: picture(vertex), why: 'C is shaded per vertex (Gouraud): the equation runs only at the sphere\'s vertices and the colours are interpolated across each triangle, so the highlight spreads over the triangles around the brightest vertices and takes their shape.' },
+    { id: 'a', label: 'A', picture: picture(fragment), why: t('predict-per-vertex-a') },
+    { id: 'b', label: 'B', picture: picture(none), why: t('predict-per-vertex-b', { segments }) },
+    { id: 'c', label: 'C', picture: picture(vertex), why: t('predict-per-vertex-c') },
   ];
-  return choiceExercise('per-vertex', 'Which picture is the sphere shaded per vertex?', options, 'c');
+  return choiceExercise('per-vertex', t('predict-per-vertex-form'), options, 'c');
 }
 
 /**
@@ -145,9 +146,9 @@ function notASphere(state) {
   const uniform = transform.scale.every((s) => s === transform.scale[0] && s > 0);
   const centred = transform.translate.every((t) => t === 0); // the camera looks at the origin
   if (state.scene === 'arm' || state.mesh.kind !== 'sphere' || !uniform || !centred || state.view.split !== 'none') {
-    return 'The highlight can be predicted here on the step\'s own sphere: Reset this step (R) and click again.';
+    return t('predict-not-the-sphere');
   }
-  if (!state.lights.some((l) => l.enabled)) return 'No light is on, so there is no highlight to predict: Reset this step (R).';
+  if (!state.lights.some((l) => l.enabled)) return t('predict-no-light');
   return null;
 }
 
@@ -170,13 +171,13 @@ export function highlightQuestion(state, viewport) {
   return {
     kind: 'highlight',
     seed: 0,
-    title: 'Predict, then reveal',
-    practises: 'the tour\'s step high-shininess',
+    title: t('predict-title'),
+    practises: t('predict-practises', { preset: 'high-shininess' }),
     prompt: [{ type: 'text', text: PREDICTIONS['high-shininess'].question }],
-    form: { type: 'point', label: 'Click the highlight\'s brightest point', picture: { state, size: viewport[1], normals: 'correct', output: 'shaded' } },
+    form: { type: 'point', label: t('practice-highlight-form'), picture: { state, size: viewport[1], normals: 'correct', output: 'shaded' } },
     hints: [],
-    solution: [{ type: 'text', text: `The highlight is brightest at ${at(key.max)}, where n̂ = ĥ = normalize(l̂ + v̂) and ĥ·n̂ = ${decimal(top.value, 6)}: between the point facing the light (n̂ = l̂) at ${at(key.diffuse)}, the brightest point of the picture without its specular term, and the disc's centre ${at(key.disc)}, where n̂ faces the eye. A larger s makes the spot smaller; it does not move it.` }],
-    key: { ...key, radiusWords: 'a quarter of the sphere\'s radius on the picture' },
+    solution: [{ type: 'text', text: t('predict-highlight-answer', { max: at(key.max), value: decimal(top.value, 6), diffuse: at(key.diffuse), centre: at(key.disc) }) }],
+    key: { ...key, radiusWords: t('predict-highlight-share') },
   };
 }
 

@@ -248,3 +248,84 @@ practice-normal-off = Kein positives Vielfaches von N = (M⁻¹)ᵀ{ $against ->
    *[other] {" "}(verglichen mit { $against }, dem Vielfachen, zu dem die meisten deiner Einträge passen)
 }: { $entries }.
 practice-normal-pattern = N hat seine Einträge ungleich null an denselben Stellen wie M.
+
+## Predict the highlight: click where (ĥ·n̂)^s peaks on a sphere drawn without its specular term.
+
+practice-highlight-title = Glanzlicht vorhersagen
+# The lecture's slides the exercise practises
+practice-highlight-practises = Spekulare Reflexion: der Glanzexponent und der Halbvektor ĥ
+# Where the light is: $vertical above, below or none; $horizontal right, left or none
+practice-highlight-where = { $vertical ->
+    [above] { $horizontal ->
+        [right] rechts oberhalb
+        [left] links oberhalb
+       *[none] oberhalb
+    }
+    [below] { $horizontal ->
+        [right] rechts unterhalb
+        [left] links unterhalb
+       *[none] unterhalb
+    }
+   *[none] { $horizontal ->
+        [right] rechts
+        [left] links
+       *[none] {""}
+    }
+} der Kugel und vor ihr, auf der Seite des Betrachters
+# Which way a point lies from another on the picture: $vertical up, down or none; $horizontal right, left or none
+practice-highlight-way = { $vertical ->
+    [up] { $horizontal ->
+        [right] rechts oben
+        [left] links oben
+       *[none] oberhalb
+    }
+    [down] { $horizontal ->
+        [right] rechts unten
+        [left] links unten
+       *[none] unterhalb
+    }
+   *[none] { $horizontal ->
+        [right] rechts
+        [left] links
+       *[none] {""}
+    }
+}
+# $where: practice-highlight-where; $light: l̂, e.g. (0.6, 0.48, 0.64); $distance: the camera's; $shininess: s
+practice-highlight-prompt = Eine Kugel mit Radius 1 wird von einem Richtungslicht beleuchtet, { $where }: l̂ = { $light } in Augkoordinaten, die Richtung zum Licht. Der Betrachter ist an der Kamera: In Augkoordinaten liegt das Auge im Ursprung und blickt entlang −z, und der Mittelpunkt der Kugel liegt bei (0, 0, −{ $distance }). Der Glanzexponent des Materials ist s = { $shininess }.
+practice-highlight-prompt-click = Das Bild zeigt nur I_a + I_d, den ambienten und den diffusen Anteil: Der spekulare Anteil ist ausgeschaltet. Klicke dorthin, wo das Glanzlicht I_s = max(ĥ·n̂, 0)^s·l_s·m_s am hellsten sein wird.
+practice-highlight-form = Klicke auf den hellsten Punkt des Glanzlichts
+practice-highlight-hint-1 = Das Glanzlicht ist dort am hellsten, wo ĥ·n̂ am größten ist, ĥ = normalize(l̂ + v̂): wo n̂ in Richtung ĥ zeigt. Der Glanzexponent s macht das Glanzlicht nur kleiner oder größer; er verschiebt es nicht.
+practice-highlight-hint-2 = ĥ liegt genau zwischen l̂ (zum Licht) und v̂ (zum Auge). Der hellste Punkt dieses Bildes ist dort, wo n̂ = l̂; die Mitte der Scheibe ist dort, wo n̂ zum Auge zeigt. Das Glanzlicht liegt zwischen beiden – nicht auf dem hellsten Punkt.
+# $half: ĥ without perspective; $way: practice-highlight-way; $share: how far out, e.g. 0.4
+practice-highlight-hint-3 = In der Nähe der Kugel ist v̂ ≈ (0, 0, 1), also ĥ ≈ normalize(l̂ + (0, 0, 1)) = { $half }: Das Glanzlicht liegt dort, wo n̂ = ĥ, { $way } von der Mitte der Scheibe, etwa { $share } des Weges von der Mitte zum Rand.
+practice-highlight-solution-picture = Dieselbe Kugel mit eingeschaltetem spekularem Anteil
+practice-highlight-solution-mark = Maximum von (ĥ·n̂)^s
+# $p, $n, $v, $h: vectors at the maximum; $value: ĥ·n̂ there; $x, $y: its pixel
+practice-highlight-solution-maximum = Im Maximum ist p_eye = { $p }, n̂ = { $n } und v̂ = normalize(−p_eye) = { $v }, also ĥ = normalize(l̂ + v̂) = { $h } und ĥ·n̂ = { $value }: Dort ist n̂ = ĥ, der Punkt, an dem die Kugel das Licht ins Auge spiegelt, und überall sonst ist ĥ·n̂ < 1. (v̂ = normalize(−p_eye) ändert sich über die Kugel hinweg und ĥ mit ihm.) Es liegt bei ({ $x }, { $y }) im Bild, in Pixeln von links oben.
+# $x, $y: the diffuse maximum's pixel; $distance: from the highlight, in pixels; $centreX, $centreY: the disc's centre
+practice-highlight-solution-diffuse = Der diffuse Anteil ist dort am größten, wo n̂ = l̂, bei ({ $x }, { $y }): { $distance } px vom Glanzlicht entfernt. Das Glanzlicht liegt zwischen diesem Punkt und der Mitte der Scheibe ({ $centreX }, { $centreY }), wo n̂ zum Auge zeigt, weil ĥ genau zwischen l̂ und v̂ liegt.
+practice-highlight-damaged = Dieser Klick ließ sich nicht prüfen.
+practice-damaged-open-again = Die Aufgabe ließ sich nicht lesen: Öffne sie noch einmal.
+practice-highlight-click = Klicke auf einen Punkt im Bild.
+# $coordinate: x or y; $given: what the answer had, or missing
+practice-highlight-click-not-a-number = Das { $coordinate } des Klicks ist keine Pixelzahl ({ $given ->
+    [missing] fehlt
+   *[other] { $given }
+}): Klicke auf einen Punkt im Bild.
+# $radius: in pixels; $share: practice-highlight-share, or the tour's predict-highlight-share
+practice-highlight-within = höchstens { $radius } px, { $share }
+practice-highlight-share = 8 % des Bildes
+# $away: the click's distance from the maximum, in pixels
+practice-highlight-off-sphere = Dieser Klick liegt neben der Kugel: Das Glanzlicht liegt auf der Oberfläche der Kugel, wo ĥ·n̂ am größten ist. Dein Klick ist { $away } px davon entfernt; klicke auf die Kugel.
+# $within: practice-highlight-within
+practice-highlight-right = Dein Klick ist { $away } px vom Maximum von (ĥ·n̂)^s bei ({ $x }, { $y }) entfernt ({ $within }).
+practice-highlight-far = Dein Klick ist { $away } px vom Maximum von (ĥ·n̂)^s entfernt (erlaubt sind { $within }).
+practice-highlight-diffuse = Das ist das diffuse Maximum, wo n̂ zum Licht zeigt und l̂·n̂ am größten ist: der hellste Punkt des Bildes. Das Glanzlicht liegt dort, wo n̂ zu ĥ = normalize(l̂ + v̂) zeigt, genau zwischen Licht und Auge: zwischen dem hellsten Punkt und der Mitte der Scheibe.
+# $mirror: centre (through the disc's centre), left-right or up-down (swapped)
+practice-highlight-mirror = Das ist das Spiegelbild des Glanzlichts ({ $mirror ->
+    [centre] an der Mitte der Scheibe gespiegelt
+    [left-right] links und rechts vertauscht
+   *[up-down] oben und unten vertauscht
+}): Das Glanzlicht liegt auf der Seite der Kugel, die zum Licht zeigt, auf derselben Seite wie der hellste Punkt des Bildes.
+# $way: practice-highlight-way, from the click to the maximum
+practice-highlight-way-off = Das Maximum liegt { $way } von deinem Klick. ĥ = normalize(l̂ + v̂) liegt genau zwischen Licht und Auge, also liegt das Glanzlicht zwischen dem hellsten Punkt des Bildes (n̂ = l̂) und der Mitte der Scheibe (n̂ zum Auge).

@@ -248,3 +248,84 @@ practice-normal-off = Not a positive multiple of N = (M⁻¹)ᵀ{ $against ->
    *[other] {" "}(against { $against }, the multiple most of your entries fit)
 }: { $entries }.
 practice-normal-pattern = N has its nonzero entries in the same places as M.
+
+## Predict the highlight: click where (ĥ·n̂)^s peaks on a sphere drawn without its specular term.
+
+practice-highlight-title = Predict the highlight
+# The lecture's slides the exercise practises
+practice-highlight-practises = Specular Reflections: the shininess exponent and the half-angle vector ĥ
+# Where the light is: $vertical above, below or none; $horizontal right, left or none
+practice-highlight-where = { $vertical ->
+    [above] { $horizontal ->
+        [right] above and to the right of
+        [left] above and to the left of
+       *[none] above
+    }
+    [below] { $horizontal ->
+        [right] below and to the right of
+        [left] below and to the left of
+       *[none] below
+    }
+   *[none] { $horizontal ->
+        [right] to the right of
+        [left] to the left of
+       *[none] {""}
+    }
+} the sphere and in front of it, on the viewer's side
+# Which way a point lies from another on the picture: $vertical up, down or none; $horizontal right, left or none
+practice-highlight-way = { $vertical ->
+    [up] { $horizontal ->
+        [right] up and to the right
+        [left] up and to the left
+       *[none] up
+    }
+    [down] { $horizontal ->
+        [right] down and to the right
+        [left] down and to the left
+       *[none] down
+    }
+   *[none] { $horizontal ->
+        [right] to the right
+        [left] to the left
+       *[none] {""}
+    }
+}
+# $where: practice-highlight-where; $light: l̂, e.g. (0.6, 0.48, 0.64); $distance: the camera's; $shininess: s
+practice-highlight-prompt = A sphere of radius 1 is lit by one directional light, { $where }: l̂ = { $light } in eye coordinates, the direction toward the light. The viewer is at the camera: in eye coordinates the eye is at the origin looking down −z, and the sphere's centre is at (0, 0, −{ $distance }). The material's shininess is s = { $shininess }.
+practice-highlight-prompt-click = The picture shows only I_a + I_d, the ambient and diffuse terms: the specular term is switched off. Click where the highlight I_s = max(ĥ·n̂, 0)^s·l_s·m_s will be brightest.
+practice-highlight-form = Click the highlight's brightest point
+practice-highlight-hint-1 = The highlight is brightest where ĥ·n̂ is largest, ĥ = normalize(l̂ + v̂): where n̂ points along ĥ. The shininess s only makes the highlight smaller or larger; it does not move it.
+practice-highlight-hint-2 = ĥ lies halfway between l̂ (toward the light) and v̂ (toward the eye). The brightest point of this picture is where n̂ = l̂; the centre of the disc is where n̂ points at the eye. The highlight lies between the two — not on the brightest point.
+# $half: ĥ without perspective; $way: practice-highlight-way; $share: how far out, e.g. 0.4
+practice-highlight-hint-3 = Near the sphere v̂ ≈ (0, 0, 1), so ĥ ≈ normalize(l̂ + (0, 0, 1)) = { $half }: the highlight is where n̂ = ĥ, { $way } of the disc's centre, about { $share } of the way from the centre to the edge.
+practice-highlight-solution-picture = The same sphere with the specular term on
+practice-highlight-solution-mark = maximum of (ĥ·n̂)^s
+# $p, $n, $v, $h: vectors at the maximum; $value: ĥ·n̂ there; $x, $y: its pixel
+practice-highlight-solution-maximum = At the maximum, p_eye = { $p }, n̂ = { $n } and v̂ = normalize(−p_eye) = { $v }, so ĥ = normalize(l̂ + v̂) = { $h } and ĥ·n̂ = { $value }: n̂ = ĥ there: the point where the sphere mirrors the light into the eye, and everywhere else ĥ·n̂ < 1. (v̂ = normalize(−p_eye) changes across the sphere, and ĥ with it.) It is at ({ $x }, { $y }) in the picture, pixels from the top left.
+# $x, $y: the diffuse maximum's pixel; $distance: from the highlight, in pixels; $centreX, $centreY: the disc's centre
+practice-highlight-solution-diffuse = The diffuse term is largest where n̂ = l̂, at ({ $x }, { $y }): { $distance } px from the highlight. The highlight lies between it and the disc's centre ({ $centreX }, { $centreY }), where n̂ faces the eye, because ĥ lies halfway between l̂ and v̂.
+practice-highlight-damaged = This click could not be checked.
+practice-damaged-open-again = The exercise could not be read: open it again.
+practice-highlight-click = Click a point in the picture.
+# $coordinate: x or y; $given: what the answer had, or missing
+practice-highlight-click-not-a-number = The click's { $coordinate } is not a number of pixels ({ $given ->
+    [missing] missing
+   *[other] { $given }
+}): click a point in the picture.
+# $radius: in pixels; $share: practice-highlight-share, or the tour's predict-highlight-share
+practice-highlight-within = within { $radius } px, { $share }
+practice-highlight-share = 8% of the picture
+# $away: the click's distance from the maximum, in pixels
+practice-highlight-off-sphere = That click is off the sphere: the highlight is on the sphere's surface, where ĥ·n̂ is largest. Your click is { $away } px from it; click on the sphere.
+# $within: practice-highlight-within
+practice-highlight-right = Your click is { $away } px from the maximum of (ĥ·n̂)^s at ({ $x }, { $y }) ({ $within }).
+practice-highlight-far = Your click is { $away } px from the maximum of (ĥ·n̂)^s (it must be { $within }).
+practice-highlight-diffuse = That is the diffuse maximum, where n̂ faces the light and l̂·n̂ is largest: the brightest point of the picture. The highlight is where n̂ faces ĥ = normalize(l̂ + v̂), halfway between the light and the eye: between the brightest point and the centre of the disc.
+# $mirror: centre (through the disc's centre), left-right or up-down (swapped)
+practice-highlight-mirror = That is the highlight's mirror image ({ $mirror ->
+    [centre] mirrored through the disc's centre
+    [left-right] left and right swapped
+   *[up-down] up and down swapped
+}): the highlight is on the side of the sphere toward the light, the same side as the brightest point of the picture.
+# $way: practice-highlight-way, from the click to the maximum
+practice-highlight-way-off = The maximum is { $way } of your click. ĥ = normalize(l̂ + v̂) lies halfway between the light and the eye, so the highlight is between the brightest point of the picture (n̂ = l̂) and the disc's centre (n̂ toward the eye).

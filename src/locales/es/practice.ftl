@@ -251,3 +251,84 @@ practice-normal-off = No es un múltiplo positivo de N = (M⁻¹)ᵀ{ $against -
    *[other] {" "}(comparado con { $against }, el múltiplo al que se ajustan la mayoría de tus elementos)
 }: { $entries }.
 practice-normal-pattern = N tiene sus elementos distintos de cero en los mismos sitios que M.
+
+## Predict the highlight: click where (ĥ·n̂)^s peaks on a sphere drawn without its specular term.
+
+practice-highlight-title = Predice el brillo
+# The lecture's slides the exercise practises
+practice-highlight-practises = Reflexión especular: el exponente de brillo y el vector medio ĥ
+# Where the light is: $vertical above, below or none; $horizontal right, left or none
+practice-highlight-where = { $vertical ->
+    [above] { $horizontal ->
+        [right] arriba a la derecha de
+        [left] arriba a la izquierda de
+       *[none] encima de
+    }
+    [below] { $horizontal ->
+        [right] abajo a la derecha de
+        [left] abajo a la izquierda de
+       *[none] debajo de
+    }
+   *[none] { $horizontal ->
+        [right] a la derecha de
+        [left] a la izquierda de
+       *[none] {""}
+    }
+} la esfera y delante de ella, del lado del observador
+# Which way a point lies from another on the picture: $vertical up, down or none; $horizontal right, left or none
+practice-highlight-way = { $vertical ->
+    [up] { $horizontal ->
+        [right] arriba a la derecha
+        [left] arriba a la izquierda
+       *[none] arriba
+    }
+    [down] { $horizontal ->
+        [right] abajo a la derecha
+        [left] abajo a la izquierda
+       *[none] abajo
+    }
+   *[none] { $horizontal ->
+        [right] a la derecha
+        [left] a la izquierda
+       *[none] {""}
+    }
+}
+# $where: practice-highlight-where; $light: l̂, e.g. (0.6, 0.48, 0.64); $distance: the camera's; $shininess: s
+practice-highlight-prompt = Una esfera de radio 1 está iluminada por una luz direccional, { $where }: l̂ = { $light } en coordenadas del ojo, la dirección hacia la luz. El observador está en la cámara: en coordenadas del ojo, el ojo está en el origen mirando hacia −z, y el centro de la esfera está en (0, 0, −{ $distance }). El exponente de brillo del material es s = { $shininess }.
+practice-highlight-prompt-click = La imagen muestra solo I_a + I_d, los términos ambiental y difuso: el término especular está apagado. Haz clic donde el brillo I_s = max(ĥ·n̂, 0)^s·l_s·m_s será más intenso.
+practice-highlight-form = Haz clic en el punto más intenso del brillo
+practice-highlight-hint-1 = El brillo es más intenso donde ĥ·n̂ es mayor, con ĥ = normalize(l̂ + v̂): donde n̂ apunta en la dirección de ĥ. El exponente de brillo s solo hace el brillo más pequeño o más grande; no lo mueve.
+practice-highlight-hint-2 = ĥ está a medio camino entre l̂ (hacia la luz) y v̂ (hacia el ojo). El punto más claro de esta imagen está donde n̂ = l̂; el centro del disco, donde n̂ apunta al ojo. El brillo está entre los dos, no en el punto más claro.
+# $half: ĥ without perspective; $way: practice-highlight-way; $share: how far out, e.g. 0.4
+practice-highlight-hint-3 = Cerca de la esfera v̂ ≈ (0, 0, 1), así que ĥ ≈ normalize(l̂ + (0, 0, 1)) = { $half }: el brillo está donde n̂ = ĥ, { $way } respecto al centro del disco, a unos { $share } del camino del centro al borde.
+practice-highlight-solution-picture = La misma esfera con el término especular encendido
+practice-highlight-solution-mark = máximo de (ĥ·n̂)^s
+# $p, $n, $v, $h: vectors at the maximum; $value: ĥ·n̂ there; $x, $y: its pixel
+practice-highlight-solution-maximum = En el máximo, p_eye = { $p }, n̂ = { $n } y v̂ = normalize(−p_eye) = { $v }, así que ĥ = normalize(l̂ + v̂) = { $h } y ĥ·n̂ = { $value }: ahí n̂ = ĥ, el punto donde la esfera refleja la luz hacia el ojo, y en cualquier otro sitio ĥ·n̂ < 1. (v̂ = normalize(−p_eye) cambia a lo largo de la esfera, y ĥ con él). Está en ({ $x }, { $y }) en la imagen, en píxeles desde la esquina superior izquierda.
+# $x, $y: the diffuse maximum's pixel; $distance: from the highlight, in pixels; $centreX, $centreY: the disc's centre
+practice-highlight-solution-diffuse = El término difuso es máximo donde n̂ = l̂, en ({ $x }, { $y }): a { $distance } px del brillo. El brillo está entre ese punto y el centro del disco ({ $centreX }, { $centreY }), donde n̂ mira al ojo, porque ĥ está a medio camino entre l̂ y v̂.
+practice-highlight-damaged = No se pudo comprobar este clic.
+practice-damaged-open-again = No se pudo leer el ejercicio: vuelve a abrirlo.
+practice-highlight-click = Haz clic en un punto de la imagen.
+# $coordinate: x or y; $given: what the answer had, or missing
+practice-highlight-click-not-a-number = La { $coordinate } del clic no es un número de píxeles ({ $given ->
+    [missing] falta
+   *[other] { $given }
+}): haz clic en un punto de la imagen.
+# $radius: in pixels; $share: practice-highlight-share, or the tour's predict-highlight-share
+practice-highlight-within = a { $radius } px como mucho, { $share }
+practice-highlight-share = el 8 % de la imagen
+# $away: the click's distance from the maximum, in pixels
+practice-highlight-off-sphere = Ese clic está fuera de la esfera: el brillo está en la superficie de la esfera, donde ĥ·n̂ es mayor. Tu clic está a { $away } px de él; haz clic sobre la esfera.
+# $within: practice-highlight-within
+practice-highlight-right = Tu clic está a { $away } px del máximo de (ĥ·n̂)^s en ({ $x }, { $y }) ({ $within }).
+practice-highlight-far = Tu clic está a { $away } px del máximo de (ĥ·n̂)^s (debe estar { $within }).
+practice-highlight-diffuse = Ese es el máximo difuso, donde n̂ mira a la luz y l̂·n̂ es mayor: el punto más claro de la imagen. El brillo está donde n̂ mira hacia ĥ = normalize(l̂ + v̂), a medio camino entre la luz y el ojo: entre el punto más claro y el centro del disco.
+# $mirror: centre (through the disc's centre), left-right or up-down (swapped)
+practice-highlight-mirror = Esa es la imagen reflejada del brillo ({ $mirror ->
+    [centre] reflejada respecto al centro del disco
+    [left-right] izquierda y derecha intercambiadas
+   *[up-down] arriba y abajo intercambiados
+}): el brillo está en el lado de la esfera que mira a la luz, el mismo lado que el punto más claro de la imagen.
+# $way: practice-highlight-way, from the click to the maximum
+practice-highlight-way-off = El máximo está { $way } de tu clic. ĥ = normalize(l̂ + v̂) está a medio camino entre la luz y el ojo, así que el brillo está entre el punto más claro de la imagen (n̂ = l̂) y el centro del disco (n̂ hacia el ojo).
