@@ -285,9 +285,9 @@ practice-highlight-way = { $vertical ->
        *[none] unterhalb
     }
    *[none] { $horizontal ->
-        [right] rechts
+       *[right] rechts
         [left] links
-       *[none] {""}
+        [none] {""}
     }
 }
 # $where: practice-highlight-where; $light: l̂, e.g. (0.6, 0.48, 0.64); $distance: the camera's; $shininess: s

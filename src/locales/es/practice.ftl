@@ -288,9 +288,9 @@ practice-highlight-way = { $vertical ->
        *[none] abajo
     }
    *[none] { $horizontal ->
-        [right] a la derecha
+       *[right] a la derecha
         [left] a la izquierda
-       *[none] {""}
+        [none] {""}
     }
 }
 # $where: practice-highlight-where; $light: l̂, e.g. (0.6, 0.48, 0.64); $distance: the camera's; $shininess: s
