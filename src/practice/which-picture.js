@@ -5,7 +5,8 @@
 // right one, and visibly so.
 import { mat3 } from 'gl-matrix';
 import { createRandom } from './random.js';
-import { decimal, exact } from './format.js';
+import { decimal, exact, numberList } from './format.js';
+import { t } from '../i18n/i18n.js';
 import { guardedCheck } from './check.js';
 import { pictureScene, renderPicture } from './pictures.js';
 import { presetState } from '../scene/presets.js';
@@ -52,16 +53,12 @@ const MIN_COVERAGE = 0.12;
 const LABELS = ['A', 'B', 'C'];
 const MAX_ATTEMPTS = 12;
 
-const PRACTISES = 'Transforming Normals; Introducing the Normal Matrix, N; Why, oh why?';
 
 /** A draw that is well posed (the tests check it): the lecture's stretched sphere, lit from the upper left. */
 const FALLBACK = /** @type {Draw} */ ({
   point: 'stretch', mesh: 'sphere', scale: [1.5, 0.6, 1], rotate: [0, 0, 30],
   light: [-2, 1, 2], distance: 4, wrong: ['naive', 'object'],
 });
-
-/** @type {Record<string, string>} */
-const MESH_NAMES = { sphere: 'sphere', torus: 'torus', teapot: 'teapot', 'letter-f': 'letter F' };
 
 /**
  * One scene, drawn from the random stream. The camera's distance is chosen for each mesh and scale
@@ -213,7 +210,7 @@ function matricesOf(state) {
 const rowsOf = (m) => [0, 1, 2].map((r) => [0, 1, 2].map((c) => exact(m[3 * c + r])));
 
 /** @param {readonly number[]} v */
-const tuple = (v) => `(${v.map((x) => decimal(x)).join(', ')})`;
+const tuple = (v) => `(${numberList(v.map((x) => decimal(x)))})`;
 
 /**
  * Where a directional light is, in the words of the picture: "upper left" (the lights drawn are all
@@ -221,9 +218,7 @@ const tuple = (v) => `(${v.map((x) => decimal(x)).join(', ')})`;
  * @param {readonly number[]} light the direction toward it, eye space
  */
 function lightWords([x, y]) {
-  const vertical = y > 0 ? 'upper' : y < 0 ? 'lower' : '';
-  const side = x < 0 ? 'left' : 'right';
-  return vertical ? `${vertical} ${side}` : side;
+  return t('practice-which-light', { vertical: y > 0 ? 'upper' : y < 0 ? 'lower' : 'none', side: x < 0 ? 'left' : 'right' });
 }
 
 /**
@@ -231,12 +226,13 @@ function lightWords([x, y]) {
  * @param {Draw} draw
  */
 function transformWords(draw) {
-  const turns = (/** @type {number[]} */ angles) => ['x', 'y', 'z'].map((axis, i) => /** @type {[string, number]} */ ([axis, angles[i]])).filter(([, a]) => a !== 0)
-    .reverse().map(([axis, a]) => `${decimal(a)}° about ${axis}`);
-  const parts = [];
-  if (draw.scale.some((s) => s !== 1)) parts.push(`scaled by ${tuple(draw.scale)}`);
-  if (draw.rotate.some((a) => a !== 0)) parts.push(`turned ${turns(draw.rotate).join(', then ')}`);
-  return parts.join(', then ');
+  const turns = ['x', 'y', 'z'].map((axis, i) => /** @type {[string, number]} */ ([axis, draw.rotate[i]])).filter(([, a]) => a !== 0)
+    .reverse().map(([axis, a]) => t('practice-which-turn', { angle: `${decimal(a)}°`, axis }));
+  const scaled = draw.scale.some((s) => s !== 1);
+  return t('practice-which-transform', {
+    scale: scaled ? tuple(draw.scale) : 'none',
+    turns: turns.length === 0 ? 'none' : t('practice-which-turns', { count: turns.length, first: turns[0], second: turns[1] ?? '', third: turns[2] ?? '' }),
+  });
 }
 
 /**
@@ -250,22 +246,15 @@ export function explain(normals, label, draw) {
   const light = lightWords(draw.light);
   switch (normals) {
     case 'correct':
-      return `${label} transforms the normals with N = (M⁻¹)ᵀ: they stay perpendicular to the transformed surface, so the side that faces the light (the ${light}) is lit and the highlight sits where the surface faces halfway between the light and the eye.`;
+      return t('practice-which-explain-correct', { label, light });
     case 'naive':
-      return `${label} transforms the normals with M itself: under the non-uniform scale ${tuple(draw.scale)} M tilts them toward the stretched axis, so they are no longer perpendicular to the surface, and the shading and the highlight slide along the stretch. N = (M⁻¹)ᵀ scales them by the inverse, ${tuple(draw.scale.map((s) => 1 / s))}, which tilts them the other way, back to perpendicular.`;
+      return t('practice-which-explain-naive', { label, scale: tuple(draw.scale), inverse: tuple(draw.scale.map((s) => 1 / s)) });
     case 'object':
-      return `${label} uses the object's normals as if they were eye-space ones: they are never turned, so the lighting turns with the object — the lit patch stays on the same part of the surface wherever the object is turned, as if the light were fixed to the object, instead of facing the light (the ${light}).`;
+      return t('practice-which-explain-object', { label, light });
     default:
-      return `${label} uses N without the sign of det M: the mirror makes det M = ${decimal(draw.scale[0] * draw.scale[1] * draw.scale[2])} < 0, and dropping its sign points the normals inward, so the side that faces the light (the ${light}) is dark and the side away from it is lit.`;
+      return t('practice-which-explain-unsigned', { label, light, det: decimal(draw.scale[0] * draw.scale[1] * draw.scale[2]) });
   }
 }
-
-/** The hint about the scene's own point, second of three. */
-const POINT_HINTS = {
-  stretch: 'The object is stretched. Its normals must stay perpendicular to its surface: where the surface is flattened by the scale they turn toward the squashed axis, so the highlight and the edge between light and dark lie where a normal of the stretched shape faces the light — not dragged along the stretch.',
-  turn: 'The object is turned a long way. Its normals must turn with it: the side of the surface that now faces the light is the lit one, whatever side it was before the turn. A picture whose lit patch ignores where the light is has normals that were never turned.',
-  mirror: 'The object is mirrored (a scale of −1): its surface is still lit by the same light, from the same side. A picture whose side toward the light is dark and whose far side is lit has its normals pointing inward.',
-};
 
 /**
  * @param {number} seed
@@ -310,32 +299,30 @@ function exerciseOf(seed, random, draw, state) {
   // 'correct' is always one of the options (order starts from it).
   const right = /** @type {typeof options[number]} */ (options.find((o) => o.picture.normals === 'correct'));
   const { M, N, det } = matricesOf(state);
-  const mesh = MESH_NAMES[draw.mesh];
   const light = lightWords(draw.light);
-  const count = options.length === 2 ? 'twice' : 'three times';
 
   /** @type {Block[]} */
   const prompt = [
-    { type: 'text', text: `The same ${mesh}, ${transformWords(draw)}, drawn ${count}. One directional light shines on it from the ${light} and in front (the direction toward it is ${tuple(draw.light)}); the camera looks at it from the front.` },
-    { type: 'text', text: `Each picture transforms the normals to eye space in its own way, and only one of them with the normal matrix N = (M⁻¹)ᵀ. Which picture is lit correctly?` },
+    { type: 'text', text: t('practice-which-prompt', { mesh: draw.mesh, transform: transformWords(draw), count: options.length, light, direction: tuple(draw.light) }) },
+    { type: 'text', text: t('practice-which-prompt-question') },
   ];
   const hints = [
-    `Find the light first: it shines from the ${light}, and from in front. On the correct picture the parts of the surface that face the ${light} are the bright ones, and the highlight is on that side.`,
-    POINT_HINTS[draw.point],
-    `Rule the wrong ones out: ${draw.wrong.map((n) => GIVEAWAYS[n]).join(' ')} the one left is lit with N.`,
+    t('practice-which-hint-light', { light }),
+    t(`practice-which-hint-${draw.point}`),
+    t('practice-which-hint-rule-out', { giveaways: draw.wrong.map((n) => t(`practice-which-giveaway-${n}`)).join(' ') }),
   ];
 
   /** @type {Block[]} */
   const solution = [
-    { type: 'text', text: `${right.label} is right. ${explain('correct', right.label, draw)}` },
+    { type: 'text', text: `${t('practice-which-right-is', { label: right.label })} ${explain('correct', right.label, draw)}` },
     ...options.filter((o) => o !== right).map((o) => /** @type {Block} */ ({ type: 'text', text: explain(o.picture.normals, o.label, draw) })),
-    { type: 'text', text: `The normal-error views below colour each pixel by the angle between the normal the picture used and the correct one, N·n: dark blue is 0° (the correct normal), then purple (about 22°), pink (45°), orange (about 67°) and pale yellow at 90° or more.${draw.wrong.includes('unsigned') ? ' A normal turned inward is 180° off, so it is pale yellow too.' : ''}` },
+    { type: 'text', text: t('practice-which-error-views', { inward: draw.wrong.includes('unsigned') ? 'yes' : 'no' }) },
     ...options.map((o) => /** @type {Block} */ ({
       type: 'picture',
-      label: o === right ? `${o.label}, the normal error: 0° everywhere (N itself)` : `${o.label}, the normal error (${NORMALS_NAMES[/** @type {Exclude<Normals, 'correct'>} */ (o.picture.normals)]})`,
+      label: o === right ? t('practice-which-error-right', { label: o.label }) : t('practice-which-error-wrong', { label: o.label, normals: o.picture.normals }),
       picture: spec(state, o.picture.normals, 'normal-error'),
     })),
-    { type: 'text', text: `M is the upper-left 3×3 of the model-view matrix (the camera does not turn here, so it is the model transform's). N = (M⁻¹)ᵀ:` },
+    { type: 'text', text: t('practice-which-matrices') },
     { type: 'matrix', label: 'M', rows: rowsOf(M) },
     { type: 'matrix', label: 'N = (M⁻¹)ᵀ', rows: rowsOf(N) },
     { type: 'text', text: matricesPoint(draw, det) },
@@ -344,10 +331,10 @@ function exerciseOf(seed, random, draw, state) {
   return {
     kind: 'which-picture',
     seed,
-    title: 'Which picture is right?',
-    practises: PRACTISES,
+    title: t('practice-which-title'),
+    practises: t('practice-which-practises'),
     prompt,
-    form: { type: 'choice', label: 'Which picture is lit correctly?', options },
+    form: { type: 'choice', label: t('practice-which-form'), options },
     hints,
     solution,
     key: /** @type {WhichPictureKey} */ ({
@@ -358,17 +345,6 @@ function exerciseOf(seed, random, draw, state) {
   };
 }
 
-/** @type {Record<Exclude<Normals, 'correct'>, string>} */
-const NORMALS_NAMES = { naive: 'normals by M', object: 'normals left in object space', unsigned: 'N without the sign of det M' };
-
-/** What gives each wrong picture away, for the last hint. */
-/** @type {Record<Exclude<Normals, 'correct'>, string>} */
-const GIVEAWAYS = {
-  naive: 'a picture whose highlight and edge between light and dark are dragged along the stretched axis has its normals transformed by M;',
-  object: 'a picture whose bright side does not face the light has its normals left in object space;',
-  unsigned: 'a picture whose side toward the light is dark, and whose far side is lit, has its normals turned inward;',
-};
-
 /**
  * The matrices' point for this scene.
  * @param {Draw} draw
@@ -377,15 +353,15 @@ const GIVEAWAYS = {
 function matricesPoint(draw, det) {
   const stretched = new Set(draw.scale.map(Math.abs)).size > 1;
   const parts = [];
-  if (stretched) parts.push(`M scales by ${tuple(draw.scale)} and N by the inverse, ${tuple(draw.scale.map((s) => 1 / s))}, along the same turned axes (M = R₁·S·R₂, N = R₁·S⁻¹·R₂): N ≠ M, and M tilts the normals off the surface.`);
-  else parts.push('Without a non-uniform scale M is a rotation (times a mirror or a uniform scale), and N = (M⁻¹)ᵀ = M: the normals turn exactly as the object does.');
-  if (draw.wrong.includes('object')) parts.push('The turns are in both M and N: normals left in object space miss them.');
-  if (det < 0) parts.push(`det M = ${decimal(det)} < 0: the mirror. N = (M⁻¹)ᵀ keeps that sign; computing N as the cofactor matrix of M without the sign of det M turns every normal inward.`);
+  if (stretched) parts.push(t('practice-which-point-stretched', { scale: tuple(draw.scale), inverse: tuple(draw.scale.map((s) => 1 / s)) }));
+  else parts.push(t('practice-which-point-rotation'));
+  if (draw.wrong.includes('object')) parts.push(t('practice-which-point-object'));
+  if (det < 0) parts.push(t('practice-which-point-mirror', { det: decimal(det) }));
   return parts.join(' ');
 }
 
 /** What a damaged exercise's verdict says: the answer is not the student's fault. */
-const DAMAGED = { message: 'This exercise could not be checked: its data are damaged. Draw a new one.', error: 'The exercise\'s data are damaged.' };
+const DAMAGED = { get message() { return t('practice-damaged'); }, get error() { return t('practice-damaged-error'); } };
 
 /**
  * @param {WhichPictureKey} key
@@ -396,19 +372,21 @@ const DAMAGED = { message: 'This exercise could not be checked: its data are dam
 function judge(key, answer, exercise) {
   const form = /** @type {import('./exercise.js').ChoiceForm|undefined} */ (exercise?.form);
   const options = Array.isArray(form?.options) ? form.options : [];
-  const labels = options.map((o) => o.label).join(', ').replace(/, ([^,]*)$/, ' or $1');
-  const malformed = (/** @type {string} */ error) => ({ right: false, message: `Pick one of the pictures${labels ? `: ${labels}` : ''}.`, errors: [error] });
-  if (answer === null || typeof answer !== 'object' || Array.isArray(answer)) return malformed('The answer is not a choice of picture.');
-  if (answer.type !== 'choice') return malformed(`This exercise is answered by choosing a picture, not by a ${typeof answer.type === 'string' ? answer.type : 'typed'} answer.`);
+  const names = options.map((o) => o.label);
+  const labels = names.length === 0 ? 'none'
+    : t('practice-which-labels', { count: names.length, list: names.slice(0, -1).join(', '), last: names[names.length - 1] });
+  const malformed = (/** @type {string} */ error) => ({ right: false, message: t('practice-which-pick', { labels }), errors: [error] });
+  if (answer === null || typeof answer !== 'object' || Array.isArray(answer)) return malformed(t('practice-which-not-a-choice'));
+  if (answer.type !== 'choice') return malformed(t('practice-which-not-typed', { type: typeof answer.type === 'string' ? answer.type : 'typed' }));
   const id = /** @type {{id?: unknown}} */ (answer).id;
-  if (typeof id !== 'string' || id.trim() === '') return malformed('No picture was chosen.');
+  if (typeof id !== 'string' || id.trim() === '') return malformed(t('practice-which-none-chosen'));
   // The page sends an option's id; a label typed by hand ("B") names the same picture.
   const option = options.find((o) => o.id === id.trim().toLowerCase());
-  if (!option) return malformed(`There is no picture '${id.length > 12 ? `${id.slice(0, 12)}…` : id}'.`);
+  if (!option) return malformed(t('practice-which-no-picture', { id: id.length > 12 ? `${id.slice(0, 12)}…` : id }));
   const why = key?.explanations?.[option.id] ?? '';
   if (option.id === key?.right) return { right: true, message: why };
-  return { right: false, message: `Not ${option.label}: ${why}` };
+  return { right: false, message: t('practice-which-not', { label: option.label, why }) };
 }
 
 /** @type {import('./exercise.js').ExerciseKind} */
-export const whichPictureKind = { id: 'which-picture', title: 'Which picture is right?', generate, check: guardedCheck(judge, DAMAGED) };
+export const whichPictureKind = { id: 'which-picture', get title() { return t('practice-which-title'); }, generate, check: guardedCheck(judge, DAMAGED) };

@@ -415,3 +415,58 @@ test('light a pixel and invert a matrix, typed by keyboard, on the page', async 
     await page.close();
   }
 });
+
+test('in German (?lang=de) Practice speaks German, an answer typed with decimal commas is right, and the link is ?lang=en\'s', async () => {
+  /** The link "Copy link" copies, caught on its way to the clipboard. */
+  const copied = async (page) => {
+    await page.evaluate(() => {
+      window.copiedLink = null;
+      Object.defineProperty(navigator, 'clipboard', { configurable: true, value: { writeText: async (text) => { window.copiedLink = text; } } });
+      document.querySelectorAll('.practice-meta button')[1].click();
+    });
+    await page.waitForFunction(() => window.copiedLink !== null);
+    return page.evaluate(() => window.copiedLink);
+  };
+  const hash = '#practice=inverse&seed=4'; // a rotation by 60°: M⁻¹ has 1/2 and √3/2
+  const { page, errors } = await openPractice(`?lang=de${hash}`);
+  const english = await openPractice(`?lang=en${hash}`);
+  try {
+    assert.equal(await page.evaluate(() => document.documentElement.lang), 'de');
+    assert.equal(await page.$eval('#practice-title', (el) => el.textContent), 'Üben');
+    const exercise = await exerciseOf(page);
+    assert.match(exercise.prompt[0].text, /^M ist eine Drehung um die [xyz]-Achse\. Gib M⁻¹ ein/);
+    assert.equal(await page.$eval('[role=tab][aria-selected=true]', (tab) => tab.textContent), 'Inverse');
+
+    // A malformed cell: the message names the forms as a German reader writes them.
+    await tabTo(page, '.practice-cell');
+    await typeCells(page, ['abc']);
+    await page.keyboard.press('Enter');
+    let feedback = await nextFeedback(page, '');
+    assert.match(feedback.className, /\bunread\b/);
+    assert.match(feedback.text, /Zeile 1, Spalte 1: „abc“ ist keine Zahl; gib eine Dezimalzahl \(0,25\)/);
+
+    // M⁻¹ typed to 3 decimals with a decimal comma: 0,500 and 0,866.
+    const typed = exercise.key.inverse.flat().map((x) => x.toFixed(3).replace('.', ','));
+    assert.ok(typed.includes('0,866') && typed.includes('0,500'), typed.join(' '));
+    await page.focus('.practice-cell');
+    await typeCells(page, typed);
+    await page.keyboard.press('Enter');
+    feedback = await nextFeedback(page, feedback.text);
+    assert.match(feedback.className, /\bright\b/, feedback.text);
+    assert.match(feedback.text, /^✓ Richtig\. M⁻¹ = R\(/);
+    assert.match(await page.$eval('.practice-score', (p) => p.textContent), /^In dieser Sitzung: 1 von 1 Aufgabe richtig/);
+
+    // The same exercise, the same link, in both languages; no language in it.
+    assert.equal(await page.evaluate(() => location.hash), hash);
+    assert.equal(await english.page.evaluate(() => location.hash), hash);
+    assert.deepEqual((await exerciseOf(english.page)).key, exercise.key);
+    const link = await copied(page);
+    assert.equal(link, await copied(english.page));
+    assert.equal(link, `${session.url}${hash}`);
+    assert.deepEqual(errors, []);
+    assert.deepEqual(english.errors, []);
+  } finally {
+    await page.close();
+    await english.page.close();
+  }
+});

@@ -329,3 +329,108 @@ practice-highlight-mirror = Das ist das Spiegelbild des Glanzlichts ({ $mirror -
 }): Das Glanzlicht liegt auf der Seite der Kugel, die zum Licht zeigt, auf derselben Seite wie der hellste Punkt des Bildes.
 # $way: practice-highlight-way, from the click to the maximum
 practice-highlight-way-off = Das Maximum liegt { $way } von deinem Klick. ĥ = normalize(l̂ + v̂) liegt genau zwischen Licht und Auge, also liegt das Glanzlicht zwischen dem hellsten Punkt des Bildes (n̂ = l̂) und der Mitte der Scheibe (n̂ zum Auge).
+
+## Which picture is right? The same object lit with N, and with the normals transformed wrongly.
+
+practice-which-title = Welches Bild stimmt?
+# The lecture's slides the exercise practises
+practice-which-practises = Normalen transformieren; Einführung der Normalenmatrix N; Warum nur, warum?
+practice-which-form = Welches Bild ist richtig beleuchtet?
+# Where the light is on the picture: $vertical upper, lower or none; $side left or right
+practice-which-light = { $vertical ->
+    [upper] oben { $side ->
+        [left] links
+       *[right] rechts
+    }
+    [lower] unten { $side ->
+        [left] links
+       *[right] rechts
+    }
+   *[none] { $side ->
+        [left] links
+       *[right] rechts
+    }
+}
+# One turn of the model transform: $angle e.g. 30°; $axis x, y or z
+practice-which-turn = um { $angle } um die { $axis }-Achse
+# The turns, in the order they act: $count 1 to 3; $first, $second, $third: practice-which-turn
+practice-which-turns = { $count ->
+    [1] { $first }
+    [2] { $first }, dann { $second }
+   *[other] { $first }, dann { $second }, dann { $third }
+}
+# The model transform: $scale the scale, e.g. (1.5, 0.6, 1), or none; $turns practice-which-turns, or none
+practice-which-transform = { $scale ->
+    [none] gedreht { $turns }
+   *[other] { $turns ->
+        [none] skaliert mit { $scale }
+       *[other] skaliert mit { $scale }, dann gedreht { $turns }
+    }
+}
+# $mesh: sphere, torus, teapot or letter-f; $transform: practice-which-transform; $count: 2 or 3 pictures;
+# $light: practice-which-light; $direction: the direction toward the light, e.g. (−2, 1, 2)
+practice-which-prompt = { $count ->
+    [2] Zweimal
+   *[other] Dreimal
+} { $mesh ->
+    [sphere] dieselbe Kugel
+    [torus] derselbe Torus
+    [teapot] dieselbe Teekanne
+   *[letter-f] derselbe Buchstabe F
+}, { $transform }. Ein Richtungslicht scheint von { $light } und von vorn darauf (die Richtung zum Licht ist { $direction }); die Kamera blickt von vorn darauf.
+practice-which-prompt-question = Jedes Bild transformiert die Normalen auf seine eigene Weise in Augkoordinaten, und nur eines mit der Normalenmatrix N = (M⁻¹)ᵀ. Welches Bild ist richtig beleuchtet?
+practice-which-hint-light = Such zuerst das Licht: Es scheint von { $light } und von vorn. Im richtigen Bild sind die Teile der Fläche hell, die nach { $light } zeigen, und das Glanzlicht liegt auf dieser Seite.
+practice-which-hint-stretch = Das Objekt ist gestreckt. Seine Normalen müssen senkrecht auf seiner Fläche bleiben: Wo die Skalierung die Fläche abflacht, drehen sie sich zur gestauchten Achse hin, also liegen das Glanzlicht und die Grenze zwischen Hell und Dunkel dort, wo eine Normale der gestreckten Form zum Licht zeigt – nicht mit der Streckung mitgezogen.
+practice-which-hint-turn = Das Objekt ist weit gedreht. Seine Normalen müssen sich mitdrehen: Die Seite der Fläche, die jetzt zum Licht zeigt, ist die beleuchtete, egal welche Seite es vor der Drehung war. Ein Bild, dessen heller Fleck nicht darauf achtet, wo das Licht ist, hat Normalen, die nie gedreht wurden.
+practice-which-hint-mirror = Das Objekt ist gespiegelt (eine Skalierung mit −1): Seine Fläche wird immer noch vom selben Licht von derselben Seite beleuchtet. Ein Bild, dessen Seite zum Licht dunkel und dessen abgewandte Seite hell ist, hat nach innen zeigende Normalen.
+# $giveaways: practice-which-giveaway-* clauses, one per wrong picture
+practice-which-hint-rule-out = Schließ die falschen aus: { $giveaways } das übrige ist mit N beleuchtet.
+practice-which-giveaway-naive = ein Bild, dessen Glanzlicht und Hell-Dunkel-Grenze entlang der gestreckten Achse mitgezogen sind, hat mit M transformierte Normalen;
+practice-which-giveaway-object = ein Bild, dessen helle Seite nicht zum Licht zeigt, hat Normalen, die in Objektkoordinaten geblieben sind;
+practice-which-giveaway-unsigned = ein Bild, dessen Seite zum Licht dunkel und dessen abgewandte Seite hell ist, hat nach innen gedrehte Normalen;
+# $label: the picture's letter
+practice-which-right-is = { $label } ist richtig.
+# $inward: yes when a picture has its normals turned inward
+practice-which-error-views = Die Normalenfehler-Ansichten unten färben jedes Pixel nach dem Winkel zwischen der Normale, die das Bild verwendet hat, und der richtigen, N·n: Dunkelblau ist 0° (die richtige Normale), dann Violett (etwa 22°), Rosa (45°), Orange (etwa 67°) und Blassgelb bei 90° oder mehr.{ $inward ->
+    [yes] {" "}Eine nach innen gedrehte Normale liegt 180° daneben, ist also ebenfalls blassgelb.
+   *[no] {""}
+}
+practice-which-error-right = { $label }, der Normalenfehler: überall 0° (N selbst)
+# $normals: how the picture's normals were transformed: naive, object or unsigned
+practice-which-error-wrong = { $label }, der Normalenfehler ({ $normals ->
+    [naive] Normalen mit M
+    [object] Normalen in Objektkoordinaten belassen
+   *[unsigned] N ohne das Vorzeichen von det M
+})
+practice-which-matrices = M ist der obere linke 3×3-Block der Modelview-Matrix (die Kamera dreht sich hier nicht, also ist es der der Modelltransformation). N = (M⁻¹)ᵀ:
+# $scale: the scale; $inverse: its reciprocals
+practice-which-point-stretched = M skaliert mit { $scale } und N mit dem Kehrwert, { $inverse }, entlang derselben gedrehten Achsen (M = R₁·S·R₂, N = R₁·S⁻¹·R₂): N ≠ M, und M kippt die Normalen von der Fläche weg.
+practice-which-point-rotation = Ohne ungleichmäßige Skalierung ist M eine Drehung (mal einer Spiegelung oder einer gleichmäßigen Skalierung), und N = (M⁻¹)ᵀ = M: Die Normalen drehen sich genau wie das Objekt.
+practice-which-point-object = Die Drehungen stecken in M und in N: Normalen, die in Objektkoordinaten bleiben, verpassen sie.
+practice-which-point-mirror = det M = { $det } < 0: die Spiegelung. N = (M⁻¹)ᵀ behält dieses Vorzeichen; berechnet man N als Kofaktormatrix von M ohne das Vorzeichen von det M, zeigt jede Normale nach innen.
+# $label: the picture's name, starting the sentence (A, or predict-half-left-start); $light: practice-which-light
+practice-which-explain-correct = { $label } transformiert die Normalen mit N = (M⁻¹)ᵀ: Sie bleiben senkrecht auf der transformierten Fläche, also ist die Seite hell, die zum Licht zeigt (nach { $light }), und das Glanzlicht sitzt dort, wo die Fläche genau zwischen Licht und Auge zeigt.
+practice-which-explain-naive = { $label } transformiert die Normalen mit M selbst: Unter der ungleichmäßigen Skalierung { $scale } kippt M sie zur gestreckten Achse hin, sodass sie nicht mehr senkrecht auf der Fläche stehen, und Schattierung und Glanzlicht rutschen entlang der Streckung. N = (M⁻¹)ᵀ skaliert sie mit dem Kehrwert, { $inverse }, was sie in die andere Richtung kippt, zurück in die Senkrechte.
+practice-which-explain-object = { $label } verwendet die Normalen des Objekts, als wären es Normalen in Augkoordinaten: Sie werden nie gedreht, also dreht sich die Beleuchtung mit dem Objekt – der helle Fleck bleibt auf demselben Teil der Fläche, wie auch immer das Objekt gedreht ist, als wäre das Licht am Objekt befestigt, statt zum Licht zu zeigen (nach { $light }).
+practice-which-explain-unsigned = { $label } verwendet N ohne das Vorzeichen von det M: Die Spiegelung macht det M = { $det } < 0, und ohne dieses Vorzeichen zeigen die Normalen nach innen, also ist die Seite zum Licht (nach { $light }) dunkel und die abgewandte Seite hell.
+# The pictures' names for a message: $count of them; $list all but the last, joined by commas; $last the last
+practice-which-labels = { $count ->
+    [1] { $last }
+   *[other] { $list } oder { $last }
+}
+# $labels: practice-which-labels, or none
+practice-which-pick = Wähle eines der Bilder{ $labels ->
+    [none] {""}
+   *[other] : { $labels }
+}.
+practice-which-not-a-choice = Die Antwort ist keine Auswahl eines Bildes.
+# $type: the answer's type (matrix, rgb, point…), or typed
+practice-which-not-typed = Diese Aufgabe beantwortest du mit der Wahl eines Bildes, nicht mit einer { $type ->
+    [typed] getippten Antwort
+   *[other] Antwort vom Typ „{ $type }“
+}.
+practice-which-none-chosen = Es wurde kein Bild gewählt.
+# $id: what the answer named
+practice-which-no-picture = Es gibt kein Bild „{ $id }“.
+# $why: the picture's explanation (practice-which-explain-*)
+practice-which-not = Nicht { $label }: { $why }

@@ -329,3 +329,105 @@ practice-highlight-mirror = That is the highlight's mirror image ({ $mirror ->
 }): the highlight is on the side of the sphere toward the light, the same side as the brightest point of the picture.
 # $way: practice-highlight-way, from the click to the maximum
 practice-highlight-way-off = The maximum is { $way } of your click. ĥ = normalize(l̂ + v̂) lies halfway between the light and the eye, so the highlight is between the brightest point of the picture (n̂ = l̂) and the disc's centre (n̂ toward the eye).
+
+## Which picture is right? The same object lit with N, and with the normals transformed wrongly.
+
+practice-which-title = Which picture is right?
+# The lecture's slides the exercise practises
+practice-which-practises = Transforming Normals; Introducing the Normal Matrix, N; Why, oh why?
+practice-which-form = Which picture is lit correctly?
+# Where the light is on the picture: $vertical upper, lower or none; $side left or right
+practice-which-light = { $vertical ->
+    [upper] upper { $side ->
+        [left] left
+       *[right] right
+    }
+    [lower] lower { $side ->
+        [left] left
+       *[right] right
+    }
+   *[none] { $side ->
+        [left] left
+       *[right] right
+    }
+}
+# One turn of the model transform: $angle e.g. 30°; $axis x, y or z
+practice-which-turn = { $angle } about { $axis }
+# The turns, in the order they act: $count 1 to 3; $first, $second, $third: practice-which-turn
+practice-which-turns = { $count ->
+    [1] { $first }
+    [2] { $first }, then { $second }
+   *[other] { $first }, then { $second }, then { $third }
+}
+# The model transform: $scale the scale, e.g. (1.5, 0.6, 1), or none; $turns practice-which-turns, or none
+practice-which-transform = { $scale ->
+    [none] turned { $turns }
+   *[other] { $turns ->
+        [none] scaled by { $scale }
+       *[other] scaled by { $scale }, then turned { $turns }
+    }
+}
+# $mesh: sphere, torus, teapot or letter-f; $transform: practice-which-transform; $count: 2 or 3 pictures;
+# $light: practice-which-light; $direction: the direction toward the light, e.g. (−2, 1, 2)
+practice-which-prompt = The same { $mesh ->
+    [sphere] sphere
+    [torus] torus
+    [teapot] teapot
+   *[letter-f] letter F
+}, { $transform }, drawn { $count ->
+    [2] twice
+   *[other] three times
+}. One directional light shines on it from the { $light } and in front (the direction toward it is { $direction }); the camera looks at it from the front.
+practice-which-prompt-question = Each picture transforms the normals to eye space in its own way, and only one of them with the normal matrix N = (M⁻¹)ᵀ. Which picture is lit correctly?
+practice-which-hint-light = Find the light first: it shines from the { $light }, and from in front. On the correct picture the parts of the surface that face the { $light } are the bright ones, and the highlight is on that side.
+practice-which-hint-stretch = The object is stretched. Its normals must stay perpendicular to its surface: where the surface is flattened by the scale they turn toward the squashed axis, so the highlight and the edge between light and dark lie where a normal of the stretched shape faces the light — not dragged along the stretch.
+practice-which-hint-turn = The object is turned a long way. Its normals must turn with it: the side of the surface that now faces the light is the lit one, whatever side it was before the turn. A picture whose lit patch ignores where the light is has normals that were never turned.
+practice-which-hint-mirror = The object is mirrored (a scale of −1): its surface is still lit by the same light, from the same side. A picture whose side toward the light is dark and whose far side is lit has its normals pointing inward.
+# $giveaways: practice-which-giveaway-* clauses, one per wrong picture
+practice-which-hint-rule-out = Rule the wrong ones out: { $giveaways } the one left is lit with N.
+practice-which-giveaway-naive = a picture whose highlight and edge between light and dark are dragged along the stretched axis has its normals transformed by M;
+practice-which-giveaway-object = a picture whose bright side does not face the light has its normals left in object space;
+practice-which-giveaway-unsigned = a picture whose side toward the light is dark, and whose far side is lit, has its normals turned inward;
+# $label: the picture's letter
+practice-which-right-is = { $label } is right.
+# $inward: yes when a picture has its normals turned inward
+practice-which-error-views = The normal-error views below colour each pixel by the angle between the normal the picture used and the correct one, N·n: dark blue is 0° (the correct normal), then purple (about 22°), pink (45°), orange (about 67°) and pale yellow at 90° or more.{ $inward ->
+    [yes] {" "}A normal turned inward is 180° off, so it is pale yellow too.
+   *[no] {""}
+}
+practice-which-error-right = { $label }, the normal error: 0° everywhere (N itself)
+# $normals: how the picture's normals were transformed: naive, object or unsigned
+practice-which-error-wrong = { $label }, the normal error ({ $normals ->
+    [naive] normals by M
+    [object] normals left in object space
+   *[unsigned] N without the sign of det M
+})
+practice-which-matrices = M is the upper-left 3×3 of the model-view matrix (the camera does not turn here, so it is the model transform's). N = (M⁻¹)ᵀ:
+# $scale: the scale; $inverse: its reciprocals
+practice-which-point-stretched = M scales by { $scale } and N by the inverse, { $inverse }, along the same turned axes (M = R₁·S·R₂, N = R₁·S⁻¹·R₂): N ≠ M, and M tilts the normals off the surface.
+practice-which-point-rotation = Without a non-uniform scale M is a rotation (times a mirror or a uniform scale), and N = (M⁻¹)ᵀ = M: the normals turn exactly as the object does.
+practice-which-point-object = The turns are in both M and N: normals left in object space miss them.
+practice-which-point-mirror = det M = { $det } < 0: the mirror. N = (M⁻¹)ᵀ keeps that sign; computing N as the cofactor matrix of M without the sign of det M turns every normal inward.
+# $label: the picture's name, starting the sentence (A, or predict-half-left-start); $light: practice-which-light
+practice-which-explain-correct = { $label } transforms the normals with N = (M⁻¹)ᵀ: they stay perpendicular to the transformed surface, so the side that faces the light (the { $light }) is lit and the highlight sits where the surface faces halfway between the light and the eye.
+practice-which-explain-naive = { $label } transforms the normals with M itself: under the non-uniform scale { $scale } M tilts them toward the stretched axis, so they are no longer perpendicular to the surface, and the shading and the highlight slide along the stretch. N = (M⁻¹)ᵀ scales them by the inverse, { $inverse }, which tilts them the other way, back to perpendicular.
+practice-which-explain-object = { $label } uses the object's normals as if they were eye-space ones: they are never turned, so the lighting turns with the object — the lit patch stays on the same part of the surface wherever the object is turned, as if the light were fixed to the object, instead of facing the light (the { $light }).
+practice-which-explain-unsigned = { $label } uses N without the sign of det M: the mirror makes det M = { $det } < 0, and dropping its sign points the normals inward, so the side that faces the light (the { $light }) is dark and the side away from it is lit.
+# The pictures' names for a message: $count of them; $list all but the last, joined by commas; $last the last
+practice-which-labels = { $count ->
+    [1] { $last }
+   *[other] { $list } or { $last }
+}
+# $labels: practice-which-labels, or none
+practice-which-pick = Pick one of the pictures{ $labels ->
+    [none] {""}
+   *[other] : { $labels }
+}.
+practice-which-not-a-choice = The answer is not a choice of picture.
+# $type: the answer's type (matrix, rgb, point…), or typed
+practice-which-not-typed = This exercise is answered by choosing a picture, not by a { $type } answer.
+practice-which-none-chosen = No picture was chosen.
+# $id: what the answer named
+practice-which-no-picture = There is no picture '{ $id }'.
+# $why: the picture's explanation (practice-which-explain-*)
+practice-which-not = Not { $label }: { $why }

@@ -332,3 +332,108 @@ practice-highlight-mirror = Esa es la imagen reflejada del brillo ({ $mirror ->
 }): el brillo está en el lado de la esfera que mira a la luz, el mismo lado que el punto más claro de la imagen.
 # $way: practice-highlight-way, from the click to the maximum
 practice-highlight-way-off = El máximo está { $way } de tu clic. ĥ = normalize(l̂ + v̂) está a medio camino entre la luz y el ojo, así que el brillo está entre el punto más claro de la imagen (n̂ = l̂) y el centro del disco (n̂ hacia el ojo).
+
+## Which picture is right? The same object lit with N, and with the normals transformed wrongly.
+
+practice-which-title = ¿Qué imagen es correcta?
+# The lecture's slides the exercise practises
+practice-which-practises = Transformar normales; Presentación de la matriz normal N; ¿Por qué, oh, por qué?
+practice-which-form = ¿Qué imagen está bien iluminada?
+# Where the light is on the picture: $vertical upper, lower or none; $side left or right
+practice-which-light = { $vertical ->
+    [upper] arriba a la { $side ->
+        [left] izquierda
+       *[right] derecha
+    }
+    [lower] abajo a la { $side ->
+        [left] izquierda
+       *[right] derecha
+    }
+   *[none] la { $side ->
+        [left] izquierda
+       *[right] derecha
+    }
+}
+# One turn of the model transform: $angle e.g. 30°; $axis x, y or z
+practice-which-turn = un giro de { $angle } alrededor del eje { $axis }
+# The turns, in the order they act: $count 1 to 3; $first, $second, $third: practice-which-turn
+practice-which-turns = { $count ->
+    [1] { $first }
+    [2] { $first } y luego { $second }
+   *[other] { $first }, luego { $second } y luego { $third }
+}
+# The model transform: $scale the scale, e.g. (1.5, 0.6, 1), or none; $turns practice-which-turns, or none
+practice-which-transform = { $scale ->
+    [none] con { $turns }
+   *[other] { $turns ->
+        [none] con una escala de { $scale }
+       *[other] con una escala de { $scale } y después { $turns }
+    }
+}
+# $mesh: sphere, torus, teapot or letter-f; $transform: practice-which-transform; $count: 2 or 3 pictures;
+# $light: practice-which-light; $direction: the direction toward the light, e.g. (−2, 1, 2)
+practice-which-prompt = { $count ->
+    [2] Dos veces
+   *[other] Tres veces
+} { $mesh ->
+    [sphere] la misma esfera
+    [torus] el mismo toro
+    [teapot] la misma tetera
+   *[letter-f] la misma letra F
+}, { $transform }. Una luz direccional la ilumina desde { $light } y desde delante (la dirección hacia ella es { $direction }); la cámara la mira de frente.
+practice-which-prompt-question = Cada imagen transforma las normales a coordenadas del ojo a su manera, y solo una lo hace con la matriz normal N = (M⁻¹)ᵀ. ¿Qué imagen está bien iluminada?
+practice-which-hint-light = Busca primero la luz: ilumina desde { $light } y desde delante. En la imagen correcta, las partes de la superficie que miran hacia { $light } son las claras, y el brillo está en ese lado.
+practice-which-hint-stretch = El objeto está estirado. Sus normales deben seguir perpendiculares a su superficie: donde la escala aplana la superficie, giran hacia el eje encogido, así que el brillo y el borde entre luz y sombra quedan donde una normal de la forma estirada mira a la luz, no arrastrados a lo largo del estiramiento.
+practice-which-hint-turn = El objeto está muy girado. Sus normales deben girar con él: el lado de la superficie que ahora mira a la luz es el iluminado, sea cual sea el lado que era antes del giro. Una imagen cuya zona iluminada no tiene en cuenta dónde está la luz tiene normales que nunca se giraron.
+practice-which-hint-mirror = El objeto está reflejado (una escala de −1): su superficie sigue iluminada por la misma luz, desde el mismo lado. Una imagen cuyo lado hacia la luz está oscuro y cuyo lado opuesto está iluminado tiene las normales apuntando hacia dentro.
+# $giveaways: practice-which-giveaway-* clauses, one per wrong picture
+practice-which-hint-rule-out = Descarta las incorrectas: { $giveaways } la que queda está iluminada con N.
+practice-which-giveaway-naive = una imagen cuyo brillo y cuyo borde entre luz y sombra se arrastran a lo largo del eje estirado tiene las normales transformadas con M;
+practice-which-giveaway-object = una imagen cuyo lado claro no mira a la luz tiene las normales sin salir del espacio del objeto;
+practice-which-giveaway-unsigned = una imagen cuyo lado hacia la luz está oscuro, y cuyo lado opuesto está iluminado, tiene las normales vueltas hacia dentro;
+# $label: the picture's letter
+practice-which-right-is = { $label } es la correcta.
+# $inward: yes when a picture has its normals turned inward
+practice-which-error-views = Las vistas del error de la normal de abajo colorean cada píxel según el ángulo entre la normal que usó la imagen y la correcta, N·n: azul oscuro es 0° (la normal correcta), luego violeta (unos 22°), rosa (45°), naranja (unos 67°) y amarillo pálido a 90° o más.{ $inward ->
+    [yes] {" "}Una normal vuelta hacia dentro está desviada 180°, así que también es amarillo pálido.
+   *[no] {""}
+}
+practice-which-error-right = { $label }, el error de la normal: 0° en todas partes (la propia N)
+# $normals: how the picture's normals were transformed: naive, object or unsigned
+practice-which-error-wrong = { $label }, el error de la normal ({ $normals ->
+    [naive] normales por M
+    [object] normales en el espacio del objeto
+   *[unsigned] N sin el signo de det M
+})
+practice-which-matrices = M es el bloque 3×3 superior izquierdo de la matriz modelo-vista (aquí la cámara no gira, así que es el de la transformación del modelo). N = (M⁻¹)ᵀ:
+# $scale: the scale; $inverse: its reciprocals
+practice-which-point-stretched = M escala por { $scale } y N por el inverso, { $inverse }, a lo largo de los mismos ejes girados (M = R₁·S·R₂, N = R₁·S⁻¹·R₂): N ≠ M, y M inclina las normales fuera de la superficie.
+practice-which-point-rotation = Sin una escala no uniforme, M es una rotación (por un reflejo o una escala uniforme), y N = (M⁻¹)ᵀ = M: las normales giran exactamente como el objeto.
+practice-which-point-object = Los giros están en M y en N: las normales que se quedan en el espacio del objeto se los pierden.
+practice-which-point-mirror = det M = { $det } < 0: el reflejo. N = (M⁻¹)ᵀ conserva ese signo; calcular N como la matriz de cofactores de M sin el signo de det M vuelve todas las normales hacia dentro.
+# $label: the picture's name, starting the sentence (A, or predict-half-left-start); $light: practice-which-light
+practice-which-explain-correct = { $label } transforma las normales con N = (M⁻¹)ᵀ: siguen perpendiculares a la superficie transformada, así que el lado que mira a la luz ({ $light }) está iluminado y el brillo queda donde la superficie mira a medio camino entre la luz y el ojo.
+practice-which-explain-naive = { $label } transforma las normales con la propia M: con la escala no uniforme { $scale }, M las inclina hacia el eje estirado, así que dejan de ser perpendiculares a la superficie, y el sombreado y el brillo se deslizan a lo largo del estiramiento. N = (M⁻¹)ᵀ las escala por el inverso, { $inverse }, que las inclina hacia el otro lado, de vuelta a la perpendicular.
+practice-which-explain-object = { $label } usa las normales del objeto como si fueran del espacio del ojo: nunca se giran, así que la iluminación gira con el objeto; la zona iluminada se queda en la misma parte de la superficie gire como gire el objeto, como si la luz estuviera fijada al objeto, en lugar de mirar a la luz ({ $light }).
+practice-which-explain-unsigned = { $label } usa N sin el signo de det M: el reflejo hace det M = { $det } < 0, y al quitar su signo las normales apuntan hacia dentro, así que el lado que mira a la luz ({ $light }) está oscuro y el lado opuesto, iluminado.
+# The pictures' names for a message: $count of them; $list all but the last, joined by commas; $last the last
+practice-which-labels = { $count ->
+    [1] { $last }
+   *[other] { $list } o { $last }
+}
+# $labels: practice-which-labels, or none
+practice-which-pick = Elige una de las imágenes{ $labels ->
+    [none] {""}
+   *[other] : { $labels }
+}.
+practice-which-not-a-choice = La respuesta no es la elección de una imagen.
+# $type: the answer's type (matrix, rgb, point…), or typed
+practice-which-not-typed = Este ejercicio se responde eligiendo una imagen, no con { $type ->
+    [typed] una respuesta escrita
+   *[other] una respuesta de tipo «{ $type }»
+}.
+practice-which-none-chosen = No se ha elegido ninguna imagen.
+# $id: what the answer named
+practice-which-no-picture = No hay ninguna imagen «{ $id }».
+# $why: the picture's explanation (practice-which-explain-*)
+practice-which-not = No es { $label }: { $why }
