@@ -7,7 +7,8 @@ import { vec3 } from 'gl-matrix';
 import { lightFactors, lightingTerms, newTerms, shade, surfaceVectors } from '../lighting/equation.js';
 import { createRandom } from './random.js';
 import { parseNumbers } from './parse.js';
-import { decimal } from './format.js';
+import { decimal, numberList } from './format.js';
+import { t } from '../i18n/i18n.js';
 import { guardedCheck } from './check.js';
 
 /**
@@ -54,7 +55,8 @@ const TOLERANCE = Object.freeze({ 1: 0.01, 255: 2.5 });
  */
 const MARGIN = 2 * TOLERANCE[1];
 
-const CHANNELS = ['channel R (red)', 'channel G (green)', 'channel B (blue)'];
+/** The channels' names for the parser's messages ("Channel R (red) is empty"). */
+const channelNames = () => [t('practice-light-channel-r'), t('practice-light-channel-g'), t('practice-light-channel-b')];
 const SHORT = ['R', 'G', 'B'];
 const SUB = ['₁', '₂'];
 const SHININESS = [2, 4, 5, 8, 10, 16, 20];
@@ -257,7 +259,10 @@ const MISTAKES = [
     message: (d, f) => {
       const i = f.findIndex((k) => k.blinn.ln > 0);
       const sum = add(d.lights[i].l, d.v);
-      return `That is the answer with a forgotten normalize: ĥ = l̂ + v̂ left unnormalized. |l̂${SUB[i]} + v̂| = ${decimal(Math.hypot(...sum), 4)} here, not 1, so (l̂${SUB[i]} + v̂)·n̂ = ${decimal(f[i].unnormalized, 4)} is not ĥ·n̂ = ${decimal(f[i].blinn.specularDot, 4)}. ĥ = normalize(l̂ + v̂) = (l̂ + v̂)/|l̂ + v̂|.`;
+      return t('practice-light-mistake-unnormalized-h', {
+        sub: SUB[i], length: decimal(Math.hypot(...sum), 4), unnormalized: decimal(f[i].unnormalized, 4),
+        hn: decimal(f[i].blinn.specularDot, 4),
+      });
     },
   },
   {
@@ -266,7 +271,7 @@ const MISTAKES = [
     applies: (_d, f) => f.some((k) => k.blinn.ln <= 0 && k.blinn.specularDot > 0),
     message: (_d, f) => {
       const i = f.findIndex((k) => k.blinn.ln <= 0 && k.blinn.specularDot > 0);
-      return `That counts light ${i + 1}'s highlight, but light ${i + 1} is behind the surface: l̂${SUB[i]}·n̂ = ${decimal(f[i].blinn.ln, 4)} < 0. The gate [l̂·n̂ > 0] drops its specular term even though ĥ${SUB[i]}·n̂ = ${decimal(f[i].blinn.specularDot, 4)} > 0: a light behind the surface casts no highlight.`;
+      return t('practice-light-mistake-no-gate', { light: i + 1, sub: SUB[i], ln: decimal(f[i].blinn.ln, 4), hn: decimal(f[i].blinn.specularDot, 4) });
     },
   },
   {
@@ -276,20 +281,23 @@ const MISTAKES = [
     message: (d, f) => {
       const i = f.findIndex((k) => k.blinn.ln <= 0 && k.blinn.specularDot < 0);
       const s = d.material.shininess;
-      return `That raises ĥ${SUB[i]}·n̂ = ${decimal(f[i].blinn.specularDot, 4)} to the power s = ${s} before the clamp (and without the gate): (${decimal(f[i].blinn.specularDot, 4)})^${s} = ${decimal(f[i].blinn.specularDot ** s, 4)}. The factor is max(ĥ·n̂, 0)^s, clamped first, so a negative ĥ·n̂ gives 0; and light ${i + 1} is behind the surface (l̂${SUB[i]}·n̂ = ${decimal(f[i].blinn.ln, 4)} < 0), so the gate [l̂·n̂ > 0] drops it anyway.`;
+      return t('practice-light-mistake-pow-before-clamp', {
+        sub: SUB[i], hn: decimal(f[i].blinn.specularDot, 4), s: String(s), power: decimal(f[i].blinn.specularDot ** s, 4),
+        light: i + 1, ln: decimal(f[i].blinn.ln, 4),
+      });
     },
   },
   {
     id: 'no-global-ambient',
     way: { noGlobalAmbient: true },
     applies: (d) => d.globalAmbient.some((x) => x > 0),
-    message: (d) => `That leaves out the global ambient g_a = (${d.globalAmbient.map((x) => decimal(x)).join(', ')}): a forgotten ambient term. I_a = g_a + Σ l_a·m_a, and g_a is added once, whatever the lights.`,
+    message: (d) => t('practice-light-mistake-no-global-ambient', { ambient: list(d.globalAmbient, 3) }),
   },
   {
     id: 'no-light-ambient',
     way: { noLightAmbient: true },
     applies: () => true,
-    message: () => 'That leaves out the lights\' ambient colours: a forgotten ambient term. I_a = g_a + Σ l_a·m_a: every light adds l_a·m_a, even one behind the surface.',
+    message: () => t('practice-light-mistake-no-light-ambient'),
   },
   {
     id: 'no-diffuse-max',
@@ -297,14 +305,14 @@ const MISTAKES = [
     applies: (_d, f) => f.some((k) => k.blinn.ln < 0),
     message: (_d, f) => {
       const i = f.findIndex((k) => k.blinn.ln < 0);
-      return `That takes the diffuse term without its max(·, 0): l̂${SUB[i]}·n̂ = ${decimal(f[i].blinn.ln, 4)} is negative, and a negative diffuse term darkens the point. The diffuse term is max(l̂·n̂, 0)·l_d·m_d: a light behind the surface adds 0, never less.`;
+      return t('practice-light-mistake-no-diffuse-max', { sub: SUB[i], ln: decimal(f[i].blinn.ln, 4) });
     },
   },
   {
     id: 's-as-factor',
     way: { specular: (k, s) => (k.blinn.ln > 0 ? s * Math.max(k.blinn.specularDot, 0) : 0) },
     applies: () => true,
-    message: (d) => `That uses s as a factor instead of an exponent: the specular factor is (ĥ·n̂)^s, ĥ·n̂ multiplied by itself s = ${d.material.shininess} times, not s·(ĥ·n̂).`,
+    message: (d) => t('practice-light-mistake-s-as-factor', { s: String(d.material.shininess) }),
   },
   {
     id: 'no-clamp',
@@ -312,15 +320,15 @@ const MISTAKES = [
     applies: (d) => computeWith(d, { noClamp: true }).some((x) => x > 1),
     message: (d) => {
       const sum = computeWith(d, { noClamp: true });
-      const over = sum.map((x, c) => (x > 1 ? `${SHORT[c]} sums to ${decimal(x, 4)}` : '')).filter(Boolean);
-      return `That is the sum before the final clamp: ${over.join(', ')}. I is clamped to [0, 1] per channel (a pixel cannot be brighter than 1), so that channel is 1.`;
+      const over = sum.map((x, c) => (x > 1 ? t('practice-light-sums', { channel: SHORT[c], sum: decimal(x, 4) }) : '')).filter(Boolean);
+      return t('practice-light-mistake-no-clamp', { over: over.join(', '), count: over.length });
     },
   },
   {
     id: 'phong-r',
     way: { specular: (k) => k.phong.specular },
     applies: () => true,
-    message: (_d, f) => `That uses the reflection vector r̂ = 2(n̂·l̂)n̂ − l̂ and (r̂·v̂)^s, the Phong model (r̂₁·v̂ = ${decimal(f[0].phong.specularDot, 4)}). This page's equation is Blinn-Phong: the half-angle vector ĥ = normalize(l̂ + v̂) and (ĥ·n̂)^s (ĥ₁·n̂ = ${decimal(f[0].blinn.specularDot, 4)}).`,
+    message: (_d, f) => t('practice-light-mistake-phong-r', { rv: decimal(f[0].phong.specularDot, 4), hn: decimal(f[0].blinn.specularDot, 4) }),
   },
 ];
 
@@ -370,7 +378,7 @@ const vector = (label, values, digits = 2) => ({ type: /** @type {const} */ ('ve
 /** @param {string} t */
 const text = (t) => ({ type: /** @type {const} */ ('text'), text: t });
 /** @type {(values: number[], digits?: number) => string} */
-const list = (values, digits = 4) => `(${values.map((x) => decimal(x, digits)).join(', ')})`;
+const list = (values, digits = 4) => `(${numberList(values.map((x) => decimal(x, digits)))})`;
 
 /**
  * The exercise for a well-posed draw.
@@ -385,32 +393,32 @@ function exerciseOf(seed, draw, { key, sum }) {
   const factors = factorsOf(draw);
   /** @type {Block[]} */
   const prompt = [
-    text(`The pixel inspector stopped at one surface point. Everything is in eye coordinates (the eye at the origin, looking down −z); ${count === 1 ? 'one directional light shines on the point, and l̂₁ is the unit vector toward it' : 'two directional lights shine on the point, and l̂₁, l̂₂ are the unit vectors toward them'}. Compute the colour I the shader writes, channel by channel.`),
-    vector('p_eye (the surface point)', pointOf(draw)),
-    vector('n̂ (the unit normal)', draw.n),
-    vector('v̂ = normalize(−p_eye) (toward the eye)', draw.v),
+    text(t('practice-light-prompt', { count })),
+    vector(t('practice-light-label-point'), pointOf(draw)),
+    vector(t('practice-light-label-normal'), draw.n),
+    vector(t('practice-light-label-view'), draw.v),
   ];
   draw.lights.forEach((light, i) => {
-    prompt.push(vector(`l̂${SUB[i]} (toward light ${i + 1})`, light.l));
-    prompt.push(vector(`l_a,${i + 1} (light ${i + 1}'s ambient)`, light.ambient, 1));
-    prompt.push(vector(`l_d,${i + 1} (light ${i + 1}'s diffuse)`, light.diffuse, 1));
-    prompt.push(vector(`l_s,${i + 1} (light ${i + 1}'s specular)`, light.specular, 1));
+    prompt.push(vector(t('practice-light-label-light', { sub: SUB[i], light: i + 1 }), light.l));
+    prompt.push(vector(t('practice-light-label-ambient', { light: i + 1 }), light.ambient, 1));
+    prompt.push(vector(t('practice-light-label-diffuse', { light: i + 1 }), light.diffuse, 1));
+    prompt.push(vector(t('practice-light-label-specular', { light: i + 1 }), light.specular, 1));
   });
   prompt.push(
-    vector('g_a (global ambient)', draw.globalAmbient, 1),
-    vector('m_a (material ambient)', draw.material.ambient, 1),
-    vector('m_d (material diffuse)', draw.material.diffuse, 1),
-    vector('m_s (material specular)', draw.material.specular, 1),
-    vector('s (shininess)', [s], 0),
-    text('I = g_a + Σ l_a,i·m_a + Σ max(l̂_i·n̂, 0)·l_d,i·m_d + Σ [l̂_i·n̂ > 0]·max(ĥ_i·n̂, 0)^s·l_s,i·m_s, with ĥ_i = normalize(l̂_i + v̂). Colours multiply channel by channel; [l̂_i·n̂ > 0] is 1 when light i is in front of the surface and 0 when not; I is clamped to [0, 1] in each channel.'),
-    text(`Type I as three numbers on the 0–1 scale (to 2 decimals) or on the 0–255 scale (whole numbers). Each channel is accepted within ±${TOLERANCE[1]} (±${TOLERANCE[255]} on 0–255): rounding, and intermediates rounded by hand.`),
+    vector(t('practice-light-label-global-ambient'), draw.globalAmbient, 1),
+    vector(t('practice-light-label-material-ambient'), draw.material.ambient, 1),
+    vector(t('practice-light-label-material-diffuse'), draw.material.diffuse, 1),
+    vector(t('practice-light-label-material-specular'), draw.material.specular, 1),
+    vector(t('practice-light-label-shininess'), [s], 0),
+    text(t('practice-light-equation')),
+    text(t('practice-light-typing', { tolerance: decimal(TOLERANCE[1]), tolerance255: decimal(TOLERANCE[255]) })),
   );
 
   const first = factors[0].blinn;
   const hints = [
-    'Work light by light: first l̂·n̂ (is the light in front of the surface?), then ĥ = normalize(l̂ + v̂) and ĥ·n̂, then (ĥ·n̂)^s. Only then multiply the colours, channel by channel.',
-    `A light behind the surface (l̂·n̂ ≤ 0) adds its ambient l_a·m_a and nothing else: max(l̂·n̂, 0) = 0 and the gate [l̂·n̂ > 0] = 0. Every light adds l_a·m_a, and g_a is added once. Normalize l̂ + v̂: here |l̂₁ + v̂| = ${decimal(Math.hypot(...add(draw.lights[0].l, draw.v)), 4)}.`,
-    `For light 1: l̂₁·n̂ = ${decimal(first.ln, 4)}, ĥ₁ = ${list(first.specularVector)}, ĥ₁·n̂ = ${decimal(first.specularDot, 4)}, (ĥ₁·n̂)^${s} = ${decimal(first.specular, 4)}. Add I_a, I_d and I_s per channel, then clamp each channel to [0, 1].`,
+    t('practice-light-hint-1'),
+    t('practice-light-hint-2', { length: decimal(Math.hypot(...add(draw.lights[0].l, draw.v)), 4) }),
+    t('practice-light-hint-3', { ln: decimal(first.ln, 4), h: list(first.specularVector), hn: decimal(first.specularDot, 4), s: String(s), power: decimal(first.specular, 4) }),
   ];
 
   const terms = lightingTerms(newTerms(), pointOf(draw), draw.n, lightingInputs(draw));
@@ -420,9 +428,14 @@ function exerciseOf(seed, draw, { key, sum }) {
     const k = factors[i].blinn;
     const length = Math.hypot(...add(light.l, draw.v));
     solution.push(vector(`ĥ${SUB[i]} = normalize(l̂${SUB[i]} + v̂)`, k.specularVector, 4));
+    const ambient = list(light.ambient.map((x, c) => x * draw.material.ambient[c]));
     solution.push(text(k.ln > 0
-      ? `Light ${i + 1}: l̂${SUB[i]}·n̂ = ${decimal(k.ln, 4)} > 0, so it lights the point. |l̂${SUB[i]} + v̂| = ${decimal(length, 4)}, ĥ${SUB[i]}·n̂ = ${decimal(k.specularDot, 4)}, (ĥ${SUB[i]}·n̂)^${s} = ${decimal(k.specular, 4)}. It adds l_a,${i + 1}·m_a = ${list(light.ambient.map((x, c) => x * draw.material.ambient[c]))}, ${decimal(k.ln, 4)}·l_d,${i + 1}·m_d = ${list(light.diffuse.map((x, c) => k.ln * x * draw.material.diffuse[c]))} and ${decimal(k.specular, 4)}·l_s,${i + 1}·m_s = ${list(light.specular.map((x, c) => k.specular * x * draw.material.specular[c]))}.`
-      : `Light ${i + 1}: l̂${SUB[i]}·n̂ = ${decimal(k.ln, 4)} ≤ 0, the light is behind the surface: max(l̂${SUB[i]}·n̂, 0) = 0 and the gate [l̂${SUB[i]}·n̂ > 0] = 0, so it adds no diffuse and no specular term, whatever ĥ${SUB[i]}·n̂ = ${decimal(k.specularDot, 4)} is. It still adds its ambient l_a,${i + 1}·m_a = ${list(light.ambient.map((x, c) => x * draw.material.ambient[c]))}.`));
+      ? t('practice-light-solution-front', {
+        light: i + 1, sub: SUB[i], ln: decimal(k.ln, 4), length: decimal(length, 4), hn: decimal(k.specularDot, 4), s: String(s),
+        power: decimal(k.specular, 4), ambient, diffuse: list(light.diffuse.map((x, c) => k.ln * x * draw.material.diffuse[c])),
+        specular: list(light.specular.map((x, c) => k.specular * x * draw.material.specular[c])),
+      })
+      : t('practice-light-solution-behind', { light: i + 1, sub: SUB[i], ln: decimal(k.ln, 4), hn: decimal(k.specularDot, 4), ambient })));
   });
   const over = sum.map((x, c) => (x > 1 ? `${SHORT[c]} = ${decimal(x, 4)}` : '')).filter(Boolean);
   solution.push(
@@ -431,8 +444,8 @@ function exerciseOf(seed, draw, { key, sum }) {
     vector('I_s = Σ [l̂_i·n̂ > 0]·max(ĥ_i·n̂, 0)^s·l_s,i·m_s', terms.specular, 4),
     vector('I_a + I_d + I_s', sum, 4),
     text(over.length > 0
-      ? `The clamp: ${over.join(', ')} is above 1, so it becomes 1; I = clamp(I_a + I_d + I_s, 0, 1) per channel.`
-      : 'The clamp: every channel is already in [0, 1], so clamp(I_a + I_d + I_s, 0, 1) changes nothing.'),
+      ? t('practice-light-solution-clamp', { over: over.join(', '), count: over.length })
+      : t('practice-light-solution-no-clamp')),
     vector('I (0–1)', key.rgb, 4),
     vector('I (0–255)', key.rgb.map((x) => Math.round(255 * x)), 0),
   );
@@ -440,8 +453,8 @@ function exerciseOf(seed, draw, { key, sum }) {
   return {
     kind: 'light-pixel',
     seed,
-    title: 'Light a pixel by hand',
-    practises: 'Phong Lighting Equation; Ambient Reflections, Diffuse Reflections and Specular Reflections',
+    title: t('practice-light-title'),
+    practises: t('practice-light-practises'),
     prompt,
     form: { type: 'rgb', label: 'I = (R, G, B)' },
     hints,
@@ -484,12 +497,13 @@ export function lightPixelFallback(seed) {
 const within = (typed, scale, target) => typed.every((x, c) => Math.abs(x - scale * target[c]) <= TOLERANCE[scale]);
 
 /** I as the messages show it, on both scales. @param {number[]} rgb */
-const shown = (rgb) => `I = ${list(rgb, 2)} on 0–1, ${list(rgb.map((x) => Math.round(255 * x)), 0)} on 0–255`;
+const shown = (rgb) => t('practice-light-shown', { one: list(rgb, 2), full: list(rgb.map((x) => Math.round(255 * x)), 0) });
 
-const TOLERANCE_TEXT = `each channel must be within ±${TOLERANCE[1]} of I (±${TOLERANCE[255]} on 0–255)`;
+/** The tolerance's numbers, for the messages. */
+const tolerances = () => ({ tolerance: decimal(TOLERANCE[1]), tolerance255: decimal(TOLERANCE[255]) });
 
 /** What a damaged exercise's verdict says (never reached with an exercise from generate()). */
-const DAMAGED = { message: 'This answer could not be checked.', error: 'The exercise could not be read: open it again.' };
+const DAMAGED = { get message() { return t('practice-light-damaged'); }, get error() { return t('practice-damaged-open-again'); } };
 
 /**
  * @param {LightPixelKey} key
@@ -498,50 +512,49 @@ const DAMAGED = { message: 'This answer could not be checked.', error: 'The exer
  */
 function checkRgb(key, answer) {
   if (answer === null || typeof answer !== 'object' || answer.type !== 'rgb' || !Array.isArray(answer.channels)) {
-    const error = 'Type I as three channels, R, G and B.';
+    const error = t('practice-light-three-channels');
     return { right: false, message: error, errors: [error] };
   }
   const errors = [];
-  if (answer.channels.length > 3) errors.push(`Type three channels, R, G and B, not ${answer.channels.length}.`);
-  const parsed = parseNumbers([0, 1, 2].map((c) => answer.channels[c]), CHANNELS);
+  if (answer.channels.length > 3) errors.push(t('practice-light-too-many', { count: answer.channels.length }));
+  const parsed = parseNumbers([0, 1, 2].map((c) => answer.channels[c]), channelNames());
   if (parsed.errors) errors.push(...parsed.errors);
   /** @type {1|255} checked on the next line */
   const scale = answer.scale;
-  if (scale !== 1 && scale !== 255) errors.push('Choose the scale: 0–1 or 0–255.');
-  if (errors.length > 0 || !parsed.values) return { right: false, message: `Fix the answer first: ${errors[0]}`, errors };
+  if (scale !== 1 && scale !== 255) errors.push(t('practice-light-choose-scale'));
+  if (errors.length > 0 || !parsed.values) return { right: false, message: t('practice-light-fix-first', { error: errors[0] }), errors };
   const typed = parsed.values;
   const { rgb, mistakes } = key;
 
   if (within(typed, scale, rgb)) {
-    return { right: true, message: `${shown(rgb)}. Each channel is accepted within ±${TOLERANCE[1]} of I (±${TOLERANCE[255]} on 0–255).` };
+    return { right: true, message: `${shown(rgb)} ${t('practice-light-accepted', tolerances())}` };
   }
   if (scale === 1 && typed.some((x) => x > 1)) {
     if (within(typed, 255, rgb)) {
-      return { right: false, message: `Those are the right numbers on the 0–255 scale, but the 0–1 scale is chosen, where no channel is above 1: did you mean 0–255? Choose that scale, or divide by 255.` };
+      return { right: false, message: t('practice-light-meant-255') };
     }
     const mistake = mistakes.find((m) => m.id !== 'no-clamp' && within(typed, 255, m.rgb));
-    if (mistake) return { right: false, message: `Those are numbers on the 0–255 scale with 0–1 chosen (did you mean 0–255?), and even on 0–255 they are not I. ${mistake.message}` };
+    if (mistake) return { right: false, message: `${t('practice-light-meant-255-wrong')} ${mistake.message}` };
   }
   if (scale === 255 && typed.every((x) => x <= 1) && within(typed, 1, rgb)) {
-    return { right: false, message: 'Those are the right numbers on the 0–1 scale, but the 0–255 scale is chosen: did you mean 0–1? Choose that scale, or multiply by 255.' };
+    return { right: false, message: t('practice-light-meant-1') };
   }
   const mistake = mistakes.find((m) => within(typed, scale, m.rgb));
-  if (mistake) return { right: false, message: `Not I. ${mistake.message}` };
+  if (mistake) return { right: false, message: `${t('practice-light-not-i')} ${mistake.message}` };
 
   const off = typed.map((x, c) => Math.abs(x - scale * rgb[c]) > TOLERANCE[scale]);
   const offNames = SHORT.filter((_, c) => off[c]);
   const rightNames = SHORT.filter((_, c) => !off[c]);
-  let message = `Not I: ${offNames.join(' and ')} ${offNames.length === 1 ? 'is' : 'are'} off`;
-  message += rightNames.length > 0 ? `, ${rightNames.join(' and ')} ${rightNames.length === 1 ? 'is' : 'are'} right` : '';
-  message += `; ${TOLERANCE_TEXT}.`;
+  const names = (/** @type {string[]} */ list) => t('practice-light-channels', { count: list.length, first: list[0] ?? '', second: list[1] ?? '', third: list[2] ?? '' });
+  let message = t('practice-light-off', { off: names(offNames), offCount: offNames.length, right: rightNames.length > 0 ? names(rightNames) : 'none', rightCount: rightNames.length, ...tolerances() });
   if (scale === 1 && typed.some((x) => x > 1)) {
-    message += ' A channel above 1 cannot be on the 0–1 scale: I is clamped to [0, 1]. Or did you mean 0–255?';
+    message += ` ${t('practice-light-above-1')}`;
   } else if (typed.some((x) => x < 0)) {
-    message += ' No channel is negative: every term of I is 0 or more, and I is clamped to [0, 1].';
+    message += ` ${t('practice-light-negative')}`;
   } else if (scale === 255 && typed.some((x) => x > 255)) {
-    message += ' No channel is above 255: I is clamped to [0, 1], which is 0–255.';
+    message += ` ${t('practice-light-above-255')}`;
   } else {
-    message += ' Check each light\'s l̂·n̂, ĥ = normalize(l̂ + v̂) and (ĥ·n̂)^s, and the hints.';
+    message += ` ${t('practice-light-check-each')}`;
   }
   return { right: false, message };
 }
@@ -549,7 +562,7 @@ function checkRgb(key, answer) {
 /** @type {import('./exercise.js').ExerciseKind} */
 export const lightPixelKind = {
   id: 'light-pixel',
-  title: 'Light a pixel by hand',
+  get title() { return t('practice-light-title'); },
   generate,
   check: guardedCheck(checkRgb, DAMAGED),
 };

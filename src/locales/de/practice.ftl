@@ -434,3 +434,103 @@ practice-which-none-chosen = Es wurde kein Bild gewählt.
 practice-which-no-picture = Es gibt kein Bild „{ $id }“.
 # $why: the picture's explanation (practice-which-explain-*)
 practice-which-not = Nicht { $label }: { $why }
+
+## Light a pixel by hand: the lighting equation at one surface point, channel by channel.
+
+practice-light-title = Ein Pixel von Hand beleuchten
+# The lecture's slides the exercise practises
+practice-light-practises = Phong-Beleuchtungsgleichung; ambiente, diffuse und spekulare Reflexion
+# A colour channel, named in the parser's messages (capitalized there)
+practice-light-channel-r = Kanal R (Rot)
+practice-light-channel-g = Kanal G (Grün)
+practice-light-channel-b = Kanal B (Blau)
+# $count: the lights, 1 or 2
+practice-light-prompt = Der Pixel-Inspektor hat an einem Punkt der Oberfläche angehalten. Alles ist in Augkoordinaten (das Auge im Ursprung, Blick entlang −z); { $count ->
+    [one] ein Richtungslicht scheint auf den Punkt, und l̂₁ ist der Einheitsvektor zu ihm hin
+   *[other] zwei Richtungslichter scheinen auf den Punkt, und l̂₁, l̂₂ sind die Einheitsvektoren zu ihnen hin
+}. Berechne die Farbe I, die der Shader schreibt, Kanal für Kanal.
+# The given vectors' labels: _a, _d, _s, _eye are written as subscripts, ^s as an exponent
+practice-light-label-point = p_eye (der Oberflächenpunkt)
+practice-light-label-normal = n̂ (die Einheitsnormale)
+practice-light-label-view = v̂ = normalize(−p_eye) (zum Auge hin)
+# $sub: the light's subscript (₁, ₂); $light: its number
+practice-light-label-light = l̂{ $sub } (zu Licht { $light } hin)
+practice-light-label-ambient = l_a,{ $light } (ambienter Anteil von Licht { $light })
+practice-light-label-diffuse = l_d,{ $light } (diffuser Anteil von Licht { $light })
+practice-light-label-specular = l_s,{ $light } (spekularer Anteil von Licht { $light })
+practice-light-label-global-ambient = g_a (globales ambientes Licht)
+practice-light-label-material-ambient = m_a (Material, ambient)
+practice-light-label-material-diffuse = m_d (Material, diffus)
+practice-light-label-material-specular = m_s (Material, spekular)
+practice-light-label-shininess = s (Glanzexponent)
+practice-light-equation = I = g_a + Σ l_a,i·m_a + Σ max(l̂_i·n̂, 0)·l_d,i·m_d + Σ [l̂_i·n̂ > 0]·max(ĥ_i·n̂, 0)^s·l_s,i·m_s, mit ĥ_i = normalize(l̂_i + v̂). Farben werden Kanal für Kanal multipliziert; [l̂_i·n̂ > 0] ist 1, wenn Licht i vor der Fläche liegt, sonst 0; I wird in jedem Kanal auf [0, 1] begrenzt.
+# $tolerance: on 0–1; $tolerance255: on 0–255
+practice-light-typing = Gib I als drei Zahlen auf der Skala 0–1 (mit 2 Nachkommastellen) oder auf der Skala 0–255 (ganze Zahlen) ein. Jeder Kanal wird mit ±{ $tolerance } (±{ $tolerance255 } auf 0–255) akzeptiert: für Rundung und von Hand gerundete Zwischenergebnisse.
+practice-light-hint-1 = Geh Licht für Licht vor: erst l̂·n̂ (liegt das Licht vor der Fläche?), dann ĥ = normalize(l̂ + v̂) und ĥ·n̂, dann (ĥ·n̂)^s. Erst danach multiplizierst du die Farben, Kanal für Kanal.
+# $length: |l̂₁ + v̂|
+practice-light-hint-2 = Ein Licht hinter der Fläche (l̂·n̂ ≤ 0) trägt nur seinen ambienten Anteil l_a·m_a bei: max(l̂·n̂, 0) = 0 und das Gate [l̂·n̂ > 0] = 0. Jedes Licht trägt l_a·m_a bei, und g_a wird einmal addiert. Normalisiere l̂ + v̂: hier ist |l̂₁ + v̂| = { $length }.
+# Light 1's numbers: $ln l̂₁·n̂, $h ĥ₁, $hn ĥ₁·n̂, $s the shininess, $power (ĥ₁·n̂)^s
+practice-light-hint-3 = Für Licht 1: l̂₁·n̂ = { $ln }, ĥ₁ = { $h }, ĥ₁·n̂ = { $hn }, (ĥ₁·n̂)^{ $s } = { $power }. Addiere I_a, I_d und I_s je Kanal und begrenze dann jeden Kanal auf [0, 1].
+# A light in front: $ambient, $diffuse, $specular what it adds, per channel
+practice-light-solution-front = Licht { $light }: l̂{ $sub }·n̂ = { $ln } > 0, es beleuchtet also den Punkt. |l̂{ $sub } + v̂| = { $length }, ĥ{ $sub }·n̂ = { $hn }, (ĥ{ $sub }·n̂)^{ $s } = { $power }. Es trägt l_a,{ $light }·m_a = { $ambient }, { $ln }·l_d,{ $light }·m_d = { $diffuse } und { $power }·l_s,{ $light }·m_s = { $specular } bei.
+practice-light-solution-behind = Licht { $light }: l̂{ $sub }·n̂ = { $ln } ≤ 0, das Licht liegt hinter der Fläche: max(l̂{ $sub }·n̂, 0) = 0 und das Gate [l̂{ $sub }·n̂ > 0] = 0, es trägt also keinen diffusen und keinen spekularen Anteil bei, egal wie groß ĥ{ $sub }·n̂ = { $hn } ist. Seinen ambienten Anteil l_a,{ $light }·m_a = { $ambient } trägt es trotzdem bei.
+# $over: the channels above 1, e.g. R = 1.0425; $count: how many
+practice-light-solution-clamp = Die Begrenzung: { $over } { $count ->
+    [one] liegt
+   *[other] liegen
+} über 1 und { $count ->
+    [one] wird
+   *[other] werden
+} zu 1; I = clamp(I_a + I_d + I_s, 0, 1) je Kanal.
+practice-light-solution-no-clamp = Die Begrenzung: Jeder Kanal liegt schon in [0, 1], also ändert clamp(I_a + I_d + I_s, 0, 1) nichts.
+practice-light-mistake-unnormalized-h = Das ist die Antwort mit vergessenem normalize: ĥ = l̂ + v̂ nicht normalisiert. Hier ist |l̂{ $sub } + v̂| = { $length }, nicht 1, also ist (l̂{ $sub } + v̂)·n̂ = { $unnormalized } nicht ĥ·n̂ = { $hn }. ĥ = normalize(l̂ + v̂) = (l̂ + v̂)/|l̂ + v̂|.
+practice-light-mistake-no-gate = Das zählt das Glanzlicht von Licht { $light } mit, aber Licht { $light } liegt hinter der Fläche: l̂{ $sub }·n̂ = { $ln } < 0. Das Gate [l̂·n̂ > 0] streicht seinen spekularen Anteil, obwohl ĥ{ $sub }·n̂ = { $hn } > 0: Ein Licht hinter der Fläche erzeugt kein Glanzlicht.
+practice-light-mistake-pow-before-clamp = Das potenziert ĥ{ $sub }·n̂ = { $hn } mit s = { $s } vor der Begrenzung (und ohne das Gate): ({ $hn })^{ $s } = { $power }. Der Faktor ist max(ĥ·n̂, 0)^s, zuerst begrenzt, also ergibt ein negatives ĥ·n̂ 0; und Licht { $light } liegt hinter der Fläche (l̂{ $sub }·n̂ = { $ln } < 0), also streicht das Gate [l̂·n̂ > 0] es ohnehin.
+# $ambient: g_a, e.g. (0.1, 0.1, 0.2)
+practice-light-mistake-no-global-ambient = Da fehlt das globale ambiente Licht g_a = { $ambient }: ein vergessener ambienter Anteil. I_a = g_a + Σ l_a·m_a, und g_a wird einmal addiert, unabhängig von den Lichtern.
+practice-light-mistake-no-light-ambient = Da fehlen die ambienten Farben der Lichter: ein vergessener ambienter Anteil. I_a = g_a + Σ l_a·m_a: Jedes Licht trägt l_a·m_a bei, auch eines hinter der Fläche.
+practice-light-mistake-no-diffuse-max = Das nimmt den diffusen Anteil ohne sein max(·, 0): l̂{ $sub }·n̂ = { $ln } ist negativ, und ein negativer diffuser Anteil verdunkelt den Punkt. Der diffuse Anteil ist max(l̂·n̂, 0)·l_d·m_d: Ein Licht hinter der Fläche trägt 0 bei, nie weniger.
+practice-light-mistake-s-as-factor = Das verwendet s als Faktor statt als Exponent: Der spekulare Faktor ist (ĥ·n̂)^s, ĥ·n̂ s = { $s }-mal mit sich selbst multipliziert, nicht s·(ĥ·n̂).
+# $channel: R, G or B; $sum: its sum before the clamp
+practice-light-sums = { $channel } ergibt in der Summe { $sum }
+# $over: practice-light-sums, joined by commas; $count: how many
+practice-light-mistake-no-clamp = Das ist die Summe vor der abschließenden Begrenzung: { $over }. I wird je Kanal auf [0, 1] begrenzt (ein Pixel kann nicht heller als 1 sein), also ist { $count ->
+    [one] dieser Kanal
+   *[other] jeder dieser Kanäle
+} 1.
+# $rv: r̂₁·v̂; $hn: ĥ₁·n̂
+practice-light-mistake-phong-r = Das verwendet den Reflexionsvektor r̂ = 2(n̂·l̂)n̂ − l̂ und (r̂·v̂)^s, das Phong-Modell (r̂₁·v̂ = { $rv }). Die Gleichung dieser Seite ist Blinn-Phong: der Halbvektor ĥ = normalize(l̂ + v̂) und (ĥ·n̂)^s (ĥ₁·n̂ = { $hn }).
+# $one: I on 0–1; $full: I on 0–255
+practice-light-shown = I = { $one } auf 0–1, { $full } auf 0–255.
+practice-light-accepted = Jeder Kanal wird mit ±{ $tolerance } um I akzeptiert (±{ $tolerance255 } auf 0–255).
+practice-light-damaged = Diese Antwort ließ sich nicht prüfen.
+practice-light-three-channels = Gib I als drei Kanäle ein, R, G und B.
+practice-light-too-many = Gib drei Kanäle ein, R, G und B, nicht { $count }.
+practice-light-choose-scale = Wähle die Skala: 0–1 oder 0–255.
+# $error: the first thing that could not be read
+practice-light-fix-first = Korrigiere zuerst die Antwort: { $error }
+practice-light-meant-255 = Das sind die richtigen Zahlen auf der Skala 0–255, gewählt ist aber die Skala 0–1, auf der kein Kanal über 1 liegt: Meintest du 0–255? Wähle diese Skala oder teile durch 255.
+practice-light-meant-255-wrong = Das sind Zahlen auf der Skala 0–255, gewählt ist aber 0–1 (meintest du 0–255?), und selbst auf 0–255 sind sie nicht I.
+practice-light-meant-1 = Das sind die richtigen Zahlen auf der Skala 0–1, gewählt ist aber die Skala 0–255: Meintest du 0–1? Wähle diese Skala oder multipliziere mit 255.
+practice-light-not-i = Nicht I.
+# Channels named together: $count 1 to 3; $first, $second, $third: R, G or B
+practice-light-channels = { $count ->
+    [1] { $first }
+    [2] { $first } und { $second }
+   *[other] { $first }, { $second } und { $third }
+}
+# $off: practice-light-channels that are off, $offCount how many; $right: those right, or none; $rightCount
+practice-light-off = Nicht I: { $off } { $offCount ->
+    [one] liegt
+   *[other] liegen
+} daneben{ $right ->
+    [none] {""}
+   *[other] , { $right } { $rightCount ->
+        [one] stimmt
+       *[other] stimmen
+    }
+}; jeder Kanal muss höchstens ±{ $tolerance } von I abweichen (±{ $tolerance255 } auf 0–255).
+practice-light-above-1 = Ein Kanal über 1 kann nicht auf der Skala 0–1 liegen: I wird auf [0, 1] begrenzt. Oder meintest du 0–255?
+practice-light-negative = Kein Kanal ist negativ: Jeder Anteil von I ist 0 oder mehr, und I wird auf [0, 1] begrenzt.
+practice-light-above-255 = Kein Kanal liegt über 255: I wird auf [0, 1] begrenzt, also auf 0–255.
+practice-light-check-each = Prüfe für jedes Licht l̂·n̂, ĥ = normalize(l̂ + v̂) und (ĥ·n̂)^s, und sieh dir die Tipps an.

@@ -431,3 +431,100 @@ practice-which-none-chosen = No picture was chosen.
 practice-which-no-picture = There is no picture '{ $id }'.
 # $why: the picture's explanation (practice-which-explain-*)
 practice-which-not = Not { $label }: { $why }
+
+## Light a pixel by hand: the lighting equation at one surface point, channel by channel.
+
+practice-light-title = Light a pixel by hand
+# The lecture's slides the exercise practises
+practice-light-practises = Phong Lighting Equation; Ambient Reflections, Diffuse Reflections and Specular Reflections
+# A colour channel, named in the parser's messages (capitalized there)
+practice-light-channel-r = channel R (red)
+practice-light-channel-g = channel G (green)
+practice-light-channel-b = channel B (blue)
+# $count: the lights, 1 or 2
+practice-light-prompt = The pixel inspector stopped at one surface point. Everything is in eye coordinates (the eye at the origin, looking down −z); { $count ->
+    [one] one directional light shines on the point, and l̂₁ is the unit vector toward it
+   *[other] two directional lights shine on the point, and l̂₁, l̂₂ are the unit vectors toward them
+}. Compute the colour I the shader writes, channel by channel.
+# The given vectors' labels: _a, _d, _s, _eye are written as subscripts, ^s as an exponent
+practice-light-label-point = p_eye (the surface point)
+practice-light-label-normal = n̂ (the unit normal)
+practice-light-label-view = v̂ = normalize(−p_eye) (toward the eye)
+# $sub: the light's subscript (₁, ₂); $light: its number
+practice-light-label-light = l̂{ $sub } (toward light { $light })
+practice-light-label-ambient = l_a,{ $light } (light { $light }'s ambient)
+practice-light-label-diffuse = l_d,{ $light } (light { $light }'s diffuse)
+practice-light-label-specular = l_s,{ $light } (light { $light }'s specular)
+practice-light-label-global-ambient = g_a (global ambient)
+practice-light-label-material-ambient = m_a (material ambient)
+practice-light-label-material-diffuse = m_d (material diffuse)
+practice-light-label-material-specular = m_s (material specular)
+practice-light-label-shininess = s (shininess)
+practice-light-equation = I = g_a + Σ l_a,i·m_a + Σ max(l̂_i·n̂, 0)·l_d,i·m_d + Σ [l̂_i·n̂ > 0]·max(ĥ_i·n̂, 0)^s·l_s,i·m_s, with ĥ_i = normalize(l̂_i + v̂). Colours multiply channel by channel; [l̂_i·n̂ > 0] is 1 when light i is in front of the surface and 0 when not; I is clamped to [0, 1] in each channel.
+# $tolerance: on 0–1; $tolerance255: on 0–255
+practice-light-typing = Type I as three numbers on the 0–1 scale (to 2 decimals) or on the 0–255 scale (whole numbers). Each channel is accepted within ±{ $tolerance } (±{ $tolerance255 } on 0–255): rounding, and intermediates rounded by hand.
+practice-light-hint-1 = Work light by light: first l̂·n̂ (is the light in front of the surface?), then ĥ = normalize(l̂ + v̂) and ĥ·n̂, then (ĥ·n̂)^s. Only then multiply the colours, channel by channel.
+# $length: |l̂₁ + v̂|
+practice-light-hint-2 = A light behind the surface (l̂·n̂ ≤ 0) adds its ambient l_a·m_a and nothing else: max(l̂·n̂, 0) = 0 and the gate [l̂·n̂ > 0] = 0. Every light adds l_a·m_a, and g_a is added once. Normalize l̂ + v̂: here |l̂₁ + v̂| = { $length }.
+# Light 1's numbers: $ln l̂₁·n̂, $h ĥ₁, $hn ĥ₁·n̂, $s the shininess, $power (ĥ₁·n̂)^s
+practice-light-hint-3 = For light 1: l̂₁·n̂ = { $ln }, ĥ₁ = { $h }, ĥ₁·n̂ = { $hn }, (ĥ₁·n̂)^{ $s } = { $power }. Add I_a, I_d and I_s per channel, then clamp each channel to [0, 1].
+# A light in front: $ambient, $diffuse, $specular what it adds, per channel
+practice-light-solution-front = Light { $light }: l̂{ $sub }·n̂ = { $ln } > 0, so it lights the point. |l̂{ $sub } + v̂| = { $length }, ĥ{ $sub }·n̂ = { $hn }, (ĥ{ $sub }·n̂)^{ $s } = { $power }. It adds l_a,{ $light }·m_a = { $ambient }, { $ln }·l_d,{ $light }·m_d = { $diffuse } and { $power }·l_s,{ $light }·m_s = { $specular }.
+practice-light-solution-behind = Light { $light }: l̂{ $sub }·n̂ = { $ln } ≤ 0, the light is behind the surface: max(l̂{ $sub }·n̂, 0) = 0 and the gate [l̂{ $sub }·n̂ > 0] = 0, so it adds no diffuse and no specular term, whatever ĥ{ $sub }·n̂ = { $hn } is. It still adds its ambient l_a,{ $light }·m_a = { $ambient }.
+# $over: the channels above 1, e.g. R = 1.0425; $count: how many
+practice-light-solution-clamp = The clamp: { $over } { $count ->
+    [one] is above 1, so it becomes 1
+   *[other] are above 1, so they become 1
+}; I = clamp(I_a + I_d + I_s, 0, 1) per channel.
+practice-light-solution-no-clamp = The clamp: every channel is already in [0, 1], so clamp(I_a + I_d + I_s, 0, 1) changes nothing.
+practice-light-mistake-unnormalized-h = That is the answer with a forgotten normalize: ĥ = l̂ + v̂ left unnormalized. |l̂{ $sub } + v̂| = { $length } here, not 1, so (l̂{ $sub } + v̂)·n̂ = { $unnormalized } is not ĥ·n̂ = { $hn }. ĥ = normalize(l̂ + v̂) = (l̂ + v̂)/|l̂ + v̂|.
+practice-light-mistake-no-gate = That counts light { $light }'s highlight, but light { $light } is behind the surface: l̂{ $sub }·n̂ = { $ln } < 0. The gate [l̂·n̂ > 0] drops its specular term even though ĥ{ $sub }·n̂ = { $hn } > 0: a light behind the surface casts no highlight.
+practice-light-mistake-pow-before-clamp = That raises ĥ{ $sub }·n̂ = { $hn } to the power s = { $s } before the clamp (and without the gate): ({ $hn })^{ $s } = { $power }. The factor is max(ĥ·n̂, 0)^s, clamped first, so a negative ĥ·n̂ gives 0; and light { $light } is behind the surface (l̂{ $sub }·n̂ = { $ln } < 0), so the gate [l̂·n̂ > 0] drops it anyway.
+# $ambient: g_a, e.g. (0.1, 0.1, 0.2)
+practice-light-mistake-no-global-ambient = That leaves out the global ambient g_a = { $ambient }: a forgotten ambient term. I_a = g_a + Σ l_a·m_a, and g_a is added once, whatever the lights.
+practice-light-mistake-no-light-ambient = That leaves out the lights' ambient colours: a forgotten ambient term. I_a = g_a + Σ l_a·m_a: every light adds l_a·m_a, even one behind the surface.
+practice-light-mistake-no-diffuse-max = That takes the diffuse term without its max(·, 0): l̂{ $sub }·n̂ = { $ln } is negative, and a negative diffuse term darkens the point. The diffuse term is max(l̂·n̂, 0)·l_d·m_d: a light behind the surface adds 0, never less.
+practice-light-mistake-s-as-factor = That uses s as a factor instead of an exponent: the specular factor is (ĥ·n̂)^s, ĥ·n̂ multiplied by itself s = { $s } times, not s·(ĥ·n̂).
+# $channel: R, G or B; $sum: its sum before the clamp
+practice-light-sums = { $channel } sums to { $sum }
+# $over: practice-light-sums, joined by commas; $count: how many
+practice-light-mistake-no-clamp = That is the sum before the final clamp: { $over }. I is clamped to [0, 1] per channel (a pixel cannot be brighter than 1), so { $count ->
+    [one] that channel is
+   *[other] those channels are
+} 1.
+# $rv: r̂₁·v̂; $hn: ĥ₁·n̂
+practice-light-mistake-phong-r = That uses the reflection vector r̂ = 2(n̂·l̂)n̂ − l̂ and (r̂·v̂)^s, the Phong model (r̂₁·v̂ = { $rv }). This page's equation is Blinn-Phong: the half-angle vector ĥ = normalize(l̂ + v̂) and (ĥ·n̂)^s (ĥ₁·n̂ = { $hn }).
+# $one: I on 0–1; $full: I on 0–255
+practice-light-shown = I = { $one } on 0–1, { $full } on 0–255.
+practice-light-accepted = Each channel is accepted within ±{ $tolerance } of I (±{ $tolerance255 } on 0–255).
+practice-light-damaged = This answer could not be checked.
+practice-light-three-channels = Type I as three channels, R, G and B.
+practice-light-too-many = Type three channels, R, G and B, not { $count }.
+practice-light-choose-scale = Choose the scale: 0–1 or 0–255.
+# $error: the first thing that could not be read
+practice-light-fix-first = Fix the answer first: { $error }
+practice-light-meant-255 = Those are the right numbers on the 0–255 scale, but the 0–1 scale is chosen, where no channel is above 1: did you mean 0–255? Choose that scale, or divide by 255.
+practice-light-meant-255-wrong = Those are numbers on the 0–255 scale with 0–1 chosen (did you mean 0–255?), and even on 0–255 they are not I.
+practice-light-meant-1 = Those are the right numbers on the 0–1 scale, but the 0–255 scale is chosen: did you mean 0–1? Choose that scale, or multiply by 255.
+practice-light-not-i = Not I.
+# Channels named together: $count 1 to 3; $first, $second, $third: R, G or B
+practice-light-channels = { $count ->
+    [1] { $first }
+    [2] { $first } and { $second }
+   *[other] { $first } and { $second } and { $third }
+}
+# $off: practice-light-channels that are off, $offCount how many; $right: those right, or none; $rightCount
+practice-light-off = Not I: { $off } { $offCount ->
+    [one] is
+   *[other] are
+} off{ $right ->
+    [none] {""}
+   *[other] , { $right } { $rightCount ->
+        [one] is
+       *[other] are
+    } right
+}; each channel must be within ±{ $tolerance } of I (±{ $tolerance255 } on 0–255).
+practice-light-above-1 = A channel above 1 cannot be on the 0–1 scale: I is clamped to [0, 1]. Or did you mean 0–255?
+practice-light-negative = No channel is negative: every term of I is 0 or more, and I is clamped to [0, 1].
+practice-light-above-255 = No channel is above 255: I is clamped to [0, 1], which is 0–255.
+practice-light-check-each = Check each light's l̂·n̂, ĥ = normalize(l̂ + v̂) and (ĥ·n̂)^s, and the hints.

@@ -437,3 +437,97 @@ practice-which-none-chosen = No se ha elegido ninguna imagen.
 practice-which-no-picture = No hay ninguna imagen «{ $id }».
 # $why: the picture's explanation (practice-which-explain-*)
 practice-which-not = No es { $label }: { $why }
+
+## Light a pixel by hand: the lighting equation at one surface point, channel by channel.
+
+practice-light-title = Ilumina un píxel a mano
+# The lecture's slides the exercise practises
+practice-light-practises = Ecuación de iluminación de Phong; reflexión ambiental, difusa y especular
+# A colour channel, named in the parser's messages (capitalized there)
+practice-light-channel-r = canal R (rojo)
+practice-light-channel-g = canal G (verde)
+practice-light-channel-b = canal B (azul)
+# $count: the lights, 1 or 2
+practice-light-prompt = El inspector de píxeles se ha detenido en un punto de la superficie. Todo está en coordenadas del ojo (el ojo en el origen, mirando hacia −z); { $count ->
+    [one] una luz direccional ilumina el punto, y l̂₁ es el vector unitario hacia ella
+   *[other] dos luces direccionales iluminan el punto, y l̂₁, l̂₂ son los vectores unitarios hacia ellas
+}. Calcula el color I que escribe el shader, canal por canal.
+# The given vectors' labels: _a, _d, _s, _eye are written as subscripts, ^s as an exponent
+practice-light-label-point = p_eye (el punto de la superficie)
+practice-light-label-normal = n̂ (la normal unitaria)
+practice-light-label-view = v̂ = normalize(−p_eye) (hacia el ojo)
+# $sub: the light's subscript (₁, ₂); $light: its number
+practice-light-label-light = l̂{ $sub } (hacia la luz { $light })
+practice-light-label-ambient = l_a,{ $light } (ambiental de la luz { $light })
+practice-light-label-diffuse = l_d,{ $light } (difuso de la luz { $light })
+practice-light-label-specular = l_s,{ $light } (especular de la luz { $light })
+practice-light-label-global-ambient = g_a (luz ambiental global)
+practice-light-label-material-ambient = m_a (material, ambiental)
+practice-light-label-material-diffuse = m_d (material, difuso)
+practice-light-label-material-specular = m_s (material, especular)
+practice-light-label-shininess = s (exponente de brillo)
+practice-light-equation = I = g_a + Σ l_a,i·m_a + Σ max(l̂_i·n̂, 0)·l_d,i·m_d + Σ [l̂_i·n̂ > 0]·max(ĥ_i·n̂, 0)^s·l_s,i·m_s, con ĥ_i = normalize(l̂_i + v̂). Los colores se multiplican canal por canal; [l̂_i·n̂ > 0] vale 1 cuando la luz i está delante de la superficie y 0 si no; I se limita a [0, 1] en cada canal.
+# $tolerance: on 0–1; $tolerance255: on 0–255
+practice-light-typing = Escribe I como tres números en la escala 0–1 (con 2 decimales) o en la escala 0–255 (números enteros). Cada canal se acepta con un margen de ±{ $tolerance } (±{ $tolerance255 } en 0–255): por el redondeo y los resultados intermedios redondeados a mano.
+practice-light-hint-1 = Ve luz por luz: primero l̂·n̂ (¿está la luz delante de la superficie?), luego ĥ = normalize(l̂ + v̂) y ĥ·n̂, luego (ĥ·n̂)^s. Solo entonces multiplica los colores, canal por canal.
+# $length: |l̂₁ + v̂|
+practice-light-hint-2 = Una luz detrás de la superficie (l̂·n̂ ≤ 0) solo aporta su término ambiental l_a·m_a: max(l̂·n̂, 0) = 0 y la puerta [l̂·n̂ > 0] = 0. Cada luz aporta l_a·m_a, y g_a se suma una vez. Normaliza l̂ + v̂: aquí |l̂₁ + v̂| = { $length }.
+# Light 1's numbers: $ln l̂₁·n̂, $h ĥ₁, $hn ĥ₁·n̂, $s the shininess, $power (ĥ₁·n̂)^s
+practice-light-hint-3 = Para la luz 1: l̂₁·n̂ = { $ln }, ĥ₁ = { $h }, ĥ₁·n̂ = { $hn }, (ĥ₁·n̂)^{ $s } = { $power }. Suma I_a, I_d e I_s por canal y luego limita cada canal a [0, 1].
+# A light in front: $ambient, $diffuse, $specular what it adds, per channel
+practice-light-solution-front = Luz { $light }: l̂{ $sub }·n̂ = { $ln } > 0, así que ilumina el punto. |l̂{ $sub } + v̂| = { $length }, ĥ{ $sub }·n̂ = { $hn }, (ĥ{ $sub }·n̂)^{ $s } = { $power }. Aporta l_a,{ $light }·m_a = { $ambient }, { $ln }·l_d,{ $light }·m_d = { $diffuse } y { $power }·l_s,{ $light }·m_s = { $specular }.
+practice-light-solution-behind = Luz { $light }: l̂{ $sub }·n̂ = { $ln } ≤ 0, la luz está detrás de la superficie: max(l̂{ $sub }·n̂, 0) = 0 y la puerta [l̂{ $sub }·n̂ > 0] = 0, así que no aporta término difuso ni especular, valga lo que valga ĥ{ $sub }·n̂ = { $hn }. Aun así aporta su término ambiental l_a,{ $light }·m_a = { $ambient }.
+# $over: the channels above 1, e.g. R = 1.0425; $count: how many
+practice-light-solution-clamp = El límite: { $over } { $count ->
+    [one] supera 1, así que pasa
+   *[other] superan 1, así que pasan
+} a valer 1; I = clamp(I_a + I_d + I_s, 0, 1) por canal.
+practice-light-solution-no-clamp = El límite: todos los canales ya están en [0, 1], así que clamp(I_a + I_d + I_s, 0, 1) no cambia nada.
+practice-light-mistake-unnormalized-h = Esa es la respuesta con un normalize olvidado: ĥ = l̂ + v̂ sin normalizar. Aquí |l̂{ $sub } + v̂| = { $length }, no 1, así que (l̂{ $sub } + v̂)·n̂ = { $unnormalized } no es ĥ·n̂ = { $hn }. ĥ = normalize(l̂ + v̂) = (l̂ + v̂)/|l̂ + v̂|.
+practice-light-mistake-no-gate = Eso cuenta el brillo de la luz { $light }, pero la luz { $light } está detrás de la superficie: l̂{ $sub }·n̂ = { $ln } < 0. La puerta [l̂·n̂ > 0] anula su término especular aunque ĥ{ $sub }·n̂ = { $hn } > 0: una luz detrás de la superficie no produce brillo.
+practice-light-mistake-pow-before-clamp = Eso eleva ĥ{ $sub }·n̂ = { $hn } a la potencia s = { $s } antes de limitar (y sin la puerta): ({ $hn })^{ $s } = { $power }. El factor es max(ĥ·n̂, 0)^s, limitado primero, así que un ĥ·n̂ negativo da 0; y la luz { $light } está detrás de la superficie (l̂{ $sub }·n̂ = { $ln } < 0), así que la puerta [l̂·n̂ > 0] la anula de todos modos.
+# $ambient: g_a, e.g. (0.1, 0.1, 0.2)
+practice-light-mistake-no-global-ambient = Eso deja fuera la luz ambiental global g_a = { $ambient }: un término ambiental olvidado. I_a = g_a + Σ l_a·m_a, y g_a se suma una vez, haya las luces que haya.
+practice-light-mistake-no-light-ambient = Eso deja fuera los colores ambientales de las luces: un término ambiental olvidado. I_a = g_a + Σ l_a·m_a: cada luz aporta l_a·m_a, incluso una detrás de la superficie.
+practice-light-mistake-no-diffuse-max = Eso toma el término difuso sin su max(·, 0): l̂{ $sub }·n̂ = { $ln } es negativo, y un término difuso negativo oscurece el punto. El término difuso es max(l̂·n̂, 0)·l_d·m_d: una luz detrás de la superficie aporta 0, nunca menos.
+practice-light-mistake-s-as-factor = Eso usa s como factor en lugar de como exponente: el factor especular es (ĥ·n̂)^s, ĥ·n̂ multiplicado por sí mismo s = { $s } veces, no s·(ĥ·n̂).
+# $channel: R, G or B; $sum: its sum before the clamp
+practice-light-sums = { $channel } suma { $sum }
+# $over: practice-light-sums, joined by commas; $count: how many
+practice-light-mistake-no-clamp = Esa es la suma antes del límite final: { $over }. I se limita a [0, 1] por canal (un píxel no puede ser más claro que 1), así que { $count ->
+    [one] ese canal vale
+   *[other] esos canales valen
+} 1.
+# $rv: r̂₁·v̂; $hn: ĥ₁·n̂
+practice-light-mistake-phong-r = Eso usa el vector reflejado r̂ = 2(n̂·l̂)n̂ − l̂ y (r̂·v̂)^s, el modelo de Phong (r̂₁·v̂ = { $rv }). La ecuación de esta página es Blinn-Phong: el vector medio ĥ = normalize(l̂ + v̂) y (ĥ·n̂)^s (ĥ₁·n̂ = { $hn }).
+# $one: I on 0–1; $full: I on 0–255
+practice-light-shown = I = { $one } en 0–1, { $full } en 0–255.
+practice-light-accepted = Cada canal se acepta con un margen de ±{ $tolerance } respecto a I (±{ $tolerance255 } en 0–255).
+practice-light-damaged = No se pudo comprobar esta respuesta.
+practice-light-three-channels = Escribe I como tres canales, R, G y B.
+practice-light-too-many = Escribe tres canales, R, G y B, no { $count }.
+practice-light-choose-scale = Elige la escala: 0–1 o 0–255.
+# $error: the first thing that could not be read
+practice-light-fix-first = Corrige primero la respuesta: { $error }
+practice-light-meant-255 = Son los números correctos en la escala 0–255, pero está elegida la escala 0–1, donde ningún canal supera 1: ¿querías decir 0–255? Elige esa escala o divide entre 255.
+practice-light-meant-255-wrong = Son números en la escala 0–255 con 0–1 elegida (¿querías decir 0–255?), y ni siquiera en 0–255 son I.
+practice-light-meant-1 = Son los números correctos en la escala 0–1, pero está elegida la escala 0–255: ¿querías decir 0–1? Elige esa escala o multiplica por 255.
+practice-light-not-i = No es I.
+# Channels named together: $count 1 to 3; $first, $second, $third: R, G or B
+practice-light-channels = { $count ->
+    [1] { $first }
+    [2] { $first } y { $second }
+   *[other] { $first }, { $second } y { $third }
+}
+# $off: practice-light-channels that are off, $offCount how many; $right: those right, or none; $rightCount
+practice-light-off = No es I: { $off } { $offCount ->
+    [one] no está bien
+   *[other] no están bien
+}{ $right ->
+    [none] {""}
+   *[other] , { $right } sí
+}; cada canal debe estar a ±{ $tolerance } de I como mucho (±{ $tolerance255 } en 0–255).
+practice-light-above-1 = Un canal por encima de 1 no puede estar en la escala 0–1: I se limita a [0, 1]. ¿O querías decir 0–255?
+practice-light-negative = Ningún canal es negativo: cada término de I es 0 o más, e I se limita a [0, 1].
+practice-light-above-255 = Ningún canal supera 255: I se limita a [0, 1], que es 0–255.
+practice-light-check-each = Revisa l̂·n̂, ĥ = normalize(l̂ + v̂) y (ĥ·n̂)^s de cada luz, y las pistas.
