@@ -380,7 +380,7 @@ practice-which-prompt = { $count ->
     [torus] el mismo toro
     [teapot] la misma tetera
    *[letter-f] la misma letra F
-}, { $transform }. Una luz direccional la ilumina desde { $light } y desde delante (la dirección hacia ella es { $direction }); la cámara la mira de frente.
+}, { $transform }. Una luz direccional ilumina el objeto desde { $light } y desde delante (la dirección hacia ella es { $direction }); la cámara lo mira de frente.
 practice-which-prompt-question = Cada imagen transforma las normales a coordenadas del ojo a su manera, y solo una lo hace con la matriz normal N = (M⁻¹)ᵀ. ¿Qué imagen está bien iluminada?
 practice-which-hint-light = Busca primero la luz: ilumina desde { $light } y desde delante. En la imagen correcta, las partes de la superficie que miran hacia { $light } son las claras, y el brillo está en ese lado.
 practice-which-hint-stretch = El objeto está estirado. Sus normales deben seguir perpendiculares a su superficie: donde la escala aplana la superficie, giran hacia el eje encogido, así que el brillo y el borde entre luz y sombra quedan donde una normal de la forma estirada mira a la luz, no arrastrados a lo largo del estiramiento.
