@@ -86,3 +86,17 @@ test('an exercise\'s link is the same in every language', () => {
   const links = ['en', 'de', 'es'].map((code) => inLanguage(code, () => practiceHash('normal-matrix', 123456)));
   assert.deepEqual(links, Array(3).fill('#practice=normal-matrix&seed=123456'));
 });
+
+test('the tour\'s predictions ask, label and answer in the page\'s language', async () => {
+  const { predictionOf } = await import('../../src/practice/predictions.js');
+  const { choiceQuestion } = await import('../../src/practice/predict.js');
+  assert.match(predictionOf('naive-normals').question, /Which half is lit wrongly\?$/);
+  const german = inLanguage('de', () => ({ question: predictionOf('naive-normals').question, labels: predictionOf('naive-normals').labels, exercise: choiceQuestion('naive-normals') }));
+  assert.match(german.question, /Welche Hälfte ist falsch beleuchtet\?$/);
+  assert.deepEqual(german.labels, ['die eine Hälfte', 'die andere Hälfte']);
+  assert.equal(german.exercise.form.label, 'Welche Hälfte ist falsch beleuchtet?');
+  assert.deepEqual(german.exercise.form.options.map((o) => o.label), ['die linke Hälfte', 'die rechte Hälfte']);
+  assert.match(Object.values(german.exercise.key.explanations).join(' '), /^Die (linke|rechte) Hälfte transformiert die Normalen/);
+  const spanish = inLanguage('es', () => predictionOf('per-vertex').question);
+  assert.match(spanish, /¿Qué imagen muestra la esfera sombreada por vértice\?$/);
+});
