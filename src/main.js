@@ -51,7 +51,7 @@ import { createQrCode } from './ui/qr-code.js';
 import { createSplitLabels } from './ui/split-labels.js';
 import { createStagesActivity } from './ui/stages.js';
 import { createStepPanel } from './ui/step-panel.js';
-import { createLanguageMenu, localize, startLanguage } from './ui/language.js';
+import { createLanguageMenu, localize, startLanguage, withoutLanguage } from './ui/language.js';
 import { createThemeControl, currentTheme } from './ui/theme.js';
 import { createTour } from './ui/tour.js';
 
@@ -149,7 +149,8 @@ const graphics = createRenderHome({
 });
 
 /** The exact link to the current scene: the URL written first. */
-const link = () => { wired.app.flushUrl(); return location.href; };
+// A link carries no language (?lang= is this reader's): the same link opens in each reader's own.
+const link = () => { wired.app.flushUrl(); return withoutLanguage(location.href); };
 
 createLegend(legend);
 // Theme: the menu beside the links (index.html's inline script set the theme before the first paint); a
@@ -374,7 +375,7 @@ const router = wired.router = createRouter({
     kinds: KINDS,
     writeHash: (next) => history.replaceState(null, '', next),
     storage: storage('sessionStorage'),
-    link: () => location.href,
+    link: () => withoutLanguage(location.href),
   })),
   show: (practicing, exploreHref) => {
     setHidden(layout, practicing);

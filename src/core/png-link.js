@@ -29,7 +29,18 @@ export function crc32(bytes) {
 }
 
 /** Why a file is not a PNG this page can read. */
-export class PngError extends Error {}
+export class PngError extends Error {
+  /**
+   * @param {string} message in English, for developers
+   * @param {'signature'|'short'|'crc'|'text'} kind what is wrong, for the reader's message (src/ui/picture-file.js)
+   * @param {string} [part] the chunk or text named
+   */
+  constructor(message, kind, part = '') {
+    super(message);
+    this.kind = kind;
+    this.part = part;
+  }
+}
 
 /**
  * The chunks of a PNG, checked: the signature, each length against the file, each CRC, an IEND last.
@@ -37,23 +48,24 @@ export class PngError extends Error {}
  * @returns {{type: string, start: number, data: Uint8Array}[]} start: the chunk's first byte (its length)
  */
 export function readChunks(png) {
-  if (png.length < 8 || SIGNATURE.some((b, i) => png[i] !== b)) throw new PngError('not a PNG file (its first bytes are not the PNG signature)');
+  if (png.length < 8 || SIGNATURE.some((b, i) => png[i] !== b)) throw new PngError('not a PNG file (its first bytes are not the PNG signature)', 'signature');
   const view = new DataView(png.buffer, png.byteOffset, png.byteLength);
   const chunks = [];
   let at = 8;
   while (at < png.length) {
-    if (at + 12 > png.length) throw new PngError('the PNG is cut short (a chunk header runs past the end)');
+    if (at + 12 > png.length) throw new PngError('the PNG is cut short (a chunk header runs past the end)', 'short');
     const length = view.getUint32(at);
-    if (at + 12 + length > png.length) throw new PngError('the PNG is cut short (a chunk runs past the end)');
+    if (at + 12 + length > png.length) throw new PngError('the PNG is cut short (a chunk runs past the end)', 'short');
     const type = String.fromCharCode(...png.subarray(at + 4, at + 8));
     if (crc32(png.subarray(at + 4, at + 8 + length)) !== view.getUint32(at + 8 + length)) {
-      throw new PngError(`the PNG is damaged (the ${type.replace(/[^\x20-\x7e]/g, '?')} chunk's CRC does not match)`);
+      const chunk = type.replace(/[^\x20-\x7e]/g, '?');
+      throw new PngError(`the PNG is damaged (the ${chunk} chunk's CRC does not match)`, 'crc', chunk);
     }
     chunks.push({ type, start: at, data: png.subarray(at + 8, at + 8 + length) });
     at += 12 + length;
     if (type === 'IEND') break;
   }
-  if (chunks.at(-1)?.type !== 'IEND') throw new PngError('the PNG is cut short (no IEND chunk)');
+  if (chunks.at(-1)?.type !== 'IEND') throw new PngError('the PNG is cut short (no IEND chunk)', 'short');
   return chunks;
 }
 
@@ -111,7 +123,7 @@ export function readTextChunk(png, keyword = LINK_KEYWORD) {
     if (data[zero + 1] !== 0) continue; // compressed: this page never writes one
     const language = data.indexOf(0, zero + 3);
     const translated = language < 0 ? -1 : data.indexOf(0, language + 1);
-    if (translated < 0) throw new PngError(`the PNG's ${keyword} text is damaged`);
+    if (translated < 0) throw new PngError(`the PNG's ${keyword} text is damaged`, 'text', keyword);
     return decoder.decode(data.subarray(translated + 1));
   }
   return null;

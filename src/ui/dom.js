@@ -147,8 +147,8 @@ export function patchChildren(parent, nodes) {
 export async function copyLink(link, status) {
   try {
     await navigator.clipboard.writeText(link);
-    status.textContent = 'Link copied.';
+    status.textContent = t('page-link-copied');
   } catch {
-    status.textContent = 'Copy the address from the address bar (the clipboard is not available here).';
+    status.textContent = t('page-link-copy-by-hand');
   }
 }

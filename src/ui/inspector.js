@@ -11,7 +11,7 @@ import { to8bit } from '../reference/rasterizer.js';
 import { arrowColors, clampPixel, lightArrowColors, viewAt, worstPixel } from '../reference/inspection.js';
 import { angleDegrees } from '../lighting/normal-error.js';
 import { pixelEquationLines } from './pixel-equation.js';
-import { listSeparator } from './panels.js';
+import { listSeparator, objectName } from './panels.js';
 import { decimalSeparator, formatNumber, t, tAttr, tNodes } from '../i18n/i18n.js';
 
 /** @typedef {import('../scene/scene.js').Scene} Scene */
@@ -144,7 +144,7 @@ export function createInspector(root, { marker, redraw, equation }) {
     }
     const lines = [];
     const difference = Math.max(...[0, 1, 2].map((c) => Math.abs(gpu[c] - hit.rgba8[c])));
-    const named = t('inspector-pixel-object', { pixel: head, name: hit.name });
+    const named = t('inspector-pixel-object', { pixel: head, name: objectName(hit.name) });
     lines.push(h('p', { class: 'inspector-colour' }, ...tNodes('inspector-colour', { pixel: named, gpu: rgb8(gpu), reference: rgb8(hit.rgba8),
       agreement: h('span', { class: difference <= 1 ? 'ok' : 'warning' }, t('inspector-agreement', { within: difference <= 1 ? 'yes' : 'no' })) })));
     /** @type {Inspection} */

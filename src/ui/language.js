@@ -63,3 +63,16 @@ export function createLanguageMenu(box, { storage, reload, search }) {
   box.replaceChildren(h('label', { for: 'language' }, t('language-label')), select);
   return select;
 }
+
+/**
+ * An address without ?lang=: what the page hands on as a link (Copy link, the QR code, a picture's link, an
+ * exercise's, the embed snippet), so it opens in each reader's own language.
+ * @param {string} href
+ * @returns {string}
+ */
+export function withoutLanguage(href) {
+  const url = new URL(href);
+  if (!url.searchParams.has('lang')) return href;
+  url.searchParams.delete('lang');
+  return url.href;
+}

@@ -11,6 +11,12 @@ import { NORMAL_ERROR_MAX_DEGREES, NORMAL_ERROR_RAMP, normalErrorColor } from '.
 /** @typedef {NonNullable<ReturnType<typeof describeTransform>>} Described what the matrices panel shows of an MV */
 
 /**
+ * An object of the scene by its name ('object', or 'base' and 'arm' in the arm scene), in the reader's words.
+ * @param {string} name
+ */
+export const objectName = (name) => t('panels-object-name', { name });
+
+/**
  * A number for a matrix cell: 3 decimals, or scientific notation when that would hide it, with the
  * locale's decimal separator ('0,250' in German). The minus stays the hyphen-minus, as it was.
  * @param {number} x
@@ -80,9 +86,9 @@ export function createMatrixPanel(root) {
   function render(scene) {
     const { objects } = scene;
     /** @type {(o: import('../scene/scene.js').SceneObject, i: number) => boolean} */
-    const listed = (o, i) => picker.options[i].value === String(i) && picker.options[i].text === o.name;
+    const listed = (o, i) => picker.options[i].value === String(i) && picker.options[i].text === objectName(o.name);
     if (picker.options.length !== objects.length || !objects.every(listed)) {
-      picker.replaceChildren(...objects.map((o, i) => h('option', { value: String(i) }, o.name)));
+      picker.replaceChildren(...objects.map((o, i) => h('option', { value: String(i) }, objectName(o.name))));
     }
     chosen = Math.min(chosen, objects.length - 1);
     picker.value = String(chosen);

@@ -23,7 +23,7 @@ export function pictureHash(bytes) {
     return { hash };
   } catch (error) {
     if (!(error instanceof PngError)) throw error;
-    return { message: t('controls-picture-damaged', { reason: error.message }) };
+    return { message: t('controls-picture-damaged', { reason: t('controls-picture-reason', { kind: error.kind, part: error.part }) }) };
   }
 }
 

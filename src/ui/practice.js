@@ -125,7 +125,7 @@ export function createPractice(root, { kinds, writeHash, storage, link }) {
       h('p', { class: 'practice-meta' }, `${t('practice-practises', { practises: current.practises })} `,
         h('span', { class: 'practice-seed' }, `${t('practice-seed', { seed: String(current.seed) })} `),
         h('button', { type: 'button', onclick: () => show(kind.id, freshSeed()) }, t('practice-new')), ' ',
-        h('button', { type: 'button', onclick: () => copyLink(localeFree(link()), copied) }, t('practice-copy-link')), ' ', copied, ...backLink(current.kind)),
+        h('button', { type: 'button', onclick: () => copyLink(link(), copied) }, t('practice-copy-link')), ' ', copied, ...backLink(current.kind)),
       h('div', { class: 'practice-prompt' }, ...current.prompt.map((block) => blockNode(block, pictures))),
       form.node, parts.feedback, parts.hintList, parts.solution);
   }
@@ -229,20 +229,6 @@ export function verdictNodes(verdict, again = t('practice-again')) {
   }
   return [h('p', {}, h('strong', {}, `${verdict.right ? t('practice-right') : t('practice-wrong')} `), lectureText(verdict.message),
     verdict.right ? '' : ` ${again}`)];
-}
-
-/**
- * A link without the reader's ?lang=: the same link opens the same exercise in each reader's language.
- * @param {string} href
- */
-function localeFree(href) {
-  try {
-    const url = new URL(href);
-    url.searchParams.delete('lang');
-    return url.href;
-  } catch {
-    return href;
-  }
 }
 
 /**

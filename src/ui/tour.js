@@ -63,6 +63,9 @@ export function createTour(root, actions) {
   const hint = h('p', { id: 'tour-hint', class: 'hint' }, hintFor(touch.matches));
   touch.addEventListener('change', () => setText(hint, hintFor(touch.matches)));
   const values = h('dl', { id: 'step-values', class: 'step-values' });
+  // A screen reader is told the new step's number and title when the step changes (not as the page opens):
+  // its caption is the next thing to read, and the picture's change is announced beside it.
+  const announcement = h('p', { id: 'step-announcement', class: 'sr-only', role: 'status' });
   const previous = h('button', { type: 'button', id: 'tour-previous', 'aria-keyshortcuts': 'ArrowLeft PageUp', onclick: () => go(-1) }, t('tour-previous'));
   const next = h('button', { type: 'button', id: 'tour-next', 'aria-keyshortcuts': 'ArrowRight PageDown', onclick: () => go(1) }, t('tour-next'));
   const reset = h('button', { type: 'button', id: 'tour-reset', 'aria-keyshortcuts': 'R', onclick: () => resetStep() }, t('tour-reset'));
@@ -71,7 +74,7 @@ export function createTour(root, actions) {
   const play = actions.playButton;
   root.replaceChildren(
     h('p', { class: 'tour-head' }, counter, ' · ', section),
-    title, caption, captionActions, activityBox, changes, hint, values,
+    title, caption, captionActions, activityBox, changes, hint, values, announcement,
     h('div', { class: 'tour-buttons' }, previous, next, reset, present, play));
 
   let current = -1; // none shown yet
@@ -123,8 +126,10 @@ export function createTour(root, actions) {
     if (key === shownStep) return;
     shownStep = key;
     shownValues = null;
+    const moved = current !== -1 && current !== at;
     current = at;
     const step = steps[at];
+    if (moved) setText(announcement, t('tour-step-announcement', { at: at + 1, count: steps.length, title: step.title }));
     setText(counter, t(changed ? 'tour-step-counter-changed' : 'tour-step-counter', { at: at + 1, count: steps.length }));
     setText(section, step.section ?? '');
     setText(title, step.title);

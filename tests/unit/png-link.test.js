@@ -35,9 +35,9 @@ test('damaged files throw a PngError that says what is wrong', () => {
   const good = addTextChunk(png(), LINK);
   const flipped = good.slice();
   flipped[good.length - 20] ^= 0xff; // inside the iTXt text
-  assert.throws(() => readTextChunk(flipped), (e) => e instanceof PngError && /CRC/.test(e.message));
-  assert.throws(() => readTextChunk(good.subarray(0, good.length - 5)), (e) => e instanceof PngError && /cut short/.test(e.message));
-  assert.throws(() => readTextChunk(new TextEncoder().encode('v 0 0 0\nf 1 2 3\n')), (e) => e instanceof PngError && /not a PNG/.test(e.message));
+  assert.throws(() => readTextChunk(flipped), (e) => e instanceof PngError && /CRC/.test(e.message) && e.kind === 'crc' && e.part === 'iTXt');
+  assert.throws(() => readTextChunk(good.subarray(0, good.length - 5)), (e) => e instanceof PngError && /cut short/.test(e.message) && e.kind === 'short');
+  assert.throws(() => readTextChunk(new TextEncoder().encode('v 0 0 0\nf 1 2 3\n')), (e) => e instanceof PngError && /not a PNG/.test(e.message) && e.kind === 'signature');
   assert.throws(() => readTextChunk(new Uint8Array(0)), PngError);
   assert.throws(() => addTextChunk(good.subarray(0, 30), LINK), PngError);
 });

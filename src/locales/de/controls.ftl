@@ -213,3 +213,9 @@ controls-stage-r1-more = R1 = { $rotation }{ $camera ->
        *[inverse] dasselbe N wie (M⁻¹)ᵀ
     }, zu sehen in den Matrizen-Tabellen.
 controls-stage-panel-note = Stufe { $n } von { $count } der Herleitung: Die Tabellen zeigen bisher M = { $matrix }; die noch fehlenden Faktoren sind hier die Einheitsmatrix, nicht die Werte der Schieberegler.
+controls-picture-reason = { $kind ->
+    [signature] keine PNG-Datei (ihre ersten Bytes sind nicht die PNG-Signatur)
+    [crc] die PNG-Datei ist beschädigt (die Prüfsumme des Blocks { $part } stimmt nicht)
+    [text] der Text { $part } der PNG-Datei ist beschädigt
+   *[short] die PNG-Datei ist unvollständig
+}

@@ -37,3 +37,6 @@ theme-unknown = URL: theme: „{ $value }“ ist weder light noch dark; angezeig
     [light] helle
    *[dark] dunkle
 } Farbschema
+
+page-link-copied = Link kopiert.
+page-link-copy-by-hand = Kopiere die Adresse aus der Adressleiste (die Zwischenablage ist hier nicht verfügbar).

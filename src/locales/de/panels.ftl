@@ -42,3 +42,10 @@ panels-stack-matrix = Matrix nach { $operation }
 panels-legend = Jedes Pixel zeigt den Winkel zwischen der Normale, die die Beleuchtung verwendet hat, und der korrekten, N·n:
 panels-legend-ramp = Farbskala von 0° bis { $max }°
 panels-degrees = { $degrees }°
+
+# An object of the scene: $name is object, or base and arm in the arm scene
+panels-object-name = { $name ->
+    [base] Sockel
+    [arm] Arm
+   *[object] Objekt
+}

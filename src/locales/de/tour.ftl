@@ -86,3 +86,5 @@ tour-change-more = { $count ->
 tour-value-on = an
 tour-value-off = aus
 tour-vector = ({ $x }; { $y }; { $z })
+
+tour-step-announcement = Schritt { $at } von { $count }: { $title }

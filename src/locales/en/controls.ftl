@@ -239,3 +239,10 @@ controls-stage-r1-more = R1 = { $rotation }{ $camera ->
     }, in the matrices panel.
 # The matrices panel's note during a stage: $n the stage, $count how many, $matrix M so far (I, R2, S·R2)
 controls-stage-panel-note = Stage { $n } of { $count } of the derivation: the tables show M = { $matrix } so far; the factors still to come are the identity here, not the sliders' values.
+# Why a dropped PNG could not be read: $kind is signature, short, crc or text; $part names the chunk or text
+controls-picture-reason = { $kind ->
+    [signature] not a PNG file (its first bytes are not the PNG signature)
+    [crc] the PNG is damaged (the { $part } chunk's CRC does not match)
+    [text] the PNG's { $part } text is damaged
+   *[short] the PNG is cut short
+}

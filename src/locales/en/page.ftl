@@ -39,3 +39,6 @@ theme-unknown = URL: theme: "{ $value }" is not light or dark; showing the { $sh
     [light] light
    *[dark] dark
 } theme
+
+page-link-copied = Link copied.
+page-link-copy-by-hand = Copy the address from the address bar (the clipboard is not available here).

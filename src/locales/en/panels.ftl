@@ -53,3 +53,10 @@ panels-legend = Each pixel shows the angle between the normal the lighting used 
 # $max: the ramp's end in degrees (90)
 panels-legend-ramp = colour ramp from 0° to { $max }°
 panels-degrees = { $degrees }°
+
+# An object of the scene: $name is object, or base and arm in the arm scene
+panels-object-name = { $name ->
+    [base] base
+    [arm] arm
+   *[object] object
+}

@@ -64,6 +64,8 @@ tour-hint-touch = Step through the lecture with Next; drag the sliders; tap the 
 # whose words change with it selects on $count, as German and Spanish do)
 tour-step-counter = Step { $at } of { $count }
 tour-step-counter-changed = Step { $at } of { $count } (changed)
+# Said to a screen reader when the step changes: $title is the step's title
+tour-step-announcement = Step { $at } of { $count }: { $title }
 tour-previous = ← Previous
 tour-next = Next →
 tour-reset = Reset this step (R)

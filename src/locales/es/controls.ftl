@@ -213,3 +213,9 @@ controls-stage-r1-more = R1 = { $rotation }{ $camera ->
        *[inverse] la misma N que (M⁻¹)ᵀ
     }, en las tablas de matrices.
 controls-stage-panel-note = Etapa { $n } de { $count } de la derivación: por ahora las tablas muestran M = { $matrix }; los factores que faltan son aquí la identidad, no los valores de los controles deslizantes.
+controls-picture-reason = { $kind ->
+    [signature] no es un archivo PNG (sus primeros bytes no son la firma PNG)
+    [crc] el PNG está dañado (la suma de comprobación del bloque { $part } no coincide)
+    [text] el texto { $part } del PNG está dañado
+   *[short] el PNG está incompleto
+}

@@ -37,3 +37,6 @@ theme-unknown = URL: theme: «{ $value }» no es light ni dark; se muestra el te
     [light] claro
    *[dark] oscuro
 }
+
+page-link-copied = Enlace copiado.
+page-link-copy-by-hand = Copia la dirección de la barra de direcciones (el portapapeles no está disponible aquí).

@@ -42,3 +42,10 @@ panels-stack-matrix = matriz tras { $operation }
 panels-legend = Cada píxel muestra el ángulo entre la normal que usó la iluminación y la correcta, N·n:
 panels-legend-ramp = escala de colores de 0° a { $max }°
 panels-degrees = { $degrees }°
+
+# An object of the scene: $name is object, or base and arm in the arm scene
+panels-object-name = { $name ->
+    [base] base
+    [arm] brazo
+   *[object] objeto
+}

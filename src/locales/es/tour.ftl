@@ -86,3 +86,5 @@ tour-change-more = { $count ->
 tour-value-on = activado
 tour-value-off = desactivado
 tour-vector = ({ $x }; { $y }; { $z })
+
+tour-step-announcement = Paso { $at } de { $count }: { $title }
