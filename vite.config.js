@@ -64,11 +64,29 @@ function fileWarningWords() {
   };
 }
 
+/**
+ * The message files (src/locales/…/*.ftl?raw, src/i18n/catalog.js) without their comments: a comment is
+ * for translators, and a line that starts with # is always one in Fluent (a pattern's next lines are
+ * indented), so the page carries only the messages. The files themselves keep their comments.
+ * @returns {import('vite').Plugin}
+ */
+function messagesWithoutComments() {
+  return {
+    name: 'messages-without-comments',
+    enforce: 'pre',
+    load(id) {
+      if (!/\.ftl\?raw$/.test(id)) return null;
+      const text = readFileSync(id.replace(/\?raw$/, ''), 'utf8');
+      return `export default ${JSON.stringify(text.split('\n').filter((line) => !line.startsWith('#')).join('\n'))};`;
+    },
+  };
+}
+
 // vite.single.config.js builds on this config (mergeConfig): what changes here changes in both builds.
 export default defineConfig({
   // Relative asset URLs: the built site works from any sub-path, and from a plain folder.
   base: './',
-  plugins: [typesetEquation(), fileWarningWords()],
+  plugins: [typesetEquation(), fileWarningWords(), messagesWithoutComments()],
   optimizeDeps: { include: ['gl-matrix'] },
   build: { outDir: 'dist', assetsInlineLimit: 0 },
 });

@@ -23,9 +23,12 @@ const SINGLE = 'phong-lighting.html';
  * page side. Then 628,708 with an instructor's own lecture, which the single file plays and edits offline:
  * the lecture format, its player and the tour as a document with presenter notes (+21.5 kB), the room's QR
  * code with its encoder (+21.7 kB), the presenter view (+11.6 kB) and the editor (+24.0 kB), each measured
- * by building the single file at the commit before and after it. ~10% headroom over that.
+ * by building the single file at the commit before and after it. Then 1,005,101 with every language: the
+ * message files of English, German and Spanish without their translators' comments (371.5 kB as JS strings:
+ * 115.7, 129.2 and 126.7 kB), Fluent's runtime and the language menu (~5 kB net of the English strings
+ * that left the code). ~10% headroom over that; all 20 KaTeX fonts inlined (+212 kB) still fail it.
  */
-const MAX_BYTES = 690_000;
+const MAX_BYTES = 1_100_000;
 
 /** The run's build (dist/ under `npm test`), served at the root of a plain file server. */
 let session;
