@@ -8,6 +8,8 @@ interface Window {
     get(): import('./scene/state.js').State;
     set(patch: unknown): Promise<{ messages: string[] }>;
     settled(): Promise<void>;
+    /** Whether a drawn picture still waits to be described (src/ui/picture-description.js). */
+    describing(): boolean;
     scene(): import('./scene/scene.js').Scene | null;
     stats(): Record<string, number>;
     /** Where the renderer's engine draws: the render worker, or the page (the fallback). */

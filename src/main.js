@@ -597,6 +597,8 @@ window.demo = {
   play: (on) => app.play(on),
   playing: () => app.playing,
   settled: () => app.settled(),
+  /** Whether a drawn picture still waits for its quiet time to be described (src/ui/picture-description.js). */
+  describing: () => pictureDescription.waiting(),
   scene: () => structuredClone(app.scene),
   stats: () => app.stats(),
   /** Where the renderer's engine draws: 'worker' (the render worker) or 'main' (the page); null before that is known. */

@@ -73,7 +73,6 @@ export function createPictureDescription({ description, region, describe, schedu
   const restart = () => {
     cancel?.();
     cancel = schedule(describeNow, QUIET_MS);
-    region.dataset.pending = 'quiet'; // an attribute, not the region's text: nothing is announced
   };
 
   return {
@@ -91,7 +90,7 @@ export function createPictureDescription({ description, region, describe, schedu
         pending = null;
         cancel?.();
         cancel = null;
-        delete region.dataset.pending;
+        if (region.dataset.pending) delete region.dataset.pending; // only if set (a held drag): no mutation otherwise
         return;
       }
       pending = state;
@@ -107,6 +106,8 @@ export function createPictureDescription({ description, region, describe, schedu
       held = on;
       if (!on && pending) restart();
     },
+    /** Whether a drawn state still waits to be described (tests wait for false: window.demo.describing). */
+    waiting: () => pending !== null,
     /** The description of the state described last, as sentences. */
     sentences: () => (described ? describeSentences(described) : []),
   };

@@ -32,7 +32,7 @@ const described = async (page, count) => {
 /** Waits until every change is drawn and described: nothing is waiting for its quiet time. */
 const quiet = async (page) => {
   await page.evaluate(() => window.demo.settled());
-  await page.waitForFunction(() => !document.getElementById('picture-announcement').dataset.pending
+  await page.waitForFunction(() => !window.demo.describing()
     && document.getElementById('picture-description').dataset.described);
 };
 

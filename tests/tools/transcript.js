@@ -60,7 +60,7 @@ async function accessible(page, handle) {
 /** Waits until the page has drawn every change and the picture's description is made and current. */
 async function settled(page) {
   await page.evaluate(() => window.demo.settled());
-  await page.waitForFunction(() => !document.getElementById('picture-announcement')?.dataset.pending
+  await page.waitForFunction(() => !window.demo.describing?.()
     && document.getElementById('picture-description')?.dataset.described);
   await page.evaluate(() => window.demo.settled());
 }
