@@ -194,8 +194,10 @@ export function createInspector(root, { marker, redraw, equation }) {
     const blinn = scene.specularModel !== 'phong';
     const [a, b] = blinn ? ['ĥ', 'n̂'] : ['r̂', 'v̂'];
     const on = (/** @type {keyof Scene['terms']} */ key) => (scene.terms[key] ? '' : ` ${t('equation-term-off')}`);
+    // The ambient term's formula keeps its spaces unbroken (U+00A0); the total's label is words and wraps in
+    // a narrow window rather than push the numbers out of it.
     lines.push(table([
-      [`I_a = g_a + Σ l_a·m_a${on('ambient')}`, vec(e.terms.ambient)],
+      [`I_a\u00a0=\u00a0g_a\u00a0+\u00a0Σ\u00a0l_a·m_a${on('ambient')}`, vec(e.terms.ambient)],
       [`I_d${on('diffuse')}`, vec(e.terms.diffuse)],
       [`I_s${on('specular')}`, vec(e.terms.specular)],
       [t('inspector-total'), `${vec(e.color)} → ${rgb8(e.color.map(to8bit))}`],
