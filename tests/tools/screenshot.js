@@ -1,8 +1,8 @@
 // Screenshots of the whole page at the sizes people use, for looking at the layout:
 //   node tests/tools/screenshot.js [out-dir] [hash-or-query ...]
 // Writes <out-dir>/<width>x<height>[-<n>].png for 1280×800, 375×667 and 1920×1080 (SIZES overrides,
-// e.g. SIZES=1366x768,1024x768). Each waits for the canvas' drawing buffer to match its laid-out size
-// and for the page to settle, never for time.
+// e.g. SIZES=1366x768,1024x768); PREFIX goes before each name (PREFIX=de- gives de-1280x800.png). Each
+// waits for the canvas' drawing buffer to match its laid-out size and for the page to settle, never for time.
 import path from 'node:path';
 import { mkdirSync } from 'node:fs';
 import { loaded, openPage, startSession } from '../browser/harness.js';
@@ -22,7 +22,7 @@ try {
         return c.width === Math.round(c.clientWidth * devicePixelRatio);
       });
       await page.evaluate(() => window.demo.settled());
-      const file = path.join(outDir, `${width}x${height}${targets.length > 1 ? `-${index}` : ''}.png`);
+      const file = path.join(outDir, `${process.env.PREFIX ?? ''}${width}x${height}${targets.length > 1 ? `-${index}` : ''}.png`);
       await page.screenshot({ path: file });
       const scroll = await page.evaluate(() => [document.documentElement.scrollWidth, document.documentElement.scrollHeight]);
       console.log(`${file}  page ${scroll.join('×')}${errors.length ? `  errors: ${errors.join('; ')}` : ''}`);
