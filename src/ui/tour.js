@@ -78,6 +78,7 @@ export function createTour(root, actions) {
     h('div', { class: 'tour-buttons' }, previous, next, reset, present, play));
 
   let current = -1; // none shown yet
+  let shownAt = -1; // the step the box shows: a new one is announced
   let shownStep = ''; // the step and whether it was changed, as last shown
   let shownChanges = ''; // the changes' text and the actions' labels, as last shown
   /** @type {import('./step-status.js').ShownAction[]} the caption's actions as last shown */
@@ -126,7 +127,8 @@ export function createTour(root, actions) {
     if (key === shownStep) return;
     shownStep = key;
     shownValues = null;
-    const moved = current !== -1 && current !== at;
+    const moved = shownAt !== -1 && shownAt !== at; // (open() has set current already)
+    shownAt = at;
     current = at;
     const step = steps[at];
     if (moved) setText(announcement, t('tour-step-announcement', { at: at + 1, count: steps.length, title: step.title }));
@@ -195,6 +197,7 @@ export function createTour(root, actions) {
     play(next) {
       steps = next;
       current = -1;
+      shownAt = -1;
       shownStep = '';
       shownChanges = '';
       activities.reset();
