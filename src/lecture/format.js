@@ -238,9 +238,10 @@ function readStep(raw, say) {
     return null;
   }
   const scene = raw.scene.trim().replace(/^#/, '');
-  const opened = decodeHash(scene);
+  // Each problem alone: the step is left out, not opened as a link would be (at step 1, say).
+  const opened = decodeHash(scene, undefined, { problems: true });
   if (opened.messages.length > 0) {
-    say(t('lecture-read-scene-bad', { reason: opened.messages.map((m) => m.replace(/^URL: /, '').replace(/; (loaded|showed) .*$/, '')).join('; ') }));
+    say(t('lecture-read-scene-bad', { reason: opened.messages.map((m) => m.replace(/^URL: /, '')).join('; ') }));
     return null;
   }
   for (const key of Object.keys(raw)) {

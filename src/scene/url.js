@@ -13,7 +13,7 @@ import { DEFAULT_PRESET, PRESETS } from './presets.js';
 import { diffState, validate } from './state.js';
 import { FILE_KIND } from './meshes.js';
 import { LINKS, migrate, numberingAt, presetAt, readVersion } from './link-format.js';
-import { t } from '../i18n/i18n.js';
+import { t, tAttr } from '../i18n/i18n.js';
 
 /** Longer hashes are ignored whole: no scene needs more, and parsing one costs time. */
 export const MAX_HASH_LENGTH = 16384;
@@ -100,18 +100,23 @@ function parameters(text) {
  * Reads a state from a URL hash. Never throws; problems become messages and defaults.
  * @param {string} hash location.hash, with or without the leading '#'
  * @param {import('./link-format.js').LinkTable} [table] the page's presets and format (tests make others)
+ * @param {{problems?: boolean}} [options] problems: a message the page would follow with what it did instead
+ *   ("; loaded step 1") says the problem alone (its .problem), for a reader that does something else (a
+ *   lecture's step is left out)
  * @returns {{state: import('./state.js').State, messages: string[], preset: string|null, base: string}}
  *   preset: the preset shown unchanged (null for a changed or no preset); base: the preset the state
  *   was made from, for the next link
  */
-export function decodeHash(hash, table = LINKS) {
+export function decodeHash(hash, table = LINKS, { problems = false } = {}) {
+  /** @type {(id: string, args: Record<string, string>) => string} */
+  const fellBack = (id, args) => (problems ? tAttr(id, 'problem', args) : t(id, args));
   const text = hash.startsWith('#') ? hash.slice(1) : hash;
   // The default preset, shown as itself: the bare URL opens the tour's first step with its caption.
   /** @param {string[]} messages */
   const fallback = (messages) => ({ state: table.presetState(DEFAULT_PRESET), messages, preset: DEFAULT_PRESET, base: DEFAULT_PRESET });
   if (text.length === 0) return fallback([]);
   if (text.length > MAX_HASH_LENGTH) {
-    return fallback([t('app-url-too-long', { length: String(text.length), max: String(MAX_HASH_LENGTH), preset: DEFAULT_PRESET })]);
+    return fallback([fellBack('app-url-too-long', { length: String(text.length), max: String(MAX_HASH_LENGTH), preset: DEFAULT_PRESET })]);
   }
 
   const params = parameters(text);
@@ -130,13 +135,13 @@ export function decodeHash(hash, table = LINKS) {
     if (n >= 1 && n <= steps.length) preset = steps[n - 1];
     else {
       const args = { step: step.slice(0, 40), count: String(steps.length), version: String(version), current: String(table.version) };
-      messages.push(version < table.version ? t('app-url-step-unknown-old', args) : t('app-url-step-unknown', args));
+      messages.push(fellBack(version < table.version ? 'app-url-step-unknown-old' : 'app-url-step-unknown', args));
     }
   } else if (step !== null) {
     messages.push(t('app-url-step-ignored'));
   }
   if (preset !== null && !table.hasPreset(preset)) {
-    messages.push(t('app-url-preset-unknown', { preset: preset.slice(0, 40), loaded: DEFAULT_PRESET, presets: Object.keys(PRESETS).join(', ') }));
+    messages.push(fellBack('app-url-preset-unknown', { preset: preset.slice(0, 40), loaded: DEFAULT_PRESET, presets: Object.keys(PRESETS).join(', ') }));
     preset = null;
   }
   const base = preset ?? DEFAULT_PRESET;
@@ -149,7 +154,7 @@ export function decodeHash(hash, table = LINKS) {
   const { broken } = /** @type {typeof params[number]} */ (
     params.find(({ key }) => key === 'state'));
   if (broken) {
-    messages.push(t(broken.cut ? 'app-url-state-cut' : 'app-url-state-escape', { escape: broken.escape, base }));
+    messages.push(broken.cut ? fellBack('app-url-state-cut', { escape: broken.escape, base }) : fellBack('app-url-state-escape', { escape: broken.escape, base }));
     return { state: table.presetState(base), messages, preset: base, base };
   }
   // A patch is read against the preset as the link's format defined it, in today's shape.
@@ -158,7 +163,7 @@ export function decodeHash(hash, table = LINKS) {
   try {
     patch = JSON.parse(json);
   } catch {
-    messages.push(t('app-url-state-json', { base }));
+    messages.push(fellBack('app-url-state-json', { base }));
     return { state: table.presetState(base), messages, preset: base, base }; // the preset's name alone
   }
   const migrated = migrate(patch, version, table);

@@ -15,7 +15,7 @@ import { DRAFT_KEY, openLectureQuery } from '../../src/app/lectures.js';
 import { PANEL_SECTIONS } from '../../src/ui/control-table.js';
 import { PRESETS, presetState } from '../../src/scene/presets.js';
 import { validate } from '../../src/scene/state.js';
-import { migrate } from '../../src/scene/link-format.js';
+import { LINKS, migrate, numberingAt } from '../../src/scene/link-format.js';
 import { SOURCE, setLanguage } from '../../src/i18n/i18n.js';
 
 const read = (/** @type {string} */ name) => readFileSync(new URL(`../golden/${name}`, import.meta.url), 'utf8');
@@ -171,6 +171,35 @@ test('a bad step is named by its number and title in the reader\'s language: Ger
   assert.match(readLecture('x'.repeat(LECTURE_LIMITS.bytes + 1)).messages[0], /^die Vorlesung: ist 1,0 MB groß/, 'sizes with the decimal comma');
   setLanguage('es');
   assert.match(readLecture(doc([{ title: 'Sin escena' }])).messages[0], /^la clase: paso 1 \(«Sin escena»\): scene: falta/);
+});
+
+test('a step whose scene a link would open differently is left out, and its message says only the problem, in each language', (t) => {
+  t.after(() => setLanguage(SOURCE));
+  const bad = doc([step(), step('v=3&preset=nope', { title: 'Unknown' }), step('v=3&step=99', { title: 'Far' }), step('v=3&preset=lecture&state=%7B', { title: 'Cut' })]);
+  const steps = numberingAt(3, LINKS).length; // the tour's steps, as a v=3 link counts them
+  const expected = {
+    en: [
+      'the lecture: step 2 ("Unknown"): scene: preset: unknown preset "nope"; left out',
+      `the lecture: step 3 ("Far"): scene: step: "99" is not a step of the tour (1 to ${steps}); left out`,
+      'the lecture: step 4 ("Cut"): scene: state: not valid JSON (was the link cut off?); left out',
+    ],
+    de: [
+      'die Vorlesung: Schritt 2 („Unknown“): scene: preset: unbekanntes Preset „nope“; weggelassen',
+      `die Vorlesung: Schritt 3 („Far“): scene: step: „99“ ist kein Schritt der Tour (1 bis ${steps}); weggelassen`,
+      'die Vorlesung: Schritt 4 („Cut“): scene: state: kein gültiges JSON (wurde der Link abgeschnitten?); weggelassen',
+    ],
+    es: [
+      'la clase: paso 2 («Unknown»): scene: preset: preset desconocido «nope»; se omitió',
+      `la clase: paso 3 («Far»): scene: step: «99» no es un paso del recorrido (del 1 al ${steps}); se omitió`,
+      'la clase: paso 4 («Cut»): scene: state: no es JSON válido (¿se cortó el enlace?); se omitió',
+    ],
+  };
+  for (const [code, messages] of Object.entries(expected)) {
+    setLanguage(code);
+    const read = readLecture(bad);
+    assert.equal(read.lecture?.steps.length, 1, `${code}: the three bad steps are left out`);
+    assert.deepEqual(read.messages.slice(0, 3), messages, code);
+  }
 });
 
 test('an older format is migrated to the page\'s, with a message for what has no equivalent', () => {

@@ -6,15 +6,22 @@
 
 app-url-message = URL: { $message }
 app-url-too-long = URL: Der Hash ist { $length } Zeichen lang und damit über der Grenze von { $max }; er wird ignoriert, geladen wurde das Preset „{ $preset }“
+    .problem = Der Hash ist { $length } Zeichen lang und damit über der Grenze von { $max }
 app-url-unknown-parameter = URL: Unbekannter Parameter „{ $key }“ ignoriert
 app-url-repeated = URL: { $key }: mehrfach angegeben; der erste Wert gilt
 app-url-step-unknown = URL: step: „{ $step }“ ist kein Schritt der Tour (1 bis { $count }); Schritt 1 wurde geladen
+    .problem = step: „{ $step }“ ist kein Schritt der Tour (1 bis { $count })
 app-url-step-unknown-old = URL: step: „{ $step }“ ist kein Schritt der Tour (1 bis { $count }); Schritt 1 wurde geladen (ein Link ohne v={ $current } zählt die Schritte wie Linkformat { $version })
+    .problem = step: „{ $step }“ ist kein Schritt der Tour (1 bis { $count })
 app-url-step-ignored = URL: step: ignoriert, weil der Link ein Preset nennt
 app-url-preset-unknown = URL: preset: unbekanntes Preset „{ $preset }“; „{ $loaded }“ wurde geladen (Presets: { $presets })
+    .problem = preset: unbekanntes Preset „{ $preset }“
 app-url-state-cut = URL: state: nicht lesbar: Der Link wurde mitten darin abgeschnitten (er endet auf „{ $escape }“); der Schritt „{ $base }“ wird ohne ihn gezeigt. Kopiere den ganzen Link noch einmal, um die geänderte Szene zu bekommen.
+    .problem = state: nicht lesbar: Der Link wurde mitten darin abgeschnitten (er endet auf „{ $escape }“)
 app-url-state-escape = URL: state: nicht lesbar: „{ $escape }“ ist kein gültiges %-Escape; der Schritt „{ $base }“ wird ohne ihn gezeigt
+    .problem = state: nicht lesbar: „{ $escape }“ ist kein gültiges %-Escape
 app-url-state-json = URL: state: kein gültiges JSON (wurde der Link abgeschnitten?); der Schritt „{ $base }“ wird ohne ihn gezeigt
+    .problem = state: kein gültiges JSON (wurde der Link abgeschnitten?)
 app-url-state-file = URL: state.mesh.kind: { $message }
 app-file-not-in-link = Eine geöffnete Datei steht nicht im Link; der Link zeigt diese Szene mit dem Mesh des Schritts „{ $base }“ ({ $kind })
 app-url-version-repeated = URL: v: { $count }-mal angegeben ({ $values }); der erste Wert gilt

@@ -3,25 +3,34 @@
 ## A $path is a field's place in the scene's JSON (state.material.shininess): it stays as written.
 
 ## Links (the address's hash and query). "URL:" starts every message about the address.
+## A message's .problem is the problem alone, without what the page did instead: a lecture's step says it with
+## "left out" after it (lecture-read-scene-bad).
 
 # $message: one of the messages below, about the link's state
 app-url-message = URL: { $message }
 # $length and $max: numbers of characters; $preset: a preset's name
 app-url-too-long = URL: the hash is { $length } characters long, over the limit of { $max }; ignored it and loaded the '{ $preset }' preset
+    .problem = the hash is { $length } characters long, over the limit of { $max }
 # $key: a parameter's name as the link has it
 app-url-unknown-parameter = URL: unknown parameter '{ $key }' ignored
 app-url-repeated = URL: { $key }: given more than once; used the first
 # $step: what the link said; $count: the tour's number of steps
 app-url-step-unknown = URL: step: "{ $step }" is not a step of the tour (1 to { $count }); loaded step 1
+    .problem = step: "{ $step }" is not a step of the tour (1 to { $count })
 # $version: the link's format; $current: the page's format
 app-url-step-unknown-old = URL: step: "{ $step }" is not a step of the tour (1 to { $count }); loaded step 1 (a link without v={ $current } counts the steps as link format { $version } did)
+    .problem = step: "{ $step }" is not a step of the tour (1 to { $count })
 app-url-step-ignored = URL: step: ignored, since the link names a preset
 # $preset: what the link said; $loaded: the preset shown; $presets: every preset's name, with commas
 app-url-preset-unknown = URL: preset: unknown preset "{ $preset }"; loaded '{ $loaded }' (presets: { $presets })
+    .problem = preset: unknown preset "{ $preset }"
 # $escape: the end of the link as typed; $base: the preset (a tour step's name) shown instead
 app-url-state-cut = URL: state: could not be read: the link was cut off inside it (it ends in "{ $escape }"); showed the '{ $base }' step without it. Copy the whole link again to get the changed scene.
+    .problem = state: could not be read: the link was cut off inside it (it ends in "{ $escape }")
 app-url-state-escape = URL: state: could not be read: "{ $escape }" is not a %-escape; showed the '{ $base }' step without it
+    .problem = state: could not be read: "{ $escape }" is not a %-escape
 app-url-state-json = URL: state: not valid JSON (was the link cut off?); showed the '{ $base }' step without it
+    .problem = state: not valid JSON (was the link cut off?)
 # $message: app-file-not-in-link
 app-url-state-file = URL: state.mesh.kind: { $message }
 # $base: the preset the link names; $kind: its mesh (sphere, cube, torus, teapot…), as the link writes it

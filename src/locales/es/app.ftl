@@ -6,15 +6,22 @@
 
 app-url-message = URL: { $message }
 app-url-too-long = URL: el hash tiene { $length } caracteres, más que el límite de { $max }; se ignoró y se cargó el preset «{ $preset }»
+    .problem = el hash tiene { $length } caracteres, más que el límite de { $max }
 app-url-unknown-parameter = URL: parámetro desconocido «{ $key }», ignorado
 app-url-repeated = URL: { $key }: aparece más de una vez; se usó el primero
 app-url-step-unknown = URL: step: «{ $step }» no es un paso del recorrido (del 1 al { $count }); se cargó el paso 1
+    .problem = step: «{ $step }» no es un paso del recorrido (del 1 al { $count })
 app-url-step-unknown-old = URL: step: «{ $step }» no es un paso del recorrido (del 1 al { $count }); se cargó el paso 1 (un enlace sin v={ $current } cuenta los pasos como el formato de enlace { $version })
+    .problem = step: «{ $step }» no es un paso del recorrido (del 1 al { $count })
 app-url-step-ignored = URL: step: ignorado, porque el enlace nombra un preset
 app-url-preset-unknown = URL: preset: preset desconocido «{ $preset }»; se cargó «{ $loaded }» (presets: { $presets })
+    .problem = preset: preset desconocido «{ $preset }»
 app-url-state-cut = URL: state: no se pudo leer: el enlace se cortó en medio (termina en «{ $escape }»); se muestra el paso «{ $base }» sin él. Vuelve a copiar el enlace completo para obtener la escena modificada.
+    .problem = state: no se pudo leer: el enlace se cortó en medio (termina en «{ $escape }»)
 app-url-state-escape = URL: state: no se pudo leer: «{ $escape }» no es un escape % válido; se muestra el paso «{ $base }» sin él
+    .problem = state: no se pudo leer: «{ $escape }» no es un escape % válido
 app-url-state-json = URL: state: no es JSON válido (¿se cortó el enlace?); se muestra el paso «{ $base }» sin él
+    .problem = state: no es JSON válido (¿se cortó el enlace?)
 app-url-state-file = URL: state.mesh.kind: { $message }
 app-file-not-in-link = un archivo abierto no va en el enlace; el enlace muestra esta escena con la malla del paso «{ $base }» ({ $kind })
 app-url-version-repeated = URL: v: aparece { $count } veces ({ $values }); se usó el primero
