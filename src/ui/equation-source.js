@@ -15,7 +15,7 @@ const pEye = '\\mathbf{p}_{\\text{eye}}';
  * One piece of the equation: a formula (KaTeX source and the plain text shown if KaTeX throws), or
  * prose: a message (`id`) whose `{ $name }` placeables are the formulas of `slots`, and which wraps
  * like text (`*x*` in a message is a symbol).
- * @typedef {{tex?: string, text?: string, id?: string, slots?: Record<string, Piece>, term?: Term}} Piece
+ * @typedef {{tex?: string, text?: string, id?: string, slots?: Record<string, Piece>, term?: Term, formula?: boolean}} Piece
  *
  * What the page draws, as far as the equation's text depends on it.
  * @typedef {{specularModel: 'blinn'|'phong', normalMatrix: 'correct'|'naive'|'object',
@@ -30,8 +30,8 @@ const pEye = '\\mathbf{p}_{\\text{eye}}';
  */
 /** @type {(tex: string, text: string) => Piece} */
 const f = (tex, text) => ({ tex, text });
-/** @type {(id: string, slots?: Record<string, Piece>) => Piece} */
-const prose = (id, slots) => ({ id, slots });
+/** @type {(id: string, slots?: Record<string, Piece>, formula?: boolean) => Piece} */
+const prose = (id, slots, formula = false) => ({ id, slots, formula });
 
 // The top line, in pieces so that each term has its own wrapper.
 /** @type {Piece[]} */
@@ -48,7 +48,8 @@ export const TOTAL = [
 const GATE = '{[\\hat{l}_i \\cdot \\hat{n} > 0]}\\,\\allowbreak';
 const TAIL = '\\,\\allowbreak l_{s,i}\\, m_s';
 const nObject = '\\mathbf{n}_{\\text{object}}';
-const UPPER_LEFT = prose('equation-upper-left', { M: f('M =', 'M ='), size: f('3 \\times 3', '3×3'), MV: f('MV', 'MV') });
+// Words that are part of a formula (M = upper-left 3×3 of MV): kept when presenting, where prose is not.
+const UPPER_LEFT = prose('equation-upper-left', { M: f('M =', 'M ='), size: f('3 \\times 3', '3×3'), MV: f('MV', 'MV') }, true);
 
 // The other lines; a line wraps between its formulas on a narrow screen.
 /** @type {Line[]} */

@@ -29,11 +29,11 @@ const wordsSpan = (words) => {
  * @param {(() => void)[]} typeset collects the formulas' fills, in source order
  * @returns {HTMLElement}
  */
-function formula({ tex, text, id, slots }, typeset) {
+function formula({ tex, text, id, slots, formula: inFormula }, typeset) {
   if (id) {
     const nodes = Object.fromEntries(Object.entries(slots ?? {}).map(([name, slot]) => [name, formula(slot, typeset)]));
     // One flex item of the line, wrapping inside like text: its words and formulas in the message's order.
-    return h('span', { class: 'eq-prose' }, ...tNodes(id, /** @type {Record<string, Node>} */ (nodes))
+    return h('span', { class: inFormula ? 'eq-prose eq-formula-words' : 'eq-prose' }, ...tNodes(id, /** @type {Record<string, Node>} */ (nodes))
       .map((part) => (typeof part === 'string' ? wordsSpan(part) : part)));
   }
   const el = h('span', { class: 'eq-math' });

@@ -206,3 +206,22 @@ test('the equation says what is drawn: the normal used, per fragment or per vert
   }
   await loadPreset('lecture');
 });
+
+test('presenting, the equation keeps its formulas and the words inside one (M = upper-left 3×3 of MV), not its prose', async () => {
+  await loadPreset('lecture');
+  await page.click('#present');
+  await page.waitForFunction(() => document.documentElement.classList.contains('presenting'));
+  try {
+    await settled();
+    const texts = (await equation()).lines.map((l) => l.text);
+    const all = JSON.stringify(texts, null, 1);
+    assert.equal(texts.filter((t) => t.startsWith('n^=')).length, 1, all);
+    assert.match(texts.find((t) => t.startsWith('n^=')) ?? '', /^n\^=normalize\(Nnobject\),N=\(M−1\)T,M=upper-left3×3ofMV$/, all);
+    assert.deepEqual(texts.filter((t) => /^Evaluatedper/.test(t)), [], `the shading's prose is the caption's to say ${all}`);
+    assert.ok(texts.every((t) => !t.includes('forapointlight')), `the light direction's words are not shown ${all}`);
+  } finally {
+    await page.keyboard.press('Escape');
+    await page.waitForFunction(() => !document.documentElement.classList.contains('presenting'));
+    await settled();
+  }
+});
