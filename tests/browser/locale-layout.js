@@ -1,8 +1,9 @@
-// The layout in a test locale (src/i18n/i18n.js: ?lang=long, double or rtl, after PhET's stringTest), at the
+// The layout in a test locale (src/i18n/i18n.js: ?lang=long, double or rtl, after PhET's stringTest) or a
+// language (de, es: words no test locale has, such as German's long compounds), at the
 // window sizes people use: the five wide windows, a phone, and presentation mode, every step of the tour, with
 // every panel open and a pixel inspected, and Practice. Each check is a fault list measured on the page: no
 // sideways scroll, no text cut off or spilling out of its box or the window, no two controls or headings on
-// top of each other. tests/browser/locale-layout-<locale>.test.js run it, one file per locale so the three
+// top of each other. tests/browser/locale-layout-<locale>.test.js run it, one file per locale so they
 // run side by side. Waits are for states (a frame drawn at the canvas' size, the panels settled).
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
