@@ -261,8 +261,10 @@ export const mediaFeatures = ({ motion = false, scheme = 'dark' } = {}) => [
 export async function emulateMedia(page, type, options) {
   await /** @type {any} */ (page)._client().send('Emulation.setEmulatedMedia', { media: type ?? '', features: mediaFeatures(options) });
   // The command is answered before the page's renderer has taken the new media (on a busy machine a
-  // measurement right after it was once made with screen styles): wait until the page itself reports it.
-  await page.waitForFunction((print) => window.matchMedia('print').matches === print, {}, type === 'print');
+  // measurement right after it was made with screen styles, once even with matchMedia already saying
+  // print): wait until the page reports it, in matchMedia and in its styles (print.css sets --media).
+  await page.waitForFunction((print) => window.matchMedia('print').matches === print
+    && (getComputedStyle(document.documentElement).getPropertyValue('--media').trim() === 'print') === print, {}, type === 'print');
 }
 
 /**
