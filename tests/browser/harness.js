@@ -263,8 +263,23 @@ export async function emulateMedia(page, type, options) {
   // The command is answered before the page's renderer has taken the new media (on a busy machine a
   // measurement right after it was made with screen styles, once even with matchMedia already saying
   // print): wait until the page reports it, in matchMedia and in its styles (print.css sets --media).
-  await page.waitForFunction((print) => window.matchMedia('print').matches === print
-    && (getComputedStyle(document.documentElement).getPropertyValue('--media').trim() === 'print') === print, {}, type === 'print');
+  try {
+    await page.waitForFunction((print) => window.matchMedia('print').matches === print
+      && (getComputedStyle(document.documentElement).getPropertyValue('--media').trim() === 'print') === print, {}, type === 'print');
+  } catch (error) {
+    // What the page had when it did not take the media: its media as it reports it, and its stylesheets.
+    const state = await page.evaluate(() => JSON.stringify({
+      print: window.matchMedia('print').matches,
+      media: getComputedStyle(document.documentElement).getPropertyValue('--media'),
+      visibility: document.visibilityState,
+      sheets: Array.from(document.styleSheets, (sheet) => {
+        let rules = -1;
+        try { rules = sheet.cssRules.length; } catch { /* not readable */ }
+        return `${sheet.href ?? 'inline'} (${rules} rules)`;
+      }),
+    })).catch((e) => `unreadable: ${e}`);
+    throw new Error(`emulateMedia(${type}): the page did not take it: ${state}`, { cause: error });
+  }
 }
 
 /**

@@ -235,7 +235,7 @@ test('Practice prints its exercise and pictures without the tabs, the buttons or
         (els) => els.map((el) => [el.outerHTML.slice(0, 60), el.getBoundingClientRect().height]).filter(([, height]) => height > 0));
       // (Should this fail again on a busy machine: was the print media still in effect when it measured?)
       const media = await page.evaluate(() => `matchMedia print: ${window.matchMedia('print').matches}, --media: "${getComputedStyle(document.documentElement).getPropertyValue('--media').trim()}"`);
-      assert.deepEqual(controls, [], `${hash}: no button or field is printed (${media})`);
+      assert.deepEqual(controls, [], `${hash}: no button or field is printed (${media}; page errors: ${errors.join('; ') || 'none'})`);
       assert.equal(await (await page.$('main.layout')).boundingBox(), null, `${hash}: the lecture page is not printed`);
       assert.equal(await page.evaluate(() => getComputedStyle(document.body).backgroundColor), 'rgb(255, 255, 255)');
       assert.deepEqual(errors, []);
