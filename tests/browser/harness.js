@@ -259,13 +259,22 @@ export const mediaFeatures = ({ motion = false, scheme = 'dark' } = {}) => [
  * @param {{motion?: boolean, scheme?: 'light'|'dark'}} [options] as openPage's
  */
 export async function emulateMedia(page, type, options) {
-  await /** @type {any} */ (page)._client().send('Emulation.setEmulatedMedia', { media: type ?? '', features: mediaFeatures(options) });
-  // The command is answered before the page's renderer has taken the new media (on a busy machine a
-  // measurement right after it was made with screen styles, once even with matchMedia already saying
-  // print): wait until the page reports it, in matchMedia and in its styles (print.css sets --media).
+  const send = (media) => /** @type {any} */ (page)._client().send('Emulation.setEmulatedMedia', { media, features: mediaFeatures(options) });
+  // The command is answered before the page's renderer has taken the new media: on a busy machine a
+  // measurement right after it was made with screen styles, once with matchMedia already saying print,
+  // and once the styles had not taken it 30 s later. So: wait until the page reports it, in matchMedia
+  // and in its styles (print.css sets --media), polled on a timer (a starved page may draw no frame
+  // to poll on); if it has not after 10 s, ask again, from the other media, once.
+  const taken = (timeout) => page.waitForFunction((print) => window.matchMedia('print').matches === print
+    && (getComputedStyle(document.documentElement).getPropertyValue('--media').trim() === 'print') === print,
+  { polling: 100, timeout }, type === 'print');
+  await send(type ?? '');
   try {
-    await page.waitForFunction((print) => window.matchMedia('print').matches === print
-      && (getComputedStyle(document.documentElement).getPropertyValue('--media').trim() === 'print') === print, {}, type === 'print');
+    await taken(10_000).catch(async () => {
+      await send(type ? '' : 'print');
+      await send(type ?? '');
+      await taken(20_000);
+    });
   } catch (error) {
     // What the page had when it did not take the media: its media as it reports it, and its stylesheets.
     const state = await page.evaluate(() => JSON.stringify({
